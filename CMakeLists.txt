@@ -1,0 +1,60 @@
+cmake_minimum_required(VERSION 3.20)
+project(gremlins VERSION 0.1.0 DESCRIPTION "Discrete-event simulator of the Gremlins robots" LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(GREMLINS_WERROR "Treat compiler warnings as errors" ON)
+option(GREMLINS_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(GREMLINS_BENCHMARKS "Build the Google Benchmark micro-benchmarks" ON)
+option(GREMLINS_TESTS "Build the GoogleTest suite" ON)
+
+add_compile_options(-Wall -Wextra)
+if(GREMLINS_WERROR)
+  add_compile_options(-Werror)
+endif()
+if(GREMLINS_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+find_package(Boost 1.74 REQUIRED COMPONENTS program_options)
+find_package(SUNDIALS 6 REQUIRED)
+find_package(nlohmann_json 3.10 REQUIRED)
+find_package(Threads REQUIRED)
+
+# Version and `git describe`, recorded in every result document's "build" field.
+find_package(Git QUIET)
+set(GREMLINS_GIT_DESCRIBE "unknown")
+if(GIT_FOUND)
+  execute_process(COMMAND ${GIT_EXECUTABLE} describe --always --dirty --tags
+                  WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}
+                  OUTPUT_VARIABLE GREMLINS_GIT_DESCRIBE OUTPUT_STRIP_TRAILING_WHITESPACE
+                  ERROR_QUIET RESULT_VARIABLE _git_rc)
+  if(NOT _git_rc EQUAL 0 OR GREMLINS_GIT_DESCRIBE STREQUAL "")
+    set(GREMLINS_GIT_DESCRIBE "unknown")
+  endif()
+endif()
+
+add_subdirectory(src)
+add_subdirectory(apps)
+
+if(GREMLINS_TESTS)
+  find_package(GTest REQUIRED)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+
+if(GREMLINS_BENCHMARKS)
+  find_package(benchmark QUIET)
+  if(benchmark_FOUND)
+    add_subdirectory(bench)
+  else()
+    message(STATUS "Google Benchmark not found: micro-benchmarks not built")
+  endif()
+endif()

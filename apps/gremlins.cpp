@@ -1,0 +1,178 @@
+// The `gremlins` command line: run, validate and describe experiments.
+// Exit status: 0 success, 1 a run failed, 2 bad input or usage.
+
+#include <boost/program_options.hpp>
+#include <cstdio>
+#include <iostream>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "default_experiment.hpp"
+#include "sim/atomic_file.hpp"
+#include "sim/build_info.hpp"
+#include "sim/experiment_spec.hpp"
+#include "sim/registry.hpp"
+#include "sim/runner.hpp"
+
+namespace po = boost::program_options;
+using namespace gremlins;
+
+namespace {
+
+constexpr int kOk = 0;
+constexpr int kRunFailed = 1;
+constexpr int kBadInput = 2;
+
+const char* const kUsage =
+    "usage: gremlins run [FILE] [--set dotted.key=value]... [--seed N] [--run R] [--out PATH]\n"
+    "       gremlins validate FILE [--set dotted.key=value]...\n"
+    "       gremlins describe [KIND]\n"
+    "       gremlins --version\n";
+
+struct UsageError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+struct Parsed {
+  po::variables_map vm;
+};
+
+po::variables_map parse(const std::vector<std::string>& args, const po::options_description& opts,
+                        const char* positional_name, int positional_max) {
+  po::positional_options_description pos;
+  if (positional_name) pos.add(positional_name, positional_max);
+  po::variables_map vm;
+  try {
+    po::store(po::command_line_parser(args).options(opts).positional(pos).run(), vm);
+    po::notify(vm);
+  } catch (const po::error& e) {
+    throw UsageError(e.what());
+  }
+  return vm;
+}
+
+sim::ExperimentSpec load(const po::variables_map& vm) {
+  std::vector<sim::Override> overrides;
+  if (vm.count("set")) {
+    for (const auto& s : vm["set"].as<std::vector<std::string>>()) {
+      overrides.push_back(sim::parse_override(s));
+    }
+  }
+  sim::ExperimentSpec spec = vm.count("file")
+                                 ? sim::load_experiment(vm["file"].as<std::string>(), overrides)
+                                 : sim::parse_experiment(app::default_experiment_text,
+                                                         app::default_experiment_name, overrides);
+  if (vm.count("seed")) spec.seed = vm["seed"].as<std::uint64_t>();
+  if (vm.count("run")) spec.run = vm["run"].as<std::uint64_t>();
+  return spec;
+}
+
+po::options_description experiment_options(bool with_output) {
+  po::options_description opts("options");
+  opts.add_options()("file", po::value<std::string>(), "experiment file")(
+      "set", po::value<std::vector<std::string>>()->composing(),
+      "override a parameter: dotted.key=value (repeatable)");
+  if (with_output) {
+    opts.add_options()("seed", po::value<std::uint64_t>(), "seed (overrides the file's)")(
+        "run", po::value<std::uint64_t>(), "run (replication) index")(
+        "out", po::value<std::string>(), "write the result document here instead of stdout");
+  }
+  return opts;
+}
+
+int cmd_run(const std::vector<std::string>& args) {
+  const auto vm = parse(args, experiment_options(true), "file", 1);
+  const sim::ExperimentSpec spec = load(vm);
+  sim::Json doc;
+  {
+    const sim::ExperimentKind* kind = nullptr;
+    sim::resolve_experiment(spec, sim::builtin_registry(), &kind);  // bad input before running
+  }
+  try {
+    doc = sim::run_experiment(spec, sim::builtin_registry());
+  } catch (const sim::ConfigError&) {
+    throw;
+  } catch (const std::exception& e) {
+    std::cerr << "gremlins: run of " << spec.source.file() << " failed: " << e.what() << "\n";
+    return kRunFailed;
+  }
+  const std::string text = doc.dump(2) + "\n";
+  if (vm.count("out")) {
+    sim::write_file_atomically(vm["out"].as<std::string>(), text);
+  } else {
+    std::fwrite(text.data(), 1, text.size(), stdout);
+  }
+  return kOk;
+}
+
+int cmd_validate(const std::vector<std::string>& args) {
+  const auto vm = parse(args, experiment_options(false), "file", 1);
+  if (!vm.count("file")) throw UsageError("validate needs a FILE");
+  const sim::ExperimentSpec spec = load(vm);
+  sim::resolve_experiment(spec, sim::builtin_registry());
+  std::cout << spec.source.file() << ": ok (kind \"" << spec.kind << "\")\n";
+  return kOk;
+}
+
+int cmd_describe(const std::vector<std::string>& args) {
+  po::options_description opts("options");
+  opts.add_options()("kind", po::value<std::string>(), "experiment kind");
+  const auto vm = parse(args, opts, "kind", 1);
+  const auto& reg = sim::builtin_registry();
+  if (!vm.count("kind")) {
+    std::cout << "experiment kinds:\n";
+    for (const auto& n : reg.names())
+      std::cout << "  " << n << "  " << reg.find(n)->summary() << "\n";
+    return kOk;
+  }
+  const std::string name = vm["kind"].as<std::string>();
+  const sim::ExperimentKind* kind = reg.find(name);
+  if (!kind) {
+    std::string msg = "unknown experiment kind \"" + name + "\"";
+    const std::string near = sim::nearest_key(name, reg.names());
+    if (!near.empty()) msg += ": did you mean \"" + near + "\"?";
+    throw UsageError(msg);
+  }
+  std::cout << "kind \"" << name << "\": " << kind->summary() << "\n"
+            << "reserved keys: kind, experiment, description, seed (default 1), run (default 0)\n"
+            << "parameters:\n";
+  for (const auto& p : kind->params()) {
+    std::cout << "  " << p.path << "  (" << p.type;
+    if (!p.unit.empty()) std::cout << ", unit " << p.unit;
+    if (!p.default_value.is_null()) std::cout << ", default " << p.default_value.dump();
+    if (!p.constraint.empty()) std::cout << ", " << p.constraint;
+    std::cout << ")\n      " << p.meaning << "\n";
+  }
+  return kOk;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::vector<std::string> args(argv + 1, argv + argc);
+  if (args.empty() || args[0] == "--help" || args[0] == "-h" || args[0] == "help") {
+    std::cout << kUsage;
+    return args.empty() ? kBadInput : kOk;
+  }
+  if (args[0] == "--version") {
+    std::cout << "gremlins " << sim::build_info::version << " (" << sim::build_info::git_describe
+              << ")\n";
+    return kOk;
+  }
+  const std::string command = args[0];
+  args.erase(args.begin());
+  try {
+    if (command == "run") return cmd_run(args);
+    if (command == "validate") return cmd_validate(args);
+    if (command == "describe") return cmd_describe(args);
+    throw UsageError("unknown command \"" + command + "\"");
+  } catch (const UsageError& e) {
+    std::cerr << "gremlins: " << e.what() << "\n" << kUsage;
+  } catch (const sim::ConfigError& e) {
+    std::cerr << "gremlins: " << e.what() << "\n";
+  } catch (const std::exception& e) {
+    std::cerr << "gremlins: " << e.what() << "\n";
+  }
+  return kBadInput;
+}

@@ -1,0 +1,143 @@
+#pragma once
+// The discrete-event kernel: a clock, a pending-event set and nothing else. It knows no
+// model; models hold a reference to the Simulator they were built with (there is no
+// global instance, so replications can run side by side in threads, one kernel each).
+//
+// Contract
+// - Events run in total order of (time, priority level, insertion sequence): equal times
+//   are broken by Priority (lower level first), then FIFO.
+// - schedule()/schedule_at() never allocate per event once the kernel has warmed up:
+//   handlers are constructed in place in slots that are recycled through a free list.
+//   Handlers are move-only `void()` callables of at most kHandlerCapacity bytes.
+// - Scheduling at a time before now() throws SchedulingError (time never runs backwards).
+// - cancel() is O(1): it destroys the handler at once and leaves a tombstone that the
+//   queue drops when it reaches it (lazy deletion; the queue is compacted when more than
+//   half of it is tombstones). A handle whose event has run or been cancelled is stale:
+//   cancel() on it returns false and touches nothing, even if its slot has been reused.
+// - While a handler runs, its own handle is already stale (cancelling yourself is a
+//   no-op) and now() is the event's time.
+// - run_until(t) runs every event with time <= t, then sets now() to t. stop() from a
+//   handler makes run()/run_until() return after that handler.
+// - Not thread-safe: one kernel per thread.
+
+#include <cstdint>
+#include <memory>
+#include <stdexcept>
+#include <vector>
+
+#include "des/event_id.hpp"
+#include "des/event_queue.hpp"
+#include "des/handler.hpp"
+#include "des/priority.hpp"
+#include "des/time.hpp"
+
+namespace gremlins::des {
+
+class SchedulingError : public std::logic_error {
+ public:
+  using std::logic_error::logic_error;
+};
+
+struct KernelStats {
+  std::uint64_t executed = 0;
+  std::uint64_t scheduled = 0;
+  std::uint64_t cancelled = 0;
+  std::size_t peak_pending = 0;
+};
+
+class Simulator {
+ public:
+  Simulator();
+  Simulator(const Simulator&) = delete;
+  Simulator& operator=(const Simulator&) = delete;
+  ~Simulator();
+
+  Time now() const { return now_; }
+
+  template <class F>
+  EventId schedule(Time delay, F&& f) {
+    return schedule_at(now_ + delay, priority::normal, std::forward<F>(f));
+  }
+  template <class F>
+  EventId schedule(Time delay, Priority p, F&& f) {
+    return schedule_at(now_ + delay, p, std::forward<F>(f));
+  }
+  template <class F>
+  EventId schedule_at(Time t, F&& f) {
+    return schedule_at(t, priority::normal, std::forward<F>(f));
+  }
+  template <class F>
+  EventId schedule_at(Time t, Priority p, F&& f) {
+    if (t < now_) throw_past(t);
+    const std::uint32_t index = acquire_slot();
+    Slot& s = slot(index);
+    if constexpr (std::is_same_v<std::decay_t<F>, Handler>) {
+      s.handler.relocate_from(f.storage_);
+    } else {
+      s.handler.emplace(std::forward<F>(f));
+    }
+    queue_.push({t.count_ns(), (std::uint64_t{p.level} << 48) | next_sequence_++, index});
+    ++stats_.scheduled;
+    if (queue_.size() > stats_.peak_pending) stats_.peak_pending = queue_.size();
+    return EventId{index, s.generation};
+  }
+
+  // True if the event was pending and is now cancelled.
+  bool cancel(EventId id);
+  bool is_pending(EventId id) const;
+
+  // Runs the next live event. Returns false if there was none.
+  bool step();
+  // Runs until the queue is empty or stop() is called.
+  void run();
+  // Runs every event with time <= t (unless stopped), then advances now() to t.
+  void run_until(Time t);
+  void stop() { stopped_ = true; }
+
+  // Live events still to run (tombstones excluded).
+  std::size_t pending() const { return queue_.size() - tombstones_; }
+  const KernelStats& stats() const { return stats_; }
+
+ private:
+  static constexpr std::uint32_t kChunkBits = 12;
+  static constexpr std::uint32_t kChunkSize = 1u << kChunkBits;
+  static constexpr std::uint32_t kNoSlot = 0xFFFFFFFFu;
+
+  struct Slot {
+    detail::HandlerStorage handler;
+    std::uint32_t generation = 0;
+    std::uint32_t next_free = kNoSlot;
+  };
+
+  Slot& slot(std::uint32_t i) { return chunks_[i >> kChunkBits][i & (kChunkSize - 1)]; }
+  const Slot& slot(std::uint32_t i) const { return chunks_[i >> kChunkBits][i & (kChunkSize - 1)]; }
+
+  std::uint32_t acquire_slot() {
+    if (free_head_ == kNoSlot) grow();
+    const std::uint32_t i = free_head_;
+    free_head_ = slot(i).next_free;
+    return i;
+  }
+  void release_slot(std::uint32_t i, Slot& s) {
+    ++s.generation;
+    s.next_free = free_head_;
+    free_head_ = i;
+  }
+  void grow();
+  void compact();
+  // Pops tombstones off the top of the queue; true if a live event is on top.
+  bool skip_tombstones();
+  void execute_top();
+  [[noreturn]] void throw_past(Time t) const;
+
+  Time now_{};
+  std::uint64_t next_sequence_ = 0;
+  bool stopped_ = false;
+  std::size_t tombstones_ = 0;
+  std::uint32_t free_head_ = kNoSlot;
+  std::vector<std::unique_ptr<Slot[]>> chunks_;
+  detail::EventQueue queue_;
+  KernelStats stats_;
+};
+
+}  // namespace gremlins::des

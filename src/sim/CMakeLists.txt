@@ -1,0 +1,12 @@
+configure_file(build_info.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/sim/build_info.hpp @ONLY)
+add_library(gremlins_sim
+  atomic_file.cpp
+  config_error.cpp
+  experiment_spec.cpp
+  registry.cpp
+  runner.cpp
+  schema.cpp
+  experiments/phold.cpp)
+target_include_directories(gremlins_sim PUBLIC ${PROJECT_SOURCE_DIR}/src
+                                                ${CMAKE_CURRENT_BINARY_DIR}/generated)
+target_link_libraries(gremlins_sim PUBLIC gremlins_des nlohmann_json::nlohmann_json)

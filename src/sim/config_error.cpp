@@ -1,0 +1,78 @@
+#include "sim/config_error.hpp"
+
+#include <algorithm>
+#include <numeric>
+
+namespace gremlins::sim {
+
+std::string join_path(std::string_view parent, std::string_view key) {
+  if (parent.empty()) return std::string(key);
+  std::string out(parent);
+  out += '.';
+  out += key;
+  return out;
+}
+
+std::string ConfigSource::origin(std::string_view path) const {
+  for (const auto& o : overridden_) {
+    const bool same = path == o;
+    const bool parent =
+        path.size() > o.size() && path.substr(0, o.size()) == o && path[o.size()] == '.';
+    const bool child = o.size() > path.size() &&
+                       std::string_view(o).substr(0, path.size()) == path && o[path.size()] == '.';
+    if (same || parent || child) return file_ + " (--set " + o + ")";
+  }
+  return file_;
+}
+
+void ConfigSource::fail(std::string_view path, std::string_view expected, const Json* got) const {
+  std::string msg =
+      origin(path) + ": key '" + std::string(path) + "': expected " + std::string(expected);
+  msg += got ? ", got " + got->dump() : ", but it is missing";
+  throw ConfigError(msg);
+}
+
+void ConfigSource::unknown_key(std::string_view path, std::string_view key,
+                               const std::vector<std::string>& valid) const {
+  std::string msg = origin(path) + ": unknown key '" + std::string(path) + "'";
+  const std::string near = nearest_key(key, valid);
+  if (!near.empty()) msg += ": did you mean '" + near + "'?";
+  if (!valid.empty()) {
+    msg += " (valid keys here: ";
+    for (std::size_t i = 0; i < valid.size(); ++i) msg += (i ? ", " : "") + valid[i];
+    msg += ")";
+  }
+  throw ConfigError(msg);
+}
+
+namespace {
+std::size_t edit_distance(std::string_view a, std::string_view b) {
+  std::vector<std::size_t> row(b.size() + 1);
+  std::iota(row.begin(), row.end(), std::size_t{0});
+  for (std::size_t i = 1; i <= a.size(); ++i) {
+    std::size_t diag = row[0];
+    row[0] = i;
+    for (std::size_t j = 1; j <= b.size(); ++j) {
+      const std::size_t up = row[j];
+      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diag + (a[i - 1] == b[j - 1] ? 0 : 1)});
+      diag = up;
+    }
+  }
+  return row[b.size()];
+}
+}  // namespace
+
+std::string nearest_key(std::string_view key, const std::vector<std::string>& candidates) {
+  std::string best;
+  std::size_t best_d = std::max<std::size_t>(2, key.size() / 3) + 1;
+  for (const auto& c : candidates) {
+    const std::size_t d = edit_distance(key, c);
+    if (d < best_d) {
+      best_d = d;
+      best = c;
+    }
+  }
+  return best;
+}
+
+}  // namespace gremlins::sim

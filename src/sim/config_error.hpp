@@ -1,0 +1,49 @@
+#pragma once
+// Bad input, reported once at the edge. Every message names where the value came from
+// (the file, or the --set override that replaced it), the dotted key path and what was
+// expected, e.g.
+//   experiments/phold.json: key 'lps': expected an integer >= 1, got -3
+//   experiments/phold.json (--set lps): key 'lps': expected an integer >= 1, got "x"
+
+#include <set>
+#include <stdexcept>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "sim/json.hpp"
+
+namespace gremlins::sim {
+
+class ConfigError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+// Where a configuration document came from, for error messages.
+class ConfigSource {
+ public:
+  explicit ConfigSource(std::string file, std::set<std::string> overridden = {})
+      : file_(std::move(file)), overridden_(std::move(overridden)) {}
+
+  const std::string& file() const { return file_; }
+  // "FILE" or "FILE (--set KEY)" when KEY or one of its parents was overridden.
+  std::string origin(std::string_view path) const;
+
+  [[noreturn]] void fail(std::string_view path, std::string_view expected,
+                         const Json* got = nullptr) const;
+  [[noreturn]] void unknown_key(std::string_view path, std::string_view key,
+                                const std::vector<std::string>& valid) const;
+
+ private:
+  std::string file_;
+  std::set<std::string> overridden_;
+};
+
+// Joins a parent key path and a key: join_path("", "a") == "a", join_path("a", "b") == "a.b".
+std::string join_path(std::string_view parent, std::string_view key);
+
+// The candidate closest to `key` by edit distance, or "" if none is plausibly meant.
+std::string nearest_key(std::string_view key, const std::vector<std::string>& candidates);
+
+}  // namespace gremlins::sim

@@ -1,0 +1,60 @@
+#pragma once
+// An experiment kind: a named, parameterised model run. Kinds are listed explicitly in
+// the registry (registry.cpp); there is no self-registration.
+//
+// A kind resolves its parameters (validate, fill defaults) and runs from the resolved
+// JSON. run() returns "metrics", which must depend only on (resolved config, seed, run),
+// and "timing", for whatever varies from run to run (wall time, rates). The runner adds
+// wall_s itself.
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "sim/config_error.hpp"
+#include "sim/json.hpp"
+#include "sim/schema.hpp"
+
+namespace gremlins::sim {
+
+struct RunContext {
+  std::uint64_t seed = 1;
+  std::uint64_t run = 0;
+};
+
+struct RunResult {
+  Json metrics = Json::object();
+  Json timing = Json::object();
+};
+
+class ExperimentKind {
+ public:
+  virtual ~ExperimentKind() = default;
+  virtual std::string name() const = 0;
+  virtual std::string summary() const = 0;
+  virtual std::vector<ParamInfo> params() const = 0;
+  // Validates `params` (the experiment document less its reserved keys) and returns the
+  // fully resolved configuration. Throws ConfigError.
+  virtual Json resolve(const Json& params, const ConfigSource& src) const = 0;
+  // Runs from a configuration returned by resolve().
+  virtual RunResult run(const Json& resolved, const RunContext& ctx) const = 0;
+};
+
+// The usual shape of a kind: a typed config struct with a schema and a run function.
+template <class Cfg>
+class TypedExperiment : public ExperimentKind {
+ public:
+  std::vector<ParamInfo> params() const override { return schema().params(); }
+  Json resolve(const Json& params, const ConfigSource& src) const override {
+    return schema().emit(schema().parse(params, src));
+  }
+  RunResult run(const Json& resolved, const RunContext& ctx) const override {
+    return run_typed(schema().parse(resolved, ConfigSource("<resolved config>")), ctx);
+  }
+
+ protected:
+  virtual const Schema<Cfg>& schema() const = 0;
+  virtual RunResult run_typed(const Cfg& cfg, const RunContext& ctx) const = 0;
+};
+
+}  // namespace gremlins::sim

@@ -1,0 +1,120 @@
+#include "sim/experiment_spec.hpp"
+
+#include <filesystem>
+#include <fstream>
+#include <set>
+#include <sstream>
+
+namespace gremlins::sim {
+
+namespace {
+
+std::vector<std::string> split_path(std::string_view path) {
+  std::vector<std::string> parts;
+  std::size_t start = 0;
+  for (;;) {
+    const std::size_t dot = path.find('.', start);
+    parts.emplace_back(path.substr(start, dot == std::string_view::npos ? dot : dot - start));
+    if (dot == std::string_view::npos) break;
+    start = dot + 1;
+  }
+  return parts;
+}
+
+std::uint64_t read_unsigned(const Json& doc, const char* key, std::uint64_t def,
+                            const ConfigSource& src) {
+  const auto it = doc.find(key);
+  if (it == doc.end()) return def;
+  if (it->is_number_unsigned()) return it->get<std::uint64_t>();
+  if (it->is_number_integer() && it->get<std::int64_t>() >= 0) return it->get<std::uint64_t>();
+  src.fail(key, "an unsigned integer", &*it);
+}
+
+std::string read_string(const Json& doc, const char* key, std::string def,
+                        const ConfigSource& src) {
+  const auto it = doc.find(key);
+  if (it == doc.end()) return def;
+  if (!it->is_string() || it->get<std::string>().empty()) src.fail(key, "a non-empty string", &*it);
+  return it->get<std::string>();
+}
+
+}  // namespace
+
+Override parse_override(std::string_view text) {
+  const std::size_t eq = text.find('=');
+  if (eq == std::string_view::npos || eq == 0) {
+    throw ConfigError("--set " + std::string(text) + ": expected dotted.key=value");
+  }
+  Override o;
+  o.path = std::string(text.substr(0, eq));
+  for (const auto& part : split_path(o.path)) {
+    if (part.empty()) throw ConfigError("--set " + std::string(text) + ": empty key in path");
+  }
+  const std::string value(text.substr(eq + 1));
+  o.value = Json::parse(value, nullptr, /*allow_exceptions=*/false);
+  if (o.value.is_discarded()) o.value = value;
+  return o;
+}
+
+void apply_override(Json& doc, const Override& o, const std::string& source_name) {
+  Json* node = &doc;
+  const auto parts = split_path(o.path);
+  std::string walked;
+  for (std::size_t i = 0; i + 1 < parts.size(); ++i) {
+    walked = join_path(walked, parts[i]);
+    Json& next = (*node)[parts[i]];
+    if (next.is_null()) next = Json::object();
+    if (!next.is_object()) {
+      throw ConfigError(source_name + " (--set " + o.path + "): key '" + walked +
+                        "' is not an object, so '" + o.path + "' cannot be set");
+    }
+    node = &next;
+  }
+  (*node)[parts.back()] = o.value;
+}
+
+ExperimentSpec parse_experiment(std::string_view text, const std::string& source_name,
+                                const std::vector<Override>& overrides) {
+  Json doc;
+  try {
+    doc = Json::parse(text);
+  } catch (const Json::parse_error& e) {
+    throw ConfigError(source_name + ": malformed JSON: " + e.what());
+  }
+  if (!doc.is_object()) {
+    throw ConfigError(source_name + ": expected a JSON object at the top level, got " +
+                      std::string(doc.type_name()));
+  }
+  std::set<std::string> overridden;
+  for (const auto& o : overrides) {
+    apply_override(doc, o, source_name);
+    overridden.insert(o.path);
+  }
+  ExperimentSpec spec;
+  spec.source = ConfigSource(source_name, overridden);
+  const auto kind = doc.find("kind");
+  if (kind == doc.end()) spec.source.fail("kind", "a string naming the experiment kind");
+  if (!kind->is_string()) spec.source.fail("kind", "a string naming the experiment kind", &*kind);
+  spec.kind = kind->get<std::string>();
+  spec.name = read_string(doc, "experiment", std::filesystem::path(source_name).stem().string(),
+                          spec.source);
+  spec.description = read_string(doc, "description", "", spec.source);
+  spec.seed = read_unsigned(doc, "seed", 1, spec.source);
+  spec.run = read_unsigned(doc, "run", 0, spec.source);
+  for (const char* reserved : {"kind", "experiment", "description", "seed", "run"}) {
+    doc.erase(reserved);
+  }
+  spec.params = std::move(doc);
+  return spec;
+}
+
+ExperimentSpec load_experiment(const std::string& path, const std::vector<Override>& overrides) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw ConfigError(path + ": cannot read file");
+  std::ostringstream text;
+  text << in.rdbuf();
+  if (in.bad()) throw ConfigError(path + ": error while reading file");
+  return parse_experiment(text.str(), path, overrides);
+}
+
+}  // namespace gremlins::sim

@@ -1,0 +1,33 @@
+#include "sim/registry.hpp"
+
+#include "sim/experiments/phold.hpp"
+
+namespace gremlins::sim {
+
+void Registry::add(std::unique_ptr<ExperimentKind> kind) {
+  kinds_.push_back(std::move(kind));
+}
+
+const ExperimentKind* Registry::find(const std::string& name) const {
+  for (const auto& k : kinds_) {
+    if (k->name() == name) return k.get();
+  }
+  return nullptr;
+}
+
+std::vector<std::string> Registry::names() const {
+  std::vector<std::string> out;
+  for (const auto& k : kinds_) out.push_back(k->name());
+  return out;
+}
+
+const Registry& builtin_registry() {
+  static const Registry registry = [] {
+    Registry r;
+    r.add(make_phold_experiment());
+    return r;
+  }();
+  return registry;
+}
+
+}  // namespace gremlins::sim

@@ -1,0 +1,23 @@
+#pragma once
+// Runs one experiment and assembles its result document:
+//   experiment, kind, seed, run, [description], config (fully resolved), metrics,
+//   build {version, git_describe, build_type}, timing {wall_s, ...}.
+// Everything but "timing" depends only on the spec and the binary, so two runs of the
+// same file, seed and run index print byte-identical documents outside "timing".
+
+#include "sim/experiment_spec.hpp"
+#include "sim/json.hpp"
+#include "sim/registry.hpp"
+
+namespace gremlins::sim {
+
+// Looks up the kind and resolves the parameters; throws ConfigError on bad input.
+Json resolve_experiment(const ExperimentSpec& spec, const Registry& registry,
+                        const ExperimentKind** kind_out = nullptr);
+
+Json run_experiment(const ExperimentSpec& spec, const Registry& registry);
+
+// The same document without "timing": the part that must be reproducible.
+Json without_timing(Json doc);
+
+}  // namespace gremlins::sim

@@ -1,0 +1,26 @@
+#include "sim/schema.hpp"
+
+#include <cstdio>
+
+namespace gremlins::sim {
+
+std::string format_number(double v) {
+  if (std::isinf(v)) return v > 0 ? "inf" : "-inf";
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.15g", v);
+  return buf;
+}
+
+std::string Bounds::describe() const {
+  const bool has_lo = std::isfinite(lo) && lo > -9.0e15;
+  const bool has_hi = std::isfinite(hi) && hi < 9.0e15;
+  if (has_lo && has_hi) {
+    return std::string("in ") + (lo_open ? "(" : "[") + format_number(lo) + ", " +
+           format_number(hi) + (hi_open ? ")" : "]");
+  }
+  if (has_lo) return (lo_open ? "> " : ">= ") + format_number(lo);
+  if (has_hi) return (hi_open ? "< " : "<= ") + format_number(hi);
+  return "";
+}
+
+}  // namespace gremlins::sim

@@ -1,0 +1,7 @@
+include(GoogleTest)
+function(gremlins_test name)
+  add_executable(${name} ${ARGN})
+  target_link_libraries(${name} PRIVATE gremlins_sim GTest::gtest_main GTest::gmock)
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
+endfunction()
+gremlins_test(des_tests des/time_test.cpp)
