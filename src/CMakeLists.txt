@@ -1,4 +1,6 @@
-# One library per layer; target_link_libraries below is the layer graph, so a wrong
-# dependency arrow is a link (or include) error.
+# One library per layer; target_link_libraries in each folder is the layer graph, so a
+# wrong dependency arrow is a build error.
 add_subdirectory(des)
+add_subdirectory(phy)
+add_subdirectory(robot)
 add_subdirectory(sim)

@@ -4,4 +4,23 @@ function(gremlins_test name)
   target_link_libraries(${name} PRIVATE gremlins_sim GTest::gtest_main GTest::gmock)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
 endfunction()
-gremlins_test(des_tests des/time_test.cpp)
+
+gremlins_test(des_tests
+  des/time_test.cpp
+  des/handler_test.cpp
+  des/event_queue_test.cpp
+  des/simulator_test.cpp
+  des/random_streams_test.cpp)
+
+gremlins_test(sim_tests
+  sim/schema_test.cpp
+  sim/experiment_spec_test.cpp
+  sim/runner_test.cpp
+  sim/atomic_file_test.cpp)
+
+gremlins_test(robot_tests
+  robot/ode_solver_test.cpp)
+
+# Whole-program tests of the gremlins command line.
+add_test(NAME cli_tests COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_test.sh $<TARGET_FILE:gremlins>
+         ${PROJECT_SOURCE_DIR})

@@ -9,4 +9,4 @@ add_library(gremlins_sim
   experiments/phold.cpp)
 target_include_directories(gremlins_sim PUBLIC ${PROJECT_SOURCE_DIR}/src
                                                 ${CMAKE_CURRENT_BINARY_DIR}/generated)
-target_link_libraries(gremlins_sim PUBLIC gremlins_des nlohmann_json::nlohmann_json)
+target_link_libraries(gremlins_sim PUBLIC gremlins_des gremlins_phy gremlins_robot nlohmann_json::nlohmann_json)

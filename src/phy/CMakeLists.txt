@@ -1,0 +1,2 @@
+add_library(gremlins_phy INTERFACE)
+target_link_libraries(gremlins_phy INTERFACE gremlins_des)

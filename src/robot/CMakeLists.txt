@@ -1,0 +1,2 @@
+add_library(gremlins_robot INTERFACE)
+target_link_libraries(gremlins_robot INTERFACE gremlins_des)
