@@ -66,7 +66,9 @@ std::string nearest_key(std::string_view key, const std::vector<std::string>& ca
   std::string best;
   std::size_t best_d = std::max<std::size_t>(2, key.size() / 3) + 1;
   for (const auto& c : candidates) {
-    const std::size_t d = edit_distance(key, c);
+    // A key missing only its unit suffix ("rate" for "rate_hz") is as good as a typo.
+    const bool prefix = key.size() >= 3 && std::string_view(c).substr(0, key.size()) == key;
+    const std::size_t d = prefix ? 1 : edit_distance(key, c);
     if (d < best_d) {
       best_d = d;
       best = c;

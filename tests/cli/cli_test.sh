@@ -1,2 +1,91 @@
 #!/usr/bin/env bash
-exit 0
+# Whole-program tests of the gremlins command line: usage, result documents,
+# reproducibility and bad-input handling. Usage: cli_test.sh GREMLINS_BINARY SOURCE_DIR
+set -u
+bin=$1
+src=$2
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+passed=0
+failed=0
+
+ok() { passed=$((passed + 1)); }
+bad() { failed=$((failed + 1)); echo "FAIL: $*"; }
+
+# expect_fail NAME EXPECTED_SUBSTRING ARGS... : exit status 2 and the message on stderr.
+expect_fail() {
+  local name=$1 want=$2
+  shift 2
+  "$bin" "$@" >"$work/stdout" 2>"$work/stderr"
+  local rc=$?
+  if [ "$rc" -ne 2 ]; then bad "$name: exit $rc, expected 2"; return; fi
+  if ! grep -qF -- "$want" "$work/stderr"; then
+    bad "$name: stderr lacks '$want': $(cat "$work/stderr")"; return
+  fi
+  if [ -s "$work/stdout" ]; then bad "$name: printed on stdout"; return; fi
+  ok
+}
+
+json_get() {  # json_get FILE PYTHON_EXPR (d is the document)
+  python3 -c "import json,sys; d=json.load(open(sys.argv[1])); print($2)" "$1"
+}
+
+small=(--set lps=20 --set end_time_s=5)
+
+# run with an experiment file and --out
+if "$bin" run "$src/experiments/phold.json" "${small[@]}" --out "$work/a.json" && [ -s "$work/a.json" ]; then
+  ok
+else
+  bad "run --out wrote nothing"
+fi
+[ "$(json_get "$work/a.json" 'd["kind"], d["seed"], d["run"], d["config"]["lps"]')" = "phold 1 0 20" ] \
+  && ok || bad "result document fields"
+[ "$(json_get "$work/a.json" 'sorted(d.keys())')" = \
+  "['build', 'config', 'description', 'experiment', 'kind', 'metrics', 'run', 'seed', 'timing']" ] \
+  && ok || bad "result document keys"
+
+# the same file, seed and run give byte-identical output outside "timing"
+"$bin" run "$src/experiments/phold.json" "${small[@]}" --out "$work/b.json"
+strip='json.dumps({k: v for k, v in d.items() if k != "timing"})'
+[ "$(json_get "$work/a.json" "$strip")" = "$(json_get "$work/b.json" "$strip")" ] \
+  && ok || bad "reruns differ outside timing"
+"$bin" run "$src/experiments/phold.json" "${small[@]}" --seed 2 --run 3 --out "$work/c.json"
+[ "$(json_get "$work/c.json" 'd["seed"], d["run"]')" = "2 3" ] && ok || bad "--seed/--run not applied"
+[ "$(json_get "$work/a.json" 'd["metrics"]["fingerprint"]')" != \
+  "$(json_get "$work/c.json" 'd["metrics"]["fingerprint"]')" ] && ok || bad "--seed had no effect"
+
+# run with no file runs the embedded default and prints to stdout
+"$bin" run --set end_time_s=1 >"$work/default.json" && \
+  [ "$(json_get "$work/default.json" 'd["experiment"], d["kind"]')" = "phold phold" ] \
+  && ok || bad "default experiment"
+
+# validate and describe
+"$bin" validate "$src/experiments/phold.json" | grep -q "ok" && ok || bad "validate ok file"
+for f in "$src"/experiments/*.json; do
+  "$bin" validate "$f" >/dev/null 2>"$work/err" && ok || bad "validate $f: $(cat "$work/err")"
+done
+"$bin" describe phold | grep -q "lps  (integer, unit 1, default 1000, in \[1, 100000000\])" \
+  && ok || bad "describe phold"
+"$bin" describe | grep -q "phold" && ok || bad "describe lists kinds"
+
+# bad input: exit 2, one message naming file and key, no output file
+printf '{"kind": "phold", "lsp": 10}' >"$work/typo.json"
+expect_fail "unknown key" "typo.json: unknown key 'lsp': did you mean 'lps'?" run "$work/typo.json" --out "$work/never.json"
+[ ! -e "$work/never.json" ] && ok || bad "output file created on bad input"
+printf '{"kind": "phold", "lps": "ten"}' >"$work/type.json"
+expect_fail "wrong type" "type.json: key 'lps': expected an integer in [1, 100000000], got \"ten\"" run "$work/type.json"
+printf '{"kind": "phold", "lookahead_s": -1}' >"$work/range.json"
+expect_fail "out of range" "range.json: key 'lookahead_s': expected a number >= 0, got -1" validate "$work/range.json"
+printf '{"kind": "phold", ' >"$work/broken.json"
+expect_fail "malformed" "broken.json: malformed JSON" run "$work/broken.json"
+expect_fail "unreadable" "$work/absent.json: cannot read file" run "$work/absent.json"
+expect_fail "override" "(--set lps): key 'lps'" run "$src/experiments/phold.json" --set lps=0
+expect_fail "bad --set" "expected dotted.key=value" run --set lps
+expect_fail "unknown kind" "did you mean \"phold\"" describe phodl
+expect_fail "unknown command" "unknown command" frobnicate
+"$bin" run "$src/experiments/phold.json" "${small[@]}" --out "$work/nodir/x.json" 2>/dev/null
+[ $? -ne 0 ] && [ ! -e "$work/nodir" ] && ok || bad "--out into a missing directory"
+ls -A "$work" | grep -q '\.tmp-' && bad "temporary file left behind" || ok
+
+echo "$passed passed, $failed failed"
+[ "$failed" -eq 0 ]

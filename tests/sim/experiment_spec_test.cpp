@@ -1,1 +1,86 @@
-// tests to come
+#include "sim/experiment_spec.hpp"
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+namespace gremlins::sim {
+namespace {
+
+using ::testing::HasSubstr;
+
+std::string error_of(std::string_view text, std::vector<Override> o = {}) {
+  try {
+    parse_experiment(text, "dir/exp.json", o);
+  } catch (const ConfigError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(ExperimentSpec, SplitsReservedKeysFromParameters) {
+  const auto spec = parse_experiment(
+      R"({"kind": "phold", "seed": 7, "run": 3, "description": "d", "lps": 10})", "dir/exp.json");
+  EXPECT_EQ(spec.kind, "phold");
+  EXPECT_EQ(spec.name, "exp");
+  EXPECT_EQ(spec.seed, 7u);
+  EXPECT_EQ(spec.run, 3u);
+  EXPECT_EQ(spec.description, "d");
+  EXPECT_EQ(spec.params, Json::parse(R"({"lps": 10})"));
+}
+
+TEST(ExperimentSpec, DefaultsSeedOneRunZero) {
+  const auto spec = parse_experiment(R"({"kind": "phold", "experiment": "named"})", "x.json");
+  EXPECT_EQ(spec.seed, 1u);
+  EXPECT_EQ(spec.run, 0u);
+  EXPECT_EQ(spec.name, "named");
+}
+
+TEST(ExperimentSpec, OverridesReachNestedAndReservedKeys) {
+  const auto spec =
+      parse_experiment(R"({"kind": "phold", "phy": {"bit_rate": 1}})", "x.json",
+                       {parse_override("phy.bit_rate=2400"), parse_override("seed=9"),
+                        parse_override("mac.name=abc"), parse_override("list=[1,2]")});
+  EXPECT_EQ(spec.params["phy"]["bit_rate"], 2400);
+  EXPECT_EQ(spec.params["mac"]["name"], "abc");
+  EXPECT_EQ(spec.params["list"], Json::parse("[1,2]"));
+  EXPECT_EQ(spec.seed, 9u);
+  EXPECT_EQ(spec.source.origin("phy.bit_rate"), "x.json (--set phy.bit_rate)");
+}
+
+TEST(ExperimentSpec, OverrideValuesParseAsJsonElseString) {
+  EXPECT_EQ(parse_override("a=1.5").value, 1.5);
+  EXPECT_EQ(parse_override("a=true").value, true);
+  EXPECT_EQ(parse_override("a=\"7\"").value, "7");
+  EXPECT_EQ(parse_override("a=leader").value, "leader");
+  EXPECT_EQ(parse_override("a=").value, "");
+}
+
+TEST(ExperimentSpec, MalformedOverrideIsAnError) {
+  EXPECT_THROW(parse_override("novalue"), ConfigError);
+  EXPECT_THROW(parse_override("=3"), ConfigError);
+  EXPECT_THROW(parse_override("a..b=3"), ConfigError);
+  EXPECT_THAT(error_of(R"({"kind": "phold", "lps": 3})", {parse_override("lps.x=1")}),
+              HasSubstr("key 'lps' is not an object"));
+}
+
+TEST(ExperimentSpec, BadDocumentsNameFileAndKey) {
+  EXPECT_THAT(error_of("{\"kind\": "), HasSubstr("dir/exp.json: malformed JSON"));
+  EXPECT_THAT(error_of("[1]"), HasSubstr("dir/exp.json: expected a JSON object"));
+  EXPECT_THAT(error_of("{}"), HasSubstr("dir/exp.json: key 'kind': expected a string"));
+  EXPECT_THAT(error_of(R"({"kind": 3})"), HasSubstr("got 3"));
+  EXPECT_THAT(error_of(R"({"kind": "phold", "seed": -1})"),
+              HasSubstr("key 'seed': expected an unsigned integer, got -1"));
+  EXPECT_THAT(error_of(R"({"kind": "phold", "run": 1.5})"), HasSubstr("key 'run'"));
+}
+
+TEST(ExperimentSpec, UnreadableFileIsAnError) {
+  try {
+    load_experiment("/nonexistent/exp.json");
+    FAIL();
+  } catch (const ConfigError& e) {
+    EXPECT_THAT(e.what(), HasSubstr("/nonexistent/exp.json: cannot read file"));
+  }
+}
+
+}  // namespace
+}  // namespace gremlins::sim
