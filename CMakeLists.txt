@@ -27,6 +27,16 @@ find_package(Boost 1.74 REQUIRED COMPONENTS program_options)
 find_package(SUNDIALS 6 REQUIRED)
 find_package(nlohmann_json 3.10 REQUIRED)
 find_package(Threads REQUIRED)
+# Sweeps across machines need Boost.MPI (Debian: libboost-mpi-dev, openmpi-bin).
+option(GREMLINS_MPI "Build MPI sweeps if Boost.MPI is found" ON)
+if(GREMLINS_MPI)
+  find_package(Boost 1.74 QUIET COMPONENTS mpi serialization)
+  if(TARGET Boost::mpi)
+    message(STATUS "Boost.MPI found: MPI sweeps enabled")
+  else()
+    message(STATUS "Boost.MPI not found: sweeps run on local threads only")
+  endif()
+endif()
 
 # Version and `git describe`, recorded in every result document's "build" field.
 find_package(Git QUIET)

@@ -3,6 +3,7 @@
 
 #include <boost/program_options.hpp>
 #include <cstdio>
+#include <fstream>
 #include <iostream>
 #include <optional>
 #include <string>
@@ -14,6 +15,12 @@
 #include "sim/experiment_spec.hpp"
 #include "sim/registry.hpp"
 #include "sim/runner.hpp"
+#include "sim/sweep.hpp"
+#include "sim/sweep_spec.hpp"
+#if GREMLINS_HAVE_MPI
+#include "cluster/mpi_sweep.hpp"
+#endif
+#include <thread>
 
 namespace po = boost::program_options;
 using namespace gremlins;
@@ -26,7 +33,8 @@ constexpr int kBadInput = 2;
 
 const char* const kUsage =
     "usage: gremlins run [FILE] [--set dotted.key=value]... [--seed N] [--run R] [--out PATH]\n"
-    "       gremlins validate FILE [--set dotted.key=value]...\n"
+    "       gremlins sweep FILE [--jobs N] [--out DIR] [--resume] [--quiet]\n"
+    "       gremlins validate FILE [--set dotted.key=value]...   (an experiment or a sweep)\n"
     "       gremlins describe [KIND]\n"
     "       gremlins --version\n";
 
@@ -106,9 +114,63 @@ int cmd_run(const std::vector<std::string>& args) {
   return kOk;
 }
 
+int cmd_sweep(const std::vector<std::string>& args) {
+  po::options_description opts("options");
+  opts.add_options()("file", po::value<std::string>(), "sweep file")(
+      "jobs", po::value<unsigned>(), "worker threads (default: all cores)")(
+      "out", po::value<std::string>(), "output folder (default: out/SWEEP_NAME)")(
+      "resume", "finish an interrupted sweep in the output folder")("quiet",
+                                                                    "no progress on stderr");
+  const auto vm = parse(args, opts, "file", 1);
+  if (!vm.count("file")) throw UsageError("sweep needs a FILE");
+  const sim::SweepSpec spec = sim::load_sweep(vm["file"].as<std::string>());
+  sim::validate_sweep(spec, sim::builtin_registry());
+  const std::string dir = vm.count("out") ? vm["out"].as<std::string>() : "out/" + spec.name;
+  const unsigned jobs = vm.count("jobs") ? vm["jobs"].as<unsigned>()
+                                         : std::max(1u, std::thread::hardware_concurrency());
+  if (jobs == 0) throw UsageError("--jobs must be at least 1");
+  const bool resume = vm.count("resume") > 0;
+  const bool progress = vm.count("quiet") == 0;
+  sim::SweepReport report;
+#if GREMLINS_HAVE_MPI
+  if (cluster::launched_by_mpi()) {
+    const auto r =
+        cluster::run_sweep_mpi(spec, sim::builtin_registry(), dir, resume, progress, jobs);
+    if (!r.is_root) return kOk;
+    report = r.report;
+  } else
+#endif
+  {
+    sim::SweepOutput out(spec, dir, resume);
+    sim::Progress bar(spec.runs(), out.first_missing(), progress);
+    report = sim::run_sweep_local(spec, sim::builtin_registry(), jobs, out, bar);
+    out.finish();
+  }
+  std::fprintf(stderr, "sweep %s: %zu runs (%zu resumed, %zu failed) in %.2f s -> %s\n",
+               spec.name.c_str(), report.runs, report.resumed, report.failed, report.wall_s,
+               dir.c_str());
+  return report.failed ? kRunFailed : kOk;
+}
+
+// True if the file is a sweep (it has a "base" and no "kind"); unreadable or malformed
+// files are reported by the experiment loader.
+bool is_sweep_file(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  const sim::Json doc = sim::Json::parse(in, nullptr, /*allow_exceptions=*/false);
+  return doc.is_object() && doc.contains("base") && !doc.contains("kind");
+}
+
 int cmd_validate(const std::vector<std::string>& args) {
   const auto vm = parse(args, experiment_options(false), "file", 1);
   if (!vm.count("file")) throw UsageError("validate needs a FILE");
+  const std::string file = vm["file"].as<std::string>();
+  if (is_sweep_file(file)) {
+    if (vm.count("set")) throw UsageError("--set does not apply to sweep files");
+    const sim::SweepSpec spec = sim::load_sweep(file);
+    sim::validate_sweep(spec, sim::builtin_registry());
+    std::cout << file << ": ok (sweep of " << spec.runs() << " runs)\n";
+    return kOk;
+  }
   const sim::ExperimentSpec spec = load(vm);
   sim::resolve_experiment(spec, sim::builtin_registry());
   std::cout << spec.source.file() << ": ok (kind \"" << spec.kind << "\")\n";
@@ -164,6 +226,7 @@ int main(int argc, char** argv) {
   args.erase(args.begin());
   try {
     if (command == "run") return cmd_run(args);
+    if (command == "sweep") return cmd_sweep(args);
     if (command == "validate") return cmd_validate(args);
     if (command == "describe") return cmd_describe(args);
     throw UsageError("unknown command \"" + command + "\"");

@@ -8,6 +8,7 @@ packages=(
   libsundials-dev
   nlohmann-json3-dev
   libgtest-dev libgmock-dev libbenchmark-dev
+  libboost-mpi-dev openmpi-bin python3-matplotlib
 )
 missing=()
 for p in "${packages[@]}"; do

@@ -16,7 +16,9 @@ gremlins_test(sim_tests
   sim/schema_test.cpp
   sim/experiment_spec_test.cpp
   sim/runner_test.cpp
-  sim/atomic_file_test.cpp)
+  sim/atomic_file_test.cpp
+  sim/statistics_test.cpp
+  sim/sweep_test.cpp)
 
 gremlins_test(robot_tests
   robot/ode_solver_test.cpp)
@@ -24,3 +26,5 @@ gremlins_test(robot_tests
 # Whole-program tests of the gremlins command line.
 add_test(NAME cli_tests COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_test.sh $<TARGET_FILE:gremlins>
          ${PROJECT_SOURCE_DIR})
+add_test(NAME sweep_cli_tests COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/sweep_test.sh
+         $<TARGET_FILE:gremlins> ${PROJECT_SOURCE_DIR})

@@ -64,6 +64,8 @@ bool Simulator::skip_tombstones() {
 void Simulator::execute_top() {
   const detail::QueueEntry e = queue_.top();
   queue_.pop();
+  // The next event's slot is usually cold; fetch it while this handler runs.
+  if (!queue_.empty()) __builtin_prefetch(&slot(queue_.top().slot));
   Slot& s = slot(e.slot);
   now_ = Time::ns(e.time_ns);
   ++s.generation;  // the running event's handle is stale from here on

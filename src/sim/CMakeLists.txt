@@ -6,6 +6,9 @@ add_library(gremlins_sim
   registry.cpp
   runner.cpp
   schema.cpp
+  statistics.cpp
+  sweep.cpp
+  sweep_spec.cpp
   experiments/phold.cpp)
 target_include_directories(gremlins_sim PUBLIC ${PROJECT_SOURCE_DIR}/src
                                                 ${CMAKE_CURRENT_BINARY_DIR}/generated)

@@ -14,13 +14,13 @@ std::string join_path(std::string_view parent, std::string_view key) {
 }
 
 std::string ConfigSource::origin(std::string_view path) const {
-  for (const auto& o : overridden_) {
+  for (const auto& [o, label] : overridden_) {
     const bool same = path == o;
     const bool parent =
         path.size() > o.size() && path.substr(0, o.size()) == o && path[o.size()] == '.';
     const bool child = o.size() > path.size() &&
                        std::string_view(o).substr(0, path.size()) == path && o[path.size()] == '.';
-    if (same || parent || child) return file_ + " (--set " + o + ")";
+    if (same || parent || child) return file_ + " (" + label + ")";
   }
   return file_;
 }

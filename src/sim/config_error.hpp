@@ -5,7 +5,7 @@
 //   experiments/phold.json: key 'lps': expected an integer >= 1, got -3
 //   experiments/phold.json (--set lps): key 'lps': expected an integer >= 1, got "x"
 
-#include <set>
+#include <map>
 #include <stdexcept>
 #include <string>
 #include <string_view>
@@ -23,11 +23,13 @@ class ConfigError : public std::runtime_error {
 // Where a configuration document came from, for error messages.
 class ConfigSource {
  public:
-  explicit ConfigSource(std::string file, std::set<std::string> overridden = {})
+  // `overridden` maps each replaced key path to the name of what replaced it
+  // (e.g. "--set lps" or "grid lps").
+  explicit ConfigSource(std::string file, std::map<std::string, std::string> overridden = {})
       : file_(std::move(file)), overridden_(std::move(overridden)) {}
 
   const std::string& file() const { return file_; }
-  // "FILE" or "FILE (--set KEY)" when KEY or one of its parents was overridden.
+  // "FILE", or "FILE (--set KEY)" when KEY, a parent or a child of it was overridden.
   std::string origin(std::string_view path) const;
 
   [[noreturn]] void fail(std::string_view path, std::string_view expected,
@@ -37,7 +39,7 @@ class ConfigSource {
 
  private:
   std::string file_;
-  std::set<std::string> overridden_;
+  std::map<std::string, std::string> overridden_;
 };
 
 // Joins a parent key path and a key: join_path("", "a") == "a", join_path("a", "b") == "a.b".

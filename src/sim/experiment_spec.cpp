@@ -2,7 +2,7 @@
 
 #include <filesystem>
 #include <fstream>
-#include <set>
+#include <map>
 #include <sstream>
 
 namespace gremlins::sim {
@@ -65,7 +65,7 @@ void apply_override(Json& doc, const Override& o, const std::string& source_name
     Json& next = (*node)[parts[i]];
     if (next.is_null()) next = Json::object();
     if (!next.is_object()) {
-      throw ConfigError(source_name + " (--set " + o.path + "): key '" + walked +
+      throw ConfigError(source_name + " (" + o.origin + " " + o.path + "): key '" + walked +
                         "' is not an object, so '" + o.path + "' cannot be set");
     }
     node = &next;
@@ -81,14 +81,19 @@ ExperimentSpec parse_experiment(std::string_view text, const std::string& source
   } catch (const Json::parse_error& e) {
     throw ConfigError(source_name + ": malformed JSON: " + e.what());
   }
+  return make_experiment(std::move(doc), source_name, overrides);
+}
+
+ExperimentSpec make_experiment(Json doc, const std::string& source_name,
+                               const std::vector<Override>& overrides) {
   if (!doc.is_object()) {
     throw ConfigError(source_name + ": expected a JSON object at the top level, got " +
                       std::string(doc.type_name()));
   }
-  std::set<std::string> overridden;
+  std::map<std::string, std::string> overridden;
   for (const auto& o : overrides) {
     apply_override(doc, o, source_name);
-    overridden.insert(o.path);
+    overridden[o.path] = o.origin + " " + o.path;
   }
   ExperimentSpec spec;
   spec.source = ConfigSource(source_name, overridden);

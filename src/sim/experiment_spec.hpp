@@ -24,6 +24,7 @@ namespace gremlins::sim {
 struct Override {
   std::string path;
   Json value;
+  std::string origin = "--set";  // what set it, for messages ("--set", "grid")
 };
 
 struct ExperimentSpec {
@@ -46,6 +47,10 @@ void apply_override(Json& doc, const Override& o, const std::string& source_name
 // directories and ".json", as the default experiment name.
 ExperimentSpec parse_experiment(std::string_view text, const std::string& source_name,
                                 const std::vector<Override>& overrides = {});
+
+// The same from an already parsed document.
+ExperimentSpec make_experiment(Json doc, const std::string& source_name,
+                               const std::vector<Override>& overrides = {});
 
 // Reads and parses a file; an unreadable file is a ConfigError naming it.
 ExperimentSpec load_experiment(const std::string& path,

@@ -148,7 +148,7 @@ TEST(Schema, ParamsListNestedPathsInDeclarationOrder) {
 }
 
 TEST(ConfigSource, OverriddenKeysAreNamedInMessages) {
-  const ConfigSource src("f.json", {"inner.rate_hz"});
+  const ConfigSource src("f.json", {{"inner.rate_hz", "--set inner.rate_hz"}});
   EXPECT_EQ(src.origin("inner.rate_hz"), "f.json (--set inner.rate_hz)");
   EXPECT_EQ(src.origin("inner"), "f.json (--set inner.rate_hz)");
   EXPECT_EQ(src.origin("count"), "f.json");

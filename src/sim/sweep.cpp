@@ -1,0 +1,333 @@
+#include "sim/sweep.hpp"
+
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <atomic>
+#include <cerrno>
+#include <chrono>
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+#include <thread>
+#include <vector>
+
+#include "sim/atomic_file.hpp"
+#include "sim/runner.hpp"
+#include "sim/statistics.hpp"
+
+namespace gremlins::sim {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+double now_s() {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+}
+
+std::string dump_line(const Json& j) {
+  return j.dump(-1, ' ', false, Json::error_handler_t::replace);
+}
+
+std::string read_all(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+void flatten_numbers(const Json& j, const std::string& prefix,
+                     std::vector<std::pair<std::string, double>>& out) {
+  if (j.is_number()) {
+    out.emplace_back(prefix, j.get<double>());
+  } else if (j.is_object()) {
+    for (auto it = j.begin(); it != j.end(); ++it) {
+      flatten_numbers(it.value(), join_path(prefix, it.key()), out);
+    }
+  }
+}
+
+std::string csv_field(const Json& v) {
+  if (v.is_null()) return "";
+  std::string s = v.is_string() ? v.get<std::string>() : v.dump();
+  if (s.find_first_of(",\"\n") == std::string::npos) return s;
+  std::string q = "\"";
+  for (const char c : s) q += c == '"' ? std::string("\"\"") : std::string(1, c);
+  return q + "\"";
+}
+
+}  // namespace
+
+void validate_sweep(const SweepSpec& spec, const Registry& registry) {
+  for (std::size_t p = 0; p < spec.points(); ++p) {
+    resolve_experiment(spec.run_spec(p * spec.replications), registry);
+  }
+}
+
+RunLine execute_run(const SweepSpec& spec, std::size_t index, const Registry& registry) {
+  const std::size_t point = index / spec.replications;
+  Json line = Json::object();
+  line["index"] = index;
+  line["point_index"] = point;
+  line["point"] = spec.point(point);
+  line["replication"] = index % spec.replications;
+  const ExperimentSpec run = spec.run_spec(index);
+  bool failed = false;
+  try {
+    Json doc = run_experiment(run, registry);
+    line["status"] = "ok";
+    for (auto it = doc.begin(); it != doc.end(); ++it) line[it.key()] = std::move(it.value());
+  } catch (const std::exception& e) {
+    line["status"] = "failed";
+    line["error"] = e.what();
+    line["experiment"] = run.name;
+    line["kind"] = run.kind;
+    line["seed"] = run.seed;
+    line["run"] = run.run;
+    failed = true;
+  }
+  return {dump_line(line), failed};
+}
+
+// ---------------------------------------------------------------------------------------
+
+Progress::Progress(std::size_t total, std::size_t already_done, bool enabled,
+                   double line_interval_s)
+    : total_(total),
+      start_done_(already_done),
+      enabled_(enabled),
+      tty_(::isatty(STDERR_FILENO) == 1),
+      interval_s_(tty_ ? 0.2 : line_interval_s),
+      started_(now_s()) {}
+
+void Progress::update(std::size_t done, std::size_t failed) {
+  if (enabled_ && now_s() - last_draw_ >= interval_s_) draw(done, failed, false);
+}
+
+void Progress::finish(std::size_t done, std::size_t failed) {
+  if (enabled_) draw(done, failed, true);
+}
+
+void Progress::draw(std::size_t done, std::size_t failed, bool final) {
+  const double t = now_s();
+  last_draw_ = t;
+  const double elapsed = t - started_;
+  const double fresh = static_cast<double>(done - start_done_);
+  const double rate = elapsed > 0 ? fresh / elapsed : 0;
+  const double left = rate > 0 ? static_cast<double>(total_ - done) / rate : 0;
+  char text[160];
+  std::snprintf(text, sizeof text, "%zu/%zu runs  %.1f runs/s  %s %.0f s  %zu failed", done, total_,
+                rate, final ? "took" : "left", final ? elapsed : left, failed);
+  if (tty_) {
+    constexpr int kWidth = 30;
+    const int filled = total_ ? static_cast<int>(kWidth * done / total_) : kWidth;
+    std::string bar(static_cast<std::size_t>(filled), '#');
+    bar.resize(kWidth, '.');
+    std::fprintf(stderr, "\r[%s] %s\033[K%s", bar.c_str(), text, final ? "\n" : "");
+  } else {
+    std::fprintf(stderr, "sweep: %s\n", text);
+  }
+  std::fflush(stderr);
+}
+
+// ---------------------------------------------------------------------------------------
+
+SweepOutput::SweepOutput(const SweepSpec& spec, const std::string& dir, bool resume)
+    : spec_(spec), dir_(dir) {
+  std::error_code ec;
+  fs::create_directories(dir_, ec);
+  if (ec) throw std::runtime_error(dir_ + ": cannot create folder: " + ec.message());
+  const fs::path manifest = fs::path(dir_) / "sweep.json";
+  const fs::path results = fs::path(dir_) / "results.jsonl";
+  const std::string canonical = spec.canonical().dump(2) + "\n";
+  if (fs::exists(results) && fs::file_size(results) > 0 && !resume) {
+    throw ConfigError(results.string() +
+                      ": exists; pass --resume to finish that sweep, or choose another --out");
+  }
+  if (resume && fs::exists(manifest)) {
+    if (read_all(manifest) != canonical) {
+      throw ConfigError(manifest.string() +
+                        ": the folder holds a different sweep (base, grid, "
+                        "replications or seed changed); cannot resume it");
+    }
+  } else {
+    write_file_atomically(manifest.string(), canonical);
+  }
+  fd_ = ::open(results.c_str(), O_RDWR | O_CREAT | O_APPEND | O_CLOEXEC, 0644);
+  if (fd_ < 0)
+    throw std::runtime_error(results.string() + ": cannot open: " + std::strerror(errno));
+  if (resume) {
+    // Keep the complete lines that are runs 0, 1, 2, ... in order; cut off the rest.
+    const std::string text = read_all(results);
+    std::size_t keep = 0;
+    for (std::size_t pos = 0; pos < text.size();) {
+      const std::size_t nl = text.find('\n', pos);
+      if (nl == std::string::npos) break;
+      const Json line = Json::parse(text.substr(pos, nl - pos), nullptr, false);
+      if (line.is_discarded() || !line.contains("index") || line["index"] != next_) break;
+      if (line.value("status", "") != "ok") ++failed_;
+      ++next_;
+      pos = keep = nl + 1;
+    }
+    if (::ftruncate(fd_, static_cast<off_t>(keep)) != 0) {
+      throw std::runtime_error(results.string() + ": cannot truncate: " + std::strerror(errno));
+    }
+  }
+}
+
+SweepOutput::~SweepOutput() {
+  if (fd_ >= 0) ::close(fd_);
+}
+
+void SweepOutput::write_line(const std::string& line) {
+  std::string buf = line;
+  buf += '\n';
+  std::size_t done = 0;
+  while (done < buf.size()) {
+    const ssize_t n = ::write(fd_, buf.data() + done, buf.size() - done);
+    if (n < 0 && errno == EINTR) continue;
+    if (n < 0)
+      throw std::runtime_error(dir_ + "/results.jsonl: write failed: " + std::strerror(errno));
+    done += static_cast<std::size_t>(n);
+  }
+}
+
+void SweepOutput::deliver(std::size_t index, RunLine line) {
+  std::lock_guard lock(mutex_);
+  pending_.emplace(index, std::move(line));
+  for (auto it = pending_.begin(); it != pending_.end() && it->first == next_;
+       it = pending_.erase(it)) {
+    if (it->second.failed) ++failed_;
+    write_line(it->second.text);
+    ++next_;
+  }
+}
+
+std::size_t SweepOutput::written() const {
+  std::lock_guard lock(mutex_);
+  return next_;
+}
+
+std::size_t SweepOutput::failed() const {
+  std::lock_guard lock(mutex_);
+  return failed_;
+}
+
+void SweepOutput::finish() {
+  if (::fsync(fd_) != 0) throw std::runtime_error(dir_ + "/results.jsonl: fsync failed");
+  const Json summary = summarize_sweep(spec_, (fs::path(dir_) / "results.jsonl").string());
+  write_file_atomically((fs::path(dir_) / "summary.json").string(), summary.dump(2) + "\n");
+  write_file_atomically((fs::path(dir_) / "summary.csv").string(), summary_csv(summary));
+}
+
+// ---------------------------------------------------------------------------------------
+
+SweepReport run_sweep_local(const SweepSpec& spec, const Registry& registry, unsigned jobs,
+                            SweepOutput& out, Progress& progress) {
+  const double t0 = now_s();
+  SweepReport report;
+  report.runs = spec.runs();
+  report.resumed = out.first_missing();
+  std::atomic<std::size_t> next{out.first_missing()};
+  std::mutex progress_mutex;
+  auto worker = [&] {
+    for (std::size_t i = next++; i < spec.runs(); i = next++) {
+      out.deliver(i, execute_run(spec, i, registry));
+      std::lock_guard lock(progress_mutex);
+      progress.update(out.written(), out.failed());
+    }
+  };
+  const unsigned n = std::max(1u, jobs);
+  std::vector<std::thread> threads;
+  for (unsigned k = 1; k < n; ++k) threads.emplace_back(worker);
+  worker();
+  for (auto& t : threads) t.join();
+  progress.finish(out.written(), out.failed());
+  report.failed = out.failed();
+  report.wall_s = now_s() - t0;
+  return report;
+}
+
+// ---------------------------------------------------------------------------------------
+
+Json summarize_sweep(const SweepSpec& spec, const std::string& results_path) {
+  struct PointData {
+    std::size_t runs = 0, failed = 0;
+    std::vector<std::string> order;
+    std::map<std::string, std::vector<double>> values;
+  };
+  std::vector<PointData> points(spec.points());
+  std::ifstream in(results_path);
+  std::string text;
+  std::size_t total = 0, failed = 0;
+  while (std::getline(in, text)) {
+    const Json line = Json::parse(text);
+    PointData& p = points.at(line.at("point_index").get<std::size_t>());
+    ++p.runs;
+    ++total;
+    if (line.at("status") != "ok") {
+      ++p.failed;
+      ++failed;
+      continue;
+    }
+    std::vector<std::pair<std::string, double>> flat;
+    flatten_numbers(line.at("metrics"), "", flat);
+    for (auto& [k, v] : flat) {
+      auto [it, fresh] = p.values.try_emplace(k);
+      if (fresh) p.order.push_back(k);
+      it->second.push_back(v);
+    }
+  }
+  Json grid = Json::object();
+  for (const auto& a : spec.grid) grid[a.path] = a.values;
+  Json out = Json::object();
+  out["sweep"] = spec.name;
+  out["runs"] = total;
+  out["failed"] = failed;
+  out["replications"] = spec.replications;
+  out["seed"] = spec.seed;
+  out["grid"] = grid;
+  Json list = Json::array();
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    Json metrics = Json::object();
+    for (const auto& k : points[i].order) metrics[k] = to_json(summarize(points[i].values[k]));
+    list.push_back({{"point_index", i},
+                    {"point", spec.point(i)},
+                    {"runs", points[i].runs},
+                    {"failed", points[i].failed},
+                    {"metrics", metrics}});
+  }
+  out["points"] = std::move(list);
+  return out;
+}
+
+std::string summary_csv(const Json& summary) {
+  static const char* const kStats[] = {"n",   "mean", "sd",  "ci95_low", "ci95_high", "min",
+                                       "p05", "p25",  "p50", "p75",      "p95",       "max"};
+  std::string out = "point_index";
+  const auto field = [&out](const Json& v) {
+    out += ',';
+    out += csv_field(v);
+  };
+  for (auto it = summary["grid"].begin(); it != summary["grid"].end(); ++it) field(it.key());
+  out += ",metric";
+  for (const char* s : kStats) field(s);
+  out += '\n';
+  for (const auto& p : summary["points"]) {
+    for (auto m = p["metrics"].begin(); m != p["metrics"].end(); ++m) {
+      out += p["point_index"].dump();
+      for (const auto& g : p["point"]) field(g);
+      field(m.key());
+      for (const char* s : kStats) field(m.value()[s]);
+      out += '\n';
+    }
+  }
+  return out;
+}
+
+}  // namespace gremlins::sim

@@ -1,0 +1,62 @@
+#!/usr/bin/env bash
+# Whole-program tests of `gremlins sweep`: results independent of --jobs and of MPI,
+# resume after kill -9, refusal to overwrite. Usage: sweep_test.sh GREMLINS_BINARY SOURCE_DIR
+set -u
+bin=$1
+src=$2
+sweep=$src/tests/cli/sweep-small.json
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+passed=0
+failed=0
+ok() { passed=$((passed + 1)); }
+bad() { failed=$((failed + 1)); echo "FAIL: $*"; }
+
+# results.jsonl without the run-to-run "timing" objects
+strip() {
+  python3 -c '
+import json, sys
+for line in open(sys.argv[1]):
+    d = json.loads(line); d.pop("timing", None); print(json.dumps(d, sort_keys=True))' "$1"
+}
+same_results() {  # same_results DIR_A DIR_B NAME
+  if [ "$(strip "$1/results.jsonl")" = "$(strip "$2/results.jsonl")" ] &&
+     cmp -s "$1/summary.json" "$2/summary.json"; then ok; else bad "$3: results differ"; fi
+}
+
+"$bin" sweep "$sweep" --jobs 1 --out "$work/one" --quiet 2>/dev/null && ok || bad "jobs 1 failed"
+"$bin" sweep "$sweep" --jobs 2 --out "$work/two" 2>"$work/progress" && ok || bad "jobs 2 failed"
+same_results "$work/one" "$work/two" "--jobs 1 vs 2"
+[ "$(wc -l <"$work/one/results.jsonl")" -eq 32 ] && ok || bad "expected 32 lines"
+grep -q "32/32 runs" "$work/progress" && ok || bad "no progress line on stderr"
+for f in summary.json summary.csv sweep.json; do [ -s "$work/one/$f" ] && ok || bad "missing $f"; done
+
+# refuses to overwrite a finished sweep
+"$bin" sweep "$sweep" --out "$work/one" --quiet 2>"$work/err"
+[ $? -eq 2 ] && grep -q "pass --resume" "$work/err" && ok || bad "overwrote an existing sweep"
+
+# kill -9 part-way, then --resume gives the uninterrupted results
+"$bin" sweep "$sweep" --jobs 2 --out "$work/killed" --quiet 2>/dev/null &
+pid=$!
+sleep 0.3
+kill -9 "$pid" 2>/dev/null
+wait "$pid" 2>/dev/null
+echo "killed after $(wc -l <"$work/killed/results.jsonl") of 32 runs"
+"$bin" sweep "$sweep" --jobs 2 --out "$work/killed" --resume --quiet 2>/dev/null && ok || bad "resume failed"
+same_results "$work/one" "$work/killed" "resume after kill -9"
+
+# MPI: the same results across ranks
+if command -v mpirun >/dev/null 2>&1; then
+  export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMPI_MCA_rmaps_base_oversubscribe=1
+  if mpirun -n 2 "$bin" sweep "$sweep" --out "$work/mpi" --quiet 2>"$work/mpierr"; then
+    ok
+    same_results "$work/one" "$work/mpi" "mpirun -n 2 vs local"
+  else
+    bad "mpirun -n 2 failed: $(tail -3 "$work/mpierr")"
+  fi
+else
+  echo "mpirun not found: MPI sweep not tested"
+fi
+
+echo "$passed passed, $failed failed"
+[ "$failed" -eq 0 ]
