@@ -1,9 +1,9 @@
-#!/usr/bin/env python3
+#!/usr/bin/python3
 """Plot a sweep's summary.json: one PNG per metric, the metric's mean against one swept
 parameter (x), one line per value of another (--lines), with 95% confidence bars.
 Remaining grid keys must be fixed with --where KEY=VALUE (or have a single value).
 
-  python3 scripts/plot_sweep.py out/sweep-phold/summary.json --x lookahead_s --lines lps \
+  /usr/bin/python3 scripts/plot_sweep.py out/sweep-phold/summary.json --x lookahead_s --lines lps \
       --metric events_per_simulated_s --out docs/figures
 """
 import argparse

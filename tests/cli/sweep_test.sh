@@ -45,6 +45,15 @@ echo "killed after $(wc -l <"$work/killed/results.jsonl") of 32 runs"
 "$bin" sweep "$sweep" --jobs 2 --out "$work/killed" --resume --quiet 2>/dev/null && ok || bad "resume failed"
 same_results "$work/one" "$work/killed" "resume after kill -9"
 
+# the plotting script turns the summary into PNGs (Debian's python3 has matplotlib)
+if /usr/bin/python3 -c "import matplotlib" 2>/dev/null; then
+  /usr/bin/python3 "$src/scripts/plot_sweep.py" "$work/one/summary.json" --x lookahead_s \
+    --lines lps --metric events --out "$work/fig" >/dev/null && [ -s "$work/fig/sweep-small_events.png" ] \
+    && ok || bad "plot_sweep.py made no figure"
+else
+  echo "matplotlib not found: plot script not tested"
+fi
+
 # MPI: the same results across ranks
 if command -v mpirun >/dev/null 2>&1; then
   export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMPI_MCA_rmaps_base_oversubscribe=1
