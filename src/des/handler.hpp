@@ -14,6 +14,9 @@
 namespace gremlins::des {
 
 inline constexpr std::size_t kHandlerCapacity = 48;
+// Captures may hold pointers, integers and doubles; 8-byte alignment lets a kernel slot
+// (storage, ops pointer, generation, free-list link) fill exactly one 64-byte line.
+inline constexpr std::size_t kHandlerAlignment = 8;
 
 namespace detail {
 
@@ -41,14 +44,14 @@ template <class F>
 constexpr void check_storable() {
   static_assert(sizeof(F) <= kHandlerCapacity,
                 "event handler captures too much state: capture a pointer instead");
-  static_assert(alignof(F) <= alignof(std::max_align_t), "event handler over-aligned");
+  static_assert(alignof(F) <= kHandlerAlignment, "event handler captures over-aligned state");
   static_assert(std::is_nothrow_move_constructible_v<F>,
                 "event handler must be nothrow move constructible");
 }
 
 // Raw storage plus ops pointer; the common part of Handler and kernel slots.
 struct HandlerStorage {
-  alignas(std::max_align_t) unsigned char bytes[kHandlerCapacity];
+  alignas(kHandlerAlignment) unsigned char bytes[kHandlerCapacity];
   const HandlerOps* ops = nullptr;
 
   template <class F>

@@ -6,24 +6,33 @@ namespace gremlins::des {
 
 Simulator::Simulator() = default;
 
-Simulator::~Simulator() {
-  for (std::size_t c = 0; c < chunks_.size(); ++c) {
-    for (std::uint32_t i = 0; i < kChunkSize; ++i) chunks_[c][i].handler.reset();
+Simulator::Simulator(std::uint64_t sequence_space) : sequence_space_(sequence_space) {
+  if (sequence_space < 2 || sequence_space > detail::kSequenceMask + 1) {
+    throw std::invalid_argument("sequence space must be in [2, 2^30]");
   }
 }
 
-void Simulator::grow() {
-  const auto base = static_cast<std::uint32_t>(chunks_.size()) * kChunkSize;
-  chunks_.emplace_back(std::make_unique<Slot[]>(kChunkSize));
-  Slot* chunk = chunks_.back().get();
-  for (std::uint32_t i = 0; i < kChunkSize; ++i) {
-    chunk[i].next_free = i + 1 < kChunkSize ? base + i + 1 : free_head_;
+Simulator::~Simulator() {
+  for (std::uint32_t i = 0; i < constructed_; ++i) {
+    slot(i).handler.reset();
+    slot(i).~Slot();
   }
-  free_head_ = base;
+}
+
+std::uint32_t Simulator::fresh_slot() {
+  if (constructed_ == chunks_.size() * kChunkSize) {
+    if (constructed_ > detail::kSlotMask - kChunkSize) {
+      throw SchedulingError("more than 2^26 events pending at once");
+    }
+    chunks_.emplace_back(std::size_t{kChunkSize} * sizeof(Slot));
+  }
+  const std::uint32_t i = constructed_++;
+  ::new (static_cast<void*>(&slot(i))) Slot();
+  return i;
 }
 
 bool Simulator::cancel(EventId id) {
-  if (!id.valid() || (id.slot_ >> kChunkBits) >= chunks_.size()) return false;
+  if (!id.valid() || id.slot_ >= constructed_) return false;
   Slot& s = slot(id.slot_);
   if (s.generation != id.generation_ || s.handler.ops == nullptr) return false;
   s.handler.reset();
@@ -34,16 +43,16 @@ bool Simulator::cancel(EventId id) {
 }
 
 bool Simulator::is_pending(EventId id) const {
-  if (!id.valid() || (id.slot_ >> kChunkBits) >= chunks_.size()) return false;
+  if (!id.valid() || id.slot_ >= constructed_) return false;
   const Slot& s = slot(id.slot_);
   return s.generation == id.generation_ && s.handler.ops != nullptr;
 }
 
 void Simulator::compact() {
   queue_.remove_if([this](const detail::QueueEntry& e) {
-    Slot& s = slot(e.slot);
+    Slot& s = slot(e.slot());
     if (s.handler.ops != nullptr) return false;
-    release_slot(e.slot, s);
+    release_slot(e.slot(), s);
     return true;
   });
   tombstones_ = 0;
@@ -51,7 +60,7 @@ void Simulator::compact() {
 
 bool Simulator::skip_tombstones() {
   while (!queue_.empty()) {
-    const std::uint32_t i = queue_.top().slot;
+    const std::uint32_t i = queue_.top().slot();
     Slot& s = slot(i);
     if (s.handler.ops != nullptr) return true;
     queue_.pop();
@@ -64,17 +73,20 @@ bool Simulator::skip_tombstones() {
 void Simulator::execute_top() {
   const detail::QueueEntry e = queue_.top();
   queue_.pop();
-  // The next event's slot is usually cold; fetch it while this handler runs.
-  if (!queue_.empty()) __builtin_prefetch(&slot(queue_.top().slot));
-  Slot& s = slot(e.slot);
-  now_ = Time::ns(e.time_ns);
+  // The next events' slots are usually cold: fetch them while this handler runs.
+  std::size_t n = 0;
+  const detail::QueueEntry* next = queue_.head(n);
+  for (std::size_t k = 0; k < n; ++k) __builtin_prefetch(&slot(next[k].slot()));
+  const std::uint32_t index = e.slot();
+  Slot& s = slot(index);
+  now_ = Time::ns(e.time());
   ++s.generation;  // the running event's handle is stale from here on
   ++stats_.executed;
   // Slots live in fixed chunks, so `s` stays valid while the handler schedules more.
   s.handler.ops->invoke(s.handler.bytes);
   s.handler.reset();
   s.next_free = free_head_;
-  free_head_ = e.slot;
+  free_head_ = index;
 }
 
 bool Simulator::step() {
@@ -91,7 +103,7 @@ void Simulator::run() {
 void Simulator::run_until(Time t) {
   if (t < now_) throw_past(t);
   stopped_ = false;
-  while (!stopped_ && skip_tombstones() && queue_.top().time_ns <= t.count_ns()) execute_top();
+  while (!stopped_ && skip_tombstones() && queue_.top().time() <= t.count_ns()) execute_top();
   if (!stopped_) now_ = t;
 }
 

@@ -9,7 +9,8 @@
 // - schedule()/schedule_at() never allocate per event once the kernel has warmed up:
 //   handlers are constructed in place in slots that are recycled through a free list.
 //   Handlers are move-only `void()` callables of at most kHandlerCapacity bytes.
-// - Scheduling at a time before now() throws SchedulingError (time never runs backwards).
+// - Scheduling at a time before now(), or an empty Handler, throws SchedulingError (time
+//   never runs backwards).
 // - cancel() is O(1): it destroys the handler at once and leaves a tombstone that the
 //   queue drops when it reaches it (lazy deletion; the queue is compacted when more than
 //   half of it is tombstones). A handle whose event has run or been cancelled is stale:
@@ -18,6 +19,9 @@
 //   no-op) and now() is the event's time.
 // - run_until(t) runs every event with time <= t, then sets now() to t. stop() from a
 //   handler makes run()/run_until() return after that handler.
+// - Limits: 2^26 (67 million) events pending at once (SchedulingError beyond), 256
+//   priority levels; no limit on the number of events over a run (the insertion
+//   sequence is renumbered in place when its 30 bits run out, keeping FIFO exact).
 // - Not thread-safe: one kernel per thread.
 
 #include <cstdint>
@@ -28,6 +32,7 @@
 #include "des/event_id.hpp"
 #include "des/event_queue.hpp"
 #include "des/handler.hpp"
+#include "des/page_buffer.hpp"
 #include "des/priority.hpp"
 #include "des/time.hpp"
 
@@ -48,6 +53,9 @@ struct KernelStats {
 class Simulator {
  public:
   Simulator();
+  // For tests of sequence renumbering only: a sequence space of `sequence_space`
+  // (<= 2^30) values instead of 2^30.
+  explicit Simulator(std::uint64_t sequence_space);
   Simulator(const Simulator&) = delete;
   Simulator& operator=(const Simulator&) = delete;
   ~Simulator();
@@ -69,6 +77,9 @@ class Simulator {
   template <class F>
   EventId schedule_at(Time t, Priority p, F&& f) {
     if (t < now_) throw_past(t);
+    if constexpr (std::is_same_v<std::decay_t<F>, Handler>) {
+      if (!f) throw SchedulingError("cannot schedule an empty Handler");
+    }
     const std::uint32_t index = acquire_slot();
     Slot& s = slot(index);
     if constexpr (std::is_same_v<std::decay_t<F>, Handler>) {
@@ -76,7 +87,8 @@ class Simulator {
     } else {
       s.handler.emplace(std::forward<F>(f));
     }
-    queue_.push({t.count_ns(), (std::uint64_t{p.level} << 48) | next_sequence_++, index});
+    if (next_sequence_ == sequence_space_) next_sequence_ = queue_.renumber();
+    queue_.push(detail::QueueEntry::make(t.count_ns(), p.level, next_sequence_++, index));
     ++stats_.scheduled;
     if (queue_.size() > stats_.peak_pending) stats_.peak_pending = queue_.size();
     return EventId{index, s.generation};
@@ -99,31 +111,35 @@ class Simulator {
   const KernelStats& stats() const { return stats_; }
 
  private:
-  static constexpr std::uint32_t kChunkBits = 12;
+  // 32768 slots of 64 bytes: one 2 MiB (huge-page) chunk. Slots are constructed on
+  // first use, so a small simulation touches only the pages it needs.
+  static constexpr std::uint32_t kChunkBits = 15;
   static constexpr std::uint32_t kChunkSize = 1u << kChunkBits;
   static constexpr std::uint32_t kNoSlot = 0xFFFFFFFFu;
 
-  struct Slot {
+  struct alignas(64) Slot {
     detail::HandlerStorage handler;
     std::uint32_t generation = 0;
     std::uint32_t next_free = kNoSlot;
   };
+  static_assert(sizeof(Slot) == 64);
 
-  Slot& slot(std::uint32_t i) { return chunks_[i >> kChunkBits][i & (kChunkSize - 1)]; }
-  const Slot& slot(std::uint32_t i) const { return chunks_[i >> kChunkBits][i & (kChunkSize - 1)]; }
+  Slot* chunk(std::uint32_t c) const { return static_cast<Slot*>(chunks_[c].data()); }
+  Slot& slot(std::uint32_t i) { return chunk(i >> kChunkBits)[i & (kChunkSize - 1)]; }
+  const Slot& slot(std::uint32_t i) const { return chunk(i >> kChunkBits)[i & (kChunkSize - 1)]; }
 
   std::uint32_t acquire_slot() {
-    if (free_head_ == kNoSlot) grow();
+    if (free_head_ == kNoSlot) return fresh_slot();
     const std::uint32_t i = free_head_;
     free_head_ = slot(i).next_free;
     return i;
   }
+  std::uint32_t fresh_slot();
   void release_slot(std::uint32_t i, Slot& s) {
     ++s.generation;
     s.next_free = free_head_;
     free_head_ = i;
   }
-  void grow();
   void compact();
   // Pops tombstones off the top of the queue; true if a live event is on top.
   bool skip_tombstones();
@@ -132,10 +148,12 @@ class Simulator {
 
   Time now_{};
   std::uint64_t next_sequence_ = 0;
+  std::uint64_t sequence_space_ = detail::kSequenceMask + 1;
   bool stopped_ = false;
   std::size_t tombstones_ = 0;
   std::uint32_t free_head_ = kNoSlot;
-  std::vector<std::unique_ptr<Slot[]>> chunks_;
+  std::uint32_t constructed_ = 0;  // slots [0, constructed_) have been constructed
+  std::vector<detail::PageBuffer> chunks_;
   detail::EventQueue queue_;
   KernelStats stats_;
 };

@@ -1,0 +1,63 @@
+#pragma once
+// Raw, cache-line aligned storage for the kernel's large arrays (the event heap and the
+// handler slots). Buffers of 2 MiB or more are 2 MiB aligned and advised as transparent
+// huge pages (madvise MADV_HUGEPAGE, where the kernel allows it): with a million pending
+// events the queue and slots span hundreds of MB, and TLB misses would otherwise cost as
+// much as cache misses. Contents are uninitialised; T must be trivially copyable or
+// constructed by the owner.
+
+#include <sys/mman.h>
+
+#include <cstddef>
+#include <cstdlib>
+#include <new>
+
+namespace gremlins::des::detail {
+
+class PageBuffer {
+ public:
+  static constexpr std::size_t kHugePage = std::size_t{2} << 20;
+
+  PageBuffer() = default;
+  explicit PageBuffer(std::size_t bytes) : bytes_(bytes) {
+    const std::size_t align = bytes >= kHugePage ? kHugePage : 64;
+    const std::size_t rounded = (bytes + align - 1) / align * align;
+    data_ = std::aligned_alloc(align, rounded == 0 ? align : rounded);
+    if (!data_) throw std::bad_alloc();
+#ifdef MADV_HUGEPAGE
+    if (align == kHugePage) ::madvise(data_, rounded, MADV_HUGEPAGE);
+#endif
+  }
+  PageBuffer(PageBuffer&& o) noexcept : data_(o.data_), bytes_(o.bytes_) {
+    o.data_ = nullptr;
+    o.bytes_ = 0;
+  }
+  PageBuffer& operator=(PageBuffer&& o) noexcept {
+    if (this != &o) {
+      std::free(data_);
+      data_ = o.data_;
+      bytes_ = o.bytes_;
+      o.data_ = nullptr;
+      o.bytes_ = 0;
+    }
+    return *this;
+  }
+  PageBuffer(const PageBuffer&) = delete;
+  PageBuffer& operator=(const PageBuffer&) = delete;
+  ~PageBuffer() {
+    std::free(data_);
+  }
+
+  void* data() const {
+    return data_;
+  }
+  std::size_t size() const {
+    return bytes_;
+  }
+
+ private:
+  void* data_ = nullptr;
+  std::size_t bytes_ = 0;
+};
+
+}  // namespace gremlins::des::detail
