@@ -23,6 +23,14 @@ gremlins_test(sim_tests
 gremlins_test(robot_tests
   robot/ode_solver_test.cpp)
 
+gremlins_test(phy_tests
+  phy/bit_vector_test.cpp
+  phy/data_slicer_test.cpp
+  phy/framing_test.cpp
+  phy/path_loss_test.cpp
+  phy/transceiver_test.cpp
+  phy/uart_receiver_test.cpp)
+
 # Whole-program tests of the gremlins command line.
 add_test(NAME cli_tests COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_test.sh $<TARGET_FILE:gremlins>
          ${PROJECT_SOURCE_DIR})

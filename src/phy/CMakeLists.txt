@@ -1,2 +1,9 @@
-add_library(gremlins_phy INTERFACE)
-target_link_libraries(gremlins_phy INTERFACE gremlins_des)
+add_library(gremlins_phy
+  channel.cpp
+  data_slicer.cpp
+  framing.cpp
+  path_loss.cpp
+  sync_analysis.cpp
+  transceiver.cpp
+  uart_receiver.cpp)
+target_link_libraries(gremlins_phy PUBLIC gremlins_des)

@@ -9,7 +9,11 @@ add_library(gremlins_sim
   statistics.cpp
   sweep.cpp
   sweep_spec.cpp
-  experiments/phold.cpp)
+  experiments/phold.cpp
+  experiments/phy_params.cpp
+  experiments/uart_sync.cpp
+  experiments/link.cpp
+  experiments/phy_throughput.cpp)
 target_include_directories(gremlins_sim PUBLIC ${PROJECT_SOURCE_DIR}/src
                                                 ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_link_libraries(gremlins_sim PUBLIC gremlins_des gremlins_phy gremlins_robot nlohmann_json::nlohmann_json)

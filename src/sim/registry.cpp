@@ -1,6 +1,9 @@
 #include "sim/registry.hpp"
 
+#include "sim/experiments/link.hpp"
 #include "sim/experiments/phold.hpp"
+#include "sim/experiments/phy_throughput.hpp"
+#include "sim/experiments/uart_sync.hpp"
 
 namespace gremlins::sim {
 
@@ -25,6 +28,9 @@ const Registry& builtin_registry() {
   static const Registry registry = [] {
     Registry r;
     r.add(make_phold_experiment());
+    r.add(make_uart_sync_experiment());
+    r.add(make_link_experiment());
+    r.add(make_phy_throughput_experiment());
     return r;
   }();
   return registry;

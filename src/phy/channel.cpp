@@ -1,0 +1,65 @@
+#include "phy/channel.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "phy/priorities.hpp"
+#include "phy/transceiver.hpp"
+
+namespace gremlins::phy {
+
+Channel::Channel(des::Simulator& sim, PhyParams params, const des::RandomStreams& streams)
+    : sim_(sim), params_(std::move(params)), streams_(streams) {
+  bit_ps_ = static_cast<Ps>(std::llround(1e12 / params_.radio.bit_rate_bps));
+  noise_cell_ps_ = params_.slicer.noise_cell_s > 0
+                       ? static_cast<Ps>(std::llround(params_.slicer.noise_cell_s * 1e12))
+                       : bit_ps_;
+  k_carrier_ = SlicerCoefficients::make(static_cast<double>(bit_ps_) * 1e-12,
+                                        params_.slicer.time_constant_s, params_.slicer.rc);
+}
+
+Channel::~Channel() = default;
+
+Transceiver& Channel::add_transceiver(Position at) {
+  radios_.push_back(std::make_unique<Transceiver>(*this, static_cast<int>(radios_.size()), at));
+  return *radios_.back();
+}
+
+void Channel::start_transmission(Transceiver& from, BitVector cells) {
+  Flight f;
+  f.tx = std::make_unique<Transmission>();
+  Transmission& tx = *f.tx;
+  tx.serial = next_serial_++;
+  tx.sender = from.id();
+  tx.from = from.position();
+  tx.start_ps = to_ps(sim_.now());
+  tx.cell_ps = bit_ps_;
+  tx.cells = std::move(cells);
+  tx.cells.words().push_back(0);  // padding word for the UART's two-word reads
+  const std::uint64_t serial = tx.serial;
+  const des::Time end = ceil_time(tx.end_ps());
+  flights_.push_back(std::move(f));
+  Flight& fl = flights_.back();
+  std::vector<double> power;
+  for (auto& r : radios_) {
+    if (r.get() == &from) continue;
+    const double p = r->power_from(tx.from);
+    if (p < params_.radio.sensitivity_dbm) continue;
+    fl.heard.push_back(r.get());
+    power.push_back(p);
+  }
+  Transmission* txp = fl.tx.get();
+  for (std::size_t i = 0; i < fl.heard.size(); ++i) fl.heard[i]->carrier_start(*txp, power[i]);
+  sim_.schedule_at(end, priority::carrier_stop, [this, serial] { end_transmission(serial); });
+}
+
+void Channel::end_transmission(std::uint64_t serial) {
+  const auto it = std::find_if(flights_.begin(), flights_.end(),
+                               [serial](const Flight& f) { return f.tx->serial == serial; });
+  Flight f = std::move(*it);
+  flights_.erase(it);
+  for (Transceiver* r : f.heard) r->carrier_stop(*f.tx);
+  radios_[static_cast<std::size_t>(f.tx->sender)]->transmission_done();
+}
+
+}  // namespace gremlins::phy

@@ -1,0 +1,67 @@
+#pragma once
+// The shared 315 MHz on-off-keyed channel (thesis section 4.2): owns the transceivers
+// and the transmissions in flight, and tells each transceiver in range when a carrier
+// starts and stops. Those two moments are the only per-receiver kernel work of a
+// transmission; bits are decoded in bulk by each receiver (transceiver.hpp).
+//
+// Range rule: a receiver hears a transmission iff its received power (path_loss.hpp) is
+// at least the sensitivity. Superposition, capture and the per-bit noise are applied by
+// the receiver. Transceivers live as long as the channel; their addresses are stable.
+
+#include <cstdint>
+#include <memory>
+#include <vector>
+
+#include "des/random_streams.hpp"
+#include "des/simulator.hpp"
+#include "phy/data_slicer.hpp"
+#include "phy/params.hpp"
+#include "phy/path_loss.hpp"
+#include "phy/transmission.hpp"
+
+namespace gremlins::phy {
+
+class Transceiver;
+
+class Channel {
+ public:
+  Channel(des::Simulator& sim, PhyParams params, const des::RandomStreams& streams);
+  ~Channel();
+  Channel(const Channel&) = delete;
+  Channel& operator=(const Channel&) = delete;
+
+  // Adds a transceiver (powered off) with id = number added so far.
+  Transceiver& add_transceiver(Position at);
+  Transceiver& transceiver(int id) { return *radios_[static_cast<std::size_t>(id)]; }
+  int size() const { return static_cast<int>(radios_.size()); }
+
+  des::Simulator& sim() { return sim_; }
+  const PhyParams& params() const { return params_; }
+  const des::RandomStreams& streams() const { return streams_; }
+  Ps bit_ps() const { return bit_ps_; }
+  Ps noise_cell_ps() const { return noise_cell_ps_; }
+  const SlicerCoefficients& slicer_carrier() const { return k_carrier_; }
+  std::uint64_t transmissions_started() const { return next_serial_; }
+
+  // Called by a transceiver: keys `cells` onto the channel from now.
+  void start_transmission(Transceiver& from, BitVector cells);
+
+ private:
+  struct Flight {
+    std::unique_ptr<Transmission> tx;
+    std::vector<Transceiver*> heard;
+  };
+  void end_transmission(std::uint64_t serial);
+
+  des::Simulator& sim_;
+  PhyParams params_;
+  des::RandomStreams streams_;
+  Ps bit_ps_;
+  Ps noise_cell_ps_;
+  SlicerCoefficients k_carrier_;
+  std::vector<std::unique_ptr<Transceiver>> radios_;
+  std::vector<Flight> flights_;
+  std::uint64_t next_serial_ = 0;
+};
+
+}  // namespace gremlins::phy

@@ -1,0 +1,116 @@
+#include "phy/data_slicer.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "phy/noise.hpp"
+
+namespace gremlins::phy {
+
+SlicerCoefficients SlicerCoefficients::make(double cell_s, double tau_s, bool rc) {
+  SlicerCoefficients k;
+  k.rc = rc;
+  if (rc && tau_s > 0) {
+    k.alpha = -std::expm1(-cell_s / tau_s);
+    k.alpha_half = -std::expm1(-cell_s / (2 * tau_s));
+  }
+  return k;
+}
+
+SlicerTrack make_slicer_track(const BitVector& clean, std::int64_t start_cell, double theta0,
+                              const SlicerCoefficients& k) {
+  SlicerTrack t;
+  const auto n = static_cast<std::int64_t>(clean.size());
+  t.start_cell = start_cell;
+  t.theta0 = theta0;
+  t.theta.resize(static_cast<std::size_t>(std::max<std::int64_t>(n - start_cell, 0) + 1));
+  t.q.assign(static_cast<std::size_t>(n), 255);
+  t.block_qmin.assign(static_cast<std::size_t>((n + kBlock - 1) / kBlock), 255);
+  double th = theta0;
+  for (std::int64_t c = start_cell; c < n; ++c) {
+    t.theta[static_cast<std::size_t>(c - start_cell)] = static_cast<float>(th);
+    const double x = clean.get(static_cast<std::size_t>(c)) ? 1.0 : 0.0;
+    double m = 0.5;
+    if (k.rc) {
+      const double mid = th + k.alpha_half * (x - th);
+      m = x > 0 ? 1.0 - mid : mid;
+      th += k.alpha * (x - th);
+    }
+    const int qi = std::clamp(static_cast<int>(std::lround(m * 256.0)), 0, 255);
+    const auto q = static_cast<std::uint8_t>(qi);
+    t.q[static_cast<std::size_t>(c)] = q;
+    auto& b = t.block_qmin[static_cast<std::size_t>(c / kBlock)];
+    b = std::min(b, q);
+  }
+  t.theta.back() = static_cast<float>(th);
+  return t;
+}
+
+double sigma_for_snr_db(double snr_eff_db) {
+  if (std::isinf(snr_eff_db) && snr_eff_db > 0) return 0;
+  return std::pow(10.0, -snr_eff_db / 20.0);
+}
+
+ErrorTable::ErrorTable(double sigma) : sigma_(sigma) {
+  for (int q = 0; q < 256; ++q) {
+    const double m = (q > 0 ? q : 0.5) / 256.0;  // bin 0 stands for its midpoint
+    const double p = sigma > 0 ? q_function(m / sigma) : 0.0;
+    p_[static_cast<std::size_t>(q)] = p;
+    thr32_[static_cast<std::size_t>(q)] =
+        static_cast<std::uint64_t>(std::llround(std::ldexp(p, 32)));
+    log1m_p_[static_cast<std::size_t>(q)] = std::log1p(-p);
+    const double none = std::pow(1.0 - p, static_cast<double>(kBlock));
+    none_[static_cast<std::size_t>(q)] =
+        none >= 1.0 ? ~std::uint64_t{0} : static_cast<std::uint64_t>(std::ldexp(none, 64));
+  }
+}
+
+void ErrorTable::apply(std::uint64_t* words, std::int64_t w0, const SlicerTrack& track,
+                       std::int64_t from, std::int64_t to, std::uint64_t key) const {
+  from = std::max(from, track.start_cell);
+  if (from >= to) return;
+  constexpr std::int64_t B = kBlock;
+  for (std::int64_t b = from / B; b <= (to - 1) / B; ++b) {
+    const std::uint8_t qmin = track.block_qmin[static_cast<std::size_t>(b)];
+    const double pmax = p_[qmin];
+    if (pmax <= 0) continue;
+    std::uint64_t counter = static_cast<std::uint64_t>(b) << 6;
+    const std::int64_t lo = std::max(from, b * B);
+    const std::int64_t hi = std::min(to, (b + 1) * B);
+    if (pmax > kDirectAbove) {
+      // Many candidates expected: one 32-bit uniform per cell (two per hash).
+      for (std::int64_t c = b * B; c < (b + 1) * B; c += 2) {
+        const std::uint64_t r = detail::draw(key, counter++);
+        for (int h = 0; h < 2; ++h) {
+          const std::int64_t cc = c + h;
+          if (cc < lo || cc >= hi) continue;
+          const std::uint64_t u = (r >> (32 * h)) & 0xFFFFFFFFu;
+          if (u < thr32_[track.q[static_cast<std::size_t>(cc)]])
+            words[(cc >> 6) - w0] ^= std::uint64_t{1} << (cc & 63);
+        }
+      }
+      continue;
+    }
+    std::uint64_t r = detail::draw(key, counter++);
+    if (r < none_[qmin]) continue;  // no candidate in this block
+    const double lg = log1m_p_[qmin];
+    std::int64_t c = b * B;
+    for (;;) {
+      const double gap = lg < 0 ? std::floor(std::log(detail::unit_open0(r)) / lg) : 0.0;
+      if (gap >= static_cast<double>(B)) break;
+      c += static_cast<std::int64_t>(gap);
+      if (c >= (b + 1) * B) break;
+      if (c >= lo && c < hi) {
+        const double p = p_[track.q[static_cast<std::size_t>(c)]];
+        const double u = detail::unit_open0(detail::draw(key, counter++));
+        if (u * pmax <= p) words[(c >> 6) - w0] ^= std::uint64_t{1} << (c & 63);
+      } else {
+        ++counter;
+      }
+      ++c;
+      r = detail::draw(key, counter++);
+    }
+  }
+}
+
+}  // namespace gremlins::phy

@@ -1,0 +1,88 @@
+#pragma once
+// The data slicer of the ASK receiver (thesis appendix B: "a capacitor which charges as
+// incoming data begins to appear ... requires many high-low data transitions in order to
+// properly stabilize").
+//
+// Model, per line cell k (one transmitted bit) of a carrier-present piece, in units of
+// the received carrier level A (carrier on = 1, off = 0):
+// - The threshold theta is the RC average of the noise-free detector output x:
+//     theta(k+1) = theta(k) + alpha (x(k) - theta(k)),  alpha = 1 - exp(-T_cell / tau),
+//   and the decision is taken at mid-cell against
+//     theta_mid(k) = theta(k) + alpha_half (x(k) - theta(k)), alpha_half = 1 - exp(-T/2tau).
+//   With no carrier the threshold relaxes to the noise mean 0 (theta *= exp(-dt/tau)),
+//   so a carrier appearing after a silence first meets theta ~ 0: every 0 bit is then a
+//   coin toss until transitions charge the capacitor, and long runs of equal bits drag
+//   theta toward the run's level, thinning its margin.
+// - The decision margin is m = 1 - theta_mid for a 1, theta_mid for a 0; with Gaussian
+//   detector noise of standard deviation sigma (in units of A, sigma = 10^(-snr_eff/20))
+//   the cell is read wrong with probability Q(m / sigma). Cells are decided
+//   independently; sub-cell glitches are not modelled.
+// - Ideal slicer (rc = false): theta_mid = 1/2 always.
+// - With no carrier at all the output is noise: independent fair random cells.
+//
+// Margins are quantised to the nearest 1/256 of A (bin 0 counts as 1/512). sigma = 0 is
+// a noiseless channel: no errors at all.
+// Errors are drawn per 16-cell block. If the block's largest error probability p_max is
+// small (<= 1/8), a Bernoulli process at p_max is sampled through geometric gaps (one
+// hash and a compare per error-free block) and each candidate is kept with probability
+// p/p_max (thinning: exactly one Bernoulli(p) per cell). Otherwise each cell is compared
+// with its own 32-bit uniform (p resolved to 2^-32).
+
+#include <array>
+#include <cstdint>
+#include <vector>
+
+#include "phy/bit_vector.hpp"
+
+namespace gremlins::phy {
+
+// Cells per error-drawing block.
+inline constexpr std::int64_t kBlock = 16;
+
+struct SlicerTrack {
+  std::int64_t start_cell = 0;           // cells before it are not covered
+  double theta0 = 0;                     // threshold at the start of start_cell
+  std::vector<float> theta;              // theta at the start of cell (index - start_cell)
+  std::vector<std::uint8_t> q;           // quantised margin per absolute cell index
+  std::vector<std::uint8_t> block_qmin;  // per kBlock-cell block, min q over covered cells
+  // Threshold at the start of absolute cell c (start_cell <= c <= size).
+  double theta_at(std::int64_t c) const { return theta[static_cast<std::size_t>(c - start_cell)]; }
+};
+
+struct SlicerCoefficients {
+  double alpha = 1;       // per cell
+  double alpha_half = 1;  // per half cell
+  bool rc = true;
+  static SlicerCoefficients make(double cell_s, double tau_s, bool rc);
+};
+
+// The threshold trajectory over clean cells [start_cell, clean.size()).
+SlicerTrack make_slicer_track(const BitVector& clean, std::int64_t start_cell, double theta0,
+                              const SlicerCoefficients& k);
+
+// Per-receiver error probabilities for each quantised margin at one noise level.
+class ErrorTable {
+ public:
+  explicit ErrorTable(double sigma = 0);
+  double sigma() const { return sigma_; }
+  double p(std::uint8_t q) const { return p_[q]; }
+  // Flips cells [from, to) (absolute cell indices) of `words`, a copy of the clean cells
+  // whose element 0 is absolute word `w0`, per the track's margins. Draws come from
+  // `key` (noise.hpp) and depend only on (key, absolute cell), not on from/to.
+  void apply(std::uint64_t* words, std::int64_t w0, const SlicerTrack& track, std::int64_t from,
+             std::int64_t to, std::uint64_t key) const;
+
+ private:
+  double sigma_;
+  std::array<double, 256> p_{};
+  std::array<double, 256> log1m_p_{};
+  std::array<std::uint64_t, 256> none_{};   // P(no candidate in kBlock cells) * 2^64
+  std::array<std::uint64_t, 256> thr32_{};  // p * 2^32
+  static constexpr double kDirectAbove = 1.0 / 8;
+};
+
+// Standard deviation of detector noise relative to the carrier level for a given
+// effective SNR in dB (infinite SNR -> 0).
+double sigma_for_snr_db(double snr_eff_db);
+
+}  // namespace gremlins::phy

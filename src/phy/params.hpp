@@ -1,0 +1,103 @@
+#pragma once
+// Every parameter of the PHY in one place: value, unit, default, the reason for the
+// default and a source where one exists. The thesis (sections 4.2, 5.4.3, appendix B)
+// names the hardware (Abacom AM-RTD-315, 315 MHz ASK; ATmega8515 UART) and the packet
+// layout but gives almost no numbers; every number below that is not from the thesis is
+// an assumption stated as such. sim/experiments/phy_params.cpp exposes all of them to
+// experiment files with the same defaults (keep the two in step).
+
+#include <cstdint>
+#include <vector>
+
+namespace gremlins::phy {
+
+struct RadioParams {
+  // 2400 bit/s. The thesis does not give the AM-RTD-315's rate. Abacom's AM-series
+  // hybrids are specified for data up to a few kbit/s and 2400 baud is the customary UART
+  // rate for such superregenerative ASK links (and is an exact UBRR divisor of the usual
+  // AVR crystals). Issue 3 asks for this default.
+  double bit_rate_bps = 2400.0;
+  // Transmitter output power, dBm. Assumption: -10 dBm, a small 315 MHz hybrid with a
+  // short whip antenna (effective radiated power well below the module's rail power).
+  double tx_power_dbm = -10.0;
+  // Log-distance path loss PL(d) = PL(d0) + 10 n log10(d / d0) for d >= d0, PL(d0) below.
+  // Reference loss at d0 = 1 m: free-space 20 log10(4 pi d0 / lambda) at 315 MHz
+  // (lambda = 0.952 m) = 22.4 dB (Friis). Exponent 3.0: indoor, obstructed line of sight
+  // (Rappaport, Wireless Communications, table 4.2 gives 2.7-3.5 for urban/indoor).
+  double path_loss_exponent = 3.0;
+  double reference_distance_m = 1.0;
+  double reference_loss_db = 22.4;
+  // Noise power at the detector, dBm: kTB over a ~1 MHz superregenerative bandwidth
+  // (-114 dBm) plus a 9 dB noise figure. Assumption.
+  double noise_floor_dbm = -105.0;
+  // Below this received power the receiver hears nothing (no carrier, no interference):
+  // -100 dBm, the order of sensitivity quoted for superregenerative 315/433 MHz modules.
+  double sensitivity_dbm = -100.0;
+  // Loss of the superregenerative detector and slicer against an ideal comparator, dB:
+  // the effective per-bit SNR is snr - detector_loss. Assumption (uncalibrated), chosen
+  // so that a 20 dB link has a bit error rate near 2e-4 (see docs/phy.md).
+  double detector_loss_db = 3.0;
+  // Overlapping carriers superpose as on-off keying does: a bit reads 1 when any
+  // in-range sender's carrier is on. If capture_threshold_db > 0 and the strongest
+  // signal exceeds every other by at least that much, the weaker ones are ignored.
+  // 0 = no capture (the default: the thesis's TDMA exists because collisions destroy).
+  double capture_threshold_db = 0.0;
+  // Transceiver timings, s. Assumptions, typical of AM hybrid transceivers' datasheets:
+  // receiver start-up after power-on 3 ms, TX<->RX turnaround 1 ms.
+  double rx_turn_on_s = 3e-3;
+  double turnaround_s = 1e-3;
+};
+
+struct SlicerParams {
+  // Time constant of the RC averaging that sets the data slicer's threshold, s.
+  // Assumption: 4 ms = 9.6 bit times at 2400 bit/s, the longest that the thesis's
+  // 5-byte preamble (50 bits = 5.2 tau) still settles to within 0.5% of the mid level;
+  // a run of 9 equal bits (a 0x00 or 0xFF frame) then drags the threshold 61% of the way
+  // toward the run's level. The AM-RTD-315's actual value is not published in the thesis.
+  double time_constant_s = 4e-3;
+  // With no carrier the receiver outputs noise: random bits with this cell length, s;
+  // 0 means one bit time. (Real AGC'd ASK receivers chatter at up to their bandwidth;
+  // bit-time cells are the model's simplification.)
+  double noise_cell_s = 0.0;
+  // false = ideal slicer (threshold always at half the signal level).
+  bool rc = true;
+};
+
+struct UartParams {
+  // Receiver clock error, parts per million; positive = the receiver's sampling clock
+  // runs fast. 0 by default (crystal clocks are within +-100 ppm; UBRR rounding for
+  // 2400 baud on a 7.3728 MHz crystal is exact). The transmitter is exact.
+  double clock_offset_ppm = 0.0;
+};
+
+struct FramingParams {
+  // Training bytes: 0x55 x 5 (thesis appendix B: "10101010 (hex value 0x55) is
+  // transmitted five times").
+  std::uint8_t preamble_byte = 0x55;
+  int preamble_len = 5;
+  // Synchronisation bytes of appendix B, MSB-first byte values, sent LSB first like any
+  // UART byte.
+  std::vector<std::uint8_t> sync = {0x44, 0x11, 0x45, 0x15};
+  // Markers: the thesis gives none of these values. ASCII STX/ETX/DLE are the customary
+  // choice; none of them appears among the bytes a misaligned UART reads out of the
+  // preamble and sync bytes (docs/phy.md).
+  std::uint8_t som = 0x02;
+  std::uint8_t eom = 0x03;
+  std::uint8_t esc = 0x10;
+  // Options beyond the thesis (off by default to reproduce it): escaping of SOM/EOM/ESC
+  // in id and data (ESC, byte ^ 0x20), and a CRC-16/CCITT-FALSE over id and data, sent
+  // big-endian before EOM.
+  bool escaping = false;
+  bool crc = false;
+  // A receiver abandons a packet whose body exceeds this many bytes (firmware buffer).
+  int max_body_bytes = 64;
+};
+
+struct PhyParams {
+  RadioParams radio;
+  SlicerParams slicer;
+  UartParams uart;
+  FramingParams framing;
+};
+
+}  // namespace gremlins::phy

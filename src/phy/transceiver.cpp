@@ -1,0 +1,339 @@
+#include "phy/transceiver.hpp"
+
+#include <algorithm>
+#include <cassert>
+#include <cmath>
+#include <string>
+
+#include "phy/noise.hpp"
+#include "phy/path_loss.hpp"
+#include "phy/priorities.hpp"
+
+namespace gremlins::phy {
+
+namespace {
+// Noise is decoded ahead in growing windows (128, 256, ... 4096 cells) so that a short
+// gap between carriers costs little and a long idle period few events.
+constexpr std::int64_t kNoiseCellsMin = 128;
+constexpr std::int64_t kNoiseCellsMax = 4096;
+}  // namespace
+
+Transceiver::Transceiver(Channel& ch, int id, Position at)
+    : ch_(ch),
+      sim_(ch.sim()),
+      id_(id),
+      pos_(at),
+      noise_key_(ch.streams().key("phy/noise/rx/" + std::to_string(id))),
+      clock_rng_(ch.streams().stream("phy/uart/rx/" + std::to_string(id))),
+      committed_{UartReceiver(uart_tick_ps(ch.params().radio.bit_rate_bps,
+                                           ch.params().uart.clock_offset_ppm)),
+                 Deframer(&ch.params().framing), 0, 0, ReceiverStats{}},
+      ahead_(committed_) {}
+
+double Transceiver::power_from(Position from) {
+  if (from.x_m != memo_from_.x_m || from.y_m != memo_from_.y_m || pos_.x_m != memo_at_.x_m ||
+      pos_.y_m != memo_at_.y_m) {
+    memo_from_ = from;
+    memo_at_ = pos_;
+    memo_p_ = received_power_dbm(ch_.params().radio, distance_m(pos_, from));
+  }
+  return memo_p_;
+}
+
+void Transceiver::power_on() {
+  if (state_ != RadioState::off) return;
+  state_ = RadioState::starting;
+  radio_event_ = sim_.schedule(des::Time::from_seconds(ch_.params().radio.rx_turn_on_s),
+                               priority::radio, [this] { enter_rx(); });
+}
+
+void Transceiver::power_off() {
+  assert(state_ != RadioState::tx && "power_off during a transmission is not modelled");
+  if (state_ == RadioState::rx) leave_rx();
+  sim_.cancel(radio_event_);
+  state_ = RadioState::off;
+}
+
+void Transceiver::send(std::span<const std::uint8_t> data) {
+  send_wire(encode_packet(ch_.params().framing, address(), data));
+}
+
+void Transceiver::send_wire(std::vector<std::uint8_t> bytes) {
+  queue_.push_back(std::move(bytes));
+  if (state_ == RadioState::rx) {
+    leave_rx();
+    state_ = RadioState::turnaround;
+    radio_event_ = sim_.schedule(des::Time::from_seconds(ch_.params().radio.turnaround_s),
+                                 priority::radio, [this] { start_next_tx(); });
+  }
+}
+
+void Transceiver::start_next_tx() {
+  state_ = RadioState::tx;
+  std::vector<std::uint8_t> bytes = std::move(queue_.front());
+  queue_.pop_front();
+  ch_.start_transmission(*this, uart_line_bits(bytes));
+}
+
+void Transceiver::transmission_done() {
+  if (on_sent_) on_sent_();
+  if (!queue_.empty()) {
+    start_next_tx();
+    return;
+  }
+  state_ = RadioState::turnaround;
+  radio_event_ = sim_.schedule(des::Time::from_seconds(ch_.params().radio.turnaround_s),
+                               priority::radio, [this] { enter_rx(); });
+}
+
+void Transceiver::carrier_start(Transmission& tx, double p_dbm) {
+  if (listening()) commit_to(to_ps(sim_.now()));
+  const double theta = listening() ? theta_at(to_ps(sim_.now())) : 0;
+  active_.push_back({&tx, p_dbm});
+  if (listening()) {
+    build_piece(to_ps(sim_.now()), theta);
+    speculate();
+  }
+}
+
+void Transceiver::carrier_stop(Transmission& tx) {
+  if (listening()) commit_to(to_ps(sim_.now()));
+  const double theta = listening() ? theta_at(to_ps(sim_.now())) : 0;
+  active_.erase(
+      std::find_if(active_.begin(), active_.end(), [&](const Active& a) { return a.tx == &tx; }));
+  if (listening()) {
+    build_piece(to_ps(sim_.now()), theta);
+    speculate();
+  } else if (piece_.tx == &tx) {
+    piece_.tx = nullptr;
+    piece_.track = nullptr;
+  }
+}
+
+void Transceiver::enter_rx() {
+  state_ = RadioState::rx;
+  const Ps t = to_ps(sim_.now());
+  build_piece(t, 0.0);
+  const Ps phase =
+      static_cast<Ps>(clock_rng_() % static_cast<std::uint64_t>(committed_.uart.tick_ps()));
+  committed_.uart.reset(t + phase, piece_.seg.level_at(t + phase));
+  committed_.deframer.reset();
+  committed_.t = t;
+  ahead_valid_ = false;
+  speculate();
+  if (!queue_.empty()) {
+    leave_rx();
+    state_ = RadioState::turnaround;
+    radio_event_ = sim_.schedule(des::Time::from_seconds(ch_.params().radio.turnaround_s),
+                                 priority::radio, [this] { start_next_tx(); });
+  }
+}
+
+void Transceiver::leave_rx() {
+  commit_to(to_ps(sim_.now()));
+  state_ = RadioState::off;
+  piece_.tx = nullptr;
+  piece_.track = nullptr;
+}
+
+const ErrorTable& Transceiver::table_for(double p_dbm) {
+  const RadioParams& r = ch_.params().radio;
+  const double sigma = sigma_for_snr_db(p_dbm - r.noise_floor_dbm - r.detector_loss_db);
+  for (const auto& [s, t] : tables_)
+    if (s == sigma) return *t;
+  constexpr std::size_t kSlots = 8;
+  auto table = std::make_unique<ErrorTable>(sigma);
+  if (tables_.size() < kSlots) {
+    tables_.emplace_back(sigma, std::move(table));
+    return *tables_.back().second;
+  }
+  auto& slot = tables_[next_table_slot_++ % kSlots];
+  slot = {sigma, std::move(table)};
+  return *slot.second;
+}
+
+double Transceiver::theta_at(Ps t) const {
+  if (!ch_.params().slicer.rc) return 0.5;
+  if (piece_.kind == PieceKind::carrier && piece_.track) {
+    const SlicerTrack& tr = *piece_.track;
+    const std::int64_t last = tr.start_cell + static_cast<std::int64_t>(tr.theta.size()) - 1;
+    const std::int64_t c = std::clamp(piece_.tx->cell_of(t), tr.start_cell, last);
+    return tr.theta_at(c);
+  }
+  const double tau = ch_.params().slicer.time_constant_s;
+  if (tau <= 0) return 0;
+  return theta_start_ * std::exp(-static_cast<double>(t - piece_.start_ps) * 1e-12 / tau);
+}
+
+void Transceiver::build_piece(Ps t, double theta) {
+  const bool before = piece_.seg.words ? piece_.seg.level_at(t - 1) : true;
+  theta_start_ = theta;
+  if (active_.empty()) {
+    noise_started_ = false;
+    build_noise(t, t, detail::piece_key(noise_key_, ++piece_serial_), before);
+    piece_.start_ps = t;
+    return;
+  }
+  const RadioParams& r = ch_.params().radio;
+  // Dominant: earliest start (then lowest serial); strongest decides capture and noise.
+  const Active* dom = &active_.front();
+  const Active* strong = &active_.front();
+  for (const Active& a : active_) {
+    if (a.tx->start_ps < dom->tx->start_ps ||
+        (a.tx->start_ps == dom->tx->start_ps && a.tx->serial < dom->tx->serial))
+      dom = &a;
+    if (a.p_dbm > strong->p_dbm) strong = &a;
+  }
+  bool single = active_.size() == 1;
+  if (!single && r.capture_threshold_db > 0) {
+    bool captures = true;
+    for (const Active& a : active_)
+      if (&a != strong && strong->p_dbm - a.p_dbm < r.capture_threshold_db) captures = false;
+    if (captures) {
+      single = true;
+      dom = strong;
+    }
+  }
+  Transmission& x = *dom->tx;
+  const std::int64_t n = static_cast<std::int64_t>(x.cells.size());
+  const std::int64_t s = std::clamp<std::int64_t>(x.cell_of(t), 0, n - 1);
+  const SlicerTrack* track = nullptr;
+  const std::uint64_t* src = x.cells.words().data();
+  if (single) {
+    track = &x.track(s, theta, ch_.slicer_carrier());
+  } else {
+    private_clean_.resize_zero(static_cast<std::size_t>(n));
+    for (std::int64_t c = s; c < n; ++c) {
+      const Ps centre = x.start_ps + c * x.cell_ps + x.cell_ps / 2;
+      bool v = false;
+      for (const Active& a : active_) v = v || a.tx->carrier_at(centre);
+      private_clean_.set(static_cast<std::size_t>(c), v);
+    }
+    private_track_ = make_slicer_track(private_clean_, s, theta, ch_.slicer_carrier());
+    track = &private_track_;
+    src = private_clean_.words().data();
+  }
+  const std::int64_t w0 = s >> 6;
+  const std::int64_t nw = (n + 63) / 64 - w0;
+  buf_.assign(src + w0, src + w0 + nw);
+  buf_.push_back(0);
+  table_for(strong->p_dbm)
+      .apply(buf_.data(), w0, *track, s, n, detail::piece_key(noise_key_, ++piece_serial_));
+  piece_.kind = PieceKind::carrier;
+  piece_.tx = &x;
+  piece_.track = track;
+  piece_.base_cell = w0 * 64;
+  piece_.start_ps = t;
+  piece_.seg = LineSegment::make(x.start_ps + w0 * 64 * x.cell_ps, x.cell_ps, buf_.data(),
+                                 n - w0 * 64, before);
+  Ps end = x.end_ps();
+  for (const Active& a : active_) end = std::min(end, a.tx->end_ps());
+  piece_.limit_ps = to_ps(ceil_time(end));
+}
+
+void Transceiver::build_noise(Ps t, Ps run_t0, std::uint64_t run_key, bool before) {
+  const Ps cell = ch_.noise_cell_ps();
+  const std::int64_t w0 = ((t - run_t0) / cell) >> 6;
+  const std::int64_t cells =
+      t == run_t0 ? kNoiseCellsMin : std::min(kNoiseCellsMax, 2 * piece_.seg.cells);
+  const std::int64_t nw = cells / 64;
+  buf_.resize(static_cast<std::size_t>(nw + 1));
+  for (std::int64_t i = 0; i < nw; ++i)
+    buf_[static_cast<std::size_t>(i)] = detail::draw(run_key, static_cast<std::uint64_t>(w0 + i));
+  buf_[static_cast<std::size_t>(nw)] = 0;
+  piece_.kind = PieceKind::noise;
+  piece_.tx = nullptr;
+  piece_.track = nullptr;
+  piece_.run_t0 = run_t0;
+  piece_.run_key = run_key;
+  piece_.seg = LineSegment::make(run_t0 + w0 * 64 * cell, cell, buf_.data(), cells, before);
+  piece_.limit_ps = piece_.seg.end_ps() / 1000 * 1000;
+}
+
+void Transceiver::commit_to(Ps t) {
+  sim_.cancel(pending_);
+  if (ahead_valid_ && ahead_.t == t && !ahead_has_packet_) {
+    committed_ = ahead_;
+  } else {
+    if (ahead_valid_ && committed_.t < t) ++committed_.stats.redecodes;
+    decode(committed_, t, false, nullptr);
+  }
+  ahead_valid_ = false;
+}
+
+void Transceiver::speculate() {
+  if (piece_.kind == PieceKind::noise && !noise_started_) {
+    // Decode noise only once nothing else happens at this instant (a carrier starting
+    // at the same time, back to back, would discard the work at once).
+    noise_started_ = true;
+    pending_ = sim_.schedule_at(sim_.now(), priority::radio, [this] {
+      pending_ = {};
+      speculate();
+    });
+    return;
+  }
+  ahead_ = committed_;
+  ahead_has_packet_ = decode(ahead_, piece_.limit_ps, true, &ahead_packet_);
+  ahead_valid_ = true;
+  if (ahead_has_packet_) {
+    pending_ = sim_.schedule_at(ceil_time(ahead_.last_byte_ps), priority::delivery,
+                                [this] { on_event(); });
+  } else if (piece_.kind == PieceKind::noise) {
+    pending_ =
+        sim_.schedule_at(ceil_time(piece_.limit_ps), priority::radio, [this] { on_event(); });
+  }
+}
+
+bool Transceiver::decode(RxState& s, Ps limit, bool stop_at_packet, DeframedPacket* out) {
+  const Ps lim = std::min(limit, piece_.seg.end_ps());
+  bool stopped = false;
+  if (s.t < lim) {
+    stopped = s.uart.run(piece_.seg, lim, [&](const UartByte& b) {
+      ++s.stats.bytes;
+      if (b.framing_error) ++s.stats.framing_errors;
+      if (!s.deframer.push(b.value, b.framing_error)) return false;
+      ++s.stats.packets;
+      s.last_byte_ps = b.time_ps;
+      DeframedPacket& p = stop_at_packet ? *out : scratch_;
+      s.deframer.packet_into(p);
+      if (p.corrupt) ++s.stats.corrupt_packets;
+      if (stop_at_packet) return true;
+      deliver(p, ceil_time(b.time_ps));
+      return false;
+    });
+  }
+  s.t = stopped ? s.last_byte_ps + 1 : std::max(s.t, limit);
+  return stopped;
+}
+
+void Transceiver::deliver(const DeframedPacket& p, des::Time at) {
+  if (!on_receive_) return;
+  ReceivedPacket rp;
+  rp.receiver = id_;
+  rp.sender = p.sender;
+  rp.data.assign(p.data.begin(), p.data.begin() + p.length);
+  rp.arrival = at;
+  rp.corrupt = p.corrupt;
+  on_receive_(rp);
+}
+
+void Transceiver::on_event() {
+  pending_ = {};
+  committed_ = ahead_;
+  ahead_valid_ = false;
+  if (ahead_has_packet_) {
+    const DeframedPacket p = ahead_packet_;
+    speculate();
+    deliver(p, sim_.now());
+    return;
+  }
+  // Noise checkpoint: continue the same run of noise cells.
+  const Ps t = piece_.limit_ps;
+  const double theta = theta_at(t);
+  build_noise(t, piece_.run_t0, piece_.run_key, piece_.seg.level_at(t - 1));
+  piece_.start_ps = t;
+  theta_start_ = theta;
+  speculate();
+}
+
+}  // namespace gremlins::phy

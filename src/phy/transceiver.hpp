@@ -1,0 +1,176 @@
+#pragma once
+// A half-duplex AM-RTD-315-style transceiver on a Channel: its radio states, its
+// transmitter, and its receiver chain (data slicer -> ATmega8515 UART -> deframer).
+//
+// Radio states (times in params.hpp):
+//   off --power_on()--> starting --rx_turn_on--> rx
+//   rx --send()--> turnaround --turnaround--> tx (queued packets back to back)
+//      --queue empty--> turnaround --turnaround--> rx
+// Only in rx does the receiver decode; entering rx resets the UART (a random sample-clock
+// phase, previous sample = current line level), the deframer and the slicer threshold
+// (0, the noise mean: the module's slicer capacitor starts discharged).
+//
+// Receiver line (see data_slicer.hpp for the slicer model): between carrier events the
+// line is one "piece":
+//   - no carrier in range: fair random noise cells (noise_cell_s, default one bit time);
+//   - one carrier (or one that captures): that transmission's cells with this receiver's
+//     bit errors;
+//   - several carriers, no capture: the cells of the earliest-started one, each read as
+//     the OR of every in-range carrier at that cell's centre; noise at the SNR of the
+//     strongest. Capture (capture_threshold_db > 0): if the strongest in-range signal
+//     exceeds each other by at least the threshold, the others are ignored.
+//
+// Decoding without per-bit events. When the line changes (carrier start/stop, rx on) the
+// receiver commits its decode up to now, builds the new piece and decodes ahead on a copy
+// of its state until the first packet completes or the piece ends; it schedules one
+// kernel event at that packet's arrival (or, in noise, a checkpoint after 128, 256, ...
+// up to 4096 cells; noise decoding starts only after the other events of its instant).
+// If the line changes before that event, the event is cancelled and the decode is redone
+// from the committed state up to the change; the noise is counter-based (noise.hpp), so
+// a redo sees the same bits. Kernel events per packet per receiver: O(1).
+
+#include <cstdint>
+#include <deque>
+#include <functional>
+#include <random>
+#include <span>
+#include <vector>
+
+#include "des/simulator.hpp"
+#include "phy/channel.hpp"
+#include "phy/data_slicer.hpp"
+#include "phy/framing.hpp"
+#include "phy/line.hpp"
+#include "phy/received_packet.hpp"
+#include "phy/uart_receiver.hpp"
+
+namespace gremlins::phy {
+
+enum class RadioState : std::uint8_t { off, starting, rx, turnaround, tx };
+
+struct ReceiverStats {
+  std::uint64_t bytes = 0;
+  std::uint64_t framing_errors = 0;
+  std::uint64_t packets = 0;
+  std::uint64_t corrupt_packets = 0;
+  std::uint64_t redecodes = 0;  // speculative decodes discarded by an earlier line change
+};
+
+class Transceiver {
+ public:
+  Transceiver(Channel& ch, int id, Position at);
+  Transceiver(const Transceiver&) = delete;
+  Transceiver& operator=(const Transceiver&) = delete;
+
+  int id() const { return id_; }
+  // The sender id byte this radio puts in its packets: id + 1 (the thesis numbers its
+  // robots from 1; an all-zero id byte would also be a 9-cell run of zeros).
+  std::uint8_t address() const { return static_cast<std::uint8_t>(id_ + 1); }
+  Position position() const { return pos_; }
+  // Takes effect for transmissions that start afterwards.
+  void set_position(Position p) { pos_ = p; }
+  RadioState state() const { return state_; }
+  bool listening() const { return state_ == RadioState::rx; }
+
+  void power_on();
+  void power_off();
+  // Queues a packet (sender id byte = address(), framed per FramingParams).
+  void send(std::span<const std::uint8_t> data);
+  // Queues raw wire bytes (already framed), e.g. for experiments on the framing itself.
+  void send_wire(std::vector<std::uint8_t> bytes);
+
+  void on_receive(std::function<void(const ReceivedPacket&)> f) { on_receive_ = std::move(f); }
+  // Called when a queued packet has left the antenna.
+  void on_sent(std::function<void()> f) { on_sent_ = std::move(f); }
+
+  // Receiver counters for the decode committed so far.
+  const ReceiverStats& stats() const { return committed_.stats; }
+  std::size_t queued() const { return queue_.size(); }
+
+  // Received power (dBm) of a transmission from `from`, memoised for the last position
+  // pair (robots rarely move between packets).
+  double power_from(Position from);
+
+  // Channel callbacks.
+  void carrier_start(Transmission& tx, double p_dbm);
+  void carrier_stop(Transmission& tx);
+  void transmission_done();
+
+ private:
+  struct RxState {
+    UartReceiver uart;
+    Deframer deframer;
+    Ps t = 0;  // decoded up to (exclusive)
+    Ps last_byte_ps = 0;
+    ReceiverStats stats;
+  };
+  struct Active {
+    Transmission* tx;
+    double p_dbm;
+  };
+  enum class PieceKind : std::uint8_t { noise, carrier };
+  struct Piece {
+    PieceKind kind = PieceKind::noise;
+    LineSegment seg;
+    Ps limit_ps = 0;  // decode-ahead horizon (a whole ns)
+    // carrier pieces
+    const SlicerTrack* track = nullptr;
+    Transmission* tx = nullptr;
+    std::int64_t base_cell = 0;  // tx cell index of seg cell 0
+    Ps start_ps = 0;
+    // noise pieces: a run of cells on one grid
+    Ps run_t0 = 0;
+    std::uint64_t run_key = 0;
+  };
+
+  const ErrorTable& table_for(double p_dbm);
+  double theta_at(Ps t) const;
+  void enter_rx();
+  void leave_rx();
+  void commit_to(Ps t);
+  void build_piece(Ps t, double theta);
+  void build_noise(Ps t, Ps run_t0, std::uint64_t run_key, bool before);
+  void speculate();
+  bool decode(RxState& s, Ps limit, bool stop_at_packet, DeframedPacket* out);
+  void deliver(const DeframedPacket& p, des::Time at);
+  void on_event();
+  void start_next_tx();
+
+  Channel& ch_;
+  des::Simulator& sim_;
+  int id_;
+  Position pos_;
+  RadioState state_ = RadioState::off;
+  std::uint64_t noise_key_;
+  des::Engine clock_rng_;
+  std::vector<Active> active_;
+  Position memo_from_{1e300, 1e300}, memo_at_{1e300, 1e300};
+  double memo_p_ = 0;
+
+  // receiver
+  RxState committed_;
+  RxState ahead_;
+  bool ahead_valid_ = false;
+  bool ahead_has_packet_ = false;
+  DeframedPacket ahead_packet_;
+  DeframedPacket scratch_;
+  des::EventId pending_;
+  Piece piece_;
+  std::vector<std::uint64_t> buf_;
+  BitVector private_clean_;
+  SlicerTrack private_track_;
+  double theta_start_ = 0;  // slicer threshold at piece_.start_ps
+  bool noise_started_ = false;
+  std::uint64_t piece_serial_ = 0;
+  std::vector<std::pair<double, std::unique_ptr<ErrorTable>>> tables_;
+  std::size_t next_table_slot_ = 0;
+
+  // transmitter
+  std::deque<std::vector<std::uint8_t>> queue_;
+  des::EventId radio_event_;
+
+  std::function<void(const ReceivedPacket&)> on_receive_;
+  std::function<void()> on_sent_;
+};
+
+}  // namespace gremlins::phy

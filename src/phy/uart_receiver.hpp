@@ -1,0 +1,201 @@
+#pragma once
+// The ATmega8515 USART receiver in asynchronous normal mode (U2X = 0), 8N1, as its
+// datasheet describes clock and data recovery (thesis appendix B relies on it):
+// - The receiver samples the line 16 times per bit on its own clock (tick_ps, which
+//   includes the clock offset). While idle it hunts for a high-to-low transition: the
+//   first sample that reads 0 after a sample that read 1 is "sample 1" of a start bit.
+// - Samples 8, 9 and 10 of every bit are majority-voted. A start bit whose vote is 1 is
+//   rejected as a spike and the hunt resumes after its sample 10.
+// - Data bits follow least significant first; the stop bit's vote 0 is a framing error
+//   (the byte is still delivered, flagged). Either way the hunt for the next
+//   high-to-low transition starts at the sample after the stop bit's sample 10, with
+//   that sample as the "previous" one (so a stop bit read as 0 needs a 1 first).
+// - On reset (receiver enabled) the previous sample is taken to be the line's current
+//   level: a receiver switched on in the middle of a 0 does not see a start bit there.
+// A byte is delivered at the time of its stop bit's sample 10 (when RXC would set).
+//
+// run() consumes a LineSegment up to `limit_ps` (exclusive, <= the segment's end) and
+// suspends exactly there: no sample at or after limit_ps is taken, so a decode can be
+// split at any instant and resumed with the next segment without changing the result.
+// State is a small trivially copyable value (speculative decodes copy it).
+
+#include <cstdint>
+
+#include "phy/bit_vector.hpp"
+#include "phy/line.hpp"
+
+namespace gremlins::phy {
+
+struct UartByte {
+  std::uint8_t value = 0;
+  bool framing_error = false;
+  Ps time_ps = 0;   // stop bit's sample 10: when the byte is delivered
+  Ps start_ps = 0;  // sample 1 of its start bit (the detected falling edge)
+};
+
+// Sample period of a receiver clock: bit time / 16, corrected by the offset in ppm
+// (positive = fast clock = shorter ticks).
+Ps uart_tick_ps(double bit_rate_bps, double clock_offset_ppm);
+
+class UartReceiver {
+ public:
+  UartReceiver() = default;
+  explicit UartReceiver(Ps tick_ps)
+      : tick_(tick_ps), inv_tick_(1.0 / static_cast<double>(tick_ps)) {}
+
+  // Enables the receiver at t_ps (its first sample tick) with the line at `level`.
+  void reset(Ps t_ps, bool level) {
+    phase_ = Phase::hunt;
+    hunt_from_ = t_ps;
+    tick0_ = t_ps;
+    prev_ = level;
+  }
+  bool hunting() const { return phase_ == Phase::hunt; }
+  Ps tick_ps() const { return tick_; }
+
+  // Decodes seg up to limit_ps; sink(const UartByte&) returns true to stop after that
+  // byte. Returns true if stopped by the sink.
+  template <class Sink>
+  bool run(const LineSegment& seg, Ps limit_ps, Sink&& sink);
+
+ private:
+  enum class Phase : std::uint8_t { hunt, frame };
+  static constexpr int kSpan = 16 * 9 + 9;  // sample 1 of start bit -> sample 10 of stop
+
+  // First sample tick at or after t.
+  Ps ceil_tick(Ps t) const {
+    const Ps d = t - tick0_;
+    auto n = static_cast<std::int64_t>(static_cast<double>(d) * inv_tick_);
+    while (n * tick_ < d) ++n;
+    while ((n - 1) * tick_ >= d) --n;
+    return tick0_ + n * tick_;
+  }
+  Ps sample_time(int bit, int j) const { return start_ + (16 * bit + 7 + j) * tick_; }
+  void begin_frame(Ps start) {
+    phase_ = Phase::frame;
+    start_ = start;
+    tick0_ = start;
+    bit_ = 0;
+    j_ = 0;
+    lows_ = 0;
+    data_ = 0;
+  }
+  void end_frame(Ps last_sample, bool level) {
+    phase_ = Phase::hunt;
+    hunt_from_ = last_sample + tick_;
+    prev_ = level;
+  }
+
+  Ps tick_ = 26'041'667;
+  double inv_tick_ = 1.0 / 26'041'667;
+  Phase phase_ = Phase::hunt;
+  bool prev_ = true;
+  std::uint8_t bit_ = 0, j_ = 0, lows_ = 0;
+  std::uint16_t data_ = 0;
+  Ps hunt_from_ = 0;
+  Ps tick0_ = 0;
+  Ps start_ = 0;
+};
+
+template <class Sink>
+bool UartReceiver::run(const LineSegment& seg, Ps limit_ps, Sink&& sink) {
+  for (;;) {
+    if (phase_ == Phase::hunt) {
+      const Ps h = hunt_from_;
+      if (h >= limit_ps) return false;
+      Ps start = 0;
+      const std::int64_t c = h < seg.t0_ps ? -1 : seg.cell_at(h);
+      const bool lv = seg.level(c);
+      if (prev_ && !lv) {
+        start = h;
+      } else {
+        const auto k = static_cast<std::int64_t>(
+            detail::next_falling_edge(seg.words, static_cast<std::size_t>(seg.cells),
+                                      static_cast<std::size_t>(c + 1), seg.before));
+        const Ps boundary = k < seg.cells ? seg.t0_ps + k * seg.cell_ps : seg.end_ps();
+        const Ps tau = ceil_tick(boundary);
+        if (k >= seg.cells || tau >= limit_ps) {
+          hunt_from_ = ceil_tick(limit_ps);
+          prev_ = seg.level_at(hunt_from_ - tick_);
+          return false;
+        }
+        start = tau;
+      }
+      begin_frame(start);
+    }
+    // Fast path: the whole frame lies before the limit inside this segment and each
+    // bit's three votes fall in one cell, cells consecutive: read the 10 cells at once.
+    // Frames that follow back to back (stop bit 1, next cell 0: the falling edge is the
+    // cell boundary) are chained without recomputing cell indices.
+    if (bit_ == 0 && j_ == 0 && start_ + 7 * tick_ >= seg.t0_ps &&
+        start_ + kSpan * tick_ < limit_ps) {
+      const Ps t07 = sample_time(0, 0);
+      std::int64_t c = seg.cell_at(t07);
+      // Offset of the start bit's sample 8 into its cell; the frame's votes stay inside
+      // cells c .. c + 9 iff both the first and the last bit's three samples do
+      // (sample positions are linear in the bit index).
+      Ps r0 = t07 - seg.t0_ps - c * seg.cell_ps;
+      const Ps room = seg.cell_ps - 2 * tick_;
+      const Ps ten = 10 * seg.cell_ps;
+      bool chained = true;
+      while (chained) {
+        chained = false;
+        const Ps r9 = r0 + 144 * tick_ - 9 * seg.cell_ps;
+        if (!(r0 < room && r9 >= 0 && r9 < room)) break;
+        const std::size_t i = static_cast<std::size_t>(c);
+        const std::size_t w = i >> 6;
+        const unsigned s = i & 63;
+        std::uint64_t v = seg.words[w] >> s;
+        if (s > 53) v |= seg.words[w + 1] << (64 - s);
+        if (v & 1u) {  // start bit voted 1: a spike
+          end_frame(sample_time(0, 2), true);
+          break;
+        }
+        const bool stop = (v >> 9) & 1u;
+        const Ps t = sample_time(9, 2);
+        end_frame(t, stop);
+        if (sink(UartByte{static_cast<std::uint8_t>(v >> 1), !stop, t, start_})) return true;
+        const std::int64_t cn = c + 10;
+        if (!stop || cn >= seg.cells || ((v >> 10) & 1u)) break;
+        // Next start: first tick at or after the boundary of cell cn.
+        const Ps d = ten - (r0 - 7 * tick_);
+        std::int64_t n = 160;
+        while (n * tick_ < d) ++n;
+        while ((n - 1) * tick_ >= d) --n;
+        const Ps ns = start_ + n * tick_;
+        if (ns + kSpan * tick_ >= limit_ps) break;
+        begin_frame(ns);
+        r0 += n * tick_ - ten;
+        c = cn;
+        chained = true;
+      }
+      if (phase_ == Phase::hunt) continue;
+    }
+    // Slow path: one vote sample at a time.
+    for (;;) {
+      const Ps ts = sample_time(bit_, j_);
+      if (ts >= limit_ps) return false;
+      const bool lv = seg.level_at(ts);
+      lows_ = static_cast<std::uint8_t>(lows_ + (lv ? 0 : 1));
+      if (++j_ < 3) continue;
+      const bool v = lows_ < 2;
+      j_ = 0;
+      lows_ = 0;
+      if (bit_ == 0) {
+        if (v) {
+          end_frame(ts, lv);
+          break;
+        }
+      } else if (bit_ <= 8) {
+        data_ = static_cast<std::uint16_t>(data_ | (v ? 1u << (bit_ - 1) : 0u));
+      } else {
+        end_frame(ts, lv);
+        if (sink(UartByte{static_cast<std::uint8_t>(data_), !v, ts, start_})) return true;
+        break;
+      }
+      ++bit_;
+    }
+  }
+}
+
+}  // namespace gremlins::phy

@@ -1,0 +1,167 @@
+#include "phy/uart_receiver.hpp"
+
+#include <gtest/gtest.h>
+
+#include <vector>
+
+#include "phy/framing.hpp"
+#include "phy/sync_analysis.hpp"
+
+namespace gremlins::phy {
+namespace {
+
+constexpr Ps kCell = 416'666'667;
+
+struct Decoded {
+  std::vector<UartByte> bytes;
+};
+
+Decoded decode(const BitVector& cells_in, Ps wake, Ps tick, Ps limit_step = 0) {
+  BitVector cells = cells_in;
+  cells.words().push_back(0);
+  const auto seg = LineSegment::make(0, kCell, cells.words().data(),
+                                     static_cast<std::int64_t>(cells.size()), true);
+  UartReceiver u(tick);
+  u.reset(wake, seg.level_at(wake));
+  Decoded d;
+  auto sink = [&](const UartByte& b) {
+    d.bytes.push_back(b);
+    return false;
+  };
+  if (limit_step <= 0) {
+    u.run(seg, seg.end_ps(), sink);
+  } else {
+    for (Ps lim = limit_step; lim < seg.end_ps() + limit_step; lim += limit_step)
+      u.run(seg, std::min(lim, seg.end_ps()), sink);
+  }
+  return d;
+}
+
+TEST(UartReceiver, DecodesBackToBackBytesFromIdleLine) {
+  const std::vector<std::uint8_t> bytes = {0x00, 0xFF, 0xA5, 0x5A, 0x01, 0x80};
+  const auto d = decode(uart_line_bits(bytes), -kCell, uart_tick_ps(2400, 0));
+  ASSERT_EQ(d.bytes.size(), bytes.size());
+  for (std::size_t i = 0; i < bytes.size(); ++i) {
+    EXPECT_EQ(d.bytes[i].value, bytes[i]);
+    EXPECT_FALSE(d.bytes[i].framing_error);
+  }
+}
+
+TEST(UartReceiver, SplittingTheDecodeAtArbitraryInstantsChangesNothing) {
+  std::vector<std::uint8_t> bytes;
+  for (int i = 0; i < 40; ++i) bytes.push_back(static_cast<std::uint8_t>(i * 37 + 11));
+  const auto cells = uart_line_bits(bytes);
+  const auto whole = decode(cells, 3 * kCell + 12345, uart_tick_ps(2400, 300));
+  for (Ps step : {Ps{1'000'003}, Ps{26'000'001}, Ps{97'654'321}, kCell * 3 + 7}) {
+    const auto split = decode(cells, 3 * kCell + 12345, uart_tick_ps(2400, 300), step);
+    ASSERT_EQ(split.bytes.size(), whole.bytes.size()) << step;
+    for (std::size_t i = 0; i < whole.bytes.size(); ++i) {
+      EXPECT_EQ(split.bytes[i].value, whole.bytes[i].value);
+      EXPECT_EQ(split.bytes[i].time_ps, whole.bytes[i].time_ps);
+    }
+  }
+}
+
+TEST(UartReceiver, StopBitReadAsZeroIsAFramingErrorAndTheByteIsStillDelivered) {
+  BitVector cells;
+  cells.append(0b0'1010'0101'0, 10);  // start, 0xA5 LSB first... stop bit 0
+  cells.append(0b1111111111, 10);
+  const auto d = decode(cells, -kCell, uart_tick_ps(2400, 0));
+  ASSERT_EQ(d.bytes.size(), 1u);
+  EXPECT_TRUE(d.bytes[0].framing_error);
+  EXPECT_EQ(d.bytes[0].value, 0xA5);
+}
+
+TEST(UartReceiver, AfterAFramingErrorTheReceiverWaitsForAHighToLowEdge) {
+  // Frame with stop bit 0 followed by more zeros, then a one, then a clean 0x3C frame.
+  BitVector cells;
+  cells.append(0, 10);  // start + 0x00 + stop 0: framing error
+  cells.append(0, 3);   // line stays low: no new start bit here
+  cells.append(1, 1);
+  cells.append((std::uint64_t{0x3C} << 1) | (1u << 9), 10);
+  const auto d = decode(cells, -kCell, uart_tick_ps(2400, 0));
+  ASSERT_EQ(d.bytes.size(), 2u);
+  EXPECT_TRUE(d.bytes[0].framing_error);
+  EXPECT_EQ(d.bytes[1].value, 0x3C);
+  EXPECT_FALSE(d.bytes[1].framing_error);
+}
+
+TEST(UartReceiver, ShortLowGlitchIsRejectedAsANoiseSpike) {
+  // A low cell too short to cover samples 8-10: build it with a finer cell grid.
+  BitVector cells;  // 1/8-bit cells
+  for (int i = 0; i < 16; ++i) cells.push_back(true);
+  cells.push_back(false);  // 1/8 bit low: samples 8..10 see high again
+  for (int i = 0; i < 40; ++i) cells.push_back(true);
+  cells.words().push_back(0);
+  const auto seg = LineSegment::make(0, kCell / 8, cells.words().data(),
+                                     static_cast<std::int64_t>(cells.size()), true);
+  UartReceiver u(uart_tick_ps(2400, 0));
+  u.reset(0, true);
+  int n = 0;
+  u.run(seg, seg.end_ps(), [&](const UartByte&) { return ++n, false; });
+  EXPECT_EQ(n, 0);
+  EXPECT_TRUE(u.hunting());
+}
+
+TEST(UartReceiver, ToleratesTwoPercentClockOffsetButNotSix) {
+  std::vector<std::uint8_t> bytes(30, 0x00);  // all-zero data: the worst case for drift
+  const auto cells = uart_line_bits(bytes);
+  for (double ppm : {-20000.0, 20000.0}) {
+    const auto d = decode(cells, -kCell, uart_tick_ps(2400, ppm));
+    ASSERT_EQ(d.bytes.size(), bytes.size()) << ppm;
+    for (const auto& b : d.bytes) EXPECT_FALSE(b.framing_error) << ppm;
+  }
+  for (double ppm : {-60000.0, 60000.0}) {
+    const auto d = decode(cells, -kCell, uart_tick_ps(2400, ppm));
+    bool any_error = false;
+    for (const auto& b : d.bytes) any_error = any_error || b.framing_error || b.value != 0;
+    EXPECT_TRUE(any_error) << ppm;
+  }
+}
+
+// Table B.1: the five states a receiver can lock into during the 0x55 preamble.
+class MisalignmentState : public ::testing::TestWithParam<int> {};
+
+TEST_P(MisalignmentState, PreambleHoldsTheStateWithoutFramingErrors) {
+  FramingParams f;
+  f.sync.clear();
+  f.preamble_len = 8;
+  const auto line = make_sync_line(f, {}, 2400, 0);
+  const auto r = decode_from_wake(line, state_wake_ps(line, GetParam()));
+  EXPECT_EQ(r.state, GetParam());
+  // The alternating preamble reads as valid 0x55 frames in every even shift, which is
+  // why the shift cannot be detected (or corrected) by the preamble itself.
+  ASSERT_GE(r.bytes.size(), 6u);
+  for (int i = 0; i < 6; ++i) EXPECT_EQ(r.bytes[static_cast<std::size_t>(i)], 0x55);
+}
+
+TEST_P(MisalignmentState, ThesisSyncBytesAlignTheStateBySom) {
+  const auto line = make_sync_line(FramingParams{}, std::vector<std::uint8_t>{0x10, 0x20}, 2400, 0);
+  const auto r = decode_from_wake(line, state_wake_ps(line, GetParam()));
+  EXPECT_EQ(r.state, GetParam());
+  EXPECT_TRUE(r.aligned);
+  const int expected_fe[] = {0, 4, 3, 2, 1};  // measured with this model, see docs/phy.md
+  EXPECT_EQ(r.framing_errors, expected_fe[GetParam() / 2]);
+}
+
+TEST_P(MisalignmentState, WithoutSyncBytesOnlyStateZeroIsAligned) {
+  FramingParams f;
+  f.sync.clear();
+  const auto line = make_sync_line(f, std::vector<std::uint8_t>{0x10}, 2400, 0);
+  const auto r = decode_from_wake(line, state_wake_ps(line, GetParam()));
+  EXPECT_EQ(r.aligned, GetParam() == 0);
+}
+
+INSTANTIATE_TEST_SUITE_P(TableB1, MisalignmentState, ::testing::Values(0, 2, 4, 6, 8));
+
+TEST(UartReceiver, OddWakeOffsetsLockOntoTheNextEvenState) {
+  const auto line = make_sync_line(FramingParams{}, {}, 2400, 0);
+  for (int cell = 0; cell < 10; ++cell) {
+    const auto r = decode_from_wake(line, cell * kCell + kCell / 3);
+    EXPECT_EQ(r.state % 2, 0) << cell;
+    EXPECT_EQ(r.state, (cell / 2 + 1) * 2 % 10) << cell;
+  }
+}
+
+}  // namespace
+}  // namespace gremlins::phy
