@@ -1,3 +1,6 @@
 # Google Benchmark micro-benchmarks of the event kernel: build/bench/des_bench.
 add_executable(des_bench des_bench.cpp)
 target_link_libraries(des_bench PRIVATE gremlins_des benchmark::benchmark)
+# CVODE vs Boost.Odeint on the nominal climb: build/bench/odeint_compare.
+add_executable(odeint_compare odeint_compare.cpp)
+target_link_libraries(odeint_compare PRIVATE gremlins_robot Boost::headers)

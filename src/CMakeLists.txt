@@ -3,6 +3,7 @@
 add_subdirectory(des)
 add_subdirectory(phy)
 add_subdirectory(robot)
+add_subdirectory(world)
 add_subdirectory(sim)
 if(TARGET Boost::mpi)
   add_subdirectory(cluster)

@@ -21,7 +21,17 @@ gremlins_test(sim_tests
   sim/sweep_test.cpp)
 
 gremlins_test(robot_tests
-  robot/ode_solver_test.cpp)
+  robot/ode_solver_test.cpp
+  robot/dc_motor_test.cpp
+  robot/nimh_battery_test.cpp
+  robot/scissor_lift_test.cpp
+  robot/gait_table_test.cpp
+  robot/chain_plant_test.cpp
+  robot/climb_trial_test.cpp
+  robot/climb_trials_scenario_test.cpp)
+
+gremlins_test(world_tests
+  world/staircase_test.cpp)
 
 gremlins_test(phy_tests
   phy/bit_vector_test.cpp

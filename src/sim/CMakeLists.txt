@@ -17,3 +17,7 @@ add_library(gremlins_sim
 target_include_directories(gremlins_sim PUBLIC ${PROJECT_SOURCE_DIR}/src
                                                 ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_link_libraries(gremlins_sim PUBLIC gremlins_des gremlins_phy gremlins_robot nlohmann_json::nlohmann_json)
+target_sources(gremlins_sim PRIVATE experiments/robot_params.cpp experiments/motor_step.cpp
+               experiments/battery_discharge.cpp experiments/climb.cpp
+               experiments/climb_trials.cpp)
+target_link_libraries(gremlins_sim PUBLIC gremlins_world)

@@ -1,6 +1,10 @@
 #include "sim/registry.hpp"
 
+#include "sim/experiments/battery_discharge.hpp"
+#include "sim/experiments/climb.hpp"
+#include "sim/experiments/climb_trials.hpp"
 #include "sim/experiments/link.hpp"
+#include "sim/experiments/motor_step.hpp"
 #include "sim/experiments/phold.hpp"
 #include "sim/experiments/phy_throughput.hpp"
 #include "sim/experiments/uart_sync.hpp"
@@ -31,6 +35,10 @@ const Registry& builtin_registry() {
     r.add(make_uart_sync_experiment());
     r.add(make_link_experiment());
     r.add(make_phy_throughput_experiment());
+    r.add(make_motor_step_experiment());
+    r.add(make_battery_discharge_experiment());
+    r.add(make_climb_experiment());
+    r.add(make_climb_trials_experiment());
     return r;
   }();
   return registry;

@@ -1,0 +1,99 @@
+#pragma once
+// The continuous part of a climbing chain as an OdeSystem (see climb_trial.hpp for the
+// model). The discrete mode (commands, levels, contacts) is held in `Mode` and changes
+// only between integrations, at kernel events; within a mode the right-hand side and the
+// root functions are smooth.
+
+#include <cstddef>
+#include <span>
+#include <vector>
+
+#include "robot/dc_motor.hpp"
+#include "robot/nimh_battery.hpp"
+#include "robot/ode_system.hpp"
+#include "robot/scissor_lift.hpp"
+#include "world/staircase.hpp"
+
+namespace gremlins::robot {
+
+// One robot's physical constants after per-robot variation.
+struct RobotBody {
+  MotorParams lift_motor;
+  MotorParams drive_motor;
+  ScissorLift lift;
+  NimhBattery battery;
+  double base_mass_kg;
+  double top_mass_kg;
+  double electronics_current_a;
+  double hbridge_drop_v;
+  double brownout_v;
+};
+
+class ChainPlant final : public OdeSystem {
+ public:
+  // State layout: per robot k at 5k: lift current, lift rotor speed, nut travel u, drive
+  // current, charge drawn q; then the common drive rotor speed and the chain position x.
+  static constexpr std::size_t kPerRobot = 5;
+  enum Root : std::size_t { limit, touchdown, clearance, face, brownout, jam, kRootsPerRobot };
+
+  struct RobotMode {
+    int lift_cmd = 0;          // +1 extend, -1 retract, 0 off (lift held by the screw)
+    bool lift_frozen = false;  // jammed or at an end stop after a missed opto: stalls
+    double jam_u = -1;         // nut travel at which a pending jam strikes (-1: none)
+    int level = 0;             // n_k: level the base stands on
+    int front_level = 0;       // l_k: level under the base front (>= level)
+    double offset = 0;         // o_k
+    bool grounded = true;      // base resting on its level
+    bool contact = false;      // front pressed against riser front_level + 1
+    bool snagged = false;      // bumper caught: contact cannot clear
+  };
+  struct Mode {
+    std::vector<RobotMode> robots;
+    bool forward = false;
+    double else_x = -1;  // x at which the else-branch distance is reached (-1: not armed)
+    bool blocked() const {
+      for (const auto& r : robots)
+        if (r.contact) return true;
+      return false;
+    }
+  };
+
+  ChainPlant(std::vector<RobotBody> bodies, const world::Staircase& stairs, double pitch_m,
+             double wheel_radius_m, double rolling_coefficient, double opposed_motion_load_n,
+             double speed_epsilon);
+
+  std::size_t robots() const { return bodies_.size(); }
+  std::size_t size() const override { return kPerRobot * bodies_.size() + 2; }
+  void derivatives(double t, std::span<const double> y, std::span<double> dydt) override;
+  std::size_t root_count() const override { return kRootsPerRobot * bodies_.size() + 1; }
+  void roots(double t, std::span<const double> y, std::span<double> g) override;
+
+  Mode& mode() { return mode_; }
+  const Mode& mode() const { return mode_; }
+  const RobotBody& body(std::size_t k) const { return bodies_[k]; }
+  const world::Staircase& stairs() const { return stairs_; }
+  double pitch() const { return pitch_; }
+
+  // Algebraic outputs.
+  static std::size_t at(std::size_t k, std::size_t field) { return kPerRobot * k + field; }
+  std::size_t drive_speed_index() const { return kPerRobot * bodies_.size(); }
+  std::size_t x_index() const { return kPerRobot * bodies_.size() + 1; }
+  double front_x(std::span<const double> y, std::size_t k) const;
+  double base_z(std::span<const double> y, std::size_t k) const;
+  double battery_current(std::span<const double> y, std::size_t k) const;
+  double bus_v(std::span<const double> y, std::size_t k) const;
+  double lift_load_n(std::size_t k) const;
+
+ private:
+  std::vector<RobotBody> bodies_;
+  world::Staircase stairs_;
+  double pitch_;
+  double wheel_radius_;
+  double rolling_torque_;  // at the wheels, whole chain [N m]
+  double chain_mass_;
+  double opposed_load_;
+  double eps_;
+  Mode mode_;
+};
+
+}  // namespace gremlins::robot

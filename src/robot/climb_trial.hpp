@@ -1,0 +1,154 @@
+#pragma once
+// One stair-climbing trial of a coupled Gremlin chain (thesis sections 5.3.4, 7.2, 7.3;
+// appendix C): the continuous plant (every robot's lift motor, drive motor, battery and
+// the chain's motion, integrated by CVODE) coupled to the event kernel, a gait-control-table
+// executor on top, and fault hazards.
+//
+// Plant state per robot k: lift motor current and rotor speed, lift nut travel u, drive
+// motor current, charge drawn q; for the chain: the common drive rotor speed (the robots'
+// wheels are rigidly coupled through the chain) and the chain position x (front of the
+// leading robot's base). Robot k's front is at x_k = x - (k - 1) pitch.
+//
+// Chain kinematics (a side-view abstraction; docs/robot.md "Chain model"):
+// - A robot whose lift extends is carried by its coupled neighbours and its base rises by
+//   the lift's extension above the level it stands on: b_k = z(n_k) + max(0, e(u_k) - o_k).
+//   This is how table 5.1's "1 = extended" robots step.
+// - The front of a base that reaches a riser below the riser's top is stopped: the whole
+//   chain is blocked (drive motors stall) until that robot's base rises above the riser
+//   top; a base that reaches a riser above its top passes over the edge.
+// - A raised base whose front is over a higher tread lands on it when its lift retracts
+//   through that height (n_k becomes that level; o_k keeps the base on the tread for the
+//   rest of the retraction).
+// Sensors: F_k (front kicking-plate bumper) = the base front is pressed against a riser;
+// S_k (base-tier stair switch) = the base front is over a tread higher than the level the
+// robot stands on (set when it clears a riser edge, reset when it lands).
+//
+// Plant events are CVODE root functions (limit switches, landing, riser contact and
+// clearance, brown-out, jam point, the else-branch distance); each found root becomes a
+// kernel event at its time, and the solver is re-initialised after every discontinuity.
+// Between kernel events nothing is integrated twice unless a non-plant event (watchdog,
+// coupling fault) interrupts an integrated-ahead interval, which is then re-integrated
+// from the last synchronised state.
+//
+// Outcomes (appendix C classes): "success" (the done state reached with every robot on the
+// top tread), "power" (a bus fell below the brown-out threshold, or a lift stalled for lack
+// of voltage), "mechanical" (lift jam / shaft coupling, bumper snagged on a riser),
+// "sensor" (limit opto missed, stair switch stuck, coupling disengaged), "stalled" (the
+// gait cannot proceed without any fault: a table/model mismatch; 0 with the defaults).
+
+#include <cstdint>
+#include <optional>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "des/random_streams.hpp"
+#include "robot/chain_plant.hpp"
+#include "robot/dc_motor.hpp"
+#include "robot/distribution.hpp"
+#include "robot/gait_table.hpp"
+#include "robot/nimh_battery.hpp"
+#include "robot/ode_solver.hpp"
+#include "robot/scissor_lift.hpp"
+#include "world/staircase.hpp"
+
+namespace gremlins::robot {
+
+struct BodyParams {
+  MotorParams lift_motor{};
+  MotorParams drive_motor{};
+  LiftParams lift{};
+  BatteryParams battery{};
+  double base_mass_kg = 0.25;  // base tier: battery, drive motors, PCB
+  double top_mass_kg = 0.35;   // lift, support and top tiers
+  double wheel_radius_m = 0.015;
+  double rolling_coefficient = 0.05;    // rolling resistance / weight
+  double electronics_current_a = 0.12;  // ATmega8515 + ATtiny2313 + XC9532 + LEDs + radio
+  double hbridge_drop_v = 1.5;          // L293-class bridge, two transistor drops
+  double brownout_v = 5.5;              // bus voltage at which the logic supply drops out
+  double speed_epsilon = 1.0;           // [rad/s, rotor] smoothing of friction direction
+};
+
+struct VariationParams {
+  Distribution initial_dod = Distribution::uniform(0.65, 0.93);  // q0 / Q per robot
+  Distribution resistance_factor = Distribution::normal(1, 0.05, 0.8, 1.2);
+  Distribution torque_constant_factor = Distribution::normal(1, 0.03, 0.9, 1.1);
+};
+
+struct FaultParams {
+  double bumper_snag_per_contact = 0.0;
+  double lift_jam_per_move = 0.0;
+  double shaft_coupling_per_move = 0.0;
+  double opto_miss_per_limit = 0.0;
+  double stair_switch_stuck_per_event = 0.0;
+  double coupling_disengage_per_drive = 0.0;
+  double coupling_window_s = 10.0;  // a disengaging coupling lets go within this time
+};
+
+struct ExecutorParams {
+  double lift_timeout_s = 40.0;   // watchdog: a state's lifts must settle within this
+  double state_timeout_s = 50.0;  // watchdog: no state change for this long
+  double max_time_s = 1800.0;
+};
+
+struct ClimbParams {
+  int robots = 3;
+  double pitch_m = 0.10;               // front-to-front distance of coupled robots
+  double opposed_motion_load_n = 2.0;  // extra lift load while a neighbour moves opposite
+  BodyParams body{};
+  VariationParams variation{};
+  FaultParams faults{};
+  ExecutorParams executor{};
+  SolverOptions solver{1e-4, 1e-6, 100'000, 0.0, 0, 0};
+  world::StairsParams stairs{};
+  GaitTable gait = table_5_1();
+  double trace_dt_s = 0;  // > 0: record a trace sample at least this often
+  bool randomize = true;  // false: every robot at the distributions' means, no faults
+  bool record_segments = false;
+};
+
+struct TraceSample {
+  double t = 0;
+  int state = 0;
+  double x = 0;
+  std::vector<double> base_z, lift_ext, lift_current, drive_current, bus_v;
+};
+
+struct PlantEvent {
+  std::int64_t kernel_ns = 0;
+  double plant_t = 0;
+  std::string what;
+  int robot = 0;          // 1-based, 0 for the chain
+  long solver_steps = 0;  // CVODE steps taken so far in the trial
+};
+
+// One interval of constant plant mode (between two re-initialisations), for replaying the
+// same climb with other integrators (bench/odeint_compare.cpp).
+struct PlantSegment {
+  double t0 = 0, t1 = 0;
+  std::vector<double> y0, y1;
+  ChainPlant::Mode mode;
+};
+
+struct ClimbResult {
+  std::string outcome;
+  std::string cause;
+  int stair_reached = 0;
+  double time_s = 0;
+  int final_state = 0;
+  int transitions = 0;
+  std::vector<double> initial_dod, charge_used_ah, min_bus_v;
+  SolverCounters solver{};
+  std::uint64_t kernel_events = 0;
+  std::vector<PlantEvent> events;
+  std::vector<TraceSample> trace;
+  std::vector<PlantSegment> segments;  // only if record_segments
+  std::vector<RobotBody> bodies;       // the robots' constants after variation
+};
+
+// Runs one trial. Random draws come from `streams` under names prefixed by `prefix`
+// ("<prefix>robot/<k>/variation", "<prefix>robot/<k>/faults", "<prefix>chain/faults").
+ClimbResult run_climb_trial(const ClimbParams& p, const des::RandomStreams& streams,
+                            const std::string& prefix = "", bool log_events = false);
+
+}  // namespace gremlins::robot

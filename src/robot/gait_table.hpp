@@ -1,0 +1,66 @@
+#pragma once
+// Gait control tables (thesis section 5.3.4, table 5.1; after Yim's PolyBot tables).
+//
+// Each state gives every robot's lift target (true = extended, false = retracted), whether
+// the chain drives forward, and sensor-conditioned transitions written as in the thesis:
+// "1F(1)" = robot 1's front kicking-plate bumper actuated, "3S(0)" = robot 3's base-tier
+// stair switch open. Robots are numbered from 1 at the front of the chain.
+//
+// Executor semantics (climb_trial.hpp): on entering a state the lifts are driven to their
+// targets (each runs to its opto limit switch) and the drive is switched on or off. The
+// transitions are evaluated when every lift has reached its limit ("settled"), and again
+// at every sensor change after that; the first true transition is taken. The optional
+// else-branch (`else_next`) is taken when, after settling, no transition is true and the
+// chain has either driven `else_after_m` further or cannot move. A `done` state ends the
+// climb once settled.
+
+#include <string>
+#include <vector>
+
+namespace gremlins::robot {
+
+enum class GaitSensor { front_bumper, stair_switch };
+
+struct GaitCondition {
+  int robot = 1;  // 1-based
+  GaitSensor sensor = GaitSensor::front_bumper;
+  bool actuated = true;
+  int next = 0;
+};
+
+struct GaitState {
+  std::vector<bool> lifts;
+  bool forward = false;
+  std::vector<GaitCondition> transitions;
+  int else_next = -1;
+  double else_after_m = 0.25;
+  bool done = false;
+};
+
+struct GaitTable {
+  std::string name;
+  int robots = 0;
+  std::vector<GaitState> states;
+};
+
+// Parses "1F(1)" / "3S(0)"; returns false if malformed.
+bool parse_condition(const std::string& text, GaitCondition& out);
+std::string format_condition(const GaitCondition& c);
+// Empty if valid, else what is wrong (robot numbers, next-state indices, lift columns).
+std::string validate(const GaitTable& t);
+
+// Table 5.1 for three robots, as run on our chain kinematics. States, lift columns and
+// transition structure are the thesis's; three entries differ (docs/robot.md, "Table 5.1"):
+// state 0 drives forward (the thesis column says 0, but 1F(1) can only become true by
+// driving the 10 cm to the first riser); state 5 waits for 2S(1) instead of 3S(0), and
+// state 6 loops back on 1F(1) instead of 1S(1) (our sensors' meanings, see chain model).
+GaitTable table_5_1();
+
+// A table for a chain of n >= 1 robots: the single-leg wave. One drive state (all lifts
+// retracted, forward) with a transition kF(1) -> "raise k" for every robot k; "raise k"
+// (only k extended, stopped) returns on kS(1) to the drive state, where k lowers onto the
+// tread it has cleared. The drive state's else-branch (no riser met for else_after_m)
+// leads to the done state.
+GaitTable generate_single_leg_gait(int n);
+
+}  // namespace gremlins::robot

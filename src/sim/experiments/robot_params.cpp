@@ -1,0 +1,357 @@
+#include "sim/experiments/robot_params.hpp"
+
+#include <cmath>
+#include <cstdio>
+
+namespace gremlins::sim {
+
+using namespace robot;
+
+Schema<MotorParams> motor_schema() {
+  Schema<MotorParams> s;
+  const MotorParams d;
+  s.number("resistance_ohm", &MotorParams::resistance_ohm, d.resistance_ohm, Bounds::above(0),
+           "ohm", "armature resistance R (6 V / 0.36 A stall current)");
+  s.number("inductance_h", &MotorParams::inductance_h, d.inductance_h, Bounds::above(0), "H",
+           "armature inductance L (typical of N20-size motors; not on the datasheet)");
+  s.number("torque_constant", &MotorParams::torque_constant, d.torque_constant, Bounds::above(0),
+           "N m/A", "torque constant K = back-EMF constant (from 100 rpm no-load at 6 V, 40 mA)");
+  s.number("rotor_inertia", &MotorParams::rotor_inertia, d.rotor_inertia, Bounds::above(0),
+           "kg m^2", "rotor inertia J (typical of N20-size motors)");
+  s.number("viscous_friction", &MotorParams::viscous_friction, d.viscous_friction,
+           Bounds::at_least(0), "N m s/rad", "viscous friction b (no-load torque K*40mA)");
+  s.number("gear_ratio", &MotorParams::gear_ratio, d.gear_ratio, Bounds::at_least(1), "1",
+           "gear ratio N (298:1)");
+  s.number("gear_efficiency", &MotorParams::gear_efficiency, d.gear_efficiency,
+           Bounds{0, 1, true, false}, "1", "gearbox efficiency (5 spur stages)");
+  return s;
+}
+
+Schema<BatteryParams> battery_schema() {
+  Schema<BatteryParams> s;
+  const BatteryParams d;
+  s.number("cells", &BatteryParams::cells, d.cells, Bounds::at_least(1), "1",
+           "NiMH cells in series (7.2 V pack)");
+  s.number("e0_v", &BatteryParams::e0_v, d.e0_v, Bounds::above(0), "V",
+           "E0 per cell (Tremblay 2007, NiMH)");
+  s.number("polarization_v", &BatteryParams::polarization_v, d.polarization_v, Bounds::at_least(0),
+           "V", "K per cell (Tremblay 2007, NiMH)");
+  s.number("capacity_ah", &BatteryParams::capacity_ah, d.capacity_ah, Bounds::above(0), "Ah",
+           "maximum capacity Q (350 mAh cells; Q = 7/6.5 of the rating as in Tremblay 2007)");
+  s.number("exp_amplitude_v", &BatteryParams::exp_amplitude_v, d.exp_amplitude_v,
+           Bounds::at_least(0), "V", "exponential-zone amplitude A per cell");
+  s.number("exp_rate_per_ah", &BatteryParams::exp_rate_per_ah, d.exp_rate_per_ah,
+           Bounds::at_least(0), "1/Ah", "exponential-zone rate B (2.3077 x 6.5/0.35)");
+  s.number("resistance_ohm", &BatteryParams::resistance_ohm, d.resistance_ohm, Bounds::at_least(0),
+           "ohm", "internal resistance per cell (4.6 mOhm x 6.5/0.35)");
+  return s;
+}
+
+Schema<LiftParams> lift_schema() {
+  Schema<LiftParams> s;
+  const LiftParams d;
+  s.integer("stages", &LiftParams::stages, d.stages, 1, 10, "1", "crossed arm pairs");
+  s.number("arm_m", &LiftParams::arm_m, d.arm_m, Bounds::above(0), "m", "arm length");
+  s.number("theta_min_deg", &LiftParams::theta_min_deg, d.theta_min_deg, Bounds{0, 89, true}, "deg",
+           "arm angle at the retracted limit switch");
+  s.number("theta_max_deg", &LiftParams::theta_max_deg, d.theta_max_deg, Bounds{0, 89, true}, "deg",
+           "arm angle at the extended limit switch");
+  s.number("lead_m", &LiftParams::lead_m, d.lead_m, Bounds::above(0), "m",
+           "threaded-rod lead (advance per turn); calibrated for the climb time");
+  s.number("screw_efficiency", &LiftParams::screw_efficiency, d.screw_efficiency,
+           Bounds{0, 0.5, true, true}, "1", "thread efficiency (< 0.5: self-locking)");
+  return s;
+}
+
+Schema<SolverOptions> solver_schema(double rtol, double atol) {
+  Schema<SolverOptions> s;
+  s.number("relative_tolerance", &SolverOptions::relative_tolerance, rtol, Bounds{0, 1, true}, "1",
+           "CVODE relative tolerance");
+  s.number("absolute_tolerance", &SolverOptions::absolute_tolerance, atol, Bounds::above(0), "1",
+           "CVODE absolute tolerance (every state component, SI units)");
+  s.integer("max_steps", &SolverOptions::max_steps, long{100'000}, long{10}, long{100'000'000}, "1",
+            "internal steps allowed per advance");
+  s.number("max_step_s", &SolverOptions::max_step_s, 0.0, Bounds::at_least(0), "s",
+           "largest internal step (0 = unlimited)");
+  return s;
+}
+
+Schema<BodyParams> body_schema() {
+  Schema<BodyParams> s;
+  const BodyParams d;
+  s.group("lift_motor", &BodyParams::lift_motor, motor_schema(), "lift gear motor");
+  s.group("drive_motor", &BodyParams::drive_motor, motor_schema(), "drive gear motor");
+  s.group("lift", &BodyParams::lift, lift_schema(), "scissor lift and threaded rod");
+  s.group("battery", &BodyParams::battery, battery_schema(), "NiMH pack");
+  s.number("base_mass_kg", &BodyParams::base_mass_kg, d.base_mass_kg, Bounds::above(0), "kg",
+           "base tier (battery, drive motors, PCB)");
+  s.number("top_mass_kg", &BodyParams::top_mass_kg, d.top_mass_kg, Bounds::above(0), "kg",
+           "lift, support and top tiers");
+  s.number("wheel_radius_m", &BodyParams::wheel_radius_m, d.wheel_radius_m, Bounds::above(0), "m",
+           "drive wheel radius");
+  s.number("rolling_coefficient", &BodyParams::rolling_coefficient, d.rolling_coefficient,
+           Bounds::at_least(0), "1", "rolling resistance per weight");
+  s.number("electronics_current_a", &BodyParams::electronics_current_a, d.electronics_current_a,
+           Bounds::at_least(0), "A", "logic, LEDs and radio supply current");
+  s.number("hbridge_drop_v", &BodyParams::hbridge_drop_v, d.hbridge_drop_v, Bounds::at_least(0),
+           "V", "motor driver voltage drop (L293 class)");
+  s.number("brownout_v", &BodyParams::brownout_v, d.brownout_v, Bounds::above(0), "V",
+           "bus voltage below which the electronics stop (5 V LDO + dropout)");
+  s.number("speed_epsilon", &BodyParams::speed_epsilon, d.speed_epsilon, Bounds::above(0), "rad/s",
+           "rotor speed scale of the smoothed friction direction");
+  return s;
+}
+
+namespace {
+
+Json dist_to_json(const Distribution& d) {
+  if (d.kind == "uniform") return Json{{"dist", "uniform"}, {"lo", d.a}, {"hi", d.b}};
+  if (d.kind == "normal")
+    return Json{{"dist", "normal"}, {"mean", d.a}, {"sd", d.b}, {"lo", d.lo}, {"hi", d.hi}};
+  return Json{{"dist", "fixed"}, {"value", d.a}};
+}
+
+Distribution dist_from_json(const Json& v, const ConfigSource& src, const std::string& path) {
+  if (v.is_number()) return Distribution::fixed(v.get<double>());
+  const char* expected =
+      "a number or {\"dist\": \"fixed\"|\"uniform\"|\"normal\", value | lo, hi | mean, sd, lo, "
+      "hi}";
+  if (!v.is_object() || !v.contains("dist") || !v["dist"].is_string()) src.fail(path, expected, &v);
+  auto num = [&](const char* key) {
+    if (!v.contains(key) || !v[key].is_number())
+      src.fail(join_path(path, key), "a number", v.contains(key) ? &v[key] : nullptr);
+    return v[key].get<double>();
+  };
+  const auto kind = v["dist"].get<std::string>();
+  if (kind == "fixed") return Distribution::fixed(num("value"));
+  if (kind == "uniform") {
+    const double lo = num("lo"), hi = num("hi");
+    if (hi < lo) src.fail(join_path(path, "hi"), "hi >= lo", &v["hi"]);
+    return Distribution::uniform(lo, hi);
+  }
+  if (kind == "normal") {
+    const double sd = num("sd");
+    if (sd < 0) src.fail(join_path(path, "sd"), "a number >= 0", &v["sd"]);
+    return Distribution::normal(num("mean"), sd, num("lo"), num("hi"));
+  }
+  src.fail(join_path(path, "dist"), "one of \"fixed\", \"uniform\", \"normal\"", &v["dist"]);
+}
+
+template <class Cfg>
+void add_dist(Schema<Cfg>& s, const char* key, Distribution Cfg::*m, Distribution def,
+              const char* unit, const char* meaning) {
+  s.custom(key, m, def, "distribution", unit, "fixed | uniform | normal", dist_from_json,
+           dist_to_json, meaning);
+}
+
+GaitTable gait_object_from_json(const Json& v, const ConfigSource& src, const std::string& path);
+
+GaitTable gait_from_json(const Json& v, const ConfigSource& src, const std::string& path) {
+  if (v.is_string()) {
+    const auto name = v.get<std::string>();
+    if (name == "table-5.1") return table_5_1();
+    if (name.rfind("single-leg-", 0) == 0) {
+      try {
+        const int n = std::stoi(name.substr(11));
+        if (n >= 1 && n <= 100) return generate_single_leg_gait(n);
+      } catch (const std::exception&) {
+      }
+    }
+    src.fail(path, "\"table-5.1\", \"single-leg-N\" (1 <= N <= 100) or a table object", &v);
+  }
+  if (!v.is_object() || !v.contains("states") || !v["states"].is_array())
+    src.fail(path, "a table object {\"name\", \"states\": [...]}", &v);
+  try {
+    return gait_object_from_json(v, src, path);
+  } catch (const Json::exception& e) {
+    src.fail(path, std::string("a table object with well-typed fields (") + e.what() + ")", &v);
+  }
+}
+
+GaitTable gait_object_from_json(const Json& v, const ConfigSource& src, const std::string& path) {
+  GaitTable t;
+  t.name = v.value("name", "custom");
+  const auto& states = v["states"];
+  for (std::size_t i = 0; i < states.size(); ++i) {
+    const std::string sp = path + ".states[" + std::to_string(i) + "]";
+    const auto& js = states[i];
+    if (!js.is_object() || !js.contains("lifts") || !js["lifts"].is_array())
+      src.fail(sp, "an object with \"lifts\": [0|1, ...]", &js);
+    GaitState st;
+    for (const auto& l : js["lifts"]) {
+      if (!l.is_number_integer() || (l.get<int>() != 0 && l.get<int>() != 1))
+        src.fail(sp + ".lifts", "an array of 0 and 1", &js["lifts"]);
+      st.lifts.push_back(l.get<int>() == 1);
+    }
+    if (i == 0) t.robots = static_cast<int>(st.lifts.size());
+    st.forward = js.value("forward", 0) != 0;
+    st.done = js.value("done", false);
+    if (js.contains("transitions")) {
+      for (const auto& jt : js["transitions"]) {
+        GaitCondition c;
+        if (!jt.is_object() || !jt.contains("when") || !jt["when"].is_string() ||
+            !parse_condition(jt["when"].get<std::string>(), c) || !jt.contains("next") ||
+            !jt["next"].is_number_integer())
+          src.fail(sp + ".transitions", "[{\"when\": \"1F(1)\", \"next\": state}, ...]", &jt);
+        c.next = jt["next"].get<int>();
+        st.transitions.push_back(c);
+      }
+    }
+    if (js.contains("else_next")) st.else_next = js["else_next"].get<int>();
+    if (js.contains("else_after_m")) st.else_after_m = js["else_after_m"].get<double>();
+    t.states.push_back(st);
+  }
+  const std::string err = validate(t);
+  if (!err.empty()) src.fail(path, "a valid gait table (" + err + ")", &v);
+  return t;
+}
+
+}  // namespace
+
+Json gait_to_json(const GaitTable& t) {
+  if (t.name == "table-5.1" || t.name.rfind("single-leg-", 0) == 0) return Json(t.name);
+  Json states = Json::array();
+  for (const auto& st : t.states) {
+    Json js;
+    Json lifts = Json::array();
+    for (bool b : st.lifts) lifts.push_back(b ? 1 : 0);
+    js["lifts"] = lifts;
+    js["forward"] = st.forward ? 1 : 0;
+    Json tr = Json::array();
+    for (const auto& c : st.transitions)
+      tr.push_back(Json{{"when", format_condition(c)}, {"next", c.next}});
+    js["transitions"] = tr;
+    if (st.else_next >= 0) {
+      js["else_next"] = st.else_next;
+      js["else_after_m"] = st.else_after_m;
+    }
+    if (st.done) js["done"] = true;
+    states.push_back(js);
+  }
+  return Json{{"name", t.name}, {"states", states}};
+}
+
+std::string min_sec(double seconds) {
+  const long total = std::lround(seconds);
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%ld:%02ld", total / 60, total % 60);
+  return buf;
+}
+
+ClimbParams prepared(const ClimbParams& c) {
+  ClimbParams p = c;
+  p.robots = p.gait.robots;
+  return p;
+}
+
+VariationParams calibrated_variation() {
+  VariationParams v;
+  v.initial_dod = Distribution::uniform(0.65, 0.93);
+  return v;
+}
+
+FaultParams calibrated_faults() {
+  FaultParams f;
+  f.bumper_snag_per_contact = 0.025;
+  f.lift_jam_per_move = 0.0085;
+  f.shaft_coupling_per_move = 0.0057;
+  f.opto_miss_per_limit = 0.0043;
+  f.stair_switch_stuck_per_event = 0.0036;
+  f.coupling_disengage_per_drive = 0.011;
+  return f;
+}
+
+Schema<VariationParams> variation_schema() {
+  Schema<VariationParams> s;
+  const VariationParams d = calibrated_variation();
+  add_dist(s, "initial_dod", &VariationParams::initial_dod, d.initial_dod, "1",
+           "depth of discharge of each robot's pack at the start (charge drawn / Q); "
+           "calibrated for the power-failure share");
+  add_dist(s, "resistance_factor", &VariationParams::resistance_factor, d.resistance_factor, "1",
+           "per-robot factor on the motors' armature resistance");
+  add_dist(s, "torque_constant_factor", &VariationParams::torque_constant_factor,
+           d.torque_constant_factor, "1", "per-robot factor on the motors' torque constant");
+  return s;
+}
+
+Schema<FaultParams> fault_schema(const FaultParams& d) {
+  Schema<FaultParams> s;
+  const Bounds p = Bounds::between(0, 1);
+  s.number("bumper_snag_per_contact", &FaultParams::bumper_snag_per_contact,
+           d.bumper_snag_per_contact, p, "1",
+           "mechanical: probability that a bumper catches on the riser it touches");
+  s.number("lift_jam_per_move", &FaultParams::lift_jam_per_move, d.lift_jam_per_move, p, "1",
+           "mechanical: probability that a lift move jams part-way");
+  s.number("shaft_coupling_per_move", &FaultParams::shaft_coupling_per_move,
+           d.shaft_coupling_per_move, p, "1",
+           "mechanical: probability that the rod's shaft coupling fails during a lift move");
+  s.number("opto_miss_per_limit", &FaultParams::opto_miss_per_limit, d.opto_miss_per_limit, p, "1",
+           "sensor: probability that a limit opto does not trigger");
+  s.number("stair_switch_stuck_per_event", &FaultParams::stair_switch_stuck_per_event,
+           d.stair_switch_stuck_per_event, p, "1",
+           "sensor: probability that a bumper/stair switch change is not registered (and the "
+           "switch stays stuck)");
+  s.number("coupling_disengage_per_drive", &FaultParams::coupling_disengage_per_drive,
+           d.coupling_disengage_per_drive, p, "1",
+           "sensor: probability that a coupling disengages when the chain starts driving");
+  s.number("coupling_window_s", &FaultParams::coupling_window_s, d.coupling_window_s,
+           Bounds::above(0), "s", "a disengaging coupling lets go uniformly within this time");
+  return s;
+}
+
+Schema<ExecutorParams> executor_schema() {
+  Schema<ExecutorParams> s;
+  const ExecutorParams d;
+  s.number("lift_timeout_s", &ExecutorParams::lift_timeout_s, d.lift_timeout_s, Bounds::above(0),
+           "s", "watchdog: a state's lifts must reach their limits within this");
+  s.number("state_timeout_s", &ExecutorParams::state_timeout_s, d.state_timeout_s, Bounds::above(0),
+           "s", "watchdog: a gait state may last at most this long");
+  s.number("max_time_s", &ExecutorParams::max_time_s, d.max_time_s, Bounds::above(0), "s",
+           "end of a trial that neither succeeds nor fails");
+  return s;
+}
+
+Schema<world::StairsParams> stairs_schema() {
+  Schema<world::StairsParams> s;
+  const world::StairsParams d;
+  s.integer("count", &world::StairsParams::count, d.count, 1, 100, "1", "stairs (thesis: 3)");
+  s.number("rise_m", &world::StairsParams::rise_m, d.rise_m, Bounds::above(0), "m",
+           "riser height (thesis: 20 cm)");
+  s.number("tread_m", &world::StairsParams::tread_m, d.tread_m, Bounds::above(0), "m",
+           "tread depth (thesis: 20 cm)");
+  s.number("first_face_m", &world::StairsParams::first_face_m, d.first_face_m, Bounds::above(0),
+           "m", "start distance from the first riser (thesis: 10 cm)");
+  return s;
+}
+
+template <class Cfg>
+Schema<Cfg> climb_schema() {
+  Schema<Cfg> s;
+  const ClimbParams d;
+  s.template custom<GaitTable>("gait", &ClimbParams::gait, table_5_1(), "gait table", "",
+                               "\"table-5.1\" | \"single-leg-N\" | table object", gait_from_json,
+                               gait_to_json,
+                               "gait control table; its column count sets the number of robots");
+  s.number("pitch_m", &ClimbParams::pitch_m, d.pitch_m, Bounds::above(0), "m",
+           "front-to-front distance of coupled robots");
+  s.number("opposed_motion_load_n", &ClimbParams::opposed_motion_load_n, d.opposed_motion_load_n,
+           Bounds::at_least(0), "N",
+           "extra lift load while a neighbour's lift moves the other way (thesis 7.3)");
+  s.template group<BodyParams>("body", &ClimbParams::body, body_schema(), "robot body constants");
+  s.template group<VariationParams>("variation", &ClimbParams::variation, variation_schema(),
+                                    "robot-to-robot variation");
+  s.template group<FaultParams>("faults", &ClimbParams::faults, fault_schema(calibrated_faults()),
+                                "fault hazards");
+  s.template group<ExecutorParams>("executor", &ClimbParams::executor, executor_schema(),
+                                   "gait executor watchdogs");
+  s.template group<SolverOptions>("solver", &ClimbParams::solver, solver_schema(1e-4, 1e-6),
+                                  "CVODE options");
+  s.template group<world::StairsParams>("stairs", &ClimbParams::stairs, stairs_schema(),
+                                        "staircase (thesis 7.2)");
+  return s;
+}
+
+template Schema<ClimbConfig> climb_schema<ClimbConfig>();
+template Schema<ClimbTrialsConfig> climb_schema<ClimbTrialsConfig>();
+
+}  // namespace gremlins::sim

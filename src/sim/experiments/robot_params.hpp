@@ -1,0 +1,47 @@
+#pragma once
+// Parameter schemas of the robot plant (src/robot) shared by the motor-step,
+// battery-discharge, climb and climb-trials experiments: one place where every plant
+// constant is named, bounded, given a unit and a default (docs/robot.md gives the
+// sources). Groups: "motor", "battery", "lift", "body", "variation", "faults",
+// "executor", "solver", "stairs".
+
+#include <cstdint>
+
+#include "robot/climb_trial.hpp"
+#include "sim/schema.hpp"
+
+namespace gremlins::sim {
+
+Schema<robot::MotorParams> motor_schema();
+Schema<robot::BatteryParams> battery_schema();
+Schema<robot::LiftParams> lift_schema();
+Schema<robot::SolverOptions> solver_schema(double rtol, double atol);
+Schema<robot::BodyParams> body_schema();
+Schema<robot::VariationParams> variation_schema();
+Schema<robot::FaultParams> fault_schema(const robot::FaultParams& defaults);
+Schema<robot::ExecutorParams> executor_schema();
+Schema<world::StairsParams> stairs_schema();
+
+// The calibrated defaults (docs/robot.md, "Calibration against table C.1").
+robot::FaultParams calibrated_faults();
+robot::VariationParams calibrated_variation();
+
+// Configurations of the climb experiments: the plant and gait parameters plus their own.
+struct ClimbConfig : robot::ClimbParams {};
+struct ClimbTrialsConfig : robot::ClimbParams {
+  std::int64_t trials = 340;
+};
+
+// The fields of ClimbParams, for a config derived from it (instantiated for the two above).
+// `gait` accepts "table-5.1", "single-leg-N" (generated, N robots) or a table object.
+template <class Cfg>
+Schema<Cfg> climb_schema();
+
+Json gait_to_json(const robot::GaitTable& t);
+
+// "m:ss".
+std::string min_sec(double seconds);
+// The parameters as run: the robot count follows the gait table.
+robot::ClimbParams prepared(const robot::ClimbParams& c);
+
+}  // namespace gremlins::sim

@@ -1,0 +1,175 @@
+#include "robot/climb_trial.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <string>
+
+namespace gremlins::robot {
+namespace {
+
+const des::RandomStreams kStreams(7, 0);
+
+GaitState st(std::vector<bool> lifts, bool fwd, std::vector<GaitCondition> tr, bool done = false) {
+  GaitState s;
+  s.lifts = std::move(lifts);
+  s.forward = fwd;
+  s.transitions = std::move(tr);
+  s.done = done;
+  return s;
+}
+
+ClimbParams nominal(GaitTable t) {
+  ClimbParams p;
+  p.gait = std::move(t);
+  p.robots = p.gait.robots;
+  p.randomize = false;
+  p.variation.initial_dod = Distribution::fixed(0.3);
+  return p;
+}
+
+const PlantEvent* find(const ClimbResult& r, const std::string& what, int nth = 0) {
+  for (const auto& e : r.events)
+    if (e.what == what && nth-- == 0) return &e;
+  return nullptr;
+}
+
+TEST(ClimbTrial, LimitSwitchRootArrivesAsKernelEventAtItsTime) {
+  GaitTable t{"raise", 1, {st({true}, false, {}, true)}};
+  auto p = nominal(t);
+  p.stairs.count = 1;
+  const auto r = run_climb_trial(p, kStreams, "", true);
+  const auto* e = find(r, "extended limit", 0);
+  ASSERT_NE(e, nullptr);
+  EXPECT_EQ(e->kernel_ns, std::llround(e->plant_t * 1e9));  // the kernel event is at the root
+  // A tight-tolerance run puts the limit switch at the same time.
+  p.solver.relative_tolerance = 1e-9;
+  p.solver.absolute_tolerance = 1e-12;
+  const auto tight = run_climb_trial(p, kStreams, "", true);
+  EXPECT_NEAR(e->plant_t, find(tight, "extended limit")->plant_t, 1e-3 * e->plant_t);
+  // About 20 s for a full stroke at 1.9 mm lead and ~80 rpm.
+  EXPECT_GT(e->plant_t, 12.0);
+  EXPECT_LT(e->plant_t, 30.0);
+  // The lift done, the done state is settled and the (unclimbed) trial ends there.
+  EXPECT_EQ(r.outcome, "stalled");
+  EXPECT_DOUBLE_EQ(r.time_s, e->kernel_ns * 1e-9);
+}
+
+TEST(ClimbTrial, SolverIsReinitialisedAtEverySwitching) {
+  GaitCondition free_bumper{1, GaitSensor::front_bumper, false, 1};
+  GaitTable t{"up-down", 1, {st({true}, false, {free_bumper}), st({false}, false, {}, true)}};
+  auto p = nominal(t);
+  const auto r = run_climb_trial(p, kStreams, "", true);
+  const auto* up = find(r, "extended limit");
+  const auto* down = find(r, "retracted limit");
+  ASSERT_NE(up, nullptr);
+  ASSERT_NE(down, nullptr);
+  EXPECT_LT(up->plant_t, down->plant_t);
+  // Lowering the own base is gravity-assisted: faster than raising it.
+  EXPECT_LT(down->plant_t - up->plant_t, up->plant_t);
+  EXPECT_GE(r.solver.reinitializations, 2);
+}
+
+TEST(ClimbTrial, ExecutorRunsAHandMadeTable) {
+  // One robot, one stair: drive to the riser, raise until over it, lower and drive on.
+  GaitTable t;
+  t.name = "hand-made";
+  t.robots = 1;
+  t.states = {st({false}, true, {{1, GaitSensor::front_bumper, true, 1}}),
+              st({true}, false, {{1, GaitSensor::stair_switch, true, 2}}),
+              st({false}, true, {{1, GaitSensor::stair_switch, false, 3}}),
+              st({false}, false, {}, true)};
+  ASSERT_EQ(validate(t), "");
+  auto p = nominal(t);
+  p.stairs.count = 1;
+  const auto r = run_climb_trial(p, kStreams, "", true);
+  EXPECT_EQ(r.outcome, "success") << r.cause;
+  std::vector<std::string> states;
+  for (const auto& e : r.events)
+    if (e.what.rfind("state ", 0) == 0) states.push_back(e.what);
+  EXPECT_EQ(states, (std::vector<std::string>{"state 0", "state 1", "state 2", "state 3"}));
+  EXPECT_NE(find(r, "contact riser 1"), nullptr);
+  EXPECT_NE(find(r, "landed on level 1"), nullptr);
+}
+
+TEST(ClimbTrial, Table51WithoutFaultsClimbsThreeStairs) {
+  const auto r = run_climb_trial(nominal(table_5_1()), kStreams, "", true);
+  EXPECT_EQ(r.outcome, "success") << r.cause;
+  EXPECT_EQ(r.stair_reached, 3);
+  EXPECT_GT(r.time_s, 180.0);  // the thesis: 4:31 on average
+  EXPECT_LT(r.time_s, 330.0);
+  for (int k = 1; k <= 3; ++k)
+    EXPECT_NE(find(r, "landed on level 3", k - 1), nullptr) << "robot " << k;
+}
+
+TEST(ClimbTrial, GeneratedGaitClimbsWithLongerChains) {
+  for (int n : {2, 5}) {
+    auto p = nominal(generate_single_leg_gait(n));
+    const auto r = run_climb_trial(p, kStreams, "", false);
+    EXPECT_EQ(r.outcome, "success") << n << ": " << r.cause;
+  }
+}
+
+ClimbParams faulty() {
+  auto p = nominal(table_5_1());
+  p.randomize = true;
+  return p;
+}
+
+TEST(ClimbTrial, ForcedFaultsGiveTheirOutcomeClass) {
+  auto p = faulty();
+  p.faults.lift_jam_per_move = 1.0;
+  auto r = run_climb_trial(p, kStreams);
+  EXPECT_EQ(r.outcome, "mechanical");
+  EXPECT_NE(r.cause.find("jammed"), std::string::npos) << r.cause;
+
+  p = faulty();
+  p.faults.bumper_snag_per_contact = 1.0;
+  r = run_climb_trial(p, kStreams);
+  EXPECT_EQ(r.outcome, "mechanical");
+  EXPECT_NE(r.cause.find("bumper"), std::string::npos) << r.cause;
+  EXPECT_EQ(r.stair_reached, 1);
+
+  p = faulty();
+  p.faults.opto_miss_per_limit = 1.0;
+  r = run_climb_trial(p, kStreams);
+  EXPECT_EQ(r.outcome, "sensor");
+  EXPECT_NE(r.cause.find("opto"), std::string::npos) << r.cause;
+
+  p = faulty();
+  p.faults.coupling_disengage_per_drive = 1.0;
+  r = run_climb_trial(p, kStreams);
+  EXPECT_EQ(r.outcome, "sensor");
+  EXPECT_LT(r.time_s, p.faults.coupling_window_s);
+
+  p = faulty();
+  p.variation.initial_dod = Distribution::fixed(0.91);  // a nearly drained pack
+  r = run_climb_trial(p, kStreams);
+  EXPECT_EQ(r.outcome, "power") << r.cause;
+  EXPECT_GT(r.time_s, 60.0);  // it runs a while before the bus collapses
+}
+
+TEST(ClimbTrial, SameSeedAndRunGiveIdenticalTrials) {
+  ClimbParams p = faulty();
+  p.variation.initial_dod = Distribution::uniform(0.6, 0.93);
+  p.faults.lift_jam_per_move = 0.02;
+  p.faults.opto_miss_per_limit = 0.01;
+  const des::RandomStreams a(11, 3), b(11, 3);
+  bool any_difference = false;
+  for (int t = 0; t < 4; ++t) {
+    const std::string prefix = "trial/" + std::to_string(t) + "/";
+    const auto r1 = run_climb_trial(p, a, prefix);
+    const auto r2 = run_climb_trial(p, b, prefix);
+    EXPECT_EQ(r1.outcome, r2.outcome);
+    EXPECT_EQ(r1.cause, r2.cause);
+    EXPECT_EQ(r1.time_s, r2.time_s);
+    EXPECT_EQ(r1.initial_dod, r2.initial_dod);
+    EXPECT_EQ(r1.solver.steps, r2.solver.steps);
+    const auto other = run_climb_trial(p, des::RandomStreams(12, 3), prefix);
+    any_difference = any_difference || other.initial_dod != r1.initial_dod;
+  }
+  EXPECT_TRUE(any_difference);
+}
+
+}  // namespace
+}  // namespace gremlins::robot
