@@ -89,9 +89,42 @@ class QuadHeap {
     at(hole) = e;
   }
 
+  // Bottom-up: the hole left by the root runs down the smaller children to a leaf, then
+  // the last entry (which usually belongs near the bottom) rises from there. That saves
+  // the comparison with the moving entry at every level of the descent.
   void pop() {
     --size_;
-    if (size_ > 0) sift_down(0, at(size_));
+    if (size_ == 0) return;
+    const QueueEntry e = at(size_);
+    QueueEntry* h = data() + kOffset;
+    std::size_t hole = 0;
+    for (;;) {
+      const std::size_t first = hole * kArity + 1;
+      std::size_t best;
+      if (first + kArity <= size_) {
+        // A full group of four: a two-round tournament of independent comparisons.
+        const std::size_t a = first + (h[first + 1].key() < h[first].key());
+        const std::size_t b = first + 2 + (h[first + 3].key() < h[first + 2].key());
+        best = h[b].key() < h[a].key() ? b : a;
+      } else if (first < size_) {
+        best = first;
+        for (std::size_t c = first + 1; c < size_; ++c) {
+          if (h[c].key() < h[best].key()) best = c;
+        }
+      } else {
+        break;
+      }
+      h[hole] = h[best];
+      hole = best;
+    }
+    const auto k = e.key();
+    while (hole > 0) {
+      const std::size_t parent = (hole - 1) / kArity;
+      if (!(k < h[parent].key())) break;
+      h[hole] = h[parent];
+      hole = parent;
+    }
+    h[hole] = e;
   }
 
   // Removes every entry for which drop(entry) is true and restores heap order in O(n).

@@ -83,7 +83,14 @@ void Simulator::execute_top() {
   ++s.generation;  // the running event's handle is stale from here on
   ++stats_.executed;
   // Slots live in fixed chunks, so `s` stays valid while the handler schedules more.
-  s.handler.ops->invoke(s.handler.bytes);
+  try {
+    s.handler.ops->invoke(s.handler.bytes);
+  } catch (...) {
+    s.handler.reset();
+    s.next_free = free_head_;
+    free_head_ = index;
+    throw;
+  }
   s.handler.reset();
   s.next_free = free_head_;
   free_head_ = index;

@@ -18,7 +18,10 @@
 // - While a handler runs, its own handle is already stale (cancelling yourself is a
 //   no-op) and now() is the event's time.
 // - run_until(t) runs every event with time <= t, then sets now() to t. stop() from a
-//   handler makes run()/run_until() return after that handler.
+//   handler makes run()/run_until() return after that handler, leaving now() at that
+//   handler's time (later events are still pending).
+// - A handler that throws: its captures are destroyed and its slot freed, then the
+//   exception leaves run()/run_until()/step(); the kernel stays usable.
 // - Limits: 2^26 (67 million) events pending at once (SchedulingError beyond), 256
 //   priority levels; no limit on the number of events over a run (the insertion
 //   sequence is renumbered in place when its 30 bits run out, keeping FIFO exact).
@@ -47,7 +50,7 @@ struct KernelStats {
   std::uint64_t executed = 0;
   std::uint64_t scheduled = 0;
   std::uint64_t cancelled = 0;
-  std::size_t peak_pending = 0;
+  std::size_t peak_pending = 0;  // largest queue size, cancelled entries not yet dropped included
 };
 
 class Simulator {
@@ -64,11 +67,11 @@ class Simulator {
 
   template <class F>
   EventId schedule(Time delay, F&& f) {
-    return schedule_at(now_ + delay, priority::normal, std::forward<F>(f));
+    return schedule_at(after(delay), priority::normal, std::forward<F>(f));
   }
   template <class F>
   EventId schedule(Time delay, Priority p, F&& f) {
-    return schedule_at(now_ + delay, p, std::forward<F>(f));
+    return schedule_at(after(delay), p, std::forward<F>(f));
   }
   template <class F>
   EventId schedule_at(Time t, F&& f) {
@@ -87,7 +90,7 @@ class Simulator {
     } else {
       s.handler.emplace(std::forward<F>(f));
     }
-    if (next_sequence_ == sequence_space_) next_sequence_ = queue_.renumber();
+    if (next_sequence_ >= sequence_space_) next_sequence_ = queue_.renumber();
     queue_.push(detail::QueueEntry::make(t.count_ns(), p.level, next_sequence_++, index));
     ++stats_.scheduled;
     if (queue_.size() > stats_.peak_pending) stats_.peak_pending = queue_.size();
@@ -145,6 +148,11 @@ class Simulator {
   bool skip_tombstones();
   void execute_top();
   [[noreturn]] void throw_past(Time t) const;
+  // now + delay; a delay that would overflow the clock is a SchedulingError.
+  Time after(Time delay) const {
+    if (delay > Time::max() - now_) throw SchedulingError("delay overflows the clock");
+    return now_ + delay;
+  }
 
   Time now_{};
   std::uint64_t next_sequence_ = 0;

@@ -457,6 +457,84 @@ TEST(EventQueue, MatchesOrderedSetWithLargeQueuesAndAMovingClock) {
   }
 }
 
+// Thousands of entries on few distinct times, the typical shape of a synchronous model
+// (every robot's timer on the same slot edges): a tiered queue ends up with buckets one
+// time unit wide, and pushes at "now" and "now + 1" land exactly on a tier boundary,
+// where an entry must still queue behind the earlier-scheduled entries of its time.
+TEST(EventQueue, KeepsFifoOnFewDistinctTimesAcrossTierBoundaries) {
+  for (const std::uint64_t seed : {8ull, 9ull}) {
+    std::mt19937_64 rng(seed);
+    EventQueue q;
+    std::set<Tuple> model;
+    std::uint32_t seq = 0;
+    auto push = [&](std::int64_t t) {
+      const QueueEntry e =
+          entry(t, static_cast<std::uint8_t>(rng() % 2 * 0x80), seq, seq & kMaxSlot);
+      ++seq;
+      q.push(e);
+      model.insert(as_tuple(e));
+    };
+    // One entry at 0 first: popping it soon makes a tiered queue sort the other 12000
+    // into its tiers. Then pops slightly outpace pushes, so the clock walks through all
+    // the times.
+    push(0);
+    for (int i = 0; i < 12'000; ++i) push(static_cast<std::int64_t>(rng() % 100));
+    std::int64_t clock = 0;
+    std::int64_t max_clock = 0;
+    for (int op = 0; op < 60'000 && !model.empty(); ++op) {
+      const auto r = rng() % 100;
+      if (r < 52) {
+        clock = std::get<0>(*model.begin());
+        q.pop();
+        model.erase(model.begin());
+      } else if (r < 96) {
+        push(clock + static_cast<std::int64_t>(rng() % 3));
+      } else {
+        push(clock + static_cast<std::int64_t>(rng() % 200));
+      }
+      max_clock = std::max(max_clock, clock);
+      ASSERT_EQ(q.size(), model.size()) << "seed " << seed << " op " << op;
+      if (!model.empty()) {
+        ASSERT_EQ(as_tuple(q.top()), *model.begin()) << "seed " << seed << " op " << op;
+      }
+    }
+    const std::vector<Tuple> rest(model.begin(), model.end());
+    EXPECT_EQ(drain(q), rest);
+    EXPECT_GT(max_clock, 20);  // the clock did cross many distinct times
+  }
+}
+
+// remove_if that empties the near future while far-future entries remain (in a tiered
+// queue: the heap becomes empty, the buckets do not). top() must then be the earliest
+// far-future entry.
+TEST(EventQueue, RemoveIfOfTheWholeNearFutureKeepsTheFarFuture) {
+  for (const std::int64_t far : {std::int64_t{200}, std::int64_t{1'000'000'000}}) {
+    EventQueue q;
+    std::set<Tuple> model;
+    std::mt19937_64 rng(static_cast<std::uint64_t>(far));
+    std::uint32_t seq = 0;
+    for (int i = 0; i < 10'000; ++i) {
+      const std::int64_t t = i % 2 == 0 ? static_cast<std::int64_t>(rng() % 100)
+                                        : far + static_cast<std::int64_t>(rng() % 100'000);
+      const QueueEntry e = entry(t, 0x80, seq, seq);
+      ++seq;
+      q.push(e);
+      model.insert(as_tuple(e));
+    }
+    for (int i = 0; i < 10; ++i) {  // set up the tiers
+      q.pop();
+      model.erase(model.begin());
+    }
+    q.remove_if([far](const QueueEntry& e) { return time_of(e) < far; });
+    std::erase_if(model, [far](const Tuple& t) { return std::get<0>(t) < far; });
+    ASSERT_EQ(q.size(), model.size());
+    ASSERT_FALSE(q.empty());
+    EXPECT_EQ(as_tuple(q.top()), *model.begin());
+    const std::vector<Tuple> rest(model.begin(), model.end());
+    EXPECT_EQ(drain(q), rest);
+  }
+}
+
 // renumber() (where the queue has it): sequences are reassigned 0..size-1 in the current
 // order, so the order of the entries is unchanged and new pushes continue FIFO after it.
 template <class Q>

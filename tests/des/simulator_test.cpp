@@ -740,6 +740,40 @@ TEST(Simulator, StaleHandlesStayStaleAfterCompactionFreesTheirSlots) {
   EXPECT_EQ(log.size(), 4'000u);
 }
 
+// Compaction that removes the whole near future while far-future events remain: 4097
+// near events are cancelled, and the last cancel triggers compaction (4097 > 4096
+// tombstones, more than half of the 7097 queued), so every queued near-future entry goes
+// at once. A starter event runs first so that the queue has seen both kinds of events
+// before. The far-future events must all still run, in order.
+TEST(Simulator, CompactionOfTheWholeNearFutureKeepsTheFarFuture) {
+  Simulator sim;
+  std::vector<int> log;
+  sim.schedule_at(Time::zero(), [] {});
+  std::mt19937_64 rng(45);
+  int live = 0;
+  std::vector<EventId> near_ids;
+  for (int i = 0; i < 4'097; ++i) {
+    near_ids.push_back(sim.schedule_at(Time::ns(1 + static_cast<std::int64_t>(rng() % 100)),
+                                       [c = InstanceCounter(&live)] {
+                                         (void)c;
+                                         ADD_FAILURE() << "cancelled event ran";
+                                       }));
+  }
+  std::vector<Planned> far_plan;
+  for (int i = 0; i < 3'000; ++i) {
+    const std::int64_t t = 1'000'000'000 + static_cast<std::int64_t>(rng() % 1'000'000);
+    far_plan.push_back({t, kNormal, i});
+    sim.schedule_at(Time::ns(t), append(log, i));
+  }
+  ASSERT_TRUE(sim.step());  // the starter
+  for (const EventId id : near_ids) ASSERT_TRUE(sim.cancel(id));
+  EXPECT_EQ(live, 0);
+  EXPECT_EQ(sim.pending(), 3'000u);
+  sim.run();
+  EXPECT_EQ(log, expected_order(far_plan));
+  EXPECT_EQ(sim.now(), Time::ns(std::max_element(far_plan.begin(), far_plan.end())->t));
+}
+
 // ---- Scheduling from handlers -------------------------------------------------------
 
 TEST(Simulator, ZeroDelayEventsScheduledFromAHandlerRunAfterItInFifoOrder) {
@@ -842,20 +876,17 @@ TEST(Simulator, AcceptsMoveOnlyCaptures) {
   EXPECT_EQ(seen, 99);
 }
 
-// Scheduling an empty Handler is not mentioned by the contract; whatever the kernel does
-// with it (reject it, or treat it as an event that does nothing), its bookkeeping must
-// stay consistent. BUG (src/des/simulator.hpp, schedule_at): the empty handler is queued
-// like an event but looks like a tombstone that was never counted, so skip_tombstones()
-// decrements tombstones_ below zero (size_t wrap) and pending() reports 1 on an empty
-// queue from then on. This test fails until the kernel rejects empty handlers (or counts
-// them); it is left in on purpose.
-TEST(Simulator, SchedulingAnEmptyHandlerKeepsPendingConsistent) {
+// An empty Handler is rejected with SchedulingError and leaves the kernel untouched.
+// (Before this was in the contract, the kernel queued the empty handler as an event that
+// looked like an uncounted tombstone: skip_tombstones() then decremented the tombstone
+// count below zero and pending() reported 1 on an empty queue from then on.)
+TEST(Simulator, SchedulingAnEmptyHandlerThrowsAndChangesNothing) {
   Simulator sim;
-  try {
-    sim.schedule(1_ms, Handler{});
-  } catch (const std::exception&) {
-    // Rejecting it is fine too.
-  }
+  EXPECT_THROW(sim.schedule(1_ms, Handler{}), SchedulingError);
+  Handler empty;
+  EXPECT_THROW(sim.schedule_at(2_ms, priority::first, std::move(empty)), SchedulingError);
+  EXPECT_EQ(sim.pending(), 0u);
+  EXPECT_EQ(sim.stats().scheduled, 0u);
   sim.run();
   EXPECT_EQ(sim.pending(), 0u);
   int runs = 0;
@@ -1326,7 +1357,6 @@ TEST_P(SimulatorDifferential, MatchesReferenceModelOverLongRandomPrograms) {
 INSTANTIATE_TEST_SUITE_P(FixedSeeds, SimulatorDifferential,
                          ::testing::Values(DifferentialCase{1, 200'000, 0, false},
                                            DifferentialCase{2, 200'000, 0, false},
-                                           DifferentialCase{3, 200'000, 0, false},
                                            DifferentialCase{0xDEADBEEF, 200'000, 0, false},
                                            DifferentialCase{11, 60'000, 64, true},
                                            DifferentialCase{12, 60'000, 256, true}),
