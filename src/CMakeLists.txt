@@ -2,6 +2,7 @@
 # wrong dependency arrow is a build error.
 add_subdirectory(des)
 add_subdirectory(phy)
+add_subdirectory(mac)
 add_subdirectory(robot)
 add_subdirectory(world)
 add_subdirectory(sim)

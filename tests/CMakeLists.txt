@@ -33,6 +33,10 @@ gremlins_test(robot_tests
 gremlins_test(world_tests
   world/staircase_test.cpp)
 
+# Whole-program tests of the gremlins command line.
+add_test(NAME cli_tests COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_test.sh $<TARGET_FILE:gremlins>
+         ${PROJECT_SOURCE_DIR})
+
 gremlins_test(phy_tests
   phy/bit_vector_test.cpp
   phy/data_slicer_test.cpp
@@ -40,9 +44,12 @@ gremlins_test(phy_tests
   phy/path_loss_test.cpp
   phy/transceiver_test.cpp
   phy/uart_receiver_test.cpp)
-
-# Whole-program tests of the gremlins command line.
-add_test(NAME cli_tests COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_test.sh $<TARGET_FILE:gremlins>
-         ${PROJECT_SOURCE_DIR})
 add_test(NAME sweep_cli_tests COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/sweep_test.sh
          $<TARGET_FILE:gremlins> ${PROJECT_SOURCE_DIR})
+
+gremlins_test(mac_tests
+  mac/messages_test.cpp
+  mac/slot_timing_test.cpp
+  mac/fake_radio_test.cpp
+  mac/mac_test.cpp
+  mac/phy_team_test.cpp)

@@ -21,3 +21,7 @@ target_sources(gremlins_sim PRIVATE experiments/robot_params.cpp experiments/mot
                experiments/battery_discharge.cpp experiments/climb.cpp
                experiments/climb_trials.cpp)
 target_link_libraries(gremlins_sim PUBLIC gremlins_world)
+target_link_libraries(gremlins_sim PUBLIC gremlins_mac)
+target_sources(gremlins_sim PRIVATE experiments/mac_params.cpp experiments/mac_team.cpp
+               experiments/mac_predictions.cpp experiments/election.cpp
+               experiments/failure_detection.cpp experiments/frame.cpp)

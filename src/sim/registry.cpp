@@ -3,6 +3,9 @@
 #include "sim/experiments/battery_discharge.hpp"
 #include "sim/experiments/climb.hpp"
 #include "sim/experiments/climb_trials.hpp"
+#include "sim/experiments/election.hpp"
+#include "sim/experiments/failure_detection.hpp"
+#include "sim/experiments/frame.hpp"
 #include "sim/experiments/link.hpp"
 #include "sim/experiments/motor_step.hpp"
 #include "sim/experiments/phold.hpp"
@@ -39,6 +42,9 @@ const Registry& builtin_registry() {
     r.add(make_battery_discharge_experiment());
     r.add(make_climb_experiment());
     r.add(make_climb_trials_experiment());
+    r.add(make_election_experiment());
+    r.add(make_failure_detection_experiment());
+    r.add(make_frame_experiment());
     return r;
   }();
   return registry;

@@ -1,0 +1,604 @@
+#include "mac/mac.hpp"
+
+#include <algorithm>
+#include <cassert>
+
+#include "mac/priorities.hpp"
+
+namespace gremlins::mac {
+
+const char* role_name(Role r) {
+  switch (r) {
+    case Role::off:
+      return "off";
+    case Role::listening:
+      return "listening";
+    case Role::joining:
+      return "joining";
+    case Role::follower:
+      return "follower";
+    case Role::leader:
+      return "leader";
+  }
+  return "?";
+}
+
+Mac::Mac(des::Simulator& sim, Radio& radio, RobotId id, const MacParams& p, const SlotTiming& t,
+         des::Engine rng, MacObserver* observer)
+    : sim_(sim),
+      radio_(radio),
+      id_(id),
+      p_(p),
+      t_(t),
+      layout_{p.id_bytes, p.schedule == Schedule::sync_assigned},
+      rng_(std::move(rng)),
+      obs_(observer) {
+  assert(id <= layout_.max_id());
+  leader_ = expecting_ = join_heard_ = join_target_ = layout_.none();
+  pending_.accept_id = pending_.removed_id = layout_.none();
+  radio_.on_receive([this](const RadioPacket& pk) { receive(pk); });
+}
+
+std::vector<RobotId> Mac::members() const {
+  std::vector<RobotId> out;
+  for (const auto& m : members_)
+    if (m.id != layout_.none()) out.push_back(m.id);
+  return out;
+}
+
+// ---------------------------------------------------------------- sign-boards
+
+void Mac::post(const SignBoard& b) {
+  if (!(b == own_)) dirty_ = true;
+  own_ = b;
+}
+
+std::optional<BoardCopy> Mac::latest(RobotId peer) const {
+  if (peer >= have_.size() || !have_[peer]) return std::nullopt;
+  return copies_[peer];
+}
+
+std::vector<RobotId> Mac::peers() const {
+  std::vector<RobotId> out;
+  for (std::size_t i = 0; i < have_.size(); ++i)
+    if (have_[i]) out.push_back(static_cast<RobotId>(i));
+  return out;
+}
+
+void Mac::store_board(const Message& m, des::Time at) {
+  if (m.id == id_) return;
+  if (m.id >= have_.size()) {
+    have_.resize(m.id + 1u, false);
+    copies_.resize(m.id + 1u);
+  }
+  auto& c = copies_[m.id];
+  c.board = m.board;
+  c.received = at;
+  ++c.updates;
+  have_[m.id] = true;
+  if (obs_) obs_->board_received(id_, m.id, at);
+}
+
+bool Mac::want_data() {
+  const bool w = dirty_ || frames_since_sent_ + 1 >= p_.board_refresh_frames;
+  if (!w) ++frames_since_sent_;
+  return w;
+}
+
+// ---------------------------------------------------------------- plumbing
+
+void Mac::send(const Message& m) {
+  if (role_ == Role::off) return;
+  if (m.type == MsgType::data) {
+    dirty_ = false;
+    frames_since_sent_ = 0;
+    ++stats_.boards_sent;
+  }
+  encode(m, layout_, buf_);
+  radio_.send(buf_);
+}
+
+void Mac::send_at(des::Time t, const Message& m) {
+  sim_.cancel(tx_event_);
+  pending_ = m;
+  tx_event_ = sim_.schedule_at(t, priority::slot, [this] { send(pending_); });
+}
+
+void Mac::cancel_all() {
+  sim_.cancel(timer_);
+  sim_.cancel(deadline_);
+  sim_.cancel(tx_event_);
+}
+
+void Mac::power_on() {
+  if (role_ != Role::off) return;
+  radio_.power_on();
+  start_listen(0, radio_.turn_on());
+}
+
+void Mac::start_as_leader(const std::vector<RobotId>& members) {
+  if (role_ != Role::off) return;
+  radio_.power_on();
+  role_ = Role::leader;
+  leader_ = id_;
+  members_.clear();
+  for (const auto r : members) members_.push_back({r});
+  timer_ = sim_.schedule(radio_.turn_on(), priority::slot, [this] { start_frame(); });
+}
+
+void Mac::start_as_follower(RobotId leader, std::uint32_t team_size, std::uint32_t slot) {
+  if (role_ != Role::off) return;
+  radio_.power_on();
+  role_ = Role::follower;
+  leader_ = leader;
+  team_size_ = team_size;
+  my_slot_ = slot;
+  deadline_ = sim_.schedule(radio_.turn_on() + p_.missed_syncs * t_.frame_full(team_size),
+                            priority::slot, [this] { leader_lost(); });
+}
+
+void Mac::power_off() {
+  cancel_all();
+  role_ = Role::off;
+  leader_ = layout_.none();
+  members_.clear();
+  radio_.power_off();
+}
+
+void Mac::receive(const RadioPacket& pk) {
+  if (role_ == Role::off) return;
+  ++stats_.packets_received;
+  if (pk.corrupt) {
+    ++stats_.packets_rejected;
+    return;
+  }
+  const auto m = decode(pk.data, layout_);
+  if (!m) {
+    ++stats_.packets_rejected;
+    return;
+  }
+  dispatch(*m, pk.arrival);
+}
+
+void Mac::dispatch(const Message& m, des::Time at) {
+  if (m.type == MsgType::data) store_board(m, at);
+  switch (role_) {
+    case Role::off:
+      return;
+    case Role::listening:
+      become_joiner();
+      on_joining(m, at);
+      return;
+    case Role::joining:
+      on_joining(m, at);
+      return;
+    case Role::follower:
+      on_follower(m, at);
+      return;
+    case Role::leader:
+      on_leader(m, at);
+      return;
+  }
+}
+
+// ---------------------------------------------------------------- election
+
+void Mac::start_listen(std::size_t members_known, des::Time extra) {
+  cancel_all();
+  role_ = Role::listening;
+  leader_ = layout_.none();
+  const auto k = std::max<std::int64_t>(p_.claim_slots_min,
+                                        static_cast<std::int64_t>(p_.claim_slots_per_member) *
+                                            static_cast<std::int64_t>(members_known))
+                 << std::min(relinquished_, 12);
+  std::uniform_int_distribution<std::int64_t> u(0, std::max<std::int64_t>(k, 1) - 1);
+  const des::Time wait = extra + des::Time::from_seconds(p_.listen_s) + u(rng_) * t_.sync;
+  timer_ = sim_.schedule(wait, priority::slot, [this] { become_leader(); });
+}
+
+void Mac::become_leader() {
+  cancel_all();
+  const bool adopt = p_.adopt_team && p_.schedule == Schedule::ar_tdma;
+  std::vector<RobotId> team =
+      adopt ? (last_polls_.empty() ? heard_polls_ : last_polls_) : std::vector<RobotId>{};
+  role_ = Role::leader;
+  leader_ = id_;
+  members_.clear();
+  accept_q_.clear();
+  removed_q_.clear();
+  for (const auto r : team) {
+    if (r == id_) continue;
+    bool dup = false;
+    for (const auto& x : members_) dup = dup || x.id == r;
+    if (!dup) members_.push_back({r});
+  }
+  last_polls_.clear();
+  heard_polls_.clear();
+  jitter_frames_ = p_.new_leader_jitter_frames + 1;
+  if (obs_) obs_->became_leader(id_, sim_.now());
+  start_frame();
+}
+
+void Mac::become_joiner() {
+  cancel_all();
+  role_ = Role::joining;
+  leader_ = layout_.none();
+  awaiting_ = false;
+  fails_ = 0;
+  skip_ = 0;
+  in_frame_ = false;
+  join_target_ = layout_.none();
+  arm_joiner_deadline();
+}
+
+void Mac::become_follower(RobotId leader) {
+  sim_.cancel(deadline_);
+  relinquished_ = 0;
+  role_ = Role::follower;
+  leader_ = leader;
+  awaiting_ = false;
+  fails_ = 0;
+  if (obs_) obs_->joined(id_, leader, sim_.now());
+}
+
+void Mac::leader_lost() {
+  if (obs_) obs_->leader_lost(id_, sim_.now());
+  if (!heard_polls_.empty() && last_polls_.empty()) last_polls_ = heard_polls_;
+  start_listen(team_size_, des::Time::zero());
+}
+
+void Mac::arm_leader_deadline(std::uint32_t team_size) {
+  sim_.cancel(deadline_);
+  const des::Time d = p_.missed_syncs * t_.frame_full(team_size) + t_.guard;
+  deadline_ = sim_.schedule(d, priority::slot, [this] { leader_lost(); });
+}
+
+void Mac::arm_joiner_deadline() {
+  sim_.cancel(deadline_);
+  const des::Time d =
+      std::max(des::Time::from_seconds(p_.listen_s), p_.missed_syncs * t_.frame_full(team_size_));
+  deadline_ = sim_.schedule(d, priority::slot, [this] { start_listen(team_size_, {}); });
+}
+
+void Mac::join_failed() {
+  awaiting_ = false;
+  ++fails_;
+  const int w = std::min(p_.join_backoff_max, p_.join_backoff_initial << std::min(fails_ - 1, 20));
+  std::uniform_int_distribution<int> u(0, std::max(w, 1) - 1);
+  skip_ = u(rng_);
+  if (obs_) obs_->join_failed(id_, sim_.now());
+}
+
+void Mac::maybe_join(des::Time slot_start) {
+  if (skip_ > 0) {
+    --skip_;
+    return;
+  }
+  Message r;
+  r.type = MsgType::join_reply;
+  r.id = id_;
+  send_at(slot_start, r);
+  awaiting_ = true;
+  ++stats_.joins_sent;
+  if (obs_) obs_->join_sent(id_, slot_start);
+}
+
+// ---------------------------------------------------------------- joining
+
+void Mac::on_joining(const Message& m, des::Time at) {
+  if (m.type == MsgType::sync || m.type == MsgType::join_query) team_size_ = m.count;
+  arm_joiner_deadline();
+  const des::Time rd = at + t_.response_delay();
+  if (p_.schedule == Schedule::ar_tdma) {
+    if (m.type == MsgType::sync) join_target_ = m.id;
+    if (m.type == MsgType::poll && m.id == id_ && join_target_ != layout_.none()) {
+      become_follower(join_target_);
+      arm_leader_deadline(team_size_);
+      on_follower(m, at);
+      return;
+    }
+    if (m.type == MsgType::join_query) {
+      if (awaiting_) join_failed();
+      join_target_ = m.id;
+      maybe_join(rd);
+    }
+    return;
+  }
+  if (m.type != MsgType::sync) return;
+  if (m.accept_id == id_ && m.accept_slot >= 1 && m.accept_slot <= m.slots) {
+    become_follower(m.id);
+    on_follower(m, at);
+    return;
+  }
+  if (awaiting_) join_failed();
+  join_target_ = m.id;
+  maybe_join(rd + static_cast<std::int64_t>(1 + m.slots) * t_.data);
+}
+
+// ---------------------------------------------------------------- follower
+
+void Mac::on_follower(const Message& m, des::Time at) {
+  const des::Time rd = at + t_.response_delay();
+  const bool mine = m.id == leader_;
+  if (p_.schedule == Schedule::sync_assigned) {
+    if (m.type != MsgType::sync || !mine) return;
+    team_size_ = m.count;
+    arm_leader_deadline(m.slots);
+    if (m.accept_id == id_ && m.accept_slot >= 1 && m.accept_slot <= m.slots) {
+      my_slot_ = m.accept_slot;  // an accept overrides a removal in the same sync
+    } else if (m.removed_id == id_) {
+      my_slot_ = 0;
+    }
+    if (my_slot_ == 0 || my_slot_ > m.slots) {
+      become_joiner();
+      on_joining(m, at);
+      return;
+    }
+    Message d;
+    d.type = MsgType::data;
+    d.id = id_;
+    d.board = own_;
+    send_at(rd + static_cast<std::int64_t>(my_slot_) * t_.data, d);
+    return;
+  }
+  switch (m.type) {
+    case MsgType::sync:
+      if (!mine && m.id > leader_) {
+        // * the lower id yields: follow the higher-id leader (an adopted team is in its
+        // list; otherwise this robot is not polled there and rejoins at its join query)
+        leader_ = m.id;
+        if (obs_) obs_->joined(id_, leader_, sim_.now());
+      } else if (!mine) {
+        return;
+      }
+      team_size_ = m.count;
+      arm_leader_deadline(m.count);
+      in_frame_ = true;
+      polled_ = false;
+      last_polls_.swap(heard_polls_);
+      heard_polls_.clear();
+      return;
+    case MsgType::poll: {
+      heard_polls_.push_back(m.id);
+      if (m.id != id_) return;
+      polled_ = true;
+      Message r;
+      r.type = MsgType::poll_reply;
+      r.id = id_;
+      r.has_data = want_data();
+      data_slot_ = r.has_data ? static_cast<std::int64_t>(m.count) : -1;
+      send_at(rd, r);
+      return;
+    }
+    case MsgType::join_query:
+      if (!mine) return;
+      team_size_ = m.count;
+      if (in_frame_ && !polled_) {
+        become_joiner();
+        on_joining(m, at);
+        return;
+      }
+      if (polled_ && data_slot_ >= 0) {
+        Message d;
+        d.type = MsgType::data;
+        d.id = id_;
+        d.board = own_;
+        send_at(rd + t_.join_reply + data_slot_ * t_.data, d);
+      }
+      in_frame_ = false;
+      polled_ = false;
+      return;
+    default:
+      return;
+  }
+}
+
+// ---------------------------------------------------------------- leader
+
+void Mac::on_leader(const Message& m, des::Time at) {
+  if ((m.type == MsgType::sync || m.type == MsgType::join_query) && m.id != id_) {
+    if (id_ < m.id) {
+      if (obs_) obs_->yielded(id_, m.id, sim_.now());
+      become_joiner();
+      on_joining(m, at);
+    }
+    return;
+  }
+  if (m.type == MsgType::poll_reply && m.id == expecting_) {
+    got_reply_ = true;
+    reply_has_data_ = m.has_data;
+  } else if (m.type == MsgType::join_reply && join_open_ && join_heard_ == layout_.none()) {
+    join_heard_ = m.id;
+  } else if (m.type == MsgType::data && p_.schedule == Schedule::sync_assigned) {
+    for (auto& x : members_)
+      if (x.id == m.id) x.heard = true;
+  }
+}
+
+void Mac::start_frame() {
+  frame_start_ = sim_.now();
+  ++seq_;
+  ++stats_.frames;
+  Message s;
+  s.type = MsgType::sync;
+  s.id = id_;
+  s.seq = seq_;
+  s.accept_id = s.removed_id = layout_.none();
+  if (p_.schedule == Schedule::sync_assigned) {
+    while (!members_.empty() && members_.back().id == layout_.none()) members_.pop_back();
+    s.slots = static_cast<std::uint32_t>(members_.size());
+    s.count = static_cast<std::uint32_t>(members().size());
+    while (!accept_q_.empty() &&
+           (accept_q_.front().second > members_.size() ||
+            members_[accept_q_.front().second - 1].id != accept_q_.front().first))
+      accept_q_.pop_front();  // stale: removed since it was accepted
+    if (!accept_q_.empty()) {
+      s.accept_id = accept_q_.front().first;
+      s.accept_slot = accept_q_.front().second;
+      accept_q_.pop_front();
+      for (auto& x : members_)
+        if (x.id == s.accept_id) x.announced = true;
+    }
+    while (!removed_q_.empty() &&
+           std::any_of(members_.begin(), members_.end(),
+                       [&](const Member& x) { return x.id == removed_q_.front(); }))
+      removed_q_.pop_front();  // re-accepted since its removal
+    if (!removed_q_.empty()) {
+      s.removed_id = removed_q_.front();
+      removed_q_.pop_front();
+    }
+    for (auto& x : members_) x.heard = false;
+    if (obs_) obs_->frame_started(id_, frame_start_, s.count);
+    send(s);
+    timer_ = sim_.schedule(t_.sync, priority::slot, [this] {
+      Message d;
+      d.type = MsgType::data;
+      d.id = id_;
+      d.board = own_;
+      send(d);
+      timer_ = sim_.schedule(static_cast<std::int64_t>(1 + members_.size()) * t_.data,
+                             priority::slot, [this] { sa_data_done(); });
+    });
+    return;
+  }
+  s.count = static_cast<std::uint32_t>(members_.size());
+  if (obs_) obs_->frame_started(id_, frame_start_, members_.size());
+  send(s);
+  poll_i_ = 0;
+  leader_data_ = want_data();
+  grants_ = leader_data_ ? 1 : 0;
+  timer_ = sim_.schedule(t_.sync, priority::slot, [this] { poll_next(); });
+}
+
+void Mac::poll_next() {
+  if (poll_i_ < members_.size()) {
+    expecting_ = members_[poll_i_].id;
+    got_reply_ = false;
+    Message p;
+    p.type = MsgType::poll;
+    p.id = expecting_;
+    p.count = grants_;
+    send(p);
+    timer_ = sim_.schedule(t_.poll + t_.reply, priority::slot, [this] { poll_done(); });
+    return;
+  }
+  Message q;
+  q.type = MsgType::join_query;
+  q.id = id_;
+  q.count = static_cast<std::uint32_t>(members_.size());
+  send(q);
+  join_open_ = true;
+  join_heard_ = layout_.none();
+  timer_ = sim_.schedule(t_.join_query + t_.join_reply, priority::slot, [this] { join_done(); });
+}
+
+void Mac::poll_done() {
+  expecting_ = layout_.none();
+  auto& mb = members_[poll_i_];
+  if (!got_reply_) ++grants_;  // reserve: the target may have answered "has data"
+  if (got_reply_) {
+    mb.misses = 0;
+    if (reply_has_data_) ++grants_;
+    ++poll_i_;
+  } else if (++mb.misses >= p_.missed_polls) {
+    const RobotId gone = mb.id;
+    members_.erase(members_.begin() + static_cast<std::ptrdiff_t>(poll_i_));
+    if (obs_) obs_->member_removed(id_, gone, sim_.now());
+  } else {
+    ++poll_i_;
+  }
+  poll_next();
+}
+
+void Mac::join_done() {
+  join_open_ = false;
+  if (join_heard_ != layout_.none() && join_heard_ != id_) {
+    auto it = std::find_if(members_.begin(), members_.end(),
+                           [&](const Member& x) { return x.id == join_heard_; });
+    if (it == members_.end()) {
+      members_.push_back({join_heard_});
+      if (obs_) obs_->member_added(id_, join_heard_, sim_.now());
+    } else {
+      it->misses = 0;
+    }
+  }
+  if (leader_data_) {
+    Message d;
+    d.type = MsgType::data;
+    d.id = id_;
+    d.board = own_;
+    send(d);
+  }
+  timer_ = sim_.schedule(static_cast<std::int64_t>(grants_) * t_.data, priority::slot,
+                         [this] { end_frame(); });
+}
+
+void Mac::end_frame() {
+  des::Time next = std::max(sim_.now(), frame_start_ + t_.min_frame_period);
+  if (jitter_frames_ > 0) --jitter_frames_;
+  lone_frames_ = members().empty() ? lone_frames_ + 1 : 0;
+  if (members().empty() && p_.lone_relinquish_frames > 0 &&
+      lone_frames_ >= p_.lone_relinquish_frames) {
+    ++relinquished_;  // nobody joined: maybe many lone leaders jam each other
+    lone_frames_ = 0;
+    start_listen(0, des::Time::zero());
+    return;
+  }
+  if (!members().empty()) relinquished_ = 0;
+  if (members().empty() || jitter_frames_ > 0) {
+    std::uniform_int_distribution<std::int64_t> u(0, std::max(p_.lone_jitter_slots, 1) - 1);
+    next += u(rng_) * t_.sync;
+  }
+  timer_ = sim_.schedule_at(next, priority::slot, [this] { start_frame(); });
+}
+
+void Mac::sa_data_done() {
+  for (auto& x : members_) {
+    if (x.id == layout_.none() || !x.announced) continue;
+    if (x.heard) {
+      x.misses = 0;
+    } else if (++x.misses >= p_.missed_polls) {
+      const RobotId gone = x.id;
+      x = Member{layout_.none()};
+      removed_q_.push_back(gone);
+      if (obs_) obs_->member_removed(id_, gone, sim_.now());
+    }
+  }
+  join_open_ = true;
+  join_heard_ = layout_.none();
+  timer_ = sim_.schedule(t_.join_reply, priority::slot, [this] { sa_join_done(); });
+}
+
+void Mac::sa_join_done() {
+  join_open_ = false;
+  const RobotId j = join_heard_;
+  if (j != layout_.none() && j != id_) {
+    std::size_t slot = members_.size();
+    bool existing = false;
+    for (std::size_t i = 0; i < members_.size(); ++i) {
+      if (members_[i].id == j) {
+        slot = i;
+        existing = true;
+        break;
+      }
+    }
+    if (!existing) {
+      for (std::size_t i = 0; i < members_.size(); ++i) {
+        if (members_[i].id == layout_.none()) {
+          slot = i;
+          break;
+        }
+      }
+      if (slot == members_.size()) members_.push_back({j});
+      members_[slot] = Member{j, 0, false, false};
+      if (obs_) obs_->member_added(id_, j, sim_.now());
+    }
+    members_[slot].misses = 0;
+    bool queued = false;
+    for (const auto& a : accept_q_) queued = queued || a.first == j;
+    if (!queued) accept_q_.emplace_back(j, static_cast<std::uint32_t>(slot + 1));
+  }
+  end_frame();
+}
+
+}  // namespace gremlins::mac

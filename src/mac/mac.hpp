@@ -1,0 +1,199 @@
+#pragma once
+// One robot's medium access control: AR-TDMA with leader election, joining, polling and
+// failure detection (thesis section 5.4.2, figures 5.17 and 5.18), the sync_assigned
+// alternative (params.hpp), and the sign-board store (section 5.4.1).
+//
+// Roles and rules (docs/mac.md discusses each; * = not in the thesis):
+//   off --power_on--> listening: listen for turn_on + listen_s + U{0..K-1} sync slots*.
+//   listening: any valid MAC packet means a team exists -> joining. Timer -> leader.
+//   leader (ar_tdma): frames of sync | (poll, reply) per member | join query, join slot |
+//     data slots (the leader's own first, then members that answered "has data", in poll
+//     order; poll k carries the index of the data slot its target gets). A member whose
+//     poll went unanswered (no valid reply) missed_polls times in a row is removed.
+//     * An unanswered poll still reserves the data slot it announced: the reply may have
+//     been lost on the way to the leader while its sender goes on to use that slot
+//     (without this, two robots share a slot and the last data slot overlaps the next
+//     sync). A join
+//     reply adds its sender to the polls of the next frame (first valid reply only).
+//   leader (sync_assigned): frames of sync (announces one accepted joiner and its slot,
+//     one removed member, the slot count) | data slot 0 (leader), 1..S (members) | join
+//     slot. A member silent in its slot missed_polls frames in a row is removed.
+//   * a leader without members, or elected less than new_leader_jitter_frames frames
+//     ago, ends each frame with an idle of U{0..lone_jitter_slots-1}
+//     sync slots, so that two lone leaders whose frames overlap exactly (they then never
+//     hear each other: half duplex) drift apart;
+//   * a leader that stays without members for lone_relinquish_frames frames goes back
+//     to listening, its claim window doubled each time (reset once it has a member or
+//     follows): after a mass power-up many lone leaders can jam each other so that no
+//     packet ever decodes and nobody yields;
+//   * a follower (ar_tdma) that hears the sync of a leader with a higher id than its own
+//     follows that leader (the lower id yields);
+//   * dual leaders: a leader that receives a sync or join query of another leader with a
+//     higher id yields (becomes a joiner); the lower id yields.
+//   joining: answers a join query (after its backoff) with a join reply. ar_tdma: being
+//     polled makes it a follower; reaching the next join query unpolled is a failed join.
+//     sync_assigned: its id in a sync's accept field makes it a follower; otherwise the
+//     next sync after a reply is a failed join. * A failed join draws a binary
+//     exponential backoff over join slots (params.hpp). No valid packet for listen_s ->
+//     listening.
+//   follower: answers polls / sends its data in its slot at arrival + turnaround + guard
+//     (slot_timing.hpp). ar_tdma: a frame whose sync it heard but in which it was not
+//     polled before the join query means it was removed -> joining (it answers that
+//     query). sync_assigned: removed_id == self or its slot beyond the slot count ->
+//     joining. * No sync from its leader for missed_syncs x the longest frame of the
+//     announced team size -> leader lost -> listening with K = max(claim_slots_min,
+//     claim_slots_per_member x team size); * with adopt_team the new leader polls the
+//     members it heard polled in the old leader's last frame.
+//   Every role stores the latest sign-board of each peer whose data packet it receives.
+// Packets that the PHY flags corrupt or that fail decode() are ignored.
+
+#include <cstdint>
+#include <deque>
+#include <vector>
+
+#include "des/random_streams.hpp"
+#include "des/simulator.hpp"
+#include "mac/messages.hpp"
+#include "mac/observer.hpp"
+#include "mac/params.hpp"
+#include "mac/radio.hpp"
+#include "mac/sign_board.hpp"
+#include "mac/slot_timing.hpp"
+
+namespace gremlins::mac {
+
+enum class Role : std::uint8_t { off, listening, joining, follower, leader };
+const char* role_name(Role r);
+
+struct MacStats {
+  std::uint64_t frames = 0;  // frames run as leader
+  std::uint64_t packets_received = 0;
+  std::uint64_t packets_rejected = 0;  // corrupt or failed decode
+  std::uint64_t joins_sent = 0;
+  std::uint64_t boards_sent = 0;
+};
+
+class Mac final : public SignBoardView {
+ public:
+  Mac(des::Simulator& sim, Radio& radio, RobotId id, const MacParams& p, const SlotTiming& t,
+      des::Engine rng, MacObserver* observer = nullptr);
+  Mac(const Mac&) = delete;
+  Mac& operator=(const Mac&) = delete;
+
+  void power_on();
+  // Warm start (experiments that study a steady team skip the election): the radio is
+  // powered and the robot is already leader of `members` (first frame after the radio's
+  // turn-on time) or a follower of `leader` (sync_assigned: in member slot `slot`, 1..).
+  void start_as_leader(const std::vector<RobotId>& members);
+  void start_as_follower(RobotId leader, std::uint32_t team_size, std::uint32_t slot);
+  // The robot dies (or is switched off): silent at once, all timers cancelled.
+  void power_off();
+
+  RobotId id() const { return id_; }
+  Role role() const { return role_; }
+  // The leader this robot follows (its own id when leader); layout().none() if none.
+  RobotId leader() const { return leader_; }
+  // Leader only: the team in poll order (ar_tdma) or slot order (sync_assigned).
+  std::vector<RobotId> members() const;
+  const MacStats& stats() const { return stats_; }
+  const Layout& layout() const { return layout_; }
+  const SlotTiming& timing() const { return t_; }
+
+  // SignBoardView
+  void post(const SignBoard& b) override;
+  const SignBoard& own() const override { return own_; }
+  std::optional<BoardCopy> latest(RobotId peer) const override;
+  std::vector<RobotId> peers() const override;
+
+ private:
+  void receive(const RadioPacket& p);
+  void dispatch(const Message& m, des::Time at);
+  void store_board(const Message& m, des::Time at);
+  void send(const Message& m);
+  void send_at(des::Time t, const Message& m);
+  void cancel_all();
+  void start_listen(std::size_t members_known, des::Time extra);
+  void become_leader();
+  void become_joiner();
+  void become_follower(RobotId leader);
+  void leader_lost();
+  void arm_leader_deadline(std::uint32_t team_size);
+  void arm_joiner_deadline();
+  bool want_data();
+  void join_failed();
+  void maybe_join(des::Time slot_start);
+  // leader, ar_tdma
+  void start_frame();
+  void poll_next();
+  void poll_done();
+  void join_done();
+  void end_frame();
+  // leader, sync_assigned
+  void sa_data_done();
+  void sa_join_done();
+  // per-role receive handlers
+  void on_joining(const Message& m, des::Time at);
+  void on_follower(const Message& m, des::Time at);
+  void on_leader(const Message& m, des::Time at);
+
+  des::Simulator& sim_;
+  Radio& radio_;
+  RobotId id_;
+  MacParams p_;
+  SlotTiming t_;
+  Layout layout_;
+  des::Engine rng_;
+  MacObserver* obs_;
+  MacStats stats_;
+
+  Role role_ = Role::off;
+  RobotId leader_;
+  des::EventId timer_, deadline_, tx_event_;
+  Message pending_;
+  std::vector<std::uint8_t> buf_;
+
+  // leader
+  struct Member {
+    RobotId id;
+    int misses = 0;
+    bool announced = true;  // sync_assigned: accept already sent in a sync
+    bool heard = false;     // sync_assigned: data received this frame
+  };
+  std::vector<Member> members_;  // ar_tdma: poll order; sync_assigned: index = slot - 1
+  des::Time frame_start_;
+  std::uint8_t seq_ = 0;
+  int jitter_frames_ = 0;
+  int lone_frames_ = 0;
+  int relinquished_ = 0;
+  std::size_t poll_i_ = 0;
+  std::uint32_t grants_ = 0;
+  bool leader_data_ = false;
+  RobotId expecting_;
+  bool got_reply_ = false;
+  bool reply_has_data_ = false;
+  bool join_open_ = false;
+  RobotId join_heard_;
+  std::deque<std::pair<RobotId, std::uint32_t>> accept_q_;
+  std::deque<RobotId> removed_q_;
+
+  // follower / joiner
+  bool in_frame_ = false;  // heard this frame's sync
+  bool polled_ = false;
+  std::uint32_t team_size_ = 0;  // members announced in the last sync / join query
+  std::uint32_t my_slot_ = 0;    // sync_assigned
+  std::int64_t data_slot_ = -1;  // ar_tdma: granted data slot this frame
+  std::vector<RobotId> heard_polls_, last_polls_;
+  bool awaiting_ = false;
+  int fails_ = 0;
+  int skip_ = 0;
+  RobotId join_target_;
+
+  // sign-boards
+  SignBoard own_;
+  bool dirty_ = true;
+  int frames_since_sent_ = 0;
+  std::vector<BoardCopy> copies_;
+  std::vector<bool> have_;
+};
+
+}  // namespace gremlins::mac

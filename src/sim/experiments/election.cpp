@@ -1,0 +1,111 @@
+#include "sim/experiments/election.hpp"
+
+#include <chrono>
+#include <random>
+
+#include "sim/experiments/mac_team.hpp"
+#include "sim/statistics.hpp"
+
+namespace gremlins::sim {
+
+namespace {
+
+struct ElectionConfig {
+  phy::PhyParams phy;
+  mac::MacParams mac;
+  std::int64_t robots = 3;
+  double snr_db = 30;
+  std::string layout = "ring";
+  double duration_s = 3600;
+  std::string power_up = "sequential";
+  double interval_s = 2.0;
+  double window_s = 1.0;
+};
+
+class ElectionExperiment final : public TypedExperiment<ElectionConfig> {
+ public:
+  std::string name() const override { return "election"; }
+  std::string summary() const override {
+    return "MAC: time for N robots powering up to elect one leader and all join";
+  }
+
+ protected:
+  const Schema<ElectionConfig>& schema() const override {
+    static const Schema<ElectionConfig> s = [] {
+      Schema<ElectionConfig> s;
+      add_team_params(s, 3, 3600.0);
+      s.choice("power_up", &ElectionConfig::power_up, "sequential", {"sequential", "window"},
+               "robots power up one by one (thesis) or at random instants within window_s");
+      s.number("interval_s", &ElectionConfig::interval_s, 2.0, Bounds::between(0, 3600), "s",
+               "sequential: time between successive power-ups");
+      s.number("window_s", &ElectionConfig::window_s, 1.0, Bounds::between(0, 3600), "s",
+               "window: power-up instants uniform in [0, window_s]");
+      return s;
+    }();
+    return s;
+  }
+
+  RunResult run_typed(const ElectionConfig& cfg, const RunContext& ctx) const override {
+    check_team_size(cfg.robots, cfg.mac);
+    const des::RandomStreams streams(ctx.seed, ctx.run);
+    TeamRecorder rec;
+    Team team(cfg.phy, cfg.mac, static_cast<int>(cfg.robots), cfg.snr_db, streams, &rec,
+              cfg.layout);
+    auto& sim = team.sim();
+    des::Engine rng = streams.stream("election/power-up");
+    std::uniform_real_distribution<double> u(0, cfg.window_s);
+    des::Time last_on;
+    for (int i = 0; i < team.size(); ++i) {
+      const des::Time t =
+          des::Time::from_seconds(cfg.power_up == "sequential" ? cfg.interval_s * i : u(rng));
+      last_on = std::max(last_on, t);
+      sim.schedule_at(t, [&team, i] { team.mac(i).power_on(); });
+    }
+    des::Time formed_at = des::Time::max();
+    const auto n = static_cast<std::size_t>(cfg.robots);
+    rec.on_frame = [&](const TeamRecorder::Frame& f) {
+      if (f.members + 1 == n && sim.now() >= last_on && team.formed()) {
+        formed_at = sim.now();
+        sim.stop();
+      }
+    };
+    const auto t0 = std::chrono::steady_clock::now();
+    const double cpu0 = thread_cpu_seconds();
+    sim.run_until(des::Time::from_seconds(cfg.duration_s));
+    const double wall =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    const double cpu = thread_cpu_seconds() - cpu0;
+    const bool formed = formed_at != des::Time::max();
+    RunResult out;
+    out.metrics["formed"] = formed;
+    out.metrics["formation_time_s"] = formed ? Json(formed_at.to_seconds()) : Json(nullptr);
+    out.metrics["formation_after_last_s"] =
+        formed ? Json((formed_at - last_on).to_seconds()) : Json(nullptr);
+    out.metrics["leaders_elected"] = rec.leaders_elected;
+    out.metrics["leadership_conflicts"] = rec.yields;
+    out.metrics["join_attempts"] = rec.join_times.size();
+    out.metrics["join_collisions"] = rec.join_collisions(team.timing().join_reply);
+    out.metrics["join_failures"] = rec.join_failures;
+    out.metrics["frames"] = rec.frames.size();
+    auto periods = rec.frame_periods_s(-1);
+    out.metrics["frame_period_s"] = distribution_json(periods);
+    out.metrics["final_members"] =
+        team.leader() >= 0 ? team.mac(team.leader()).members().size() : 0;
+    out.metrics["kernel_events"] = sim.stats().executed;
+    const double simulated = sim.now().to_seconds();
+    out.metrics["simulated_s"] = simulated;
+    out.timing["run_s"] = wall;
+    out.timing["real_time_factor"] = wall > 0 ? simulated / wall : 0.0;
+    out.timing["cpu_s"] = cpu;
+    out.timing["real_time_factor_cpu"] = cpu > 0 ? simulated / cpu : 0.0;
+    return out;
+  }
+};
+
+}  // namespace
+
+std::unique_ptr<ExperimentKind> make_election_experiment() {
+  return std::make_unique<ElectionExperiment>();
+}
+
+}  // namespace gremlins::sim

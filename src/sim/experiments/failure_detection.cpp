@@ -1,0 +1,197 @@
+#include "sim/experiments/failure_detection.hpp"
+
+#include <chrono>
+#include <random>
+
+#include "sim/experiments/mac_predictions.hpp"
+#include "sim/experiments/mac_team.hpp"
+#include "sim/statistics.hpp"
+
+namespace gremlins::sim {
+
+namespace {
+
+struct FailureConfig {
+  phy::PhyParams phy;
+  mac::MacParams mac;
+  std::int64_t robots = 10;
+  double snr_db = 30;
+  std::string layout = "ring";
+  double duration_s = 3600;
+  std::string victim = "follower";
+  std::int64_t trials = 20;
+};
+
+class Trials final : public TeamRecorder {
+ public:
+  Trials(const FailureConfig& cfg, const des::RandomStreams& streams)
+      : cfg_(cfg),
+        rng_(streams.stream("failure-detection/victims")),
+        team_(cfg.phy, cfg.mac, static_cast<int>(cfg.robots), cfg.snr_db, streams, this,
+              cfg.layout) {
+    frame_ = team_.timing().frame_full(cfg.robots - 1);
+  }
+
+  Team& team() { return team_; }
+  des::Time predicted_frame() const { return frame_; }
+  std::vector<double> latencies, reforms;
+  std::uint64_t false_removals = 0, false_losses = 0, phantom_removals = 0;
+  des::Time downtime;
+
+  void start() {
+    team_.warm_start(0);
+    schedule_kill();
+  }
+
+  void member_removed(mac::RobotId l, mac::RobotId r, des::Time t) override {
+    TeamRecorder::member_removed(l, r, t);
+    if (phase_ == Phase::detecting && !leader_victim() && r == victim_) {
+      detected(t);
+    } else if (r >= team_.size()) {
+      ++phantom_removals;  // a member that never existed: a garbled join reply
+    } else if (team_.mac(r).role() != mac::Role::off) {
+      ++false_removals;
+    }
+  }
+  void leader_lost(mac::RobotId r, des::Time t) override {
+    TeamRecorder::leader_lost(r, t);
+    if (!(phase_ == Phase::detecting && leader_victim())) ++false_losses;
+  }
+  void frame_started(mac::RobotId l, des::Time t, std::size_t m) override {
+    TeamRecorder::frame_started(l, t, m);
+    if (phase_ == Phase::detecting && leader_victim() && l != victim_) {
+      detected(t);
+    } else if (phase_ == Phase::reforming && static_cast<int>(m) + 1 == team_.size() &&
+               team_.formed()) {
+      if (leader_victim()) reforms.push_back((t - killed_at_).to_seconds());
+      phase_ = Phase::steady;
+      if (static_cast<std::int64_t>(latencies.size()) < cfg_.trials) schedule_kill();
+    }
+  }
+
+ private:
+  enum class Phase { steady, detecting, reforming };
+  bool leader_victim() const { return cfg_.victim == "leader"; }
+
+  void schedule_kill() {
+    std::uniform_int_distribution<std::int64_t> u(0, frame_.count_ns());
+    const des::Time at = 2 * frame_ + des::Time::ns(u(rng_));
+    team_.sim().schedule(at, [this] { kill(); });
+  }
+
+  void kill() {
+    const int leader = team_.leader();
+    if (leader < 0) return schedule_kill();
+    if (leader_victim()) {
+      victim_ = static_cast<mac::RobotId>(leader);
+    } else {
+      std::vector<mac::RobotId> m;
+      for (const auto r : team_.mac(leader).members())
+        if (r < team_.size()) m.push_back(r);
+      if (m.empty()) return schedule_kill();
+      std::uniform_int_distribution<std::size_t> u(0, m.size() - 1);
+      victim_ = m[u(rng_)];
+    }
+    killed_at_ = team_.sim().now();
+    phase_ = Phase::detecting;
+    team_.mac(victim_).power_off();
+  }
+
+  void detected(des::Time t) {
+    latencies.push_back((t - killed_at_).to_seconds());
+    phase_ = Phase::reforming;
+    revived_at_ = t;
+    downtime += t - killed_at_;
+    team_.mac(victim_).power_on();
+  }
+
+  const FailureConfig& cfg_;
+  des::Engine rng_;
+  Team team_;
+  des::Time frame_;
+  Phase phase_ = Phase::steady;
+  mac::RobotId victim_ = 0;
+  des::Time killed_at_, revived_at_;
+};
+
+class FailureDetectionExperiment final : public TypedExperiment<FailureConfig> {
+ public:
+  std::string name() const override { return "failure-detection"; }
+  std::string summary() const override {
+    return "MAC: latency until a dead follower is dropped or a dead leader replaced";
+  }
+
+ protected:
+  const Schema<FailureConfig>& schema() const override {
+    static const Schema<FailureConfig> s = [] {
+      Schema<FailureConfig> s;
+      add_team_params(s, 10, 3600.0);
+      s.choice("victim", &FailureConfig::victim, "follower", {"follower", "leader"},
+               "which robot fails in each trial");
+      s.integer("trials", &FailureConfig::trials, std::int64_t{20}, std::int64_t{1},
+                std::int64_t{1'000'000}, "1", "failures per run (each after the team re-formed)");
+      return s;
+    }();
+    return s;
+  }
+
+  RunResult run_typed(const FailureConfig& cfg, const RunContext& ctx) const override {
+    check_team_size(cfg.robots, cfg.mac);
+    if (cfg.robots < 2) throw ConfigError("failure-detection needs robots >= 2");
+    const des::RandomStreams streams(ctx.seed, ctx.run);
+    Trials trials(cfg, streams);
+    auto& sim = trials.team().sim();
+    const auto t0 = std::chrono::steady_clock::now();
+    const double cpu0 = thread_cpu_seconds();
+    trials.start();
+    const des::Time end = des::Time::from_seconds(cfg.duration_s);
+    while (sim.now() < end && static_cast<std::int64_t>(trials.latencies.size()) < cfg.trials) {
+      sim.run_until(std::min(end, sim.now() + des::Time::s(10)));
+    }
+    const double wall =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    const double cpu = thread_cpu_seconds() - cpu0;
+    const auto& t = trials.team().timing();
+    const auto n = cfg.robots - 1;
+    const auto pred = cfg.victim == "leader" ? predict_leader_detection(t, cfg.mac, n)
+                                             : predict_follower_detection(t, cfg.mac, n);
+    RunResult out;
+    out.metrics["trials_done"] = trials.latencies.size();
+    out.metrics["detection_latency_s"] = distribution_json(trials.latencies);
+    std::vector<double> frames_lat;
+    for (const double l : trials.latencies)
+      frames_lat.push_back(l / trials.predicted_frame().to_seconds());
+    out.metrics["detection_latency_frames"] = distribution_json(frames_lat);
+    out.metrics["predicted_detection_latency_s"] = {
+        {"min", pred.min_s}, {"mean", pred.mean_s}, {"max", pred.max_s}};
+    auto periods = trials.frame_periods_s(n);
+    out.metrics["frame_period_s"] = distribution_json(periods);
+    out.metrics["predicted_frame_period_s"] = trials.predicted_frame().to_seconds();
+    out.metrics["reform_time_s"] = distribution_json(trials.reforms);
+    const double simulated = sim.now().to_seconds();
+    const double healthy_h =
+        (static_cast<double>(n) * simulated - trials.downtime.to_seconds()) / 3600.0;
+    out.metrics["healthy_robot_hours"] = healthy_h;
+    out.metrics["false_removals"] = trials.false_removals;
+    out.metrics["false_removals_per_robot_hour"] =
+        healthy_h > 0 ? static_cast<double>(trials.false_removals) / healthy_h : 0.0;
+    out.metrics["false_leader_losses"] = trials.false_losses;
+    out.metrics["phantom_removals"] = trials.phantom_removals;
+    out.metrics["leadership_conflicts"] = trials.yields;
+    out.metrics["simulated_s"] = simulated;
+    out.metrics["kernel_events"] = sim.stats().executed;
+    out.timing["run_s"] = wall;
+    out.timing["real_time_factor"] = wall > 0 ? simulated / wall : 0.0;
+    out.timing["cpu_s"] = cpu;
+    out.timing["real_time_factor_cpu"] = cpu > 0 ? simulated / cpu : 0.0;
+    return out;
+  }
+};
+
+}  // namespace
+
+std::unique_ptr<ExperimentKind> make_failure_detection_experiment() {
+  return std::make_unique<FailureDetectionExperiment>();
+}
+
+}  // namespace gremlins::sim

@@ -1,0 +1,58 @@
+#include "sim/experiments/mac_params.hpp"
+
+#include <string>
+
+namespace gremlins::sim {
+
+Schema<mac::MacParams> mac_schema() {
+  using P = mac::MacParams;
+  const P d;
+  Schema<P> s;
+  s.custom(
+      "schedule", &P::schedule, d.schedule, "string", "", "\"ar_tdma\" or \"sync_assigned\"",
+      [](const Json& v, const ConfigSource& src, const std::string& path) {
+        if (v.is_string() && v.get<std::string>() == "ar_tdma") return mac::Schedule::ar_tdma;
+        if (v.is_string() && v.get<std::string>() == "sync_assigned")
+          return mac::Schedule::sync_assigned;
+        src.fail(path, "\"ar_tdma\" or \"sync_assigned\"", &v);
+      },
+      [](mac::Schedule x) {
+        return Json(x == mac::Schedule::ar_tdma ? "ar_tdma" : "sync_assigned");
+      },
+      "frame schedule: thesis AR-TDMA (polls) or slots assigned in the sync message");
+  s.integer("id_bytes", &P::id_bytes, d.id_bytes, 1, 2, "1",
+            "bytes per robot id in messages (1: up to 255 robots, 2: up to 65535)");
+  s.number("guard_s", &P::guard_s, d.guard_s, Bounds::between(0, 1), "s",
+           "guard time added to every slot (arrival-vs-end and UART jitter)");
+  s.number("listen_s", &P::listen_s, d.listen_s, Bounds::between(0, 3600), "s",
+           "power-up / re-election listen time before claiming leadership");
+  s.integer("claim_slots_min", &P::claim_slots_min, d.claim_slots_min, 1, 1'000'000, "1",
+            "randomised listen: at least this many claim slots (one sync slot each)");
+  s.integer("claim_slots_per_member", &P::claim_slots_per_member, d.claim_slots_per_member, 0,
+            1'000'000, "1", "randomised listen: claim slots per member of the lost team");
+  s.integer("lone_jitter_slots", &P::lone_jitter_slots, d.lone_jitter_slots, 1, 1'000'000, "1",
+            "a leader without members idles U{0..k-1} sync slots after each frame");
+  s.integer("new_leader_jitter_frames", &P::new_leader_jitter_frames, d.new_leader_jitter_frames, 0,
+            1'000'000, "1",
+            "an elected leader jitters its first k frames like a lone one (breaks lockstep)");
+  s.integer("lone_relinquish_frames", &P::lone_relinquish_frames, d.lone_relinquish_frames, 0,
+            1'000'000, "1",
+            "a leader alone this many frames listens again, claim window doubled (0: never)");
+  s.integer("missed_polls", &P::missed_polls, d.missed_polls, 1, 1'000'000, "1",
+            "consecutive missed polls (sync_assigned: silent slots) before removal (thesis: 1)");
+  s.integer("missed_syncs", &P::missed_syncs, d.missed_syncs, 1, 1'000'000, "1",
+            "leader lost after this many longest-frame times without a sync");
+  s.integer("join_backoff_initial", &P::join_backoff_initial, d.join_backoff_initial, 1, 1'000'000,
+            "1", "join backoff window after the first failed join, join slots");
+  s.integer("join_backoff_max", &P::join_backoff_max, d.join_backoff_max, 1, 1'000'000, "1",
+            "largest join backoff window (binary exponential), join slots");
+  s.integer("board_refresh_frames", &P::board_refresh_frames, d.board_refresh_frames, 1, 1'000'000,
+            "1", "an unchanged sign-board is resent every k frames (1: every frame)");
+  s.number("min_frame_period_s", &P::min_frame_period_s, d.min_frame_period_s,
+           Bounds::between(0, 3600), "s", "frames start no more often than this (0: back to back)");
+  s.boolean("adopt_team", &P::adopt_team, d.adopt_team,
+            "a new leader polls the members it heard polled by the dead one (ar_tdma)");
+  return s;
+}
+
+}  // namespace gremlins::sim

@@ -1,0 +1,30 @@
+#include "sim/experiments/mac_predictions.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace gremlins::sim {
+
+LatencyPrediction predict_follower_detection(const mac::SlotTiming& t, const mac::MacParams& p,
+                                             std::int64_t members) {
+  const double f = t.frame_full(members).to_seconds();
+  const double k = p.missed_polls;
+  return {(k - 1) * f, (k - 0.5) * f, k * f};
+}
+
+LatencyPrediction predict_leader_detection(const mac::SlotTiming& t, const mac::MacParams& p,
+                                           std::int64_t members) {
+  const double f = t.frame_full(members).to_seconds();
+  const double fixed = p.missed_syncs * f + t.guard.to_seconds() + p.listen_s;
+  const std::int64_t k = std::max<std::int64_t>(
+      p.claim_slots_min, static_cast<std::int64_t>(p.claim_slots_per_member) * members);
+  // E[min of n draws U{0..K-1}] = sum_{j=1}^{K-1} ((K - j) / K)^n
+  double e_min = 0;
+  const double n = static_cast<double>(std::max<std::int64_t>(members, 1));
+  for (std::int64_t j = 1; j < k; ++j)
+    e_min += std::pow(static_cast<double>(k - j) / static_cast<double>(k), n);
+  const double slot = t.sync.to_seconds();
+  return {fixed - f, fixed - f / 2 + e_min * slot, fixed + static_cast<double>(k - 1) * slot};
+}
+
+}  // namespace gremlins::sim

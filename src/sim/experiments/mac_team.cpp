@@ -1,0 +1,130 @@
+#include "sim/experiments/mac_team.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <ctime>
+#include <numbers>
+#include <string>
+
+#include "phy/path_loss.hpp"
+#include "phy/transceiver.hpp"
+#include "sim/config_error.hpp"
+
+namespace gremlins::sim {
+
+double thread_cpu_seconds() {
+  timespec ts{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+}
+
+void check_team_size(std::int64_t robots, const mac::MacParams& p) {
+  const mac::Layout l{p.id_bytes, false};
+  if (robots > static_cast<std::int64_t>(l.max_id()) + 1)
+    throw ConfigError("robots = " + std::to_string(robots) + " needs wider ids: mac.id_bytes = " +
+                      std::to_string(p.id_bytes) + " carries at most " +
+                      std::to_string(l.max_id() + 1) + " robots (set mac.id_bytes = 2)");
+}
+
+namespace {
+phy::PhyParams team_phy(phy::PhyParams p, double snr_db, const std::string& layout) {
+  if (layout == "equal_snr")
+    p.radio.reference_loss_db = p.radio.tx_power_dbm - p.radio.noise_floor_dbm - snr_db;
+  return p;
+}
+}  // namespace
+
+Team::Team(const phy::PhyParams& phy, const mac::MacParams& mp, int robots, double snr_db,
+           const des::RandomStreams& streams, mac::MacObserver* observer, const std::string& layout)
+    : phy_(team_phy(phy, snr_db, layout)), channel_(sim_, phy_, streams) {
+  diameter_m_ = layout == "equal_snr" ? 0.5 * phy_.radio.reference_distance_m
+                                      : phy::distance_for_snr_db(phy_.radio, snr_db);
+  const double r = robots > 1 ? diameter_m_ / 2 : 0.0;
+  for (int i = 0; i < robots; ++i) {
+    const double a = 2 * std::numbers::pi * i / std::max(robots, 1);
+    auto& t = channel_.add_transceiver({r * std::cos(a), r * std::sin(a)});
+    radios_.push_back(std::make_unique<mac::PhyRadio>(channel_, t));
+  }
+  if (!radios_.empty()) timing_ = mac::SlotTiming::from(*radios_[0], mp);
+  for (int i = 0; i < robots; ++i) {
+    macs_.push_back(std::make_unique<mac::Mac>(
+        sim_, *radios_[static_cast<std::size_t>(i)], static_cast<mac::RobotId>(i), mp, timing_,
+        streams.stream("mac/robot/" + std::to_string(i)), observer));
+  }
+}
+
+void Team::warm_start(int leader) {
+  std::vector<mac::RobotId> members;
+  for (int i = 0; i < size(); ++i)
+    if (i != leader) members.push_back(static_cast<mac::RobotId>(i));
+  const auto n = static_cast<std::uint32_t>(members.size());
+  mac(leader).start_as_leader(members);
+  for (std::uint32_t k = 0; k < n; ++k)
+    mac(members[k]).start_as_follower(static_cast<mac::RobotId>(leader), n, k + 1);
+}
+
+int Team::leader() const {
+  for (int i = 0; i < size(); ++i)
+    if (mac(i).role() == mac::Role::leader) return i;
+  return -1;
+}
+
+int Team::powered() const {
+  int k = 0;
+  for (int i = 0; i < size(); ++i) k += mac(i).role() != mac::Role::off;
+  return k;
+}
+
+bool Team::formed() const {
+  int leader = -1;
+  int alive = 0;
+  for (int i = 0; i < size(); ++i) {
+    const auto r = mac(i).role();
+    if (r == mac::Role::off) continue;
+    ++alive;
+    if (r == mac::Role::leader) {
+      if (leader >= 0) return false;
+      leader = i;
+    } else if (r != mac::Role::follower) {
+      return false;
+    }
+  }
+  if (leader < 0) return false;
+  for (int i = 0; i < size(); ++i)
+    if (mac(i).role() == mac::Role::follower && mac(i).leader() != leader) return false;
+  return static_cast<int>(mac(leader).members().size()) == alive - 1;
+}
+
+des::Time Team::airtime_sent() const {
+  des::Time t;
+  for (const auto& r : radios_) t += r->airtime_sent();
+  return t;
+}
+
+std::uint64_t TeamRecorder::join_collisions(des::Time window) const {
+  auto t = join_times;
+  std::sort(t.begin(), t.end());
+  std::uint64_t n = 0;
+  for (std::size_t i = 0; i < t.size();) {
+    std::size_t j = i + 1;
+    while (j < t.size() && t[j] - t[j - 1] < window) ++j;
+    if (j - i >= 2) ++n;
+    i = j;
+  }
+  return n;
+}
+
+std::vector<double> TeamRecorder::frame_periods_s(std::int64_t members) const {
+  std::vector<double> out;
+  for (std::size_t i = 0; i + 1 < frames.size(); ++i) {
+    if (members >= 0 && frames[i].members != static_cast<std::size_t>(members)) continue;
+    for (std::size_t j = i + 1; j < frames.size(); ++j) {
+      if (frames[j].leader != frames[i].leader) continue;
+      out.push_back((frames[j].t - frames[i].t).to_seconds());
+      break;
+    }
+  }
+  return out;
+}
+
+}  // namespace gremlins::sim
