@@ -12,7 +12,7 @@ runs=${RUNS:-40}
 tiny_runs=${TINY_RUNS:-2000}
 
 cat >"$work/medium.json" <<JSON
-{"sweep": "medium", "base": {"kind": "phold", "lps": 1000, "end_time_s": 50},
+{"sweep": "medium", "base": {"kind": "phold", "lps": 1000, "end_time_s": 80},
  "replications": $runs}
 JSON
 cat >"$work/tiny.json" <<JSON
