@@ -4,6 +4,7 @@ add_library(gremlins_sim
   config_error.cpp
   experiment_spec.cpp
   registry.cpp
+  run_timer.cpp
   runner.cpp
   schema.cpp
   statistics.cpp

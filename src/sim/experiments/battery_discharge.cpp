@@ -1,11 +1,11 @@
 #include "sim/experiments/battery_discharge.hpp"
 
-#include <chrono>
 #include <cmath>
 
 #include "robot/nimh_battery.hpp"
 #include "robot/ode_solver.hpp"
 #include "sim/experiments/robot_params.hpp"
+#include "sim/run_timer.hpp"
 
 namespace gremlins::sim {
 
@@ -66,7 +66,7 @@ class BatteryDischargeExperiment final : public TypedExperiment<BatteryDischarge
   }
 
   RunResult run_typed(const BatteryDischargeConfig& c, const RunContext&) const override {
-    const auto t0 = std::chrono::steady_clock::now();
+    const RunTimer timer;
     const robot::NimhBattery bat(c.battery);
     const double q0 = c.initial_dod * c.battery.capacity_ah;
     // Closed-form cut-off time: V(q) is decreasing in q; bisect V(q) = cutoff.
@@ -114,10 +114,8 @@ class BatteryDischargeExperiment final : public TypedExperiment<BatteryDischarge
     res.metrics["full_charge_ocv_v"] = bat.open_circuit_v(0);
     res.metrics["delivered_ah"] = t_cut * c.current_a / 3600.0;
     res.metrics["samples"] = samples;
-    const double wall =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    res.timing["run_s"] = wall;
-    res.timing["real_time_factor"] = wall > 0 ? t_cut / wall : 0.0;
+    const Elapsed elapsed = timer.elapsed();
+    report_clock(res.timing, elapsed, t_cut);
     return res;
   }
 };

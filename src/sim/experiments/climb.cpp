@@ -1,9 +1,8 @@
 #include "sim/experiments/climb.hpp"
 
-#include <chrono>
-
 #include "des/random_streams.hpp"
 #include "sim/experiments/robot_params.hpp"
+#include "sim/run_timer.hpp"
 
 namespace gremlins::sim {
 
@@ -32,10 +31,9 @@ class ClimbExperiment final : public TypedExperiment<ClimbConfig> {
   RunResult run_typed(const ClimbConfig& c, const RunContext& ctx) const override {
     const auto p = prepared(c);
     const des::RandomStreams streams(ctx.seed, ctx.run);
-    const auto t0 = std::chrono::steady_clock::now();
+    const RunTimer timer;
     const auto r = robot::run_climb_trial(p, streams, "trial/0/", true);
-    const double wall =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    const Elapsed elapsed = timer.elapsed();
     RunResult res;
     res.metrics["outcome"] = r.outcome;
     res.metrics["cause"] = r.cause;
@@ -87,8 +85,7 @@ class ClimbExperiment final : public TypedExperiment<ClimbConfig> {
                                                      {"bus_v", bv}};
     }
     res.metrics["trace"] = trace;
-    res.timing["run_s"] = wall;
-    res.timing["real_time_factor"] = wall > 0 ? r.time_s / wall : 0.0;
+    report_clock(res.timing, elapsed, r.time_s);
     return res;
   }
 };

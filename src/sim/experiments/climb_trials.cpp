@@ -1,10 +1,10 @@
 #include "sim/experiments/climb_trials.hpp"
 
-#include <chrono>
 #include <map>
 
 #include "des/random_streams.hpp"
 #include "sim/experiments/robot_params.hpp"
+#include "sim/run_timer.hpp"
 
 namespace gremlins::sim {
 
@@ -33,7 +33,7 @@ class ClimbTrialsExperiment final : public TypedExperiment<ClimbTrialsConfig> {
     p.trace_dt_s = 0;
     p.randomize = true;
     const des::RandomStreams streams(ctx.seed, ctx.run);
-    const auto t0 = std::chrono::steady_clock::now();
+    const RunTimer timer;
     std::map<std::string, std::int64_t> counts{
         {"success", 0}, {"power", 0}, {"mechanical", 0}, {"sensor", 0}, {"stalled", 0}};
     Json trials = Json::array();
@@ -53,8 +53,8 @@ class ClimbTrialsExperiment final : public TypedExperiment<ClimbTrialsConfig> {
                             {"stair_reached", r.stair_reached},
                             {"time_s", r.time_s}});
     }
-    const double wall =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    const Elapsed elapsed = timer.elapsed();
+    const double wall = elapsed.wall_s;
     RunResult res;
     Json outcomes = Json::object(), shares = Json::object();
     for (const auto& [k, v] : counts) {
@@ -74,9 +74,8 @@ class ClimbTrialsExperiment final : public TypedExperiment<ClimbTrialsConfig> {
     res.metrics["stair_reached_histogram"] = stair_hist;
     res.metrics["solver_steps"] = steps;
     res.metrics["trials"] = trials;
-    res.timing["run_s"] = wall;
+    report_clock(res.timing, elapsed, sim_time);
     res.timing["trials_per_s"] = wall > 0 ? static_cast<double>(c.trials) / wall : 0.0;
-    res.timing["real_time_factor"] = wall > 0 ? sim_time / wall : 0.0;
     return res;
   }
 };

@@ -1,9 +1,9 @@
 #include "sim/experiments/election.hpp"
 
-#include <chrono>
 #include <random>
 
 #include "sim/experiments/mac_team.hpp"
+#include "sim/run_timer.hpp"
 #include "sim/statistics.hpp"
 
 namespace gremlins::sim {
@@ -69,12 +69,9 @@ class ElectionExperiment final : public TypedExperiment<ElectionConfig> {
         sim.stop();
       }
     };
-    const auto t0 = std::chrono::steady_clock::now();
-    const double cpu0 = thread_cpu_seconds();
+    const RunTimer timer;
     sim.run_until(des::Time::from_seconds(cfg.duration_s));
-    const double wall =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    const double cpu = thread_cpu_seconds() - cpu0;
+    const Elapsed elapsed = timer.elapsed();
     const bool formed = formed_at != des::Time::max();
     RunResult out;
     out.metrics["formed"] = formed;
@@ -94,10 +91,7 @@ class ElectionExperiment final : public TypedExperiment<ElectionConfig> {
     out.metrics["kernel_events"] = sim.stats().executed;
     const double simulated = sim.now().to_seconds();
     out.metrics["simulated_s"] = simulated;
-    out.timing["run_s"] = wall;
-    out.timing["real_time_factor"] = wall > 0 ? simulated / wall : 0.0;
-    out.timing["cpu_s"] = cpu;
-    out.timing["real_time_factor_cpu"] = cpu > 0 ? simulated / cpu : 0.0;
+    report_clock(out.timing, elapsed, simulated);
     return out;
   }
 };

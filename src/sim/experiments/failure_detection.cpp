@@ -1,10 +1,10 @@
 #include "sim/experiments/failure_detection.hpp"
 
-#include <chrono>
 #include <random>
 
 #include "sim/experiments/mac_predictions.hpp"
 #include "sim/experiments/mac_team.hpp"
+#include "sim/run_timer.hpp"
 #include "sim/statistics.hpp"
 
 namespace gremlins::sim {
@@ -141,16 +141,13 @@ class FailureDetectionExperiment final : public TypedExperiment<FailureConfig> {
     const des::RandomStreams streams(ctx.seed, ctx.run);
     Trials trials(cfg, streams);
     auto& sim = trials.team().sim();
-    const auto t0 = std::chrono::steady_clock::now();
-    const double cpu0 = thread_cpu_seconds();
+    const RunTimer timer;
     trials.start();
     const des::Time end = des::Time::from_seconds(cfg.duration_s);
     while (sim.now() < end && static_cast<std::int64_t>(trials.latencies.size()) < cfg.trials) {
       sim.run_until(std::min(end, sim.now() + des::Time::s(10)));
     }
-    const double wall =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    const double cpu = thread_cpu_seconds() - cpu0;
+    const Elapsed elapsed = timer.elapsed();
     const auto& t = trials.team().timing();
     const auto n = cfg.robots - 1;
     const auto pred = cfg.victim == "leader" ? predict_leader_detection(t, cfg.mac, n)
@@ -180,10 +177,7 @@ class FailureDetectionExperiment final : public TypedExperiment<FailureConfig> {
     out.metrics["leadership_conflicts"] = trials.yields;
     out.metrics["simulated_s"] = simulated;
     out.metrics["kernel_events"] = sim.stats().executed;
-    out.timing["run_s"] = wall;
-    out.timing["real_time_factor"] = wall > 0 ? simulated / wall : 0.0;
-    out.timing["cpu_s"] = cpu;
-    out.timing["real_time_factor_cpu"] = cpu > 0 ? simulated / cpu : 0.0;
+    report_clock(out.timing, elapsed, simulated);
     return out;
   }
 };

@@ -1,8 +1,7 @@
 #include "sim/experiments/frame.hpp"
 
-#include <chrono>
-
 #include "sim/experiments/mac_team.hpp"
+#include "sim/run_timer.hpp"
 #include "sim/statistics.hpp"
 
 namespace gremlins::sim {
@@ -68,13 +67,11 @@ class FrameExperiment final : public TypedExperiment<FrameConfig> {
         }
       }
     };
-    const auto t0 = std::chrono::steady_clock::now();
-    const double cpu0 = thread_cpu_seconds();
+    const RunTimer timer;
     team.warm_start(0);
     sim.run_until(des::Time::from_seconds(cfg.duration_s));
-    const double wall =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    const double cpu = thread_cpu_seconds() - cpu0;
+    const Elapsed elapsed = timer.elapsed();
+    const double wall = elapsed.wall_s;
     std::uint64_t sent = 0, rejected = 0, received = 0;
     for (int i = 0; i < team.size(); ++i) {
       sent += team.mac(i).stats().boards_sent;
@@ -103,10 +100,7 @@ class FrameExperiment final : public TypedExperiment<FrameConfig> {
     out.metrics["final_members"] =
         team.leader() >= 0 ? team.mac(team.leader()).members().size() : 0;
     out.metrics["kernel_events"] = sim.stats().executed;
-    out.timing["run_s"] = wall;
-    out.timing["real_time_factor"] = wall > 0 ? cfg.duration_s / wall : 0.0;
-    out.timing["cpu_s"] = cpu;
-    out.timing["real_time_factor_cpu"] = cpu > 0 ? cfg.duration_s / cpu : 0.0;
+    report_clock(out.timing, elapsed, cfg.duration_s);
     out.timing["events_per_s"] = wall > 0 ? static_cast<double>(sim.stats().executed) / wall : 0.0;
     return out;
   }

@@ -1,6 +1,5 @@
 #include "sim/experiments/link.hpp"
 
-#include <chrono>
 #include <random>
 
 #include "des/random_streams.hpp"
@@ -10,6 +9,7 @@
 #include "phy/path_loss.hpp"
 #include "phy/transceiver.hpp"
 #include "sim/experiments/phy_params.hpp"
+#include "sim/run_timer.hpp"
 
 namespace gremlins::sim {
 
@@ -147,7 +147,7 @@ class LinkExperiment final : public TypedExperiment<LinkConfig> {
   }
 
   RunResult run_typed(const LinkConfig& cfg, const RunContext& ctx) const override {
-    const auto t0 = std::chrono::steady_clock::now();
+    const RunTimer timer;
     RunResult out;
     Json points = Json::array();
     double sim_total = 0;
@@ -181,11 +181,9 @@ class LinkExperiment final : public TypedExperiment<LinkConfig> {
       }
     }
     out.metrics["points"] = points;
-    const double wall =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    out.timing["run_s"] = wall;
+    const Elapsed elapsed = timer.elapsed();
+    report_clock(out.timing, elapsed, sim_total);
     out.timing["simulated_s"] = sim_total;
-    out.timing["real_time_factor"] = wall > 0 ? sim_total / wall : 0.0;
     return out;
   }
 };

@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <ctime>
 #include <numbers>
 #include <string>
 
@@ -11,12 +10,6 @@
 #include "sim/config_error.hpp"
 
 namespace gremlins::sim {
-
-double thread_cpu_seconds() {
-  timespec ts{};
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
-  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
-}
 
 void check_team_size(std::int64_t robots, const mac::MacParams& p) {
   const mac::Layout l{p.id_bytes, false};

@@ -75,10 +75,6 @@ class Team {
   std::vector<std::unique_ptr<mac::Mac>> macs_;
 };
 
-// CPU time consumed by the calling thread, s (the machine-load-independent counterpart of
-// wall-clock time for real-time factors).
-double thread_cpu_seconds();
-
 // Validates the team size against the id width (throws ConfigError).
 void check_team_size(std::int64_t robots, const mac::MacParams& p);
 

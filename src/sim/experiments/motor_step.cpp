@@ -1,12 +1,12 @@
 #include "sim/experiments/motor_step.hpp"
 
-#include <chrono>
 #include <cmath>
 #include <numbers>
 
 #include "robot/dc_motor.hpp"
 #include "robot/ode_solver.hpp"
 #include "sim/experiments/robot_params.hpp"
+#include "sim/run_timer.hpp"
 
 namespace gremlins::sim {
 
@@ -63,7 +63,7 @@ class MotorStepExperiment final : public TypedExperiment<MotorStepConfig> {
   }
 
   RunResult run_typed(const MotorStepConfig& c, const RunContext&) const override {
-    const auto t0 = std::chrono::steady_clock::now();
+    const RunTimer timer;
     MotorOde ode(c.motor, c.voltage_v, c.load_torque_nm);
     const double y0[2] = {0, 0};
     robot::OdeSolver solver(ode, 0.0, y0, c.solver);
@@ -109,10 +109,8 @@ class MotorStepExperiment final : public TypedExperiment<MotorStepConfig> {
                                                  c.motor.resistance_ohm * c.motor.viscous_friction);
     res.metrics["solver_steps"] = cnt.steps;
     res.metrics["samples"] = samples;
-    const double wall =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    res.timing["run_s"] = wall;
-    res.timing["real_time_factor"] = wall > 0 ? c.duration_s / wall : 0.0;
+    const Elapsed elapsed = timer.elapsed();
+    report_clock(res.timing, elapsed, c.duration_s);
     return res;
   }
 };

@@ -1,6 +1,5 @@
 #include "sim/experiments/phy_throughput.hpp"
 
-#include <chrono>
 #include <cmath>
 #include <numbers>
 
@@ -10,6 +9,7 @@
 #include "phy/path_loss.hpp"
 #include "phy/transceiver.hpp"
 #include "sim/experiments/phy_params.hpp"
+#include "sim/run_timer.hpp"
 
 namespace gremlins::sim {
 
@@ -86,13 +86,13 @@ class PhyThroughputExperiment final : public TypedExperiment<ThroughputConfig> {
       });
     }
     tx.on_sent([&] { next(); });
-    const auto t0 = std::chrono::steady_clock::now();
+    const RunTimer timer;
     tx.power_on();
     for (auto* r : rx) r->power_on();
     sim.schedule(des::Time::ms(5), [&] { next(); });
     sim.run_until(des::Time::from_seconds(cfg.duration_s));
-    const double wall =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    const Elapsed elapsed = timer.elapsed();
+    const double wall = elapsed.wall_s;
     std::uint64_t bytes = 0, fe = 0, redecodes = 0;
     for (auto* r : rx) {
       bytes += r->stats().bytes;
@@ -111,8 +111,7 @@ class PhyThroughputExperiment final : public TypedExperiment<ThroughputConfig> {
     out.metrics["framing_errors"] = fe;
     out.metrics["redecodes"] = redecodes;
     out.metrics["kernel_events"] = sim.stats().executed;
-    out.timing["run_s"] = wall;
-    out.timing["real_time_factor"] = wall > 0 ? cfg.duration_s / wall : 0.0;
+    report_clock(out.timing, elapsed, cfg.duration_s);
     out.timing["receiver_bits_per_s"] =
         wall > 0 ? cfg.duration_s * cfg.phy.radio.bit_rate_bps * static_cast<double>(n) / wall
                  : 0.0;
