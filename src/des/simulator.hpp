@@ -25,6 +25,8 @@
 // - Limits: 2^26 (67 million) events pending at once (SchedulingError beyond), 256
 //   priority levels; no limit on the number of events over a run (the insertion
 //   sequence is renumbered in place when its 30 bits run out, keeping FIFO exact).
+// - An EventId means something only to the Simulator that issued it. Passing a Handler
+//   (even an lvalue) to schedule() takes its callable over and leaves it empty.
 // - Not thread-safe: one kernel per thread.
 
 #include <cstdint>
