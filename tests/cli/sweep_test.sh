@@ -57,7 +57,11 @@ fi
 # MPI: the same results across ranks
 if command -v mpirun >/dev/null 2>&1; then
   export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMPI_MCA_rmaps_base_oversubscribe=1
-  if mpirun -n 2 "$bin" sweep "$sweep" --out "$work/mpi" --quiet 2>"$work/mpierr"; then
+  # OpenMPI leaks in its own libraries and plug-ins at exit; under LeakSanitizer that
+  # would abort the ranks, so leak checking is off for this run only (the local sweeps
+  # above still check ours).
+  if ASAN_OPTIONS="${ASAN_OPTIONS:+$ASAN_OPTIONS:}detect_leaks=0" \
+    mpirun -n 2 "$bin" sweep "$sweep" --out "$work/mpi" --quiet 2>"$work/mpierr"; then
     ok
     same_results "$work/one" "$work/mpi" "mpirun -n 2 vs local"
   else
