@@ -15,7 +15,7 @@ struct RadioParams {
   // 2400 bit/s. The thesis does not give the AM-RTD-315's rate. Abacom's AM-series
   // hybrids are specified for data up to a few kbit/s and 2400 baud is the customary UART
   // rate for such superregenerative ASK links (and is an exact UBRR divisor of the usual
-  // AVR crystals). Issue 3 asks for this default.
+  // AVR crystals).
   double bit_rate_bps = 2400.0;
   // Transmitter output power, dBm. Assumption: -10 dBm, a small 315 MHz hybrid with a
   // short whip antenna (effective radiated power well below the module's rail power).

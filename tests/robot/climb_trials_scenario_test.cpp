@@ -1,5 +1,5 @@
 // Whole-scenario check (DESIGN tier 3): the default climb-trials experiment reproduces
-// appendix C's table C.1 as a distribution (issue 5's acceptance figures).
+// appendix C's table C.1 as a distribution (the project's acceptance figures).
 
 #include <gtest/gtest.h>
 
