@@ -1,7 +1,8 @@
 #pragma once
-// The kernel's pending-event set: a small 4-ary min-heap of the near future in front of
-// time buckets for the rest (a two-tier "lazy" calendar in the spirit of the ladder
-// queue), over 16-byte entries.
+// The kernel's pending-event set over 16-byte entries: time buckets for the future, the
+// current bucket sorted into a "run" that is consumed front to back, and a small 4-ary
+// min-heap beside the run for entries scheduled into the time the run already covers (a
+// lazy calendar queue in the spirit of the ladder queue).
 //
 // An entry is (time, word) compared as one unsigned 128-bit number, where
 //   word = priority level (8 bits) << 56 | insertion sequence (30 bits) << 26 | slot (26 bits)
@@ -9,28 +10,38 @@
 // sequences of pending events are unique. Times are >= 0 (the clock starts at 0 and never
 // runs backwards), so they compare as unsigned.
 //
+// Tiers
+// - Buckets: 2^shift ns wide, covering [base, limit). An entry at or after the horizon
+//   (the end of the current run's bucket) is appended to its bucket unsorted: one
+//   sequential write, no comparison. Entries at or after `limit` go to an overflow list.
+// - The run: when the run and side heap are used up, the next non-empty bucket is sorted
+//   into the run. The sort is a stable counting sort on the top bits of the time offset
+//   within the bucket (about two sub-buckets an entry), which leaves only entries that
+//   share a sub-bucket out of order, followed by an insertion sort that fixes those
+//   (and orders equal times by priority and sequence). A bucket is appended in push
+//   order, so FIFO ties are already in order and cost nothing. No comparison sort runs
+//   on random data, so dispatch has few mispredicted branches whatever a bucket holds.
+// - The side heap: an entry pushed before the horizon (into the time the run covers)
+//   goes to a 4-ary heap beside the run; top() is the smaller of the two fronts.
+// - When the buckets run out, the overflow is spread over new buckets sized from its
+//   own count and time span (about kPerBucket entries a bucket, at most kMaxBuckets).
+// Every entry is moved O(1) times between tiers. The order is exactly (time, priority,
+// sequence): the tiers only decide when an entry is sorted, never which of two goes
+// first. A skewed time distribution makes some buckets hold many entries, which costs a
+// counting sort over more sub-buckets (up to 2^kMaxRadixBits) but never changes order.
+//
 // Heap layout: the array is 64-byte aligned and entry k lives at position k + 3, so the
 // four children of every node (positions 4k+4 .. 4k+7) fill exactly one cache line.
-//
-// Tiers: the heap holds exactly the entries with time < horizon; entries at or after it
-// wait unsorted in buckets of a fixed power-of-two width (appended, a sequential write),
-// and entries beyond the last bucket in an overflow list. When the heap runs dry the next
-// non-empty bucket is heapified into it; when the buckets run out, the overflow is spread
-// over new buckets sized from its own count and time span (about kPerBucket entries a
-// bucket). Every entry is moved O(1) times and heap operations act on a heap of about a
-// bucket's size that stays in cache, so a pop no longer costs a cache miss per level of a
-// million-entry heap. The order is exactly the heap's (time, priority, sequence): the
-// tiers only decide when an entry enters the heap, never which of two entries goes first.
-// Skewed time distributions degrade it gracefully to the plain heap (one bucket), and a
-// queue of at most kDirect entries skips the buckets altogether (it fits in cache).
 //
 // The sequence space (2^30) is renumbered when it runs out (renumber()), keeping FIFO
 // order exact however long a run is.
 
 #include <algorithm>
+#include <bit>
 #include <cstddef>
 #include <cstdint>
 #include <cstring>
+#include <memory>
 #include <vector>
 
 #include "des/page_buffer.hpp"
@@ -149,11 +160,6 @@ class QuadHeap {
     for (std::size_t i = (size_ - 2) / kArity + 1; i-- > 0;) sift_down(i, at(i));
   }
 
-  // The root and its children (the next event and the candidates for the one after it).
-  const QueueEntry* head(std::size_t& n) const {
-    n = std::min<std::size_t>(size_, kArity + 1);
-    return &at(0);
-  }
   // Appends every entry to `out` (in heap order) and empties the heap.
   void drain_into(std::vector<QueueEntry>& out) {
     out.insert(out.end(), &at(0), &at(0) + size_);
@@ -207,16 +213,20 @@ class EventQueue {
  public:
   bool empty() const { return size_ == 0; }
   std::size_t size() const { return size_; }
-  // Invariant: the heap is non-empty whenever the queue is.
-  const QueueEntry& top() const { return near_.top(); }
-  // Entries that will be at the top soon (for prefetching their handlers).
-  const QueueEntry* head(std::size_t& n) const { return near_.head(n); }
+  // Precondition: !empty().
+  const QueueEntry& top() const { return from_run_ ? run_[cur_] : side_.top(); }
+  // The entry `k` places after top() in the sorted run, if it is there (for prefetching
+  // its handler); nullptr otherwise.
+  const QueueEntry* ahead(std::size_t k) const {
+    return cur_ + k < run_size_ ? &run_[cur_ + k] : nullptr;
+  }
   void reserve(std::size_t n) { overflow_.reserve(n); }
 
   void push(const QueueEntry& e) {
     ++size_;
     if (e.time_ns < horizon_) {
-      near_.push(e);
+      side_.push(e);
+      select();
       return;
     }
     if (e.time_ns < limit_) {
@@ -224,13 +234,21 @@ class EventQueue {
     } else {
       overflow_.push_back(e);
     }
-    if (near_.empty()) refill();
+    if (size_ == 1) {
+      refill();
+      select();
+    }
   }
 
   void pop() {
-    near_.pop();
+    if (from_run_) {
+      ++cur_;
+    } else {
+      side_.pop();
+    }
     --size_;
-    if (near_.empty() && size_ > 0) refill();
+    if (cur_ == run_size_ && side_.empty() && size_ > 0) refill();
+    select();
   }
 
   template <class Pred>
@@ -241,20 +259,30 @@ class EventQueue {
       removed += static_cast<std::size_t>(v.end() - end);
       v.erase(end, v.end());
     };
-    const std::size_t before = near_.size();
-    near_.remove_if(drop);
-    removed += before - near_.size();
+    std::size_t kept = 0;
+    for (std::size_t i = cur_; i < run_size_; ++i) {
+      if (!drop(run_[i])) run_[kept++] = run_[i];
+    }
+    removed += run_size_ - cur_ - kept;
+    cur_ = 0;
+    run_size_ = kept;
+    const std::size_t before = side_.size();
+    side_.remove_if(drop);
+    removed += before - side_.size();
     for (std::size_t b = cursor_; b < bucket_count_; ++b) filter(buckets_[b]);
     filter(overflow_);
     size_ -= removed;
-    if (near_.empty() && size_ > 0) refill();
+    if (run_size_ == 0 && side_.empty() && size_ > 0) refill();
+    select();
   }
 
   // Reassigns sequences 0..size-1 in the current order and returns the next free one.
   std::uint64_t renumber() {
     std::vector<QueueEntry> all;
     all.reserve(size_);
-    near_.drain_into(all);
+    all.insert(all.end(), run_.get() + cur_, run_.get() + run_size_);
+    cur_ = run_size_ = 0;
+    side_.drain_into(all);
     for (std::size_t b = cursor_; b < bucket_count_; ++b) {
       all.insert(all.end(), buckets_[b].begin(), buckets_[b].end());
       buckets_[b].clear();
@@ -268,44 +296,92 @@ class EventQueue {
     cursor_ = bucket_count_ = 0;
     horizon_ = limit_ = 0;
     if (size_ > 0) refill();
+    select();
     return size_;
   }
 
  private:
-  static constexpr std::size_t kPerBucket = 48;
-  static constexpr std::size_t kMaxBuckets = std::size_t{1} << 16;
-  static constexpr std::size_t kDirect = 4096;  // at most this many: no buckets
+  // Target entries a bucket when the overflow is spread (front buckets end up holding
+  // more: they also receive the entries scheduled while the clock approaches them).
+  static constexpr std::size_t kPerBucket = 16;
+  static constexpr std::size_t kMaxBuckets = std::size_t{1} << 18;
+  // Buckets of at most this many entries skip the counting sort (insertion sort only).
+  static constexpr std::size_t kSmallRun = 8;
+  // Counting-sort sub-buckets: 2^(bit_width(n) + kRadixExtraBits) for n entries, at most
+  // 2^kMaxRadixBits (and never finer than 1 ns).
+  static constexpr unsigned kRadixExtraBits = 1;
+  static constexpr unsigned kMaxRadixBits = 12;
 
-  // Moves the next non-empty bucket into the heap, re-bucketing the overflow when the
-  // buckets are used up. Precondition: the heap is empty and the queue is not.
+  // Which tier holds the smallest entry.
+  void select() {
+    from_run_ = cur_ < run_size_ && (side_.empty() || earlier(run_[cur_], side_.top()));
+  }
+
+  // Makes the next non-empty bucket the sorted run, re-bucketing the overflow when the
+  // buckets are used up. Precondition: the run is used up, the side heap is empty and
+  // the queue is not.
   void refill() {
     for (;;) {
       while (cursor_ < bucket_count_) {
         std::vector<QueueEntry>& b = buckets_[cursor_++];
+        const std::uint64_t start = horizon_;
         horizon_ += std::uint64_t{1} << shift_;
         if (b.empty()) continue;
-        near_.assign(b.data(), b.data() + b.size());
-        b.clear();
+        load_run(b, start);
         return;
       }
       rebucket();
-      if (!near_.empty()) return;
     }
   }
 
+  // Sorts bucket `b` (times in [start, start + 2^shift_)) into the run and empties it: a
+  // stable counting sort on the top bits of the time offset, then an insertion sort,
+  // which has little left to do, for the exact order.
+  void load_run(std::vector<QueueEntry>& b, std::uint64_t start) {
+    const std::size_t n = b.size();
+    if (n > run_capacity_) {
+      run_capacity_ = std::max(n, 2 * run_capacity_);
+      run_ = std::make_unique<QueueEntry[]>(run_capacity_);
+    }
+    QueueEntry* out = run_.get();
+    if (n <= kSmallRun) {
+      std::memcpy(out, b.data(), n * sizeof(QueueEntry));
+    } else {
+      const unsigned want = std::min<unsigned>(
+          static_cast<unsigned>(std::bit_width(n)) + kRadixExtraBits, kMaxRadixBits);
+      const unsigned bits = std::min(want, shift_);
+      const unsigned drop = shift_ - bits;
+      const std::size_t m = std::size_t{1} << bits;
+      if (counts_.size() < m + 1) counts_.resize(m + 1);
+      std::uint32_t* c = counts_.data();
+      std::memset(c, 0, (m + 1) * sizeof(std::uint32_t));
+      for (const QueueEntry& e : b) ++c[((e.time_ns - start) >> drop) + 1];
+      for (std::size_t i = 1; i <= m; ++i) c[i] += c[i - 1];
+      for (const QueueEntry& e : b) out[c[(e.time_ns - start) >> drop]++] = e;
+    }
+    for (std::size_t i = 1; i < n; ++i) {
+      const QueueEntry x = out[i];
+      const auto k = x.key();
+      if (!(k < out[i - 1].key())) continue;
+      std::size_t j = i;
+      do {
+        out[j] = out[j - 1];
+        --j;
+      } while (j > 0 && k < out[j - 1].key());
+      out[j] = x;
+    }
+    b.clear();
+    cur_ = 0;
+    run_size_ = n;
+  }
+
+  // Spreads the overflow over new buckets sized from its own count and time span.
+  // Precondition: the overflow is not empty, every bucket is used up.
   void rebucket() {
     std::uint64_t lo = ~std::uint64_t{0}, hi = 0;
     for (const QueueEntry& e : overflow_) {
       lo = std::min(lo, e.time_ns);
       hi = std::max(hi, e.time_ns);
-    }
-    if (overflow_.size() <= kDirect) {
-      // Small queues fit in cache as a plain heap; buckets would only add copying.
-      near_.assign(overflow_.data(), overflow_.data() + overflow_.size());
-      overflow_.clear();
-      cursor_ = bucket_count_ = 0;
-      horizon_ = limit_ = hi + 1;
-      return;
     }
     const std::size_t want = std::clamp<std::size_t>(overflow_.size() / kPerBucket, 1, kMaxBuckets);
     const std::uint64_t span = hi - lo + 1;
@@ -320,15 +396,21 @@ class EventQueue {
     overflow_.clear();
   }
 
-  QuadHeap near_;
+  std::unique_ptr<QueueEntry[]> run_;  // the current bucket, sorted; [cur_, run_size_) remain
+  std::size_t run_capacity_ = 0;
+  std::size_t cur_ = 0;
+  std::size_t run_size_ = 0;
+  bool from_run_ = false;  // top() is run_[cur_] (else side_.top())
+  QuadHeap side_;          // entries pushed before the horizon after their bucket was sorted
   std::vector<std::vector<QueueEntry>> buckets_;
   std::vector<QueueEntry> overflow_;
+  std::vector<std::uint32_t> counts_;  // counting-sort scratch
   std::size_t size_ = 0;
-  std::size_t cursor_ = 0;        // next bucket to move into the heap
+  std::size_t cursor_ = 0;        // next bucket to sort into the run
   std::size_t bucket_count_ = 0;  // buckets in use
   unsigned shift_ = 0;            // bucket width = 2^shift_ ns
   std::uint64_t base_ = 0;        // start of bucket 0
-  std::uint64_t horizon_ = 0;     // the heap holds exactly the entries before this time
+  std::uint64_t horizon_ = 0;     // the run and side heap hold exactly the entries before this
   std::uint64_t limit_ = 0;       // end of the last bucket; later entries overflow
 };
 

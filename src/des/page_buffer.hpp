@@ -60,4 +60,47 @@ class PageBuffer {
   std::size_t bytes_ = 0;
 };
 
+// A reservation of address space whose pages are committed only when first touched
+// (an anonymous MAP_NORESERVE mapping, advised as huge pages beyond its first 2 MiB):
+// an array that can grow to `bytes` without ever moving. If the system refuses the
+// whole reservation, successively halved sizes down to `min_bytes` are tried; size()
+// tells what was obtained.
+class AddressReservation {
+ public:
+  AddressReservation(std::size_t bytes, std::size_t min_bytes) {
+    for (; bytes >= min_bytes; bytes /= 2) {
+      void* p = ::mmap(nullptr, bytes, PROT_READ | PROT_WRITE,
+                       MAP_PRIVATE | MAP_ANONYMOUS | MAP_NORESERVE, -1, 0);
+      if (p != MAP_FAILED) {
+        data_ = p;
+        bytes_ = bytes;
+#ifdef MADV_HUGEPAGE
+        if (bytes > PageBuffer::kHugePage) {
+          ::madvise(static_cast<char*>(p) + PageBuffer::kHugePage, bytes - PageBuffer::kHugePage,
+                    MADV_HUGEPAGE);
+        }
+#endif
+        return;
+      }
+    }
+    throw std::bad_alloc();
+  }
+  AddressReservation(const AddressReservation&) = delete;
+  AddressReservation& operator=(const AddressReservation&) = delete;
+  ~AddressReservation() {
+    ::munmap(data_, bytes_);
+  }
+
+  void* data() const {
+    return data_;
+  }
+  std::size_t size() const {
+    return bytes_;
+  }
+
+ private:
+  void* data_ = nullptr;
+  std::size_t bytes_ = 0;
+};
+
 }  // namespace gremlins::des::detail

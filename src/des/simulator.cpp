@@ -4,9 +4,13 @@
 
 namespace gremlins::des {
 
-Simulator::Simulator() = default;
+Simulator::Simulator()
+    : reservation_(sizeof(Slot) << detail::kSlotBits, sizeof(Slot) << kMinSlotBits),
+      slots_(static_cast<Slot*>(reservation_.data())),
+      slot_capacity_(static_cast<std::uint32_t>(reservation_.size() / sizeof(Slot))) {}
 
-Simulator::Simulator(std::uint64_t sequence_space) : sequence_space_(sequence_space) {
+Simulator::Simulator(std::uint64_t sequence_space) : Simulator() {
+  sequence_space_ = sequence_space;
   if (sequence_space < 2 || sequence_space > detail::kSequenceMask + 1) {
     throw std::invalid_argument("sequence space must be in [2, 2^30]");
   }
@@ -20,11 +24,9 @@ Simulator::~Simulator() {
 }
 
 std::uint32_t Simulator::fresh_slot() {
-  if (constructed_ == chunks_.size() * kChunkSize) {
-    if (constructed_ > detail::kSlotMask - kChunkSize) {
-      throw SchedulingError("more than 2^26 events pending at once");
-    }
-    chunks_.emplace_back(std::size_t{kChunkSize} * sizeof(Slot));
+  if (constructed_ == slot_capacity_) {
+    throw SchedulingError("more than " + std::to_string(slot_capacity_) +
+                          " events pending at once");
   }
   const std::uint32_t i = constructed_++;
   ::new (static_cast<void*>(&slot(i))) Slot();
@@ -58,31 +60,24 @@ void Simulator::compact() {
   tombstones_ = 0;
 }
 
-bool Simulator::skip_tombstones() {
-  while (!queue_.empty()) {
-    const std::uint32_t i = queue_.top().slot();
-    Slot& s = slot(i);
-    if (s.handler.ops != nullptr) return true;
-    queue_.pop();
-    --tombstones_;
-    release_slot(i, s);
-  }
-  return false;
-}
-
-void Simulator::execute_top() {
+// Inlined into the three loops below.
+inline bool Simulator::dispatch_top() {
   const detail::QueueEntry e = queue_.top();
-  queue_.pop();
-  // The next events' slots are usually cold: fetch them while this handler runs.
-  std::size_t n = 0;
-  const detail::QueueEntry* next = queue_.head(n);
-  for (std::size_t k = 0; k < n; ++k) __builtin_prefetch(&slot(next[k].slot()));
   const std::uint32_t index = e.slot();
   Slot& s = slot(index);
+  queue_.pop();
+  if (s.handler.ops == nullptr) {  // cancelled
+    --tombstones_;
+    release_slot(index, s);
+    return false;
+  }
+  // The slots of the events a few places ahead are usually cold: fetch one per event.
+  if (const detail::QueueEntry* next = queue_.ahead(kPrefetchAhead)) {
+    __builtin_prefetch(&slot(next->slot()));
+  }
   now_ = Time::ns(e.time());
   ++s.generation;  // the running event's handle is stale from here on
   ++stats_.executed;
-  // Slots live in fixed chunks, so `s` stays valid while the handler schedules more.
   try {
     s.handler.ops->invoke(s.handler.bytes);
   } catch (...) {
@@ -94,23 +89,26 @@ void Simulator::execute_top() {
   s.handler.reset();
   s.next_free = free_head_;
   free_head_ = index;
+  return true;
 }
 
 bool Simulator::step() {
-  if (!skip_tombstones()) return false;
-  execute_top();
-  return true;
+  while (!queue_.empty()) {
+    if (dispatch_top()) return true;
+  }
+  return false;
 }
 
 void Simulator::run() {
   stopped_ = false;
-  while (!stopped_ && skip_tombstones()) execute_top();
+  while (!stopped_ && !queue_.empty()) dispatch_top();
 }
 
 void Simulator::run_until(Time t) {
   if (t < now_) throw_past(t);
   stopped_ = false;
-  while (!stopped_ && skip_tombstones() && queue_.top().time() <= t.count_ns()) execute_top();
+  const std::int64_t end = t.count_ns();
+  while (!stopped_ && !queue_.empty() && queue_.top().time() <= end) dispatch_top();
   if (!stopped_) now_ = t;
 }
 

@@ -22,7 +22,8 @@
 //   handler's time (later events are still pending).
 // - A handler that throws: its captures are destroyed and its slot freed, then the
 //   exception leaves run()/run_until()/step(); the kernel stays usable.
-// - Limits: 2^26 (67 million) events pending at once (SchedulingError beyond), 256
+// - Limits: 2^26 (67 million) events pending at once (SchedulingError beyond; fewer, down
+//   to 2^20, if the process may not reserve 4 GiB of address space), 256
 //   priority levels; no limit on the number of events over a run (the insertion
 //   sequence is renumbered in place when its 30 bits run out, keeping FIFO exact).
 // - An EventId means something only to the Simulator that issued it. Passing a Handler
@@ -116,11 +117,15 @@ class Simulator {
   const KernelStats& stats() const { return stats_; }
 
  private:
-  // 32768 slots of 64 bytes: one 2 MiB (huge-page) chunk. Slots are constructed on
-  // first use, so a small simulation touches only the pages it needs.
-  static constexpr std::uint32_t kChunkBits = 15;
-  static constexpr std::uint32_t kChunkSize = 1u << kChunkBits;
+  // Slots live in one address-space reservation (2^26 slots of 64 bytes = 4 GiB of
+  // address space, committed page by page as slots are first used), so a slot never
+  // moves: a running handler's storage stays valid while it schedules more events, and
+  // finding a slot is one index. Where address space is limited (ulimit -v), smaller
+  // reservations down to 2^kMinSlotBits slots are tried, and the pending limit is lower.
+  static constexpr unsigned kMinSlotBits = 20;
   static constexpr std::uint32_t kNoSlot = 0xFFFFFFFFu;
+  // The slot of the event this many places behind the next one is prefetched.
+  static constexpr std::size_t kPrefetchAhead = 4;
 
   struct alignas(64) Slot {
     detail::HandlerStorage handler;
@@ -129,9 +134,8 @@ class Simulator {
   };
   static_assert(sizeof(Slot) == 64);
 
-  Slot* chunk(std::uint32_t c) const { return static_cast<Slot*>(chunks_[c].data()); }
-  Slot& slot(std::uint32_t i) { return chunk(i >> kChunkBits)[i & (kChunkSize - 1)]; }
-  const Slot& slot(std::uint32_t i) const { return chunk(i >> kChunkBits)[i & (kChunkSize - 1)]; }
+  Slot& slot(std::uint32_t i) { return slots_[i]; }
+  const Slot& slot(std::uint32_t i) const { return slots_[i]; }
 
   std::uint32_t acquire_slot() {
     if (free_head_ == kNoSlot) return fresh_slot();
@@ -146,9 +150,8 @@ class Simulator {
     free_head_ = i;
   }
   void compact();
-  // Pops tombstones off the top of the queue; true if a live event is on top.
-  bool skip_tombstones();
-  void execute_top();
+  // Pops the top entry and runs its handler; false if it was a tombstone.
+  bool dispatch_top();
   [[noreturn]] void throw_past(Time t) const;
   // now + delay; a delay that would overflow the clock is a SchedulingError.
   Time after(Time delay) const {
@@ -163,7 +166,9 @@ class Simulator {
   std::size_t tombstones_ = 0;
   std::uint32_t free_head_ = kNoSlot;
   std::uint32_t constructed_ = 0;  // slots [0, constructed_) have been constructed
-  std::vector<detail::PageBuffer> chunks_;
+  detail::AddressReservation reservation_;
+  Slot* slots_;
+  std::uint32_t slot_capacity_;
   detail::EventQueue queue_;
   KernelStats stats_;
 };

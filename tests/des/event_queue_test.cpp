@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cstddef>
 #include <cstdint>
+#include <limits>
 #include <random>
 #include <set>
 #include <string>
@@ -533,6 +534,90 @@ TEST(EventQueue, RemoveIfOfTheWholeNearFutureKeepsTheFarFuture) {
     const std::vector<Tuple> rest(model.begin(), model.end());
     EXPECT_EQ(drain(q), rest);
   }
+}
+
+// A queue that sorts whole buckets at a time must get the exact order however an
+// entry's position in its bucket relates to its key: here buckets hold hundreds to
+// thousands of entries, pushed in random sequence order (not FIFO), with random levels,
+// many equal times and times that differ by 1 ns, so that a partial sort on the high
+// bits of the time (the counting sort) leaves every kind of inversion for the final pass.
+TEST(EventQueue, DenseBucketsComeOutInExactOrder) {
+  for (const std::uint64_t seed : {10ull, 11ull, 12ull}) {
+    std::mt19937_64 rng(seed);
+    EventQueue q;
+    std::vector<Tuple> expected;
+    constexpr std::uint32_t kN = 40'000;
+    std::vector<std::uint32_t> seqs(kN);
+    for (std::uint32_t i = 0; i < kN; ++i) seqs[i] = i;
+    std::shuffle(seqs.begin(), seqs.end(), rng);
+    for (std::uint32_t i = 0; i < kN; ++i) {
+      const auto shape = rng() % 4;
+      // Clustered times: few distinct values, adjacent nanoseconds, or a narrow window.
+      const std::int64_t t = shape == 0   ? static_cast<std::int64_t>(rng() % 8) * 1'000
+                             : shape == 1 ? 5'000 + static_cast<std::int64_t>(rng() % 64)
+                             : shape == 2 ? static_cast<std::int64_t>(rng() % 1'000'000)
+                                          : static_cast<std::int64_t>(rng() % 1'000'000'000);
+      const QueueEntry e = entry(t, static_cast<std::uint8_t>(rng() % 4 * 0x40), seqs[i], i);
+      q.push(e);
+      expected.push_back(as_tuple(e));
+    }
+    std::sort(expected.begin(), expected.end());
+    ASSERT_EQ(drain(q), expected) << "seed " << seed;
+  }
+}
+
+// The hold model of the PHOLD benchmark: every pop pushes one entry at clock + lookahead
+// + Exp(mean), so the pending set keeps its size and an exponential tail, and the buckets
+// the clock reaches are much fuller than the average; with a few zero-delay pushes that
+// land in the time the current run covers (the side heap). Checked against std::set.
+TEST(EventQueue, HoldModelWithExponentialTailMatchesOrderedSet) {
+  for (const std::size_t pending : {100u, 5'000u}) {
+    std::mt19937_64 rng(pending);
+    std::exponential_distribution<double> delay(1e-9);  // mean 1 s in ns
+    EventQueue q;
+    std::set<Tuple> model;
+    std::uint32_t seq = 0;
+    const auto push = [&](std::int64_t t) {
+      const QueueEntry e = entry(t, 0x80, seq, seq & kMaxSlot);
+      ++seq;
+      q.push(e);
+      model.insert(as_tuple(e));
+    };
+    for (std::size_t i = 0; i < pending; ++i) push(static_cast<std::int64_t>(delay(rng)));
+    for (int op = 0; op < 200'000; ++op) {
+      ASSERT_EQ(as_tuple(q.top()), *model.begin()) << "pending " << pending << " op " << op;
+      const std::int64_t clock = std::get<0>(*model.begin());
+      q.pop();
+      model.erase(model.begin());
+      if (op % 97 == 0) push(clock + static_cast<std::int64_t>(rng() % 1'000));
+      push(clock + 100'000'000 + static_cast<std::int64_t>(delay(rng)));
+      if (op % 101 == 0) {
+        q.pop();
+        model.erase(model.begin());
+      }
+    }
+    const std::vector<Tuple> rest(model.begin(), model.end());
+    EXPECT_EQ(drain(q), rest);
+  }
+}
+
+// Times at both ends of the range (0 and near 2^63) in one queue: the bucket width then
+// spans most of the clock's range, and no shift or offset may overflow.
+TEST(EventQueue, TimesAcrossTheWholeClockRange) {
+  EventQueue q;
+  std::vector<Tuple> expected;
+  const std::int64_t far = std::numeric_limits<std::int64_t>::max();
+  const std::int64_t times[] = {0, 1, far, far - 1, far / 2, 0, far, 12'345, far - 12'345};
+  std::uint32_t i = 0;
+  for (const std::int64_t t : times) {
+    for (int k = 0; k < 20; ++k, ++i) {
+      const QueueEntry e = entry(t, static_cast<std::uint8_t>(k % 3), 1'000 - i, i);
+      q.push(e);
+      expected.push_back(as_tuple(e));
+    }
+  }
+  std::sort(expected.begin(), expected.end());
+  EXPECT_EQ(drain(q), expected);
 }
 
 // renumber() (where the queue has it): sequences are reassigned 0..size-1 in the current
