@@ -22,7 +22,10 @@
 //   order, so FIFO ties are already in order and cost nothing. No comparison sort runs
 //   on random data, so dispatch has few mispredicted branches whatever a bucket holds.
 // - The side heap: an entry pushed before the horizon (into the time the run covers)
-//   goes to a 4-ary heap beside the run; top() is the smaller of the two fronts.
+//   goes to a 4-ary heap beside the run; top() is the smaller of the two fronts. If it
+//   outgrows max(kSideMin, size / kSideFraction) entries, the buckets no longer fit the
+//   times being scheduled (at the start of a run the first entry alone shapes them), and
+//   every tier is rebuilt from all entries: O(size) once per size / kSideFraction pushes.
 // - When the buckets run out, the overflow is spread over new buckets sized from its
 //   own count and time span (about kPerBucket entries a bucket, at most kMaxBuckets).
 // Every entry is moved O(1) times between tiers. The order is exactly (time, priority,
@@ -222,33 +225,23 @@ class EventQueue {
   }
   void reserve(std::size_t n) { overflow_.reserve(n); }
 
+  // The common cases (an entry for a bucket; popping from the run while the side heap is
+  // empty) are inline; the rest is out of line.
   void push(const QueueEntry& e) {
-    ++size_;
-    if (e.time_ns < horizon_) {
-      side_.push(e);
-      select();
+    // horizon_ <= limit_, so one unsigned comparison tests horizon_ <= time < limit_.
+    if (e.time_ns - horizon_ < limit_ - horizon_ && size_ != 0) [[likely]] {
+      ++size_;
+      buckets_[(e.time_ns - base_) >> shift_].push_back(e);
       return;
     }
-    if (e.time_ns < limit_) {
-      buckets_[(e.time_ns - base_) >> shift_].push_back(e);
-    } else {
-      overflow_.push_back(e);
-    }
-    if (size_ == 1) {
-      refill();
-      select();
-    }
+    push_elsewhere(e);
   }
 
   void pop() {
-    if (from_run_) {
-      ++cur_;
-    } else {
-      side_.pop();
-    }
     --size_;
-    if (cur_ == run_size_ && side_.empty() && size_ > 0) refill();
-    select();
+    if (from_run_ && ++cur_ < run_size_ && side_.empty()) [[likely]]
+      return;
+    pop_rest();
   }
 
   template <class Pred>
@@ -278,23 +271,12 @@ class EventQueue {
 
   // Reassigns sequences 0..size-1 in the current order and returns the next free one.
   std::uint64_t renumber() {
-    std::vector<QueueEntry> all;
-    all.reserve(size_);
-    all.insert(all.end(), run_.get() + cur_, run_.get() + run_size_);
-    cur_ = run_size_ = 0;
-    side_.drain_into(all);
-    for (std::size_t b = cursor_; b < bucket_count_; ++b) {
-      all.insert(all.end(), buckets_[b].begin(), buckets_[b].end());
-      buckets_[b].clear();
+    gather_into_overflow();
+    std::sort(overflow_.begin(), overflow_.end(), earlier);
+    for (std::size_t i = 0; i < overflow_.size(); ++i) {
+      const QueueEntry& e = overflow_[i];
+      overflow_[i] = QueueEntry::make(e.time(), e.level(), i, e.slot());
     }
-    all.insert(all.end(), overflow_.begin(), overflow_.end());
-    std::sort(all.begin(), all.end(), earlier);
-    for (std::size_t i = 0; i < all.size(); ++i) {
-      all[i] = QueueEntry::make(all[i].time(), all[i].level(), i, all[i].slot());
-    }
-    overflow_ = std::move(all);
-    cursor_ = bucket_count_ = 0;
-    horizon_ = limit_ = 0;
     if (size_ > 0) refill();
     select();
     return size_;
@@ -311,6 +293,40 @@ class EventQueue {
   // 2^kMaxRadixBits (and never finer than 1 ns).
   static constexpr unsigned kRadixExtraBits = 1;
   static constexpr unsigned kMaxRadixBits = 12;
+  // The side heap may grow to max(kSideMin, size / kSideFraction) entries; beyond that
+  // all tiers are rebuilt (rebuild()).
+  static constexpr std::size_t kSideMin = 1024;
+  static constexpr std::size_t kSideFraction = 8;
+
+  [[gnu::noinline]] void push_elsewhere(const QueueEntry& e) {
+    ++size_;
+    if (e.time_ns < horizon_) {
+      side_.push(e);
+      if (side_.size() > std::max(kSideMin, size_ / kSideFraction)) {
+        rebuild();
+      } else {
+        select();
+      }
+      return;
+    }
+    if (e.time_ns < limit_) {
+      buckets_[(e.time_ns - base_) >> shift_].push_back(e);
+    } else {
+      overflow_.push_back(e);
+    }
+    if (size_ == 1) {
+      refill();
+      select();
+    }
+  }
+
+  // pop() after the front was taken from the run (cur_ already advanced) or not yet
+  // taken from the side heap.
+  [[gnu::noinline]] void pop_rest() {
+    if (!from_run_) side_.pop();
+    if (cur_ == run_size_ && side_.empty() && size_ > 0) refill();
+    select();
+  }
 
   // Which tier holds the smallest entry.
   void select() {
@@ -373,6 +389,31 @@ class EventQueue {
     b.clear();
     cur_ = 0;
     run_size_ = n;
+  }
+
+  // Puts every entry back into the overflow and spreads it over new buckets. Called when
+  // the side heap outgrows its share: the buckets were sized for another distribution
+  // (typically the first entries of a run, pushed one by one with no pops between: the
+  // first one alone sets the first bucket). Costs O(size) once per size/kSideFraction
+  // entries pushed to the side heap, so O(1) amortised.
+  void rebuild() {
+    gather_into_overflow();
+    refill();
+    select();
+  }
+
+  // Moves every entry into the overflow and forgets the buckets (the state of a queue
+  // whose entries were all pushed before its first refill).
+  void gather_into_overflow() {
+    overflow_.insert(overflow_.end(), run_.get() + cur_, run_.get() + run_size_);
+    cur_ = run_size_ = 0;
+    side_.drain_into(overflow_);
+    for (std::size_t b = cursor_; b < bucket_count_; ++b) {
+      overflow_.insert(overflow_.end(), buckets_[b].begin(), buckets_[b].end());
+      buckets_[b].clear();
+    }
+    cursor_ = bucket_count_ = 0;
+    horizon_ = limit_ = 0;
   }
 
   // Spreads the overflow over new buckets sized from its own count and time span.

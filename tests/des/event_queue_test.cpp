@@ -601,6 +601,41 @@ TEST(EventQueue, HoldModelWithExponentialTailMatchesOrderedSet) {
   }
 }
 
+// The start of most runs: a model schedules many events in random time order before the
+// first pop. The very first entry alone shapes the first bucket, so most of the rest land
+// before or after it; the queue must rebuild its tiers along the way and still give the
+// exact order, also when pops and pushes then interleave.
+TEST(EventQueue, FillInRandomOrderThenDrainMatchesSort) {
+  for (const std::uint32_t n : {3'000u, 60'000u}) {
+    std::mt19937_64 rng(n);
+    std::exponential_distribution<double> delay(1e-9);
+    EventQueue q;
+    std::set<Tuple> model;
+    for (std::uint32_t i = 0; i < n; ++i) {
+      const QueueEntry e = entry(static_cast<std::int64_t>(delay(rng)), 0x80, i, i);
+      q.push(e);
+      model.insert(as_tuple(e));
+    }
+    ASSERT_EQ(q.size(), model.size());
+    std::uint32_t seq = n;
+    for (std::uint32_t i = 0; i < n; ++i) {
+      ASSERT_EQ(as_tuple(q.top()), *model.begin()) << "n " << n << " pop " << i;
+      const std::int64_t clock = std::get<0>(*model.begin());
+      q.pop();
+      model.erase(model.begin());
+      if (i % 2 == 0) {
+        const QueueEntry e =
+            entry(clock + static_cast<std::int64_t>(delay(rng) / 64), 0x80, seq, seq & kMaxSlot);
+        ++seq;
+        q.push(e);
+        model.insert(as_tuple(e));
+      }
+    }
+    const std::vector<Tuple> rest(model.begin(), model.end());
+    EXPECT_EQ(drain(q), rest);
+  }
+}
+
 // Times at both ends of the range (0 and near 2^63) in one queue: the bucket width then
 // spans most of the clock's range, and no shift or offset may overflow.
 TEST(EventQueue, TimesAcrossTheWholeClockRange) {
