@@ -1,10 +1,10 @@
 #pragma once
-// Raw, cache-line aligned storage for the kernel's large arrays (the event heap and the
-// handler slots). Buffers of 2 MiB or more are 2 MiB aligned and advised as transparent
-// huge pages (madvise MADV_HUGEPAGE, where the kernel allows it): with a million pending
-// events the queue and slots span hundreds of MB, and TLB misses would otherwise cost as
-// much as cache misses. Contents are uninitialised; T must be trivially copyable or
-// constructed by the owner.
+// Raw, cache-line aligned storage for the kernel's large arrays: PageBuffer for the side
+// heap, AddressReservation for the handler slots. Buffers of 2 MiB or more are 2 MiB
+// aligned and advised as transparent huge pages (madvise MADV_HUGEPAGE, where the kernel
+// allows it): with a million pending events the queue and slots span hundreds of MB, and
+// TLB misses would otherwise cost as much as cache misses. Contents are uninitialised
+// (a reservation reads as zero); T must be trivially copyable or constructed by the owner.
 
 #include <sys/mman.h>
 
