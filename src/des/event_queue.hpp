@@ -295,7 +295,7 @@ class EventQueue {
   static constexpr unsigned kMaxRadixBits = 12;
   // The side heap may grow to max(kSideMin, size / kSideFraction) entries; beyond that
   // all tiers are rebuilt (rebuild()).
-  static constexpr std::size_t kSideMin = 1024;
+  static constexpr std::size_t kSideMin = 64;
   static constexpr std::size_t kSideFraction = 8;
 
   [[gnu::noinline]] void push_elsewhere(const QueueEntry& e) {
