@@ -19,6 +19,7 @@
 #include <vector>
 
 #include "des/random_streams.hpp"
+#include "des/time.hpp"
 
 namespace {
 
@@ -72,7 +73,8 @@ int main(int argc, char** argv) {
   const auto t0 = std::chrono::steady_clock::now();
   for (std::uint64_t lp = 0; lp < lps; ++lp) {
     for (std::int64_t k = 0; k < kEventsPerLp; ++k) {
-      queue.push({quantize(std::llround(delay(rng) * 1e9)), static_cast<std::uint32_t>(lp), seq++});
+      queue.push({quantize(gremlins::des::round_half_away(delay(rng) * 1e9)),
+                  static_cast<std::uint32_t>(lp), seq++});
     }
   }
   while (!queue.empty() && queue.top().t_ns <= end_ns) {
@@ -83,7 +85,8 @@ int main(int argc, char** argv) {
     fingerprint = gremlins::des::detail::splitmix64(
         fingerprint ^ (static_cast<std::uint64_t>(e.t_ns) * 1000003u + e.lp));
     const auto to = static_cast<std::uint32_t>(dest(rng));
-    const std::int64_t inc = quantize(lookahead_ns + std::llround(delay(rng) * 1e9));
+    const std::int64_t inc =
+        quantize(lookahead_ns + gremlins::des::round_half_away(delay(rng) * 1e9));
     queue.push({e.t_ns + inc, to, seq++});
   }
   const auto t1 = std::chrono::steady_clock::now();

@@ -21,6 +21,7 @@
 #include <vector>
 
 #include "des/random_streams.hpp"
+#include "des/time.hpp"
 // Not ns3/core-module.h: its singleton.h does not compile as C++20 in ns-3 3.37.
 #include "ns3/nstime.h"
 #include "ns3/object-factory.h"
@@ -47,7 +48,7 @@ class Phold {
   void Start() {
     for (std::uint64_t lp = 0; lp < counts_.size(); ++lp) {
       for (std::int64_t k = 0; k < kEventsPerLp; ++k) {
-        const std::int64_t t = Quantize(std::llround(delay_(rng_) * 1e9));
+        const std::int64_t t = Quantize(gremlins::des::round_half_away(delay_(rng_) * 1e9));
         ns3::Simulator::Schedule(ns3::NanoSeconds(t), &Phold::Handle, this, lp);
       }
     }
@@ -68,7 +69,8 @@ class Phold {
     const auto now_ns = static_cast<std::uint64_t>(ns3::Simulator::Now().GetNanoSeconds());
     fingerprint_ = gremlins::des::detail::splitmix64(fingerprint_ ^ (now_ns * 1000003u + lp));
     const std::uint64_t to = dest_(rng_);
-    const std::int64_t inc = Quantize(lookahead_ns_ + std::llround(delay_(rng_) * 1e9));
+    const std::int64_t inc =
+        Quantize(lookahead_ns_ + gremlins::des::round_half_away(delay_(rng_) * 1e9));
     ns3::Simulator::Schedule(ns3::NanoSeconds(inc), &Phold::Handle, this, to);
   }
 

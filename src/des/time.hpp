@@ -15,6 +15,16 @@
 
 namespace gremlins::des {
 
+// std::llround (halves away from zero) for finite x with |x| < 2^63, but inline: llround
+// is a library call, and the PHOLD benchmark rounds a draw to nanoseconds every event.
+// Exact: for |x| < 2^52, x minus its integer part is computed without rounding error,
+// and from 2^52 on every double is an integer.
+constexpr std::int64_t round_half_away(double x) {
+  const auto r = static_cast<std::int64_t>(x);  // towards zero
+  const double frac = x - static_cast<double>(r);
+  return r + (frac >= 0.5) - (frac <= -0.5);
+}
+
 class Time {
  public:
   constexpr Time() = default;

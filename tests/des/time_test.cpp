@@ -2,6 +2,10 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <random>
+#include <vector>
+
 namespace gremlins::des {
 using namespace literals;
 
@@ -32,6 +36,42 @@ TEST(Time, ArithmeticAndOrdering) {
   EXPECT_EQ((10_ms) % (3_ms), 1_ms);
   EXPECT_EQ((3_ms) * 4, 12_ms);
   EXPECT_DOUBLE_EQ((250_ms).to_seconds(), 0.25);
+}
+
+// round_half_away is an inline std::llround: identical on halves (both signs), on values
+// next to halves, on large integers and on random values of every magnitude.
+TEST(Time, RoundHalfAwayMatchesLlround) {
+  std::vector<double> xs = {0.0,
+                            -0.0,
+                            0.5,
+                            -0.5,
+                            1.5,
+                            -1.5,
+                            2.5,
+                            -2.5,
+                            0.49999999999999994,
+                            -0.49999999999999994,
+                            4503599627370495.5,
+                            -4503599627370495.5,
+                            4503599627370497.0,
+                            9.2e18,
+                            -9.2e18,
+                            1e9 * 0.1,
+                            123456789.5};
+  std::mt19937_64 rng(3);
+  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  for (int i = 0; i < 200'000; ++i) {
+    const double scale = std::ldexp(1.0, static_cast<int>(rng() % 63));
+    xs.push_back(unit(rng) * scale);
+    const double half = std::floor(unit(rng) * 1e6) + 0.5;
+    xs.push_back(half);
+    xs.push_back(std::nextafter(half, 0.0));
+    xs.push_back(std::nextafter(half, 1e300));
+  }
+  for (const double x : xs) {
+    ASSERT_EQ(round_half_away(x), std::llround(x)) << "x = " << x;
+  }
+  static_assert(round_half_away(2.5) == 3 && round_half_away(-2.5) == -3);
 }
 
 }  // namespace gremlins::des

@@ -27,7 +27,7 @@ class PholdModel {
   void start(std::int64_t events_per_lp) {
     for (std::uint64_t lp = 0; lp < counts_.size(); ++lp) {
       for (std::int64_t k = 0; k < events_per_lp; ++k) {
-        const auto t = des::Time::ns(quantize(std::llround(delay_(rng_) * 1e9)));
+        const auto t = des::Time::ns(quantize(des::round_half_away(delay_(rng_) * 1e9)));
         sim_.schedule_at(t, [this, lp] { handle(lp); });
       }
     }
@@ -47,7 +47,7 @@ class PholdModel {
     fingerprint_ = des::detail::splitmix64(
         fingerprint_ ^ (static_cast<std::uint64_t>(sim_.now().count_ns()) * 1000003u + lp));
     const std::uint64_t to = dest_(rng_);
-    const std::int64_t inc = quantize(lookahead_ns_ + std::llround(delay_(rng_) * 1e9));
+    const std::int64_t inc = quantize(lookahead_ns_ + des::round_half_away(delay_(rng_) * 1e9));
     sim_.schedule(des::Time::ns(inc), [this, to] { handle(to); });
   }
 

@@ -10,7 +10,8 @@
 // The draws use one std::mt19937_64 (the "phold" stream), std::exponential_distribution
 // and std::uniform_int_distribution, in the order (initial: lp-major, then per event:
 // destination, then delay), and increments are converted to ns exactly as
-//   inc_ns = round(lookahead_s * 1e9) + llround(x * 1e9), then rounded up to the quantum,
+//   inc_ns = round(lookahead_s * 1e9) + llround(x * 1e9) (des::round_half_away, an inline
+//   llround), then rounded up to the quantum,
 // so that the comparison programs in bench/compare process the identical event sequence;
 // metrics.fingerprint (a hash of every (time, lp) in execution order) checks that.
 
