@@ -16,22 +16,27 @@
 //   sequential write, no comparison. Entries at or after `limit` go to an overflow list.
 // - The run: when the run and side heap are used up, the next non-empty bucket is sorted
 //   into the run. The sort is a stable counting sort on the top bits of the time offset
-//   within the bucket (about two sub-buckets an entry), which leaves only entries that
-//   share a sub-bucket out of order, followed by an insertion sort that fixes those
-//   (and orders equal times by priority and sequence). A bucket is appended in push
-//   order, so FIFO ties are already in order and cost nothing. No comparison sort runs
-//   on random data, so dispatch has few mispredicted branches whatever a bucket holds.
+//   within the bucket (two to four sub-buckets an entry, at most 2^kMaxRadixBits), which
+//   leaves only entries that share a sub-bucket out of order, followed by an insertion
+//   sort that fixes those (and orders equal times by priority and sequence). A bucket
+//   filled by pushes is in push order, so FIFO ties are already in order and cost
+//   nothing (after a rebuild or renumber they may not be: that costs time, not order).
+//   A crowded sub-bucket (more than kCrowded entries: equal times with mixed
+//   priorities, or a bucket much wider than its entries' spread) that is out of order
+//   is sorted with std::sort instead, so a run never costs more than O(n log n).
 // - The side heap: an entry pushed before the horizon (into the time the run covers)
 //   goes to a 4-ary heap beside the run; top() is the smaller of the two fronts. If it
 //   outgrows max(kSideMin, size / kSideFraction) entries, the buckets no longer fit the
 //   times being scheduled (at the start of a run the first entry alone shapes them), and
 //   every tier is rebuilt from all entries: O(size) once per size / kSideFraction pushes.
 // - When the buckets run out, the overflow is spread over new buckets sized from its
-//   own count and time span (about kPerBucket entries a bucket, at most kMaxBuckets).
-// Every entry is moved O(1) times between tiers. The order is exactly (time, priority,
-// sequence): the tiers only decide when an entry is sorted, never which of two goes
-// first. A skewed time distribution makes some buckets hold many entries, which costs a
-// counting sort over more sub-buckets (up to 2^kMaxRadixBits) but never changes order.
+//   own count and time span (about kPerBucket entries a bucket, at most kMaxBuckets),
+//   but never more than 2^kSkewBits times coarser than its median suggests: a few
+//   far-future events (an end-of-run timer) then stay in the overflow instead of making
+//   the first bucket hold everything.
+// Entries move between tiers O(1) times amortised per push (a rebuild or renumber moves
+// them all). The order is exactly (time, priority, sequence): the tiers only decide when
+// an entry is sorted, never which of two goes first.
 //
 // Heap layout: the array is 64-byte aligned and entry k lives at position k + 3, so the
 // four children of every node (positions 4k+4 .. 4k+7) fill exactly one cache line.
@@ -218,8 +223,8 @@ class EventQueue {
   std::size_t size() const { return size_; }
   // Precondition: !empty().
   const QueueEntry& top() const { return from_run_ ? run_[cur_] : side_.top(); }
-  // The entry `k` places after top() in the sorted run, if it is there (for prefetching
-  // its handler); nullptr otherwise.
+  // The entry `k` places after the run's front, if the run has it (a prefetch hint: the
+  // side heap may hold the top or entries in between); nullptr otherwise.
   const QueueEntry* ahead(std::size_t k) const {
     return cur_ + k < run_size_ ? &run_[cur_ + k] : nullptr;
   }
@@ -230,8 +235,8 @@ class EventQueue {
   void push(const QueueEntry& e) {
     // horizon_ <= limit_, so one unsigned comparison tests horizon_ <= time < limit_.
     if (e.time_ns - horizon_ < limit_ - horizon_ && size_ != 0) [[likely]] {
-      ++size_;
       buckets_[(e.time_ns - base_) >> shift_].push_back(e);
+      ++size_;
       return;
     }
     push_elsewhere(e);
@@ -293,15 +298,22 @@ class EventQueue {
   // 2^kMaxRadixBits (and never finer than 1 ns).
   static constexpr unsigned kRadixExtraBits = 1;
   static constexpr unsigned kMaxRadixBits = 12;
+  // Sub-buckets of more entries than this are sorted with std::sort (if out of order).
+  static constexpr std::size_t kCrowded = 32;
+  // Bucket width: never more than 2^kSkewBits times the width that would put half the
+  // entries in the first half of the buckets (estimated from a sample of kSample times),
+  // so that one far-future event cannot make the first bucket hold everything.
+  static constexpr unsigned kSkewBits = 3;
+  static constexpr std::size_t kSample = 255;
   // The side heap may grow to max(kSideMin, size / kSideFraction) entries; beyond that
   // all tiers are rebuilt (rebuild()).
   static constexpr std::size_t kSideMin = 64;
   static constexpr std::size_t kSideFraction = 8;
 
   [[gnu::noinline]] void push_elsewhere(const QueueEntry& e) {
-    ++size_;
     if (e.time_ns < horizon_) {
       side_.push(e);
+      ++size_;
       if (side_.size() > std::max(kSideMin, size_ / kSideFraction)) {
         rebuild();
       } else {
@@ -314,6 +326,7 @@ class EventQueue {
     } else {
       overflow_.push_back(e);
     }
+    ++size_;
     if (size_ == 1) {
       refill();
       select();
@@ -356,8 +369,9 @@ class EventQueue {
   void load_run(std::vector<QueueEntry>& b, std::uint64_t start) {
     const std::size_t n = b.size();
     if (n > run_capacity_) {
-      run_capacity_ = std::max(n, 2 * run_capacity_);
-      run_ = std::make_unique<QueueEntry[]>(run_capacity_);
+      const std::size_t capacity = std::max(n, 2 * run_capacity_);
+      run_ = std::make_unique<QueueEntry[]>(capacity);
+      run_capacity_ = capacity;
     }
     QueueEntry* out = run_.get();
     if (n <= kSmallRun) {
@@ -372,8 +386,25 @@ class EventQueue {
       std::uint32_t* c = counts_.data();
       std::memset(c, 0, (m + 1) * sizeof(std::uint32_t));
       for (const QueueEntry& e : b) ++c[((e.time_ns - start) >> drop) + 1];
-      for (std::size_t i = 1; i <= m; ++i) c[i] += c[i - 1];
+      bool crowded = false;
+      for (std::size_t i = 1; i <= m; ++i) {
+        crowded |= c[i] > kCrowded;
+        c[i] += c[i - 1];
+      }
       for (const QueueEntry& e : b) out[c[(e.time_ns - start) >> drop]++] = e;
+      // c[i] is now the end of sub-bucket i. A crowded one (equal or near-equal times:
+      // many priority ties, or a bucket far wider than its entries' spread) would cost
+      // the insertion sort O(k^2): sort it properly unless it is in order already (the
+      // common case of FIFO ties).
+      std::size_t from = 0;
+      for (std::size_t i = 0; crowded && i < m; ++i) {
+        const std::size_t to = c[i];
+        if (to - from > kCrowded && !std::is_sorted(out + from, out + to, earlier)) {
+          std::sort(out + from, out + to,
+                    [](const QueueEntry& x, const QueueEntry& y) { return x.key() < y.key(); });
+        }
+        from = to;
+      }
     }
     for (std::size_t i = 1; i < n; ++i) {
       const QueueEntry x = out[i];
@@ -405,6 +436,7 @@ class EventQueue {
   // Moves every entry into the overflow and forgets the buckets (the state of a queue
   // whose entries were all pushed before its first refill).
   void gather_into_overflow() {
+    overflow_.reserve(size_);  // the inserts below cannot throw
     overflow_.insert(overflow_.end(), run_.get() + cur_, run_.get() + run_size_);
     cur_ = run_size_ = 0;
     side_.drain_into(overflow_);
@@ -416,7 +448,9 @@ class EventQueue {
     horizon_ = limit_ = 0;
   }
 
-  // Spreads the overflow over new buckets sized from its own count and time span.
+  // Spreads the overflow over new buckets sized from its own count and time span, and
+  // from its median if the span is much wider than the bulk of the entries (a few far
+  // events); entries beyond the last bucket stay in the overflow, in their order.
   // Precondition: the overflow is not empty, every bucket is used up.
   void rebucket() {
     std::uint64_t lo = ~std::uint64_t{0}, hi = 0;
@@ -424,17 +458,37 @@ class EventQueue {
       lo = std::min(lo, e.time_ns);
       hi = std::max(hi, e.time_ns);
     }
-    const std::size_t want = std::clamp<std::size_t>(overflow_.size() / kPerBucket, 1, kMaxBuckets);
+    const std::size_t count = overflow_.size();
+    const std::size_t want = std::clamp<std::size_t>(count / kPerBucket, 1, kMaxBuckets);
     const std::uint64_t span = hi - lo + 1;
     shift_ = 0;
     while ((std::uint64_t{want} << shift_) < span) ++shift_;
-    bucket_count_ = static_cast<std::size_t>(((span - 1) >> shift_) + 1);
+    if (want >= 4) {
+      // The median of an evenly spaced sample, and the width that puts about half the
+      // entries into the first want / 2 buckets.
+      std::uint64_t sample[kSample];
+      const std::size_t k = std::min(count, kSample);
+      for (std::size_t i = 0; i < k; ++i) sample[i] = overflow_[i * count / k].time_ns - lo;
+      std::nth_element(sample, sample + k / 2, sample + k);
+      const std::uint64_t median_width = sample[k / 2] / (want / 2) + 1;
+      const unsigned median_shift = static_cast<unsigned>(std::bit_width(median_width - 1));
+      shift_ = std::min(shift_, median_shift + kSkewBits);
+    }
+    const std::uint64_t covering = ((span - 1) >> shift_) + 1;
+    bucket_count_ = static_cast<std::size_t>(std::min<std::uint64_t>(covering, 4 * want));
     if (buckets_.size() < bucket_count_) buckets_.resize(bucket_count_);
     base_ = horizon_ = lo;
     limit_ = lo + (std::uint64_t{bucket_count_} << shift_);
     cursor_ = 0;
-    for (const QueueEntry& e : overflow_) buckets_[(e.time_ns - base_) >> shift_].push_back(e);
-    overflow_.clear();
+    std::size_t kept = 0;
+    for (const QueueEntry& e : overflow_) {
+      if (e.time_ns < limit_) {
+        buckets_[(e.time_ns - base_) >> shift_].push_back(e);
+      } else {
+        overflow_[kept++] = e;
+      }
+    }
+    overflow_.resize(kept);
   }
 
   std::unique_ptr<QueueEntry[]> run_;  // the current bucket, sorted; [cur_, run_size_) remain

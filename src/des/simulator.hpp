@@ -124,7 +124,7 @@ class Simulator {
   // reservations down to 2^kMinSlotBits slots are tried, and the pending limit is lower.
   static constexpr unsigned kMinSlotBits = 20;
   static constexpr std::uint32_t kNoSlot = 0xFFFFFFFFu;
-  // The slot of the event this many places behind the next one is prefetched.
+  // The slot of the event this many places after the next one is prefetched.
   static constexpr std::size_t kPrefetchAhead = 4;
 
   struct alignas(64) Slot {

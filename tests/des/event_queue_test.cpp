@@ -636,6 +636,40 @@ TEST(EventQueue, FillInRandomOrderThenDrainMatchesSort) {
   }
 }
 
+// One far-future entry (an end-of-run timer) beside a population whose times span a
+// millisecond: buckets sized from the whole span alone would put everything in one
+// bucket; and a thousand entries on one time with random priorities, pushed in random
+// order (one crowded sub-bucket that must be sorted, not insertion-sorted). Checked
+// against std::set after every operation.
+TEST(EventQueue, FarOutlierAndCrowdedPriorityTiesMatchOrderedSet) {
+  std::mt19937_64 rng(21);
+  EventQueue q;
+  std::set<Tuple> model;
+  std::uint32_t seq = 0;
+  const auto push = [&](std::int64_t t, std::uint8_t level) {
+    const QueueEntry e = entry(t, level, seq, seq & kMaxSlot);
+    ++seq;
+    q.push(e);
+    model.insert(as_tuple(e));
+  };
+  push(std::int64_t{1} << 55, 0x80);
+  for (int i = 0; i < 20'000; ++i) push(static_cast<std::int64_t>(rng() % 1'000'000), 0x80);
+  for (int op = 0; op < 100'000; ++op) {
+    ASSERT_EQ(as_tuple(q.top()), *model.begin()) << "op " << op;
+    const std::int64_t clock = std::get<0>(*model.begin());
+    q.pop();
+    model.erase(model.begin());
+    if (op % 25'000 == 0) {
+      for (int k = 0; k < 1'000; ++k) {
+        push(clock + 500'000, static_cast<std::uint8_t>(rng() % 256));
+      }
+    }
+    push(clock + static_cast<std::int64_t>(rng() % 1'000'000), 0x80);
+  }
+  const std::vector<Tuple> rest(model.begin(), model.end());
+  EXPECT_EQ(drain(q), rest);
+}
+
 // Times at both ends of the range (0 and near 2^63) in one queue: the bucket width then
 // spans most of the clock's range, and no shift or offset may overflow.
 TEST(EventQueue, TimesAcrossTheWholeClockRange) {
