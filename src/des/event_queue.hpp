@@ -352,12 +352,12 @@ class EventQueue {
   void refill() {
     for (;;) {
       while (cursor_ < bucket_count_) {
-        std::vector<QueueEntry>& b = buckets_[cursor_++];
-        const std::uint64_t start = horizon_;
+        std::vector<QueueEntry>& b = buckets_[cursor_];
+        const bool loaded = !b.empty();
+        if (loaded) load_run(b, horizon_);  // a bad_alloc there leaves the bucket as it was
+        ++cursor_;
         horizon_ += std::uint64_t{1} << shift_;
-        if (b.empty()) continue;
-        load_run(b, start);
-        return;
+        if (loaded) return;
       }
       rebucket();
     }
