@@ -7,9 +7,7 @@
 namespace gremlins::des {
 
 Simulator::Simulator()
-    : reservation_(sizeof(Slot) << detail::kSlotBits, sizeof(Slot) << kMinSlotBits),
-      slots_(static_cast<Slot*>(reservation_.data())),
-      slot_capacity_(static_cast<std::uint32_t>(reservation_.size() / sizeof(Slot))) {}
+    : reservation_(sizeof(Slot) << detail::kSlotBits, sizeof(Slot) << kMinSlotBits) {}
 
 Simulator::Simulator(std::uint64_t sequence_space) : Simulator() {
   sequence_space_ = sequence_space;
@@ -26,9 +24,9 @@ Simulator::~Simulator() {
 }
 
 std::uint32_t Simulator::fresh_slot() {
-  if (constructed_ == slot_capacity_) {
-    throw SchedulingError("more than " + std::to_string(slot_capacity_) +
-                          " events pending at once");
+  const std::size_t capacity = reservation_.size() / sizeof(Slot);
+  if (constructed_ == capacity) {
+    throw SchedulingError("more than " + std::to_string(capacity) + " events pending at once");
   }
   const std::uint32_t i = constructed_++;
   ::new (static_cast<void*>(&slot(i))) Slot();

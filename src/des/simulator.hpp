@@ -134,8 +134,9 @@ class Simulator {
   };
   static_assert(sizeof(Slot) == 64);
 
-  Slot& slot(std::uint32_t i) { return slots_[i]; }
-  const Slot& slot(std::uint32_t i) const { return slots_[i]; }
+  Slot* slots() const { return static_cast<Slot*>(reservation_.data()); }
+  Slot& slot(std::uint32_t i) { return slots()[i]; }
+  const Slot& slot(std::uint32_t i) const { return slots()[i]; }
 
   std::uint32_t acquire_slot() {
     if (free_head_ == kNoSlot) return fresh_slot();
@@ -165,10 +166,8 @@ class Simulator {
   bool stopped_ = false;
   std::size_t tombstones_ = 0;
   std::uint32_t free_head_ = kNoSlot;
-  std::uint32_t constructed_ = 0;  // slots [0, constructed_) have been constructed
-  detail::AddressReservation reservation_;
-  Slot* slots_;
-  std::uint32_t slot_capacity_;
+  std::uint32_t constructed_ = 0;           // slots [0, constructed_) have been constructed
+  detail::AddressReservation reservation_;  // the slots
   detail::EventQueue queue_;
   KernelStats stats_;
 };
