@@ -17,6 +17,7 @@
 #include "sim/runner.hpp"
 #include "sim/sweep.hpp"
 #include "sim/sweep_spec.hpp"
+#include "sim/trace.hpp"
 #if GREMLINS_HAVE_MPI
 #include "cluster/mpi_sweep.hpp"
 #endif
@@ -33,6 +34,7 @@ constexpr int kBadInput = 2;
 
 const char* const kUsage =
     "usage: gremlins run [FILE] [--set dotted.key=value]... [--seed N] [--run R] [--out PATH]\n"
+    "                    [--trace PATH]\n"
     "       gremlins sweep FILE [--jobs N] [--out DIR] [--resume] [--quiet]\n"
     "       gremlins validate FILE [--set dotted.key=value]...   (an experiment or a sweep)\n"
     "       gremlins describe [KIND]\n"
@@ -84,7 +86,8 @@ po::options_description experiment_options(bool with_output) {
   if (with_output) {
     opts.add_options()("seed", po::value<std::uint64_t>(), "seed (overrides the file's)")(
         "run", po::value<std::uint64_t>(), "run (replication) index")(
-        "out", po::value<std::string>(), "write the result document here instead of stdout");
+        "out", po::value<std::string>(), "write the result document here instead of stdout")(
+        "trace", po::value<std::string>(), "write the run's change points here (JSON lines)");
   }
   return opts;
 }
@@ -97,8 +100,10 @@ int cmd_run(const std::vector<std::string>& args) {
     const sim::ExperimentKind* kind = nullptr;
     sim::resolve_experiment(spec, sim::builtin_registry(), &kind);  // bad input before running
   }
+  std::optional<sim::TraceWriter> trace;
+  if (vm.count("trace")) trace.emplace(vm["trace"].as<std::string>());
   try {
-    doc = sim::run_experiment(spec, sim::builtin_registry());
+    doc = sim::run_experiment(spec, sim::builtin_registry(), trace ? &*trace : nullptr);
   } catch (const sim::ConfigError&) {
     throw;
   } catch (const std::exception& e) {
@@ -106,6 +111,7 @@ int cmd_run(const std::vector<std::string>& args) {
     return kRunFailed;
   }
   const std::string text = doc.dump(2) + "\n";
+  if (trace) trace->commit();
   if (vm.count("out")) {
     sim::write_file_atomically(vm["out"].as<std::string>(), text);
   } else {

@@ -54,3 +54,9 @@ gremlins_test(mac_tests
   mac/fake_radio_test.cpp
   mac/mac_test.cpp
   mac/phy_team_test.cpp)
+
+gremlins_test(behavior_tests
+  behavior/task_table_test.cpp
+  behavior/motivation_test.cpp
+  behavior/controller_test.cpp
+  behavior/ideal_medium_test.cpp)

@@ -30,7 +30,7 @@ Mac::Mac(des::Simulator& sim, Radio& radio, RobotId id, const MacParams& p, cons
       id_(id),
       p_(p),
       t_(t),
-      layout_{p.id_bytes, p.schedule == Schedule::sync_assigned},
+      layout_(layout_of(p)),
       rng_(std::move(rng)),
       obs_(observer) {
   assert(id <= layout_.max_id());
@@ -77,6 +77,7 @@ void Mac::store_board(const Message& m, des::Time at) {
   ++c.updates;
   have_[m.id] = true;
   if (obs_) obs_->board_received(id_, m.id, at);
+  if (hook_) hook_(m.id, c);
 }
 
 bool Mac::want_data() {

@@ -104,6 +104,7 @@ class Mac final : public SignBoardView {
   const SignBoard& own() const override { return own_; }
   std::optional<BoardCopy> latest(RobotId peer) const override;
   std::vector<RobotId> peers() const override;
+  void set_receive_hook(ReceiveHook hook) override { hook_ = std::move(hook); }
 
  private:
   void receive(const RadioPacket& p);
@@ -194,6 +195,7 @@ class Mac final : public SignBoardView {
   int frames_since_sent_ = 0;
   std::vector<BoardCopy> copies_;
   std::vector<bool> have_;
+  ReceiveHook hook_;
 };
 
 }  // namespace gremlins::mac

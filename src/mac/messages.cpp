@@ -44,7 +44,7 @@ std::size_t logical_size(MsgType t, const Layout& l) {
     case MsgType::join_reply:
       return 1 + w;
     case MsgType::data:
-      return 1 + w + 4;
+      return 1 + w + 2 + (l.levels ? 2 : 0) + (l.progress ? 1 + w : 0);
   }
   return 0;
 }
@@ -114,8 +114,14 @@ void encode(const Message& m, const Layout& l, std::vector<std::uint8_t>& out) {
       wr.id(m.id);
       wr.u8(m.board.active_set);
       wr.u8(m.board.inhibited_classes);
-      wr.u8(m.board.impatience);
-      wr.u8(m.board.acquiescence);
+      if (l.levels) {
+        wr.u8(m.board.impatience);
+        wr.u8(m.board.acquiescence);
+      }
+      if (l.progress) {
+        wr.u8(m.board.completed);
+        wr.id(m.board.instance);
+      }
       break;
   }
   assert(logical.size() == logical_size(m.type, l));
@@ -160,8 +166,14 @@ std::optional<Message> decode(std::span<const std::uint8_t> wire, const Layout& 
     case MsgType::data:
       m.board.active_set = static_cast<std::uint8_t>(rd.u8());
       m.board.inhibited_classes = static_cast<std::uint8_t>(rd.u8());
-      m.board.impatience = static_cast<std::uint8_t>(rd.u8());
-      m.board.acquiescence = static_cast<std::uint8_t>(rd.u8());
+      if (l.levels) {
+        m.board.impatience = static_cast<std::uint8_t>(rd.u8());
+        m.board.acquiescence = static_cast<std::uint8_t>(rd.u8());
+      }
+      if (l.progress) {
+        m.board.completed = static_cast<std::uint8_t>(rd.u8());
+        m.board.instance = static_cast<std::uint16_t>(rd.id());
+      }
       break;
   }
   if (m.id == l.none()) return std::nullopt;

@@ -14,8 +14,10 @@
 //   poll reply  type=3 | sender (W) | has_data (1: 0 or 1)
 //   join query  type=4 | leader (W) | members (W)
 //   join reply  type=5 | sender (W)
-//   data        type=6 | sender (W) | active_set | inhibited_classes | impatience |
-//               acquiescence                      (the sign-board, sign_board.hpp)
+//   data        type=6 | sender (W) | active_set | inhibited_classes
+//               [| impatience | acquiescence]     if Layout::levels (default on)
+//               [| completed | instance (W)]      if Layout::progress (ALLIANCE runs)
+//                                                 (the sign-board, sign_board.hpp)
 //
 // Line coding ("7-in-8"): the logical bytes are read as one bit string, most significant
 // bit first, cut into 7-bit groups (the last one zero-padded) and each group is sent as
@@ -48,6 +50,8 @@ enum class MsgType : std::uint8_t {
 struct Layout {
   int id_bytes = 1;
   bool assignments = false;  // sync carries slot assignments (sync_assigned schedule)
+  bool levels = true;        // data carries the impatience / acquiescence levels
+  bool progress = false;     // data carries the ALLIANCE completed mask and instance
   RobotId none() const { return id_bytes == 1 ? RobotId{0xFF} : RobotId{0xFFFF}; }
   // Largest robot id the layout can carry.
   RobotId max_id() const { return static_cast<RobotId>(none() - 1); }

@@ -6,6 +6,8 @@
 
 #include <cstdint>
 
+#include "mac/messages.hpp"
+
 namespace gremlins::mac {
 
 enum class Schedule : std::uint8_t {
@@ -73,6 +75,23 @@ struct MacParams {
   // polled in the old leader's last frame (ar_tdma only), instead of rebuilding the team
   // one join per frame.
   bool adopt_team = true;
+  // Sign-board layout in the data message (messages.hpp): the 8-bit impatience and
+  // acquiescence levels are optional telemetry (thesis figure 5.16 shows them; ALLIANCE
+  // never reads them), and the ALLIANCE progression fields (completed sets, task
+  // instance) are sent when the behaviour layer runs over the MAC. Each costs 2 bytes
+  // (about 2.3 wire bytes after the 7-in-8 code) per data slot.
+  bool board_levels = true;
+  bool board_progress = false;
 };
+
+// The message layout these parameters give.
+inline Layout layout_of(const MacParams& p) {
+  Layout l;
+  l.id_bytes = p.id_bytes;
+  l.assignments = p.schedule == Schedule::sync_assigned;
+  l.levels = p.board_levels;
+  l.progress = p.board_progress;
+  return l;
+}
 
 }  // namespace gremlins::mac

@@ -5,7 +5,7 @@
 namespace gremlins::mac {
 
 SlotTiming SlotTiming::from(const Radio& r, const MacParams& p) {
-  const Layout l{p.id_bytes, p.schedule == Schedule::sync_assigned};
+  const Layout l = layout_of(p);
   SlotTiming t;
   t.turnaround = r.turnaround();
   t.guard = des::Time::from_seconds(p.guard_s);

@@ -22,7 +22,10 @@ target_sources(gremlins_sim PRIVATE experiments/robot_params.cpp experiments/mot
                experiments/battery_discharge.cpp experiments/climb.cpp
                experiments/climb_trials.cpp)
 target_link_libraries(gremlins_sim PUBLIC gremlins_world)
-target_link_libraries(gremlins_sim PUBLIC gremlins_mac)
+target_link_libraries(gremlins_sim PUBLIC gremlins_mac gremlins_behavior)
 target_sources(gremlins_sim PRIVATE experiments/mac_params.cpp experiments/mac_team.cpp
                experiments/mac_predictions.cpp experiments/election.cpp
                experiments/failure_detection.cpp experiments/frame.cpp)
+target_sources(gremlins_sim PRIVATE trace.cpp alliance_trace.cpp experiments/alliance_params.cpp
+               experiments/alliance_world.cpp experiments/alliance_takeover.cpp
+               experiments/alliance_tasks.cpp)

@@ -17,9 +17,14 @@
 
 namespace gremlins::sim {
 
+class TraceWriter;
+
 struct RunContext {
   std::uint64_t seed = 1;
   std::uint64_t run = 0;
+  // Set by `gremlins run --trace PATH`: the kind writes its header and change points
+  // there (trace.hpp); null otherwise, and then tracing must cost nothing.
+  TraceWriter* trace = nullptr;
 };
 
 struct RunResult {
@@ -46,7 +51,9 @@ class TypedExperiment : public ExperimentKind {
  public:
   std::vector<ParamInfo> params() const override { return schema().params(); }
   Json resolve(const Json& params, const ConfigSource& src) const override {
-    return schema().emit(schema().parse(params, src));
+    const Cfg cfg = schema().parse(params, src);
+    check(cfg, src);
+    return schema().emit(cfg);
   }
   RunResult run(const Json& resolved, const RunContext& ctx) const override {
     return run_typed(schema().parse(resolved, ConfigSource("<resolved config>")), ctx);
@@ -54,6 +61,9 @@ class TypedExperiment : public ExperimentKind {
 
  protected:
   virtual const Schema<Cfg>& schema() const = 0;
+  // Constraints between fields, checked when the document is resolved (so `validate`
+  // and a sweep's up-front check catch them); fails through src with the key path.
+  virtual void check(const Cfg&, const ConfigSource&) const {}
   virtual RunResult run_typed(const Cfg& cfg, const RunContext& ctx) const = 0;
 };
 

@@ -1,5 +1,7 @@
 #include "sim/registry.hpp"
 
+#include "sim/experiments/alliance_takeover.hpp"
+#include "sim/experiments/alliance_tasks.hpp"
 #include "sim/experiments/battery_discharge.hpp"
 #include "sim/experiments/climb.hpp"
 #include "sim/experiments/climb_trials.hpp"
@@ -45,6 +47,8 @@ const Registry& builtin_registry() {
     r.add(make_election_experiment());
     r.add(make_failure_detection_experiment());
     r.add(make_frame_experiment());
+    r.add(make_alliance_takeover_experiment());
+    r.add(make_alliance_tasks_experiment());
     return r;
   }();
   return registry;

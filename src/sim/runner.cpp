@@ -3,6 +3,7 @@
 #include <chrono>
 
 #include "sim/build_info.hpp"
+#include "sim/trace.hpp"
 
 namespace gremlins::sim {
 
@@ -21,11 +22,12 @@ Json resolve_experiment(const ExperimentSpec& spec, const Registry& registry,
   return kind->resolve(spec.params, spec.source);
 }
 
-Json run_experiment(const ExperimentSpec& spec, const Registry& registry) {
+Json run_experiment(const ExperimentSpec& spec, const Registry& registry, TraceWriter* trace) {
   const ExperimentKind* kind = nullptr;
   Json config = resolve_experiment(spec, registry, &kind);
   const auto t0 = std::chrono::steady_clock::now();
-  RunResult result = kind->run(config, RunContext{spec.seed, spec.run});
+  RunResult result = kind->run(config, RunContext{spec.seed, spec.run, trace});
+  if (trace && !trace->has_header()) trace->header(spec.kind, Json::object());
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 
   Json doc = Json::object();

@@ -15,7 +15,9 @@ namespace gremlins::sim {
 Json resolve_experiment(const ExperimentSpec& spec, const Registry& registry,
                         const ExperimentKind** kind_out = nullptr);
 
-Json run_experiment(const ExperimentSpec& spec, const Registry& registry);
+// `trace`: where the run writes its trace (gremlins run --trace), or null.
+Json run_experiment(const ExperimentSpec& spec, const Registry& registry,
+                    TraceWriter* trace = nullptr);
 
 // The same document without "timing": the part that must be reproducible.
 Json without_timing(Json doc);

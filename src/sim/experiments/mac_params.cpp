@@ -52,6 +52,11 @@ Schema<mac::MacParams> mac_schema() {
            Bounds::between(0, 3600), "s", "frames start no more often than this (0: back to back)");
   s.boolean("adopt_team", &P::adopt_team, d.adopt_team,
             "a new leader polls the members it heard polled by the dead one (ar_tdma)");
+  s.boolean("board_levels", &P::board_levels, d.board_levels,
+            "data messages carry the 8-bit impatience / acquiescence levels (telemetry)");
+  s.boolean("board_progress", &P::board_progress, d.board_progress,
+            "data messages carry the ALLIANCE completed-set mask and task instance (always "
+            "on when ALLIANCE runs over the MAC)");
   return s;
 }
 

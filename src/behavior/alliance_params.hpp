@@ -1,0 +1,77 @@
+#pragma once
+// Every parameter of one robot's ALLIANCE motivational behaviours (thesis 3.2.2, with the
+// behaviour-class extensions of 5.3.2 and 5.3.3). The thesis gives the symbols and no
+// numbers; defaults are chosen per experiment (sim/experiments/alliance_params.hpp
+// documents each default and its reason). Units: motivation is dimensionless, rates are
+// motivation per second, times are seconds.
+//
+// Per behaviour set j (index j-1 of `sets`):
+//   theta       threshold of activation; the set activates when m_j reaches it.
+//   delta_fast  impatience rate while no peer is performing the task of j.
+//   delta_slow  impatience rate while a peer k performs it, divided by gamma_eff(k)
+//               (progression, 5.3.2). Overridden per peer by `delta_slow_by_peer`.
+//   phi         how long a peer may stay in one set of the task and still slow us down:
+//               once its current set was first heard before t - phi we are impatient at
+//               delta_fast again.
+//   psi         time in j after which this robot yields j to a peer that claims the task.
+//   lambda      time in j after which this robot gives j up regardless.
+// Per robot:
+//   tau         a peer whose last board is older than tau is taken as gone.
+//   rho         period of this robot's board broadcasts (ideal medium; over the MAC the
+//               board goes out once per frame and rho is ignored).
+//   update_period  motivations are updated this often; each robot's updates start at a
+//               random (seeded) phase in [0, update_period) so identical robots do not
+//               move in lockstep.
+//   class_weights[c][n]  k_n of set n of class c in gamma = sum k_n h(a_n) (5.3.2).
+
+#include <cstdint>
+#include <vector>
+
+#include "behavior/board.hpp"
+
+namespace gremlins::behavior {
+
+struct SetParams {
+  double theta = 128;
+  double delta_fast = 12.8;
+  double delta_slow = 6.4;
+  double phi_s = 60;
+  double psi_s = 10;
+  double lambda_s = 60;
+};
+
+struct PeerRate {
+  RobotId peer = 0;
+  SetId set = kIdle;  // kIdle: every set
+  double delta_slow = 0;
+};
+
+// Which peer claims make an active robot yield after psi (acquiescence).
+enum class AcquiesceRule : std::uint8_t {
+  // Any peer heard claiming the task within tau (the thesis's formula as printed). Two
+  // robots that activate the class at once then both yield after psi.
+  any_claim,
+  // Only a peer whose claim on the task was first heard after this robot entered the task
+  // (the peer took the task over from us). A claim first heard within tau of our own
+  // entry is a near-simultaneous start, not a takeover: then only the higher id yields,
+  // so two robots that claimed at once do not both give up. Default.
+  later_claims,
+};
+
+struct AllianceParams {
+  std::vector<SetParams> sets;  // index = set id - 1
+  std::vector<PeerRate> delta_slow_by_peer;
+  std::vector<std::vector<double>> class_weights;  // [class][position]; missing = 1
+  double tau_s = 5;
+  double rho_s = 1;
+  double update_period_s = 0.1;
+  AcquiesceRule acquiesce = AcquiesceRule::later_claims;
+  // Post the 8-bit impatience/acquiescence levels on the board (telemetry).
+  bool post_levels = true;
+
+  const SetParams& set(SetId s) const { return sets[static_cast<std::size_t>(s) - 1]; }
+  double weight(int cls, int position) const;
+  double delta_slow_for(SetId s, RobotId peer) const;
+};
+
+}  // namespace gremlins::behavior

@@ -1,0 +1,47 @@
+#pragma once
+// The behaviour layer's only view of the radio (DESIGN "mission stack"): post this
+// robot's board, and ask which peers were last heard performing a task. Two media
+// implement it: behavior::IdealMedium (fixed latency, independent loss, for tests and
+// fast sweeps) and the AR-TDMA MAC over the bit-level PHY (sim/mac_comms.hpp).
+//
+// A task is what the boards' active sets are grouped by (task_table.hpp): a behaviour
+// class is one task, a set outside any class is its own task. A medium keeps, per task,
+// the peers whose latest received board shows a set of that task, so that a motivation
+// update costs the number of claimants of its task, never a scan of all peers.
+
+#include <cstdint>
+#include <vector>
+
+#include "behavior/board.hpp"
+#include "des/time.hpp"
+
+namespace gremlins::behavior {
+
+using TaskId = std::uint8_t;
+
+// One peer's claim on a task as this robot last heard it.
+struct PeerClaim {
+  RobotId peer = 0;
+  SetId set = kIdle;           // the peer's active set (a set of the task)
+  std::uint8_t completed = 0;  // its completed-set mask
+  std::uint16_t instance = 0;
+  des::Time received;     // receive time of the latest board showing this claim
+  des::Time first_heard;  // receive time of the first board showing the peer in `set`
+                          // (this activation of it): when the set was first heard
+};
+
+class Comms {
+ public:
+  virtual ~Comms() = default;
+  // Posts this robot's board; the medium sends it at its next opportunity.
+  virtual void post(const Board& b) = 0;
+  // Appends to `out` the claims on `task` of every peer whose latest board received at
+  // or before `now` shows a set of `task` and arrived after `since` (the caller passes
+  // now - tau: older boards mean the peer is taken as gone). In ascending peer order.
+  virtual void claims(TaskId task, des::Time now, des::Time since, std::vector<PeerClaim>& out) = 0;
+  // The period at which this robot's board reaches its peers, s: rho for the ideal
+  // medium, the measured frame period over the MAC (0 while unknown).
+  virtual double broadcast_period_s() const = 0;
+};
+
+}  // namespace gremlins::behavior

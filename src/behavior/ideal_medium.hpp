@@ -1,0 +1,97 @@
+#pragma once
+// An ideal broadcast medium for the behaviour layer: every robot broadcasts its latest
+// board every rho_i seconds (from a phase it is given), each broadcast reaches every
+// other robot `latency_s` later unless lost, independently per (broadcast, receiver)
+// with probability `loss`. For unit tests and fast sweeps; the AR-TDMA MAC over the
+// bit-level PHY is the realistic medium (sim/mac_comms.hpp).
+//
+// Delivery is lazy: nothing is scheduled per broadcast. A reader asking at time t sees,
+// for each peer, the latest broadcast n with s_n + latency <= t that it did not lose,
+// where s_n = on + phase + n rho is the peer's n-th broadcast instant, and the board the
+// peer had posted at s_n (its board history). Loss is a hash of (seed key, sender,
+// receiver, n), so the outcome does not depend on who asks when, and the medium costs
+// nothing per broadcast: an update costs the claimants of its task only. A dead robot
+// broadcasts nothing from its death on.
+//
+// Simplification: the posted levels (telemetry) are not kept in the history; a reader
+// sees a peer's current levels with any board of its current activation.
+
+#include <cstdint>
+#include <vector>
+
+#include "behavior/comms.hpp"
+#include "behavior/task_table.hpp"
+#include "des/simulator.hpp"
+
+namespace gremlins::behavior {
+
+struct IdealMediumParams {
+  double latency_s = 0.01;  // from broadcast to reception
+  double loss = 0.0;        // probability that one receiver misses one broadcast
+};
+
+class IdealMedium {
+ public:
+  // `retention_s`: a peer that left a task is forgotten by the task's index this long
+  // after its last board showing the task was heard; use at least the largest tau.
+  IdealMedium(des::Simulator& sim, const TaskTable& table, IdealMediumParams p,
+              std::uint64_t loss_key, double retention_s);
+  IdealMedium(const IdealMedium&) = delete;
+  IdealMedium& operator=(const IdealMedium&) = delete;
+
+  // Adds robot `id` (ids must be added in ascending order, from 0): broadcasts from
+  // now + phase on, every rho_s. The returned endpoint lives as long as the medium.
+  Comms& attach(RobotId id, double rho_s, des::Time phase);
+  // Robot `id` dies now: no broadcast from now on.
+  void kill(RobotId id);
+  std::size_t robots() const { return robots_.size(); }
+  // Board changes recorded so far (all robots).
+  std::uint64_t posts() const { return posts_; }
+
+ private:
+  struct Entry {
+    des::Time at;
+    Board board;
+  };
+  struct Robot;
+  class Endpoint final : public Comms {
+   public:
+    Endpoint(IdealMedium& m, RobotId id) : m_(m), id_(id) {}
+    void post(const Board& b) override { m_.post(id_, b); }
+    void claims(TaskId task, des::Time now, des::Time since, std::vector<PeerClaim>& out) override {
+      m_.claims(id_, task, now, since, out);
+    }
+    double broadcast_period_s() const override;
+
+   private:
+    IdealMedium& m_;
+    RobotId id_;
+  };
+  struct Robot {
+    Robot(IdealMedium& m, RobotId id) : endpoint(m, id) {}
+    Endpoint endpoint;
+    des::Time first, rho;  // first broadcast instant and period
+    des::Time dead = des::Time::max();
+    std::vector<Entry> history;
+    std::vector<bool> listed;  // per task: in claimers_[task]
+  };
+
+  void post(RobotId id, const Board& b);
+  void claims(RobotId reader, TaskId task, des::Time now, des::Time since,
+              std::vector<PeerClaim>& out);
+  bool lost(RobotId sender, RobotId receiver, std::int64_t n) const;
+  // Index of the history entry in force at time s (the last with at <= s), or -1.
+  static std::ptrdiff_t entry_at(const Robot& r, des::Time s);
+
+  des::Simulator& sim_;
+  const TaskTable& table_;
+  IdealMediumParams p_;
+  des::Time latency_, retention_;
+  std::uint64_t key_;
+  std::uint64_t loss_threshold_;  // lost if hash < threshold
+  std::vector<std::unique_ptr<Robot>> robots_;
+  std::vector<std::vector<RobotId>> claimers_;  // per task, ascending
+  std::uint64_t posts_ = 0;
+};
+
+}  // namespace gremlins::behavior

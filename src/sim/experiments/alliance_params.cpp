@@ -1,0 +1,228 @@
+#include "sim/experiments/alliance_params.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace gremlins::sim {
+
+namespace {
+
+// "[k]", built without the literal + std::string form that GCC 12 misreports under
+// -Werror=restrict.
+std::string at_index(std::size_t k) {
+  std::string s("[");
+  s += std::to_string(k);
+  s += ']';
+  return s;
+}
+
+const char* const kPerSetType = "number | [number per set] | [[number per set] per robot]";
+
+PerSetValue parse_per_set(const Json& v, const ConfigSource& src, const std::string& path) {
+  const std::string expected = "a number, a list of numbers or a list of lists of numbers";
+  auto number = [&](const Json& x, const std::string& p) {
+    if (!x.is_number() || !std::isfinite(x.get<double>())) src.fail(p, "a finite number", &x);
+    return x.get<double>();
+  };
+  PerSetValue out;
+  if (v.is_number()) return PerSetValue::scalar(number(v, path));
+  if (!v.is_array() || v.empty()) src.fail(path, expected, &v);
+  if (v[0].is_array()) {
+    for (std::size_t r = 0; r < v.size(); ++r) {
+      const std::string rp = path + "[" + std::to_string(r) + "]";
+      if (!v[r].is_array() || v[r].empty()) src.fail(rp, "a non-empty list of numbers", &v[r]);
+      std::vector<double> row;
+      for (std::size_t k = 0; k < v[r].size(); ++k)
+        row.push_back(number(v[r][k], rp + "[" + std::to_string(k) + "]"));
+      out.rows.push_back(std::move(row));
+    }
+    return out;
+  }
+  std::vector<double> row;
+  for (std::size_t k = 0; k < v.size(); ++k)
+    row.push_back(number(v[k], path + "[" + std::to_string(k) + "]"));
+  out.rows.push_back(std::move(row));
+  return out;
+}
+
+Json emit_per_set(const PerSetValue& p) {
+  if (p.rows.empty()) return Json(nullptr);
+  if (p.rows.size() == 1 && p.rows[0].size() == 1) return Json(p.rows[0][0]);
+  if (p.rows.size() == 1) return Json(p.rows[0]);
+  return Json(p.rows);
+}
+
+void per_set(Schema<AllianceConfig>& s, const std::string& key, PerSetValue AllianceConfig::*m,
+             const std::vector<std::string>& derived, const std::string& unit,
+             const std::string& meaning) {
+  const bool d = std::find(derived.begin(), derived.end(), key) != derived.end();
+  const PerSetValue def = d ? PerSetValue{} : AllianceConfig{}.*m;
+  s.custom(
+      key, m, def, kPerSetType, unit, d ? "> 0; default derived by the experiment" : "> 0",
+      [d](const Json& v, const ConfigSource& src, const std::string& path) {
+        if (d && v.is_null()) return PerSetValue{};
+        return parse_per_set(v, src, path);
+      },
+      emit_per_set, meaning);
+}
+
+}  // namespace
+
+Schema<AllianceConfig> alliance_schema(const std::vector<std::string>& derived) {
+  using C = AllianceConfig;
+  const C d;
+  Schema<C> s;
+  per_set(s, "theta", &C::theta, derived, "1", "threshold of activation theta_ij");
+  per_set(s, "delta_fast_per_s", &C::delta_fast, derived, "1/s",
+          "impatience rate delta_fast_ij while nobody performs the task");
+  per_set(s, "delta_slow_per_s", &C::delta_slow, derived, "1/s",
+          "impatience rate delta_slow_ij while a peer performs it (divided by gamma_eff)");
+  per_set(s, "phi_s", &C::phi_s, derived, "s",
+          "phi_ij: a peer heard in its current set for longer than this no longer slows us");
+  per_set(s, "psi_s", &C::psi_s, derived, "s",
+          "psi_ij: time in a set after which the robot yields it to a peer claiming the task");
+  per_set(s, "lambda_s", &C::lambda_s, derived, "s",
+          "lambda_ij: time in a set after which the robot gives it up regardless");
+  s.custom(
+      "class_weights", &C::class_weights, d.class_weights, "number | [number per class set]", "1",
+      ">= 0",
+      [](const Json& v, const ConfigSource& src, const std::string& path) {
+        const PerSetValue p = parse_per_set(v, src, path);
+        if (p.rows.size() != 1) src.fail(path, "a number or one list of numbers", &v);
+        for (std::size_t k = 0; k < p.rows[0].size(); ++k)
+          if (p.rows[0][k] < 0) {
+            const Json got = p.rows[0][k];
+            src.fail(path + (v.is_array() ? at_index(k) : std::string()), "a weight >= 0", &got);
+          }
+        return p.rows[0];
+      },
+      [](const std::vector<double>& w) { return w.size() == 1 ? Json(w[0]) : Json(w); },
+      "progression weights k_n of the class's sets: gamma_eff = 1 + sum of k_n completed");
+  s.custom(
+      "delta_slow_by_peer_per_s", &C::delta_slow_by_peer, d.delta_slow_by_peer,
+      "object {peer id: rate}", "1/s", "rates > 0",
+      [](const Json& v, const ConfigSource& src, const std::string& path) {
+        if (!v.is_object()) src.fail(path, "an object {\"<peer id>\": rate}", &v);
+        std::map<int, double> out;
+        for (auto it = v.begin(); it != v.end(); ++it) {
+          const std::string kp = path + "." + it.key();
+          char* end = nullptr;
+          const long id = std::strtol(it.key().c_str(), &end, 10);
+          if (it.key().empty() || *end != '\0' || id < 0 || id > 65534) {
+            const Json got = it.key();
+            src.fail(kp, "a peer id 0..65534 as the key", &got);
+          }
+          if (!it->is_number() || !(it->get<double>() > 0)) src.fail(kp, "a rate > 0", &*it);
+          out[static_cast<int>(id)] = it->get<double>();
+        }
+        return out;
+      },
+      [](const std::map<int, double>& m) {
+        Json o = Json::object();
+        for (const auto& [k, v] : m) o[std::to_string(k)] = v;
+        return o;
+      },
+      "delta_slow of every set while that peer performs the task (overrides delta_slow)");
+  s.number("tau_s", &C::tau_s, d.tau_s, Bounds::above(0), "s",
+           "tau_i: a peer silent this long is taken as gone");
+  s.number("rho_s", &C::rho_s, d.rho_s, Bounds::above(0), "s",
+           "rho_i: board broadcast period (ideal medium; the MAC sends once per frame)");
+  s.number("update_period_s", &C::update_period_s, d.update_period_s, Bounds::above(0), "s",
+           "motivations are updated this often (random phase per robot)");
+  s.choice("acquiesce", &C::acquiesce, d.acquiesce, {"later_claims", "any_claim"},
+           "which claims make an active robot yield after psi: only takeovers (ties within "
+           "tau: the higher id yields) or any claim (the thesis's formula as printed)");
+  s.boolean("post_levels", &C::post_levels, d.post_levels,
+            "post the 8-bit impatience / acquiescence levels on the board (telemetry)");
+  return s;
+}
+
+void check_alliance(const AllianceConfig& c, std::size_t robots, std::size_t sets,
+                    const ConfigSource& src, const std::string& base) {
+  const auto key = [&](const std::string& k) { return join_path(base, k); };
+  struct Named {
+    const char* key;
+    const PerSetValue* v;
+  };
+  const Named all[] = {{"theta", &c.theta},
+                       {"delta_fast_per_s", &c.delta_fast},
+                       {"delta_slow_per_s", &c.delta_slow},
+                       {"phi_s", &c.phi_s},
+                       {"psi_s", &c.psi_s},
+                       {"lambda_s", &c.lambda_s}};
+  for (const auto& n : all) {
+    const PerSetValue& v = *n.v;
+    if (v.is_default()) continue;
+    if (v.rows.size() != 1 && v.rows.size() != robots)
+      src.fail(key(n.key), "one row per robot (" + std::to_string(robots) + " rows), got " +
+                               std::to_string(v.rows.size()) + " rows");
+    for (std::size_t r = 0; r < v.rows.size(); ++r) {
+      const std::string rp = key(n.key) + (v.rows.size() == 1 ? std::string() : at_index(r));
+      if (v.rows[r].size() != 1 && v.rows[r].size() != sets)
+        src.fail(rp, "one value or one per behaviour set (" + std::to_string(sets) + "), got " +
+                         std::to_string(v.rows[r].size()) + " values");
+      for (std::size_t k = 0; k < v.rows[r].size(); ++k) {
+        if (!(v.rows[r][k] > 0)) {
+          const Json got = v.rows[r][k];
+          src.fail(rp + (v.rows[r].size() == 1 ? std::string() : at_index(k)),
+                   "a value > 0 (a non-positive rate, threshold or time is contradictory)", &got);
+        }
+      }
+    }
+  }
+  if (!c.psi_s.is_default() && !c.lambda_s.is_default()) {
+    for (std::size_t r = 0; r < robots; ++r)
+      for (std::size_t j = 0; j < sets; ++j)
+        if (c.psi_s.at(r, j) > c.lambda_s.at(r, j)) {
+          const Json got = c.psi_s.at(r, j);
+          src.fail(key("psi_s"),
+                   "psi_s <= lambda_s (robot " + std::to_string(r) + ", set " +
+                       std::to_string(j + 1) + ": lambda_s is " +
+                       format_number(c.lambda_s.at(r, j)) + "; a robot cannot yield later " +
+                       "than it gives up)",
+                   &got);
+        }
+  }
+  if (c.update_period_s > c.tau_s) {
+    const Json got = c.update_period_s;
+    src.fail(key("update_period_s"),
+             "update_period_s <= tau_s (" + format_number(c.tau_s) +
+                 " s): a robot must look at its peers at least once per tau",
+             &got);
+  }
+  for (const auto& [peer, rate] : c.delta_slow_by_peer)
+    if (static_cast<std::size_t>(peer) >= robots) {
+      const Json got = peer;
+      src.fail(key("delta_slow_by_peer_per_s"),
+               "peer ids below the team size " + std::to_string(robots), &got);
+    }
+}
+
+behavior::AllianceParams alliance_params_for(const AllianceConfig& c, std::size_t robot,
+                                             std::size_t sets) {
+  behavior::AllianceParams p;
+  p.sets.resize(sets);
+  for (std::size_t j = 0; j < sets; ++j) {
+    auto& s = p.sets[j];
+    if (!c.theta.is_default()) s.theta = c.theta.at(robot, j);
+    if (!c.delta_fast.is_default()) s.delta_fast = c.delta_fast.at(robot, j);
+    if (!c.delta_slow.is_default()) s.delta_slow = c.delta_slow.at(robot, j);
+    if (!c.phi_s.is_default()) s.phi_s = c.phi_s.at(robot, j);
+    if (!c.psi_s.is_default()) s.psi_s = c.psi_s.at(robot, j);
+    if (!c.lambda_s.is_default()) s.lambda_s = c.lambda_s.at(robot, j);
+  }
+  for (const auto& [peer, rate] : c.delta_slow_by_peer)
+    p.delta_slow_by_peer.push_back({static_cast<behavior::RobotId>(peer), behavior::kIdle, rate});
+  p.class_weights = {c.class_weights.size() == 1
+                         ? std::vector<double>(behavior::kMaxClassSets, c.class_weights[0])
+                         : c.class_weights};
+  p.tau_s = c.tau_s;
+  p.rho_s = c.rho_s;
+  p.update_period_s = c.update_period_s;
+  p.acquiesce = c.acquiesce == "any_claim" ? behavior::AcquiesceRule::any_claim
+                                           : behavior::AcquiesceRule::later_claims;
+  p.post_levels = c.post_levels;
+  return p;
+}
+
+}  // namespace gremlins::sim
