@@ -19,7 +19,8 @@ gremlins_test(sim_tests
   sim/runner_test.cpp
   sim/atomic_file_test.cpp
   sim/statistics_test.cpp
-  sim/sweep_test.cpp)
+  sim/sweep_test.cpp
+  sim/alliance_experiments_test.cpp)
 
 gremlins_test(robot_tests
   robot/ode_solver_test.cpp

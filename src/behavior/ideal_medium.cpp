@@ -82,6 +82,17 @@ std::ptrdiff_t IdealMedium::entry_at(const Robot& r, des::Time s) {
   return -1;
 }
 
+void IdealMedium::view(Robot& r, std::int64_t n) {
+  if (n == r.view_n && r.history.size() == r.view_history) return;
+  r.view_n = n;
+  r.view_history = r.history.size();
+  r.view_entry = entry_at(r, r.first + r.rho * n);
+  r.view_n0 = 0;
+  if (r.view_entry < 0) return;
+  const des::Time at = r.history[static_cast<std::size_t>(r.view_entry)].at;
+  r.view_n0 = at <= r.first ? 0 : (at - r.first + r.rho - des::Time::ns(1)) / r.rho;
+}
+
 void IdealMedium::claims(RobotId reader, TaskId task, des::Time now, des::Time since,
                          std::vector<PeerClaim>& out) {
   auto& list = claimers_.at(task);
@@ -114,12 +125,12 @@ void IdealMedium::claims(RobotId reader, TaskId task, des::Time now, des::Time s
     if (n < 0 || lost(k, reader, n)) continue;
     const des::Time sent = r.first + r.rho * n;
     if (sent + latency_ <= since) continue;
-    const std::ptrdiff_t e = entry_at(r, sent);
-    if (e < 0) continue;
-    const Entry& en = r.history[static_cast<std::size_t>(e)];
+    view(r, n);
+    if (r.view_entry < 0) continue;
+    const Entry& en = r.history[static_cast<std::size_t>(r.view_entry)];
     if (table_.task_of(en.board.active_set) != task) continue;
     // First broadcast of this activation that the reader did not lose.
-    std::int64_t n0 = en.at <= r.first ? 0 : (en.at - r.first + r.rho - des::Time::ns(1)) / r.rho;
+    std::int64_t n0 = r.view_n0;
     while (n0 < n && lost(k, reader, n0)) ++n0;
     PeerClaim c;
     c.peer = k;

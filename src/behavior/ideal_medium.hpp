@@ -74,6 +74,12 @@ class IdealMedium {
     des::Time dead = des::Time::max();
     std::vector<Entry> history;
     std::vector<bool> listed;  // per task: in claimers_[task]
+    // What broadcast n carried does not depend on the reader: the entry in force at s_n
+    // and the first broadcast of that activation, cached for the last n asked about.
+    std::int64_t view_n = -1;
+    std::size_t view_history = 0;
+    std::ptrdiff_t view_entry = -1;
+    std::int64_t view_n0 = 0;
   };
 
   void post(RobotId id, const Board& b);
@@ -82,6 +88,8 @@ class IdealMedium {
   bool lost(RobotId sender, RobotId receiver, std::int64_t n) const;
   // Index of the history entry in force at time s (the last with at <= s), or -1.
   static std::ptrdiff_t entry_at(const Robot& r, des::Time s);
+  // Sets r.view_* for broadcast n.
+  static void view(Robot& r, std::int64_t n);
 
   des::Simulator& sim_;
   const TaskTable& table_;

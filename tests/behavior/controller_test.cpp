@@ -252,6 +252,38 @@ TEST(Controller, OneActiveSetAtATimeAndSuppressionZeroesTheOthers) {
   EXPECT_EQ(c.motivation(1), 0);  // still suppressed while 3 is active (lambda 60)
 }
 
+TEST(Controller, APeerThatClaimsAndFailsForeverCannotHoldAnObserverBack) {
+  des::Simulator sim;
+  const TaskTable t(2, {{"c", {1, 2}}});
+  AllianceParams p = params(2);
+  p.sets[0].theta = 100;
+  p.sets[0].delta_slow = 5;  // 20 s of patience with a peer in its first set
+  p.sets[0].phi_s = 1000;
+  FakeComms comms;
+  FakeSensors sensors;
+  Log log;
+  Controller c(sim, 0, t, p, comms, sensors, &log);
+  PeerClaim k;
+  k.peer = 2;
+  k.set = 1;
+  comms.by_task[1] = {k};
+  // The peer fails and re-claims set 1 every 3 s, for ever: each claim is fresh, but the
+  // same (peer, set, instance) resets the observer only once.
+  for (int s = 0; s < 100; ++s) {
+    sim.schedule_at(Time::ms(500) + Time::s(s), [&comms, s] {
+      auto& x = comms.by_task[1][0];
+      if (s % 3 == 0) x.first_heard = Time::ms(500) + Time::s(s);
+      x.received = Time::ms(500) + Time::s(s);
+    });
+  }
+  c.start(Time::zero());
+  sim.run_until(Time::s(60));
+  ASSERT_FALSE(log.acts.empty());
+  EXPECT_EQ(log.acts[0].s, 1);
+  // Heard (and reset) at the first update, 0 s, then +5 per second: 100 reached at 20 s.
+  EXPECT_EQ(log.acts[0].t, Time::s(20));
+}
+
 TEST(Controller, InstanceChangeForgetsWhoWasHeardAndIgnoresOtherInstances) {
   des::Simulator sim;
   const TaskTable t(1, {});

@@ -153,14 +153,16 @@ void check_alliance(const AllianceConfig& c, std::size_t robots, std::size_t set
   for (const auto& n : all) {
     const PerSetValue& v = *n.v;
     if (v.is_default()) continue;
-    if (v.rows.size() != 1 && v.rows.size() != robots)
-      src.fail(key(n.key), "one row per robot (" + std::to_string(robots) + " rows), got " +
-                               std::to_string(v.rows.size()) + " rows");
+    if (v.rows.size() != 1 && v.rows.size() != robots) {
+      const Json got = v.rows;
+      src.fail(key(n.key), "one row per robot (" + std::to_string(robots) + " rows)", &got);
+    }
     for (std::size_t r = 0; r < v.rows.size(); ++r) {
       const std::string rp = key(n.key) + (v.rows.size() == 1 ? std::string() : at_index(r));
-      if (v.rows[r].size() != 1 && v.rows[r].size() != sets)
-        src.fail(rp, "one value or one per behaviour set (" + std::to_string(sets) + "), got " +
-                         std::to_string(v.rows[r].size()) + " values");
+      if (v.rows[r].size() != 1 && v.rows[r].size() != sets) {
+        const Json got = v.rows[r];
+        src.fail(rp, "one value or one per behaviour set (" + std::to_string(sets) + ")", &got);
+      }
       for (std::size_t k = 0; k < v.rows[r].size(); ++k) {
         if (!(v.rows[r][k] > 0)) {
           const Json got = v.rows[r][k];

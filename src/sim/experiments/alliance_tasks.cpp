@@ -284,12 +284,18 @@ class AllianceTasksExperiment final : public TypedExperiment<TasksConfig> {
     for (std::size_t j = 0; j < d[0].size(); ++j) {
       bool any = false;
       for (const auto& row : d) any = any || row[j].has_value();
-      if (!any)
-        src.fail("durations_s",
-                 "every task doable by some robot (task " + std::to_string(j) + " has only nulls)");
+      if (!any) {
+        const Json got = matrix_json(d);
+        src.fail(
+            "durations_s",
+            "every task doable by some robot (column " + std::to_string(j) + " has only nulls)",
+            &got);
+      }
     }
-    if (d[0].size() > static_cast<std::size_t>(behavior::kMaxSets))
-      src.fail("durations_s", "at most " + std::to_string(behavior::kMaxSets) + " tasks");
+    if (d[0].size() > static_cast<std::size_t>(behavior::kMaxSets)) {
+      const Json got = d[0].size();
+      src.fail("durations_s", "at most " + std::to_string(behavior::kMaxSets) + " tasks", &got);
+    }
     for (std::size_t k = 0; k < c.failures.size(); ++k)
       if (static_cast<std::size_t>(c.failures[k].robot) >= d.size()) {
         const Json got = c.failures[k].robot;
