@@ -85,6 +85,23 @@ expect_fail "unknown kind" "did you mean \"phold\"" describe phodl
 expect_fail "unknown command" "unknown command" frobnicate
 "$bin" run "$src/experiments/phold.json" "${small[@]}" --out "$work/nodir/x.json" 2>/dev/null
 [ $? -ne 0 ] && [ ! -e "$work/nodir" ] && ok || bad "--out into a missing directory"
+# --trace: JSON lines with a versioned header; nothing written on bad input
+"$bin" run "$src/experiments/alliance-takeover.json" --trace "$work/t.trace" --out "$work/t.json" \
+  && [ "$(head -1 "$work/t.trace" | python3 -c 'import json,sys; d=json.load(sys.stdin); print(d["format"], d["version"], d["kind"])')" = \
+       "gremlins-trace 1 alliance-takeover" ] && ok || bad "--trace header"
+python3 -c '
+import json, sys
+evs = [json.loads(l) for l in open(sys.argv[1]).readlines()[1:]]
+assert evs and all("t" in e and "ev" in e for e in evs)
+assert [e["t"] for e in evs] == sorted(e["t"] for e in evs)
+assert {"activate", "deactivate", "motivation", "board"} <= {e["ev"] for e in evs}
+' "$work/t.trace" && ok || bad "--trace events"
+expect_fail "trace on bad input" "key 'alliance.psi_s'" run "$src/experiments/alliance-takeover.json" \
+  --set alliance.psi_s=100 --trace "$work/never.trace"
+[ ! -e "$work/never.trace" ] && ok || bad "trace written on bad input"
+"$bin" run "$src/experiments/phold.json" "${small[@]}" --trace "$work/p.trace" >/dev/null \
+  && [ "$(wc -l <"$work/p.trace")" -eq 1 ] && ok || bad "a kind without events writes the header only"
+
 ls -A "$work" | grep -q '\.tmp-' && bad "temporary file left behind" || ok
 
 echo "$passed passed, $failed failed"
