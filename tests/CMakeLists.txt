@@ -61,3 +61,16 @@ gremlins_test(behavior_tests
   behavior/motivation_test.cpp
   behavior/controller_test.cpp
   behavior/ideal_medium_test.cpp)
+
+# The layer graph is enforced: a header of a layer not on the link line is not found.
+foreach(probe phy_includes_mac:gremlins_phy behavior_includes_mac:gremlins_behavior)
+  string(REPLACE ":" ";" parts ${probe})
+  list(GET parts 0 file)
+  list(GET parts 1 lib)
+  add_library(layering_${file} OBJECT EXCLUDE_FROM_ALL layering/${file}.cpp)
+  target_link_libraries(layering_${file} PRIVATE ${lib})
+  add_test(NAME layering_${file}_fails
+           COMMAND ${CMAKE_COMMAND} --build ${CMAKE_BINARY_DIR} --target layering_${file})
+  set_tests_properties(layering_${file}_fails PROPERTIES
+                       PASS_REGULAR_EXPRESSION "mac/[a-z_]+\\.hpp: No such file")
+endforeach()

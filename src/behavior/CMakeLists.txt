@@ -1,5 +1,5 @@
 # ALLIANCE: motivational behaviours, behaviour classes, the ideal broadcast medium.
 # Reaches the radio only through the Comms interface (comms.hpp).
 add_library(gremlins_behavior task_table.cpp motivation.cpp controller.cpp ideal_medium.cpp)
-target_include_directories(gremlins_behavior PUBLIC ${PROJECT_SOURCE_DIR}/src)
+gremlins_layer(gremlins_behavior behavior)
 target_link_libraries(gremlins_behavior PUBLIC gremlins_des)

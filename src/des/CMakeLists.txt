@@ -1,2 +1,2 @@
 add_library(gremlins_des simulator.cpp)
-target_include_directories(gremlins_des PUBLIC ${PROJECT_SOURCE_DIR}/src)
+gremlins_layer(gremlins_des des)

@@ -5,3 +5,4 @@ add_library(gremlins_mac
   phy_radio.cpp
   slot_timing.cpp)
 target_link_libraries(gremlins_mac PUBLIC gremlins_phy gremlins_des)
+gremlins_layer(gremlins_mac mac)

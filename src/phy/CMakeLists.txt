@@ -7,3 +7,4 @@ add_library(gremlins_phy
   transceiver.cpp
   uart_receiver.cpp)
 target_link_libraries(gremlins_phy PUBLIC gremlins_des)
+gremlins_layer(gremlins_phy phy)

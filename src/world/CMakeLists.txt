@@ -1,3 +1,3 @@
 # Plain geometry of the arena: depends on nothing internal.
 add_library(gremlins_world staircase.cpp)
-target_include_directories(gremlins_world PUBLIC ${PROJECT_SOURCE_DIR}/src)
+gremlins_layer(gremlins_world world)
