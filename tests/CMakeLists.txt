@@ -11,7 +11,8 @@ gremlins_test(des_tests
   des/event_queue_test.cpp
   des/simulator_test.cpp
   des/random_streams_test.cpp
-  des/page_buffer_test.cpp)
+  des/page_buffer_test.cpp
+  des/run_budget_test.cpp)
 
 gremlins_test(sim_tests
   sim/schema_test.cpp

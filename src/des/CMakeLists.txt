@@ -1,2 +1,2 @@
-add_library(gremlins_des simulator.cpp)
+add_library(gremlins_des simulator.cpp run_budget.cpp)
 target_include_directories(gremlins_des PUBLIC ${PROJECT_SOURCE_DIR}/src)

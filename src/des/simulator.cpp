@@ -16,7 +16,16 @@ Simulator::Simulator(std::uint64_t sequence_space) : Simulator() {
   }
 }
 
+void Simulator::renew_grant() {
+  budget_->release(grant_, stats_.executed - grant_start_);
+  grant_ = 0;
+  grant_start_ = stats_.executed;
+  grant_ = budget_->acquire();
+  grant_end_ = grant_ == RunBudget::kUnlimited ? RunBudget::kUnlimited : stats_.executed + grant_;
+}
+
 Simulator::~Simulator() {
+  budget_->release(grant_, stats_.executed - grant_start_);
   for (std::uint32_t i = 0; i < constructed_; ++i) {
     slot(i).handler.reset();
     slot(i).~Slot();
@@ -78,12 +87,15 @@ inline bool Simulator::dispatch_top() {
   const detail::QueueEntry e = queue_.top();
   const std::uint32_t index = e.slot();
   Slot& s = slot(index);
-  queue_.pop();
   if (s.handler.ops == nullptr) {  // cancelled
+    queue_.pop();
     --tombstones_;
     release_slot(index, s);
     return false;
   }
+  if (stats_.executed == grant_end_) [[unlikely]]
+    renew_grant();  // may throw BudgetExceeded: the event stays pending
+  queue_.pop();
   // The slots of the events a few places ahead are usually cold: fetch one per event.
   if (const detail::QueueEntry* next = queue_.ahead(kPrefetchAhead)) {
     __builtin_prefetch(&slot(next->slot()));

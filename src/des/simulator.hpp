@@ -22,6 +22,10 @@
 //   handler's time (later events are still pending).
 // - A handler that throws: its captures are destroyed and its slot freed, then the
 //   exception leaves run()/run_until()/step(); the kernel stays usable.
+// - Event budget (des/run_budget.hpp): a kernel constructed while a RunBudget::Scope is
+//   installed on its thread draws its events from that budget (tombstones are free); when
+//   it is spent, run()/run_until()/step() throw BudgetExceeded before the next live
+//   event, which stays pending. Otherwise the kernel's budget is unlimited.
 // - Limits: 2^26 (67 million) events pending at once (SchedulingError beyond; fewer, down
 //   to 2^20, if the process may not reserve 4 GiB of address space), 256
 //   priority levels; no limit on the number of events over a run (the insertion
@@ -40,6 +44,7 @@
 #include "des/handler.hpp"
 #include "des/page_buffer.hpp"
 #include "des/priority.hpp"
+#include "des/run_budget.hpp"
 #include "des/time.hpp"
 
 namespace gremlins::des {
@@ -170,6 +175,13 @@ class Simulator {
   detail::AddressReservation reservation_;  // the slots
   detail::EventQueue queue_;
   KernelStats stats_;
+  // The event budget: events [grant_start_, grant_end_) of stats_.executed are granted.
+  void renew_grant();
+  std::uint64_t grant_end_ = 0;
+  std::uint64_t grant_start_ = 0;
+  std::uint64_t grant_ = 0;
+  RunBudget own_budget_;  // unlimited; used when no budget was installed at construction
+  RunBudget* budget_ = RunBudget::current() ? RunBudget::current() : &own_budget_;
 };
 
 }  // namespace gremlins::des
