@@ -20,7 +20,9 @@ gremlins_test(sim_tests
   sim/runner_test.cpp
   sim/atomic_file_test.cpp
   sim/statistics_test.cpp
-  sim/sweep_test.cpp)
+  sim/sweep_test.cpp
+  sim/design_test.cpp
+  sim/sensitivity_test.cpp)
 
 gremlins_test(robot_tests
   robot/ode_solver_test.cpp
@@ -55,3 +57,6 @@ gremlins_test(mac_tests
   mac/fake_radio_test.cpp
   mac/mac_test.cpp
   mac/phy_team_test.cpp)
+add_test(NAME sensitivity_openturns_test
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli/sensitivity_openturns_test.py
+                 $<TARGET_FILE:gremlins>)

@@ -26,3 +26,4 @@ target_link_libraries(gremlins_sim PUBLIC gremlins_mac)
 target_sources(gremlins_sim PRIVATE experiments/mac_params.cpp experiments/mac_team.cpp
                experiments/mac_predictions.cpp experiments/election.cpp
                experiments/failure_detection.cpp experiments/frame.cpp)
+target_sources(gremlins_sim PRIVATE design.cpp sensitivity.cpp experiments/ishigami.cpp)

@@ -6,6 +6,7 @@
 #include "sim/experiments/election.hpp"
 #include "sim/experiments/failure_detection.hpp"
 #include "sim/experiments/frame.hpp"
+#include "sim/experiments/ishigami.hpp"
 #include "sim/experiments/link.hpp"
 #include "sim/experiments/motor_step.hpp"
 #include "sim/experiments/phold.hpp"
@@ -45,6 +46,7 @@ const Registry& builtin_registry() {
     r.add(make_election_experiment());
     r.add(make_failure_detection_experiment());
     r.add(make_frame_experiment());
+    r.add(make_ishigami_experiment());
     return r;
   }();
   return registry;

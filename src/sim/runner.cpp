@@ -2,6 +2,7 @@
 
 #include <chrono>
 
+#include "des/run_budget.hpp"
 #include "sim/build_info.hpp"
 
 namespace gremlins::sim {
@@ -21,11 +22,17 @@ Json resolve_experiment(const ExperimentSpec& spec, const Registry& registry,
   return kind->resolve(spec.params, spec.source);
 }
 
-Json run_experiment(const ExperimentSpec& spec, const Registry& registry) {
+Json run_experiment(const ExperimentSpec& spec, const Registry& registry, const RunLimits& limits) {
   const ExperimentKind* kind = nullptr;
   Json config = resolve_experiment(spec, registry, &kind);
   const auto t0 = std::chrono::steady_clock::now();
-  RunResult result = kind->run(config, RunContext{spec.seed, spec.run});
+  des::RunBudget budget(limits.max_events ? limits.max_events : des::RunBudget::kUnlimited,
+                        limits.max_wall_s);
+  RunResult result;
+  {
+    const des::RunBudget::Scope scope(budget);
+    result = kind->run(config, RunContext{spec.seed, spec.run});
+  }
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 
   Json doc = Json::object();

@@ -15,7 +15,17 @@ namespace gremlins::sim {
 Json resolve_experiment(const ExperimentSpec& spec, const Registry& registry,
                         const ExperimentKind** kind_out = nullptr);
 
-Json run_experiment(const ExperimentSpec& spec, const Registry& registry);
+// Bounds on one run (sweeps' "max_events" and "max_wall_s"): 0 means none. They bound the
+// events of every des::Simulator the run constructs (des/run_budget.hpp); a run that
+// exceeds one throws des::BudgetExceeded. Models that run without the event kernel are
+// not bounded by them.
+struct RunLimits {
+  std::uint64_t max_events = 0;
+  double max_wall_s = 0;
+};
+
+Json run_experiment(const ExperimentSpec& spec, const Registry& registry,
+                    const RunLimits& limits = {});
 
 // The same document without "timing": the part that must be reproducible.
 Json without_timing(Json doc);

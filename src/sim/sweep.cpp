@@ -11,13 +11,16 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <sstream>
 #include <stdexcept>
 #include <thread>
 #include <vector>
 
+#include "des/run_budget.hpp"
 #include "sim/atomic_file.hpp"
 #include "sim/runner.hpp"
+#include "sim/sensitivity.hpp"
 #include "sim/statistics.hpp"
 
 namespace gremlins::sim {
@@ -41,10 +44,17 @@ std::string read_all(const fs::path& p) {
   return s.str();
 }
 
+// Numeric leaves of a metrics object with dotted paths: numbers as they are, booleans as
+// 0/1 (their mean is a rate), nulls as NaN (missing, counted apart). Strings and arrays
+// are not summarised.
 void flatten_numbers(const Json& j, const std::string& prefix,
                      std::vector<std::pair<std::string, double>>& out) {
   if (j.is_number()) {
     out.emplace_back(prefix, j.get<double>());
+  } else if (j.is_boolean()) {
+    out.emplace_back(prefix, j.get<bool>() ? 1.0 : 0.0);
+  } else if (j.is_null()) {
+    if (!prefix.empty()) out.emplace_back(prefix, std::numeric_limits<double>::quiet_NaN());
   } else if (j.is_object()) {
     for (auto it = j.begin(); it != j.end(); ++it) {
       flatten_numbers(it.value(), join_path(prefix, it.key()), out);
@@ -79,12 +89,16 @@ RunLine execute_run(const SweepSpec& spec, std::size_t index, const Registry& re
   const ExperimentSpec run = spec.run_spec(index);
   bool failed = false;
   try {
-    Json doc = run_experiment(run, registry);
+    Json doc = run_experiment(run, registry, RunLimits{spec.max_events, spec.max_wall_s});
     line["status"] = "ok";
     for (auto it = doc.begin(); it != doc.end(); ++it) line[it.key()] = std::move(it.value());
   } catch (const std::exception& e) {
     line["status"] = "failed";
     line["error"] = e.what();
+    if (const auto* b = dynamic_cast<const des::BudgetExceeded*>(&e)) {
+      line["stopped"] =
+          b->reason() == des::BudgetExceeded::Reason::kEvents ? "max_events" : "max_wall_s";
+    }
     line["experiment"] = run.name;
     line["kind"] = run.kind;
     line["seed"] = run.seed;
@@ -256,12 +270,15 @@ SweepReport run_sweep_local(const SweepSpec& spec, const Registry& registry, uns
 // ---------------------------------------------------------------------------------------
 
 Json summarize_sweep(const SweepSpec& spec, const std::string& results_path) {
+  // Per point and metric: the numeric values of the runs that have one; a run whose metric
+  // is null or absent (or that failed) counts as missing.
   struct PointData {
     std::size_t runs = 0, failed = 0;
-    std::vector<std::string> order;
     std::map<std::string, std::vector<double>> values;
   };
   std::vector<PointData> points(spec.points());
+  std::vector<std::string> order;  // metric names in first-seen order
+  std::map<std::string, bool> seen;
   std::ifstream in(results_path);
   std::string text;
   std::size_t total = 0, failed = 0;
@@ -278,9 +295,8 @@ Json summarize_sweep(const SweepSpec& spec, const std::string& results_path) {
     std::vector<std::pair<std::string, double>> flat;
     flatten_numbers(line.at("metrics"), "", flat);
     for (auto& [k, v] : flat) {
-      auto [it, fresh] = p.values.try_emplace(k);
-      if (fresh) p.order.push_back(k);
-      it->second.push_back(v);
+      if (seen.emplace(k, true).second) order.push_back(k);
+      if (!std::isnan(v)) p.values[k].push_back(v);
     }
   }
   Json grid = Json::object();
@@ -292,10 +308,29 @@ Json summarize_sweep(const SweepSpec& spec, const std::string& results_path) {
   out["replications"] = spec.replications;
   out["seed"] = spec.seed;
   out["grid"] = grid;
+  if (spec.design) {
+    const Json c = spec.canonical();
+    out["design"] = c["design"];
+    out["ranges"] = c["ranges"];
+  }
   Json list = Json::array();
   for (std::size_t i = 0; i < points.size(); ++i) {
     Json metrics = Json::object();
-    for (const auto& k : points[i].order) metrics[k] = to_json(summarize(points[i].values[k]));
+    for (const auto& k : order) {
+      auto it = points[i].values.find(k);
+      std::vector<double> none;
+      std::vector<double>& v = it == points[i].values.end() ? none : it->second;
+      const std::size_t missing = points[i].runs - v.size();
+      if (v.empty() && missing == points[i].failed) continue;  // never reported here
+      Json m = to_json(summarize(v));
+      if (v.empty()) {
+        for (auto& [name, value] : m.items()) {
+          if (name != "n") value = nullptr;
+        }
+      }
+      m["missing"] = missing;
+      metrics[k] = std::move(m);
+    }
     list.push_back({{"point_index", i},
                     {"point", spec.point(i)},
                     {"runs", points[i].runs},
@@ -303,18 +338,71 @@ Json summarize_sweep(const SweepSpec& spec, const std::string& results_path) {
                     {"metrics", metrics}});
   }
   out["points"] = std::move(list);
+
+  if (spec.design && spec.design->sensitivity) {
+    // Indices per grid point on the replication means of each design row; a metric with
+    // any missing value in the grid point gets only the count of missing values.
+    const std::size_t rows = spec.design_rows(), d = spec.ranges.size();
+    std::vector<std::string> keys;
+    for (const auto& r : spec.ranges) keys.push_back(r.path);
+    Json by_point = Json::array();
+    for (std::size_t g = 0; g < spec.grid_points(); ++g) {
+      Json block = Json::object();
+      for (const auto& k : order) {
+        std::vector<double> y(rows);
+        std::size_t missing = 0;
+        for (std::size_t r = 0; r < rows; ++r) {
+          const PointData& p = points[g * rows + r];
+          const auto it = p.values.find(k);
+          const std::size_t have = it == p.values.end() ? 0 : it->second.size();
+          missing += spec.replications - have;
+          if (have == 0) continue;
+          double sum = 0;
+          for (const double v : it->second) sum += v;
+          y[r] = sum / static_cast<double>(have);
+        }
+        if (missing > 0) {
+          block[k] = {{"nulls", missing}};
+          continue;
+        }
+        block[k] = to_json(analyse_sobol(y, d, spec.design->bootstrap, spec.seed), keys);
+      }
+      if (spec.grid.empty()) {
+        out["sensitivity"] = block;
+      } else {
+        by_point.push_back(
+            {{"grid_point", g}, {"point", spec.grid_point(g)}, {"sensitivity", block}});
+      }
+    }
+    if (!spec.grid.empty()) {
+      if (spec.grid_points() == 1) out["sensitivity"] = by_point[0]["sensitivity"];
+      out["sensitivity_by_point"] = std::move(by_point);
+    }
+    out["sensitivity_method"] = {
+        {"scheme", "Saltelli et al. 2010: A, B and A_B^i, samples x (keys + 2) runs"},
+        {"first", "Saltelli et al. 2010 (Sobol' 2007, Mauntz-Kucherenko)"},
+        {"total", "Jansen 1999"},
+        {"replications", "indices on each design row's mean over its replications"},
+        {"ci95", "percentile bootstrap over the samples (approximate over quasi-random rows)"},
+        {"bootstrap", spec.design->bootstrap},
+        {"samples", spec.design->samples}};
+  }
   return out;
 }
 
 std::string summary_csv(const Json& summary) {
-  static const char* const kStats[] = {"n",   "mean", "sd",  "ci95_low", "ci95_high", "min",
-                                       "p05", "p25",  "p50", "p75",      "p95",       "max"};
+  static const char* const kStats[] = {"n",   "mean", "sd",     "ci95_low", "ci95_high",
+                                       "min", "p05",  "p25",    "p50",      "p75",
+                                       "p95", "max",  "missing"};
   std::string out = "point_index";
   const auto field = [&out](const Json& v) {
     out += ',';
     out += csv_field(v);
   };
   for (auto it = summary["grid"].begin(); it != summary["grid"].end(); ++it) field(it.key());
+  if (summary.contains("ranges")) {
+    for (auto it = summary["ranges"].begin(); it != summary["ranges"].end(); ++it) field(it.key());
+  }
   out += ",metric";
   for (const char* s : kStats) field(s);
   out += '\n';

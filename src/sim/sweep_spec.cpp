@@ -5,14 +5,36 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <sstream>
+
+#include "sim/registry.hpp"
+#include "sim/runner.hpp"
 
 namespace gremlins::sim {
 
 namespace {
 
-const std::vector<std::string> kSweepKeys{"sweep", "description",  "base",
-                                          "grid",  "replications", "seed"};
+const std::vector<std::string> kSweepKeys{"sweep",  "description", "base",      "grid",
+                                          "design", "ranges",      "analysis",  "replications",
+                                          "seed",   "max_events",  "max_wall_s"};
+
+constexpr std::uint64_t kMaxRuns = 100'000'000;
+
+// a * b, or nullopt if it exceeds `limit`.
+std::optional<std::uint64_t> mul_within(std::uint64_t a, std::uint64_t b, std::uint64_t limit) {
+  if (a != 0 && b > limit / a) return std::nullopt;
+  return a * b;
+}
+
+void reject_unknown(const Json& obj, const std::vector<std::string>& keys, const ConfigSource& src,
+                    const std::string& path) {
+  for (auto it = obj.begin(); it != obj.end(); ++it) {
+    bool known = false;
+    for (const auto& k : keys) known = known || k == it.key();
+    if (!known) src.unknown_key(join_path(path, it.key()), it.key(), keys);
+  }
+}
 
 std::vector<Json> expand_range(const Json& r, const ConfigSource& src, const std::string& path) {
   const char* expected = "a list of values or {\"start\", \"stop\", \"step\"} with step > 0";
@@ -32,6 +54,21 @@ std::vector<Json> expand_range(const Json& r, const ConfigSource& src, const std
   if (span > 1e6) src.fail(path, "a range of at most a million values", &r);
   const auto count = static_cast<std::size_t>(std::floor(span + 1e-9)) + 1;
   const bool integral = r["start"].is_number_integer() && r["step"].is_number_integer();
+  if (integral) {
+    // Every value must be an int64: the last one is start + (count - 1) * step.
+    constexpr double kLimit = 9.2e18;
+    const double last = start + static_cast<double>(count - 1) * step;
+    if ((r["start"].is_number_unsigned() &&
+         r["start"].get<std::uint64_t>() >
+             std::uint64_t{std::numeric_limits<std::int64_t>::max()}) ||
+        (r["step"].is_number_unsigned() &&
+         r["step"].get<std::uint64_t>() >
+             std::uint64_t{std::numeric_limits<std::int64_t>::max()}) ||
+        std::abs(start) > kLimit || std::abs(last) > kLimit)
+      src.fail(path, "an integer range within +-9.2e18", &r);
+  } else if (!std::isfinite(start) || !std::isfinite(stop) || !std::isfinite(step)) {
+    src.fail(path, expected, &r);
+  }
   std::vector<Json> values;
   for (std::size_t i = 0; i < count; ++i) {
     if (integral) {
@@ -49,22 +86,134 @@ std::vector<Json> expand_range(const Json& r, const ConfigSource& src, const std
   return values;
 }
 
+RangeAxis parse_range(const std::string& key, const Json& r, const ConfigSource& src) {
+  const std::string path = "ranges." + key;
+  RangeAxis axis;
+  axis.path = key;
+  if (r.is_array()) {
+    if (r.empty()) src.fail(path, "a non-empty list of choices", &r);
+    axis.choices.assign(r.begin(), r.end());
+    return axis;
+  }
+  if (!r.is_object()) src.fail(path, "{\"lo\", \"hi\", \"log\"} or a list of choices", &r);
+  reject_unknown(r, {"lo", "hi", "log"}, src, path);
+  for (const char* k : {"lo", "hi"}) {
+    if (!r.contains(k) || !r[k].is_number() || !std::isfinite(r[k].get<double>()) ||
+        std::abs(r[k].get<double>()) > 1e300)
+      src.fail(join_path(path, k), "a finite number", r.contains(k) ? &r[k] : nullptr);
+  }
+  axis.lo = r["lo"].get<double>();
+  axis.hi = r["hi"].get<double>();
+  if (r.contains("log")) {
+    if (!r["log"].is_boolean()) src.fail(join_path(path, "log"), "true or false", &r["log"]);
+    axis.log = r["log"].get<bool>();
+  }
+  if (!(axis.lo < axis.hi)) src.fail(path, "lo < hi", &r);
+  if (axis.log && !(axis.lo > 0))
+    src.fail(join_path(path, "lo"), "a number > 0 (a log range cannot reach zero)", &r["lo"]);
+  return axis;
+}
+
+DesignSpec parse_design(const Json& d, const ConfigSource& src) {
+  if (!d.is_object()) src.fail("design", "an object {\"method\", \"samples\"}", &d);
+  reject_unknown(d, {"method", "samples", "scramble"}, src, "design");
+  DesignSpec spec;
+  const std::vector<std::string> methods{"sobol", "lhs", "random"};
+  if (!d.contains("method") || !d["method"].is_string())
+    src.fail("design.method", "one of \"sobol\", \"lhs\", \"random\"",
+             d.contains("method") ? &d["method"] : nullptr);
+  const std::string m = d["method"].get<std::string>();
+  if (m == "sobol") {
+    spec.method = DesignMethod::kSobol;
+  } else if (m == "lhs") {
+    spec.method = DesignMethod::kLhs;
+  } else if (m == "random") {
+    spec.method = DesignMethod::kRandom;
+  } else {
+    const std::string near = nearest_key(m, methods);
+    src.fail("design.method",
+             "one of \"sobol\", \"lhs\", \"random\"" +
+                 (near.empty() ? std::string() : " (did you mean \"" + near + "\"?)"),
+             &d["method"]);
+  }
+  if (!d.contains("samples") || !d["samples"].is_number_unsigned() ||
+      d["samples"].get<std::uint64_t>() < 1)
+    src.fail("design.samples", "an integer >= 1", d.contains("samples") ? &d["samples"] : nullptr);
+  if (d["samples"].is_number_unsigned() &&
+      d["samples"].get<std::uint64_t>() > kMaxDesignCoordinates)
+    src.fail("design.samples", "at most " + std::to_string(kMaxDesignCoordinates) + " samples",
+             &d["samples"]);
+  spec.samples = d["samples"].get<std::uint64_t>();
+  if (d.contains("scramble")) {
+    const Json& s = d["scramble"];
+    const char* expected = "one of \"none\", \"digital_shift\", \"random_shift\"";
+    if (!s.is_string()) src.fail("design.scramble", expected, &s);
+    if (s == "none") {
+      spec.scramble = Scramble::kNone;
+    } else if (s == "digital_shift") {
+      spec.scramble = Scramble::kDigitalShift;
+    } else if (s == "random_shift") {
+      spec.scramble = Scramble::kRandomShift;
+    } else {
+      src.fail("design.scramble", expected, &s);
+    }
+    if (spec.scramble != Scramble::kNone && spec.method != DesignMethod::kSobol)
+      src.fail("design.scramble", "\"none\" unless design.method is \"sobol\"", &s);
+  }
+  return spec;
+}
+
+// The value at dotted `path` of a resolved configuration, or nullptr.
+const Json* find_path(const Json& doc, const std::string& path) {
+  const Json* cur = &doc;
+  std::size_t pos = 0;
+  while (pos <= path.size()) {
+    const std::size_t dot = std::min(path.find('.', pos), path.size());
+    if (!cur->is_object()) return nullptr;
+    const auto it = cur->find(path.substr(pos, dot - pos));
+    if (it == cur->end()) return nullptr;
+    cur = &*it;
+    pos = dot + 1;
+  }
+  return cur;
+}
+
 }  // namespace
 
-std::size_t SweepSpec::points() const {
+std::size_t SweepSpec::grid_points() const {
   std::size_t n = 1;
   for (const auto& a : grid) n *= a.values.size();
   return n;
 }
 
-Json SweepSpec::point(std::size_t p) const {
+std::size_t SweepSpec::design_rows() const {
+  if (!design) return 1;
+  return design->sensitivity ? design->samples * (ranges.size() + 2) : design->samples;
+}
+
+Json SweepSpec::grid_point(std::size_t g) const {
   Json out = Json::object();
   std::vector<std::size_t> digits(grid.size());
   for (std::size_t i = grid.size(); i-- > 0;) {
-    digits[i] = p % grid[i].values.size();
-    p /= grid[i].values.size();
+    digits[i] = g % grid[i].values.size();
+    g /= grid[i].values.size();
   }
   for (std::size_t i = 0; i < grid.size(); ++i) out[grid[i].path] = grid[i].values[digits[i]];
+  return out;
+}
+
+Json SweepSpec::point(std::size_t p) const {
+  const std::size_t rows = design_rows();
+  Json out = grid_point(p / rows);
+  if (!design) return out;
+  const std::size_t r = p % rows, d = ranges.size();
+  std::vector<double> u(d);
+  if (design->sensitivity) {
+    saltelli_row(unit, d, r, u.data());
+  } else {
+    std::copy_n(unit.begin() + static_cast<std::ptrdiff_t>(r * d), d, u.begin());
+  }
+  for (std::size_t i = 0; i < d; ++i) out[ranges[i].path] = ranges[i].value(u[i]);
   return out;
 }
 
@@ -72,7 +221,9 @@ ExperimentSpec SweepSpec::run_spec(std::size_t index) const {
   std::vector<Override> overrides;
   const Json pt = point(index / replications);
   for (auto it = pt.begin(); it != pt.end(); ++it) {
-    overrides.push_back({it.key(), it.value(), "grid"});
+    bool ranged = false;
+    for (const auto& r : ranges) ranged = ranged || r.path == it.key();
+    overrides.push_back({it.key(), it.value(), ranged ? "ranges" : "grid"});
   }
   ExperimentSpec spec = make_experiment(base, base_source, overrides);
   spec.seed = seed;
@@ -83,15 +234,27 @@ ExperimentSpec SweepSpec::run_spec(std::size_t index) const {
 Json SweepSpec::canonical() const {
   Json grid_json = Json::object();
   for (const auto& a : grid) grid_json[a.path] = a.values;
-  return Json{{"sweep", name},
-              {"base", base},
-              {"grid", grid_json},
-              {"replications", replications},
-              {"seed", seed}};
+  Json out{{"sweep", name},
+           {"base", base},
+           {"grid", grid_json},
+           {"replications", replications},
+           {"seed", seed}};
+  if (design) {
+    out["design"] = {{"method", to_string(design->method)},
+                     {"samples", design->samples},
+                     {"scramble", to_string(design->scramble)}};
+    Json r = Json::object();
+    for (const auto& a : ranges) r[a.path] = a.to_json();
+    out["ranges"] = std::move(r);
+    out["analysis"] = {{"sensitivity", design->sensitivity}, {"bootstrap", design->bootstrap}};
+  }
+  if (max_events) out["max_events"] = max_events;
+  if (max_wall_s > 0) out["max_wall_s"] = max_wall_s;
+  return out;
 }
 
-SweepSpec parse_sweep(const Json& doc, const std::string& source_name,
-                      const std::string& base_dir) {
+SweepSpec parse_sweep(const Json& doc, const std::string& source_name, const std::string& base_dir,
+                      const Registry* registry) {
   const ConfigSource src(source_name);
   if (!doc.is_object()) src.fail("<top level>", "a JSON object", &doc);
   for (auto it = doc.begin(); it != doc.end(); ++it) {
@@ -154,7 +317,7 @@ SweepSpec parse_sweep(const Json& doc, const std::string& source_name,
   auto read_count = [&](const char* key, std::uint64_t def, std::uint64_t lo) {
     if (!doc.contains(key)) return def;
     const Json& v = doc[key];
-    if (!v.is_number_integer() || v.get<std::int64_t>() < static_cast<std::int64_t>(lo))
+    if (!v.is_number_unsigned() || v.get<std::uint64_t>() < lo)
       src.fail(key, lo ? "an integer >= 1" : "an unsigned integer", &v);
     return v.get<std::uint64_t>();
   };
@@ -163,11 +326,130 @@ SweepSpec parse_sweep(const Json& doc, const std::string& source_name,
                                       ? s.base["seed"].get<std::uint64_t>()
                                       : 1;
   s.seed = read_count("seed", base_seed, 0);
-  if (s.runs() > 100'000'000) src.fail("grid", "at most 1e8 runs in all");
+  s.max_events = read_count("max_events", 0, 1);
+  if (doc.contains("max_wall_s")) {
+    const Json& w = doc["max_wall_s"];
+    if (!w.is_number() || !(w.get<double>() > 0) || !(w.get<double>() <= 1e9))
+      src.fail("max_wall_s", "a number of seconds in (0, 1e9]", &w);
+    s.max_wall_s = w.get<double>();
+  }
+  std::uint64_t grid_points = 1;
+  double grid_size = 1;  // for the message
+  for (const auto& a : s.grid) grid_size *= static_cast<double>(a.values.size());
+  for (const auto& a : s.grid) {
+    const auto n = mul_within(grid_points, a.values.size(), kMaxRuns);
+    const Json got = grid_size;
+    if (!n) src.fail("grid", "at most 1e8 points in all", &got);
+    grid_points = *n;
+  }
+
+  if (doc.contains("ranges")) {
+    const Json& r = doc["ranges"];
+    if (!r.is_object()) src.fail("ranges", "an object of dotted keys", &r);
+    for (auto it = r.begin(); it != r.end(); ++it) {
+      for (const auto& a : s.grid) {
+        if (a.path == it.key())
+          src.fail("ranges." + it.key(), "a key that is not also in the grid", &*it);
+      }
+      (void)parse_override(it.key() + "=0");  // rejects malformed dotted keys
+      s.ranges.push_back(parse_range(it.key(), *it, src));
+    }
+  }
+  if (doc.contains("design")) {
+    s.design = parse_design(doc["design"], src);
+    if (s.ranges.empty()) src.fail("ranges", "at least one ranged key for the design");
+  } else if (!s.ranges.empty()) {
+    src.fail("design", "a design {\"method\", \"samples\"} for the ranges");
+  }
+  if (doc.contains("analysis")) {
+    const Json& a = doc["analysis"];
+    if (!a.is_object()) src.fail("analysis", "an object {\"sensitivity\": true}", &a);
+    reject_unknown(a, {"sensitivity", "bootstrap"}, src, "analysis");
+    bool sensitivity = false;
+    if (a.contains("sensitivity")) {
+      if (!a["sensitivity"].is_boolean())
+        src.fail("analysis.sensitivity", "true or false", &a["sensitivity"]);
+      sensitivity = a["sensitivity"].get<bool>();
+    }
+    if (sensitivity && !s.design)
+      src.fail("analysis.sensitivity", "a sweep with a \"design\" and \"ranges\"",
+               &a["sensitivity"]);
+    if (sensitivity && s.design->method != DesignMethod::kSobol)
+      src.fail("analysis.sensitivity",
+               "design.method \"sobol\" (the Saltelli scheme needs it), not \"" +
+                   std::string(to_string(s.design->method)) + "\"",
+               &a["sensitivity"]);
+    if (sensitivity && s.design->samples < 2)
+      src.fail("design.samples", "at least 2 samples for a sensitivity analysis",
+               &doc["design"]["samples"]);
+    if (a.contains("bootstrap")) {
+      const Json& b = a["bootstrap"];
+      if (!b.is_number_integer() || b.get<std::int64_t>() < 0 || b.get<std::int64_t>() > 100'000)
+        src.fail("analysis.bootstrap", "an integer in [0, 100000]", &b);
+      if (!s.design) src.fail("analysis.bootstrap", "a sweep with a sensitivity analysis", &b);
+      s.design->bootstrap = b.get<std::uint64_t>();
+    }
+    if (s.design) s.design->sensitivity = sensitivity;
+  }
+  if (s.design) {
+    const std::size_t d = s.ranges.size();
+    const std::size_t cols = s.design->sensitivity ? 2 * d : d;
+    if (s.design->method == DesignMethod::kSobol && cols > kMaxSobolDimensions)
+      src.fail("ranges", "at most " + std::to_string(kMaxSobolDimensions) +
+                             " Sobol dimensions (2 per key with a sensitivity analysis)");
+    if (!mul_within(s.design->samples, cols, kMaxDesignCoordinates))
+      src.fail("design.samples",
+               "samples x " + std::to_string(cols) + " columns within " +
+                   std::to_string(kMaxDesignCoordinates) + " coordinates",
+               &doc["design"]["samples"]);
+    const auto rows = mul_within(s.design->samples, s.design->sensitivity ? d + 2 : 1, kMaxRuns);
+    const auto points = rows ? mul_within(*rows, grid_points, kMaxRuns) : std::nullopt;
+    if (!points)
+      src.fail("design.samples", "at most 1e8 points in all (grid points x design rows)",
+               &doc["design"]["samples"]);
+    s.unit = unit_points(s.design->method, s.design->scramble, s.design->samples, cols, s.seed);
+  }
+  if (!mul_within(s.points(), s.replications, kMaxRuns)) {
+    const Json got = static_cast<double>(s.points()) * static_cast<double>(s.replications);
+    src.fail("replications", "at most 1e8 runs in all (points x replications)", &got);
+  }
+
+  // Bind the ranged keys to the base experiment's types: integers are rounded, arrays (one
+  // value per set) receive the value for every set. A base that does not resolve is
+  // reported by validate_sweep with its own message.
+  if (!s.ranges.empty()) {
+    const Registry& reg = registry ? *registry : builtin_registry();
+    Json resolved;
+    try {
+      std::vector<Override> overrides;
+      const Json g0 = s.grid_point(0);
+      for (auto it = g0.begin(); it != g0.end(); ++it)
+        overrides.push_back({it.key(), it.value(), "grid"});
+      resolved = resolve_experiment(make_experiment(s.base, s.base_source, overrides), reg);
+    } catch (const ConfigError&) {
+    }
+    for (auto& axis : s.ranges) {
+      const Json* v = find_path(resolved, axis.path);
+      if (!v) continue;
+      const Json* elem = v;
+      if (v->is_array() && !v->empty()) {
+        axis.per_set = v->size();
+        elem = &(*v)[0];
+      }
+      axis.integer = elem->is_number_integer();
+      if (axis.integer && axis.choices.empty() &&
+          (std::abs(axis.lo) > 9.2e18 || std::abs(axis.hi) > 9.2e18))
+        src.fail("ranges." + axis.path, "an integer range within +-9.2e18",
+                 &doc["ranges"][axis.path]);
+      if (axis.integer && axis.choices.empty() && std::ceil(axis.lo) > std::floor(axis.hi))
+        src.fail("ranges." + axis.path, "a range that holds an integer (the key is an integer)",
+                 &doc["ranges"][axis.path]);
+    }
+  }
   return s;
 }
 
-SweepSpec load_sweep(const std::string& path) {
+SweepSpec load_sweep(const std::string& path, const Registry* registry) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw ConfigError(path + ": cannot read file");
   std::stringstream text;
@@ -179,7 +461,7 @@ SweepSpec load_sweep(const std::string& path) {
     throw ConfigError(path + ": malformed JSON: " + e.what());
   }
   const auto dir = std::filesystem::path(path).parent_path().string();
-  return parse_sweep(doc, path, dir.empty() ? "." : dir);
+  return parse_sweep(doc, path, dir.empty() ? "." : dir, registry);
 }
 
 }  // namespace gremlins::sim

@@ -10,28 +10,54 @@
 //       "lps": [100, 1000],            values or an inclusive {"start","stop","step"}
 //       "lookahead_s": {"start": 0.1, "stop": 0.5, "step": 0.2}
 //     },
-//     "replications": 10,              runs per grid point, default 1
+//     "design": {"method": "sobol" | "lhs" | "random", "samples": 512,
+//                "scramble": "none" | "digital_shift" | "random_shift"},   (sobol only)
+//     "ranges": {                      the design's keys (dotted, not also in the grid)
+//       "mac.psi": {"lo": 0.1, "hi": 10, "log": true},
+//       "layout": ["ring", "line"]     a list of choices, picked by index
+//     },
+//     "analysis": {"sensitivity": true, "bootstrap": 1000},
+//     "max_events": 10000000,          per run: events over all its kernels (optional)
+//     "max_wall_s": 600,               per run: wall-clock safety net (optional)
+//     "replications": 10,              runs per point, default 1
 //     "seed": 1                        seed of every run, default: the base's seed
 //   }
 //
-// Runs are the cartesian product of the grid (the first key varies slowest) times the
-// replications; run index i is grid point i / replications, replication i % replications.
+// Points are the grid's points (the cartesian product, first key slowest) times the
+// design's rows (sim/design.hpp: its samples, or with "analysis": {"sensitivity": true}
+// the Saltelli scheme of samples x (d + 2) rows for d ranged keys), grid point major:
+// point p is grid point p / rows with design row p % rows. Runs are the points times the
+// replications; run index i is point i / replications, replication i % replications.
+// The design depends only on the sweep's seed (and, for sobol without scrambling, on
+// nothing at all), so every process of an MPI sweep computes the same points.
 // Replication r of every grid point uses run index r, so grid points share their random
 // numbers wherever their models draw them from the same named streams (common random
 // numbers).
 
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
+#include "sim/design.hpp"
 #include "sim/experiment_spec.hpp"
 #include "sim/json.hpp"
 
 namespace gremlins::sim {
 
+class Registry;
+
 struct GridAxis {
   std::string path;
   std::vector<Json> values;
+};
+
+struct DesignSpec {
+  DesignMethod method = DesignMethod::kSobol;
+  std::uint64_t samples = 0;
+  Scramble scramble = Scramble::kNone;
+  bool sensitivity = false;        // Saltelli scheme and Sobol indices in the summary
+  std::uint64_t bootstrap = 1000;  // resamples for the indices' intervals
 };
 
 class SweepSpec {
@@ -44,10 +70,20 @@ class SweepSpec {
   std::vector<GridAxis> grid;
   std::uint64_t replications = 1;
   std::uint64_t seed = 1;
+  std::optional<DesignSpec> design;  // with `ranges`, or neither
+  std::vector<RangeAxis> ranges;
+  std::vector<double> unit;      // the design's unit-cube points (samples x columns, row-major)
+  std::uint64_t max_events = 0;  // 0: unbounded
+  double max_wall_s = 0;         // 0: unbounded
 
-  std::size_t points() const;
+  std::size_t grid_points() const;
+  // Rows of the design per grid point (1 without a design).
+  std::size_t design_rows() const;
+  std::size_t points() const { return grid_points() * design_rows(); }
   std::size_t runs() const { return points() * replications; }
-  // {"key": value, ...} of grid point p, in grid order.
+  // {"key": value, ...} of grid point g: grid keys only.
+  Json grid_point(std::size_t g) const;
+  // {"key": value, ...} of point p: grid keys in grid order, then ranged keys.
   Json point(std::size_t p) const;
   // The experiment of run `index`: the base with the point's values set, the sweep's seed
   // and run = replication.
@@ -56,8 +92,11 @@ class SweepSpec {
   Json canonical() const;
 };
 
-// Throws ConfigError naming the file and key on bad input.
-SweepSpec parse_sweep(const Json& doc, const std::string& source_name, const std::string& base_dir);
-SweepSpec load_sweep(const std::string& path);
+// Throws ConfigError naming the file and key on bad input. `registry` (default: the
+// built-in one) resolves the base experiment to learn which ranged keys are integers or
+// hold one value per set.
+SweepSpec parse_sweep(const Json& doc, const std::string& source_name, const std::string& base_dir,
+                      const Registry* registry = nullptr);
+SweepSpec load_sweep(const std::string& path, const Registry* registry = nullptr);
 
 }  // namespace gremlins::sim

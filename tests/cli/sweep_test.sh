@@ -54,6 +54,43 @@ else
   echo "matplotlib not found: plot script not tested"
 fi
 
+# designs: the same results with 1 and 2 jobs, after a resume, and under MPI (below)
+design=$src/tests/cli/sweep-design.json
+"$bin" sweep "$design" --jobs 1 --out "$work/d1" --quiet 2>/dev/null && ok || bad "design sweep failed"
+"$bin" sweep "$design" --jobs 2 --out "$work/d2" --quiet 2>/dev/null && ok || bad "design sweep --jobs 2 failed"
+same_results "$work/d1" "$work/d2" "design --jobs 1 vs 2"
+[ "$(wc -l <"$work/d1/results.jsonl")" -eq 320 ] && ok || bad "design: expected 2 x 16 x 5 x 2 lines"
+python3 -c 'import json,sys; s=json.load(open(sys.argv[1])); b=s["sensitivity_by_point"]; sys.exit(0 if len(b) == 2 and "x3" in b[1]["sensitivity"]["y"] else 1)' \
+  "$work/d1/summary.json" && ok || bad "design: no sensitivity_by_point"
+mkdir -p "$work/dr" && cp "$work/d1/sweep.json" "$work/dr/" && head -c 30000 "$work/d1/results.jsonl" >"$work/dr/results.jsonl"
+"$bin" sweep "$design" --jobs 2 --out "$work/dr" --resume --quiet 2>/dev/null && ok || bad "design resume failed"
+same_results "$work/d1" "$work/dr" "design resume"
+if /usr/bin/python3 -c "import matplotlib" 2>/dev/null; then
+  /usr/bin/python3 "$src/scripts/plot_sensitivity.py" "$work/d1/summary.json" --out "$work/sfig" >/dev/null &&
+    [ -s "$work/sfig/sweep-design_sobol_y_g1.png" ] && ok || bad "plot_sensitivity.py made no figure"
+fi
+
+# bad designs: exit 2 with the key path, before anything runs
+printf '{"base": {"kind": "ishigami"}, "design": {"method": "lhs", "samples": 8}, "ranges": {"x1": {"lo": 0, "hi": 1}}, "analysis": {"sensitivity": true}}' >"$work/bad.json"
+"$bin" validate "$work/bad.json" >/dev/null 2>"$work/err"
+[ $? -eq 2 ] && grep -q "key 'analysis.sensitivity': expected design.method \"sobol\"" "$work/err" && ok ||
+  bad "sensitivity with lhs not rejected: $(cat "$work/err")"
+printf '{"base": {"kind": "ishigami"}, "design": {"method": "sobol", "samples": 8}, "ranges": {"x1": {"lo": 0, "hi": 10, "log": true}}}' >"$work/bad.json"
+"$bin" sweep "$work/bad.json" --out "$work/badout" --quiet 2>"$work/err"
+[ $? -eq 2 ] && grep -q "key 'ranges.x1.lo'" "$work/err" && [ ! -e "$work/badout" ] && ok ||
+  bad "log range from 0 not rejected: $(cat "$work/err")"
+
+# max_events: a stopped run is failed with the reason, the sweep goes on, exit 1
+printf '{"base": {"kind": "phold", "lps": 10, "end_time_s": 5}, "grid": {"end_time_s": [1, 50]}, "max_events": 1000}' >"$work/budget.json"
+"$bin" sweep "$work/budget.json" --out "$work/budget" --quiet 2>/dev/null
+rc=$?
+python3 -c '
+import json, sys
+l = [json.loads(x) for x in open(sys.argv[1])]
+ok = l[0]["status"] == "ok" and l[1]["status"] == "failed" and l[1]["stopped"] == "max_events" \
+    and "after 1000 events" in l[1]["error"]
+sys.exit(0 if ok else 1)' "$work/budget/results.jsonl" && [ $rc -eq 1 ] && ok || bad "max_events did not stop the long run (rc $rc)"
+
 # MPI: the same results across ranks
 if command -v mpirun >/dev/null 2>&1; then
   export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMPI_MCA_rmaps_base_oversubscribe=1
@@ -64,6 +101,9 @@ if command -v mpirun >/dev/null 2>&1; then
     mpirun -n 2 "$bin" sweep "$sweep" --out "$work/mpi" --quiet 2>"$work/mpierr"; then
     ok
     same_results "$work/one" "$work/mpi" "mpirun -n 2 vs local"
+    ASAN_OPTIONS="${ASAN_OPTIONS:+$ASAN_OPTIONS:}detect_leaks=0" \
+      mpirun -n 2 "$bin" sweep "$design" --out "$work/dmpi" --quiet 2>>"$work/mpierr" && ok || bad "design under MPI failed"
+    same_results "$work/d1" "$work/dmpi" "design: mpirun -n 2 vs local"
   else
     bad "mpirun -n 2 failed: $(tail -3 "$work/mpierr")"
   fi

@@ -5,6 +5,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <set>
 #include <sstream>
 
 #include "sim/registry.hpp"
@@ -227,6 +228,205 @@ TEST_F(Sweep, AFailingRunIsRecordedAndTheSweepGoesOn) {
   const Json summary = Json::parse(slurp(dir_ / "summary.json"));
   EXPECT_EQ(summary["failed"], 2);
   EXPECT_EQ(summary["points"][0]["metrics"]["x"]["n"], 2);
+}
+
+// --- designs ------------------------------------------------------------------------
+
+std::string sweep_error(const char* text, const Registry* reg = nullptr) {
+  try {
+    parse_sweep(Json::parse(text), "bad.json", ".", reg);
+  } catch (const ConfigError& e) {
+    return std::string(e.what());
+  }
+  return std::string();
+}
+
+TEST(SweepDesign, SaltelliSchemeHasSamplesTimesKeysPlusTwoPoints) {
+  const SweepSpec s = parse_sweep(Json::parse(R"({
+    "base": {"kind": "ishigami"},
+    "design": {"method": "sobol", "samples": 8},
+    "ranges": {"x1": {"lo": -1, "hi": 1}, "x2": {"lo": 0, "hi": 2}},
+    "analysis": {"sensitivity": true}, "replications": 3})"),
+                                  "d.json", ".");
+  EXPECT_EQ(s.points(), 8u * 4u);
+  EXPECT_EQ(s.runs(), 8u * 4u * 3u);
+  // Sample 0: A_0 = Sobol point 1 of 4 dimensions (0.5, ...), B_0 its last two columns.
+  const Json a = s.point(0), b = s.point(1), ab1 = s.point(2), ab2 = s.point(3);
+  EXPECT_EQ(a["x1"], 0.0);  // -1 + 0.5 * 2
+  EXPECT_EQ(ab1["x1"], b["x1"]);
+  EXPECT_EQ(ab1["x2"], a["x2"]);
+  EXPECT_EQ(ab2["x1"], a["x1"]);
+  EXPECT_EQ(ab2["x2"], b["x2"]);
+  // Run 5 is point 5 / 3 = 1 (B_0), replication 2.
+  EXPECT_EQ(s.run_spec(5).params["x1"], b["x1"]);
+  EXPECT_EQ(s.run_spec(5).run, 2u);
+}
+
+TEST(SweepDesign, IntegerKeysAreRoundedAndChoicesPickedByIndex) {
+  const SweepSpec s = parse_sweep(Json::parse(R"({
+    "base": {"kind": "phold", "end_time_s": 1},
+    "design": {"method": "lhs", "samples": 20},
+    "ranges": {"lps": {"lo": 1, "hi": 50}, "quantum_s": [0, 0.001, 0.01]}})"),
+                                  "d.json", ".");
+  std::set<double> quanta;
+  for (std::size_t p = 0; p < s.points(); ++p) {
+    const Json pt = s.point(p);
+    ASSERT_TRUE(pt["lps"].is_number_integer()) << pt.dump();
+    EXPECT_GE(pt["lps"].get<int>(), 1);
+    EXPECT_LE(pt["lps"].get<int>(), 50);
+    quanta.insert(pt["quantum_s"].get<double>());
+  }
+  EXPECT_EQ(quanta, (std::set<double>{0, 0.001, 0.01}));
+  validate_sweep(s, builtin_registry());  // every point resolves: the rounding made integers
+}
+
+// A kind with a key that holds one value per behaviour set.
+struct PerSet final : ExperimentKind {
+  std::string name() const override { return "per_set"; }
+  std::string summary() const override { return "sums its per-set rates"; }
+  std::vector<ParamInfo> params() const override { return {}; }
+  Json resolve(const Json& p, const ConfigSource&) const override {
+    return Json{{"rate", p.value("rate", Json::parse("[1.0, 1.0, 1.0]"))}};
+  }
+  RunResult run(const Json& c, const RunContext&) const override {
+    RunResult r;
+    double sum = 0;
+    for (const auto& v : c["rate"]) sum += v.get<double>();
+    r.metrics["sum"] = sum;
+    r.metrics["ok"] = sum < 6;
+    r.metrics["maybe"] = sum < 3 ? Json() : Json(sum);
+    return r;
+  }
+};
+
+TEST(SweepDesign, AScalarOnAPerSetKeyAppliesToEverySet) {
+  Registry reg;
+  reg.add(std::make_unique<PerSet>());
+  const SweepSpec s = parse_sweep(Json::parse(R"({"base": {"kind": "per_set"},
+    "design": {"method": "random", "samples": 4}, "ranges": {"rate": {"lo": 0, "hi": 4}}})"),
+                                  "d.json", ".", &reg);
+  const Json pt = s.point(2);
+  ASSERT_TRUE(pt["rate"].is_array());
+  ASSERT_EQ(pt["rate"].size(), 3u);
+  EXPECT_EQ(pt["rate"][0], pt["rate"][2]);
+}
+
+TEST(SweepDesign, BadDesignsAreRejectedWithTheKeyPath) {
+  EXPECT_THAT(sweep_error(R"({"base": {"kind": "ishigami"}, "design": {"method": "sobol",
+    "samples": 8}, "ranges": {"x1": {"lo": 1, "hi": 1}}})"),
+              HasSubstr("key 'ranges.x1': expected lo < hi"));
+  EXPECT_THAT(
+      sweep_error(R"({"base": {"kind": "ishigami"}, "design": {"method": "sobol",
+    "samples": 8}, "ranges": {"a": {"lo": 0, "hi": 10, "log": true}}})"),
+      HasSubstr("key 'ranges.a.lo': expected a number > 0 (a log range cannot reach zero)"));
+  EXPECT_THAT(sweep_error(R"({"base": {"kind": "ishigami"}, "design": {"method": "sobol",
+    "samples": 8}})"),
+              HasSubstr("key 'ranges': expected at least one ranged key"));
+  EXPECT_THAT(
+      sweep_error(R"({"base": {"kind": "ishigami"}, "ranges": {"x1": {"lo": 0, "hi": 1}}})"),
+      HasSubstr("key 'design'"));
+  EXPECT_THAT(sweep_error(R"({"base": {"kind": "ishigami"}, "design": {"method": "lhs",
+    "samples": 8}, "ranges": {"x1": {"lo": 0, "hi": 1}}, "analysis": {"sensitivity": true}})"),
+              HasSubstr("key 'analysis.sensitivity': expected design.method \"sobol\""));
+  EXPECT_THAT(sweep_error(R"({"base": {"kind": "ishigami"}, "design": {"method": "sobol",
+    "samples": 18446744073709551615}, "ranges": {"x1": {"lo": 0, "hi": 1}}})"),
+              HasSubstr("key 'design.samples': expected at most"));
+  EXPECT_THAT(sweep_error(R"({"base": {"kind": "ishigami"}, "design": {"method": "sobol",
+    "samples": 30000000}, "ranges": {"x1": {"lo": 0, "hi": 1}}, "analysis": {"sensitivity": true}})"),
+              HasSubstr("key 'design.samples'"));
+  EXPECT_THAT(sweep_error(R"({"base": {"kind": "ishigami"}, "design": {"method": "sobol",
+    "samples": 1000}, "ranges": {"x1": {"lo": 0, "hi": 1}}, "replications": 1000000})"),
+              HasSubstr("key 'replications': expected at most 1e8 runs in all"));
+  EXPECT_THAT(sweep_error(R"({"base": {"kind": "ishigami"}, "design": {"method": "sobl",
+    "samples": 8}, "ranges": {"x1": {"lo": 0, "hi": 1}}})"),
+              HasSubstr("did you mean \"sobol\"?"));
+  EXPECT_THAT(sweep_error(R"({"base": {"kind": "ishigami"}, "grid": {"x1": [0]},
+    "design": {"method": "sobol", "samples": 8}, "ranges": {"x1": {"lo": 0, "hi": 1}}})"),
+              HasSubstr("key 'ranges.x1': expected a key that is not also in the grid"));
+  EXPECT_THAT(sweep_error(R"({"base": {"kind": "phold"}, "design": {"method": "random",
+    "samples": 8}, "ranges": {"lps": {"lo": 1.2, "hi": 1.8}}})"),
+              HasSubstr("key 'ranges.lps': expected a range that holds an integer"));
+  EXPECT_THAT(sweep_error(R"({"base": {"kind": "phold"}, "design": {"method": "random",
+    "samples": 8}, "ranges": {"lps": {"lo": 1, "hi": 1e30}}})"),
+              HasSubstr("key 'ranges.lps': expected an integer range within +-9.2e18"));
+}
+
+TEST(SweepSpec, GridSizesAndIntegerRangesThatOverflowAreRejected) {
+  // 7 axes of 1000 values: 1e21 points, past int64 and size_t.
+  std::string grid;
+  for (int k = 0; k < 7; ++k) {
+    grid += (k ? ", " : "") + std::string("\"k") + std::to_string(k) +
+            "\": {\"start\": 1, \"stop\": 1000, \"step\": 1}";
+  }
+  EXPECT_THAT(sweep_error(("{\"base\": {\"kind\": \"phold\"}, \"grid\": {" + grid + "}}").c_str()),
+              HasSubstr("key 'grid': expected at most 1e8 points in all"));
+  EXPECT_THAT(sweep_error(R"({"base": {"kind": "phold"}, "grid": {"lps":
+    {"start": 9223372036854775000, "stop": 9223372036854775807, "step": 100}}})"),
+              HasSubstr("key 'grid.lps': expected an integer range within +-9.2e18"));
+  EXPECT_THAT(sweep_error(R"({"base": {"kind": "phold"}, "grid": {"lps":
+    {"start": 1, "stop": 5, "step": 18446744073709551615}}})"),
+              HasSubstr("key 'grid.lps'"));
+}
+
+TEST_F(Sweep, SensitivityPerGridPointOnReplicationMeansAndIdenticalForAnyJobs) {
+  const SweepSpec s = parse_sweep(Json::parse(R"({
+    "base": {"kind": "ishigami"}, "seed": 3, "replications": 2,
+    "grid": {"b": [0.1, 0.0]},
+    "design": {"method": "sobol", "samples": 64, "scramble": "digital_shift"},
+    "ranges": {"x1": {"lo": -3.141592653589793, "hi": 3.141592653589793},
+               "x2": {"lo": -3.141592653589793, "hi": 3.141592653589793},
+               "x3": {"lo": -3.141592653589793, "hi": 3.141592653589793}},
+    "analysis": {"sensitivity": true, "bootstrap": 50}})"),
+                                  "d.json", ".");
+  run(s, dir_ / "one", 1);
+  run(s, dir_ / "two", 2);
+  EXPECT_EQ(without_timing_lines(dir_ / "one" / "results.jsonl"),
+            without_timing_lines(dir_ / "two" / "results.jsonl"));
+  EXPECT_EQ(slurp(dir_ / "one" / "summary.json"), slurp(dir_ / "two" / "summary.json"));
+  const Json summary = Json::parse(slurp(dir_ / "one" / "summary.json"));
+  EXPECT_EQ(summary["runs"], 2 * 64 * 5 * 2);
+  ASSERT_EQ(summary["sensitivity_by_point"].size(), 2u);
+  EXPECT_FALSE(summary.contains("sensitivity"));
+  const Json& b01 = summary["sensitivity_by_point"][0];
+  EXPECT_EQ(b01["point"], Json::parse(R"({"b": 0.1})"));
+  const Json& x1 = b01["sensitivity"]["y"]["x1"];
+  EXPECT_LE(x1["total_ci95"][0].get<double>(), x1["total"].get<double>());
+  EXPECT_GE(x1["total_ci95"][1].get<double>(), x1["total"].get<double>());
+  // Without the x3 term (b = 0) x3 has no effect at all: both of its indices are exactly 0.
+  const Json& x3 = summary["sensitivity_by_point"][1]["sensitivity"]["y"]["x3"];
+  EXPECT_EQ(x3["first"].get<double>(), 0.0);
+  EXPECT_EQ(x3["total"].get<double>(), 0.0);
+  EXPECT_THAT(slurp(dir_ / "one" / "summary.csv"),
+              HasSubstr("point_index,b,x1,x2,x3,metric,n,mean"));
+}
+
+TEST_F(Sweep, BooleansAreRatesAndNullsAreMissing) {
+  Registry reg;
+  reg.add(std::make_unique<PerSet>());
+  const SweepSpec s = parse_sweep(Json::parse(R"({"base": {"kind": "per_set"},
+    "design": {"method": "sobol", "samples": 16}, "ranges": {"rate": {"lo": 0, "hi": 4}},
+    "analysis": {"sensitivity": true, "bootstrap": 10}})"),
+                                  "d.json", ".", &reg);
+  SweepOutput out(s, dir_.string(), false);
+  Progress quiet(s.runs(), 0, false);
+  run_sweep_local(s, reg, 2, out, quiet);
+  out.finish();
+  const Json summary = Json::parse(slurp(dir_ / "summary.json"));
+  std::size_t nulls = 0, oks = 0;
+  for (const auto& p : summary["points"]) {
+    const double sum = 3 * p["point"]["rate"][0].get<double>();
+    const Json& m = p["metrics"];
+    EXPECT_EQ(m["ok"]["mean"].get<double>(), sum < 6 ? 1.0 : 0.0);
+    EXPECT_EQ(m["maybe"]["missing"].get<int>(), sum < 3 ? 1 : 0);
+    nulls += sum < 3;
+    oks += sum < 6;
+  }
+  EXPECT_GT(nulls, 0u);
+  EXPECT_EQ(summary["sensitivity"]["maybe"], Json({{"nulls", nulls}}));
+  EXPECT_TRUE(summary["sensitivity"]["ok"]["rate"]["first"].is_number());
+  // One key explains everything: both indices near 1 (16 samples).
+  EXPECT_NEAR(summary["sensitivity"]["sum"]["rate"]["first"].get<double>(), 1.0, 0.3);
+  EXPECT_NEAR(summary["sensitivity"]["sum"]["rate"]["total"].get<double>(), 1.0, 0.3);
 }
 
 }  // namespace
