@@ -21,6 +21,7 @@ gremlins_test(sim_tests
   sim/atomic_file_test.cpp
   sim/statistics_test.cpp
   sim/sweep_test.cpp
+  sim/alliance_experiments_test.cpp
   sim/design_test.cpp
   sim/sensitivity_test.cpp)
 
@@ -57,6 +58,12 @@ gremlins_test(mac_tests
   mac/fake_radio_test.cpp
   mac/mac_test.cpp
   mac/phy_team_test.cpp)
+
+gremlins_test(behavior_tests
+  behavior/task_table_test.cpp
+  behavior/motivation_test.cpp
+  behavior/controller_test.cpp
+  behavior/ideal_medium_test.cpp)
 add_test(NAME sensitivity_openturns_test
          COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli/sensitivity_openturns_test.py
                  $<TARGET_FILE:gremlins>)

@@ -4,6 +4,7 @@
 
 #include "des/run_budget.hpp"
 #include "sim/build_info.hpp"
+#include "sim/trace.hpp"
 
 namespace gremlins::sim {
 
@@ -22,7 +23,8 @@ Json resolve_experiment(const ExperimentSpec& spec, const Registry& registry,
   return kind->resolve(spec.params, spec.source);
 }
 
-Json run_experiment(const ExperimentSpec& spec, const Registry& registry, const RunLimits& limits) {
+Json run_experiment(const ExperimentSpec& spec, const Registry& registry, TraceWriter* trace,
+                    const RunLimits& limits) {
   const ExperimentKind* kind = nullptr;
   Json config = resolve_experiment(spec, registry, &kind);
   const auto t0 = std::chrono::steady_clock::now();
@@ -31,8 +33,9 @@ Json run_experiment(const ExperimentSpec& spec, const Registry& registry, const 
   RunResult result;
   {
     const des::RunBudget::Scope scope(budget);
-    result = kind->run(config, RunContext{spec.seed, spec.run});
+    result = kind->run(config, RunContext{spec.seed, spec.run, trace});
   }
+  if (trace && !trace->has_header()) trace->header(spec.kind, Json::object());
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 
   Json doc = Json::object();

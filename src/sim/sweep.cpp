@@ -89,7 +89,7 @@ RunLine execute_run(const SweepSpec& spec, std::size_t index, const Registry& re
   const ExperimentSpec run = spec.run_spec(index);
   bool failed = false;
   try {
-    Json doc = run_experiment(run, registry, RunLimits{spec.max_events, spec.max_wall_s});
+    Json doc = run_experiment(run, registry, nullptr, RunLimits{spec.max_events, spec.max_wall_s});
     line["status"] = "ok";
     for (auto it = doc.begin(); it != doc.end(); ++it) line[it.key()] = std::move(it.value());
   } catch (const std::exception& e) {
