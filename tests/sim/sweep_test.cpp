@@ -230,6 +230,29 @@ TEST_F(Sweep, AFailingRunIsRecordedAndTheSweepGoesOn) {
   EXPECT_EQ(summary["points"][0]["metrics"]["x"]["n"], 2);
 }
 
+TEST_F(Sweep, RunsStoppedByTheirBoundsAreFailedLinesNamingTheBound) {
+  const SweepSpec s = parse_sweep(Json::parse(R"({"base": {"kind": "phold", "lps": 10},
+    "grid": {"end_time_s": [1, 2000]}, "max_events": 5000})"),
+                                  "b.json", ".");
+  run(s, dir_, 2);
+  std::ifstream in(dir_ / "results.jsonl");
+  std::vector<Json> lines;
+  for (std::string l; std::getline(in, l);) lines.push_back(Json::parse(l));
+  ASSERT_EQ(lines.size(), 2u);
+  EXPECT_EQ(lines[0]["status"], "ok");
+  EXPECT_EQ(lines[1]["status"], "failed");
+  EXPECT_EQ(lines[1]["stopped"], "max_events");
+  EXPECT_EQ(lines[1]["error"], "stopped by max_events after 5000 events");
+
+  const SweepSpec w = parse_sweep(Json::parse(R"({"base": {"kind": "phold", "lps": 1000,
+    "end_time_s": 100000}, "max_wall_s": 1e-6})"),
+                                  "w.json", ".");
+  run(w, dir_ / "wall", 1);
+  const Json line = Json::parse(slurp(dir_ / "wall" / "results.jsonl"));
+  EXPECT_EQ(line["status"], "failed");
+  EXPECT_EQ(line["stopped"], "max_wall_s");
+}
+
 // --- designs ------------------------------------------------------------------------
 
 std::string sweep_error(const char* text, const Registry* reg = nullptr) {
