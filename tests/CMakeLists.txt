@@ -11,7 +11,8 @@ gremlins_test(des_tests
   des/event_queue_test.cpp
   des/simulator_test.cpp
   des/random_streams_test.cpp
-  des/page_buffer_test.cpp)
+  des/page_buffer_test.cpp
+  des/run_budget_test.cpp)
 
 gremlins_test(sim_tests
   sim/schema_test.cpp
@@ -20,7 +21,9 @@ gremlins_test(sim_tests
   sim/atomic_file_test.cpp
   sim/statistics_test.cpp
   sim/sweep_test.cpp
-  sim/alliance_experiments_test.cpp)
+  sim/alliance_experiments_test.cpp
+  sim/design_test.cpp
+  sim/sensitivity_test.cpp)
 
 gremlins_test(robot_tests
   robot/ode_solver_test.cpp
@@ -74,3 +77,7 @@ foreach(probe phy_includes_mac:gremlins_phy behavior_includes_mac:gremlins_behav
   set_tests_properties(layering_${file}_fails PROPERTIES
                        PASS_REGULAR_EXPRESSION "mac/[a-z_]+\\.hpp: No such file")
 endforeach()
+
+add_test(NAME sensitivity_openturns_test
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli/sensitivity_openturns_test.py
+                 $<TARGET_FILE:gremlins>)

@@ -1,2 +1,2 @@
-add_library(gremlins_des simulator.cpp)
+add_library(gremlins_des simulator.cpp run_budget.cpp)
 gremlins_layer(gremlins_des des)

@@ -29,3 +29,4 @@ target_sources(gremlins_sim PRIVATE experiments/mac_params.cpp experiments/mac_t
 target_sources(gremlins_sim PRIVATE trace.cpp alliance_trace.cpp experiments/alliance_params.cpp
                experiments/alliance_world.cpp experiments/alliance_takeover.cpp
                experiments/alliance_tasks.cpp)
+target_sources(gremlins_sim PRIVATE design.cpp sensitivity.cpp experiments/ishigami.cpp)

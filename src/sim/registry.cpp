@@ -8,6 +8,7 @@
 #include "sim/experiments/election.hpp"
 #include "sim/experiments/failure_detection.hpp"
 #include "sim/experiments/frame.hpp"
+#include "sim/experiments/ishigami.hpp"
 #include "sim/experiments/link.hpp"
 #include "sim/experiments/motor_step.hpp"
 #include "sim/experiments/phold.hpp"
@@ -49,6 +50,7 @@ const Registry& builtin_registry() {
     r.add(make_frame_experiment());
     r.add(make_alliance_takeover_experiment());
     r.add(make_alliance_tasks_experiment());
+    r.add(make_ishigami_experiment());
     return r;
   }();
   return registry;

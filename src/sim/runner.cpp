@@ -2,6 +2,7 @@
 
 #include <chrono>
 
+#include "des/run_budget.hpp"
 #include "sim/build_info.hpp"
 #include "sim/trace.hpp"
 
@@ -22,11 +23,18 @@ Json resolve_experiment(const ExperimentSpec& spec, const Registry& registry,
   return kind->resolve(spec.params, spec.source);
 }
 
-Json run_experiment(const ExperimentSpec& spec, const Registry& registry, TraceWriter* trace) {
+Json run_experiment(const ExperimentSpec& spec, const Registry& registry, TraceWriter* trace,
+                    const RunLimits& limits) {
   const ExperimentKind* kind = nullptr;
   Json config = resolve_experiment(spec, registry, &kind);
   const auto t0 = std::chrono::steady_clock::now();
-  RunResult result = kind->run(config, RunContext{spec.seed, spec.run, trace});
+  des::RunBudget budget(limits.max_events ? limits.max_events : des::RunBudget::kUnlimited,
+                        limits.max_wall_s);
+  RunResult result;
+  {
+    const des::RunBudget::Scope scope(budget);
+    result = kind->run(config, RunContext{spec.seed, spec.run, trace});
+  }
   if (trace && !trace->has_header()) trace->header(spec.kind, Json::object());
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 

@@ -16,8 +16,17 @@ Json resolve_experiment(const ExperimentSpec& spec, const Registry& registry,
                         const ExperimentKind** kind_out = nullptr);
 
 // `trace`: where the run writes its trace (gremlins run --trace), or null.
+// `limits`: bounds on the run (sweeps' "max_events" and "max_wall_s"), 0 meaning none.
+// They bound the events of every des::Simulator the run constructs
+// (des/run_budget.hpp); a run that exceeds one throws des::BudgetExceeded. Models that
+// run without the event kernel are not bounded by them.
+struct RunLimits {
+  std::uint64_t max_events = 0;
+  double max_wall_s = 0;
+};
+
 Json run_experiment(const ExperimentSpec& spec, const Registry& registry,
-                    TraceWriter* trace = nullptr);
+                    TraceWriter* trace = nullptr, const RunLimits& limits = {});
 
 // The same document without "timing": the part that must be reproducible.
 Json without_timing(Json doc);
