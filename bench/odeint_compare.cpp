@@ -21,6 +21,7 @@
 #include <string>
 #include <vector>
 
+#include "des/simulator.hpp"
 #include "robot/climb_trial.hpp"
 
 using namespace gremlins;
@@ -45,7 +46,8 @@ robot::ClimbResult reference() {
   p.record_segments = true;
   p.solver.relative_tolerance = 1e-11;
   p.solver.absolute_tolerance = 1e-13;
-  return robot::run_climb_trial(p, des::RandomStreams(1, 0));
+  des::Simulator sim;
+  return robot::run_climb_trial(sim, p, des::RandomStreams(1, 0));
 }
 
 using Stepper = std::function<long(robot::ChainPlant&, State&, double, double)>;

@@ -5,7 +5,7 @@ set -euo pipefail
 packages=(
   build-essential cmake git pkg-config python3 clang-format
   libboost-dev libboost-program-options-dev
-  libsundials-dev
+  libsundials-dev libsuitesparse-dev
   nlohmann-json3-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   libboost-mpi-dev openmpi-bin python3-matplotlib

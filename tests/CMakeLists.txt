@@ -29,7 +29,11 @@ gremlins_test(robot_tests
   robot/gait_table_test.cpp
   robot/chain_plant_test.cpp
   robot/climb_trial_test.cpp
-  robot/climb_trials_scenario_test.cpp)
+  robot/climb_trials_scenario_test.cpp
+  robot/distribution_test.cpp
+  robot/gait_executor_test.cpp
+  robot/robot_params_test.cpp
+  robot/climb_validation_test.cpp)
 
 gremlins_test(world_tests
   world/staircase_test.cpp)

@@ -1,8 +1,9 @@
 add_library(gremlins_robot ode_solver.cpp dc_motor.cpp nimh_battery.cpp scissor_lift.cpp
-            distribution.cpp gait_table.cpp chain_plant.cpp climb_trial.cpp)
+            distribution.cpp gait_table.cpp gait_executor.cpp chain_plant.cpp climb_trial.cpp)
 target_include_directories(gremlins_robot PUBLIC ${PROJECT_SOURCE_DIR}/src)
 # robot -> world: the climbing chain's contacts are with the staircase geometry (plain
 # geometry, no further dependencies).
 target_link_libraries(gremlins_robot PUBLIC gremlins_des gremlins_world PRIVATE SUNDIALS::cvode_shared SUNDIALS::nvecserial_shared
                       SUNDIALS::sunmatrixdense_shared SUNDIALS::sunmatrixband_shared
-                      SUNDIALS::sunlinsoldense_shared SUNDIALS::sunlinsolband_shared)
+                      SUNDIALS::sunlinsoldense_shared SUNDIALS::sunlinsolband_shared
+                      SUNDIALS::sunmatrixsparse_shared SUNDIALS::sunlinsolklu_shared)

@@ -47,8 +47,25 @@ class ChainPlant final : public OdeSystem {
     bool contact = false;      // front pressed against riser front_level + 1
     bool snagged = false;      // bumper caught: contact cannot clear
   };
+  // Two coupled neighbours (k, k + 1) whose lifts move in opposite directions fight
+  // through the coupling (thesis 7.3: the lifts stalled "when one robot was extending
+  // while another was retracting", because the lifts' speeds differ). From the moment the
+  // opposition begins, each lift's progress is its extension change in its own direction;
+  // the coupling is a spring of stiffness `coupling_stiffness_n_per_m` that loads the
+  // lift that is ahead by k_c times the difference in progress, up to the force at which
+  // the coupling slips (`coupling_slip_force_n`); the one behind is not helped (the screws
+  // are self-locking). The faster lift therefore runs slower and nearer its stall current,
+  // which drains its pack.
+  struct Fight {
+    bool active = false;
+    double e0_front = 0, e0_back = 0;  // extensions when the opposition began [m]
+  };
   struct Mode {
     std::vector<RobotMode> robots;
+    std::vector<Fight> fights;  // per coupling k: between robot k and k + 1 (0-based)
+    // Derived at refresh(): robots grounded, and the mass they share [kg].
+    int grounded = 0;
+    double suspended_kg = 0;
     bool forward = false;
     double else_x = -1;  // x at which the else-branch distance is reached (-1: not armed)
     bool blocked() const {
@@ -60,13 +77,31 @@ class ChainPlant final : public OdeSystem {
 
   ChainPlant(std::vector<RobotBody> bodies, const world::Staircase& stairs, double pitch_m,
              double wheel_radius_m, double rolling_coefficient, double opposed_motion_load_n,
-             double speed_epsilon);
+             double speed_epsilon, double coupling_stiffness_n_per_m = 0,
+             double coupling_slip_force_n = 0);
+
+  // Derives what the mode implies (load shares, which couplings fight and from which
+  // extensions) at state y. Call after every change of mode(), before integrating.
+  void refresh(std::span<const double> y);
 
   std::size_t robots() const { return bodies_.size(); }
   std::size_t size() const override { return kPerRobot * bodies_.size() + 2; }
   void derivatives(double t, std::span<const double> y, std::span<double> dydt) override;
   std::size_t root_count() const override { return kRootsPerRobot * bodies_.size() + 1; }
   void roots(double t, std::span<const double> y, std::span<double> g) override;
+
+  // Sparse Jacobian for the KLU solver. Robots couple only through the common drive
+  // speed (every drive current feeds its equation, and it feeds every drive current), so
+  // and their lifts through the coupling fight (a nut travel loads the neighbours' lifts),
+  // there are at most 19 non-zeros per robot plus 3: O(N) instead of the dense O(N^2).
+  // The values are forward differences taken in 8 groups of columns that share no row
+  // (one state field of every robot at once, the nut travel in three interleaved sets,
+  // then the drive speed), whatever N; the one row the drive-current group would mix,
+  // the drive speed's, is filled in closed form (d(dw/dt)/d(i_k) = K_k / J, linear).
+  bool has_sparse_jacobian() const override { return true; }
+  SparsePattern sparse_pattern() const override;
+  void sparse_jacobian(double t, std::span<const double> y, std::span<const double> fy,
+                       std::span<double> values) override;
 
   Mode& mode() { return mode_; }
   const Mode& mode() const { return mode_; }
@@ -82,7 +117,8 @@ class ChainPlant final : public OdeSystem {
   double base_z(std::span<const double> y, std::size_t k) const;
   double battery_current(std::span<const double> y, std::size_t k) const;
   double bus_v(std::span<const double> y, std::size_t k) const;
-  double lift_load_n(std::size_t k) const;
+  // Weight [N] carried by robot k's lift at state y, the coupling fight included.
+  double lift_load_n(std::span<const double> y, std::size_t k) const;
 
  private:
   std::vector<RobotBody> bodies_;
@@ -92,8 +128,12 @@ class ChainPlant final : public OdeSystem {
   double rolling_torque_;  // at the wheels, whole chain [N m]
   double chain_mass_;
   double opposed_load_;
+  double coupling_stiffness_;
+  double coupling_slip_;
   double eps_;
   Mode mode_;
+  SparsePattern pattern_;
+  std::vector<double> y_work_, f_work_;
 };
 
 }  // namespace gremlins::robot

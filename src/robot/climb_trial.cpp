@@ -2,9 +2,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <limits>
 #include <memory>
 
-#include "des/simulator.hpp"
 #include "robot/chain_plant.hpp"
 
 namespace gremlins::robot {
@@ -26,6 +27,12 @@ std::vector<RobotBody> make_bodies(const ClimbParams& p, const des::RandomStream
     lm.torque_constant *= draw(v.torque_constant_factor);
     dm.resistance_ohm *= draw(v.resistance_factor);
     dm.torque_constant *= draw(v.torque_constant_factor);
+    // Drawn last, so that the earlier draws are those of a chain without this spread. A
+    // winding variant: K / f and R / f scale the no-load speed by f at the same stall
+    // torque (K V / R).
+    const double f = draw(v.lift_speed_factor);
+    lm.torque_constant /= f;
+    lm.resistance_ohm /= f;
     out.push_back(RobotBody{lm, dm, ScissorLift(p.body.lift), NimhBattery(p.body.battery),
                             p.body.base_mass_kg, p.body.top_mass_kg, p.body.electronics_current_a,
                             p.body.hbridge_drop_v, p.body.brownout_v});
@@ -33,16 +40,23 @@ std::vector<RobotBody> make_bodies(const ClimbParams& p, const des::RandomStream
   return out;
 }
 
-class Trial {
+}  // namespace
+
+class ClimbTrial::Impl final : private GaitPlant {
  public:
-  Trial(const ClimbParams& p, const des::RandomStreams& streams, const std::string& prefix,
-        bool log)
+  Impl(des::Simulator& sim, const ClimbParams& p, const des::RandomStreams& streams,
+       const std::string& prefix, bool log_events)
       : p_(p),
-        log_(log),
+        log_(log_events),
+        sim_(sim),
         plant_(make_bodies(p, streams, prefix, result_.initial_dod), world::Staircase(p.stairs),
                p.pitch_m, p.body.wheel_radius_m, p.body.rolling_coefficient,
-               p.opposed_motion_load_n, p.body.speed_epsilon),
-        chain_rng_(streams.stream(prefix + "chain/faults")) {
+               p.opposed_motion_load_n, p.body.speed_epsilon, p.coupling_stiffness_n_per_m,
+               p.coupling_slip_force_n),
+        chain_rng_(streams.stream(prefix + "chain/faults")),
+        executor_(
+            sim, p.gait, p.executor, *this, [this](GaitExecutor::Stop why) { on_stop(why); },
+            [this](const std::string& what) { this->log(what, 0); }) {
     const std::size_t n = plant_.robots();
     for (std::size_t k = 0; k < n; ++k)
       robot_rng_.push_back(streams.stream(prefix + "robot/" + std::to_string(k + 1) + "/faults"));
@@ -60,34 +74,48 @@ class Trial {
     solver_ = std::make_unique<OdeSolver>(plant_, 0.0, y_, p.solver);
   }
 
-  ClimbResult run() {
-    sim_.schedule_at(des::Time::from_seconds(p_.executor.max_time_s),
-                     [this] { finish("stalled", "time limit reached"); });
-    enter_state(0);
+  void start() {
+    start_ = sim_.now();
+    events_before_ = sim_.stats().executed;
+    for (std::size_t k = 0; k < n(); ++k) {
+      if (plant_.bus_v(y_, k) < plant_.body(k).brownout_v) {
+        brown_out(k, "at the start");
+        return;
+      }
+    }
+    executor_.start();
     if (!finished_) plan(true);
-    sim_.run();
-    result_.kernel_events = sim_.stats().executed;
-    result_.solver.steps += solver_->counters().steps;
-    result_.solver.rhs_evaluations += solver_->counters().rhs_evaluations;
-    result_.solver.root_evaluations += solver_->counters().root_evaluations;
-    result_.solver.reinitializations = solver_->counters().reinitializations;
-    for (std::size_t k = 0; k < plant_.robots(); ++k) result_.bodies.push_back(plant_.body(k));
-    for (std::size_t k = 0; k < plant_.robots(); ++k)
-      result_.charge_used_ah.push_back(y_[ChainPlant::at(k, 4)] -
-                                       result_.initial_dod[k] *
-                                           plant_.body(k).battery.params().capacity_ah);
-    return std::move(result_);
   }
+
+  bool finished() const { return finished_; }
+  const ClimbResult& result() const { return result_; }
 
  private:
   Mode& mode() { return plant_.mode(); }
   ChainPlant::RobotMode& rm(std::size_t k) { return plant_.mode().robots[k]; }
+  const ChainPlant::RobotMode& rm(std::size_t k) const { return plant_.mode().robots[k]; }
   std::size_t n() const { return plant_.robots(); }
   const world::Staircase& stairs() const { return plant_.stairs(); }
+  double now_s() const { return (sim_.now() - start_).to_seconds(); }
+
+  // Totals, once the trial has ended.
+  void finalize() {
+    result_.kernel_events = sim_.stats().executed - events_before_;
+    const auto c = solver_->counters();
+    result_.solver.steps += c.steps;
+    result_.solver.rhs_evaluations += c.rhs_evaluations;
+    result_.solver.root_evaluations += c.root_evaluations;
+    result_.solver.reinitializations = c.reinitializations;
+    for (std::size_t k = 0; k < n(); ++k) result_.bodies.push_back(plant_.body(k));
+    for (std::size_t k = 0; k < n(); ++k)
+      result_.charge_used_ah.push_back(y_[ChainPlant::at(k, 4)] -
+                                       result_.initial_dod[k] *
+                                           plant_.body(k).battery.params().capacity_ah);
+  }
 
   void log(const std::string& what, int robot) {
     if (log_)
-      result_.events.push_back({sim_.now().count_ns(), t_, what, robot,
+      result_.events.push_back({(sim_.now() - start_).count_ns(), t_, what, robot,
                                 result_.solver.steps + solver_->counters().steps});
   }
 
@@ -95,7 +123,7 @@ class Trial {
     if (p_.trace_dt_s <= 0) return;
     TraceSample s;
     s.t = t_;
-    s.state = state_;
+    s.state = executor_.state();
     s.x = y_[plant_.x_index()];
     for (std::size_t k = 0; k < n(); ++k) {
       s.base_z.push_back(plant_.base_z(y_, k));
@@ -112,6 +140,15 @@ class Trial {
   void plan(bool reinit) {
     if (finished_) return;
     if (reinit) {
+      // A mode change can put a bus below the threshold at once (a motor switched on);
+      // CVODE's root needs a sign change, so that case is caught here.
+      for (std::size_t k = 0; k < n(); ++k) {
+        if (plant_.bus_v(y_, k) < plant_.body(k).brownout_v) {
+          brown_out(k, "at a mode change");
+          return;
+        }
+      }
+      plant_.refresh(y_);
       if (p_.record_segments) result_.segments.push_back({t_, t_, y_, y_, mode()});
       const auto c = solver_->counters();
       result_.solver.steps += c.steps;
@@ -124,16 +161,23 @@ class Trial {
     try {
       r = solver_->advance_to(t_ + horizon);
     } catch (const SolverError& e) {
-      finish("stalled", std::string("solver failure: ") + e.what());
+      finish("stalled", "solver-failure", std::string("solver failure: ") + e.what());
       return;
     }
-    const auto when = std::max(sim_.now(), des::Time::from_seconds(r.t));
+    const auto when = std::max(sim_.now(), start_ + des::Time::from_seconds(r.t));
     if (r.root) {
       crossed_ = r.crossed;
-      sim_.schedule_at(when, [this] { on_root(); });
+      pending_ = sim_.schedule_at(when, [this] {
+        pending_armed_ = false;
+        on_root();
+      });
     } else {
-      sim_.schedule_at(when, [this] { on_horizon(); });
+      pending_ = sim_.schedule_at(when, [this] {
+        pending_armed_ = false;
+        on_horizon();
+      });
     }
+    pending_armed_ = true;
   }
 
   void sync() {
@@ -160,9 +204,7 @@ class Trial {
     for (std::size_t k = 0; k < n() && !finished_; ++k) {
       const int* c = &crossed[ChainPlant::kRootsPerRobot * k];
       if (c[ChainPlant::brownout] < 0) {
-        log("brown-out", static_cast<int>(k + 1));
-        finish("power", "robot " + std::to_string(k + 1) + " battery drained (brown-out at " +
-                            std::to_string(plant_.bus_v(y_, k)).substr(0, 4) + " V)");
+        brown_out(k, "");
         return;
       }
       if (c[ChainPlant::jam] != 0) on_jam(k);
@@ -179,7 +221,7 @@ class Trial {
     if (finished_) return;
     resolve_contacts();
     sample();
-    evaluate();
+    executor_.evaluate();
     plan(true);
   }
 
@@ -299,175 +341,257 @@ class Trial {
     if (mode().blocked()) y_[plant_.drive_speed_index()] = 0;
   }
 
-  bool settled() const {
-    for (const auto& m : plant_.mode().robots)
-      if (m.lift_cmd != 0) return false;
-    return true;
+  // GaitPlant: what the executor sees.
+  int robots() const override { return static_cast<int>(n()); }
+  bool read_switch(int robot, GaitSensor s) const override {
+    return read(static_cast<std::size_t>(robot - 1), s);
+  }
+  int lift_limit(int robot) const override { return lift_at_[static_cast<std::size_t>(robot - 1)]; }
+  double odometry_m() const override { return y_[plant_.x_index()]; }
+  bool drive_blocked() const override { return plant_.mode().blocked(); }
+  void mark_odometry(double x_m) override { plant_.mode().else_x = x_m; }
+
+  void command_lift(int robot, int target) override {
+    const auto k = static_cast<std::size_t>(robot - 1);
+    auto& m = rm(k);
+    if (m.lift_cmd == target || (m.lift_cmd == 0 && lift_at_[k] == target)) return;
+    // A new lift move.
+    const double u = y_[ChainPlant::at(k, 2)];
+    const double travel = plant_.body(k).lift.travel();
+    if (m.lift_cmd != 0 && !m.lift_frozen) y_[ChainPlant::at(k, 1)] = 0;  // reversal
+    m.lift_cmd = target;
+    lift_at_[k] = 0;
+    if (target > 0 && m.grounded) {
+      m.grounded = false;
+      m.offset = plant_.body(k).lift.extension(u);
+    }
+    if (p_.randomize && !m.lift_frozen && m.jam_u < 0) {
+      const bool jam = draw(robot_rng_[k], p_.faults.lift_jam_per_move);
+      const bool shaft = draw(robot_rng_[k], p_.faults.shaft_coupling_per_move);
+      if (jam || shaft) {
+        const double f = std::uniform_real_distribution<double>(0.05, 0.95)(robot_rng_[k]);
+        m.jam_u = target > 0 ? u + f * (travel - u) : u * (1 - f);
+        jammed_[k] = jam ? 1 : 2;
+      }
+    }
   }
 
-  void enter_state(int s) {
-    if (finished_) return;
-    if (++transitions_at_instant_ > 64 && last_instant_ == sim_.now()) {
-      finish("stalled", "gait table loops without time passing");
-      return;
-    }
-    if (last_instant_ != sim_.now()) {
-      last_instant_ = sim_.now();
-      transitions_at_instant_ = 0;
-    }
-    state_ = s;
-    ++result_.transitions;
-    log("state " + std::to_string(s), 0);
-    const auto& st = p_.gait.states[static_cast<std::size_t>(s)];
-    for (std::size_t k = 0; k < n(); ++k) {
-      auto& m = rm(k);
-      const int target = st.lifts[k] ? 1 : -1;
-      if (m.lift_cmd == target || (m.lift_cmd == 0 && lift_at_[k] == target)) continue;
-      // A new lift move.
-      const double u = y_[ChainPlant::at(k, 2)];
-      const double travel = plant_.body(k).lift.travel();
-      if (m.lift_cmd != 0 && !m.lift_frozen) y_[ChainPlant::at(k, 1)] = 0;  // reversal
-      m.lift_cmd = target;
-      lift_at_[k] = 0;
-      if (target > 0 && m.grounded) {
-        m.grounded = false;
-        m.offset = plant_.body(k).lift.extension(u);
-      }
-      if (p_.randomize && !m.lift_frozen && m.jam_u < 0) {
-        const bool jam = draw(robot_rng_[k], p_.faults.lift_jam_per_move);
-        const bool shaft = draw(robot_rng_[k], p_.faults.shaft_coupling_per_move);
-        if (jam || shaft) {
-          const double f = std::uniform_real_distribution<double>(0.05, 0.95)(robot_rng_[k]);
-          m.jam_u = target > 0 ? u + f * (travel - u) : u * (1 - f);
-          jammed_[k] = jam ? 1 : 2;
-        }
-      }
-    }
-    if (st.forward && !mode().forward && p_.randomize &&
+  void command_drive(bool forward) override {
+    if (forward && !mode().forward && p_.randomize &&
         draw(chain_rng_, p_.faults.coupling_disengage_per_drive)) {
       const double dt =
           std::uniform_real_distribution<double>(0, p_.faults.coupling_window_s)(chain_rng_);
-      sim_.schedule(des::Time::from_seconds(dt),
-                    [this] { finish("sensor", "coupling disengaged"); });
+      // The earliest pending disengagement is the one that matters.
+      const des::Time at = sim_.now() + des::Time::from_seconds(dt);
+      if (!coupling_armed_ || at < coupling_at_) {
+        if (coupling_armed_) sim_.cancel(coupling_);
+        coupling_armed_ = true;
+        coupling_at_ = at;
+        coupling_ = sim_.schedule_at(at, [this] {
+          coupling_armed_ = false;
+          finish("sensor", "coupling-disengaged", "coupling disengaged");
+        });
+      }
     }
-    if (!st.forward && mode().forward) {
+    if (!forward && mode().forward) {
       for (std::size_t k = 0; k < n(); ++k) y_[ChainPlant::at(k, 3)] = 0;
     }
-    mode().forward = st.forward;
-    mode().else_x = -1;
-    const int token = result_.transitions;
-    if (!settled()) {
-      sim_.schedule(des::Time::from_seconds(p_.executor.lift_timeout_s),
-                    [this, token] { lift_watchdog(token); });
-    }
-    sim_.schedule(des::Time::from_seconds(p_.executor.state_timeout_s),
-                  [this, token] { state_watchdog(token); });
-    evaluate();
+    mode().forward = forward;
   }
 
-  void evaluate() {
-    if (finished_ || !settled()) return;
-    const auto& st = p_.gait.states[static_cast<std::size_t>(state_)];
-    for (const auto& c : st.transitions) {
-      if (read(static_cast<std::size_t>(c.robot - 1), c.sensor) == c.actuated) {
-        enter_state(c.next);
-        return;
+  // The executor stopped: classify by what is present in the model.
+  void on_stop(GaitExecutor::Stop why) {
+    using Stop = GaitExecutor::Stop;
+    switch (why) {
+      case Stop::done: {
+        bool top = true;
+        for (std::size_t k = 0; k < n(); ++k) top = top && rm(k).level == stairs().count();
+        if (top) return finish("success", "success", "successful ascension");
+        if (const auto k = std::find(stuck_.begin(), stuck_.end(), 1); k != stuck_.end())
+          return finish(
+              "sensor", "switch-stuck",
+              "robot " + std::to_string(k - stuck_.begin() + 1) + " stair sensor disengaged");
+        return finish("stalled", "done-below-top", "done state reached below the top");
       }
-    }
-    if (st.done) {
-      bool top = true;
-      for (std::size_t k = 0; k < n(); ++k) top = top && rm(k).level == stairs().count();
-      if (top) {
-        finish("success", "successful ascension");
-      } else if (const auto k = std::find(stuck_.begin(), stuck_.end(), 1); k != stuck_.end()) {
-        finish("sensor",
-               "robot " + std::to_string(k - stuck_.begin() + 1) + " stair sensor disengaged");
-      } else {
-        finish("stalled", "done state reached below the top");
-      }
-      return;
-    }
-    if (st.else_next >= 0) {
-      const double x = y_[plant_.x_index()];
-      const bool moving = st.forward && !mode().blocked();
-      if (!moving || (mode().else_x >= 0 && x >= mode().else_x - 1e-9)) {
-        enter_state(st.else_next);
-      } else if (mode().else_x < 0) {
-        mode().else_x = x + st.else_after_m;
-      }
+      case Stop::lift_timeout:
+        return classify_lift_timeout();
+      case Stop::state_timeout:
+        for (std::size_t k = 0; k < n(); ++k) {
+          const std::string r = "robot " + std::to_string(k + 1) + " ";
+          if (rm(k).snagged)
+            return finish("mechanical", "bumper-snag", r + "bumper caught on stair");
+          if (stuck_[k]) return finish("sensor", "switch-stuck", r + "stair sensor disengaged");
+        }
+        return finish("stalled", "no-progress", "no gait progress");
+      case Stop::time_limit:
+        return finish("stalled", "time-limit", "time limit reached");
+      case Stop::loop:
+        return finish("stalled", "gait-loop", "gait table loops without time passing");
     }
   }
 
-  void lift_watchdog(int token) {
-    if (finished_ || token != result_.transitions || settled()) return;
+  // Static torque [N m, rotor side] the lift motor of robot k must deliver to move its
+  // lift in the commanded direction at the present load (<= 0: gravity alone suffices).
+  double lift_torque_needed(std::size_t k) const {
+    const auto& b = plant_.body(k);
+    const auto& lm = b.lift_motor;
+    const double tau_g = b.lift.gravity_torque(y_[ChainPlant::at(k, 2)], plant_.lift_load_n(y_, k));
+    const double eta = b.lift.params().screw_efficiency;
+    const double rod =
+        plant_.mode().robots[k].lift_cmd > 0 ? tau_g / eta : tau_g * (1.0 / eta - 2.0);
+    return rod / (lm.gear_ratio * lm.gear_efficiency);
+  }
+
+  // A state's lifts did not settle in time. An injected fault on a moving lift is the
+  // cause if there is one; otherwise the physics is asked whether the lift's motor can
+  // move its load at the present bus voltage.
+  void classify_lift_timeout() {
     for (std::size_t k = 0; k < n(); ++k) {
       if (rm(k).lift_cmd == 0) continue;
       const std::string r = "robot " + std::to_string(k + 1) + " ";
       if (jammed_[k] && rm(k).lift_frozen)
-        return finish("mechanical",
-                      r + (jammed_[k] == 1 ? "lifting mechanism jammed" : "shaft coupling failed"));
+        return jammed_[k] == 1
+                   ? finish("mechanical", "lift-jam", r + "lifting mechanism jammed")
+                   : finish("mechanical", "shaft-coupling", r + "shaft coupling failed");
       if (opto_missed_[k])
-        return finish("sensor", r + (opto_missed_[k] > 0 ? "extended" : "retracted") +
-                                    " opto did not trigger");
+        return finish(
+            "sensor", "opto-miss",
+            r + (opto_missed_[k] > 0 ? "extended" : "retracted") + " opto did not trigger");
     }
-    std::size_t worst = 0;
-    double v = 1e9;
     for (std::size_t k = 0; k < n(); ++k) {
-      if (rm(k).lift_cmd != 0 && plant_.bus_v(y_, k) < v) {
-        v = plant_.bus_v(y_, k);
-        worst = k;
+      if (rm(k).lift_cmd == 0) continue;
+      const auto& b = plant_.body(k);
+      const auto& lm = b.lift_motor;
+      const double v_motor = std::max(0.0, plant_.bus_v(y_, k) - b.hbridge_drop_v);
+      const double available = lm.torque_constant * v_motor / lm.resistance_ohm;
+      const double needed = lift_torque_needed(k);
+      if (available < needed) {
+        const double v_needed = needed * lm.resistance_ohm / lm.torque_constant;
+        return finish("power", "low-voltage-lift",
+                      "robot " + std::to_string(k + 1) + " insufficient power for lifting (" +
+                          fixed2(v_motor) + " V at the motor, " + fixed2(v_needed) + " V needed)");
       }
+      // Moving, but too slowly: the voltage is the cause if a full pack would have made
+      // the whole move within the watchdog's time and the present voltage does not.
+      const double v_full = std::max(
+          0.0, b.battery.terminal_v(0.0, plant_.battery_current(y_, k)) - b.hbridge_drop_v);
+      const double t_now = move_time_s(k, v_motor), t_full = move_time_s(k, v_full);
+      if (t_full <= p_.executor.lift_timeout_s && t_now > p_.executor.lift_timeout_s)
+        return finish("power", "low-voltage-lift",
+                      "robot " + std::to_string(k + 1) + " insufficient power for lifting (" +
+                          fixed2(v_motor) + " V at the motor: the move takes " + fixed2(t_now) +
+                          " s, " + fixed2(t_full) + " s with a full pack)");
     }
-    finish("power", "robot " + std::to_string(worst + 1) + " insufficient power for lifting");
+    for (std::size_t k = 0; k < n(); ++k)
+      if (rm(k).lift_cmd != 0)
+        return finish("stalled", "lift-slow",
+                      "robot " + std::to_string(k + 1) +
+                          " lift did not reach its limit in time (no fault; too slow even with "
+                          "a full pack)");
+    finish("stalled", "lift-slow", "lift watchdog");
   }
 
-  void state_watchdog(int token) {
-    if (finished_ || token != result_.transitions) return;
-    for (std::size_t k = 0; k < n(); ++k) {
-      const std::string r = "robot " + std::to_string(k + 1) + " ";
-      if (rm(k).snagged) return finish("mechanical", r + "bumper caught on stair");
-      if (stuck_[k]) return finish("sensor", r + "stair sensor disengaged");
+  // Time [s] a whole move of robot k's lift in its commanded direction takes at motor
+  // voltage v, at the motor's steady speed under the present load at each point of the
+  // travel (the electrical and mechanical transients, about 50 ms, are neglected).
+  double move_time_s(std::size_t k, double v) const {
+    const auto& b = plant_.body(k);
+    const auto& lm = b.lift_motor;
+    const double travel = b.lift.travel();
+    const double w_load = plant_.lift_load_n(y_, k);
+    const double eta = b.lift.params().screw_efficiency;
+    constexpr int kSteps = 64;
+    double t = 0;
+    for (int i = 0; i < kSteps; ++i) {
+      const double u = travel * (i + 0.5) / kSteps;
+      const double tau_g = b.lift.gravity_torque(u, w_load);
+      const double rod = rm(k).lift_cmd > 0 ? tau_g / eta : tau_g * (1.0 / eta - 2.0);
+      const double tau = rod / (lm.gear_ratio * lm.gear_efficiency);
+      // Steady state: R i + K w = v, K i - b w = tau.
+      const double w =
+          (lm.torque_constant * v - lm.resistance_ohm * tau) /
+          (lm.resistance_ohm * lm.viscous_friction + lm.torque_constant * lm.torque_constant);
+      if (w <= 0) return std::numeric_limits<double>::infinity();
+      t += travel / kSteps / b.lift.nut_speed(w / lm.gear_ratio);
     }
-    finish("stalled", "no gait progress");
+    return t;
   }
 
-  void finish(const std::string& outcome, const std::string& cause) {
+  static std::string fixed2(double v) {
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%.2f", v);
+    return buf;
+  }
+
+  void brown_out(std::size_t k, const std::string& when) {
+    log("brown-out", static_cast<int>(k + 1));
+    finish("power", "brown-out",
+           "robot " + std::to_string(k + 1) + " battery drained (brown-out at " +
+               fixed2(plant_.bus_v(y_, k)) + " V" + (when.empty() ? "" : ", " + when) + ")");
+  }
+
+  void finish(const std::string& outcome, const std::string& mechanism, const std::string& cause) {
     if (finished_) return;
     finished_ = true;
+    executor_.halt();
+    if (pending_armed_) sim_.cancel(pending_);
+    if (coupling_armed_) sim_.cancel(coupling_);
+    pending_armed_ = coupling_armed_ = false;
     result_.outcome = outcome;
+    result_.mechanism = mechanism;
     result_.cause = cause;
-    result_.time_s = sim_.now().to_seconds();
-    result_.final_state = state_;
+    result_.time_s = now_s();
+    result_.final_state = executor_.state();
+    result_.transitions = executor_.transitions();
     const int count = stairs().count();
     result_.stair_reached = outcome == "success" ? count : std::min(count, rm(n() - 1).level + 1);
     log("finish: " + outcome, 0);
-    sim_.stop();
+    finalize();
   }
 
   const ClimbParams& p_;
   bool log_;
+  des::Simulator& sim_;
   ClimbResult result_;
   ChainPlant plant_;
-  des::Simulator sim_;
   std::unique_ptr<OdeSolver> solver_;
   std::mt19937_64 chain_rng_;
+  GaitExecutor executor_;
+  des::Time start_{};
+  std::uint64_t events_before_ = 0;
+  des::EventId pending_{}, coupling_{};
+  des::Time coupling_at_{};
+  bool pending_armed_ = false, coupling_armed_ = false;
   std::vector<std::mt19937_64> robot_rng_;
   std::vector<double> y_;
   double t_ = 0;
   std::vector<int> crossed_;
   std::vector<int> lift_at_, jammed_, opto_missed_, stuck_, stuck_f_, stuck_s_;
-  int state_ = 0;
   bool finished_ = false;
-  des::Time last_instant_ = des::Time::ns(-1);
-  int transitions_at_instant_ = 0;
 };
 
-}  // namespace
+ClimbTrial::ClimbTrial(des::Simulator& sim, const ClimbParams& p, const des::RandomStreams& streams,
+                       const std::string& prefix, bool log_events)
+    : impl_(std::make_unique<Impl>(sim, p, streams, prefix, log_events)) {}
+ClimbTrial::~ClimbTrial() = default;
+void ClimbTrial::start() {
+  impl_->start();
+}
+bool ClimbTrial::finished() const {
+  return impl_->finished();
+}
+const ClimbResult& ClimbTrial::result() const {
+  return impl_->result();
+}
 
-ClimbResult run_climb_trial(const ClimbParams& p, const des::RandomStreams& streams,
-                            const std::string& prefix, bool log_events) {
-  Trial t(p, streams, prefix, log_events);
-  return t.run();
+ClimbResult run_climb_trial(des::Simulator& sim, const ClimbParams& p,
+                            const des::RandomStreams& streams, const std::string& prefix,
+                            bool log_events) {
+  ClimbTrial trial(sim, p, streams, prefix, log_events);
+  trial.start();
+  while (!trial.finished() && sim.step()) {
+  }
+  return trial.result();
 }
 
 }  // namespace gremlins::robot

@@ -30,13 +30,25 @@
 // coupling fault) interrupts an integrated-ahead interval, which is then re-integrated
 // from the last synchronised state.
 //
-// Outcomes (appendix C classes): "success" (the done state reached with every robot on the
-// top tread), "power" (a bus fell below the brown-out threshold, or a lift stalled for lack
-// of voltage), "mechanical" (lift jam / shaft coupling, bumper snagged on a riser),
-// "sensor" (limit opto missed, stair switch stuck, coupling disengaged), "stalled" (the
-// gait cannot proceed without any fault: a table/model mismatch; 0 with the defaults).
+// Outcomes (appendix C classes), each set from its cause in the model, never by
+// elimination (`ClimbResult::mechanism` names the cause):
+// - "success": the done state reached with every robot on the top tread;
+// - "power": "brown-out" (a bus below the brown-out threshold: at the start, at a mode
+//   change or as a CVODE root) or "low-voltage-lift" (a lift that did not reach its limit
+//   in time and whose motor cannot, at the present bus voltage, deliver the static torque
+//   the lift's load needs);
+// - "mechanical": "lift-jam", "shaft-coupling", "bumper-snag" (injected faults);
+// - "sensor": "opto-miss", "switch-stuck", "coupling-disengaged" (injected faults);
+// - "stalled": none of these causes is present and the gait cannot proceed ("lift-slow",
+//   "no-progress", "done-below-top", "time-limit", "gait-loop", "solver-failure").
+//
+// Kernel: a trial runs on a des::Simulator passed in by reference, from the time it is
+// started; it schedules only its own events and cancels the pending ones when it ends, so
+// the kernel can be shared with other activities. The gait executor (gait_executor.hpp)
+// sees the chain only through the GaitPlant interface the trial implements.
 
 #include <cstdint>
+#include <memory>
 #include <optional>
 #include <random>
 #include <string>
@@ -46,6 +58,7 @@
 #include "robot/chain_plant.hpp"
 #include "robot/dc_motor.hpp"
 #include "robot/distribution.hpp"
+#include "robot/gait_executor.hpp"
 #include "robot/gait_table.hpp"
 #include "robot/nimh_battery.hpp"
 #include "robot/ode_solver.hpp"
@@ -73,6 +86,10 @@ struct VariationParams {
   Distribution initial_dod = Distribution::uniform(0.65, 0.93);  // q0 / Q per robot
   Distribution resistance_factor = Distribution::normal(1, 0.05, 0.8, 1.2);
   Distribution torque_constant_factor = Distribution::normal(1, 0.03, 0.9, 1.1);
+  // Per-robot factor f on the lift motor's no-load speed at the same stall torque (K / f,
+  // R / f: a winding variant), so the lifts run at different speeds (thesis 7.3).
+  // 1 = every lift alike.
+  Distribution lift_speed_factor = Distribution::fixed(1);
 };
 
 struct FaultParams {
@@ -85,16 +102,14 @@ struct FaultParams {
   double coupling_window_s = 10.0;  // a disengaging coupling lets go within this time
 };
 
-struct ExecutorParams {
-  double lift_timeout_s = 40.0;   // watchdog: a state's lifts must settle within this
-  double state_timeout_s = 50.0;  // watchdog: no state change for this long
-  double max_time_s = 1800.0;
-};
-
 struct ClimbParams {
   int robots = 3;
   double pitch_m = 0.10;               // front-to-front distance of coupled robots
   double opposed_motion_load_n = 2.0;  // extra lift load while a neighbour moves opposite
+  // Spring of the coupling between neighbours whose lifts move in opposite directions
+  // (ChainPlant::Fight) [N/m]; 0 = no fight beyond opposed_motion_load_n.
+  double coupling_stiffness_n_per_m = 0;
+  double coupling_slip_force_n = 0;  // the fight's force saturates here (the coupling slips)
   BodyParams body{};
   VariationParams variation{};
   FaultParams faults{};
@@ -132,7 +147,8 @@ struct PlantSegment {
 
 struct ClimbResult {
   std::string outcome;
-  std::string cause;
+  std::string cause;      // human-readable, with the robot and the numbers
+  std::string mechanism;  // the cause as a fixed name (see the list above)
   int stair_reached = 0;
   double time_s = 0;
   int final_state = 0;
@@ -146,9 +162,33 @@ struct ClimbResult {
   std::vector<RobotBody> bodies;       // the robots' constants after variation
 };
 
-// Runs one trial. Random draws come from `streams` under names prefixed by `prefix`
-// ("<prefix>robot/<k>/variation", "<prefix>robot/<k>/faults", "<prefix>chain/faults").
-ClimbResult run_climb_trial(const ClimbParams& p, const des::RandomStreams& streams,
-                            const std::string& prefix = "", bool log_events = false);
+// One trial on a kernel owned by the caller. Random draws come from `streams` under names
+// prefixed by `prefix` ("<prefix>robot/<k>/variation", "<prefix>robot/<k>/faults",
+// "<prefix>chain/faults"). Times in the result are relative to start(). The parameters
+// must outlive the trial.
+class ClimbTrial {
+ public:
+  ClimbTrial(des::Simulator& sim, const ClimbParams& p, const des::RandomStreams& streams,
+             const std::string& prefix = "", bool log_events = false);
+  ~ClimbTrial();
+  ClimbTrial(const ClimbTrial&) = delete;
+  ClimbTrial& operator=(const ClimbTrial&) = delete;
+
+  // Schedules the trial's first events at sim.now(). Call once.
+  void start();
+  bool finished() const;
+  // The result; complete once finished().
+  const ClimbResult& result() const;
+
+ private:
+  class Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+// Starts a trial on `sim` and steps the kernel until the trial has finished (other
+// activities' events on the same kernel run as they fall due).
+ClimbResult run_climb_trial(des::Simulator& sim, const ClimbParams& p,
+                            const des::RandomStreams& streams, const std::string& prefix = "",
+                            bool log_events = false);
 
 }  // namespace gremlins::robot

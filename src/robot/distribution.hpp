@@ -1,7 +1,8 @@
 #pragma once
 // Named distributions for robot-to-robot variation (initial charge, motor constants).
 // kind "fixed": always a; "uniform": U(a, b); "normal": N(mean a, sd b) truncated to
-// [lo, hi] by rejection (at most 64 tries, then clamped).
+// [lo, hi] by rejection (at most 64 tries, then clamped). Precondition of sample():
+// validate() is empty (configurations are checked when resolved).
 
 #include <limits>
 #include <random>
@@ -22,6 +23,12 @@ struct Distribution {
     return {"normal", mean, sd, lo, hi};
   }
   double mean() const;
+  // Empty if the distribution is well-formed, else what is wrong: an unknown kind, a
+  // non-finite parameter, hi < lo (uniform: b < a), a negative sd.
+  std::string validate() const;
+  // The smallest and largest value sample() can return.
+  double support_lo() const;
+  double support_hi() const;
   double sample(std::mt19937_64& rng) const;
 };
 

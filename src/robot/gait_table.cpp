@@ -7,8 +7,10 @@ namespace gremlins::robot {
 bool parse_condition(const std::string& text, GaitCondition& out) {
   std::size_t i = 0;
   int robot = 0;
-  while (i < text.size() && std::isdigit(static_cast<unsigned char>(text[i])))
+  while (i < text.size() && std::isdigit(static_cast<unsigned char>(text[i]))) {
     robot = robot * 10 + (text[i++] - '0');
+    if (robot > kMaxChainRobots) return false;  // before it could overflow
+  }
   if (i == 0 || robot < 1 || i + 4 != text.size()) return false;
   const char s = text[i];
   if ((s != 'F' && s != 'S') || text[i + 1] != '(' || text[i + 3] != ')') return false;
@@ -26,6 +28,8 @@ std::string format_condition(const GaitCondition& c) {
 
 std::string validate(const GaitTable& t) {
   if (t.robots < 1) return "a table needs at least one robot";
+  if (t.robots > kMaxChainRobots)
+    return "a table may have at most " + std::to_string(kMaxChainRobots) + " robots";
   if (t.states.empty()) return "a table needs at least one state";
   const int n = static_cast<int>(t.states.size());
   for (int s = 0; s < n; ++s) {
@@ -64,17 +68,32 @@ GaitState row(std::vector<bool> lifts, bool fwd, std::vector<std::pair<const cha
 }
 }  // namespace
 
-GaitTable table_5_1() {
+GaitTable table_5_1_printed() {
   GaitTable t;
-  t.name = "table-5.1";
+  t.name = "table-5.1-printed";
   t.robots = 3;
   t.states = {
-      row({0, 0, 0}, true, {{"1F(1)", 1}}),    row({1, 0, 0}, false, {{"1S(1)", 2}}),
+      row({0, 0, 0}, false, {{"1F(1)", 1}}),   row({1, 0, 0}, false, {{"1S(1)", 2}}),
       row({0, 1, 0}, true, {{"2S(1)", 3}}),    row({1, 1, 0}, false, {{"1F(0)", 4}}),
-      row({1, 0, 1}, true, {{"1S(1)", 5}}),    row({0, 1, 1}, true, {{"2S(1)", 6}}),
-      row({0, 1, 0}, true, {{"1F(1)", 2}}, 7), row({0, 0, 1}, true, {{"3S(1)", 8}}),
+      row({1, 0, 1}, true, {{"1S(1)", 5}}),    row({0, 1, 1}, true, {{"3S(0)", 6}}),
+      row({0, 1, 0}, true, {{"1S(1)", 2}}, 7), row({0, 0, 1}, true, {{"3S(1)", 8}}),
       row({0, 0, 0}, true, {}, -1, true),
   };
+  return t;
+}
+
+GaitTable table_5_1_adapted() {
+  GaitTable t = table_5_1_printed();
+  t.name = "table-5.1-adapted";
+  t.states[0].forward = true;                                           // drive to the first riser
+  t.states[5].transitions[0] = {2, GaitSensor::stair_switch, true, 6};  // 2S(1), not 3S(0)
+  t.states[6].transitions[0] = {1, GaitSensor::front_bumper, true, 2};  // 1F(1), not 1S(1)
+  return t;
+}
+
+GaitTable table_5_1() {
+  GaitTable t = table_5_1_adapted();
+  t.name = "table-5.1";
   return t;
 }
 

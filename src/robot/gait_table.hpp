@@ -19,6 +19,10 @@
 
 namespace gremlins::robot {
 
+// The longest chain a table may describe. It bounds the memory a configuration can ask
+// for and keeps robot numbers in "kF(1)" far from int overflow.
+inline constexpr int kMaxChainRobots = 1000;
+
 enum class GaitSensor { front_bumper, stair_switch };
 
 struct GaitCondition {
@@ -43,17 +47,28 @@ struct GaitTable {
   std::vector<GaitState> states;
 };
 
-// Parses "1F(1)" / "3S(0)"; returns false if malformed.
+// Parses "1F(1)" / "3S(0)"; returns false if malformed or if the robot number is not in
+// [1, kMaxChainRobots] (however many digits it has).
 bool parse_condition(const std::string& text, GaitCondition& out);
 std::string format_condition(const GaitCondition& c);
 // Empty if valid, else what is wrong (robot numbers, next-state indices, lift columns).
 std::string validate(const GaitTable& t);
 
-// Table 5.1 for three robots, as run on our chain kinematics. States, lift columns and
-// transition structure are the thesis's; three entries differ (docs/robot.md, "Table 5.1"):
-// state 0 drives forward (the thesis column says 0, but 1F(1) can only become true by
-// driving the 10 cm to the first riser); state 5 waits for 2S(1) instead of 3S(0), and
+// Table 5.1 exactly as printed in the thesis (name "table-5.1-printed"): state 0 does
+// not drive, state 5 waits for 3S(0), state 6 loops back on 1S(1). On our sensor
+// definitions it does not climb: state 0's 1F(1) can never become true without driving
+// to the first riser, so the chain waits there until the state watchdog ends the trial
+// (gait_table_test, climb_trial_test show it).
+GaitTable table_5_1_printed();
+
+// Table 5.1 as run on our chain kinematics (name "table-5.1-adapted"; the name
+// "table-5.1" that experiment files use selects it too). States, lift columns and
+// transition structure are the thesis's; three entries differ (docs/robot.md, "Table
+// 5.1"): state 0 drives forward (the thesis column says 0, but 1F(1) can only become true
+// by driving the 10 cm to the first riser); state 5 waits for 2S(1) instead of 3S(0), and
 // state 6 loops back on 1F(1) instead of 1S(1) (our sensors' meanings, see chain model).
+GaitTable table_5_1_adapted();
+// The same table under its historical name "table-5.1".
 GaitTable table_5_1();
 
 // A table for a chain of n >= 1 robots: the single-leg wave. One drive state (all lifts

@@ -35,6 +35,8 @@ class NimhBattery {
   double terminal_v(double q, double current_a) const;
   double pack_resistance_ohm() const { return p_.cells * p_.resistance_ohm; }
   // Closed-form constant-current discharge: terminal voltage at time t [s] from q0 [Ah].
+  // Written out from the equations above, not through terminal_v(), so that comparing the
+  // two (and CVODE's integration of dq/dt) is a check rather than a tautology.
   double constant_current_v(double q0, double current_a, double t_s) const;
 
  private:

@@ -5,8 +5,13 @@
 #include <sundials/sundials_context.h>
 #include <sunlinsol/sunlinsol_band.h>
 #include <sunlinsol/sunlinsol_dense.h>
+#include <sunlinsol/sunlinsol_klu.h>
 #include <sunmatrix/sunmatrix_band.h>
 #include <sunmatrix/sunmatrix_dense.h>
+#include <sunmatrix/sunmatrix_sparse.h>
+
+#include <exception>
+#include <utility>
 
 namespace gremlins::robot {
 
@@ -28,18 +33,57 @@ void error_handler(int, const char* module, const char* function, char* msg, voi
   *static_cast<std::string*>(user) = std::string(module) + "/" + function + ": " + msg;
 }
 
+// What CVODE's user data points to: the system, and the first exception a callback
+// caught. No exception may unwind through CVODE's C frames, so each callback catches
+// everything, stores it and returns a failure flag; advance_to rethrows it once CVODE
+// has returned.
+struct CallbackData {
+  OdeSystem* system = nullptr;
+  std::exception_ptr error;
+  OdeSystem::SparsePattern pattern;  // the sparse solver's Jacobian structure
+};
+
 int rhs_trampoline(realtype t, N_Vector y, N_Vector ydot, void* user) {
-  auto* sys = static_cast<OdeSystem*>(user);
-  const auto n = static_cast<std::size_t>(N_VGetLength(y));
-  sys->derivatives(t, {N_VGetArrayPointer(y), n}, {N_VGetArrayPointer(ydot), n});
-  return 0;
+  auto* d = static_cast<CallbackData*>(user);
+  try {
+    const auto n = static_cast<std::size_t>(N_VGetLength(y));
+    d->system->derivatives(t, {N_VGetArrayPointer(y), n}, {N_VGetArrayPointer(ydot), n});
+    return 0;
+  } catch (...) {
+    if (!d->error) d->error = std::current_exception();
+    return -1;  // unrecoverable: CVode returns CV_RHSFUNC_FAIL
+  }
 }
 
 int root_trampoline(realtype t, N_Vector y, realtype* g, void* user) {
-  auto* sys = static_cast<OdeSystem*>(user);
-  const auto n = static_cast<std::size_t>(N_VGetLength(y));
-  sys->roots(t, {N_VGetArrayPointer(y), n}, {g, sys->root_count()});
-  return 0;
+  auto* d = static_cast<CallbackData*>(user);
+  try {
+    const auto n = static_cast<std::size_t>(N_VGetLength(y));
+    d->system->roots(t, {N_VGetArrayPointer(y), n}, {g, d->system->root_count()});
+    return 0;
+  } catch (...) {
+    if (!d->error) d->error = std::current_exception();
+    return -1;  // CVode returns CV_RTFUNC_FAIL
+  }
+}
+
+int jac_trampoline(realtype t, N_Vector y, N_Vector fy, SUNMatrix J, void* user, N_Vector, N_Vector,
+                   N_Vector) {
+  auto* d = static_cast<CallbackData*>(user);
+  try {
+    const auto n = static_cast<std::size_t>(N_VGetLength(y));
+    const auto& pat = d->pattern;
+    sunindextype* cols = SUNSparseMatrix_IndexPointers(J);
+    sunindextype* rows = SUNSparseMatrix_IndexValues(J);
+    for (std::size_t c = 0; c < pat.col_start.size(); ++c) cols[c] = pat.col_start[c];
+    for (std::size_t i = 0; i < pat.rows.size(); ++i) rows[i] = pat.rows[i];
+    d->system->sparse_jacobian(t, {N_VGetArrayPointer(y), n}, {N_VGetArrayPointer(fy), n},
+                               {SUNSparseMatrix_Data(J), pat.rows.size()});
+    return 0;
+  } catch (...) {
+    if (!d->error) d->error = std::current_exception();
+    return -1;
+  }
 }
 
 }  // namespace
@@ -51,6 +95,7 @@ struct OdeSolver::Handles {
   SUNLinearSolver ls = nullptr;
   void* mem = nullptr;
   std::string last_error;
+  CallbackData callback;
 
   ~Handles() {
     if (mem) CVodeFree(&mem);
@@ -69,16 +114,29 @@ OdeSolver::OdeSolver(OdeSystem& system, double t0, std::span<const double> y0,
   check(SUNContext_Create(nullptr, &h_->ctx), "SUNContext_Create");
   h_->y = check_ptr(N_VNew_Serial(n, h_->ctx), "N_VNew_Serial");
   std::copy(y0.begin(), y0.end(), N_VGetArrayPointer(h_->y));
+  h_->callback.system = &system_;
   h_->mem = check_ptr(CVodeCreate(CV_BDF, h_->ctx), "CVodeCreate");
   check(CVodeSetErrHandlerFn(h_->mem, error_handler, &h_->last_error), "CVodeSetErrHandlerFn");
   check(CVodeInit(h_->mem, rhs_trampoline, t0, h_->y), "CVodeInit");
-  check(CVodeSetUserData(h_->mem, &system_), "CVodeSetUserData");
+  check(CVodeSetUserData(h_->mem, &h_->callback), "CVodeSetUserData");
   check(CVodeSStolerances(h_->mem, options.relative_tolerance, options.absolute_tolerance),
         "CVodeSStolerances");
   check(CVodeSetMaxNumSteps(h_->mem, options.max_steps), "CVodeSetMaxNumSteps");
   if (options.max_step_s > 0)
     check(CVodeSetMaxStep(h_->mem, options.max_step_s), "CVodeSetMaxStep");
-  if (options.banded()) {
+  if (options.sparse) {
+    if (!system.has_sparse_jacobian())
+      throw SolverError("the sparse solver needs a system with a sparse Jacobian");
+    h_->callback.pattern = system.sparse_pattern();
+    const auto& pat = h_->callback.pattern;
+    if (pat.col_start.size() != system.size() + 1 ||
+        pat.col_start.back() != static_cast<std::int64_t>(pat.rows.size()))
+      throw SolverError("the system's sparse pattern does not match its size");
+    h_->a = check_ptr(
+        SUNSparseMatrix(n, n, static_cast<sunindextype>(pat.rows.size()), CSC_MAT, h_->ctx),
+        "SUNSparseMatrix");
+    h_->ls = check_ptr(SUNLinSol_KLU(h_->y, h_->a, h_->ctx), "SUNLinSol_KLU");
+  } else if (options.banded()) {
     h_->a = check_ptr(SUNBandMatrix(n, static_cast<sunindextype>(options.upper_bandwidth),
                                     static_cast<sunindextype>(options.lower_bandwidth), h_->ctx),
                       "SUNBandMatrix");
@@ -88,6 +146,7 @@ OdeSolver::OdeSolver(OdeSystem& system, double t0, std::span<const double> y0,
     h_->ls = check_ptr(SUNLinSol_Dense(h_->y, h_->a, h_->ctx), "SUNLinSol_Dense");
   }
   check(CVodeSetLinearSolver(h_->mem, h_->ls, h_->a), "CVodeSetLinearSolver");
+  if (options.sparse) check(CVodeSetJacFn(h_->mem, jac_trampoline), "CVodeSetJacFn");
   if (system.root_count() > 0) {
     check(CVodeRootInit(h_->mem, static_cast<int>(system.root_count()), root_trampoline),
           "CVodeRootInit");
@@ -105,6 +164,12 @@ AdvanceResult OdeSolver::advance_to(double t_target) {
   check(CVodeSetStopTime(h_->mem, t_target), "CVodeSetStopTime");
   realtype t_reached = t_;
   const int flag = CVode(h_->mem, t_target, h_->y, &t_reached, CV_NORMAL);
+  if (h_->callback.error) {
+    // A callback threw: CVODE has returned, so the exception can now propagate. The
+    // integrator state is left as CVODE left it; reinitialize() before reusing it.
+    auto e = std::exchange(h_->callback.error, nullptr);
+    std::rethrow_exception(e);
+  }
   if (flag < 0)
     throw SolverError("CVODE failed (flag " + std::to_string(flag) + "): " + h_->last_error);
   t_ = t_reached;

@@ -1,5 +1,6 @@
 #pragma once
-// SUNDIALS CVODE (BDF, Newton iteration with a dense or banded direct linear solver)
+// SUNDIALS CVODE (BDF, Newton iteration with a dense, banded or sparse (KLU) direct linear
+// solver)
 // behind an RAII handle: the context, vector, matrix, linear solver and integrator memory
 // are owned by the solver and released in its destructor, in reverse order of creation.
 //
@@ -28,7 +29,10 @@ struct SolverOptions {
   // 0 = dense Jacobian; otherwise a banded one with these half-bandwidths.
   std::size_t upper_bandwidth = 0;
   std::size_t lower_bandwidth = 0;
-  bool banded() const { return upper_bandwidth > 0 || lower_bandwidth > 0; }
+  // Sparse Jacobian from the system (OdeSystem::sparse_jacobian) factored by SuiteSparse
+  // KLU; takes precedence over the bandwidths. The system must have a sparse Jacobian.
+  bool sparse = false;
+  bool banded() const { return !sparse && (upper_bandwidth > 0 || lower_bandwidth > 0); }
 };
 
 class SolverError : public std::runtime_error {
@@ -57,7 +61,9 @@ class OdeSolver {
   OdeSolver& operator=(const OdeSolver&) = delete;
 
   // Integrates to `t_target` (>= time()), stopping early at a root crossing.
-  // Throws SolverError if CVODE fails (too much work, convergence failure).
+  // Throws SolverError if CVODE fails (too much work, convergence failure). An exception
+  // thrown by the system's derivatives() or roots() is caught inside the C callback and
+  // rethrown here, unchanged, after CVODE has returned.
   AdvanceResult advance_to(double t_target);
   // Restarts the integration at (t0, y0), discarding the step history.
   void reinitialize(double t0, std::span<const double> y0);

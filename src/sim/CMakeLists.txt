@@ -20,7 +20,8 @@ target_include_directories(gremlins_sim PUBLIC ${PROJECT_SOURCE_DIR}/src
 target_link_libraries(gremlins_sim PUBLIC gremlins_des gremlins_phy gremlins_robot nlohmann_json::nlohmann_json)
 target_sources(gremlins_sim PRIVATE experiments/robot_params.cpp experiments/motor_step.cpp
                experiments/battery_discharge.cpp experiments/climb.cpp
-               experiments/climb_trials.cpp)
+               experiments/climb_trials.cpp
+               experiments/climb_validation.cpp)
 target_link_libraries(gremlins_sim PUBLIC gremlins_world)
 target_link_libraries(gremlins_sim PUBLIC gremlins_mac)
 target_sources(gremlins_sim PRIVATE experiments/mac_params.cpp experiments/mac_team.cpp

@@ -25,6 +25,10 @@ struct RunContext {
 struct RunResult {
   Json metrics = Json::object();
   Json timing = Json::object();
+  // Constants the metrics are compared with (published figures): written as the
+  // document's top-level "reference" block when not empty, so that sweeps, which
+  // summarise "metrics", do not summarise constants.
+  Json reference = Json::object();
 };
 
 class ExperimentKind {

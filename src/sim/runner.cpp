@@ -36,6 +36,7 @@ Json run_experiment(const ExperimentSpec& spec, const Registry& registry) {
   if (!spec.description.empty()) doc["description"] = spec.description;
   doc["config"] = std::move(config);
   doc["metrics"] = std::move(result.metrics);
+  if (!result.reference.empty()) doc["reference"] = std::move(result.reference);
   doc["build"] = {{"version", build_info::version},
                   {"git_describe", build_info::git_describe},
                   {"build_type", build_info::build_type}};

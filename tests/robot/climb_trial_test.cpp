@@ -3,12 +3,20 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <functional>
 #include <string>
 
 namespace gremlins::robot {
 namespace {
 
 const des::RandomStreams kStreams(7, 0);
+
+// Each trial on its own kernel, as the experiments run them.
+ClimbResult run_trial(const ClimbParams& p, const des::RandomStreams& streams,
+                      const std::string& prefix = "", bool log = false) {
+  des::Simulator sim;
+  return run_climb_trial(sim, p, streams, prefix, log);
+}
 
 GaitState st(std::vector<bool> lifts, bool fwd, std::vector<GaitCondition> tr, bool done = false) {
   GaitState s;
@@ -38,14 +46,14 @@ TEST(ClimbTrial, LimitSwitchRootArrivesAsKernelEventAtItsTime) {
   GaitTable t{"raise", 1, {st({true}, false, {}, true)}};
   auto p = nominal(t);
   p.stairs.count = 1;
-  const auto r = run_climb_trial(p, kStreams, "", true);
+  const auto r = run_trial(p, kStreams, "", true);
   const auto* e = find(r, "extended limit", 0);
   ASSERT_NE(e, nullptr);
   EXPECT_EQ(e->kernel_ns, std::llround(e->plant_t * 1e9));  // the kernel event is at the root
   // A tight-tolerance run puts the limit switch at the same time.
   p.solver.relative_tolerance = 1e-9;
   p.solver.absolute_tolerance = 1e-12;
-  const auto tight = run_climb_trial(p, kStreams, "", true);
+  const auto tight = run_trial(p, kStreams, "", true);
   EXPECT_NEAR(e->plant_t, find(tight, "extended limit")->plant_t, 1e-3 * e->plant_t);
   // About 20 s for a full stroke at 1.9 mm lead and ~80 rpm.
   EXPECT_GT(e->plant_t, 12.0);
@@ -59,7 +67,7 @@ TEST(ClimbTrial, SolverIsReinitialisedAtEverySwitching) {
   GaitCondition free_bumper{1, GaitSensor::front_bumper, false, 1};
   GaitTable t{"up-down", 1, {st({true}, false, {free_bumper}), st({false}, false, {}, true)}};
   auto p = nominal(t);
-  const auto r = run_climb_trial(p, kStreams, "", true);
+  const auto r = run_trial(p, kStreams, "", true);
   const auto* up = find(r, "extended limit");
   const auto* down = find(r, "retracted limit");
   ASSERT_NE(up, nullptr);
@@ -82,7 +90,7 @@ TEST(ClimbTrial, ExecutorRunsAHandMadeTable) {
   ASSERT_EQ(validate(t), "");
   auto p = nominal(t);
   p.stairs.count = 1;
-  const auto r = run_climb_trial(p, kStreams, "", true);
+  const auto r = run_trial(p, kStreams, "", true);
   EXPECT_EQ(r.outcome, "success") << r.cause;
   std::vector<std::string> states;
   for (const auto& e : r.events)
@@ -93,7 +101,7 @@ TEST(ClimbTrial, ExecutorRunsAHandMadeTable) {
 }
 
 TEST(ClimbTrial, Table51WithoutFaultsClimbsThreeStairs) {
-  const auto r = run_climb_trial(nominal(table_5_1()), kStreams, "", true);
+  const auto r = run_trial(nominal(table_5_1()), kStreams, "", true);
   EXPECT_EQ(r.outcome, "success") << r.cause;
   EXPECT_EQ(r.stair_reached, 3);
   EXPECT_GT(r.time_s, 180.0);  // the thesis: 4:31 on average
@@ -105,7 +113,7 @@ TEST(ClimbTrial, Table51WithoutFaultsClimbsThreeStairs) {
 TEST(ClimbTrial, GeneratedGaitClimbsWithLongerChains) {
   for (int n : {2, 5}) {
     auto p = nominal(generate_single_leg_gait(n));
-    const auto r = run_climb_trial(p, kStreams, "", false);
+    const auto r = run_trial(p, kStreams, "", false);
     EXPECT_EQ(r.outcome, "success") << n << ": " << r.cause;
   }
 }
@@ -119,34 +127,104 @@ ClimbParams faulty() {
 TEST(ClimbTrial, ForcedFaultsGiveTheirOutcomeClass) {
   auto p = faulty();
   p.faults.lift_jam_per_move = 1.0;
-  auto r = run_climb_trial(p, kStreams);
+  auto r = run_trial(p, kStreams);
   EXPECT_EQ(r.outcome, "mechanical");
   EXPECT_NE(r.cause.find("jammed"), std::string::npos) << r.cause;
 
   p = faulty();
   p.faults.bumper_snag_per_contact = 1.0;
-  r = run_climb_trial(p, kStreams);
+  r = run_trial(p, kStreams);
   EXPECT_EQ(r.outcome, "mechanical");
   EXPECT_NE(r.cause.find("bumper"), std::string::npos) << r.cause;
   EXPECT_EQ(r.stair_reached, 1);
 
   p = faulty();
   p.faults.opto_miss_per_limit = 1.0;
-  r = run_climb_trial(p, kStreams);
+  r = run_trial(p, kStreams);
   EXPECT_EQ(r.outcome, "sensor");
   EXPECT_NE(r.cause.find("opto"), std::string::npos) << r.cause;
 
   p = faulty();
   p.faults.coupling_disengage_per_drive = 1.0;
-  r = run_climb_trial(p, kStreams);
+  r = run_trial(p, kStreams);
   EXPECT_EQ(r.outcome, "sensor");
   EXPECT_LT(r.time_s, p.faults.coupling_window_s);
 
   p = faulty();
   p.variation.initial_dod = Distribution::fixed(0.91);  // a nearly drained pack
-  r = run_climb_trial(p, kStreams);
+  r = run_trial(p, kStreams);
   EXPECT_EQ(r.outcome, "power") << r.cause;
   EXPECT_GT(r.time_s, 60.0);  // it runs a while before the bus collapses
+}
+
+TEST(ClimbTrial, BrownOutIsDetectedWhenAPackStartsBelowTheThreshold) {
+  // CVODE's brown-out root needs a sign change; a pack already below never gives one.
+  auto p = faulty();
+  p.variation.initial_dod = Distribution::fixed(0.98);
+  const auto r = run_trial(p, kStreams, "", true);
+  EXPECT_EQ(r.outcome, "power");
+  EXPECT_EQ(r.mechanism, "brown-out");
+  EXPECT_EQ(r.time_s, 0.0);
+  EXPECT_NE(r.cause.find("at the start"), std::string::npos) << r.cause;
+}
+
+TEST(ClimbTrial, LiftStallWithoutFaultIsClassifiedByItsCause) {
+  // Too little voltage: a lead so coarse that the lift motor's stall torque at the bus
+  // voltage cannot hold the load. The cause is found in the physics, not by elimination.
+  auto p = nominal(table_5_1());
+  p.body.lift.lead_m = 0.02;
+  auto r = run_trial(p, kStreams);
+  EXPECT_EQ(r.outcome, "power") << r.cause;
+  EXPECT_EQ(r.mechanism, "low-voltage-lift") << r.cause;
+  // Enough voltage, a lift that is merely slower than an impatient watchdog: no fault is
+  // present, so it is not a power failure.
+  p = nominal(table_5_1());
+  p.executor.lift_timeout_s = 5;
+  r = run_trial(p, kStreams);
+  EXPECT_EQ(r.outcome, "stalled") << r.cause;
+  EXPECT_EQ(r.mechanism, "lift-slow");
+}
+
+TEST(ClimbTrial, PrintedTable51WaitsAtTheStartOnOurSensors) {
+  // As printed, state 0 does not drive, so 1F(1) never becomes true: the chain stays at
+  // the start until the state watchdog ends the trial. The adapted table climbs.
+  const auto r = run_trial(nominal(table_5_1_printed()), kStreams, "", true);
+  EXPECT_EQ(r.outcome, "stalled");
+  EXPECT_EQ(r.mechanism, "no-progress");
+  EXPECT_EQ(r.final_state, 0);
+  EXPECT_EQ(r.transitions, 1);
+  EXPECT_DOUBLE_EQ(r.time_s, ExecutorParams{}.state_timeout_s);
+  EXPECT_EQ(find(r, "contact riser 1"), nullptr);
+  // Started at the first riser by hand (state 0 driving), the printed table's state-5
+  // condition 3S(0) is where it departs: robot 3 still hangs over tread 1 then, so S_3 = 1
+  // and the chain waits in state 5.
+  auto t = table_5_1_printed();
+  t.states[0].forward = true;
+  const auto r5 = run_trial(nominal(t), kStreams, "", true);
+  EXPECT_NE(r5.outcome, "success");
+  EXPECT_EQ(r5.final_state, 5) << r5.cause;
+  EXPECT_EQ(run_trial(nominal(table_5_1_adapted()), kStreams).outcome, "success");
+}
+
+TEST(ClimbTrial, RunsOnASharedKernelAlongsideOtherActivities) {
+  // A mission's periodic timer on the same kernel keeps running, the trial's result is
+  // the one it has on its own kernel, and the trial leaves no event behind.
+  const auto p = faulty();
+  const auto alone = run_trial(p, des::RandomStreams(3, 1), "trial/0/");
+  des::Simulator sim;
+  int ticks = 0;
+  std::function<void()> tick = [&] {
+    ++ticks;
+    sim.schedule(des::Time::s(1), tick);
+  };
+  sim.schedule(des::Time::ms(500), tick);
+  sim.run_until(des::Time::s(7));  // the trial starts part-way through the mission
+  const auto shared = run_climb_trial(sim, p, des::RandomStreams(3, 1), "trial/0/");
+  EXPECT_EQ(shared.outcome, alone.outcome);
+  EXPECT_EQ(shared.time_s, alone.time_s);
+  EXPECT_EQ(shared.solver.steps, alone.solver.steps);
+  EXPECT_GE(ticks, static_cast<int>(7 + alone.time_s) - 1);
+  EXPECT_EQ(sim.pending(), 1u);  // only the mission's next tick
 }
 
 TEST(ClimbTrial, SameSeedAndRunGiveIdenticalTrials) {
@@ -158,14 +236,14 @@ TEST(ClimbTrial, SameSeedAndRunGiveIdenticalTrials) {
   bool any_difference = false;
   for (int t = 0; t < 4; ++t) {
     const std::string prefix = "trial/" + std::to_string(t) + "/";
-    const auto r1 = run_climb_trial(p, a, prefix);
-    const auto r2 = run_climb_trial(p, b, prefix);
+    const auto r1 = run_trial(p, a, prefix);
+    const auto r2 = run_trial(p, b, prefix);
     EXPECT_EQ(r1.outcome, r2.outcome);
     EXPECT_EQ(r1.cause, r2.cause);
     EXPECT_EQ(r1.time_s, r2.time_s);
     EXPECT_EQ(r1.initial_dod, r2.initial_dod);
     EXPECT_EQ(r1.solver.steps, r2.solver.steps);
-    const auto other = run_climb_trial(p, des::RandomStreams(12, 3), prefix);
+    const auto other = run_trial(p, des::RandomStreams(12, 3), prefix);
     any_difference = any_difference || other.initial_dod != r1.initial_dod;
   }
   EXPECT_TRUE(any_difference);

@@ -35,6 +35,41 @@ TEST(GaitTable, Table51KeepsTheThesisColumns) {
   EXPECT_TRUE(t.states[8].done);
 }
 
+TEST(GaitTable, PrintedTableIsAsInTheThesisAndAdaptedDiffersInThreeEntries) {
+  const auto printed = table_5_1_printed();
+  const auto adapted = table_5_1_adapted();
+  EXPECT_EQ(validate(printed), "");
+  EXPECT_EQ(printed.name, "table-5.1-printed");
+  EXPECT_EQ(adapted.name, "table-5.1-adapted");
+  // The thesis's rows: forward column 0,0,1,0,1,1,1,1,1 and its conditions.
+  const bool fwd[9] = {0, 0, 1, 0, 1, 1, 1, 1, 1};
+  const char* cond[8] = {"1F(1)", "1S(1)", "2S(1)", "1F(0)", "1S(1)", "3S(0)", "1S(1)", "3S(1)"};
+  ASSERT_EQ(printed.states.size(), 9u);
+  for (int s = 0; s < 9; ++s) EXPECT_EQ(printed.states[s].forward, fwd[s]) << s;
+  for (int s = 0; s < 8; ++s) {
+    ASSERT_EQ(printed.states[s].transitions.size(), 1u);
+    EXPECT_EQ(format_condition(printed.states[s].transitions[0]), cond[s]) << s;
+    EXPECT_EQ(printed.states[s].transitions[0].next, s == 6 ? 2 : s + 1) << s;
+  }
+  EXPECT_EQ(printed.states[6].else_next, 7);
+  // Adapted: the same lift columns everywhere, and exactly three entries changed.
+  int changed = 0;
+  for (std::size_t s = 0; s < 9; ++s) {
+    EXPECT_EQ(printed.states[s].lifts, adapted.states[s].lifts) << s;
+    changed += printed.states[s].forward != adapted.states[s].forward;
+    if (s < 8)
+      changed += format_condition(printed.states[s].transitions[0]) !=
+                 format_condition(adapted.states[s].transitions[0]);
+  }
+  EXPECT_EQ(changed, 3);
+  EXPECT_TRUE(adapted.states[0].forward);
+  EXPECT_EQ(format_condition(adapted.states[5].transitions[0]), "2S(1)");
+  EXPECT_EQ(format_condition(adapted.states[6].transitions[0]), "1F(1)");
+  // The historical name is the adapted table.
+  EXPECT_EQ(table_5_1().name, "table-5.1");
+  EXPECT_EQ(format_condition(table_5_1().states[5].transitions[0]), "2S(1)");
+}
+
 TEST(GaitTable, ValidateNamesTheProblem) {
   auto t = table_5_1();
   t.states[2].transitions[0].robot = 4;

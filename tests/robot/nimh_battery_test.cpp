@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <vector>
 
 #include "robot/ode_solver.hpp"
@@ -62,6 +63,21 @@ TEST(NimhBattery, IntegratedDischargeMatchesClosedFormAndCutOff) {
   EXPECT_NEAR(b.constant_current_v(0.0, i, r.t), 6.0, 1e-4);
   EXPECT_GT(r.t, 3000);  // about an hour at 1C
   EXPECT_LT(r.t, 4000);
+}
+
+TEST(NimhBattery, ClosedFormDischargeAgreesWithHandComputedPoints) {
+  // Reference values from the Tremblay equations with the defaults, by hand: a full pack
+  // at rest is 6 (E0 - K + A); after 0.2 Ah drawn at 0.35 A (2057.14 s) it is
+  // 6 (1.2848 - 0.01875 x 0.377 / 0.177 + 0.144 exp(-42.86 x 0.2) - 0.0854 x 0.35).
+  const NimhBattery b;
+  EXPECT_NEAR(b.constant_current_v(0.0, 0.0, 0.0), 6 * (1.2848 - 0.01875 + 0.144), 1e-9);
+  const double expected =
+      6 * (1.2848 - 0.01875 * 0.377 / 0.177 + 0.144 * std::exp(-42.86 * 0.2) - 0.0854 * 0.35);
+  EXPECT_NEAR(b.constant_current_v(0.0, 0.35, 0.2 * 3600 / 0.35), expected, 1e-9);
+  // Starting part-way gives the same curve shifted in time.
+  EXPECT_NEAR(b.constant_current_v(0.1, 0.35, 0.1 * 3600 / 0.35), expected, 1e-9);
+  // And the state-based model agrees with it at the same charge.
+  EXPECT_NEAR(b.terminal_v(0.2, 0.35), expected, 1e-9);
 }
 
 }  // namespace

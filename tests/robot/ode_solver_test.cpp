@@ -3,6 +3,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <stdexcept>
+#include <string>
 #include <vector>
 
 namespace gremlins::robot {
@@ -35,6 +37,46 @@ class Oscillator : public OdeSystem {
   }
   double zeta = 0.1, omega = 3.0;
 };
+
+// Throws from the right-hand side (or the root functions) once t passes `at`.
+class Throwing : public OdeSystem {
+ public:
+  Throwing(double at, bool in_roots) : at_(at), in_roots_(in_roots) {}
+  std::size_t size() const override { return 1; }
+  void derivatives(double t, std::span<const double>, std::span<double> dydt) override {
+    if (!in_roots_ && t > at_) throw std::domain_error("rhs outside its domain");
+    dydt[0] = 1.0;
+  }
+  std::size_t root_count() const override { return 1; }
+  void roots(double t, std::span<const double> y, std::span<double> g) override {
+    if (in_roots_ && t > at_) throw std::domain_error("root function outside its domain");
+    g[0] = y[0] + 1.0;
+  }
+
+ private:
+  double at_;
+  bool in_roots_;
+};
+
+TEST(OdeSolver, ExceptionsFromCallbacksAreRethrownAfterCvodeReturns) {
+  for (const bool in_roots : {false, true}) {
+    Throwing sys(0.5, in_roots);
+    const std::vector<double> y0{0.0};
+    OdeSolver solver(sys, 0.0, y0);
+    // The system's own exception type and message arrive, not a SolverError.
+    try {
+      solver.advance_to(2.0);
+      ADD_FAILURE() << "no exception (in_roots " << in_roots << ")";
+    } catch (const std::domain_error& e) {
+      EXPECT_NE(std::string(e.what()).find("domain"), std::string::npos);
+    }
+    // The solver stays usable: re-initialised before the throwing region, it integrates.
+    solver.reinitialize(0.0, y0);
+    const auto r = solver.advance_to(0.25);
+    EXPECT_DOUBLE_EQ(r.t, 0.25);
+    EXPECT_NEAR(solver.state()[0], 0.25, 1e-6);
+  }
+}
 
 TEST(OdeSolver, ExponentialDecayMatchesClosedForm) {
   Decay sys(2.0, -1.0);  // root never crosses

@@ -44,6 +44,19 @@ class BatteryDischargeExperiment final : public TypedExperiment<BatteryDischarge
   std::string summary() const override {
     return "NiMH pack constant-current discharge, CVODE against the closed form";
   }
+  // Cross-field: the cut-off must be crossed between the start and 0.999 Q, or there is
+  // no discharge to compare.
+  Json resolve(const Json& params, const ConfigSource& src) const override {
+    const auto c = schema().parse(params, src);
+    const robot::NimhBattery bat(c.battery);
+    const double v_start = bat.terminal_v(c.initial_dod * c.battery.capacity_ah, c.current_a);
+    const double v_end = bat.terminal_v(0.999 * c.battery.capacity_ah, c.current_a);
+    if (!(c.cutoff_v < v_start && c.cutoff_v >= v_end))
+      src.fail("cutoff_v", "a voltage in [" + format_number(v_end) + ", " + format_number(v_start) +
+                               ") V, the pack's terminal voltage at current_a between the start "
+                               "and 0.999 Q");
+    return schema().emit(c);
+  }
 
  protected:
   const Schema<BatteryDischargeConfig>& schema() const override {

@@ -1,6 +1,7 @@
 #include "sim/experiments/climb.hpp"
 
 #include "des/random_streams.hpp"
+#include "des/simulator.hpp"
 #include "sim/experiments/robot_params.hpp"
 #include "sim/run_timer.hpp"
 
@@ -15,14 +16,24 @@ class ClimbExperiment final : public TypedExperiment<ClimbConfig> {
     return "one stair-climbing trial of the Gremlin chain with a trace (table 5.1)";
   }
 
+  Json resolve(const Json& params, const ConfigSource& src) const override {
+    const auto c = schema().parse(params, src);
+    check_climb(c, src);
+    return schema().emit(c);
+  }
+
  protected:
   const Schema<ClimbConfig>& schema() const override {
     static const Schema<ClimbConfig> s = [] {
       Schema<ClimbConfig> s = climb_schema<ClimbConfig>();
-      s.number("trace_dt_s", &robot::ClimbParams::trace_dt_s, 0.5, Bounds::at_least(0), "s",
+      s.number("trace_dt_s", &robot::ClimbParams::trace_dt_s, 0.5, Bounds::between(0, 1e8), "s",
                "trace sample interval (samples are also taken at every event; 0 = no trace)");
       s.boolean("randomize", &robot::ClimbParams::randomize, false,
                 "draw robot variation and faults from (seed, run); false = nominal robots");
+      s.integer("trial", &ClimbConfig::trial, std::int64_t{0}, std::int64_t{0},
+                std::int64_t{10'000'000}, "1",
+                "which trial's random streams to use (\"trial/<trial>/...\"): with randomize, "
+                "replays trial <trial> of climb-trials at the same seed and run");
       return s;
     }();
     return s;
@@ -32,11 +43,14 @@ class ClimbExperiment final : public TypedExperiment<ClimbConfig> {
     const auto p = prepared(c);
     const des::RandomStreams streams(ctx.seed, ctx.run);
     const RunTimer timer;
-    const auto r = robot::run_climb_trial(p, streams, "trial/0/", true);
+    des::Simulator sim;
+    const auto r =
+        robot::run_climb_trial(sim, p, streams, "trial/" + std::to_string(c.trial) + "/", true);
     const Elapsed elapsed = timer.elapsed();
     RunResult res;
     res.metrics["outcome"] = r.outcome;
     res.metrics["cause"] = r.cause;
+    res.metrics["mechanism"] = r.mechanism;
     res.metrics["stair_reached"] = r.stair_reached;
     res.metrics["time_s"] = r.time_s;
     res.metrics["time_min_sec"] = min_sec(r.time_s);

@@ -7,6 +7,16 @@ namespace gremlins::sim {
 
 using namespace robot;
 
+namespace {
+constexpr int kMaxRobots = robot::kMaxChainRobots;
+// A coupling plate with about 5 mm of play taken up by 10 N (docs/robot.md): assumed,
+// the thesis gives no figure.
+constexpr double kCouplingStiffness = 0.0;
+constexpr double kCouplingSlip = 5.0;
+// Calibrated for the mean successful climb time (docs/robot.md, "Calibration").
+constexpr double kCalibratedLead = 0.0020;
+}  // namespace
+
 Schema<MotorParams> motor_schema() {
   Schema<MotorParams> s;
   const MotorParams d;
@@ -56,14 +66,14 @@ Schema<LiftParams> lift_schema() {
            "arm angle at the retracted limit switch");
   s.number("theta_max_deg", &LiftParams::theta_max_deg, d.theta_max_deg, Bounds{0, 89, true}, "deg",
            "arm angle at the extended limit switch");
-  s.number("lead_m", &LiftParams::lead_m, d.lead_m, Bounds::above(0), "m",
+  s.number("lead_m", &LiftParams::lead_m, kCalibratedLead, Bounds::above(0), "m",
            "threaded-rod lead (advance per turn); calibrated for the climb time");
   s.number("screw_efficiency", &LiftParams::screw_efficiency, d.screw_efficiency,
            Bounds{0, 0.5, true, true}, "1", "thread efficiency (< 0.5: self-locking)");
   return s;
 }
 
-Schema<SolverOptions> solver_schema(double rtol, double atol) {
+Schema<SolverOptions> solver_schema(double rtol, double atol, bool sparse_option) {
   Schema<SolverOptions> s;
   s.number("relative_tolerance", &SolverOptions::relative_tolerance, rtol, Bounds{0, 1, true}, "1",
            "CVODE relative tolerance");
@@ -73,6 +83,10 @@ Schema<SolverOptions> solver_schema(double rtol, double atol) {
             "internal steps allowed per advance");
   s.number("max_step_s", &SolverOptions::max_step_s, 0.0, Bounds::at_least(0), "s",
            "largest internal step (0 = unlimited)");
+  if (sparse_option)
+    s.boolean("sparse", &SolverOptions::sparse, false,
+              "Newton linear solver: false = dense LU (fastest for a few robots), true = "
+              "sparse KLU with the chain's O(N) Jacobian (long chains)");
   return s;
 }
 
@@ -123,25 +137,46 @@ Distribution dist_from_json(const Json& v, const ConfigSource& src, const std::s
     return v[key].get<double>();
   };
   const auto kind = v["dist"].get<std::string>();
-  if (kind == "fixed") return Distribution::fixed(num("value"));
-  if (kind == "uniform") {
-    const double lo = num("lo"), hi = num("hi");
-    if (hi < lo) src.fail(join_path(path, "hi"), "hi >= lo", &v["hi"]);
-    return Distribution::uniform(lo, hi);
+  Distribution d;
+  if (kind == "fixed") {
+    d = Distribution::fixed(num("value"));
+  } else if (kind == "uniform") {
+    d = Distribution::uniform(num("lo"), num("hi"));
+  } else if (kind == "normal") {
+    d = Distribution::normal(num("mean"), num("sd"), num("lo"), num("hi"));
+    if (d.b < 0) src.fail(join_path(path, "sd"), "a number >= 0", &v["sd"]);
+  } else {
+    src.fail(join_path(path, "dist"), "one of \"fixed\", \"uniform\", \"normal\"", &v["dist"]);
   }
-  if (kind == "normal") {
-    const double sd = num("sd");
-    if (sd < 0) src.fail(join_path(path, "sd"), "a number >= 0", &v["sd"]);
-    return Distribution::normal(num("mean"), sd, num("lo"), num("hi"));
+  if (const auto err = d.validate(); !err.empty()) {
+    const char* key = kind == "fixed"                      ? "value"
+                      : err == "hi >= lo"                  ? "hi"
+                      : err.rfind("a finite mean", 0) == 0 ? "mean"
+                                                           : "lo";
+    src.fail(join_path(path, key), err, &v[key]);
   }
-  src.fail(join_path(path, "dist"), "one of \"fixed\", \"uniform\", \"normal\"", &v["dist"]);
+  return d;
 }
 
+// A distribution parameter whose every sample must lie in `support` (e.g. a depth of
+// discharge in [0, 0.999], a factor on a resistance > 0).
 template <class Cfg>
 void add_dist(Schema<Cfg>& s, const char* key, Distribution Cfg::*m, Distribution def,
-              const char* unit, const char* meaning) {
-  s.custom(key, m, def, "distribution", unit, "fixed | uniform | normal", dist_from_json,
-           dist_to_json, meaning);
+              const char* unit, Bounds support, const char* meaning) {
+  const std::string constraint = "fixed | uniform | normal, samples " + support.describe();
+  s.custom(
+      key, m, def, "distribution", unit, constraint,
+      [support](const Json& v, const ConfigSource& src, const std::string& path) {
+        const Distribution d = dist_from_json(v, src, path);
+        if (!support.contains(d.support_lo()) || !support.contains(d.support_hi()))
+          src.fail(path,
+                   "a distribution whose samples are all " + support.describe() +
+                       " (its range is [" + format_number(d.support_lo()) + ", " +
+                       format_number(d.support_hi()) + "])",
+                   &v);
+        return d;
+      },
+      dist_to_json, meaning);
 }
 
 GaitTable gait_object_from_json(const Json& v, const ConfigSource& src, const std::string& path);
@@ -150,14 +185,21 @@ GaitTable gait_from_json(const Json& v, const ConfigSource& src, const std::stri
   if (v.is_string()) {
     const auto name = v.get<std::string>();
     if (name == "table-5.1") return table_5_1();
+    if (name == "table-5.1-adapted") return table_5_1_adapted();
+    if (name == "table-5.1-printed") return table_5_1_printed();
     if (name.rfind("single-leg-", 0) == 0) {
-      try {
-        const int n = std::stoi(name.substr(11));
-        if (n >= 1 && n <= 100) return generate_single_leg_gait(n);
-      } catch (const std::exception&) {
+      const std::string digits = name.substr(11);
+      if (!digits.empty() && digits.size() <= 4 &&
+          digits.find_first_not_of("0123456789") == std::string::npos) {
+        const int n = std::stoi(digits);
+        if (n >= 1 && n <= kMaxRobots) return generate_single_leg_gait(n);
       }
     }
-    src.fail(path, "\"table-5.1\", \"single-leg-N\" (1 <= N <= 100) or a table object", &v);
+    src.fail(path,
+             "\"table-5.1\" (= \"table-5.1-adapted\"), \"table-5.1-printed\", \"single-leg-N\" "
+             "(1 <= N <= " +
+                 std::to_string(kMaxRobots) + ") or a table object",
+             &v);
   }
   if (!v.is_object() || !v.contains("states") || !v["states"].is_array())
     src.fail(path, "a table object {\"name\", \"states\": [...]}", &v);
@@ -179,10 +221,12 @@ GaitTable gait_object_from_json(const Json& v, const ConfigSource& src, const st
       src.fail(sp, "an object with \"lifts\": [0|1, ...]", &js);
     GaitState st;
     for (const auto& l : js["lifts"]) {
-      if (!l.is_number_integer() || (l.get<int>() != 0 && l.get<int>() != 1))
+      if (!l.is_number_integer() || (l.get<std::int64_t>() != 0 && l.get<std::int64_t>() != 1))
         src.fail(sp + ".lifts", "an array of 0 and 1", &js["lifts"]);
-      st.lifts.push_back(l.get<int>() == 1);
+      st.lifts.push_back(l.get<std::int64_t>() == 1);
     }
+    if (st.lifts.empty() || st.lifts.size() > static_cast<std::size_t>(kMaxRobots))
+      src.fail(sp + ".lifts", "1 to " + std::to_string(kMaxRobots) + " lift entries", &js["lifts"]);
     if (i == 0) t.robots = static_cast<int>(st.lifts.size());
     st.forward = js.value("forward", 0) != 0;
     st.done = js.value("done", false);
@@ -193,12 +237,30 @@ GaitTable gait_object_from_json(const Json& v, const ConfigSource& src, const st
             !parse_condition(jt["when"].get<std::string>(), c) || !jt.contains("next") ||
             !jt["next"].is_number_integer())
           src.fail(sp + ".transitions", "[{\"when\": \"1F(1)\", \"next\": state}, ...]", &jt);
-        c.next = jt["next"].get<int>();
+        if (jt["next"].get<std::int64_t>() < 0 ||
+            jt["next"].get<std::int64_t>() >= static_cast<std::int64_t>(states.size()))
+          src.fail(sp + ".transitions",
+                   "a next state index in [0, " + std::to_string(states.size() - 1) + "]",
+                   &jt["next"]);
+        c.next = static_cast<int>(jt["next"].get<std::int64_t>());
         st.transitions.push_back(c);
       }
     }
-    if (js.contains("else_next")) st.else_next = js["else_next"].get<int>();
-    if (js.contains("else_after_m")) st.else_after_m = js["else_after_m"].get<double>();
+    if (js.contains("else_next")) {
+      const auto& e = js["else_next"];
+      if (!e.is_number_integer() || e.get<std::int64_t>() < -1 ||
+          e.get<std::int64_t>() >= static_cast<std::int64_t>(states.size()))
+        src.fail(sp + ".else_next",
+                 "-1 (none) or a state index in [0, " + std::to_string(states.size() - 1) + "]",
+                 &e);
+      st.else_next = static_cast<int>(e.get<std::int64_t>());
+    }
+    if (js.contains("else_after_m")) {
+      const auto& e = js["else_after_m"];
+      if (!e.is_number() || !(e.get<double>() > 0) || !std::isfinite(e.get<double>()))
+        src.fail(sp + ".else_after_m", "a distance > 0 [m]", &e);
+      st.else_after_m = e.get<double>();
+    }
     t.states.push_back(st);
   }
   const std::string err = validate(t);
@@ -209,7 +271,9 @@ GaitTable gait_object_from_json(const Json& v, const ConfigSource& src, const st
 }  // namespace
 
 Json gait_to_json(const GaitTable& t) {
-  if (t.name == "table-5.1" || t.name.rfind("single-leg-", 0) == 0) return Json(t.name);
+  if (t.name == "table-5.1" || t.name == "table-5.1-adapted" || t.name == "table-5.1-printed" ||
+      t.name.rfind("single-leg-", 0) == 0)
+    return Json(t.name);
   Json states = Json::array();
   for (const auto& st : t.states) {
     Json js;
@@ -231,6 +295,39 @@ Json gait_to_json(const GaitTable& t) {
   return Json{{"name", t.name}, {"states", states}};
 }
 
+void check_lift(const LiftParams& l, const ConfigSource& src, const std::string& base) {
+  if (!(l.theta_max_deg > l.theta_min_deg))
+    src.fail(join_path(base, "theta_max_deg"),
+             "an angle above theta_min_deg (" + format_number(l.theta_min_deg) + " deg)");
+}
+
+void check_body(const BodyParams& b, const ConfigSource& src, const std::string& base) {
+  check_lift(b.lift, src, join_path(base, "lift"));
+  const double full_v = NimhBattery(b.battery).open_circuit_v(0);
+  if (!(b.brownout_v < full_v))
+    src.fail(join_path(base, "brownout_v"),
+             "a voltage below the full pack's open-circuit voltage (" + format_number(full_v) +
+                 " V with body.battery)");
+  if (!(b.hbridge_drop_v < full_v))
+    src.fail(join_path(base, "hbridge_drop_v"),
+             "a drop below the full pack's open-circuit voltage (" + format_number(full_v) + " V)");
+}
+
+void check_climb(const ClimbParams& c, const ConfigSource& src) {
+  check_body(c.body, src, "body");
+  const auto& e = c.executor;
+  if (!(e.lift_timeout_s < e.state_timeout_s))
+    src.fail("executor.lift_timeout_s",
+             "a time below executor.state_timeout_s (" + format_number(e.state_timeout_s) +
+                 " s), so that a stalled lift is caught by its own watchdog");
+  if (!(e.state_timeout_s <= e.max_time_s))
+    src.fail("executor.state_timeout_s",
+             "a time at most executor.max_time_s (" + format_number(e.max_time_s) + " s)");
+  if (c.faults.coupling_window_s > e.max_time_s)
+    src.fail("faults.coupling_window_s",
+             "a time at most executor.max_time_s (" + format_number(e.max_time_s) + " s)");
+}
+
 std::string min_sec(double seconds) {
   const long total = std::lround(seconds);
   char buf[32];
@@ -247,6 +344,7 @@ ClimbParams prepared(const ClimbParams& c) {
 VariationParams calibrated_variation() {
   VariationParams v;
   v.initial_dod = Distribution::uniform(0.65, 0.93);
+  v.lift_speed_factor = Distribution::normal(1, 0.10, 0.7, 1.3);
   return v;
 }
 
@@ -265,12 +363,19 @@ Schema<VariationParams> variation_schema() {
   Schema<VariationParams> s;
   const VariationParams d = calibrated_variation();
   add_dist(s, "initial_dod", &VariationParams::initial_dod, d.initial_dod, "1",
+           Bounds::between(0, 0.999),
            "depth of discharge of each robot's pack at the start (charge drawn / Q); "
            "calibrated for the power-failure share");
   add_dist(s, "resistance_factor", &VariationParams::resistance_factor, d.resistance_factor, "1",
-           "per-robot factor on the motors' armature resistance");
+           Bounds::above(0), "per-robot factor on the motors' armature resistance");
   add_dist(s, "torque_constant_factor", &VariationParams::torque_constant_factor,
-           d.torque_constant_factor, "1", "per-robot factor on the motors' torque constant");
+           d.torque_constant_factor, "1", Bounds::above(0),
+           "per-robot factor on the motors' torque constant");
+  add_dist(s, "lift_speed_factor", &VariationParams::lift_speed_factor, d.lift_speed_factor, "1",
+           Bounds::above(0),
+           "per-robot factor f on the lift motor's no-load speed at the same stall torque (K/f, "
+           "R/f), so the lifts run at different speeds (thesis 7.3); sd 0.10 is the usual "
+           "+-10 % speed tolerance of small gear motors, assumed, not fitted");
   return s;
 }
 
@@ -295,18 +400,21 @@ Schema<FaultParams> fault_schema(const FaultParams& d) {
            d.coupling_disengage_per_drive, p, "1",
            "sensor: probability that a coupling disengages when the chain starts driving");
   s.number("coupling_window_s", &FaultParams::coupling_window_s, d.coupling_window_s,
-           Bounds::above(0), "s", "a disengaging coupling lets go uniformly within this time");
+           Bounds{0, 1e8, true, false}, "s",
+           "a disengaging coupling lets go uniformly within this time");
   return s;
 }
 
 Schema<ExecutorParams> executor_schema() {
   Schema<ExecutorParams> s;
   const ExecutorParams d;
-  s.number("lift_timeout_s", &ExecutorParams::lift_timeout_s, d.lift_timeout_s, Bounds::above(0),
-           "s", "watchdog: a state's lifts must reach their limits within this");
-  s.number("state_timeout_s", &ExecutorParams::state_timeout_s, d.state_timeout_s, Bounds::above(0),
-           "s", "watchdog: a gait state may last at most this long");
-  s.number("max_time_s", &ExecutorParams::max_time_s, d.max_time_s, Bounds::above(0), "s",
+  // Every duration becomes a des::Time (int64 ns, about 292 years): 1e8 s keeps far inside.
+  const Bounds duration{0, 1e8, true, false};
+  s.number("lift_timeout_s", &ExecutorParams::lift_timeout_s, d.lift_timeout_s, duration, "s",
+           "watchdog: a state's lifts must reach their limits within this");
+  s.number("state_timeout_s", &ExecutorParams::state_timeout_s, d.state_timeout_s, duration, "s",
+           "watchdog: a gait state may last at most this long");
+  s.number("max_time_s", &ExecutorParams::max_time_s, d.max_time_s, duration, "s",
            "end of a trial that neither succeeds nor fails");
   return s;
 }
@@ -337,6 +445,13 @@ Schema<Cfg> climb_schema() {
   s.number("opposed_motion_load_n", &ClimbParams::opposed_motion_load_n, d.opposed_motion_load_n,
            Bounds::at_least(0), "N",
            "extra lift load while a neighbour's lift moves the other way (thesis 7.3)");
+  s.number("coupling_stiffness_n_per_m", &ClimbParams::coupling_stiffness_n_per_m,
+           kCouplingStiffness, Bounds::between(0, 1e6), "N/m",
+           "spring of the coupling between neighbours whose lifts move in opposite directions: "
+           "the lift that gets ahead is loaded by this times the difference (chain_plant.hpp)");
+  s.number("coupling_slip_force_n", &ClimbParams::coupling_slip_force_n, kCouplingSlip,
+           Bounds::between(0, 1e4), "N",
+           "largest fight force: beyond it the coupling slips (assumed; chain_plant.hpp)");
   s.template group<BodyParams>("body", &ClimbParams::body, body_schema(), "robot body constants");
   s.template group<VariationParams>("variation", &ClimbParams::variation, variation_schema(),
                                     "robot-to-robot variation");
@@ -344,7 +459,7 @@ Schema<Cfg> climb_schema() {
                                 "fault hazards");
   s.template group<ExecutorParams>("executor", &ClimbParams::executor, executor_schema(),
                                    "gait executor watchdogs");
-  s.template group<SolverOptions>("solver", &ClimbParams::solver, solver_schema(1e-4, 1e-6),
+  s.template group<SolverOptions>("solver", &ClimbParams::solver, solver_schema(1e-4, 1e-6, true),
                                   "CVODE options");
   s.template group<world::StairsParams>("stairs", &ClimbParams::stairs, stairs_schema(),
                                         "staircase (thesis 7.2)");
