@@ -33,7 +33,8 @@ gremlins_test(robot_tests
   robot/distribution_test.cpp
   robot/gait_executor_test.cpp
   robot/robot_params_test.cpp
-  robot/climb_validation_test.cpp)
+  robot/climb_validation_test.cpp
+  robot/climb_validation_scenario_test.cpp)
 
 gremlins_test(world_tests
   world/staircase_test.cpp)

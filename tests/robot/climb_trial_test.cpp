@@ -227,6 +227,21 @@ TEST(ClimbTrial, RunsOnASharedKernelAlongsideOtherActivities) {
   EXPECT_EQ(sim.pending(), 1u);  // only the mission's next tick
 }
 
+TEST(ClimbTrial, SparseKluSolverGivesTheSameClimb) {
+  auto p = faulty();
+  p.faults = FaultParams{};
+  p.variation.initial_dod = Distribution::uniform(0.5, 0.6);
+  p.variation.lift_speed_factor = Distribution::normal(1, 0.1, 0.7, 1.3);
+  p.coupling_stiffness_n_per_m = 2000;
+  p.coupling_slip_force_n = 5;
+  const auto dense = run_trial(p, kStreams, "trial/2/");
+  p.solver.sparse = true;
+  const auto sparse = run_trial(p, kStreams, "trial/2/");
+  EXPECT_EQ(sparse.outcome, dense.outcome);
+  EXPECT_EQ(sparse.transitions, dense.transitions);
+  EXPECT_NEAR(sparse.time_s, dense.time_s, 1e-3 * dense.time_s);
+}
+
 TEST(ClimbTrial, SameSeedAndRunGiveIdenticalTrials) {
   ClimbParams p = faulty();
   p.variation.initial_dod = Distribution::uniform(0.6, 0.93);
