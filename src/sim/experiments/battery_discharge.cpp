@@ -51,10 +51,13 @@ class BatteryDischargeExperiment final : public TypedExperiment<BatteryDischarge
     const robot::NimhBattery bat(c.battery);
     const double v_start = bat.terminal_v(c.initial_dod * c.battery.capacity_ah, c.current_a);
     const double v_end = bat.terminal_v(0.999 * c.battery.capacity_ah, c.current_a);
-    if (!(c.cutoff_v < v_start && c.cutoff_v >= v_end))
-      src.fail("cutoff_v", "a voltage in [" + format_number(v_end) + ", " + format_number(v_start) +
-                               ") V, the pack's terminal voltage at current_a between the start "
-                               "and 0.999 Q");
+    if (!(c.cutoff_v < v_start && c.cutoff_v >= v_end)) {
+      const Json got(c.cutoff_v);
+      src.fail("cutoff_v",
+               "a voltage in [" + format_number(v_end) + ", " + format_number(v_start) +
+                   ") V, the pack's terminal voltage at current_a between the start and 0.999 Q",
+               &got);
+    }
     return schema().emit(c);
   }
 

@@ -295,37 +295,52 @@ Json gait_to_json(const GaitTable& t) {
   return Json{{"name", t.name}, {"states", states}};
 }
 
+namespace {
+// A cross-field failure names the value found as well.
+[[noreturn]] void fail_at(const ConfigSource& src, const std::string& path,
+                          const std::string& expected, double got) {
+  const Json v(got);
+  src.fail(path, expected, &v);
+}
+}  // namespace
+
 void check_lift(const LiftParams& l, const ConfigSource& src, const std::string& base) {
   if (!(l.theta_max_deg > l.theta_min_deg))
-    src.fail(join_path(base, "theta_max_deg"),
-             "an angle above theta_min_deg (" + format_number(l.theta_min_deg) + " deg)");
+    fail_at(src, join_path(base, "theta_max_deg"),
+            "an angle above theta_min_deg (" + format_number(l.theta_min_deg) + " deg)",
+            l.theta_max_deg);
 }
 
 void check_body(const BodyParams& b, const ConfigSource& src, const std::string& base) {
   check_lift(b.lift, src, join_path(base, "lift"));
   const double full_v = NimhBattery(b.battery).open_circuit_v(0);
   if (!(b.brownout_v < full_v))
-    src.fail(join_path(base, "brownout_v"),
-             "a voltage below the full pack's open-circuit voltage (" + format_number(full_v) +
-                 " V with body.battery)");
+    fail_at(src, join_path(base, "brownout_v"),
+            "a voltage below the full pack's open-circuit voltage (" + format_number(full_v) +
+                " V with body.battery)",
+            b.brownout_v);
   if (!(b.hbridge_drop_v < full_v))
-    src.fail(join_path(base, "hbridge_drop_v"),
-             "a drop below the full pack's open-circuit voltage (" + format_number(full_v) + " V)");
+    fail_at(src, join_path(base, "hbridge_drop_v"),
+            "a drop below the full pack's open-circuit voltage (" + format_number(full_v) + " V)",
+            b.hbridge_drop_v);
 }
 
 void check_climb(const ClimbParams& c, const ConfigSource& src) {
   check_body(c.body, src, "body");
   const auto& e = c.executor;
   if (!(e.lift_timeout_s < e.state_timeout_s))
-    src.fail("executor.lift_timeout_s",
-             "a time below executor.state_timeout_s (" + format_number(e.state_timeout_s) +
-                 " s), so that a stalled lift is caught by its own watchdog");
+    fail_at(src, "executor.lift_timeout_s",
+            "a time below executor.state_timeout_s (" + format_number(e.state_timeout_s) +
+                " s), so that a stalled lift is caught by its own watchdog",
+            e.lift_timeout_s);
   if (!(e.state_timeout_s <= e.max_time_s))
-    src.fail("executor.state_timeout_s",
-             "a time at most executor.max_time_s (" + format_number(e.max_time_s) + " s)");
+    fail_at(src, "executor.state_timeout_s",
+            "a time at most executor.max_time_s (" + format_number(e.max_time_s) + " s)",
+            e.state_timeout_s);
   if (c.faults.coupling_window_s > e.max_time_s)
-    src.fail("faults.coupling_window_s",
-             "a time at most executor.max_time_s (" + format_number(e.max_time_s) + " s)");
+    fail_at(src, "faults.coupling_window_s",
+            "a time at most executor.max_time_s (" + format_number(e.max_time_s) + " s)",
+            c.faults.coupling_window_s);
 }
 
 std::string min_sec(double seconds) {
