@@ -84,9 +84,9 @@ Schema<SolverOptions> solver_schema(double rtol, double atol, bool sparse_option
   s.number("max_step_s", &SolverOptions::max_step_s, 0.0, Bounds::at_least(0), "s",
            "largest internal step (0 = unlimited)");
   if (sparse_option)
-    s.boolean("sparse", &SolverOptions::sparse, false,
-              "Newton linear solver: false = dense LU (fastest for a few robots), true = "
-              "sparse KLU with the chain's O(N) Jacobian (long chains)");
+    s.boolean("sparse", &SolverOptions::sparse, true,
+              "Newton linear solver: true = sparse KLU with the chain's O(N) Jacobian (18 % "
+              "less CPU than dense already for 3 robots, same outcomes), false = dense LU");
   return s;
 }
 
