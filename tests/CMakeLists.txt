@@ -32,7 +32,16 @@ gremlins_test(robot_tests
   robot/climb_trials_scenario_test.cpp)
 
 gremlins_test(world_tests
-  world/staircase_test.cpp)
+  world/staircase_test.cpp
+  world/geometry_test.cpp
+  world/motion_segment_test.cpp
+  world/footprint_test.cpp
+  world/arena_test.cpp
+  world/spatial_grid_test.cpp
+  world/optics_test.cpp
+  world/crossing_test.cpp
+  world/docking_test.cpp
+  world/world_test.cpp)
 
 # Whole-program tests of the gremlins command line.
 add_test(NAME cli_tests COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_test.sh $<TARGET_FILE:gremlins>

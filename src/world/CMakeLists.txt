@@ -1,3 +1,4 @@
 # Plain geometry of the arena: depends on nothing internal.
-add_library(gremlins_world staircase.cpp)
+add_library(gremlins_world staircase.cpp geometry.cpp motion_segment.cpp footprint.cpp arena.cpp
+            spatial_grid.cpp optics.cpp docking.cpp world.cpp)
 target_include_directories(gremlins_world PUBLIC ${PROJECT_SOURCE_DIR}/src)

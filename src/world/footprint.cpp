@@ -1,0 +1,83 @@
+#include "world/footprint.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace gremlins::world {
+
+double FootprintParams::radius_m() const {
+  return std::hypot(length_m / 2, width_m / 2);
+}
+
+namespace {
+
+// Largest separation of b from a along a's outward edge normals (-inf if a has no edges).
+double max_separation(std::span<const Vec2> a, std::span<const Vec2> b) {
+  double best = -std::numeric_limits<double>::infinity();
+  const std::size_t n = a.size();
+  if (n < 2) return best;
+  for (std::size_t i = 0; i < n; ++i) {
+    const Vec2 e = a[(i + 1) % n] - a[i];
+    const double len = norm(e);
+    if (len == 0) continue;
+    const Vec2 nrm{e.y / len, -e.x / len};
+    double s = std::numeric_limits<double>::infinity();
+    for (const Vec2& q : b) s = std::min(s, dot(q - a[i], nrm));
+    best = std::max(best, s);
+    if (n == 2) break;  // a segment: its two edges are the same line; handle the flip below
+  }
+  if (n == 2) {
+    const Vec2 e = a[1] - a[0];
+    const double len = norm(e);
+    if (len > 0) {
+      const Vec2 nrm{-e.y / len, e.x / len};
+      double s = std::numeric_limits<double>::infinity();
+      for (const Vec2& q : b) s = std::min(s, dot(q - a[0], nrm));
+      best = std::max(best, s);
+    }
+  }
+  return best;
+}
+
+double boundary_distance(std::span<const Vec2> a, std::span<const Vec2> b) {
+  double d = std::numeric_limits<double>::infinity();
+  auto edges = [&](std::span<const Vec2> poly, std::span<const Vec2> pts) {
+    const std::size_t n = poly.size();
+    if (n == 1) {
+      for (const Vec2& q : pts) d = std::min(d, norm(q - poly[0]));
+      return;
+    }
+    for (std::size_t i = 0; i < n; ++i)
+      for (const Vec2& q : pts)
+        d = std::min(d, point_segment_distance(q, poly[i], poly[(i + 1) % n]));
+  };
+  edges(a, b);
+  edges(b, a);
+  return d;
+}
+
+}  // namespace
+
+double signed_distance(std::span<const Vec2> a, std::span<const Vec2> b) {
+  const double sep = std::max(max_separation(a, b), max_separation(b, a));
+  return sep > 0 ? boundary_distance(a, b) : sep;
+}
+
+double signed_distance(Vec2 p, const Quad& q) {
+  const Vec2 pt[1] = {p};
+  return signed_distance(std::span<const Vec2>(pt), std::span<const Vec2>(q.v));
+}
+
+double signed_distance(Vec2 a, Vec2 b, const Quad& q) {
+  const Vec2 seg[2] = {a, b};
+  return signed_distance(std::span<const Vec2>(seg), std::span<const Vec2>(q.v));
+}
+
+Quad Footprint::quad(const Pose& pose) const {
+  const double hl = p_.length_m / 2, hw = p_.width_m / 2;
+  return {{pose.to_world({-hl, -hw}), pose.to_world({hl, -hw}), pose.to_world({hl, hw}),
+           pose.to_world({-hl, hw})}};
+}
+
+}  // namespace gremlins::world
