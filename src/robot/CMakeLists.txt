@@ -1,5 +1,6 @@
 add_library(gremlins_robot ode_solver.cpp dc_motor.cpp nimh_battery.cpp scissor_lift.cpp
-            distribution.cpp gait_table.cpp chain_plant.cpp climb_trial.cpp)
+            distribution.cpp gait_table.cpp chain_plant.cpp climb_trial.cpp
+            drive_plant.cpp ir_latch.cpp)
 target_include_directories(gremlins_robot PUBLIC ${PROJECT_SOURCE_DIR}/src)
 # robot -> world: the climbing chain's contacts are with the staircase geometry (plain
 # geometry, no further dependencies).
