@@ -43,7 +43,8 @@ gremlins_test(world_tests
   world/docking_test.cpp
   world/world_test.cpp
   world/drive_plant_test.cpp
-  world/ir_latch_test.cpp)
+  world/ir_latch_test.cpp
+  world/world_params_test.cpp)
 
 # Whole-program tests of the gremlins command line.
 add_test(NAME cli_tests COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_test.sh $<TARGET_FILE:gremlins>

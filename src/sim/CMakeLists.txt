@@ -25,4 +25,5 @@ target_link_libraries(gremlins_sim PUBLIC gremlins_world)
 target_link_libraries(gremlins_sim PUBLIC gremlins_mac)
 target_sources(gremlins_sim PRIVATE experiments/mac_params.cpp experiments/mac_team.cpp
                experiments/mac_predictions.cpp experiments/election.cpp
+               experiments/world_params.cpp
                experiments/failure_detection.cpp experiments/frame.cpp)

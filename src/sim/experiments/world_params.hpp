@@ -1,0 +1,43 @@
+#pragma once
+// The experiment-file schema of the docking world and the per-robot drive plant (group
+// "world" of a mission experiment): world::WorldParams (arena, footprint, optics,
+// prediction), robot::DriveParams ("drive") and robot::IrNoiseParams ("ir_noise").
+// Defaults, units and reasons are those of world/world_params.hpp, robot/drive_plant.hpp
+// and robot/ir_latch.hpp; docs/world.md has the table.
+
+#include <string>
+
+#include "robot/drive_plant.hpp"
+#include "robot/ir_latch.hpp"
+#include "sim/schema.hpp"
+#include "world/world_params.hpp"
+
+namespace gremlins::sim {
+
+struct WorldConfig {
+  world::ArenaParams arena{};
+  world::FootprintParams footprint{};
+  world::OpticsParams optics{};
+  world::PredictionParams prediction{};
+  robot::DriveParams drive{};
+  robot::IrNoiseParams ir_noise{};
+  world::WorldParams world() const { return {arena, footprint, optics, prediction}; }
+};
+
+Schema<world::ArenaParams> arena_schema();
+Schema<world::FootprintParams> footprint_schema();
+Schema<world::OpticsParams> optics_schema();
+Schema<world::PredictionParams> prediction_schema();
+Schema<robot::DriveParams> drive_schema();
+Schema<robot::IrNoiseParams> ir_noise_schema();
+// Groups "arena", "footprint", "optics", "prediction", "drive", "ir_noise".
+Schema<WorldConfig> world_schema();
+
+// Cross-field constraints, checked when an experiment is resolved: throws ConfigError
+// through `src` naming the key under `base` (e.g. "world") that breaks one.
+void check_world_config(const WorldConfig& c, const ConfigSource& src, const std::string& base);
+
+// Parses and checks in one call.
+WorldConfig parse_world_config(const Json& v, const ConfigSource& src, const std::string& base);
+
+}  // namespace gremlins::sim
