@@ -19,7 +19,9 @@ gremlins_test(sim_tests
   sim/runner_test.cpp
   sim/atomic_file_test.cpp
   sim/statistics_test.cpp
-  sim/sweep_test.cpp)
+  sim/sweep_test.cpp
+  sim/phy_params_test.cpp
+  sim/mac_team_test.cpp)
 
 gremlins_test(robot_tests
   robot/ode_solver_test.cpp
@@ -40,6 +42,7 @@ add_test(NAME cli_tests COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_test.sh $<TA
 
 gremlins_test(phy_tests
   phy/bit_vector_test.cpp
+  phy/channel_test.cpp
   phy/data_slicer_test.cpp
   phy/framing_test.cpp
   phy/path_loss_test.cpp

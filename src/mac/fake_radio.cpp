@@ -34,7 +34,7 @@ void FakeRadio::send(std::span<const std::uint8_t> payload) {
   const des::Time start = std::max(sim.now(), busy_until_ - ta) + ta;
   const des::Time end = start + airtime(payload.size());
   busy_until_ = end + ta;
-  medium_.log_.push_back({index_, start, end, {payload.begin(), payload.end()}, false});
+  medium_.log_.push_back({index_, start, end, {payload.begin(), payload.end()}, false, {}});
   const std::size_t k = medium_.log_.size() - 1;
   FakeMedium* m = &medium_;
   sim.schedule_at(start, phy::priority::carrier_start, [m, k] { m->start(k); });
@@ -54,16 +54,48 @@ void FakeMedium::start(std::size_t k) {
   for (const auto a : active_) {
     log_[a].collided = true;
     log_[k].collided = true;
+    log_[a].overlaps.push_back(k);
+    log_[k].overlaps.push_back(a);
   }
   active_.push_back(k);
 }
 
+bool FakeMedium::superposed(std::size_t k, std::vector<std::uint8_t>& out) const {
+  if (!t_.superpose) return false;
+  const Transmission& x = log_[k];
+  const des::Time window = t_.bit_time / 2;
+  out = x.payload;
+  for (const auto o : x.overlaps) {
+    const Transmission& y = log_[o];
+    const des::Time d = y.start > x.start ? y.start - x.start : x.start - y.start;
+    if (d > window || y.payload.size() != x.payload.size()) return false;
+    // a group member that overlapped anything outside the group spoils it
+    for (const auto oo : y.overlaps)
+      if (oo != k && std::find(x.overlaps.begin(), x.overlaps.end(), oo) == x.overlaps.end())
+        return false;
+    // deliver once: at the member ending last (ties: the highest index)
+    if (y.end > x.end || (y.end == x.end && o > k)) return false;
+    if (!radios_[static_cast<std::size_t>(y.from)]->powered_) return false;
+    for (std::size_t i = 0; i < out.size(); ++i) out[i] |= y.payload[i];
+  }
+  return true;
+}
+
 void FakeMedium::finish(std::size_t k) {
   active_.erase(std::remove(active_.begin(), active_.end(), k), active_.end());
-  const Transmission tx = log_[k];
+  Transmission tx = log_[k];
   FakeRadio& from = *radios_[static_cast<std::size_t>(tx.from)];
   if (from.powered_ && from.sent_) from.sent_();
-  if (tx.collided || !from.powered_) return;
+  if (!from.powered_) return;
+  bool corrupt = false;
+  if (tx.collided) {
+    std::vector<std::uint8_t> merged;
+    if (!superposed(k, merged)) return;
+    for (const auto o : tx.overlaps) corrupt = corrupt || (t_.crc && log_[o].payload != tx.payload);
+    tx.payload = std::move(merged);
+    // every sender of the group is deaf to it (each was transmitting)
+    for (const auto o : tx.overlaps) tx.start = std::min(tx.start, log_[o].start);
+  }
   for (auto& r : radios_) {
     if (r->index_ == tx.from || !r->powered_ || r->ready_at_ > tx.start || !r->rx_) continue;
     // A radio whose own transmission (or its turnaround) overlaps this carrier is deaf.
@@ -76,7 +108,7 @@ void FakeMedium::finish(std::size_t k) {
     }
     if (deaf) continue;
     if (drop_ && drop_(tx, r->index_)) continue;
-    r->rx_(RadioPacket{tx.payload, tx.end, false});
+    r->rx_(RadioPacket{tx.payload, tx.end, corrupt});
   }
 }
 

@@ -3,8 +3,14 @@
 // other one. A packet sent at t is on the air over [t + turnaround, t + turnaround +
 // airtime) and is delivered at its end (priority phy::priority::delivery) to every
 // radio that was listening (powered, turned on, not transmitting) over the whole
-// interval, unless another carrier overlapped it (a collision destroys both, no
-// capture) or the drop filter says so.
+// interval, unless another carrier overlapped it or the drop filter says so.
+// Overlapping carriers superpose as on the PHY (on-off keying: a bit is 1 if any carrier
+// is on): packets of equal length that start within half a bit time of each other
+// (two robots answering the same trigger) are delivered once, at the end of the last
+// of them, as the bytewise OR of their payloads; any other overlap destroys every packet
+// involved. FakeTiming::superpose = false destroys aligned packets too (no OR). With
+// FakeTiming::crc (the MAC experiments' PHY default) an OR of packets that differ is
+// delivered flagged corrupt, as a failed CRC would be; without it, as a valid packet.
 //
 // airtime(n) = (overhead_bytes + n) * 10 * bit_time, the shape of the PHY's framing.
 
@@ -23,6 +29,8 @@ struct FakeTiming {
   int overhead_bytes = 12;  // preamble 5, sync 4, SOM, sender, EOM
   des::Time turnaround = des::Time::ms(1);
   des::Time turn_on = des::Time::ms(3);
+  bool superpose = true;
+  bool crc = true;
 };
 
 class FakeMedium;
@@ -60,6 +68,7 @@ class FakeMedium {
     des::Time start, end;
     std::vector<std::uint8_t> payload;
     bool collided = false;
+    std::vector<std::size_t> overlaps;  // log indices of the transmissions it overlapped
   };
   // Return true to drop the packet at receiver `to`.
   using DropFilter = std::function<bool(const Transmission&, int to)>;
@@ -78,6 +87,9 @@ class FakeMedium {
   friend class FakeRadio;
   void start(std::size_t tx);
   void finish(std::size_t tx);
+  // The payload receivers get for a collided transmission, or nullopt if destroyed or
+  // if another member of its superposed group delivers it.
+  bool superposed(std::size_t k, std::vector<std::uint8_t>& out) const;
   des::Simulator& sim_;
   FakeTiming t_;
   std::vector<std::unique_ptr<FakeRadio>> radios_;

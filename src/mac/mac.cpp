@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cassert>
+#include <cmath>
 
 #include "mac/priorities.hpp"
 
@@ -66,8 +67,8 @@ std::vector<RobotId> Mac::peers() const {
 }
 
 void Mac::store_board(const Message& m, des::Time at) {
-  if (m.id == id_) return;
-  if (m.id >= have_.size()) {
+  if (m.id == id_ || m.id >= fleet()) return;
+  if (m.id >= have_.size()) {  // bounded by the fleet, never by the wire alone
     have_.resize(m.id + 1u, false);
     copies_.resize(m.id + 1u);
   }
@@ -133,7 +134,7 @@ void Mac::start_as_follower(RobotId leader, std::uint32_t team_size, std::uint32
   leader_ = leader;
   team_size_ = team_size;
   my_slot_ = slot;
-  deadline_ = sim_.schedule(radio_.turn_on() + p_.missed_syncs * t_.frame_full(team_size),
+  deadline_ = sim_.schedule(radio_.turn_on() + p_.missed_syncs * t_.frame_longest(team_size),
                             priority::slot, [this] { leader_lost(); });
 }
 
@@ -142,7 +143,41 @@ void Mac::power_off() {
   role_ = Role::off;
   leader_ = layout_.none();
   members_.clear();
+  leaving_ = false;
   radio_.power_off();
+}
+
+void Mac::leave() {
+  if (role_ == Role::follower && p_.schedule == Schedule::ar_tdma) {
+    leaving_ = true;  // sent at the next join query of the leader
+    return;
+  }
+  power_off();
+}
+
+std::uint32_t Mac::fleet() const {
+  const std::uint32_t all = static_cast<std::uint32_t>(layout_.max_id()) + 1;
+  return p_.fleet_size > 0 ? std::min(p_.fleet_size, all) : all;
+}
+
+bool Mac::in_fleet(const Message& m) const {
+  const std::uint32_t n = fleet();
+  if (m.id >= n) return false;
+  switch (m.type) {
+    case MsgType::sync:
+      if (m.count >= n) return false;
+      if (layout_.assignments) {
+        if (m.accept_id != layout_.none() && m.accept_id >= n) return false;
+        if (m.removed_id != layout_.none() && m.removed_id >= n) return false;
+        if (m.slots >= n || m.accept_slot > m.slots) return false;
+      }
+      return true;
+    case MsgType::poll:  // data slot index: at most one per robot
+    case MsgType::join_query:
+      return m.count <= n;
+    default:
+      return true;
+  }
 }
 
 void Mac::receive(const RadioPacket& pk) {
@@ -150,18 +185,39 @@ void Mac::receive(const RadioPacket& pk) {
   ++stats_.packets_received;
   if (pk.corrupt) {
     ++stats_.packets_rejected;
+    rejected(pk.arrival);
     return;
   }
   const auto m = decode(pk.data, layout_);
-  if (!m) {
+  if (!m || !in_fleet(*m)) {
     ++stats_.packets_rejected;
+    rejected(pk.arrival);
     return;
   }
   dispatch(*m, pk.arrival);
 }
 
+void Mac::rejected(des::Time at) {
+  if (role_ == Role::listening && rank_ < 0) {
+    // A packet nobody could use: simultaneous claimants collide. Listen again, with a
+    // wider claim window.
+    defer_ = std::min(defer_ + 1, 30);
+    arm_claim(des::Time::zero());
+  } else if (role_ == Role::leader && join_open_ && p_.schedule == Schedule::ar_tdma) {
+    const auto j = join_slot_of(at);
+    if (j >= 0) join_slot_collided_[static_cast<std::size_t>(j)] = true;
+  }
+}
+
+std::int64_t Mac::join_slot_of(des::Time at) const {
+  if (at < join_window_) return -1;
+  const std::int64_t j = (at - join_window_) / t_.join_reply;
+  return j < static_cast<std::int64_t>(join_slot_heard_.size()) ? j : -1;
+}
+
 void Mac::dispatch(const Message& m, des::Time at) {
   if (m.type == MsgType::data) store_board(m, at);
+  if (m.type == MsgType::leave && role_ != Role::leader) return;
   switch (role_) {
     case Role::off:
       return;
@@ -183,16 +239,30 @@ void Mac::dispatch(const Message& m, des::Time at) {
 
 // ---------------------------------------------------------------- election
 
-void Mac::start_listen(std::size_t members_known, des::Time extra) {
+void Mac::start_listen(std::size_t members_known, des::Time extra, int rank, std::size_t ranked) {
   cancel_all();
   role_ = Role::listening;
   leader_ = layout_.none();
-  const auto k = std::max<std::int64_t>(p_.claim_slots_min,
-                                        static_cast<std::int64_t>(p_.claim_slots_per_member) *
-                                            static_cast<std::int64_t>(members_known))
-                 << std::min(relinquished_, 12);
-  std::uniform_int_distribution<std::int64_t> u(0, std::max<std::int64_t>(k, 1) - 1);
-  const des::Time wait = extra + des::Time::from_seconds(p_.listen_s) + u(rng_) * t_.sync;
+  rank_ = rank;
+  ranked_ = ranked;
+  listen_known_ = std::min<std::size_t>(members_known, fleet());
+  arm_claim(extra);
+}
+
+void Mac::arm_claim(des::Time extra) {
+  sim_.cancel(timer_);
+  des::Time wait = extra + des::Time::from_seconds(p_.listen_s);
+  if (rank_ >= 0) {
+    wait += static_cast<std::int64_t>(rank_) * t_.sync;
+  } else {
+    const std::int64_t k0 = std::max<std::int64_t>(
+        p_.claim_slots_min, static_cast<std::int64_t>(p_.claim_slots_per_member) *
+                                static_cast<std::int64_t>(listen_known_));
+    const std::int64_t cap = std::max<std::int64_t>(k0, p_.claim_slots_max);
+    const std::int64_t k = std::min(cap, k0 << std::min(relinquished_ + defer_, 20));
+    std::uniform_int_distribution<std::int64_t> u(0, std::max<std::int64_t>(k, 1) - 1);
+    wait += (static_cast<std::int64_t>(ranked_) + u(rng_)) * t_.sync;
+  }
   timer_ = sim_.schedule(wait, priority::slot, [this] { become_leader(); });
 }
 
@@ -214,6 +284,11 @@ void Mac::become_leader() {
   }
   last_polls_.clear();
   heard_polls_.clear();
+  defer_ = 0;
+  rank_ = -1;
+  join_k_ = 1;
+  join_permit_ = 255;
+  backlog_ = 0;
   jitter_frames_ = p_.new_leader_jitter_frames + 1;
   if (obs_) obs_->became_leader(id_, sim_.now());
   start_frame();
@@ -221,6 +296,7 @@ void Mac::become_leader() {
 
 void Mac::become_joiner() {
   cancel_all();
+  poll_rank_ = -1;
   role_ = Role::joining;
   leader_ = layout_.none();
   awaiting_ = false;
@@ -238,45 +314,59 @@ void Mac::become_follower(RobotId leader) {
   leader_ = leader;
   awaiting_ = false;
   fails_ = 0;
+  defer_ = 0;
+  rank_ = -1;
   if (obs_) obs_->joined(id_, leader, sim_.now());
 }
 
 void Mac::leader_lost() {
   if (obs_) obs_->leader_lost(id_, sim_.now());
   if (!heard_polls_.empty() && last_polls_.empty()) last_polls_ = heard_polls_;
-  start_listen(team_size_, des::Time::zero());
+  // Claim in the order of the leader's poll list, at this robot's position in it.
+  const int rank = p_.schedule == Schedule::ar_tdma ? poll_rank_ : -1;
+  start_listen(team_size_, des::Time::zero(), rank, team_size_);
 }
 
 void Mac::arm_leader_deadline(std::uint32_t team_size) {
   sim_.cancel(deadline_);
-  const des::Time d = p_.missed_syncs * t_.frame_full(team_size) + t_.guard;
+  const des::Time d = p_.missed_syncs * t_.frame_longest(team_size) + t_.guard;
   deadline_ = sim_.schedule(d, priority::slot, [this] { leader_lost(); });
 }
 
 void Mac::arm_joiner_deadline() {
   sim_.cancel(deadline_);
-  const des::Time d =
-      std::max(des::Time::from_seconds(p_.listen_s), p_.missed_syncs * t_.frame_full(team_size_));
+  const des::Time d = std::max(des::Time::from_seconds(p_.listen_s),
+                               p_.missed_syncs * t_.frame_longest(team_size_));
   deadline_ = sim_.schedule(d, priority::slot, [this] { start_listen(team_size_, {}); });
 }
 
 void Mac::join_failed() {
   awaiting_ = false;
-  ++fails_;
-  const int w = std::min(p_.join_backoff_max, p_.join_backoff_initial << std::min(fails_ - 1, 20));
-  std::uniform_int_distribution<int> u(0, std::max(w, 1) - 1);
-  skip_ = u(rng_);
+  fails_ = std::min(fails_ + 1, 1 << 20);
+  const bool beb = p_.join_scheme == JoinScheme::thesis || p_.schedule == Schedule::sync_assigned;
+  if (beb) {
+    const std::int64_t w = std::min<std::int64_t>(
+        p_.join_backoff_max, std::int64_t{p_.join_backoff_initial} << std::min(fails_ - 1, 30));
+    std::uniform_int_distribution<std::int64_t> u(0, std::max<std::int64_t>(w, 1) - 1);
+    skip_ = static_cast<int>(u(rng_));
+  }
   if (obs_) obs_->join_failed(id_, sim_.now());
 }
 
-void Mac::maybe_join(des::Time slot_start) {
+void Mac::maybe_join(des::Time slot_start, std::uint32_t slots, std::uint8_t permit) {
   if (skip_ > 0) {
     --skip_;
     return;
   }
+  if (permit < 255) {
+    std::uniform_int_distribution<int> u(0, 254);
+    if (u(rng_) >= permit) return;
+  }
+  std::uniform_int_distribution<std::uint32_t> pick(0, std::max<std::uint32_t>(slots, 1) - 1);
   Message r;
   r.type = MsgType::join_reply;
   r.id = id_;
+  slot_start += static_cast<std::int64_t>(pick(rng_)) * t_.join_reply;
   send_at(slot_start, r);
   awaiting_ = true;
   ++stats_.joins_sent;
@@ -294,13 +384,16 @@ void Mac::on_joining(const Message& m, des::Time at) {
     if (m.type == MsgType::poll && m.id == id_ && join_target_ != layout_.none()) {
       become_follower(join_target_);
       arm_leader_deadline(team_size_);
+      in_frame_ = true;  // polled: inside the frame of the leader it joined
+      polled_ = false;
+      polls_after_own_ = -1;
       on_follower(m, at);
       return;
     }
     if (m.type == MsgType::join_query) {
       if (awaiting_) join_failed();
       join_target_ = m.id;
-      maybe_join(rd);
+      maybe_join(rd, m.slots, m.permit);
     }
     return;
   }
@@ -312,7 +405,7 @@ void Mac::on_joining(const Message& m, des::Time at) {
   }
   if (awaiting_) join_failed();
   join_target_ = m.id;
-  maybe_join(rd + static_cast<std::int64_t>(1 + m.slots) * t_.data);
+  maybe_join(rd + static_cast<std::int64_t>(1 + m.slots) * t_.data, 1, 255);
 }
 
 // ---------------------------------------------------------------- follower
@@ -343,9 +436,10 @@ void Mac::on_follower(const Message& m, des::Time at) {
   }
   switch (m.type) {
     case MsgType::sync:
-      if (!mine && m.id > leader_) {
-        // * the lower id yields: follow the higher-id leader (an adopted team is in its
-        // list; otherwise this robot is not polled there and rejoins at its join query)
+      if (!mine && (m.count > team_size_ || (m.count == team_size_ && m.id > leader_))) {
+        // * the smaller team yields (equal teams: the lower id): follow the other leader
+        // (an adopted team is in its list; otherwise this robot is not polled there and
+        // rejoins at its join query)
         leader_ = m.id;
         if (obs_) obs_->joined(id_, leader_, sim_.now());
       } else if (!mine) {
@@ -355,12 +449,18 @@ void Mac::on_follower(const Message& m, des::Time at) {
       arm_leader_deadline(m.count);
       in_frame_ = true;
       polled_ = false;
+      polls_after_own_ = -1;
       last_polls_.swap(heard_polls_);
       heard_polls_.clear();
       return;
     case MsgType::poll: {
+      if (!in_frame_) return;  // not inside a frame of this robot's leader
       heard_polls_.push_back(m.id);
-      if (m.id != id_) return;
+      if (m.id != id_) {
+        if (polls_after_own_ >= 0) ++polls_after_own_;
+        return;
+      }
+      polls_after_own_ = 0;
       polled_ = true;
       Message r;
       r.type = MsgType::poll_reply;
@@ -373,9 +473,25 @@ void Mac::on_follower(const Message& m, des::Time at) {
     case MsgType::join_query:
       if (!mine) return;
       team_size_ = m.count;
+      // position in the poll list: the members less those polled after this robot (a
+      // count that polls missed before this robot's own cannot spoil)
+      if (polled_ && polls_after_own_ >= 0)
+        poll_rank_ = std::max(0, static_cast<int>(m.count) - 1 - polls_after_own_);
       if (in_frame_ && !polled_) {
         become_joiner();
         on_joining(m, at);
+        return;
+      }
+      if (leaving_) {
+        std::uniform_int_distribution<std::uint32_t> pick(0,
+                                                          std::max<std::uint32_t>(m.slots, 1) - 1);
+        const des::Time slot = rd + static_cast<std::int64_t>(pick(rng_)) * t_.join_reply;
+        Message l;
+        l.type = MsgType::leave;
+        l.id = id_;
+        send_at(slot, l);
+        timer_ = sim_.schedule_at(slot + t_.join_reply, priority::slot, [this] { power_off(); });
+        in_frame_ = false;
         return;
       }
       if (polled_ && data_slot_ >= 0) {
@@ -383,7 +499,10 @@ void Mac::on_follower(const Message& m, des::Time at) {
         d.type = MsgType::data;
         d.id = id_;
         d.board = own_;
-        send_at(rd + t_.join_reply + data_slot_ * t_.data, d);
+        send_at(rd +
+                    static_cast<std::int64_t>(std::max<std::uint32_t>(m.slots, 1)) * t_.join_reply +
+                    data_slot_ * t_.data,
+                d);
       }
       in_frame_ = false;
       polled_ = false;
@@ -397,7 +516,9 @@ void Mac::on_follower(const Message& m, des::Time at) {
 
 void Mac::on_leader(const Message& m, des::Time at) {
   if ((m.type == MsgType::sync || m.type == MsgType::join_query) && m.id != id_) {
-    if (id_ < m.id) {
+    // * the smaller team yields; between equal teams, the lower id
+    const std::size_t mine = members_.size();
+    if (m.count > mine || (m.count == mine && id_ < m.id)) {
       if (obs_) obs_->yielded(id_, m.id, sim_.now());
       become_joiner();
       on_joining(m, at);
@@ -407,8 +528,24 @@ void Mac::on_leader(const Message& m, des::Time at) {
   if (m.type == MsgType::poll_reply && m.id == expecting_) {
     got_reply_ = true;
     reply_has_data_ = m.has_data;
-  } else if (m.type == MsgType::join_reply && join_open_ && join_heard_ == layout_.none()) {
-    join_heard_ = m.id;
+  } else if (m.type == MsgType::join_reply && join_open_ &&
+             p_.schedule == Schedule::sync_assigned) {
+    if (join_heard_ == layout_.none()) join_heard_ = m.id;
+  } else if (m.type == MsgType::join_reply && join_open_) {
+    const auto j = join_slot_of(at);
+    if (j < 0) return;
+    auto& h = join_slot_heard_[static_cast<std::size_t>(j)];
+    if (h == layout_.none()) {
+      h = m.id;
+    } else if (h != m.id) {
+      join_slot_collided_[static_cast<std::size_t>(j)] = true;
+    }
+  } else if (m.type == MsgType::leave && p_.schedule == Schedule::ar_tdma) {
+    const auto it = std::find_if(members_.begin(), members_.end(),
+                                 [&](const Member& x) { return x.id == m.id; });
+    if (it == members_.end() || !join_open_) return;  // leave requests come in join slots
+    members_.erase(it);
+    if (obs_) obs_->member_left(id_, m.id, sim_.now());
   } else if (m.type == MsgType::data && p_.schedule == Schedule::sync_assigned) {
     for (auto& x : members_)
       if (x.id == m.id) x.heard = true;
@@ -486,10 +623,15 @@ void Mac::poll_next() {
   q.type = MsgType::join_query;
   q.id = id_;
   q.count = static_cast<std::uint32_t>(members_.size());
+  q.slots = join_k_;
+  q.permit = join_permit_;
   send(q);
   join_open_ = true;
-  join_heard_ = layout_.none();
-  timer_ = sim_.schedule(t_.join_query + t_.join_reply, priority::slot, [this] { join_done(); });
+  join_window_ = sim_.now() + t_.join_query;
+  join_slot_heard_.assign(join_k_, layout_.none());
+  join_slot_collided_.assign(join_k_, false);
+  timer_ = sim_.schedule(t_.join_query + static_cast<std::int64_t>(join_k_) * t_.join_reply,
+                         priority::slot, [this] { join_done(); });
 }
 
 void Mac::poll_done() {
@@ -512,16 +654,24 @@ void Mac::poll_done() {
 
 void Mac::join_done() {
   join_open_ = false;
-  if (join_heard_ != layout_.none() && join_heard_ != id_) {
-    auto it = std::find_if(members_.begin(), members_.end(),
-                           [&](const Member& x) { return x.id == join_heard_; });
+  int successes = 0, collisions = 0;
+  for (std::size_t j = 0; j < join_slot_heard_.size(); ++j) {
+    const RobotId r = join_slot_heard_[j];
+    if (r == layout_.none() || r == id_) {
+      collisions += join_slot_collided_[j] ? 1 : 0;
+      continue;
+    }
+    ++successes;
+    auto it =
+        std::find_if(members_.begin(), members_.end(), [&](const Member& x) { return x.id == r; });
     if (it == members_.end()) {
-      members_.push_back({join_heard_});
-      if (obs_) obs_->member_added(id_, join_heard_, sim_.now());
+      members_.push_back({r});
+      if (obs_) obs_->member_added(id_, r, sim_.now());
     } else {
       it->misses = 0;
     }
   }
+  update_join_slots(successes, collisions);
   if (leader_data_) {
     Message d;
     d.type = MsgType::data;
@@ -531,6 +681,17 @@ void Mac::join_done() {
   }
   timer_ = sim_.schedule(static_cast<std::int64_t>(grants_) * t_.data, priority::slot,
                          [this] { end_frame(); });
+}
+
+void Mac::update_join_slots(int successes, int collisions) {
+  if (p_.join_scheme != JoinScheme::adaptive) return;
+  const double q = join_permit_ / 255.0;
+  const double contenders = successes + 2.39 * collisions;  // Schoute's estimator
+  backlog_ = std::max(0.0, contenders / q - successes);
+  const auto kmax = static_cast<double>(t_.join_slots_max);
+  join_k_ = static_cast<std::uint32_t>(std::clamp(std::ceil(backlog_), 1.0, kmax));
+  const double permit = backlog_ <= join_k_ ? 255.0 : std::floor(255.0 * join_k_ / backlog_);
+  join_permit_ = static_cast<std::uint8_t>(std::clamp(permit, 1.0, 255.0));
 }
 
 void Mac::end_frame() {

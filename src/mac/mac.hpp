@@ -26,10 +26,18 @@
 //     to listening, its claim window doubled each time (reset once it has a member or
 //     follows): after a mass power-up many lone leaders can jam each other so that no
 //     packet ever decodes and nobody yields;
-//   * a follower (ar_tdma) that hears the sync of a leader with a higher id than its own
-//     follows that leader (the lower id yields);
-//   * dual leaders: a leader that receives a sync or join query of another leader with a
-//     higher id yields (becomes a joiner); the lower id yields.
+//   * a follower (ar_tdma) that hears the sync of another leader announcing more members
+//     than its own leader's (or as many, with a higher id) follows that leader;
+//   * dual leaders: a leader that receives a sync or join query of another leader that
+//     announces more members (or as many, with a higher id) yields (becomes a joiner): the
+//     smaller team yields, so a late lone claimant never dissolves a large team.
+//   * listening after a leader's death (ar_tdma): members claim in the order of the last
+//     poll list (rank r waits listen_s + r sync slots); at power-up a listener that hears
+//     a packet it cannot use starts listening again with its claim window doubled.
+//   * join slots (ar_tdma): one per frame (JoinScheme::thesis) or k per frame sized from
+//     the last frame's outcomes, with a participation probability (adaptive, params.hpp);
+//     the join query announces both. A member that leaves (leave()) sends a leave request
+//     in a join slot (thesis figure 4.5) and the leader drops it at once.
 //   joining: answers a join query (after its backoff) with a join reply. ar_tdma: being
 //     polled makes it a follower; reaching the next join query unpolled is a failed join.
 //     sync_assigned: its id in a sync's accept field makes it a follower; otherwise the
@@ -45,7 +53,10 @@
 //     claim_slots_per_member x team size); * with adopt_team the new leader polls the
 //     members it heard polled in the old leader's last frame.
 //   Every role stores the latest sign-board of each peer whose data packet it receives.
-// Packets that the PHY flags corrupt or that fail decode() are ignored.
+// Packets that the PHY flags corrupt or that fail decode() are ignored, and so are
+// messages whose ids or counts lie outside the fleet (MacParams::fleet_size): wire data
+// never sizes memory or a timer. A follower answers polls only inside a frame whose sync
+// it heard from its own leader.
 
 #include <cstdint>
 #include <deque>
@@ -88,6 +99,10 @@ class Mac final : public SignBoardView {
   void start_as_follower(RobotId leader, std::uint32_t team_size, std::uint32_t slot);
   // The robot dies (or is switched off): silent at once, all timers cancelled.
   void power_off();
+  // The robot leaves its team: a follower (ar_tdma) sends a leave request in one of its
+  // leader's next join slots and then switches off; any other role switches off at once
+  // (a leader's team treats that as its death).
+  void leave();
 
   RobotId id() const { return id_; }
   Role role() const { return role_; }
@@ -107,12 +122,19 @@ class Mac final : public SignBoardView {
 
  private:
   void receive(const RadioPacket& p);
+  void rejected(des::Time at);
+  bool in_fleet(const Message& m) const;
+  std::uint32_t fleet() const;
+  void arm_claim(des::Time extra);
+  std::int64_t join_slot_of(des::Time at) const;
+  void update_join_slots(int successes, int collisions);
   void dispatch(const Message& m, des::Time at);
   void store_board(const Message& m, des::Time at);
   void send(const Message& m);
   void send_at(des::Time t, const Message& m);
   void cancel_all();
-  void start_listen(std::size_t members_known, des::Time extra);
+  void start_listen(std::size_t members_known, des::Time extra, int rank = -1,
+                    std::size_t ranked = 0);
   void become_leader();
   void become_joiner();
   void become_follower(RobotId leader);
@@ -121,7 +143,7 @@ class Mac final : public SignBoardView {
   void arm_joiner_deadline();
   bool want_data();
   void join_failed();
-  void maybe_join(des::Time slot_start);
+  void maybe_join(des::Time slot_start, std::uint32_t slots, std::uint8_t permit);
   // leader, ar_tdma
   void start_frame();
   void poll_next();
@@ -172,7 +194,15 @@ class Mac final : public SignBoardView {
   bool got_reply_ = false;
   bool reply_has_data_ = false;
   bool join_open_ = false;
-  RobotId join_heard_;
+  RobotId join_heard_;  // sync_assigned
+  // ar_tdma join window: slot 0 starts at join_window_; per slot the first valid reply
+  // and whether an unusable packet arrived in it
+  des::Time join_window_;
+  std::vector<RobotId> join_slot_heard_;
+  std::vector<bool> join_slot_collided_;
+  std::uint32_t join_k_ = 1;
+  std::uint8_t join_permit_ = 255;
+  double backlog_ = 0;
   std::deque<std::pair<RobotId, std::uint32_t>> accept_q_;
   std::deque<RobotId> removed_q_;
 
@@ -187,6 +217,14 @@ class Mac final : public SignBoardView {
   int fails_ = 0;
   int skip_ = 0;
   RobotId join_target_;
+  // listening
+  int rank_ = -1;             // claim rank after a leader's death, -1: random claim slot
+  int poll_rank_ = -1;        // follower: position in the leader's poll list
+  int polls_after_own_ = -1;  // follower: polls heard after its own in this frame
+  std::size_t ranked_ = 0;
+  std::size_t listen_known_ = 0;
+  int defer_ = 0;  // power-up listens restarted by unusable packets
+  bool leaving_ = false;
 
   // sign-boards
   SignBoard own_;

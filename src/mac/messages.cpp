@@ -40,8 +40,9 @@ std::size_t logical_size(MsgType t, const Layout& l) {
     case MsgType::poll_reply:
       return 1 + w + 1;
     case MsgType::join_query:
-      return 1 + 2 * w;
+      return 1 + 2 * w + 2;
     case MsgType::join_reply:
+    case MsgType::leave:
       return 1 + w;
     case MsgType::data:
       return 1 + w + 4;
@@ -106,8 +107,11 @@ void encode(const Message& m, const Layout& l, std::vector<std::uint8_t>& out) {
     case MsgType::join_query:
       wr.id(m.id);
       wr.id(m.count);
+      wr.u8(m.slots);
+      wr.u8(m.permit);
       break;
     case MsgType::join_reply:
+    case MsgType::leave:
       wr.id(m.id);
       break;
     case MsgType::data:
@@ -128,7 +132,7 @@ std::optional<Message> decode(std::span<const std::uint8_t> wire, const Layout& 
   logical.clear();
   if (wire.empty() || !decode_7in8(wire, logical) || logical.empty()) return std::nullopt;
   const auto type = static_cast<MsgType>(logical[0]);
-  if (logical[0] < 1 || logical[0] > 6) return std::nullopt;
+  if (logical[0] < 1 || logical[0] > 7) return std::nullopt;
   if (wire.size() != wire_size(type, l)) return std::nullopt;
   Reader rd{logical, l.id_bytes, 1};
   Message m;
@@ -146,8 +150,13 @@ std::optional<Message> decode(std::span<const std::uint8_t> wire, const Layout& 
       }
       break;
     case MsgType::poll:
+      m.count = rd.id();
+      break;
     case MsgType::join_query:
       m.count = rd.id();
+      m.slots = rd.u8();
+      m.permit = static_cast<std::uint8_t>(rd.u8());
+      if (m.slots == 0) return std::nullopt;
       break;
     case MsgType::poll_reply: {
       const auto f = rd.u8();
@@ -156,6 +165,7 @@ std::optional<Message> decode(std::span<const std::uint8_t> wire, const Layout& 
       break;
     }
     case MsgType::join_reply:
+    case MsgType::leave:
       break;
     case MsgType::data:
       m.board.active_set = static_cast<std::uint8_t>(rd.u8());

@@ -12,10 +12,18 @@
 //   poll        type=2 | target (W) | data_slot (W)   data slot the target gets if it
 //                                                     answers "has data"
 //   poll reply  type=3 | sender (W) | has_data (1: 0 or 1)
-//   join query  type=4 | leader (W) | members (W)
+//   join query  type=4 | leader (W) | members (W) | join slots (1: 1..255) |
+//               permit (1: participation probability x 255)
 //   join reply  type=5 | sender (W)
 //   data        type=6 | sender (W) | active_set | inhibited_classes | impatience |
 //               acquiescence                      (the sign-board, sign_board.hpp)
+//   leave       type=7 | sender (W)             a member leaving the team, sent in a
+//                                               join slot (thesis figure 4.5: reservation
+//                                               slots carry join and leave requests)
+//
+// Layout changes against the first version: the join query gained its last two bytes
+// (adaptive join scheme, params.hpp; the thesis scheme sends 1 and 255) and the leave
+// request is new. decode() also rejects a join query announcing 0 join slots.
 //
 // Line coding ("7-in-8"): the logical bytes are read as one bit string, most significant
 // bit first, cut into 7-bit groups (the last one zero-padded) and each group is sent as
@@ -42,7 +50,8 @@ enum class MsgType : std::uint8_t {
   poll_reply = 3,
   join_query = 4,
   join_reply = 5,
-  data = 6
+  data = 6,
+  leave = 7
 };
 
 struct Layout {
@@ -63,8 +72,11 @@ struct Message {
   RobotId accept_id = 0xFFFF;  // layout.none() when nobody is accepted
   std::uint32_t accept_slot = 0;
   RobotId removed_id = 0xFFFF;
-  std::uint32_t slots = 0;  // member slots in this frame (slot 0, the leader's, excluded)
-  SignBoard board;          // data
+  // sync (sync_assigned): member slots in this frame (slot 0, the leader's, excluded);
+  // join query: join slots that follow it
+  std::uint32_t slots = 0;
+  std::uint8_t permit = 255;  // join query: participation probability x 255
+  SignBoard board;            // data
 };
 
 // Logical size (bytes before line coding) of a message of this type.

@@ -16,6 +16,8 @@ class MacObserver {
   virtual void frame_started(RobotId /*leader*/, des::Time, std::size_t /*members*/) {}
   virtual void member_added(RobotId /*leader*/, RobotId, des::Time) {}
   virtual void member_removed(RobotId /*leader*/, RobotId, des::Time) {}
+  // A member's leave request reached its leader, which dropped it.
+  virtual void member_left(RobotId /*leader*/, RobotId, des::Time) {}
   virtual void join_sent(RobotId, des::Time) {}
   virtual void join_failed(RobotId, des::Time) {}
   virtual void joined(RobotId, RobotId /*leader*/, des::Time) {}

@@ -18,8 +18,37 @@ enum class Schedule : std::uint8_t {
   sync_assigned,
 };
 
+enum class JoinScheme : std::uint8_t {
+  // Thesis (figure 5.17): one join slot per frame; a robot whose join failed skips
+  // U{0..W-1} join slots, W doubling (join_backoff_initial .. join_backoff_max).
+  thesis,
+  // * Several join slots per frame, sized by the leader from the outcome of the last
+  // frame's join slots (ar_tdma only). The join query announces k slots and a
+  // participation probability q; each joiner answers with probability q in one slot
+  // drawn uniformly. After the frame the leader estimates the contenders as
+  // successes + 2.39 x collided slots (Schoute's estimator for framed ALOHA: a collided
+  // slot held 2.39 contenders on average at one contender per slot), the backlog as
+  // contenders / q - successes, and sets k = clamp(ceil(backlog), 1, join_slots_max),
+  // q = min(1, k / backlog): about one contender per slot, the throughput optimum 1/e.
+  // A collided slot is one in which a packet arrived that the leader could not use
+  // (corrupt, or failed decode). A robot not accepted simply contends again.
+  adaptive,
+};
+
 struct MacParams {
   Schedule schedule = Schedule::ar_tdma;
+  // How robots join a team (ar_tdma; sync_assigned always has one join slot and backs
+  // off as in the thesis scheme).
+  JoinScheme join_scheme = JoinScheme::adaptive;
+  // adaptive: most join slots per frame. 16 x L(join reply) = 1.05 s (1.36 s with CRC),
+  // which bounds the silence that listen_s must exceed. Assumption: 16 (a 100-robot
+  // power-up then admits about 6 robots per frame).
+  int join_slots_max = 16;
+  // Robot ids in use are 0 .. fleet_size - 1 (0 = every id the layout can carry). An id
+  // or a count from the wire beyond it is a garbled or superposed packet and is ignored,
+  // so wire data can neither size memory nor stretch a timer. Not an experiment key: the
+  // MAC experiments set it to `robots`.
+  std::uint32_t fleet_size = 0;
   // Width of ids in messages, bytes: 1 (thesis, up to 254 robots) or 2.
   int id_bytes = 1;
   // Guard time added to every slot, s: absorbs the up-to-one-bit difference between a
@@ -28,20 +57,31 @@ struct MacParams {
   double guard_s = 1e-3;
   // Power-up listen time, s, before a robot that heard nothing declares itself leader
   // (thesis: "monitors the communication channel for a short time"). Must exceed the
-  // longest silence inside a running frame: guard gaps and any idle time set by
-  // min_frame_period_s. Assumption: 0.5 s.
-  double listen_s = 0.5;
+  // longest silence inside a running frame (SlotTiming::longest_silence: empty join slots,
+  // a lone leader's idle jitter, min_frame_period_s idle, guard gaps), which experiments
+  // check when they are resolved. Assumption: 2 s (the longest silence is 1.59 s with
+  // the defaults and the MAC experiments' CRC + escaping, 1.27 s without; the first
+  // version's 0.5 s was shorter than its 8 jitter slots alone, 517 ms).
+  double listen_s = 2.0;
   // Randomised listen (power-up and re-election): the listen time is extended by
   // U{0..K-1} claim slots of one sync slot each, K = max(claim_slots_min,
   // claim_slots_per_member * members known). Two robots conflict only if they draw the
   // same claim slot. Assumption: 8 and 4.
+  // * After a leader's death (ar_tdma) the members of its last poll list claim in the
+  // order of that list instead: rank r waits listen_s + r sync slots, so no two of them
+  // claim in the same slot; robots not in the list draw from the K slots after it.
+  // * At power-up the window K doubles (up to claim_slots_max) each time the listener
+  // hears a packet it cannot use (a collision of simultaneous claimants) and its listen
+  // starts again: after a mass power-up the claimants thin out instead of jamming.
   int claim_slots_min = 8;
   int claim_slots_per_member = 4;
+  // Largest claim window after collisions, sync slots. Assumption: 1024 (76 s).
+  int claim_slots_max = 1024;
   // A leader without members ends each frame with an idle of U{0..lone_jitter_slots-1}
   // sync slots: two lone leaders whose frames coincide (half duplex: neither hears the
   // other) drift apart until one hears the other and the lower id yields. 1 = no jitter.
-  // Assumption: 8.
-  int lone_jitter_slots = 8;
+  // Assumption: 4 (the idle then lasts at most 3 sync slots, 221 ms).
+  int lone_jitter_slots = 4;
   // The same jitter applies to the first frames of an elected leader: two followers that
   // drew the same claim slot become leaders at the same instant, adopt the same team and
   // run identical frames in lockstep (their identical polls even superpose cleanly), deaf
@@ -52,8 +92,11 @@ struct MacParams {
   // claim window (0 = never). Without it, a mass power-up can leave dozens of lone leaders
   // whose overlapping frames jam each other for ever. Assumption: 8 frames.
   int lone_relinquish_frames = 8;
-  // A member is removed after this many consecutive missed polls (thesis: 1).
-  int missed_polls = 1;
+  // A member is removed after this many consecutive missed polls. The thesis removes
+  // after 1; with the PHY's 0.1-0.5% packet loss at 30 dB that removed about 10 healthy
+  // robots of a 100-robot team every 10 minutes, so the default tolerates one lost reply
+  // (a dead follower is then dropped one frame later). Assumption: 2.
+  int missed_polls = 2;
   // A follower declares its leader lost when no sync arrived for missed_syncs times the
   // longest possible frame for the announced team size. Assumption: 2 (one lost sync is
   // tolerated; the thesis does not treat leader failure).

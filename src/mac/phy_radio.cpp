@@ -1,5 +1,7 @@
 #include "mac/phy_radio.hpp"
 
+#include <cmath>
+
 #include "phy/framing.hpp"
 #include "phy/priorities.hpp"
 
@@ -10,6 +12,7 @@ PhyRadio::PhyRadio(phy::Channel& ch, phy::Transceiver& t)
       sim_(ch.sim()),
       f_(ch.params().framing),
       bit_ps_(ch.bit_ps()),
+      params_(ch.params()),
       ta_(des::Time::from_seconds(ch.params().radio.turnaround_s)),
       turn_on_(des::Time::from_seconds(ch.params().radio.rx_turn_on_s)),
       sender_byte_(static_cast<std::uint8_t>(0x80 | (t.id() & 0x7F))) {
@@ -55,10 +58,16 @@ void PhyRadio::on_receive(std::function<void(const RadioPacket&)> f) {
 }
 
 des::Time PhyRadio::airtime(std::size_t n) const {
+  return airtime_for(params_, sender_byte_, n);
+}
+
+des::Time PhyRadio::airtime_for(const phy::PhyParams& p, std::uint8_t sender_byte, std::size_t n) {
+  const phy::FramingParams& f = p.framing;
   const std::vector<std::uint8_t> dummy(n, 0x80);
-  std::size_t bytes = phy::encode_packet(f_, sender_byte_, dummy).size();
-  if (f_.crc && f_.escaping) bytes += 2;
-  const std::int64_t ps = static_cast<std::int64_t>(bytes) * 10 * bit_ps_;
+  std::size_t bytes = phy::encode_packet(f, sender_byte, dummy).size();
+  if (f.crc && f.escaping) bytes += 2;
+  const auto bit_ps = static_cast<std::int64_t>(std::llround(1e12 / p.radio.bit_rate_bps));
+  const std::int64_t ps = static_cast<std::int64_t>(bytes) * 10 * bit_ps;
   return des::Time::ns((ps + 999) / 1000);
 }
 

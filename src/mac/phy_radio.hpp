@@ -32,6 +32,9 @@ class PhyRadio final : public Radio {
   void on_receive(std::function<void(const RadioPacket&)> f) override;
   void on_sent(std::function<void()> f) override { sent_cb_ = std::move(f); }
   des::Time airtime(std::size_t payload_bytes) const override;
+  // The same for a radio with these parameters and sender byte, before any exists.
+  static des::Time airtime_for(const phy::PhyParams& p, std::uint8_t sender_byte,
+                               std::size_t payload_bytes);
   des::Time turnaround() const override { return ta_; }
   des::Time turn_on() const override { return turn_on_; }
 
@@ -44,6 +47,7 @@ class PhyRadio final : public Radio {
   bool off_pending_ = false;
   const phy::FramingParams& f_;
   std::int64_t bit_ps_;
+  const phy::PhyParams& params_;
   des::Time ta_, turn_on_;
   std::uint8_t sender_byte_;
   des::Time sent_air_;

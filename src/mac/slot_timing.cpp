@@ -5,13 +5,22 @@
 namespace gremlins::mac {
 
 SlotTiming SlotTiming::from(const Radio& r, const MacParams& p) {
+  return from([&r](std::size_t n) { return r.airtime(n); }, r.turnaround(), p);
+}
+
+SlotTiming SlotTiming::from(const std::function<des::Time(std::size_t)>& airtime,
+                            des::Time turnaround, const MacParams& p) {
   const Layout l{p.id_bytes, p.schedule == Schedule::sync_assigned};
   SlotTiming t;
-  t.turnaround = r.turnaround();
+  t.turnaround = turnaround;
   t.guard = des::Time::from_seconds(p.guard_s);
   t.min_frame_period = des::Time::from_seconds(p.min_frame_period_s);
   t.schedule = p.schedule;
-  auto len = [&](MsgType m) { return 2 * t.turnaround + r.airtime(wire_size(m, l)) + t.guard; };
+  t.join_slots_max = p.schedule == Schedule::ar_tdma && p.join_scheme == JoinScheme::adaptive
+                         ? std::max(p.join_slots_max, 1)
+                         : 1;
+  t.lone_jitter_slots = std::max(p.lone_jitter_slots, 1);
+  auto len = [&](MsgType m) { return 2 * t.turnaround + airtime(wire_size(m, l)) + t.guard; };
   t.sync = len(MsgType::sync);
   t.poll = len(MsgType::poll);
   t.reply = len(MsgType::poll_reply);
@@ -27,6 +36,17 @@ des::Time SlotTiming::frame_ar(std::int64_t members, std::int64_t data_slots) co
 
 des::Time SlotTiming::frame_sa(std::int64_t slots) const {
   return sync + (1 + slots) * data + join_reply;
+}
+
+des::Time SlotTiming::frame_longest(std::int64_t members) const {
+  return frame_full(members) + (join_slots_max - 1) * join_reply;
+}
+
+des::Time SlotTiming::longest_silence() const {
+  const des::Time lone = frame_ar(0, 1);
+  const des::Time idle = std::max(des::Time::zero(), min_frame_period - lone);
+  return 2 * turnaround + guard + join_slots_max * join_reply + (lone_jitter_slots - 1) * sync +
+         idle;
 }
 
 des::Time SlotTiming::frame_full(std::int64_t members) const {

@@ -1,6 +1,8 @@
 #include "phy/channel.hpp"
 
 #include <algorithm>
+#include <bit>
+#include <cassert>
 #include <cmath>
 
 #include "phy/priorities.hpp"
@@ -14,11 +16,33 @@ Channel::Channel(des::Simulator& sim, PhyParams params, const des::RandomStreams
   noise_cell_ps_ = params_.slicer.noise_cell_s > 0
                        ? static_cast<Ps>(std::llround(params_.slicer.noise_cell_s * 1e12))
                        : bit_ps_;
+  // Configurations are checked at resolve time (sim/experiments/phy_params.cpp); this
+  // keeps a direct caller from dividing by zero or decoding one cell per picosecond.
+  noise_cell_ps_ = std::max<Ps>(noise_cell_ps_, static_cast<Ps>(kMinNoiseCellS * 1e12));
   k_carrier_ = SlicerCoefficients::make(static_cast<double>(bit_ps_) * 1e-12,
                                         params_.slicer.time_constant_s, params_.slicer.rc);
 }
 
 Channel::~Channel() = default;
+
+const ErrorTable& Channel::error_table(double p_dbm) {
+  const RadioParams& r = params_.radio;
+  double snr = p_dbm - r.noise_floor_dbm - r.detector_loss_db;
+  const double step = params_.slicer.snr_step_db;
+  std::uint64_t key = 0;
+  if (step > 0 && std::isfinite(snr)) {
+    const double k = std::round(snr / step);
+    snr = k * step;
+    key = static_cast<std::uint64_t>(static_cast<std::int64_t>(k));
+  }
+  const double sigma = sigma_for_snr_db(snr);
+  if (!(step > 0 && std::isfinite(p_dbm))) key = std::bit_cast<std::uint64_t>(sigma);
+  const auto it = tables_.find(key);
+  if (it != tables_.end()) return *it->second;
+  if (tables_.size() >= kMaxTables) tables_.clear();
+  ++tables_built_;
+  return *tables_.emplace(key, std::make_unique<ErrorTable>(sigma)).first->second;
+}
 
 Transceiver& Channel::add_transceiver(Position at) {
   radios_.push_back(std::make_unique<Transceiver>(*this, static_cast<int>(radios_.size()), at));

@@ -10,6 +10,7 @@
 
 #include <cstdint>
 #include <memory>
+#include <unordered_map>
 #include <vector>
 
 #include "des/random_streams.hpp"
@@ -41,6 +42,15 @@ class Channel {
   Ps bit_ps() const { return bit_ps_; }
   Ps noise_cell_ps() const { return noise_cell_ps_; }
   const SlicerCoefficients& slicer_carrier() const { return k_carrier_; }
+  // The bit-error table for a carrier received at p_dbm (effective SNR = p - noise floor
+  // - detector loss, rounded to slicer.snr_step_db when that is > 0). A table depends only
+  // on its noise level, so one table per level serves every receiver: keyed by the grid
+  // index (or by the exact sigma when snr_step_db = 0). The reference is valid until the
+  // next call (at most kMaxTables are kept; beyond that the cache is emptied and refilled,
+  // which changes no result: a table is a pure function of its key).
+  const ErrorTable& error_table(double p_dbm);
+  std::uint64_t error_tables_built() const { return tables_built_; }
+  static constexpr std::size_t kMaxTables = 8192;
   std::uint64_t transmissions_started() const { return next_serial_; }
 
   // Called by a transceiver: keys `cells` onto the channel from now.
@@ -62,6 +72,8 @@ class Channel {
   std::vector<std::unique_ptr<Transceiver>> radios_;
   std::vector<Flight> flights_;
   std::uint64_t next_serial_ = 0;
+  std::unordered_map<std::uint64_t, std::unique_ptr<ErrorTable>> tables_;
+  std::uint64_t tables_built_ = 0;
 };
 
 }  // namespace gremlins::phy

@@ -48,6 +48,12 @@ struct RadioParams {
   double turnaround_s = 1e-3;
 };
 
+// Shortest noise cell, s: 1 us, 400 cells per bit at 2400 bit/s and far beyond the
+// bandwidth of any ASK receiver. Shorter cells only cost time (a receiver decodes every
+// cell; 1 ps cells would take one kernel event per 128 ps), and cells below the
+// picosecond clock's resolution would be empty.
+inline constexpr double kMinNoiseCellS = 1e-6;
+
 struct SlicerParams {
   // Time constant of the RC averaging that sets the data slicer's threshold, s.
   // Assumption: 4 ms = 9.6 bit times at 2400 bit/s, the longest that the thesis's
@@ -57,10 +63,18 @@ struct SlicerParams {
   double time_constant_s = 4e-3;
   // With no carrier the receiver outputs noise: random bits with this cell length, s;
   // 0 means one bit time. (Real AGC'd ASK receivers chatter at up to their bandwidth;
-  // bit-time cells are the model's simplification.)
+  // bit-time cells are the model's simplification.) Nonzero values must be at least
+  // kMinNoiseCellS.
   double noise_cell_s = 0.0;
   // false = ideal slicer (threshold always at half the signal level).
   bool rc = true;
+  // Bit-error probabilities are evaluated at the effective SNR rounded to a multiple of
+  // this, dB (0 = at the exact received power). The channel keeps one error table per
+  // grid point, shared by every receiver, so a team with many distinct link strengths
+  // (or moving robots) never rebuilds tables. Assumption: 0.02 dB, at most 0.01 dB off,
+  // which changes an error probability near 1e-3 by about 1% (d ln p / d snr ~ x^2 ln10/20
+  // with x = margin / sigma ~ 3): far below the uncertainty of detector_loss_db.
+  double snr_step_db = 0.02;
 };
 
 struct UartParams {
@@ -99,5 +113,9 @@ struct PhyParams {
   UartParams uart;
   FramingParams framing;
 };
+
+// The PHY's clock is int64 picoseconds (line.hpp): it covers 2^63 ps = 106.7 days. Runs
+// that use the PHY must end well inside that; experiments reject longer durations.
+inline constexpr double kMaxSimulatedS = 100.0 * 86400.0;
 
 }  // namespace gremlins::phy

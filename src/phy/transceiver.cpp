@@ -12,9 +12,9 @@
 namespace gremlins::phy {
 
 namespace {
-// Noise is decoded ahead in growing windows (128, 256, ... 4096 cells) so that a short
+// Noise is decoded ahead in growing windows (64, 128, ... 4096 cells) so that a short
 // gap between carriers costs little and a long idle period few events.
-constexpr std::int64_t kNoiseCellsMin = 128;
+constexpr std::int64_t kNoiseCellsMin = 64;
 constexpr std::int64_t kNoiseCellsMax = 4096;
 }  // namespace
 
@@ -48,9 +48,9 @@ void Transceiver::power_on() {
 }
 
 void Transceiver::power_off() {
-  assert(state_ != RadioState::tx && "power_off during a transmission is not modelled");
   if (state_ == RadioState::rx) leave_rx();
   sim_.cancel(radio_event_);
+  queue_.clear();
   state_ = RadioState::off;
 }
 
@@ -59,6 +59,7 @@ void Transceiver::send(std::span<const std::uint8_t> data) {
 }
 
 void Transceiver::send_wire(std::vector<std::uint8_t> bytes) {
+  if (state_ == RadioState::off) return;  // a switched-off radio sends nothing, later either
   queue_.push_back(std::move(bytes));
   if (state_ == RadioState::rx) {
     leave_rx();
@@ -76,6 +77,7 @@ void Transceiver::start_next_tx() {
 }
 
 void Transceiver::transmission_done() {
+  if (state_ != RadioState::tx) return;  // switched off while on the air: stays off
   if (on_sent_) on_sent_();
   if (!queue_.empty()) {
     start_next_tx();
@@ -134,22 +136,6 @@ void Transceiver::leave_rx() {
   state_ = RadioState::off;
   piece_.tx = nullptr;
   piece_.track = nullptr;
-}
-
-const ErrorTable& Transceiver::table_for(double p_dbm) {
-  const RadioParams& r = ch_.params().radio;
-  const double sigma = sigma_for_snr_db(p_dbm - r.noise_floor_dbm - r.detector_loss_db);
-  for (const auto& [s, t] : tables_)
-    if (s == sigma) return *t;
-  constexpr std::size_t kSlots = 8;
-  auto table = std::make_unique<ErrorTable>(sigma);
-  if (tables_.size() < kSlots) {
-    tables_.emplace_back(sigma, std::move(table));
-    return *tables_.back().second;
-  }
-  auto& slot = tables_[next_table_slot_++ % kSlots];
-  slot = {sigma, std::move(table)};
-  return *slot.second;
 }
 
 double Transceiver::theta_at(Ps t) const {
@@ -217,7 +203,7 @@ void Transceiver::build_piece(Ps t, double theta) {
   const std::int64_t nw = (n + 63) / 64 - w0;
   buf_.assign(src + w0, src + w0 + nw);
   buf_.push_back(0);
-  table_for(strong->p_dbm)
+  ch_.error_table(strong->p_dbm)
       .apply(buf_.data(), w0, *track, s, n, detail::piece_key(noise_key_, ++piece_serial_));
   piece_.kind = PieceKind::carrier;
   piece_.tx = &x;

@@ -63,9 +63,11 @@ class Transceiver {
   Transceiver& operator=(const Transceiver&) = delete;
 
   int id() const { return id_; }
-  // The sender id byte this radio puts in its packets: id + 1 (the thesis numbers its
-  // robots from 1; an all-zero id byte would also be a 9-cell run of zeros).
-  std::uint8_t address() const { return static_cast<std::uint8_t>(id_ + 1); }
+  // The sender id byte this radio puts in its packets: 0x80 | (id & 0x7F). Bit 7 set keeps
+  // it clear of the framing markers (SOM 0x02, EOM 0x03, ESC 0x10 by default; markers are
+  // checked to be below 0x80 when escaping is off) and of the all-zero byte (a 9-cell run
+  // of zeros); ids above 127 share a byte, the MAC carries full ids in its messages.
+  std::uint8_t address() const { return static_cast<std::uint8_t>(0x80 | (id_ & 0x7F)); }
   Position position() const { return pos_; }
   // Takes effect for transmissions that start afterwards.
   void set_position(Position p) { pos_ = p; }
@@ -73,8 +75,12 @@ class Transceiver {
   bool listening() const { return state_ == RadioState::rx; }
 
   void power_on();
+  // Switches the radio off at once: the send queue is dropped and no timer of the radio
+  // survives. A packet already on the air finishes (the channel does not model cutting a
+  // carrier short), but its end no longer moves the radio (it stays off until power_on).
   void power_off();
-  // Queues a packet (sender id byte = address(), framed per FramingParams).
+  // Queues a packet (sender id byte = address(), framed per FramingParams). Ignored while
+  // the radio is off.
   void send(std::span<const std::uint8_t> data);
   // Queues raw wire bytes (already framed), e.g. for experiments on the framing itself.
   void send_wire(std::vector<std::uint8_t> bytes);
@@ -123,7 +129,6 @@ class Transceiver {
     std::uint64_t run_key = 0;
   };
 
-  const ErrorTable& table_for(double p_dbm);
   double theta_at(Ps t) const;
   void enter_rx();
   void leave_rx();
@@ -162,8 +167,6 @@ class Transceiver {
   double theta_start_ = 0;  // slicer threshold at piece_.start_ps
   bool noise_started_ = false;
   std::uint64_t piece_serial_ = 0;
-  std::vector<std::pair<double, std::unique_ptr<ErrorTable>>> tables_;
-  std::size_t next_table_slot_ = 0;
 
   // transmitter
   std::deque<std::vector<std::uint8_t>> queue_;

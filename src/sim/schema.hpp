@@ -193,6 +193,15 @@ class Schema {
     return *this;
   }
 
+  // A constraint between fields, checked after every field is parsed (so `validate` and a
+  // sweep's up-front check catch it). It reports through src.fail(join_path(base, key),
+  // expected, &value) like a field does.
+  using Check = std::function<void(const Cfg&, const ConfigSource&, const std::string& base)>;
+  Schema& check(Check c) {
+    checks_.push_back(std::move(c));
+    return *this;
+  }
+
   // Parses `obj` (which must be a JSON object whose keys are all known) into a Cfg.
   // `base` is the key path of `obj` within the document, for messages.
   Cfg parse(const Json& obj, const ConfigSource& src, const std::string& base = "") const {
@@ -209,6 +218,7 @@ class Schema {
       const auto it = obj.find(f.info.path);
       f.read(it == obj.end() ? nullptr : &*it, cfg, src, join_path(base, f.info.path));
     }
+    for (const auto& c : checks_) c(cfg, src, base);
     return cfg;
   }
 
@@ -252,6 +262,7 @@ class Schema {
 
   std::vector<Field> fields_;
   std::vector<ParamInfo> nested_;
+  std::vector<Check> checks_;
 };
 
 }  // namespace gremlins::sim

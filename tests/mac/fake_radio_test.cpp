@@ -64,5 +64,33 @@ TEST(FakeRadio, ATransmittingOrUnreadyRadioIsDeaf) {
   EXPECT_EQ(heard_b, 1);
 }
 
+TEST(FakeRadio, AlignedPacketsOrTogetherAsOnThePhyAndFailTheCrc) {
+  for (const bool crc : {false, true}) {
+    des::Simulator sim;
+    FakeTiming t;
+    t.crc = crc;
+    FakeMedium m(sim, t);
+    auto& a = m.add();
+    auto& b = m.add();
+    auto& c = m.add();
+    std::vector<RadioPacket> got;
+    std::vector<std::vector<std::uint8_t>> data;
+    c.on_receive([&](const RadioPacket& p) {
+      got.push_back(p);
+      data.emplace_back(p.data.begin(), p.data.end());
+    });
+    for (auto* r : {&a, &b, &c}) r->power_on();
+    const std::vector<std::uint8_t> pa = {0x81, 0x90}, pb = {0x82, 0x90};
+    sim.schedule(Time::ms(10), [&] { a.send(pa); });
+    sim.schedule(Time::ms(10) + Time::us(100), [&] { b.send(pb); });  // within half a bit
+    sim.schedule(Time::ms(500), [&] { a.send(pa); });
+    sim.schedule(Time::ms(500) + Time::ms(5), [&] { b.send(pb); });  // 12 bits apart
+    sim.run();
+    ASSERT_EQ(got.size(), 1u) << crc;  // the misaligned pair is destroyed
+    EXPECT_EQ(data[0], (std::vector<std::uint8_t>{0x83, 0x90}));
+    EXPECT_EQ(got[0].corrupt, crc);
+  }
+}
+
 }  // namespace
 }  // namespace gremlins::mac

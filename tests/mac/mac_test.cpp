@@ -14,7 +14,10 @@ using des::Time;
 
 struct Log final : MacObserver {
   std::vector<std::pair<RobotId, Time>> leaders, yields, removed, added, lost, frames;
+  std::vector<std::pair<RobotId, RobotId>> joined_to, left;
   int joins = 0, join_fails = 0;
+  void joined(RobotId r, RobotId l, Time) override { joined_to.emplace_back(r, l); }
+  void member_left(RobotId, RobotId r, Time) override { left.emplace_back(r, r); }
   void became_leader(RobotId r, Time t) override { leaders.emplace_back(r, t); }
   void yielded(RobotId r, RobotId, Time t) override { yields.emplace_back(r, t); }
   void member_removed(RobotId, RobotId r, Time t) override { removed.emplace_back(r, t); }
@@ -27,12 +30,13 @@ struct Log final : MacObserver {
 
 struct FakeTeam {
   des::Simulator sim;
-  FakeMedium medium{sim};
+  FakeMedium medium;
   MacParams p;
   Log log;
   std::vector<std::unique_ptr<Mac>> macs;
 
-  explicit FakeTeam(int n, MacParams params = {}) : p(params) {
+  explicit FakeTeam(int n, MacParams params = {}, FakeTiming timing = {})
+      : medium(sim, timing), p(params) {
     const des::RandomStreams streams(1, 0);
     for (int i = 0; i < n; ++i) {
       auto& r = medium.add();
@@ -59,7 +63,7 @@ TEST(Mac, LoneRobotDeclaresItselfLeaderAfterListeningAWholeNumberOfClaimSlots) {
   team[0].power_on();
   team.sim.run_until(Time::s(3));
   ASSERT_EQ(team.log.leaders.size(), 1u);
-  const Time wait = team.log.leaders[0].second - Time::ms(3) - Time::ms(500);
+  const Time wait = team.log.leaders[0].second - Time::ms(3) - Time::from_seconds(team.p.listen_s);
   EXPECT_GE(wait, Time::zero());
   EXPECT_EQ(wait % team.t().sync, Time::zero());
   EXPECT_LT(wait / team.t().sync, team.p.claim_slots_min);
@@ -176,7 +180,7 @@ TEST(Mac, IdenticalLoneLeadersWithoutJitterNeverHearEachOther) {
   FakeTeam team(2, p);
   team[0].power_on();
   team[1].power_on();
-  team.sim.run_until(Time::s(1));
+  team.sim.run_until(Time::from_seconds(p.listen_s + 0.5));
   EXPECT_EQ(team.leaders(), 2);
   team.sim.run_until(Time::s(60));
   EXPECT_EQ(team.leaders(), 2);
@@ -188,7 +192,7 @@ TEST(Mac, SimultaneousPowerUpEndsWithOneLeaderTheLowerIdYielding) {
   FakeTeam team(2, p);
   team[0].power_on();
   team[1].power_on();
-  team.sim.run_until(Time::s(1));
+  team.sim.run_until(Time::from_seconds(p.listen_s + 0.5));
   EXPECT_EQ(team.leaders(), 2);
   team.sim.run_until(Time::s(60));
   EXPECT_EQ(team.leaders(), 1);
@@ -218,7 +222,9 @@ TEST(Mac, CollidingJoinersBackOffAndAllEventuallyJoin) {
 }
 
 TEST(Mac, FalselyRemovedFollowerRejoins) {
-  FakeTeam team(2);
+  MacParams p;
+  p.missed_polls = 1;  // the thesis's rule: one lost reply removes
+  FakeTeam team(2, p);
   team[0].power_on();
   team.at(2.0, [&] { team[1].power_on(); });
   bool dropped = false;
@@ -283,6 +289,124 @@ TEST(Mac, SyncAssignedLeaderDeathIsFollowedByANewTeam) {
   int followers = 0;
   for (int i = 1; i < 4; ++i) followers += team[i].role() == Role::follower;
   EXPECT_EQ(followers, 2);
+}
+
+// Time at which robot 0's team first has `n` members, or Time::max().
+Time formed_at(FakeTeam& team, std::size_t n, Time until) {
+  while (team.sim.now() < until) {
+    team.sim.run_until(team.sim.now() + Time::ms(100));
+    if (team[0].role() == Role::leader && team[0].members().size() == n) return team.sim.now();
+  }
+  return Time::max();
+}
+
+TEST(Mac, AdaptiveJoinSlotsAdmitAMassPowerUpFarFasterThanOneJoinSlotPerFrame) {
+  Time took[2];
+  for (const auto scheme : {JoinScheme::adaptive, JoinScheme::thesis}) {
+    MacParams p;
+    p.join_scheme = scheme;
+    FakeTeam team(41, p);
+    team[0].power_on();
+    team.at(5.0, [&] {
+      for (int i = 1; i < 41; ++i) team[i].power_on();  // 40 robots at once
+    });
+    took[scheme == JoinScheme::adaptive ? 0 : 1] = formed_at(team, 40, Time::s(3000)) - Time::s(5);
+  }
+  ASSERT_LT(took[0], Time::s(3000));
+  EXPECT_LT(took[0] * 3, took[1]);  // measured: about 60 s against 500 s
+}
+
+TEST(Mac, RankedClaimsElectExactlyOneLeaderAfterTheLeaderDies) {
+  for (int trial = 0; trial < 5; ++trial) {
+    FakeTeam team(12);
+    team[0].power_on();
+    team.at(2.0, [&] {
+      for (int i = 1; i < 12; ++i) team[i].power_on();
+    });
+    ASSERT_LT(formed_at(team, 11, Time::s(600)), Time::s(600));
+    const auto elected = team.log.leaders.size();
+    team.at(team.sim.now().to_seconds() + 0.1 + 0.7 * trial, [&] { team[0].power_off(); });
+    team.sim.run_until(team.sim.now() + Time::s(60));
+    EXPECT_EQ(team.log.leaders.size(), elected + 1) << trial;  // one election, one winner
+    for (std::size_t i = 0; i < team.log.leaders.size() && i < 6; ++i)
+      std::fprintf(stderr, "leader %d at %.3f\n", team.log.leaders[i].first,
+                   team.log.leaders[i].second.to_seconds());
+    for (std::size_t i = 0; i < team.log.lost.size() && i < 14; ++i)
+      std::fprintf(stderr, "lost %d at %.3f\n", team.log.lost[i].first,
+                   team.log.lost[i].second.to_seconds());
+    EXPECT_EQ(team.leaders(), 1);
+  }
+}
+
+TEST(Mac, LeaveRequestInAJoinSlotRemovesTheMemberAtOnce) {
+  FakeTeam team(4);
+  team[0].power_on();
+  for (int i = 1; i < 4; ++i) team.at(2.0 * i, [&, i] { team[i].power_on(); });
+  team.sim.run_until(Time::s(20));
+  ASSERT_EQ(team[0].members().size(), 3u);
+  team[2].leave();
+  team.sim.run_until(Time::s(24));
+  ASSERT_EQ(team.log.left.size(), 1u);
+  EXPECT_EQ(team.log.left[0].first, 2);
+  EXPECT_TRUE(team.log.removed.empty());  // dropped by request, not by missed polls
+  EXPECT_EQ(team[2].role(), Role::off);
+  EXPECT_EQ(team[0].members(), (std::vector<RobotId>{1, 3}));
+}
+
+TEST(Mac, SuperposedSyncsOfLockstepClaimantsMakeAPhantomLeaderWithoutTheCrc) {
+  // Robots 1 and 2 claim in the same instant; their syncs OR into a sync from 1|2 = 3.
+  for (const bool crc : {false, true}) {
+    MacParams p;
+    p.claim_slots_min = 1;    // both claim in the same instant
+    p.lone_jitter_slots = 1;  // and stay in lockstep
+    p.new_leader_jitter_frames = 0;
+    p.lone_relinquish_frames = 0;
+    p.listen_s = 1.5;  // above the longest silence without jitter
+    FakeTiming t;
+    t.crc = crc;
+    FakeTeam team(5, p, t);
+    team.at(0.0, [&] {
+      team[1].power_on();
+      team[2].power_on();
+    });
+    team.at(1.0, [&] { team[0].power_on(); });
+    team.sim.run_until(Time::s(30));
+    bool phantom = false;
+    for (const auto& [r, l] : team.log.joined_to) phantom = phantom || l == 3;
+    EXPECT_EQ(phantom, !crc) << "crc " << crc;
+    if (crc) {
+      EXPECT_GT(team[0].stats().packets_rejected, 0u);
+    }
+  }
+}
+
+TEST(Mac, WireIdsOutsideTheFleetAreIgnoredAndSizeNothing) {
+  MacParams p;
+  p.id_bytes = 2;
+  p.fleet_size = 3;
+  FakeTeam team(3, p);
+  auto& rogue = team.medium.add();  // a radio without a MAC: sends what we like
+  team[1].power_on();
+  rogue.power_on();
+  const Layout l{2, false};
+  std::vector<std::uint8_t> data, sync;
+  Message d;
+  d.type = MsgType::data;
+  d.id = 60000;  // a phantom id: 60000 board slots if it sized the store
+  encode(d, l, data);
+  Message s;
+  s.type = MsgType::sync;
+  s.id = 2;
+  s.count = 65000;  // a team size that would stretch the follower deadline to hours
+  encode(s, l, sync);
+  team.at(0.5, [&] { rogue.send(data); });
+  team.at(1.2, [&] { rogue.send(sync); });
+  team.sim.run_until(Time::ms(1500));
+  EXPECT_FALSE(team[1].latest(60000).has_value());
+  EXPECT_TRUE(team[1].peers().empty());
+  EXPECT_EQ(team[1].stats().packets_received, 2u);
+  EXPECT_EQ(team[1].stats().packets_rejected, 2u);
+  EXPECT_EQ(team[1].role(), Role::listening);  // neither counted as a team's packet
 }
 
 }  // namespace

@@ -60,6 +60,10 @@ void expect_same(const Message& a, const Message& b, const Layout& l) {
   if (a.type == MsgType::poll || a.type == MsgType::join_query) {
     EXPECT_EQ(a.count, b.count);
   }
+  if (a.type == MsgType::join_query) {
+    EXPECT_EQ(a.slots, b.slots);
+    EXPECT_EQ(a.permit, b.permit);
+  }
   if (a.type == MsgType::poll_reply) {
     EXPECT_EQ(a.has_data, b.has_data);
   }
@@ -74,6 +78,10 @@ TEST(Messages, EveryTypeRoundTripsWithNarrowAndWideIdsAndBothSchedules) {
       const Layout l{w, a};
       for (auto m : samples(l)) {
         if (w == 2) m.id = static_cast<RobotId>(m.id + 700);
+        if (m.type == MsgType::join_query) {
+          m.slots = 5;
+          m.permit = 77;
+        }
         std::vector<std::uint8_t> wire;
         encode(m, l, wire);
         EXPECT_EQ(wire.size(), wire_size(m.type, l));

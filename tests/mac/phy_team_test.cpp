@@ -38,7 +38,7 @@ TEST(PhyTeam, ThreeRobotsFormInTheOrderOfFigure5_18) {
   ASSERT_EQ(rec.additions.size(), 2u);
   EXPECT_EQ(rec.additions[0].b, 1);
   EXPECT_EQ(rec.additions[1].b, 2);
-  EXPECT_LT(rec.leaders[0].second, Time::s(2));
+  EXPECT_LT(rec.leaders[0].second, Time::s(3));  // listen_s 2 s + at most 7 claim slots
   EXPECT_GT(rec.additions[0].t, Time::s(2));
   EXPECT_GT(rec.additions[1].t, Time::s(4));
   // Frames grow by one poll slot per join and never shrink: 0, .., 1, .., 2 members.

@@ -47,7 +47,7 @@ TEST(Transceiver, PacketOverANoiselessLinkIsDeliveredIntactAtItsEomTime) {
   tx.send(kData);
   b.sim.run_until(Time::s(1));
   ASSERT_EQ(b.got.size(), 1u);
-  EXPECT_EQ(b.got[0].sender, 1);
+  EXPECT_EQ(b.got[0].sender, tx.address());
   EXPECT_EQ(b.got[0].data, kData);
   EXPECT_FALSE(b.got[0].corrupt);
   // Sent at 10 ms + 1 ms turnaround; the EOM is byte 16 (0-based) of 17: its stop bit's
@@ -78,7 +78,7 @@ TEST(Transceiver, ReceiverWakingAtAnyBitOfThePreambleGetsThePacketIntact) {
       b.sim.run_until(tx_start + Time::from_seconds(171 * bit));
       ASSERT_EQ(b.got.size(), 1u) << cell << " " << frac;
       EXPECT_EQ(b.got[0].data, kData) << cell << " " << frac;
-      EXPECT_EQ(b.got[0].sender, 1);
+      EXPECT_EQ(b.got[0].sender, tx.address());
       EXPECT_FALSE(b.got[0].corrupt);
     }
   }
@@ -196,6 +196,47 @@ TEST(Transceiver, BackToBackPacketsAreAllDeliveredAndResultsAreReproducible) {
   const auto x = run(5);
   EXPECT_GE(x.size(), 19u);
   EXPECT_EQ(x, run(5));
+}
+
+TEST(Transceiver, SenderBytesAreNeverFramingMarkersOrZero) {
+  Bench b(noiseless());
+  const FramingParams& f = b.ch.params().framing;
+  for (int i = 0; i < 256; ++i) {
+    const std::uint8_t a = b.ch.add_transceiver({0, 0}).address();
+    EXPECT_NE(a, f.som);
+    EXPECT_NE(a, f.eom);
+    EXPECT_NE(a, f.esc);
+    EXPECT_NE(a, 0);
+  }
+}
+
+TEST(Transceiver, PowerOffDropsTheQueueAndTheEndOfItsCarrierDoesNotReviveIt) {
+  Bench b(noiseless());
+  auto& tx = b.ch.add_transceiver({0, 0});
+  auto& rx = b.ch.add_transceiver({5, 0});
+  b.listen(rx);
+  tx.power_on();
+  rx.power_on();
+  b.sim.run_until(Time::ms(10));
+  tx.send(kData);
+  tx.send(kData);
+  tx.send(kData);
+  b.sim.run_until(Time::ms(30));  // the first packet is on the air
+  ASSERT_EQ(tx.state(), RadioState::tx);
+  tx.power_off();
+  EXPECT_EQ(tx.queued(), 0u);
+  tx.send(kData);  // ignored while off
+  EXPECT_EQ(tx.queued(), 0u);
+  b.sim.run_until(Time::s(2));
+  EXPECT_EQ(tx.state(), RadioState::off);  // the carrier's end did not switch it back on
+  EXPECT_LE(b.got.size(), 1u);             // at most the packet that was on the air
+  tx.power_on();
+  b.sim.run_until(Time::s(3));
+  EXPECT_EQ(tx.state(), RadioState::rx);
+  tx.send(kData);
+  b.sim.run_until(Time::s(4));
+  EXPECT_EQ(b.got.size() >= 1u, true);
+  EXPECT_EQ(b.got.back().data, kData);
 }
 
 }  // namespace

@@ -79,7 +79,10 @@ class ElectionExperiment final : public TypedExperiment<ElectionConfig> {
     out.metrics["formation_after_last_s"] =
         formed ? Json((formed_at - last_on).to_seconds()) : Json(nullptr);
     out.metrics["leaders_elected"] = rec.leaders_elected;
-    out.metrics["leadership_conflicts"] = rec.yields;
+    // One election per run: every robot beyond the first that claimed leadership is a
+    // conflict (later resolved by a yield); `yields` counts the yields themselves.
+    out.metrics["leadership_conflicts"] = rec.leaders_elected > 0 ? rec.leaders_elected - 1 : 0;
+    out.metrics["yields"] = rec.yields;
     out.metrics["join_attempts"] = rec.join_times.size();
     out.metrics["join_collisions"] = rec.join_collisions(team.timing().join_reply);
     out.metrics["join_failures"] = rec.join_failures;

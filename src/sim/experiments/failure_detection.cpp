@@ -36,6 +36,8 @@ class Trials final : public TeamRecorder {
   des::Time predicted_frame() const { return frame_; }
   std::vector<double> latencies, reforms;
   std::uint64_t false_removals = 0, false_losses = 0, phantom_removals = 0;
+  // leader victims: one election per trial; conflicted = more than one robot claimed
+  std::uint64_t elections = 0, conflicted = 0;
   des::Time downtime;
 
   void start() {
@@ -53,6 +55,10 @@ class Trials final : public TeamRecorder {
       ++false_removals;
     }
   }
+  void became_leader(mac::RobotId r, des::Time t) override {
+    TeamRecorder::became_leader(r, t);
+    if (phase_ != Phase::steady && leader_victim()) ++claims_;
+  }
   void leader_lost(mac::RobotId r, des::Time t) override {
     TeamRecorder::leader_lost(r, t);
     if (!(phase_ == Phase::detecting && leader_victim())) ++false_losses;
@@ -63,7 +69,11 @@ class Trials final : public TeamRecorder {
       detected(t);
     } else if (phase_ == Phase::reforming && static_cast<int>(m) + 1 == team_.size() &&
                team_.formed()) {
-      if (leader_victim()) reforms.push_back((t - killed_at_).to_seconds());
+      if (leader_victim()) {
+        reforms.push_back((t - killed_at_).to_seconds());
+        ++elections;
+        conflicted += claims_ > 1 ? 1 : 0;
+      }
       phase_ = Phase::steady;
       if (static_cast<std::int64_t>(latencies.size()) < cfg_.trials) schedule_kill();
     }
@@ -93,6 +103,7 @@ class Trials final : public TeamRecorder {
       victim_ = m[u(rng_)];
     }
     killed_at_ = team_.sim().now();
+    claims_ = 0;
     phase_ = Phase::detecting;
     team_.mac(victim_).power_off();
   }
@@ -111,6 +122,7 @@ class Trials final : public TeamRecorder {
   des::Time frame_;
   Phase phase_ = Phase::steady;
   mac::RobotId victim_ = 0;
+  std::uint64_t claims_ = 0;
   des::Time killed_at_, revived_at_;
 };
 
@@ -174,7 +186,16 @@ class FailureDetectionExperiment final : public TypedExperiment<FailureConfig> {
         healthy_h > 0 ? static_cast<double>(trials.false_removals) / healthy_h : 0.0;
     out.metrics["false_leader_losses"] = trials.false_losses;
     out.metrics["phantom_removals"] = trials.phantom_removals;
-    out.metrics["leadership_conflicts"] = trials.yields;
+    // Conflicts per election (leader victims): an election in which two or more robots
+    // claimed leadership; `yields` counts every yield of the run, cascades included.
+    out.metrics["elections"] = trials.elections;
+    out.metrics["leadership_conflicts"] = trials.conflicted;
+    out.metrics["conflict_rate"] =
+        trials.elections > 0
+            ? Json(static_cast<double>(trials.conflicted) / static_cast<double>(trials.elections))
+            : Json(nullptr);
+    out.metrics["predicted_conflict_rate"] = predict_claim_conflict(cfg.mac, n);
+    out.metrics["yields"] = trials.yields;
     out.metrics["simulated_s"] = simulated;
     out.metrics["kernel_events"] = sim.stats().executed;
     report_clock(out.timing, elapsed, simulated);

@@ -20,6 +20,20 @@ Schema<mac::MacParams> mac_schema() {
         return Json(x == mac::Schedule::ar_tdma ? "ar_tdma" : "sync_assigned");
       },
       "frame schedule: thesis AR-TDMA (polls) or slots assigned in the sync message");
+  s.custom(
+      "join_scheme", &P::join_scheme, d.join_scheme, "string", "", "\"adaptive\" or \"thesis\"",
+      [](const Json& v, const ConfigSource& src, const std::string& path) {
+        if (v.is_string() && v.get<std::string>() == "adaptive") return mac::JoinScheme::adaptive;
+        if (v.is_string() && v.get<std::string>() == "thesis") return mac::JoinScheme::thesis;
+        src.fail(path, "\"adaptive\" or \"thesis\"", &v);
+      },
+      [](mac::JoinScheme x) {
+        return Json(x == mac::JoinScheme::adaptive ? "adaptive" : "thesis");
+      },
+      "ar_tdma joining: k join slots per frame sized from the last frame's collisions "
+      "(adaptive) or one join slot with binary exponential backoff (thesis)");
+  s.integer("join_slots_max", &P::join_slots_max, d.join_slots_max, 1, 255, "1",
+            "adaptive joining: most join slots per frame");
   s.integer("id_bytes", &P::id_bytes, d.id_bytes, 1, 2, "1",
             "bytes per robot id in messages (1: up to 255 robots, 2: up to 65535)");
   s.number("guard_s", &P::guard_s, d.guard_s, Bounds::between(0, 1), "s",
@@ -30,6 +44,8 @@ Schema<mac::MacParams> mac_schema() {
             "randomised listen: at least this many claim slots (one sync slot each)");
   s.integer("claim_slots_per_member", &P::claim_slots_per_member, d.claim_slots_per_member, 0,
             1'000'000, "1", "randomised listen: claim slots per member of the lost team");
+  s.integer("claim_slots_max", &P::claim_slots_max, d.claim_slots_max, 1, 1'000'000, "1",
+            "power-up listen: the claim window doubles per unusable packet heard, up to this");
   s.integer("lone_jitter_slots", &P::lone_jitter_slots, d.lone_jitter_slots, 1, 1'000'000, "1",
             "a leader without members idles U{0..k-1} sync slots after each frame");
   s.integer("new_leader_jitter_frames", &P::new_leader_jitter_frames, d.new_leader_jitter_frames, 0,

@@ -15,7 +15,9 @@ LatencyPrediction predict_follower_detection(const mac::SlotTiming& t, const mac
 LatencyPrediction predict_leader_detection(const mac::SlotTiming& t, const mac::MacParams& p,
                                            std::int64_t members) {
   const double f = t.frame_full(members).to_seconds();
-  const double fixed = p.missed_syncs * f + t.guard.to_seconds() + p.listen_s;
+  const double fixed =
+      p.missed_syncs * t.frame_longest(members).to_seconds() + t.guard.to_seconds() + p.listen_s;
+  if (p.schedule == mac::Schedule::ar_tdma) return {fixed - f, fixed - f / 2, fixed};
   const std::int64_t k = std::max<std::int64_t>(
       p.claim_slots_min, static_cast<std::int64_t>(p.claim_slots_per_member) * members);
   // E[min of n draws U{0..K-1}] = sum_{j=1}^{K-1} ((K - j) / K)^n
@@ -25,6 +27,20 @@ LatencyPrediction predict_leader_detection(const mac::SlotTiming& t, const mac::
     e_min += std::pow(static_cast<double>(k - j) / static_cast<double>(k), n);
   const double slot = t.sync.to_seconds();
   return {fixed - f, fixed - f / 2 + e_min * slot, fixed + static_cast<double>(k - 1) * slot};
+}
+
+double predict_claim_conflict(const mac::MacParams& p, std::int64_t members) {
+  if (p.schedule == mac::Schedule::ar_tdma || members < 2) return 0.0;
+  const std::int64_t k = std::max<std::int64_t>(
+      p.claim_slots_min, static_cast<std::int64_t>(p.claim_slots_per_member) * members);
+  const double n = static_cast<double>(members);
+  const double kd = static_cast<double>(k);
+  double pr = 0;
+  for (std::int64_t s = 0; s < k; ++s) {
+    const double a = static_cast<double>(k - s) / kd, b = static_cast<double>(k - s - 1) / kd;
+    pr += std::pow(a, n) - std::pow(b, n) - n / kd * std::pow(b, n - 1);
+  }
+  return pr;
 }
 
 }  // namespace gremlins::sim

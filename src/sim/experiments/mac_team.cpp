@@ -19,6 +19,39 @@ void check_team_size(std::int64_t robots, const mac::MacParams& p) {
                       std::to_string(l.max_id() + 1) + " robots (set mac.id_bytes = 2)");
 }
 
+phy::PhyParams mac_phy_defaults() {
+  phy::PhyParams p;
+  p.framing.crc = true;
+  p.framing.escaping = true;  // CRC bytes are arbitrary: unescaped, one equal to EOM or SOM
+                              // would cut the packet (2.3% of packets)
+  return p;
+}
+
+void check_team(std::int64_t robots, const phy::PhyParams& phy, const mac::MacParams& mac,
+                const ConfigSource& src, const std::string& base) {
+  const mac::Layout l{mac.id_bytes, false};
+  if (robots > static_cast<std::int64_t>(l.max_id()) + 1) {
+    const Json v = robots;
+    src.fail(join_path(base, "robots"),
+             "at most " + std::to_string(l.max_id() + 1) + " robots with mac.id_bytes = " +
+                 std::to_string(mac.id_bytes) + " (set mac.id_bytes = 2 for more)",
+             &v);
+  }
+  const auto t = mac::SlotTiming::from(
+      [&phy](std::size_t n) { return mac::PhyRadio::airtime_for(phy, 0x80, n); },
+      des::Time::from_seconds(phy.radio.turnaround_s), mac);
+  const des::Time silence = t.longest_silence();
+  if (des::Time::from_seconds(mac.listen_s) <= silence) {
+    const Json v = mac.listen_s;
+    src.fail(join_path(base, "mac.listen_s"),
+             "more than the longest silence of a running team, " +
+                 format_number(silence.to_seconds()) +
+                 " s (empty join slots + idle jitter + min_frame_period_s idle + gaps; "
+                 "docs/mac.md)",
+             &v);
+  }
+}
+
 namespace {
 phy::PhyParams team_phy(phy::PhyParams p, double snr_db, const std::string& layout) {
   if (layout == "equal_snr")
@@ -38,10 +71,12 @@ Team::Team(const phy::PhyParams& phy, const mac::MacParams& mp, int robots, doub
     auto& t = channel_.add_transceiver({r * std::cos(a), r * std::sin(a)});
     radios_.push_back(std::make_unique<mac::PhyRadio>(channel_, t));
   }
-  if (!radios_.empty()) timing_ = mac::SlotTiming::from(*radios_[0], mp);
+  mac::MacParams m = mp;
+  m.fleet_size = static_cast<std::uint32_t>(robots);
+  if (!radios_.empty()) timing_ = mac::SlotTiming::from(*radios_[0], m);
   for (int i = 0; i < robots; ++i) {
     macs_.push_back(std::make_unique<mac::Mac>(
-        sim_, *radios_[static_cast<std::size_t>(i)], static_cast<mac::RobotId>(i), mp, timing_,
+        sim_, *radios_[static_cast<std::size_t>(i)], static_cast<mac::RobotId>(i), m, timing_,
         streams.stream("mac/robot/" + std::to_string(i)), observer));
   }
 }

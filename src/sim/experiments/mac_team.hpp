@@ -4,9 +4,9 @@
 // a circle whose diameter gives `snr_db` on the longest link (shorter links are better),
 // or (layout "equal_snr") every link at exactly `snr_db`: the robots stand within the
 // PHY's reference distance d0 (where path loss is flat) and the reference loss is set to
-// tx_power - noise_floor - snr_db. equal_snr is an idealisation that is also much faster:
-// each receiver then meets one received power, one error table (phy::Transceiver keeps a
-// few tables per receiver and rebuilds one for every new power level).
+// tx_power - noise_floor - snr_db. equal_snr is an idealisation; both layouts run at
+// about the same speed (the channel shares its error tables among receivers).
+// Every Mac gets fleet_size = robots (ids from the wire beyond the team are ignored).
 // Random streams: the channel's own, and "mac/robot/<i>" per robot.
 //
 // TeamRecorder is the ground-truth observer every MAC experiment shares.
@@ -26,20 +26,37 @@
 
 namespace gremlins::sim {
 
+// PHY defaults wherever the MAC runs: as phy/params.hpp, but with the CRC (and the
+// escaping that keeps CRC bytes from reading as markers) on. Without the CRC
+// two packets superposed on the air (on-off keying ORs them) can decode as a valid
+// packet that nobody sent, e.g. a sync from leader A|B when A and B claim together.
+phy::PhyParams mac_phy_defaults();
+
+// Throws ConfigError (through src) if the team cannot run as configured: more robots
+// than the id width carries, or listen_s not longer than the longest silence of a
+// running team (mac::SlotTiming::longest_silence), on which the election relies.
+void check_team(std::int64_t robots, const phy::PhyParams& phy, const mac::MacParams& mac,
+                const ConfigSource& src, const std::string& base);
+
 // Parameters every MAC experiment shares; Cfg must have these members.
 template <class Cfg>
 void add_team_params(Schema<Cfg>& s, std::int64_t robots, double duration_s) {
-  s.group("phy", &Cfg::phy, phy_schema(), "PHY parameters");
+  s.group("phy", &Cfg::phy, phy_schema(mac_phy_defaults()), "PHY parameters");
   s.group("mac", &Cfg::mac, mac_schema(), "MAC parameters");
   s.integer("robots", &Cfg::robots, robots, std::int64_t{1}, std::int64_t{65535}, "1",
             "team size N (more than 255 needs mac.id_bytes = 2)");
   s.number("snr_db", &Cfg::snr_db, 30.0, Bounds::between(-20, 300), "dB",
            "SNR of the longest link (robots on a circle of that diameter)");
-  s.number("duration_s", &Cfg::duration_s, duration_s, Bounds::above(0), "s",
-           "simulated time (the longest a run may take)");
+  s.number("duration_s", &Cfg::duration_s, duration_s, Bounds{0, phy::kMaxSimulatedS, true, false},
+           "s",
+           "simulated time (the longest a run may take; the PHY's picosecond clock covers 106 "
+           "days)");
   s.choice("layout", &Cfg::layout, "ring", {"ring", "equal_snr"},
            "ring: robots on a circle, snr_db on the longest link; equal_snr: every link at "
            "snr_db (robots within the reference distance, reference loss set to match)");
+  s.check([](const Cfg& c, const ConfigSource& src, const std::string& base) {
+    check_team(c.robots, c.phy, c.mac, src, base);
+  });
 }
 
 class Team {

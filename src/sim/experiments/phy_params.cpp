@@ -95,16 +95,28 @@ Schema<phy::RadioParams> radio_schema() {
   return s;
 }
 
-Schema<phy::SlicerParams> slicer_schema() {
+Schema<phy::SlicerParams> slicer_schema(const phy::SlicerParams& d) {
   using S = phy::SlicerParams;
-  const S d;
   Schema<S> s;
   s.number("time_constant_s", &S::time_constant_s, d.time_constant_s, Bounds::above(0), "s",
            "RC time constant of the data slicer's threshold (assumption: 4 ms = 9.6 bits)");
-  s.number("noise_cell_s", &S::noise_cell_s, d.noise_cell_s, Bounds::at_least(0), "s",
-           "length of a random cell of receiver output with no carrier; 0 = one bit time");
+  s.number("noise_cell_s", &S::noise_cell_s, d.noise_cell_s, Bounds::between(0, 1), "s",
+           "length of a random cell of receiver output with no carrier; 0 = one bit time, "
+           "otherwise at least 1e-06");
   s.boolean("rc", &S::rc, d.rc,
             "true: RC-averaged threshold; false: ideal slicer (threshold at half level)");
+  s.number("snr_step_db", &S::snr_step_db, d.snr_step_db, Bounds::between(0, 1), "dB",
+           "bit-error probabilities at the effective SNR rounded to this grid (0: exact "
+           "received power; tables shared by all receivers either way)");
+  s.check([](const S& c, const ConfigSource& src, const std::string& base) {
+    if (c.noise_cell_s > 0 && c.noise_cell_s < phy::kMinNoiseCellS) {
+      const Json v = c.noise_cell_s;
+      src.fail(join_path(base, "noise_cell_s"),
+               "0 (one bit time) or at least 1e-06 s (shorter cells are below what the PHY "
+               "can decode in bounded time)",
+               &v);
+    }
+  });
   return s;
 }
 
@@ -116,9 +128,8 @@ Schema<phy::UartParams> uart_schema() {
   return s;
 }
 
-Schema<phy::FramingParams> framing_schema() {
+Schema<phy::FramingParams> framing_schema(const phy::FramingParams& d) {
   using F = phy::FramingParams;
-  const F d;
   Schema<F> s;
   const auto byte = [](const Json& v, const ConfigSource& src, const std::string& p) {
     return parse_byte(v, src, p);
@@ -149,17 +160,34 @@ Schema<phy::FramingParams> framing_schema() {
   s.boolean("crc", &F::crc, d.crc, "append a CRC-16/CCITT-FALSE before EOM (not in the thesis)");
   s.integer("max_body_bytes", &F::max_body_bytes, d.max_body_bytes, 1, 250, "1",
             "a receiver abandons a packet body longer than this");
+  s.check([](const F& f, const ConfigSource& src, const std::string& base) {
+    // The deframer tells markers apart by value: equal markers would make a packet end
+    // where it starts (or an escape start one). Without escaping, sender bytes (bit 7
+    // set, phy::Transceiver::address) must not be markers either.
+    const auto fail = [&](const char* key, std::uint8_t v, const std::string& what) {
+      const Json j = hex_byte(v);
+      src.fail(join_path(base, key), what, &j);
+    };
+    if (f.eom == f.som) fail("eom", f.eom, "a byte different from som");
+    if (f.escaping && (f.esc == f.som || f.esc == f.eom))
+      fail("esc", f.esc, "a byte different from som and eom (escaping is on)");
+    if (!f.escaping) {
+      if (f.som >= 0x80) fail("som", f.som, "a byte below 0x80 (sender bytes have bit 7 set)");
+      if (f.eom >= 0x80) fail("eom", f.eom, "a byte below 0x80 (sender bytes have bit 7 set)");
+    }
+  });
   return s;
 }
 
 }  // namespace
 
-Schema<phy::PhyParams> phy_schema() {
+Schema<phy::PhyParams> phy_schema(const phy::PhyParams& defaults) {
   Schema<phy::PhyParams> s;
   s.group("radio", &phy::PhyParams::radio, radio_schema(), "radio link and transceiver timing");
-  s.group("slicer", &phy::PhyParams::slicer, slicer_schema(), "ASK data slicer");
+  s.group("slicer", &phy::PhyParams::slicer, slicer_schema(defaults.slicer), "ASK data slicer");
   s.group("uart", &phy::PhyParams::uart, uart_schema(), "receiving UART");
-  s.group("framing", &phy::PhyParams::framing, framing_schema(), "Gremlin packet framing");
+  s.group("framing", &phy::PhyParams::framing, framing_schema(defaults.framing),
+          "Gremlin packet framing");
   return s;
 }
 

@@ -12,7 +12,8 @@
 
 namespace gremlins::sim {
 
-Schema<phy::PhyParams> phy_schema();
+// `defaults` lets an experiment kind change a default (the MAC kinds turn the CRC on).
+Schema<phy::PhyParams> phy_schema(const phy::PhyParams& defaults = {});
 
 // A byte: a JSON integer 0..255 or a string "0x00".."0xff" (also decimal "68").
 std::uint8_t parse_byte(const Json& v, const ConfigSource& src, const std::string& path);
