@@ -41,6 +41,16 @@ void FakeRadio::send(std::span<const std::uint8_t> payload) {
   sim.schedule_at(end, phy::priority::delivery, [m, k] { m->finish(k); });
 }
 
+bool FakeRadio::carrier_sensed() const {
+  return medium_.carrier_for(index_);
+}
+
+bool FakeMedium::carrier_for(int index) const {
+  for (const auto a : active_)
+    if (log_[a].from != index) return true;
+  return false;
+}
+
 FakeRadio& FakeMedium::add() {
   radios_.push_back(std::make_unique<FakeRadio>(*this, static_cast<int>(radios_.size())));
   return *radios_.back();

@@ -49,6 +49,7 @@ class FakeRadio final : public Radio {
   des::Time airtime(std::size_t payload_bytes) const override;
   des::Time turnaround() const override;
   des::Time turn_on() const override;
+  bool carrier_sensed() const override;
 
  private:
   friend class FakeMedium;
@@ -85,6 +86,7 @@ class FakeMedium {
 
  private:
   friend class FakeRadio;
+  bool carrier_for(int index) const;
   void start(std::size_t tx);
   void finish(std::size_t tx);
   // The payload receivers get for a collided transmission, or nullopt if destroyed or

@@ -263,7 +263,20 @@ void Mac::arm_claim(des::Time extra) {
     std::uniform_int_distribution<std::int64_t> u(0, std::max<std::int64_t>(k, 1) - 1);
     wait += (static_cast<std::int64_t>(ranked_) + u(rng_)) * t_.sync;
   }
-  timer_ = sim_.schedule(wait, priority::slot, [this] { become_leader(); });
+  timer_ = sim_.schedule(wait, priority::slot, [this] { claim(); });
+}
+
+void Mac::claim() {
+  if (p_.claim_carrier_sense && radio_.carrier_sensed()) {
+    if (rank_ >= 0) {
+      timer_ = sim_.schedule(t_.sync, priority::slot, [this] { claim(); });
+    } else {
+      defer_ = std::min(defer_ + 1, 30);
+      arm_claim(des::Time::zero());
+    }
+    return;
+  }
+  become_leader();
 }
 
 void Mac::become_leader() {

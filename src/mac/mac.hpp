@@ -126,6 +126,7 @@ class Mac final : public SignBoardView {
   bool in_fleet(const Message& m) const;
   std::uint32_t fleet() const;
   void arm_claim(des::Time extra);
+  void claim();
   std::int64_t join_slot_of(des::Time at) const;
   void update_join_slots(int successes, int collisions);
   void dispatch(const Message& m, des::Time at);

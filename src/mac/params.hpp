@@ -40,10 +40,11 @@ struct MacParams {
   // How robots join a team (ar_tdma; sync_assigned always has one join slot and backs
   // off as in the thesis scheme).
   JoinScheme join_scheme = JoinScheme::adaptive;
-  // adaptive: most join slots per frame. 16 x L(join reply) = 1.05 s (1.36 s with CRC),
-  // which bounds the silence that listen_s must exceed. Assumption: 16 (a 100-robot
-  // power-up then admits about 6 robots per frame).
-  int join_slots_max = 16;
+  // adaptive: most join slots per frame. 32 x L(join reply) = 2.1 s (2.7 s with CRC),
+  // which bounds the silence that listen_s must exceed. Assumption: 32 (a 100-robot
+  // power-up then admits about 12 robots per frame; 16 formed it in 280-350 s, 32 in
+  // 215-270 s).
+  int join_slots_max = 32;
   // Robot ids in use are 0 .. fleet_size - 1 (0 = every id the layout can carry). An id
   // or a count from the wire beyond it is a garbled or superposed packet and is ignored,
   // so wire data can neither size memory nor stretch a timer. Not an experiment key: the
@@ -59,10 +60,10 @@ struct MacParams {
   // (thesis: "monitors the communication channel for a short time"). Must exceed the
   // longest silence inside a running frame (SlotTiming::longest_silence: empty join slots,
   // a lone leader's idle jitter, min_frame_period_s idle, guard gaps), which experiments
-  // check when they are resolved. Assumption: 2 s (the longest silence is 1.59 s with
-  // the defaults and the MAC experiments' CRC + escaping, 1.27 s without; the first
-  // version's 0.5 s was shorter than its 8 jitter slots alone, 517 ms).
-  double listen_s = 2.0;
+  // check when they are resolved. Assumption: 3.5 s (the longest silence is 3.0 s with
+  // the defaults and the MAC experiments' CRC + escaping, 3.2 s with 2-byte ids; the
+  // first version's 0.5 s was shorter than its 8 jitter slots alone, 517 ms).
+  double listen_s = 3.5;
   // Randomised listen (power-up and re-election): the listen time is extended by
   // U{0..K-1} claim slots of one sync slot each, K = max(claim_slots_min,
   // claim_slots_per_member * members known). Two robots conflict only if they draw the
@@ -77,6 +78,12 @@ struct MacParams {
   int claim_slots_per_member = 4;
   // Largest claim window after collisions, sync slots. Assumption: 1024 (76 s).
   int claim_slots_max = 1024;
+  // * A listener whose claim falls while a carrier is on the air (Radio::carrier_sensed:
+  // the detector output of an ASK receiver) does not claim: ranked claimants wait one
+  // sync slot, others listen again with a doubled window. Without it every robot of a
+  // mass power-up whose listen ends during the first claimant's sync claims as well.
+  // Assumption: true (the thesis's radio exposes its detector output to the UART).
+  bool claim_carrier_sense = true;
   // A leader without members ends each frame with an idle of U{0..lone_jitter_slots-1}
   // sync slots: two lone leaders whose frames coincide (half duplex: neither hears the
   // other) drift apart until one hears the other and the lower id yields. 1 = no jitter.

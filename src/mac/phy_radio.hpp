@@ -37,6 +37,7 @@ class PhyRadio final : public Radio {
                                std::size_t payload_bytes);
   des::Time turnaround() const override { return ta_; }
   des::Time turn_on() const override { return turn_on_; }
+  bool carrier_sensed() const override { return t_.carrier_present(); }
 
  private:
   void packet_left();

@@ -39,6 +39,9 @@ class Radio {
   virtual des::Time airtime(std::size_t payload_bytes) const = 0;
   virtual des::Time turnaround() const = 0;
   virtual des::Time turn_on() const = 0;
+  // Carrier detect: another radio's carrier is on the air here now (an ASK receiver's
+  // detector output is high without decoding anything). false if the radio cannot tell.
+  virtual bool carrier_sensed() const { return false; }
 };
 
 }  // namespace gremlins::mac

@@ -72,6 +72,8 @@ class Transceiver {
   // Takes effect for transmissions that start afterwards.
   void set_position(Position p) { pos_ = p; }
   RadioState state() const { return state_; }
+  // An in-range carrier of another radio is on the air now.
+  bool carrier_present() const { return !active_.empty(); }
   bool listening() const { return state_ == RadioState::rx; }
 
   void power_on();

@@ -61,7 +61,7 @@ struct FakeTeam {
 TEST(Mac, LoneRobotDeclaresItselfLeaderAfterListeningAWholeNumberOfClaimSlots) {
   FakeTeam team(1);
   team[0].power_on();
-  team.sim.run_until(Time::s(3));
+  team.sim.run_until(Time::s(6));
   ASSERT_EQ(team.log.leaders.size(), 1u);
   const Time wait = team.log.leaders[0].second - Time::ms(3) - Time::from_seconds(team.p.listen_s);
   EXPECT_GE(wait, Time::zero());

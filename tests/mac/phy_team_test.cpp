@@ -31,16 +31,17 @@ TEST(PhyTeam, ThreeRobotsFormInTheOrderOfFigure5_18) {
   Recorder rec;
   sim::Team team({}, {}, 3, 30, des::RandomStreams(1, 0), &rec);
   for (int i = 0; i < 3; ++i)
-    team.sim().schedule_at(Time::s(2 * i), [&team, i] { team.mac(i).power_on(); });
-  team.sim().run_until(Time::s(12));
+    team.sim().schedule_at(Time::s(5 * i), [&team, i] { team.mac(i).power_on(); });
+  team.sim().run_until(Time::s(16));
   ASSERT_EQ(rec.leaders.size(), 1u);
   EXPECT_EQ(rec.leaders[0].first, 0);
   ASSERT_EQ(rec.additions.size(), 2u);
   EXPECT_EQ(rec.additions[0].b, 1);
   EXPECT_EQ(rec.additions[1].b, 2);
-  EXPECT_LT(rec.leaders[0].second, Time::s(3));  // listen_s 2 s + at most 7 claim slots
-  EXPECT_GT(rec.additions[0].t, Time::s(2));
-  EXPECT_GT(rec.additions[1].t, Time::s(4));
+  // robot 0 alone: listen_s + at most 7 claim slots
+  EXPECT_LT(rec.leaders[0].second, Time::from_seconds(mac::MacParams{}.listen_s + 0.7));
+  EXPECT_GT(rec.additions[0].t, Time::s(5));
+  EXPECT_GT(rec.additions[1].t, Time::s(10));
   // Frames grow by one poll slot per join and never shrink: 0, .., 1, .., 2 members.
   std::size_t prev = 0;
   for (const auto& f : rec.frames) {

@@ -38,7 +38,7 @@ TEST(MacTeam, ListenTimeNotAboveTheLongestSilenceIsRejectedAtResolveTime) {
   EXPECT_NE(e.find("longest silence"), std::string::npos) << e;
   // the thesis's one-second frame clock needs a longer listen
   EXPECT_NE(resolve_error("election", {{"mac", {{"min_frame_period_s", 1.0}}}}), "");
-  EXPECT_EQ(resolve_error("election", {{"mac", {{"min_frame_period_s", 1.0}, {"listen_s", 3.0}}}}),
+  EXPECT_EQ(resolve_error("election", {{"mac", {{"min_frame_period_s", 1.0}, {"listen_s", 4.5}}}}),
             "");
   EXPECT_EQ(resolve_error("frame", Json::object()), "");  // the defaults pass
 }
