@@ -23,7 +23,9 @@ gremlins_test(sim_tests
   sim/sweep_test.cpp
   sim/alliance_experiments_test.cpp
   sim/design_test.cpp
-  sim/sensitivity_test.cpp)
+  sim/sensitivity_test.cpp
+  sim/phy_params_test.cpp
+  sim/mac_team_test.cpp)
 
 gremlins_test(robot_tests
   robot/ode_solver_test.cpp
@@ -61,6 +63,7 @@ add_test(NAME cli_tests COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_test.sh $<TA
 
 gremlins_test(phy_tests
   phy/bit_vector_test.cpp
+  phy/channel_test.cpp
   phy/data_slicer_test.cpp
   phy/framing_test.cpp
   phy/path_loss_test.cpp
