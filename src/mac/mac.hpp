@@ -33,7 +33,8 @@
 //     smaller team yields, so a late lone claimant never dissolves a large team.
 //   * listening after a leader's death (ar_tdma): members claim in the order of the last
 //     poll list (rank r waits listen_s + r sync slots); at power-up a listener that hears
-//     a packet it cannot use starts listening again with its claim window doubled.
+//     a packet it cannot use starts listening again with its claim window doubled, and
+//     no claim is made while a carrier is on the air (Radio::carrier_sensed).
 //   * join slots (ar_tdma): one per frame (JoinScheme::thesis) or k per frame sized from
 //     the last frame's outcomes, with a participation probability (adaptive, params.hpp);
 //     the join query announces both. A member that leaves (leave()) sends a leave request

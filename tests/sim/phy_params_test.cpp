@@ -43,6 +43,18 @@ TEST(PhyParams, FramingMarkersMustBeDistinct) {
   EXPECT_EQ(link_error({{"framing", {{"som", "0x81"}, {"escaping", true}}}}), "");
 }
 
+TEST(PhyParams, LinkRunsLongerThanThePicosecondClockAreRejected) {
+  const auto* k = builtin_registry().find("link");
+  std::string e;
+  try {
+    k->resolve({{"packets", 10'000'000}, {"gap_s", 100}}, ConfigSource("link.json"));
+  } catch (const ConfigError& x) {
+    e = x.what();
+  }
+  EXPECT_NE(e.find("key 'packets'"), std::string::npos) << e;
+  EXPECT_EQ(link_error(Json::object()), "");
+}
+
 TEST(PhyParams, KindsCanChangeADefault) {
   phy::PhyParams d;
   d.framing.crc = true;

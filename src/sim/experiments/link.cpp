@@ -1,5 +1,7 @@
 #include "sim/experiments/link.hpp"
 
+#include <algorithm>
+#include <cmath>
 #include <random>
 
 #include "des/random_streams.hpp"
@@ -141,6 +143,23 @@ class LinkExperiment final : public TypedExperiment<LinkConfig> {
                "payload content");
       s.number("gap_s", &LinkConfig::gap_s, d.gap_s, Bounds::between(0, 100), "s",
                "idle time between the end of one packet and the next send()");
+      s.check([](const LinkConfig& c, const ConfigSource& src, const std::string& base) {
+        // One grid point runs packets x (airtime + gap) on the PHY's picosecond clock.
+        double pre = 0;
+        for (const double x : c.preamble_lens) pre = std::max(pre, x);
+        const double bytes = pre + static_cast<double>(c.phy.framing.sync.size()) +
+                             2.0 * static_cast<double>(c.data_bytes + 3) + 2;
+        const double per =
+            bytes * 10 / c.phy.radio.bit_rate_bps + 2 * c.phy.radio.turnaround_s + c.gap_s + 0.1;
+        if (static_cast<double>(c.packets) * per > phy::kMaxSimulatedS) {
+          const Json v = c.packets;
+          src.fail(join_path(base, "packets"),
+                   "at most " + format_number(std::floor(phy::kMaxSimulatedS / per)) +
+                       " packets at this gap_s (one grid point must stay within the PHY "
+                       "clock's 100 days)",
+                   &v);
+        }
+      });
       return s;
     }();
     return s;
