@@ -1,11 +1,13 @@
 #pragma once
 // First zero crossing of a set of margin functions by conservative advancement (Mirtich's
-// method, the idea behind Box2D's time of impact): if every f_i changes at most at rate L,
-// no f_i can change sign within |f_i(t)| / L of t, so stepping by min_i |f_i(t)| / L (but
-// at least `min_step`) never steps over a crossing, unless two crossings of one f_i are
-// closer together than min_step. A change found within a step is refined by bisection to
-// `tol` seconds (the step is short wherever some f_i is near zero, so the earliest change
-// in it is the one found).
+// method, the idea behind Box2D's time of impact): if f_i changes at most at rate L_i, it
+// cannot change sign within |f_i(t)| / L_i of t. The evaluator returns, with each value, a
+// lower bound `safe_i` on the time f_i needs to change sign from there (built from its
+// terms' own rates by SafeMin / SafeMax, so robots that do not move cost no steps), and
+// the search steps by max(min_i safe_i, min_step): it never steps over a crossing unless
+// two crossings of one f_i are closer together than min_step. A change found within a step
+// is refined by bisection to `tol` seconds (the step is short wherever some f_i is near
+// zero, so the earliest change in it is the one found).
 //
 // States: f > 0 and f <= 0. The result is the earliest time in (t0, t1] at which some f_i
 // is in another state than at t0: `t` the first time found in the new state, `before` the
@@ -26,12 +28,48 @@ struct Crossing {
   bool found() const { return index >= 0; }
 };
 
-// eval(t, std::vector<double>& out) fills out (size n); L > 0 bounds every |f_i'| on
-// [t0, t1]. The three vectors are scratch space.
+// Time for a term of value v changing at most at `rate` to reach 0 (+inf if it cannot).
+inline double safe_time(double v, double rate) {
+  return rate > 0 ? std::abs(v) / rate : std::numeric_limits<double>::infinity();
+}
+
+// The minimum of terms, with a safe time: while the minimum is > 0 it changes sign when its
+// first term does; while it is <= 0, not before every non-positive term has.
+struct SafeMin {
+  double value = std::numeric_limits<double>::infinity();
+  double pos = std::numeric_limits<double>::infinity();  // min of all terms' safe times
+  double neg = 0;                                        // max over terms <= 0
+  void add(double v, double safe) {
+    value = std::min(value, v);
+    pos = std::min(pos, safe);
+    if (v <= 0) neg = std::max(neg, safe);
+  }
+  double safe() const { return value > 0 ? pos : neg; }
+};
+
+// The maximum of terms: while > 0 it changes sign only after every positive term has;
+// while <= 0, as soon as the first term can. add_dominated() records a term known to be
+// below the current maximum from a partial evaluation (its value and safe time are lower
+// bounds): it only counts for the second case.
+struct SafeMax {
+  double value = -std::numeric_limits<double>::infinity();
+  double pos = 0;                                        // max over terms > 0
+  double all = std::numeric_limits<double>::infinity();  // min of all terms' safe times
+  void add(double v, double safe) {
+    value = std::max(value, v);
+    if (v > 0) pos = std::max(pos, safe);
+    all = std::min(all, safe);
+  }
+  void add_dominated(double safe) { all = std::min(all, safe); }
+  double safe() const { return value > 0 ? pos : all; }
+};
+
+// eval(t, f, safe) fills f and safe (same size n). The vectors are scratch space.
 template <class Eval>
-Crossing first_crossing(Eval&& eval, double t0, double t1, double L, double min_step, double tol,
-                        std::vector<double>& f0, std::vector<double>& f, std::vector<double>& fm) {
-  eval(t0, f0);
+Crossing first_crossing(Eval&& eval, double t0, double t1, double min_step, double tol,
+                        std::vector<double>& f0, std::vector<double>& f, std::vector<double>& fm,
+                        std::vector<double>& safe) {
+  eval(t0, f0, safe);
   const std::size_t n = f0.size();
   auto changed = [&](const std::vector<double>& g) {
     for (std::size_t i = 0; i < n; ++i)
@@ -40,15 +78,15 @@ Crossing first_crossing(Eval&& eval, double t0, double t1, double L, double min_
   };
   double t = t0;
   double smallest = std::numeric_limits<double>::infinity();
-  for (double v : f0) smallest = std::min(smallest, std::abs(v));
+  for (double v : safe) smallest = std::min(smallest, v);
   while (t < t1) {
-    const double tn = std::min(t1, t + std::max(smallest / L, min_step));
-    eval(tn, f);
+    const double tn = std::min(t1, t + std::max(smallest, min_step));
+    eval(tn, f, safe);
     if (changed(f) >= 0) {
       double lo = t, hi = tn;
       while (hi - lo > tol) {
         const double mid = 0.5 * (lo + hi);
-        eval(mid, fm);
+        eval(mid, fm, safe);
         if (changed(fm) >= 0) {
           hi = mid;
           f.swap(fm);
@@ -59,7 +97,7 @@ Crossing first_crossing(Eval&& eval, double t0, double t1, double L, double min_
       return {hi, lo, changed(f)};
     }
     smallest = std::numeric_limits<double>::infinity();
-    for (double v : f) smallest = std::min(smallest, std::abs(v));
+    for (double v : safe) smallest = std::min(smallest, v);
     t = tn;
   }
   return {};

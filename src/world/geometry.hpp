@@ -25,7 +25,7 @@ inline double cross(Vec2 a, Vec2 b) {
   return a.x * b.y - a.y * b.x;
 }
 inline double norm(Vec2 a) {
-  return std::hypot(a.x, a.y);
+  return std::sqrt(a.x * a.x + a.y * a.y);
 }
 inline Vec2 rotate(Vec2 a, double th) {
   const double c = std::cos(th), s = std::sin(th);
@@ -51,6 +51,16 @@ struct Pose {
   Vec2 to_local(Vec2 world) const { return rotate(world - p, -theta); }
   // A direction given in this body's frame, in the world frame.
   Vec2 dir_world(double local_angle) const { return unit(theta + local_angle); }
+};
+
+// A pose with its rotation evaluated once, for transforming many points.
+struct Frame {
+  Vec2 p{};
+  double c = 1, s = 0;
+  explicit Frame(const Pose& q) : p(q.p), c(std::cos(q.theta)), s(std::sin(q.theta)) {}
+  Frame() = default;
+  Vec2 rot(Vec2 a) const { return {c * a.x - s * a.y, s * a.x + c * a.y}; }
+  Vec2 to_world(Vec2 local) const { return p + rot(local); }
 };
 
 // `child` given in `parent`'s frame, in the world frame.

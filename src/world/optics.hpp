@@ -46,7 +46,12 @@ struct OpticalElement {
   double axis = 0;
   double half_angle = 0;
   double range = 0;  // emitters only
+  // Inward unit normals of the cone's two edges, in the body frame.
+  Vec2 n1{}, n2{};
 };
+
+// An element at p (body frame) with the given axis and half-angle [rad], and its normals.
+OpticalElement element(Vec2 p, double axis, double half_angle, double range = 0);
 
 class OpticalArray {
  public:
@@ -63,6 +68,9 @@ class OpticalArray {
   // of emitter `e` on a body at `ep` towards receiver `r` on a body at `rp`.
   static double cone_margin(const OpticalElement& e, const Pose& ep, const OpticalElement& r,
                             const Pose& rp);
+  // The same with the bodies' rotations evaluated once.
+  static double cone_margin(const OpticalElement& e, const Frame& ef, const OpticalElement& r,
+                            const Frame& rf);
 
  private:
   OpticsParams p_;

@@ -135,33 +135,65 @@ bool World::in_boundary_zone(int id, double t) const {
 
 namespace {
 
-// Max over the active sources of the emitters of min(cone margin, occlusion clearances).
+// Speed and turn-rate bounds of the bodies of a prediction, for the terms' safe times.
+struct Rates {
+  const std::vector<double>* speed = nullptr;
+  const std::vector<double>* turn = nullptr;
+  double horizon = 0;
+};
+
+// Max over the active sources of the emitters of min(cone margin, occlusion clearances),
+// with its safe time (crossing.hpp) when `rates` are given.
 double receiver_margin_at(const OpticalArray& optics, const Footprint& fp, int r, int self,
                           const Pose& me, const std::vector<int>& ids,
                           const std::vector<Pose>& poses, const std::vector<Quad>& quads,
-                          const std::vector<LedState>& leds) {
-  double best = -std::numeric_limits<double>::infinity();
+                          const std::vector<LedState>& leds, const Rates& rates = {},
+                          double* safe = nullptr) {
+  SafeMax best;
   const OpticalElement& rec = optics.receiver(r);
-  const Vec2 R = me.to_world(rec.p);
+  const Frame mf(me);
+  const Vec2 R = mf.to_world(rec.p);
   const double rad = fp.params().radius_m();
-  auto source = [&](std::size_t e, const OpticalElement& led) {
-    double m = OpticalArray::cone_margin(led, poses[e], rec, me);
-    if (m <= best) return;
-    const Vec2 E = poses[e].to_world(led.p);
-    for (std::size_t o = 0; o < ids.size() && m > best; ++o) {
-      if (o == e || ids[o] == self) continue;
-      if (point_segment_distance(poses[o].p, E, R) - rad >= m) continue;
-      m = std::min(m, signed_distance(E, R, quads[o]));
+  std::size_t me_k = 0;
+  for (std::size_t k = 0; k < ids.size(); ++k)
+    if (ids[k] == self) me_k = k;
+  auto speed = [&](std::size_t k) { return rates.speed ? (*rates.speed)[k] : 0.0; };
+  auto turn = [&](std::size_t k) { return rates.turn ? (*rates.turn)[k] : 0.0; };
+  auto source = [&](std::size_t e, const Frame& ef, const OpticalElement& led) {
+    const double m = OpticalArray::cone_margin(led, ef, rec, mf);
+    const Vec2 E = ef.to_world(led.p);
+    // The cone terms move with both bodies and turn with them over |d| (plus what the
+    // bodies can travel within the horizon).
+    const double v = speed(e) + speed(me_k);
+    const double cone_rate = v + (turn(e) + turn(me_k)) * (norm(R - E) + v * rates.horizon);
+    SafeMin pair;
+    pair.add(m, safe_time(m, cone_rate));
+    if (m <= best.value) {
+      best.add_dominated(pair.safe());
+      return;
     }
-    best = std::max(best, m);
+    for (std::size_t o = 0; o < ids.size(); ++o) {
+      if (o == e || ids[o] == self) continue;
+      if (point_segment_distance(poses[o].p, E, R) - rad >= pair.value) continue;
+      const double c = signed_distance(E, R, quads[o]);
+      pair.add(c, safe_time(c, v + speed(o)));
+      if (pair.value <= best.value) {
+        best.add_dominated(pair.safe());
+        return;
+      }
+    }
+    best.add(pair.value, pair.safe());
   };
   for (std::size_t e = 0; e < ids.size(); ++e) {
     if (ids[e] == self || !leds[e].any()) continue;
+    const Frame ef(poses[e]);
     for (int j = 0; j < kLeds; ++j)
-      if (leds[e].quadrants & LedState::bit(OpticalArray::quadrant_of(j))) source(e, optics.led(j));
-    if (leds[e].fine) source(e, optics.fine_led());
+      if (leds[e].quadrants & LedState::bit(OpticalArray::quadrant_of(j)))
+        source(e, ef, optics.led(j));
+    if (leds[e].fine) source(e, ef, optics.fine_led());
   }
-  return best;
+  if (safe) *safe = best.safe();
+  return best.value;
 }
 
 }  // namespace
@@ -205,46 +237,62 @@ WorldEvent World::next_motion_event(int id, double t) {
   const double travel = p_.footprint.switch_travel_m;
   neighbours(r, t, 2 * p_.footprint.radius_m() + travel + pp.contact_slop_m, cand_);
   std::erase_if(cand_, [&](int k) { return bodies_[k].root == r; });
-  double L = 0, lc = 0;
-  for (int m : ch) L = std::max(L, speed_bound(m));
-  for (int k : cand_) lc = std::max(lc, speed_bound(k));
-  L += lc;
-  if (L == 0) return {};
+  bool moving = false;
+  for (int m : ch) moving = moving || speed_bound(m) > 0;
+  for (int k : cand_) moving = moving || speed_bound(k) > 0;
+  if (!moving) return {};
   // Switch points see the chain mates as well as the candidates.
   std::vector<int> all(ch.begin(), ch.end());
   all.insert(all.end(), cand_.begin(), cand_.end());
   std::vector<Pose> poses(all.size());
   std::vector<Quad> quads(all.size());
+  std::vector<double> speed(all.size());
+  for (std::size_t k = 0; k < all.size(); ++k) speed[k] = speed_bound(all[k]);
   const std::size_t nc = ch.size();
-  auto eval = [&](double tau, std::vector<double>& out) {
+  auto eval = [&](double tau, std::vector<double>& out, std::vector<double>& safe) {
     out.assign(2 + 3 * nc, 0);
+    safe.assign(2 + 3 * nc, 0);
     for (std::size_t k = 0; k < all.size(); ++k) {
       poses[k] = pose(all[k], tau);
       quads[k] = fp_.quad(poses[k]);
     }
-    double contact = std::numeric_limits<double>::infinity(), wall = contact;
+    SafeMin contact, wall;
     for (std::size_t m = 0; m < nc; ++m) {
       const double wd = arena_.wall_distance(quads[m]);
-      contact = std::min(contact, wd);
-      wall = std::min(wall, wd);
-      for (std::size_t k = nc; k < all.size(); ++k)
-        contact = std::min(contact, signed_distance(quads[m], quads[k]));
+      contact.add(wd - pp.contact_slop_m, safe_time(wd - pp.contact_slop_m, speed[m]));
+      wall.add(wd - p_.arena.boundary_margin_m,
+               safe_time(wd - p_.arena.boundary_margin_m, speed[m]));
+      for (std::size_t k = nc; k < all.size(); ++k) {
+        const double d = signed_distance(quads[m], quads[k]) - pp.contact_slop_m;
+        contact.add(d, safe_time(d, speed[m] + speed[k]));
+      }
       const Vec2 sw[2] = {poses[m].to_world(fp_.front_left_switch()),
                           poses[m].to_world(fp_.front_right_switch())};
       for (int s = 0; s < 2; ++s) {
-        double d = arena_.wall_distance(sw[s]);
-        for (std::size_t k = 0; k < all.size(); ++k)
-          if (k != m) d = std::min(d, signed_distance(sw[s], quads[k]));
-        out[2 + 3 * m + s] = d - travel;
+        SafeMin sm;
+        const double dw = arena_.wall_distance(sw[s]) - travel;
+        sm.add(dw, safe_time(dw, speed[m]));
+        for (std::size_t k = 0; k < all.size(); ++k) {
+          if (k == m) continue;
+          const double d = signed_distance(sw[s], quads[k]) - travel;
+          // Chain mates move rigidly with this member: their distance is constant.
+          sm.add(d, safe_time(d, k < nc ? 0.0 : speed[m] + speed[k]));
+        }
+        out[2 + 3 * m + s] = sm.value;
+        safe[2 + 3 * m + s] = sm.safe();
       }
-      out[2 + 3 * m + 2] = arena_.riser_distance(poses[m].to_world(fp_.stair_switch())) - travel;
+      const double st = arena_.riser_distance(poses[m].to_world(fp_.stair_switch())) - travel;
+      out[2 + 3 * m + 2] = st;
+      safe[2 + 3 * m + 2] = safe_time(st, speed[m]);
     }
-    out[0] = contact - pp.contact_slop_m;
-    out[1] = wall - p_.arena.boundary_margin_m;
+    out[0] = contact.value;
+    safe[0] = contact.safe();
+    out[1] = wall.value;
+    safe[1] = wall.safe();
   };
   const double t1 = t + pp.horizon_s;
   const Crossing c =
-      first_crossing(eval, t, t1, L, pp.min_step_s, pp.time_tolerance_s, f0_, f1_, fm_);
+      first_crossing(eval, t, t1, pp.min_step_s, pp.time_tolerance_s, f0_, f1_, fm_, safe_);
   if (!c.found()) return {t1, t1, WorldEventKind::horizon};
   WorldEventKind k = WorldEventKind::switches;
   if (c.index == 0) k = f0_[0] > 0 ? WorldEventKind::contact : WorldEventKind::horizon;
@@ -254,39 +302,40 @@ WorldEvent World::next_motion_event(int id, double t) {
 
 WorldEvent World::next_optical_event(int id, double t) {
   rebin(t);
-  const double range = optics_.max_range();
   const auto& pp = p_.prediction;
-  neighbours(id, t, range + p_.footprint.radius_m(), cand_);
-  bool emitters = false;
-  double v = speed_bound(id), w = turn_rate(id);
+  neighbours(id, t, optics_.max_range() + p_.footprint.radius_m(), cand_);
+  bool emitters = false, moving = speed_bound(id) > 0;
   for (int k : cand_) {
     if (k == id) continue;
     emitters = emitters || bodies_[k].leds.any();
-    v = std::max(v, speed_bound(k));
-    w = std::max(w, turn_rate(k));
+    moving = moving || speed_bound(k) > 0;
   }
-  if (!emitters || v == 0) return {};
-  const double L = 3 * v + 2 * w * (range + 2 * v * pp.horizon_s);
+  if (!emitters || !moving) return {};
   std::vector<Pose> poses(cand_.size());
   std::vector<Quad> quads(cand_.size());
   std::vector<LedState> leds(cand_.size());
-  for (std::size_t k = 0; k < cand_.size(); ++k) leds[k] = bodies_[cand_[k]].leds;
-  auto eval = [&](double tau, std::vector<double>& out) {
+  std::vector<double> speed(cand_.size()), turn(cand_.size());
+  for (std::size_t k = 0; k < cand_.size(); ++k) {
+    leds[k] = bodies_[cand_[k]].leds;
+    speed[k] = speed_bound(cand_[k]);
+    turn[k] = turn_rate(cand_[k]);
+  }
+  const Rates rates{&speed, &turn, pp.horizon_s};
+  auto eval = [&](double tau, std::vector<double>& out, std::vector<double>& safe) {
     out.resize(kReceivers);
+    safe.resize(kReceivers);
     for (std::size_t k = 0; k < cand_.size(); ++k) {
       poses[k] = pose(cand_[k], tau);
       quads[k] = fp_.quad(poses[k]);
     }
     const Pose me = pose(id, tau);
-    for (int r = 0; r < kReceivers; ++r) {
-      const double m = receiver_margin_at(optics_, fp_, r, id, me, cand_, poses, quads, leds);
-      // Keep the margin finite (an emitter out of every cone is "far"), so steps stay finite.
-      out[r] = std::max(m, -range);
-    }
+    for (int r = 0; r < kReceivers; ++r)
+      out[r] =
+          receiver_margin_at(optics_, fp_, r, id, me, cand_, poses, quads, leds, rates, &safe[r]);
   };
   const double t1 = t + pp.horizon_s;
   const Crossing c =
-      first_crossing(eval, t, t1, L, pp.min_step_s, pp.time_tolerance_s, f0_, f1_, fm_);
+      first_crossing(eval, t, t1, pp.min_step_s, pp.time_tolerance_s, f0_, f1_, fm_, safe_);
   if (!c.found()) return {t1, t1, WorldEventKind::horizon};
   return {c.t, c.before, WorldEventKind::optics};
 }

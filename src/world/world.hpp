@@ -134,7 +134,7 @@ class World {
   double vcap_ = 0;
   // Scratch buffers of the predictions.
   std::vector<int> cand_, tmp_;
-  std::vector<double> f0_, f1_, fm_;
+  std::vector<double> f0_, f1_, fm_, safe_;
 };
 
 }  // namespace gremlins::world

@@ -26,8 +26,8 @@ TEST(Optics, ConeMarginWorkedByHand) {
   // Emitter at the origin facing +x with a 15 degree cone and 1 m range; receiver facing
   // -x with a 45 degree cone. On the axis at 0.5 m the binding limit is the emission cone:
   // distance 0.5 sin 15 deg = 0.1294 from each edge, against 0.5 of range.
-  const OpticalElement led{{0, 0}, 0, 15 * std::numbers::pi / 180, 1.0};
-  const OpticalElement rec{{0, 0}, std::numbers::pi, std::numbers::pi / 4, 0};
+  const OpticalElement led = element({0, 0}, 0, 15 * std::numbers::pi / 180, 1.0);
+  const OpticalElement rec = element({0, 0}, std::numbers::pi, std::numbers::pi / 4);
   const Pose e{{0, 0}, 0}, r{{0.5, 0}, 0};
   EXPECT_NEAR(OpticalArray::cone_margin(led, e, rec, r),
               0.5 * std::sin(15 * std::numbers::pi / 180), 1e-12);
