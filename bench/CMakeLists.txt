@@ -4,3 +4,6 @@ target_link_libraries(des_bench PRIVATE gremlins_des benchmark::benchmark)
 # CVODE vs Boost.Odeint on the nominal climb: build/bench/odeint_compare.
 add_executable(odeint_compare odeint_compare.cpp)
 target_link_libraries(odeint_compare PRIVATE gremlins_robot Boost::headers)
+# Per-robot cost of the docking world at 3, 100 and 1000 robots: build/bench/world_bench.
+add_executable(world_bench world_bench.cpp)
+target_link_libraries(world_bench PRIVATE gremlins_world gremlins_robot benchmark::benchmark)
