@@ -7,3 +7,6 @@ target_link_libraries(odeint_compare PRIVATE gremlins_robot Boost::headers)
 # The behaviour layer at scale (1000 robots x 8 sets at 10 Hz): build/bench/alliance_bench.
 add_executable(alliance_bench alliance_bench.cpp)
 target_link_libraries(alliance_bench PRIVATE gremlins_behavior)
+# Per-robot cost of the docking world at 3, 100 and 1000 robots: build/bench/world_bench.
+add_executable(world_bench world_bench.cpp)
+target_link_libraries(world_bench PRIVATE gremlins_world gremlins_robot benchmark::benchmark)
