@@ -20,7 +20,9 @@ gremlins_test(sim_tests
   sim/atomic_file_test.cpp
   sim/statistics_test.cpp
   sim/sweep_test.cpp
-  sim/alliance_experiments_test.cpp)
+  sim/alliance_experiments_test.cpp
+  sim/config_error_test.cpp
+  sim/fuzz_regressions_test.cpp)
 
 gremlins_test(robot_tests
   robot/ode_solver_test.cpp

@@ -25,10 +25,45 @@ std::string ConfigSource::origin(std::string_view path) const {
   return file_;
 }
 
+namespace {
+
+// A scalar as JSON text; bytes that are not UTF-8 become U+FFFD instead of throwing.
+std::string dump_scalar(const Json& v) {
+  return v.dump(-1, ' ', false, Json::error_handler_t::replace);
+}
+
+std::string shorten(std::string text) {
+  if (text.size() <= kMaxValueText) return text;
+  text.resize(kMaxValueText);
+  // Do not end inside a multi-byte UTF-8 sequence.
+  while (!text.empty() && (static_cast<unsigned char>(text.back()) & 0xC0) == 0x80) text.pop_back();
+  if (!text.empty() && (static_cast<unsigned char>(text.back()) & 0x80)) text.pop_back();
+  return text + "...";
+}
+
+}  // namespace
+
+std::string describe_value(const Json& v) {
+  if (!v.is_structured()) return shorten(dump_scalar(v));
+  // One level only: nested arrays and objects are shown as [...] and {...}, so neither
+  // the depth nor the size of the value bounds the cost or the length of the message.
+  const bool array = v.is_array();
+  std::string out(array ? "[" : "{");
+  std::size_t shown = 0;
+  for (auto it = v.begin(); it != v.end(); ++it) {
+    if (out.size() > kMaxValueText) break;
+    if (shown++) out += ",";
+    if (!array) out += dump_scalar(Json(it.key())) + ":";
+    out += it->is_array() ? "[...]" : it->is_object() ? "{...}" : shorten(dump_scalar(*it));
+  }
+  if (shown < v.size()) out += ",... (" + std::to_string(v.size()) + " in all)";
+  return out + (array ? "]" : "}");
+}
+
 void ConfigSource::fail(std::string_view path, std::string_view expected, const Json* got) const {
   std::string msg =
       origin(path) + ": key '" + std::string(path) + "': expected " + std::string(expected);
-  msg += got ? ", got " + got->dump() : ", but it is missing";
+  msg += got ? ", got " + describe_value(*got) : ", but it is missing";
   throw ConfigError(msg);
 }
 

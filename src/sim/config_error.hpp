@@ -42,6 +42,15 @@ class ConfigSource {
   std::map<std::string, std::string> overridden_;
 };
 
+// Longest text describe_value gives a scalar (bytes, before "...").
+inline constexpr std::size_t kMaxValueText = 120;
+
+// A value as it is quoted in messages: scalars as JSON text (strings cut after
+// kMaxValueText bytes, bytes that are not UTF-8 shown as U+FFFD), arrays and objects one
+// level deep with nested ones abbreviated to [...] / {...}, at most about kMaxValueText
+// bytes of elements. Never recurses and never throws on the value's content.
+std::string describe_value(const Json& v);
+
 // Joins a parent key path and a key: join_path("", "a") == "a", join_path("a", "b") == "a.b".
 std::string join_path(std::string_view parent, std::string_view key);
 

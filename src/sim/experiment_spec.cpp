@@ -21,6 +21,39 @@ std::vector<std::string> split_path(std::string_view path) {
   return parts;
 }
 
+// True if `s` is well-formed UTF-8 (no overlong forms, surrogates or values > U+10FFFF).
+bool is_utf8(std::string_view s) {
+  std::size_t i = 0;
+  while (i < s.size()) {
+    const auto c = static_cast<unsigned char>(s[i]);
+    std::size_t n = 0;
+    unsigned lo = 0x80, hi = 0xBF;
+    if (c < 0x80) {
+      ++i;
+      continue;
+    } else if (c >= 0xC2 && c <= 0xDF) {
+      n = 1;
+    } else if (c >= 0xE0 && c <= 0xEF) {
+      n = 2;
+      if (c == 0xE0) lo = 0xA0;
+      if (c == 0xED) hi = 0x9F;
+    } else if (c >= 0xF0 && c <= 0xF4) {
+      n = 3;
+      if (c == 0xF0) lo = 0x90;
+      if (c == 0xF4) hi = 0x8F;
+    } else {
+      return false;
+    }
+    for (std::size_t k = 1; k <= n; ++k) {
+      if (i + k >= s.size()) return false;
+      const auto b = static_cast<unsigned char>(s[i + k]);
+      if (b < (k == 1 ? lo : 0x80) || b > (k == 1 ? hi : 0xBF)) return false;
+    }
+    i += n + 1;
+  }
+  return true;
+}
+
 std::uint64_t read_unsigned(const Json& doc, const char* key, std::uint64_t def,
                             const ConfigSource& src) {
   const auto it = doc.find(key);
@@ -51,8 +84,20 @@ Override parse_override(std::string_view text) {
     if (part.empty()) throw ConfigError("--set " + std::string(text) + ": empty key in path");
   }
   const std::string value(text.substr(eq + 1));
+  // Keys and plain-string values must be UTF-8 like any JSON text (a file with other
+  // bytes is already rejected by the parser), or every later message and result would
+  // fail to serialise them.
+  if (!is_utf8(o.path)) {
+    throw ConfigError("--set " + describe_value(Json(o.path)) + ": expected UTF-8 text");
+  }
   o.value = Json::parse(value, nullptr, /*allow_exceptions=*/false);
-  if (o.value.is_discarded()) o.value = value;
+  if (o.value.is_discarded()) {
+    if (!is_utf8(value)) {
+      throw ConfigError("--set " + o.path + ": expected UTF-8 text, got " +
+                        describe_value(Json(value)));
+    }
+    o.value = value;
+  }
   return o;
 }
 

@@ -37,7 +37,8 @@ struct ExperimentSpec {
   ConfigSource source{"<none>"};
 };
 
-// Parses "a.b.c=value". Throws ConfigError naming the argument.
+// Parses "a.b.c=value". Throws ConfigError naming the argument, also when the key or a
+// plain-string value is not UTF-8 (JSON text must be; see parse_experiment).
 Override parse_override(std::string_view text);
 
 // Sets `value` at the dotted `path` of `doc`, creating objects on the way.

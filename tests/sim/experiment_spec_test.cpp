@@ -82,5 +82,35 @@ TEST(ExperimentSpec, UnreadableFileIsAnError) {
   }
 }
 
+std::string override_error(std::string_view text) {
+  try {
+    parse_override(text);
+  } catch (const ConfigError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(ExperimentSpec, SetValueThatIsNotUtf8IsRejectedNamingTheKey) {
+  // Once stored, such a string makes every later message or result throw a raw JSON
+  // library error (json.exception.type_error.316) instead of ours.
+  EXPECT_EQ(override_error("layout=\xff"),
+            "--set layout: expected UTF-8 text, got \"\xEF\xBF\xBD\"");
+  EXPECT_THAT(override_error("a.b=ok\xC3"), HasSubstr("--set a.b: expected UTF-8 text"));
+  EXPECT_THAT(override_error("a\xff=1"), HasSubstr("expected UTF-8 text"));
+  // Overlong forms and surrogates are not UTF-8 either.
+  EXPECT_THAT(override_error("a=\xC0\xAF"), HasSubstr("expected UTF-8 text"));
+  EXPECT_THAT(override_error("a=\xED\xA0\x80"), HasSubstr("expected UTF-8 text"));
+  EXPECT_THAT(override_error("a=\xF4\x90\x80\x80"), HasSubstr("expected UTF-8 text"));
+  // A quoted JSON string with such bytes is no JSON, so it is checked as a plain one.
+  EXPECT_THAT(override_error("a=\"\xff\""), HasSubstr("expected UTF-8 text"));
+}
+
+TEST(ExperimentSpec, SetValueInUtf8IsAccepted) {
+  EXPECT_EQ(parse_override("name=caf\xC3\xA9").value, Json("caf\xC3\xA9"));
+  EXPECT_EQ(parse_override("name=\xF0\x9F\xA4\x96").value, Json("\xF0\x9F\xA4\x96"));
+  EXPECT_EQ(parse_override("name=\xE2\x82\xAC").value, Json("\xE2\x82\xAC"));
+}
+
 }  // namespace
 }  // namespace gremlins::sim
