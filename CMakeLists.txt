@@ -13,6 +13,9 @@ option(GREMLINS_WERROR "Treat compiler warnings as errors" ON)
 option(GREMLINS_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(GREMLINS_BENCHMARKS "Build the Google Benchmark micro-benchmarks" ON)
 option(GREMLINS_TESTS "Build the GoogleTest suite" ON)
+# libFuzzer targets (fuzz/, docs/fuzzing.md): needs clang++; instruments the whole build
+# for coverage, ASan and UBSan. scripts/fuzz.sh configures it in build-fuzz/.
+option(GREMLINS_FUZZ "Build the libFuzzer targets (clang only)" OFF)
 
 add_compile_options(-Wall -Wextra)
 if(GREMLINS_WERROR)
@@ -20,6 +23,14 @@ if(GREMLINS_WERROR)
 endif()
 if(GREMLINS_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+if(GREMLINS_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "GREMLINS_FUZZ needs clang++ (-DCMAKE_CXX_COMPILER=clang++)")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer
+                      -fno-sanitize-recover=all -g)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
@@ -53,6 +64,9 @@ endif()
 
 add_subdirectory(src)
 add_subdirectory(apps)
+if(GREMLINS_FUZZ)
+  add_subdirectory(fuzz)
+endif()
 
 if(GREMLINS_TESTS)
   find_package(GTest REQUIRED)

@@ -1,0 +1,33 @@
+// The ALLIANCE configuration: the input (a JSON value, then optional NUL-separated
+// overrides as in fuzz_experiment) becomes the "alliance" group of an alliance-takeover
+// or alliance-tasks document (the first byte chooses which), then resolve and a bounded
+// run as in fuzz_experiment. Keys outside the group are still reachable through the
+// overrides.
+
+#include <cstddef>
+#include <cstdint>
+
+#include "fuzz_support.hpp"
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  using namespace gremlins;
+  if (size < 1) return 0;
+  const bool tasks = (data[0] & 1u) != 0;
+  const fuzz::Split in = fuzz::split_input(data + 1, size - 1);
+  sim::Json group = sim::Json::parse(in.document, nullptr, /*allow_exceptions=*/false);
+  if (group.is_discarded()) return 0;
+  sim::Json doc = tasks ? sim::Json{{"kind", "alliance-tasks"},
+                                    {"durations_s", {{30, 60, nullptr}, {40, 30, 50}}}}
+                        : sim::Json{{"kind", "alliance-takeover"}, {"duration_s", 60}};
+  doc["alliance"] = std::move(group);
+  std::vector<sim::Override> overrides;
+  try {
+    for (const auto& text : in.overrides) overrides.push_back(sim::parse_override(text));
+  } catch (const sim::ConfigError&) {
+    return 0;
+  } catch (const std::exception& e) {
+    fuzz::report("parse_override threw an exception other than ConfigError", &e);
+  }
+  fuzz::run_bounded(doc.dump(), overrides);
+  return 0;
+}

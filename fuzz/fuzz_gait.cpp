@@ -1,0 +1,38 @@
+// Gait tables: input that parses as JSON is the "gait" value of a climb document
+// (resolved through the climb kind: a name, "single-leg-N" or a table object, checked
+// by robot::validate); any other input is one transition condition ("1F(1)") for
+// robot::parse_condition, which must format back to a condition that parses the same.
+
+#include <cstddef>
+#include <cstdint>
+#include <cstdlib>
+#include <string>
+
+#include "fuzz_support.hpp"
+#include "robot/gait_table.hpp"
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  using namespace gremlins;
+  const std::string text(reinterpret_cast<const char*>(data), size);
+  if (fuzz::known_gait_overflow(text)) return 0;
+  sim::Json gait = sim::Json::parse(text, nullptr, /*allow_exceptions=*/false);
+  if (gait.is_discarded()) {
+    robot::GaitCondition c;
+    if (!robot::parse_condition(text, c)) return 0;
+    robot::GaitCondition again;
+    if (!robot::parse_condition(robot::format_condition(c), again)) std::abort();
+    if (again.robot != c.robot || again.sensor != c.sensor || again.actuated != c.actuated)
+      std::abort();
+    return 0;
+  }
+  try {
+    const sim::Json doc{{"kind", "climb"}, {"gait", std::move(gait)}};
+    const sim::ExperimentSpec spec = sim::make_experiment(doc, "fuzz-gait.json");
+    (void)sim::resolve_experiment(spec, sim::builtin_registry()).dump();
+  } catch (const sim::ConfigError& e) {
+    (void)std::string(e.what());
+  } catch (const std::exception& e) {
+    fuzz::report("exception other than ConfigError", &e);
+  }
+  return 0;
+}

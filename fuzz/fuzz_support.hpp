@@ -1,0 +1,172 @@
+#pragma once
+// Shared by the libFuzzer targets (docs/fuzzing.md): how an input is split into an
+// experiment document and `--set` overrides, and how a run is kept short.
+//
+// Input format of the experiment targets: the document text, then zero or more override
+// arguments, each introduced by a NUL byte ("doc\0key=value\0key2=value2"), exactly as
+// `gremlins run FILE --set key=value` receives them.
+//
+// Bounding a run: after the document resolves, every run-length parameter that exceeds
+// its cap below is forced down through one more override (the same path a user's
+// `--set` takes), and the document is resolved again, so the run that follows is short
+// (a fraction of a second) whatever the input asked for. The caps shorten runs; they
+// do not hide a bad value of any other parameter. libFuzzer's -timeout (scripts/fuzz.sh)
+// is the wall-clock guard that reports a run that still does not end as a hang.
+
+#include <cstddef>
+#include <cstdint>
+#include <cstdio>
+#include <cstdlib>
+#include <exception>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "sim/config_error.hpp"
+#include "sim/experiment_spec.hpp"
+#include "sim/json.hpp"
+#include "sim/registry.hpp"
+#include "sim/runner.hpp"
+
+namespace gremlins::fuzz {
+
+struct Split {
+  std::string document;
+  std::vector<std::string> overrides;
+};
+
+inline Split split_input(const std::uint8_t* data, std::size_t size) {
+  Split out;
+  const std::string_view all(reinterpret_cast<const char*>(data), size);
+  std::size_t start = 0;
+  bool first = true;
+  for (;;) {
+    const std::size_t nul = all.find('\0', start);
+    const std::string_view part =
+        all.substr(start, nul == std::string_view::npos ? std::string_view::npos : nul - start);
+    if (first) {
+      out.document = std::string(part);
+      first = false;
+    } else if (out.overrides.size() < 16) {
+      out.overrides.emplace_back(part);
+    }
+    if (nul == std::string_view::npos) break;
+    start = nul + 1;
+  }
+  return out;
+}
+
+// A top-level run-length parameter and the largest value a fuzzed run may use.
+struct Cap {
+  const char* key;
+  double max;
+};
+
+// Run length (simulated seconds, counts of robots, trials, packets, events): the keys
+// of the built-in kinds that scale a run's cost. Lists of sweep-like values inside one
+// run (link's snr_db, ...) are cut to their first element.
+inline constexpr Cap kCaps[] = {
+    {"duration_s", 2.0}, {"end_time_s", 2.0}, {"lps", 16},      {"events_per_lp", 4},
+    {"robots", 4},       {"observers", 3},    {"receivers", 2}, {"trials", 1},
+    {"packets", 2},      {"samples", 8},      {"stages", 3},    {"warmup_frames", 2},
+    {"data_bytes", 16},
+};
+inline constexpr const char* kListsCutToOne[] = {"snr_db", "time_constants_s", "preamble_lens"};
+
+// The overrides that bound a run of this resolved configuration.
+inline std::vector<sim::Override> bounding_overrides(const sim::Json& resolved) {
+  std::vector<sim::Override> out;
+  for (const auto& cap : kCaps) {
+    const auto it = resolved.find(cap.key);
+    if (it == resolved.end() || !it->is_number() || it->get<double>() <= cap.max) continue;
+    sim::Json v = it->is_number_integer() ? sim::Json(static_cast<std::int64_t>(cap.max))
+                                          : sim::Json(cap.max);
+    out.push_back({cap.key, v, "fuzz bound"});
+  }
+  for (const char* key : kListsCutToOne) {
+    const auto it = resolved.find(key);
+    if (it == resolved.end() || !it->is_array() || it->size() <= 1) continue;
+    out.push_back({key, sim::Json::array({(*it)[0]}), "fuzz bound"});
+  }
+  // uart-sync's exhaustive search over sync sequences: one byte at most.
+  if (const auto s = resolved.find("search"); s != resolved.end() && s->is_object()) {
+    if (const auto m = s->find("max_len"); m != s->end() && m->is_number() && *m > 1)
+      out.push_back({"search.max_len", sim::Json(1), "fuzz bound"});
+  }
+  return out;
+}
+
+// Open bugs in other layers, each reproduced by a DISABLED_ test in
+// tests/sim/fuzz_regressions_test.cpp and kept in fuzz/regressions/: inputs that reach
+// them are skipped, so that a run (and CI) reports only new findings. Remove a filter
+// together with the fix that enables its test.
+//
+// (1) src/robot/gait_table.cpp:11: a condition's robot number overflows an int
+//     (DISABLED_GaitConditionWithAHugeRobotNumberIsMalformed): any run of ten or more
+//     digits at the start of the text or of a JSON string (where a condition begins).
+inline bool known_gait_overflow(std::string_view text) {
+  std::size_t digits = 0;
+  bool at_start = true;
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    const char c = text[i];
+    if (c >= '0' && c <= '9' && (at_start || digits > 0)) {
+      if (++digits >= 10) return true;
+      continue;
+    }
+    digits = 0;
+    at_start = c == '"';
+  }
+  return false;
+}
+
+// (2) src/phy/transceiver.cpp:236: noise cells shorter than the bit-level PHY can afford
+//     (SIGFPE below 1 ps, one event per cell above; DISABLED_NoiseCell*): a resolved
+//     phy.slicer.noise_cell_s in (0, 1 us). 1 us is where a 2 s run still takes a few
+//     seconds under ASan; the fix decides the real lower bound.
+inline bool known_tiny_noise_cell(const sim::Json& resolved) {
+  const auto phy = resolved.find("phy");
+  if (phy == resolved.end() || !phy->is_object()) return false;
+  const auto slicer = phy->find("slicer");
+  if (slicer == phy->end() || !slicer->is_object()) return false;
+  const auto cell = slicer->find("noise_cell_s");
+  return cell != slicer->end() && cell->is_number() && cell->get<double>() > 0 &&
+         cell->get<double>() < 1e-6;
+}
+
+// Stops the fuzzer with the input's verdict: anything but ConfigError escaping is a
+// finding (the command line would print a raw library message instead of ours).
+[[noreturn]] inline void report(const char* what, const std::exception* e) {
+  std::fprintf(stderr, "fuzz finding: %s%s%s\n", what, e ? ": " : "", e ? e->what() : "");
+  std::abort();
+}
+
+// Parses, resolves, bounds and runs one experiment document, then serialises the
+// result document as `gremlins run` prints it. ConfigError is the expected outcome of
+// bad input; any other exception is reported.
+inline void run_bounded(const std::string& document, const std::vector<sim::Override>& overrides) {
+  const auto& registry = sim::builtin_registry();
+  if (known_gait_overflow(document)) return;
+  for (const auto& o : overrides)
+    if (known_gait_overflow(o.value.dump(-1, ' ', false, sim::Json::error_handler_t::replace)))
+      return;
+  try {
+    sim::ExperimentSpec spec = sim::parse_experiment(document, "fuzz.json", overrides);
+    const sim::Json resolved = sim::resolve_experiment(spec, registry);
+    (void)resolved.dump(2);
+    if (known_tiny_noise_cell(resolved)) return;
+    std::vector<sim::Override> all = overrides;
+    const auto bounds = bounding_overrides(resolved);
+    if (!bounds.empty()) {
+      all.insert(all.end(), bounds.begin(), bounds.end());
+      spec = sim::parse_experiment(document, "fuzz.json", all);
+    }
+    const sim::Json doc = sim::run_experiment(spec, registry);
+    (void)doc.dump(2);
+  } catch (const sim::ConfigError& e) {
+    (void)std::string(e.what());
+  } catch (const std::exception& e) {
+    report("exception other than ConfigError", &e);
+  }
+}
+
+}  // namespace gremlins::fuzz

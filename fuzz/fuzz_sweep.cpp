@@ -1,0 +1,61 @@
+// Sweep files: parse_sweep (a "base" naming a file is looked up in experiments/) and
+// validate_sweep, which resolves every grid point, then the run specs of the first
+// points. A grid of more than kMaxPoints points is parsed and counted but not
+// validated point by point (validating it is linear in its size, so it would only
+// measure time; docs/fuzzing.md).
+
+#include <cstddef>
+#include <cstdint>
+#include <string>
+
+#include "fuzz_support.hpp"
+#include "sim/sweep.hpp"
+#include "sim/sweep_spec.hpp"
+
+namespace {
+constexpr std::size_t kMaxPoints = 200;
+
+// Open bug (3), src/sim/sweep_spec.cpp:38-39: an integral range computes start + i * step
+// in int64 and overflows near its ends (DISABLED_IntegralSweepRangeNearInt64MaxDoesNotWrap,
+// fuzz_support.hpp has the others): ranges with an integer bound beyond +-2^62 are skipped.
+bool known_range_overflow(const gremlins::sim::Json& doc) {
+  const auto grid = doc.find("grid");
+  if (grid == doc.end() || !grid->is_object()) return false;
+  for (const auto& axis : *grid) {
+    if (!axis.is_object()) continue;
+    for (const auto& [key, v] : axis.items()) {
+      if (v.is_number_unsigned() && v.get<std::uint64_t>() >= (std::uint64_t{1} << 62)) return true;
+      if (v.is_number_integer() && !v.is_number_unsigned() &&
+          (v.get<std::int64_t>() <= -(std::int64_t{1} << 62) ||
+           v.get<std::int64_t>() >= (std::int64_t{1} << 62)))
+        return true;
+    }
+  }
+  return false;
+}
+}  // namespace
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  using namespace gremlins;
+  const std::string text(reinterpret_cast<const char*>(data), size);
+  sim::Json doc = sim::Json::parse(text, nullptr, /*allow_exceptions=*/false);
+  if (doc.is_discarded()) return 0;
+  if (fuzz::known_gait_overflow(text) || known_range_overflow(doc)) return 0;
+  try {
+    const sim::SweepSpec spec = sim::parse_sweep(doc, "fuzz-sweep.json", GREMLINS_EXPERIMENTS_DIR);
+    std::size_t values = 1;
+    for (const auto& axis : spec.grid) values += axis.values.size();
+    if (values > kMaxPoints || spec.points() > kMaxPoints) return 0;
+    sim::validate_sweep(spec, sim::builtin_registry());
+    (void)spec.canonical().dump();
+    for (std::size_t p = 0; p < spec.points() && p < 4; ++p) {
+      (void)spec.point(p).dump();
+      (void)spec.run_spec(p * spec.replications);
+    }
+  } catch (const sim::ConfigError& e) {
+    (void)std::string(e.what());
+  } catch (const std::exception& e) {
+    fuzz::report("exception other than ConfigError", &e);
+  }
+  return 0;
+}
