@@ -10,6 +10,7 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev
   libboost-mpi-dev openmpi-bin python3-matplotlib
   python3-openturns
+  clang libclang-rt-14-dev
 )
 missing=()
 for p in "${packages[@]}"; do

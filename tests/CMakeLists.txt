@@ -25,7 +25,9 @@ gremlins_test(sim_tests
   sim/design_test.cpp
   sim/sensitivity_test.cpp
   sim/phy_params_test.cpp
-  sim/mac_team_test.cpp)
+  sim/mac_team_test.cpp
+  sim/config_error_test.cpp
+  sim/fuzz_regressions_test.cpp)
 
 gremlins_test(robot_tests
   robot/ode_solver_test.cpp
