@@ -14,7 +14,6 @@
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   using namespace gremlins;
   const std::string text(reinterpret_cast<const char*>(data), size);
-  if (fuzz::known_gait_overflow(text)) return 0;
   sim::Json gait = sim::Json::parse(text, nullptr, /*allow_exceptions=*/false);
   if (gait.is_discarded()) {
     robot::GaitCondition c;

@@ -96,43 +96,6 @@ inline std::vector<sim::Override> bounding_overrides(const sim::Json& resolved) 
   return out;
 }
 
-// Open bugs in other layers, each reproduced by a DISABLED_ test in
-// tests/sim/fuzz_regressions_test.cpp and kept in fuzz/regressions/: inputs that reach
-// them are skipped, so that a run (and CI) reports only new findings. Remove a filter
-// together with the fix that enables its test.
-//
-// (1) src/robot/gait_table.cpp:11: a condition's robot number overflows an int
-//     (DISABLED_GaitConditionWithAHugeRobotNumberIsMalformed): any run of ten or more
-//     digits at the start of the text or of a JSON string (where a condition begins).
-inline bool known_gait_overflow(std::string_view text) {
-  std::size_t digits = 0;
-  bool at_start = true;
-  for (std::size_t i = 0; i < text.size(); ++i) {
-    const char c = text[i];
-    if (c >= '0' && c <= '9' && (at_start || digits > 0)) {
-      if (++digits >= 10) return true;
-      continue;
-    }
-    digits = 0;
-    at_start = c == '"';
-  }
-  return false;
-}
-
-// (2) src/phy/transceiver.cpp:236: noise cells shorter than the bit-level PHY can afford
-//     (SIGFPE below 1 ps, one event per cell above; DISABLED_NoiseCell*): a resolved
-//     phy.slicer.noise_cell_s in (0, 1 us). 1 us is where a 2 s run still takes a few
-//     seconds under ASan; the fix decides the real lower bound.
-inline bool known_tiny_noise_cell(const sim::Json& resolved) {
-  const auto phy = resolved.find("phy");
-  if (phy == resolved.end() || !phy->is_object()) return false;
-  const auto slicer = phy->find("slicer");
-  if (slicer == phy->end() || !slicer->is_object()) return false;
-  const auto cell = slicer->find("noise_cell_s");
-  return cell != slicer->end() && cell->is_number() && cell->get<double>() > 0 &&
-         cell->get<double>() < 1e-6;
-}
-
 // Stops the fuzzer with the input's verdict: anything but ConfigError escaping is a
 // finding (the command line would print a raw library message instead of ours).
 [[noreturn]] inline void report(const char* what, const std::exception* e) {
@@ -145,15 +108,10 @@ inline bool known_tiny_noise_cell(const sim::Json& resolved) {
 // bad input; any other exception is reported.
 inline void run_bounded(const std::string& document, const std::vector<sim::Override>& overrides) {
   const auto& registry = sim::builtin_registry();
-  if (known_gait_overflow(document)) return;
-  for (const auto& o : overrides)
-    if (known_gait_overflow(o.value.dump(-1, ' ', false, sim::Json::error_handler_t::replace)))
-      return;
   try {
     sim::ExperimentSpec spec = sim::parse_experiment(document, "fuzz.json", overrides);
     const sim::Json resolved = sim::resolve_experiment(spec, registry);
     (void)resolved.dump(2);
-    if (known_tiny_noise_cell(resolved)) return;
     std::vector<sim::Override> all = overrides;
     const auto bounds = bounding_overrides(resolved);
     if (!bounds.empty()) {

@@ -15,24 +15,6 @@
 namespace {
 constexpr std::size_t kMaxPoints = 200;
 
-// Open bug (3), src/sim/sweep_spec.cpp:38-39: an integral range computes start + i * step
-// in int64 and overflows near its ends (DISABLED_IntegralSweepRangeNearInt64MaxDoesNotWrap,
-// fuzz_support.hpp has the others): ranges with an integer bound beyond +-2^62 are skipped.
-bool known_range_overflow(const gremlins::sim::Json& doc) {
-  const auto grid = doc.find("grid");
-  if (grid == doc.end() || !grid->is_object()) return false;
-  for (const auto& axis : *grid) {
-    if (!axis.is_object()) continue;
-    for (const auto& [key, v] : axis.items()) {
-      if (v.is_number_unsigned() && v.get<std::uint64_t>() >= (std::uint64_t{1} << 62)) return true;
-      if (v.is_number_integer() && !v.is_number_unsigned() &&
-          (v.get<std::int64_t>() <= -(std::int64_t{1} << 62) ||
-           v.get<std::int64_t>() >= (std::int64_t{1} << 62)))
-        return true;
-    }
-  }
-  return false;
-}
 }  // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
@@ -40,7 +22,6 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   const std::string text(reinterpret_cast<const char*>(data), size);
   sim::Json doc = sim::Json::parse(text, nullptr, /*allow_exceptions=*/false);
   if (doc.is_discarded()) return 0;
-  if (fuzz::known_gait_overflow(text) || known_range_overflow(doc)) return 0;
   try {
     const sim::SweepSpec spec = sim::parse_sweep(doc, "fuzz-sweep.json", GREMLINS_EXPERIMENTS_DIR);
     std::size_t values = 1;

@@ -1,7 +1,5 @@
 // Inputs found or confirmed by the libFuzzer targets (fuzz/, docs/fuzzing.md), replayed
-// through the public API; each input is also kept in fuzz/regressions/<target>/. A
-// DISABLED_ test names a bug that lies in another layer and states what its fix must
-// give: enable it with that fix.
+// through the public API; each input is also kept in fuzz/regressions/<target>/.
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
@@ -54,7 +52,7 @@ TEST(FuzzRegressions, DeeplyNestedValueInABadKeyGetsAShortMessage) {
 // `gremlins run experiments/link.json --set phy.slicer.noise_cell_s=1e-13` dies with
 // SIGFPE once the run starts. Input: fuzz/regressions/fuzz_experiment/noise-cell-1e-13.
 // The fix must reject the value when the document is resolved.
-TEST(FuzzRegressions, DISABLED_NoiseCellBelowOnePicosecondIsRejectedAtResolve) {
+TEST(FuzzRegressions, NoiseCellBelowOnePicosecondIsRejectedAtResolve) {
   EXPECT_THAT(resolve_error(R"({"kind": "link"})", {"phy.slicer.noise_cell_s=1e-13"}),
               HasSubstr("key 'phy.slicer.noise_cell_s'"));
 }
@@ -62,7 +60,7 @@ TEST(FuzzRegressions, DISABLED_NoiseCellBelowOnePicosecondIsRejectedAtResolve) {
 // Bug in src/phy/transceiver.cpp (one event per 128 ps of noise): with
 // noise_cell_s=1e-12 a link run does not end in any useful time (libFuzzer timeout).
 // Input: fuzz/regressions/fuzz_experiment/noise-cell-1e-12.
-TEST(FuzzRegressions, DISABLED_NoiseCellOfOnePicosecondIsRejectedAtResolve) {
+TEST(FuzzRegressions, NoiseCellOfOnePicosecondIsRejectedAtResolve) {
   EXPECT_THAT(resolve_error(R"({"kind": "link"})", {"phy.slicer.noise_cell_s=1e-12"}),
               HasSubstr("key 'phy.slicer.noise_cell_s'"));
 }
@@ -70,7 +68,7 @@ TEST(FuzzRegressions, DISABLED_NoiseCellOfOnePicosecondIsRejectedAtResolve) {
 // Bug in src/sim/experiments/robot_params.cpp:135 and src/robot/distribution.cpp:22: a
 // normal distribution with lo > hi is accepted and reaches std::clamp(a, lo, hi), which
 // is undefined for lo > hi. Input: fuzz/regressions/fuzz_experiment/normal-lo-above-hi.
-TEST(FuzzRegressions, DISABLED_NormalDistributionWithLoAboveHiIsRejected) {
+TEST(FuzzRegressions, NormalDistributionWithLoAboveHiIsRejected) {
   const std::string msg = resolve_error(
       R"({"kind": "climb-trials", "trials": 1, "variation": {"initial_dod":
           {"dist": "normal", "mean": 0.3, "sd": 0.1, "lo": 0.5, "hi": 0.2}}})");
@@ -80,7 +78,7 @@ TEST(FuzzRegressions, DISABLED_NormalDistributionWithLoAboveHiIsRejected) {
 // Bug in src/robot/gait_table.cpp:11: the robot number of a condition is accumulated in
 // an int without a bound (signed overflow, UBSan), so "4294967297F(1)" reads as robot 1.
 // Input: fuzz/regressions/fuzz_gait/condition-robot-overflow.
-TEST(FuzzRegressions, DISABLED_GaitConditionWithAHugeRobotNumberIsMalformed) {
+TEST(FuzzRegressions, GaitConditionWithAHugeRobotNumberIsMalformed) {
   robot::GaitCondition c;
   EXPECT_FALSE(robot::parse_condition("4294967297F(1)", c));
   EXPECT_FALSE(robot::parse_condition("99999999999S(0)", c));
@@ -89,7 +87,7 @@ TEST(FuzzRegressions, DISABLED_GaitConditionWithAHugeRobotNumberIsMalformed) {
 // Bug in src/sim/sweep_spec.cpp:38-39: an integral range near INT64_MAX computes
 // start + i * step in int64 and overflows (UBSan), giving values below start.
 // Input: fuzz/regressions/fuzz_sweep/range-int64-overflow.
-TEST(FuzzRegressions, DISABLED_IntegralSweepRangeNearInt64MaxDoesNotWrap) {
+TEST(FuzzRegressions, IntegralSweepRangeNearInt64MaxDoesNotWrap) {
   const Json doc = Json::parse(R"({"base": {"kind": "phold"}, "grid": {"lps":
       {"start": 9223372036854775000, "stop": 9223372036854775807, "step": 1}}})");
   try {

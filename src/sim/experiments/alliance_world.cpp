@@ -28,6 +28,7 @@ void check_medium(const AllianceMedium& m, std::size_t robots, double, const Con
                  std::to_string(static_cast<int>(l.max_id()) + 1) + "; set mac.id_bytes = 2)",
              &got);
   }
+  check_team(static_cast<std::int64_t>(robots), m.phy, m.mac, src, "");
 }
 
 // A robot's Comms over its MAC: boards go out through SignBoardView::post; received

@@ -25,18 +25,16 @@
 #include "mac/params.hpp"
 #include "phy/params.hpp"
 #include "sim/experiments/mac_params.hpp"
+#include "sim/experiments/mac_team.hpp"
 #include "sim/experiments/phy_params.hpp"
 #include "sim/schema.hpp"
 
 namespace gremlins::sim {
 
-class Team;
-class TeamRecorder;
-
 struct AllianceMedium {
   std::string medium = "ideal";
   behavior::IdealMediumParams ideal;
-  phy::PhyParams phy;
+  phy::PhyParams phy = mac_phy_defaults();  // as every MAC experiment: CRC and escaping
   mac::MacParams mac;
   double snr_db = 30;
   std::string layout = "equal_snr";
@@ -56,8 +54,8 @@ void add_medium_params(Schema<Cfg>& s) {
            "bit-level PHY (boards once per frame)");
   s.group("ideal", static_cast<behavior::IdealMediumParams Cfg::*>(&AllianceMedium::ideal),
           ideal_medium_schema(), "ideal medium parameters");
-  s.group("phy", static_cast<phy::PhyParams Cfg::*>(&AllianceMedium::phy), phy_schema(),
-          "PHY parameters (medium mac)");
+  s.group("phy", static_cast<phy::PhyParams Cfg::*>(&AllianceMedium::phy),
+          phy_schema(mac_phy_defaults()), "PHY parameters (medium mac)");
   s.group("mac", static_cast<mac::MacParams Cfg::*>(&AllianceMedium::mac), mac_schema(),
           "MAC parameters (medium mac)");
   s.number("snr_db", static_cast<double Cfg::*>(&AllianceMedium::snr_db), d.snr_db,
@@ -68,7 +66,8 @@ void add_medium_params(Schema<Cfg>& s) {
            "snr_db");
 }
 
-// Checks the medium against the team: team size against the id width (mac).
+// Checks the medium against the team (mac): team size against the id width, and the MAC's
+// timing assumptions (check_team).
 void check_medium(const AllianceMedium& m, std::size_t robots, double duration_s,
                   const ConfigSource& src);
 
