@@ -162,8 +162,12 @@ int cmd_sweep(const std::vector<std::string>& args) {
 // files are reported by the experiment loader.
 bool is_sweep_file(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
-  const sim::Json doc = sim::Json::parse(in, nullptr, /*allow_exceptions=*/false);
-  return doc.is_object() && doc.contains("base") && !doc.contains("kind");
+  try {
+    const sim::Json doc = sim::Json::parse(in, nullptr, /*allow_exceptions=*/false);
+    return doc.is_object() && doc.contains("base") && !doc.contains("kind");
+  } catch (const sim::Json::exception&) {  // a number beyond double's range
+    return false;
+  }
 }
 
 int cmd_validate(const std::vector<std::string>& args) {

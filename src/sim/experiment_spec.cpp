@@ -90,7 +90,13 @@ Override parse_override(std::string_view text) {
   if (!is_utf8(o.path)) {
     throw ConfigError("--set " + describe_value(Json(o.path)) + ": expected UTF-8 text");
   }
-  o.value = Json::parse(value, nullptr, /*allow_exceptions=*/false);
+  try {
+    o.value = Json::parse(value, nullptr, /*allow_exceptions=*/false);
+  } catch (const Json::exception& e) {  // a number beyond double's range still throws
+    throw ConfigError("--set " + o.path + ": expected a JSON value or plain text, got " +
+                      describe_value(Json(is_utf8(value) ? value : std::string("?"))) + " (" +
+                      e.what() + ")");
+  }
   if (o.value.is_discarded()) {
     if (!is_utf8(value)) {
       throw ConfigError("--set " + o.path + ": expected UTF-8 text, got " +
@@ -123,7 +129,7 @@ ExperimentSpec parse_experiment(std::string_view text, const std::string& source
   Json doc;
   try {
     doc = Json::parse(text);
-  } catch (const Json::parse_error& e) {
+  } catch (const Json::exception& e) {  // parse_error, or out_of_range for a huge number
     throw ConfigError(source_name + ": malformed JSON: " + e.what());
   }
   return make_experiment(std::move(doc), source_name, overrides);

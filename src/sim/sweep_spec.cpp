@@ -286,7 +286,7 @@ SweepSpec parse_sweep(const Json& doc, const std::string& source_name, const std
     text << in.rdbuf();
     try {
       s.base = Json::parse(text.str());
-    } catch (const Json::parse_error& e) {
+    } catch (const Json::exception& e) {  // parse_error, or out_of_range for a huge number
       throw ConfigError(s.base_source + ": malformed JSON: " + e.what());
     }
   } else if (base.is_object()) {
@@ -457,7 +457,7 @@ SweepSpec load_sweep(const std::string& path, const Registry* registry) {
   Json doc;
   try {
     doc = Json::parse(text.str());
-  } catch (const Json::parse_error& e) {
+  } catch (const Json::exception& e) {  // parse_error, or out_of_range for a huge number
     throw ConfigError(path + ": malformed JSON: " + e.what());
   }
   const auto dir = std::filesystem::path(path).parent_path().string();

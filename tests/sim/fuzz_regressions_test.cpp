@@ -32,6 +32,13 @@ std::string resolve_error(const std::string& doc, const std::vector<std::string>
 
 // fuzz/regressions/fuzz_experiment/set-value-not-utf8: `--set layout=\xff` on frame.json
 // escaped as json.exception.type_error.316 from the error message's dump.
+TEST(FuzzRegressions, NumberBeyondDoubleRangeIsBadInputNotALibraryError) {
+  // nlohmann-json throws out_of_range, not parse_error, for 61e30800 in a document;
+  // found by fuzz_experiment.
+  EXPECT_THROW(parse_experiment(R"({"kind": "phold", "lps": 61e30800})", "x.json", {}),
+               ConfigError);
+}
+
 TEST(FuzzRegressions, SetValueNotUtf8GetsOurMessage) {
   const std::string msg = resolve_error(R"({"kind": "frame"})", {"layout=\xff"});
   EXPECT_THAT(msg, HasSubstr("--set layout: expected UTF-8 text"));
