@@ -14,7 +14,14 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   if (size < 1) return 0;
   const bool tasks = (data[0] & 1u) != 0;
   const fuzz::Split in = fuzz::split_input(data + 1, size - 1);
-  sim::Json group = sim::Json::parse(in.document, nullptr, /*allow_exceptions=*/false);
+  sim::Json group;
+  try {
+    // nlohmann-json throws out_of_range for a number beyond double's range even when
+    // asked not to throw; the loaders of the program catch it (tested elsewhere).
+    group = sim::Json::parse(in.document, nullptr, /*allow_exceptions=*/false);
+  } catch (const sim::Json::exception&) {
+    return 0;
+  }
   if (group.is_discarded()) return 0;
   sim::Json doc = tasks ? sim::Json{{"kind", "alliance-tasks"},
                                     {"durations_s", {{30, 60, nullptr}, {40, 30, 50}}}}

@@ -14,7 +14,14 @@
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   using namespace gremlins;
   const std::string text(reinterpret_cast<const char*>(data), size);
-  sim::Json gait = sim::Json::parse(text, nullptr, /*allow_exceptions=*/false);
+  sim::Json gait;
+  try {
+    // nlohmann-json throws out_of_range for a number beyond double's range even when
+    // asked not to throw; the loaders of the program catch it (tested elsewhere).
+    gait = sim::Json::parse(text, nullptr, /*allow_exceptions=*/false);
+  } catch (const sim::Json::exception&) {
+    return 0;
+  }
   if (gait.is_discarded()) {
     robot::GaitCondition c;
     if (!robot::parse_condition(text, c)) return 0;

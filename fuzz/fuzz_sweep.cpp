@@ -20,7 +20,14 @@ constexpr std::size_t kMaxPoints = 200;
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   using namespace gremlins;
   const std::string text(reinterpret_cast<const char*>(data), size);
-  sim::Json doc = sim::Json::parse(text, nullptr, /*allow_exceptions=*/false);
+  sim::Json doc;
+  try {
+    // nlohmann-json throws out_of_range for a number beyond double's range even when
+    // asked not to throw; the loaders of the program catch it (tested elsewhere).
+    doc = sim::Json::parse(text, nullptr, /*allow_exceptions=*/false);
+  } catch (const sim::Json::exception&) {
+    return 0;
+  }
   if (doc.is_discarded()) return 0;
   try {
     const sim::SweepSpec spec = sim::parse_sweep(doc, "fuzz-sweep.json", GREMLINS_EXPERIMENTS_DIR);
