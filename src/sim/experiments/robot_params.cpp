@@ -228,7 +228,16 @@ GaitTable gait_object_from_json(const Json& v, const ConfigSource& src, const st
     if (st.lifts.empty() || st.lifts.size() > static_cast<std::size_t>(kMaxRobots))
       src.fail(sp + ".lifts", "1 to " + std::to_string(kMaxRobots) + " lift entries", &js["lifts"]);
     if (i == 0) t.robots = static_cast<int>(st.lifts.size());
-    st.forward = js.value("forward", 0) != 0;
+    if (js.contains("forward")) {
+      const Json& f = js["forward"];
+      const bool ok =
+          f.is_boolean() ||
+          (f.is_number_integer() && (f.get<std::int64_t>() == 0 || f.get<std::int64_t>() == 1));
+      if (!ok) src.fail(sp + ".forward", "0, 1, true or false", &f);
+      st.forward = f.is_boolean() ? f.get<bool>() : f.get<std::int64_t>() == 1;
+    }
+    if (js.contains("done") && !js["done"].is_boolean())
+      src.fail(sp + ".done", "true or false", &js["done"]);
     st.done = js.value("done", false);
     if (js.contains("transitions")) {
       for (const auto& jt : js["transitions"]) {
