@@ -22,6 +22,7 @@ gremlins_test(sim_tests
   sim/statistics_test.cpp
   sim/sweep_test.cpp
   sim/alliance_experiments_test.cpp
+  sim/alliance_world_test.cpp
   sim/design_test.cpp
   sim/sensitivity_test.cpp
   sim/phy_params_test.cpp

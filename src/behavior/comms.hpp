@@ -10,6 +10,7 @@
 // update costs the number of claimants of its task, never a scan of all peers.
 
 #include <cstdint>
+#include <functional>
 #include <vector>
 
 #include "behavior/board.hpp"
@@ -30,6 +31,17 @@ struct PeerClaim {
                           // (this activation of it): when the set was first heard
 };
 
+// An addressed request from one robot to another (thesis 5.3.1: "turn on your port
+// quadrant", "partner found", "I will dock"). `what` and `arg` are the caller's codes;
+// the medium only carries them.
+struct Request {
+  RobotId from = 0;
+  RobotId to = 0;
+  std::uint8_t what = 0;
+  std::uint8_t arg = 0;
+  des::Time received;  // when it reached `to`
+};
+
 class Comms {
  public:
   virtual ~Comms() = default;
@@ -42,6 +54,17 @@ class Comms {
   // The period at which this robot's board reaches its peers, s: rho for the ideal
   // medium, the measured frame period over the MAC (0 while unknown).
   virtual double broadcast_period_s() const = 0;
+
+  // Sends an addressed request to `to` (the medium fills in `from`): the ideal medium
+  // delivers it `latency_s` later unless lost, the MAC in this robot's next data slot.
+  // Unacknowledged: a lost request is lost, the caller retries on its own timeout.
+  // Returns false if the medium could not queue it (the MAC's queue is full, or the
+  // layout carries no requests).
+  virtual bool send_request(RobotId to, std::uint8_t what, std::uint8_t arg) = 0;
+  // Sets the function called for every request addressed to this robot, at its receive
+  // time, on the kernel (replaces any earlier one).
+  using RequestHandler = std::function<void(const Request&)>;
+  virtual void on_request(RequestHandler h) = 0;
 };
 
 }  // namespace gremlins::behavior

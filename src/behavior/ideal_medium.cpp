@@ -67,6 +67,27 @@ void IdealMedium::post(RobotId id, const Board& b) {
   }
 }
 
+bool IdealMedium::send_request(RobotId from, RobotId to, std::uint8_t what, std::uint8_t arg) {
+  const des::Time now = sim_.now();
+  if (now >= robots_.at(from)->dead || to >= robots_.size() || to == from) return false;
+  // Request k is numbered -1 - k in the loss hash: broadcasts are numbered from 0.
+  const auto k = static_cast<std::int64_t>(requests_sent_++);
+  if (lost(from, to, -1 - k)) return true;
+  Request q;
+  q.from = from;
+  q.to = to;
+  q.what = what;
+  q.arg = arg;
+  q.received = now + latency_;
+  sim_.schedule(latency_, [this, q] {
+    const Robot& r = *robots_[q.to];
+    if (sim_.now() >= r.dead) return;
+    ++requests_delivered_;
+    if (r.endpoint.handler()) r.endpoint.handler()(q);
+  });
+  return true;
+}
+
 bool IdealMedium::lost(RobotId sender, RobotId receiver, std::int64_t n) const {
   if (loss_threshold_ == 0) return false;
   using des::detail::splitmix64;

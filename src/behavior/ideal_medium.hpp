@@ -13,6 +13,11 @@
 // nothing per broadcast: an update costs the claimants of its task only. A dead robot
 // broadcasts nothing from its death on.
 //
+// Addressed requests (Comms::send_request) are delivered latency_s after they are sent,
+// one kernel event each, unless lost (the same loss probability, drawn from a hash of
+// (seed key, sender, receiver, request number) that cannot coincide with a broadcast's);
+// a request to or from a dead robot is dropped.
+//
 // Simplification: the posted levels (telemetry) are not kept in the history; a reader
 // sees a peer's current levels with any board of its current activation.
 
@@ -47,6 +52,9 @@ class IdealMedium {
   std::size_t robots() const { return robots_.size(); }
   // Board changes recorded so far (all robots).
   std::uint64_t posts() const { return posts_; }
+  // Addressed requests sent and delivered so far (all robots).
+  std::uint64_t requests_sent() const { return requests_sent_; }
+  std::uint64_t requests_delivered() const { return requests_delivered_; }
 
  private:
   struct Entry {
@@ -62,10 +70,16 @@ class IdealMedium {
       m_.claims(id_, task, now, since, out);
     }
     double broadcast_period_s() const override;
+    bool send_request(RobotId to, std::uint8_t what, std::uint8_t arg) override {
+      return m_.send_request(id_, to, what, arg);
+    }
+    void on_request(RequestHandler h) override { handler_ = std::move(h); }
+    const RequestHandler& handler() const { return handler_; }
 
    private:
     IdealMedium& m_;
     RobotId id_;
+    RequestHandler handler_;
   };
   struct Robot {
     Robot(IdealMedium& m, RobotId id) : endpoint(m, id) {}
@@ -83,6 +97,7 @@ class IdealMedium {
   };
 
   void post(RobotId id, const Board& b);
+  bool send_request(RobotId from, RobotId to, std::uint8_t what, std::uint8_t arg);
   void claims(RobotId reader, TaskId task, des::Time now, des::Time since,
               std::vector<PeerClaim>& out);
   bool lost(RobotId sender, RobotId receiver, std::int64_t n) const;
@@ -100,6 +115,7 @@ class IdealMedium {
   std::vector<std::unique_ptr<Robot>> robots_;
   std::vector<std::vector<RobotId>> claimers_;  // per task, ascending
   std::uint64_t posts_ = 0;
+  std::uint64_t requests_sent_ = 0, requests_delivered_ = 0;
 };
 
 }  // namespace gremlins::behavior

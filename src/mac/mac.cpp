@@ -81,8 +81,18 @@ void Mac::store_board(const Message& m, des::Time at) {
   if (hook_) hook_(m.id, c);
 }
 
+bool Mac::request(const MacRequest& r) {
+  if (layout_.requests <= 0 ||
+      requests_.size() >= static_cast<std::size_t>(std::max(p_.request_queue, 0))) {
+    ++stats_.requests_dropped;
+    return false;
+  }
+  requests_.push_back(r);
+  return true;
+}
+
 bool Mac::want_data() {
-  const bool w = dirty_ || frames_since_sent_ + 1 >= p_.board_refresh_frames;
+  const bool w = dirty_ || !requests_.empty() || frames_since_sent_ + 1 >= p_.board_refresh_frames;
   if (!w) ++frames_since_sent_;
   return w;
 }
@@ -95,6 +105,21 @@ void Mac::send(const Message& m) {
     dirty_ = false;
     frames_since_sent_ = 0;
     ++stats_.boards_sent;
+    if (!requests_.empty()) {
+      // Requests are taken from the queue only when they go on the air, so a slot lost to
+      // a cancelled frame keeps them for the next one.
+      Message d = m;
+      d.request_count = 0;
+      while (!requests_.empty() &&
+             d.request_count < std::min(layout_.requests, kMaxRequestFields)) {
+        d.requests[static_cast<std::size_t>(d.request_count++)] = requests_.front();
+        requests_.pop_front();
+        ++stats_.requests_sent;
+      }
+      encode(d, layout_, buf_);
+      radio_.send(buf_);
+      return;
+    }
   }
   encode(m, layout_, buf_);
   radio_.send(buf_);
@@ -145,6 +170,7 @@ void Mac::power_off() {
   leader_ = layout_.none();
   members_.clear();
   leaving_ = false;
+  requests_.clear();
   radio_.power_off();
 }
 
@@ -217,7 +243,17 @@ std::int64_t Mac::join_slot_of(des::Time at) const {
 }
 
 void Mac::dispatch(const Message& m, des::Time at) {
-  if (m.type == MsgType::data) store_board(m, at);
+  if (m.type == MsgType::data) {
+    store_board(m, at);
+    if (role_ != Role::off && m.id != id_ && m.id < fleet()) {
+      for (int k = 0; k < m.request_count; ++k) {
+        const MacRequest& q = m.requests[static_cast<std::size_t>(k)];
+        if (q.to != id_) continue;
+        ++stats_.requests_received;
+        if (request_hook_) request_hook_(m.id, q, at);
+      }
+    }
+  }
   if (m.type == MsgType::leave && role_ != Role::leader) return;
   switch (role_) {
     case Role::off:

@@ -83,6 +83,9 @@ struct MacStats {
   std::uint64_t packets_rejected = 0;  // corrupt or failed decode
   std::uint64_t joins_sent = 0;
   std::uint64_t boards_sent = 0;
+  std::uint64_t requests_sent = 0;
+  std::uint64_t requests_received = 0;  // addressed to this robot
+  std::uint64_t requests_dropped = 0;   // queue full (MacParams::request_queue)
 };
 
 class Mac final : public SignBoardView {
@@ -121,6 +124,18 @@ class Mac final : public SignBoardView {
   std::optional<BoardCopy> latest(RobotId peer) const override;
   std::vector<RobotId> peers() const override;
   void set_receive_hook(ReceiveHook hook) override { hook_ = std::move(hook); }
+
+  // Addressed requests (MacParams::request_fields): queues a request to `r.to`, sent in
+  // this robot's next data slots (first in, first out, request_fields per slot; a robot
+  // with a request pending asks for a data slot). Nothing is acknowledged: a request in
+  // a lost packet is lost. Returns false (and counts it) when the queue is full, or when
+  // the layout has no request fields.
+  bool request(const MacRequest& r);
+  std::size_t requests_pending() const { return requests_.size(); }
+  // Called with (sender, request, receive time) for every request addressed to this
+  // robot, in the order they arrive.
+  using RequestHook = std::function<void(RobotId, const MacRequest&, des::Time)>;
+  void set_request_hook(RequestHook hook) { request_hook_ = std::move(hook); }
 
  private:
   void receive(const RadioPacket& p);
@@ -236,6 +251,9 @@ class Mac final : public SignBoardView {
   std::vector<BoardCopy> copies_;
   std::vector<bool> have_;
   ReceiveHook hook_;
+  // addressed requests
+  std::deque<MacRequest> requests_;
+  RequestHook request_hook_;
 };
 
 }  // namespace gremlins::mac

@@ -45,7 +45,8 @@ std::size_t logical_size(MsgType t, const Layout& l) {
     case MsgType::leave:
       return 1 + w;
     case MsgType::data:
-      return 1 + w + 2 + (l.levels ? 2 : 0) + (l.progress ? 1 + w : 0);
+      return 1 + w + 2 + (l.levels ? 2 : 0) + (l.progress ? 1 + w : 0) +
+             static_cast<std::size_t>(l.requests) * (w + 2);
   }
   return 0;
 }
@@ -126,6 +127,12 @@ void encode(const Message& m, const Layout& l, std::vector<std::uint8_t>& out) {
         wr.u8(m.board.completed);
         wr.id(m.board.instance);
       }
+      for (int k = 0; k < l.requests; ++k) {
+        const bool used = k < m.request_count;
+        wr.id(used ? m.requests[static_cast<std::size_t>(k)].to : l.none());
+        wr.u8(used ? m.requests[static_cast<std::size_t>(k)].what : 0);
+        wr.u8(used ? m.requests[static_cast<std::size_t>(k)].arg : 0);
+      }
       break;
   }
   assert(logical.size() == logical_size(m.type, l));
@@ -183,6 +190,15 @@ std::optional<Message> decode(std::span<const std::uint8_t> wire, const Layout& 
       if (l.progress) {
         m.board.completed = static_cast<std::uint8_t>(rd.u8());
         m.board.instance = static_cast<std::uint16_t>(rd.id());
+      }
+      for (int k = 0; k < l.requests; ++k) {
+        MacRequest q;
+        q.to = static_cast<RobotId>(rd.id());
+        q.what = static_cast<std::uint8_t>(rd.u8());
+        q.arg = static_cast<std::uint8_t>(rd.u8());
+        if (q.to == l.none()) continue;  // unused field
+        if (m.request_count < kMaxRequestFields)
+          m.requests[static_cast<std::size_t>(m.request_count++)] = q;
       }
       break;
   }

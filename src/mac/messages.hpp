@@ -19,6 +19,8 @@
 //               [| impatience | acquiescence]     if Layout::levels (default on)
 //               [| completed | instance (W)]      if Layout::progress (ALLIANCE runs)
 //                                                 (the sign-board, sign_board.hpp)
+//               [| to (W) | what | arg] x Layout::requests   addressed requests; an
+//                                                 unused field has to = none
 //   leave       type=7 | sender (W)             a member leaving the team, sent in a
 //                                               join slot (thesis figure 4.5: reservation
 //                                               slots carry join and leave requests)
@@ -26,8 +28,8 @@
 // Layout changes against the first version: the join query gained its last two bytes
 // (adaptive join scheme, params.hpp; the thesis scheme sends 1 and 255), the leave
 // request is new, and the data message's levels became optional and its ALLIANCE
-// progression fields were added. decode() also rejects a join query announcing 0 join
-// slots.
+// progression fields and the addressed request fields were added. decode() also rejects a join
+// query announcing 0 join slots.
 //
 // Line coding ("7-in-8"): the logical bytes are read as one bit string, most significant
 // bit first, cut into 7-bit groups (the last one zero-padded) and each group is sent as
@@ -39,6 +41,7 @@
 // whose padding is not zero, whose type is unknown or whose length does not match its
 // type: a cheap integrity check that catches most bit errors (the thesis has no CRC).
 
+#include <array>
 #include <cstdint>
 #include <optional>
 #include <span>
@@ -58,11 +61,22 @@ enum class MsgType : std::uint8_t {
   leave = 7
 };
 
+// An addressed request carried in a data message: `what` and `arg` are the behaviour
+// layer's (the MAC only delivers them to `to`).
+struct MacRequest {
+  RobotId to = 0;
+  std::uint8_t what = 0;
+  std::uint8_t arg = 0;
+  bool operator==(const MacRequest&) const = default;
+};
+inline constexpr int kMaxRequestFields = 4;
+
 struct Layout {
   int id_bytes = 1;
   bool assignments = false;  // sync carries slot assignments (sync_assigned schedule)
   bool levels = true;        // data carries the impatience / acquiescence levels
   bool progress = false;     // data carries the ALLIANCE completed mask and instance
+  int requests = 0;          // addressed request fields per data message (0..kMaxRequestFields)
   RobotId none() const { return id_bytes == 1 ? RobotId{0xFF} : RobotId{0xFFFF}; }
   // Largest robot id the layout can carry.
   RobotId max_id() const { return static_cast<RobotId>(none() - 1); }
@@ -83,6 +97,9 @@ struct Message {
   std::uint32_t slots = 0;
   std::uint8_t permit = 255;  // join query: participation probability x 255
   SignBoard board;            // data
+  // data: the addressed requests carried (the first `request_count` of `requests`)
+  std::array<MacRequest, kMaxRequestFields> requests{};
+  int request_count = 0;
 };
 
 // Logical size (bytes before line coding) of a message of this type.

@@ -132,6 +132,16 @@ struct MacParams {
   // (about 2.3 wire bytes after the 7-in-8 code) per data slot.
   bool board_levels = true;
   bool board_progress = false;
+  // Addressed request fields in every data message (messages.hpp, 0..kMaxRequestFields):
+  // the behaviour layer's point-to-point requests (thesis 5.3.1: "turn on your port
+  // quadrant", "partner found", "I will dock") ride in the sender's data slot, so their
+  // latency is the frame's. 0 (default) keeps the data message as it was; each field costs
+  // id_bytes + 2 bytes per data slot. Requests beyond the fields wait for the next slot.
+  int request_fields = 0;
+  // Outgoing requests a robot queues at most; a request beyond this is dropped (and
+  // counted in MacStats::requests_dropped): a full queue means the caller outpaces the
+  // frame and older requests would be stale anyway.
+  int request_queue = 16;
 };
 
 // The message layout these parameters give.
@@ -141,6 +151,7 @@ inline Layout layout_of(const MacParams& p) {
   l.assignments = p.schedule == Schedule::sync_assigned;
   l.levels = p.board_levels;
   l.progress = p.board_progress;
+  l.requests = p.request_fields;
   return l;
 }
 

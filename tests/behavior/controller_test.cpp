@@ -18,6 +18,8 @@ class FakeComms : public Comms {
       if (c.received <= now && c.received > since) out.push_back(c);
   }
   double broadcast_period_s() const override { return 1; }
+  bool send_request(RobotId, std::uint8_t, std::uint8_t) override { return false; }
+  void on_request(RequestHandler) override {}
   std::map<TaskId, std::vector<PeerClaim>> by_task;
   std::vector<Board> posts;
 };

@@ -123,5 +123,54 @@ TEST(IdealMedium, FirstHeardSkipsLostBroadcasts) {
   EXPECT_EQ(claims(b, 1, c[0].first_heard).size(), 1u);
 }
 
+TEST(IdealMedium, RequestArrivesAfterTheLatencyOnlyAtItsAddressee) {
+  Fixture f(0.25);
+  Comms& a = f.medium.attach(0, 1.0, Time::zero());
+  Comms& b = f.medium.attach(1, 1.0, Time::zero());
+  Comms& c = f.medium.attach(2, 1.0, Time::zero());
+  std::vector<Request> at_b, at_c;
+  b.on_request([&](const Request& r) { at_b.push_back(r); });
+  c.on_request([&](const Request& r) { at_c.push_back(r); });
+  f.sim.schedule_at(Time::s(1), [&] { EXPECT_TRUE(a.send_request(1, 7, 3)); });
+  EXPECT_FALSE(a.send_request(0, 1, 1));  // to itself
+  EXPECT_FALSE(a.send_request(9, 1, 1));  // nobody
+  f.sim.run_until(Time::s(3));
+  ASSERT_EQ(at_b.size(), 1u);
+  EXPECT_TRUE(at_c.empty());
+  EXPECT_EQ(at_b[0].from, 0);
+  EXPECT_EQ(at_b[0].to, 1);
+  EXPECT_EQ(at_b[0].what, 7);
+  EXPECT_EQ(at_b[0].arg, 3);
+  EXPECT_EQ(at_b[0].received, Time::ms(1250));
+  EXPECT_EQ(f.medium.requests_delivered(), 1u);
+}
+
+TEST(IdealMedium, RequestsToOrFromTheDeadAreDropped) {
+  Fixture f(0.1);
+  Comms& a = f.medium.attach(0, 1.0, Time::zero());
+  Comms& b = f.medium.attach(1, 1.0, Time::zero());
+  int got = 0;
+  b.on_request([&](const Request&) { ++got; });
+  a.on_request([&](const Request&) { ++got; });
+  EXPECT_TRUE(a.send_request(1, 1, 0));
+  f.medium.kill(1);  // dies before the request arrives
+  f.sim.run_until(Time::s(1));
+  EXPECT_EQ(got, 0);
+  EXPECT_FALSE(b.send_request(0, 1, 0));
+}
+
+TEST(IdealMedium, RequestLossMatchesTheLossProbability) {
+  Fixture f(0.01, 0.3);
+  Comms& a = f.medium.attach(0, 1.0, Time::zero());
+  Comms& b = f.medium.attach(1, 1.0, Time::zero());
+  int got = 0;
+  b.on_request([&](const Request&) { ++got; });
+  const int n = 4000;
+  for (int k = 0; k < n; ++k) a.send_request(1, 1, 0);
+  f.sim.run_until(Time::s(1));
+  // Binomial(4000, 0.7): mean 2800, sd 29; 5 sd either way.
+  EXPECT_NEAR(got, 2800, 145);
+}
+
 }  // namespace
 }  // namespace gremlins::behavior

@@ -4,6 +4,7 @@
 
 #include <memory>
 #include <string>
+#include <tuple>
 
 #include "mac/fake_radio.hpp"
 
@@ -407,6 +408,55 @@ TEST(Mac, WireIdsOutsideTheFleetAreIgnoredAndSizeNothing) {
   EXPECT_EQ(team[1].stats().packets_received, 2u);
   EXPECT_EQ(team[1].stats().packets_rejected, 2u);
   EXPECT_EQ(team[1].role(), Role::listening);  // neither counted as a team's packet
+}
+
+TEST(Mac, AddressedRequestsRideInDataSlotsFirstInFirstOut) {
+  MacParams p;
+  p.request_fields = 1;
+  FakeTeam team(3, p);
+  team[0].power_on();
+  team.at(2.0, [&] { team[1].power_on(); });
+  team.at(4.0, [&] { team[2].power_on(); });
+  std::vector<std::tuple<RobotId, int, Time>> at2, at1;
+  team[2].set_request_hook([&](RobotId from, const MacRequest& q, Time t) {
+    at2.emplace_back(from, q.what * 256 + q.arg, t);
+  });
+  team[1].set_request_hook([&](RobotId from, const MacRequest& q, Time t) {
+    at1.emplace_back(from, q.what * 256 + q.arg, t);
+  });
+  team.at(12.0, [&] {
+    EXPECT_TRUE(team[1].request({2, 1, 10}));
+    EXPECT_TRUE(team[1].request({2, 2, 20}));
+    EXPECT_TRUE(team[0].request({1, 3, 30}));
+  });
+  team.sim.run_until(Time::s(20));
+  ASSERT_EQ(at2.size(), 2u);
+  EXPECT_EQ(std::get<0>(at2[0]), 1);
+  EXPECT_EQ(std::get<1>(at2[0]), 1 * 256 + 10);
+  EXPECT_EQ(std::get<1>(at2[1]), 2 * 256 + 20);
+  // One field per data slot: the second request waits a frame.
+  EXPECT_GT(std::get<2>(at2[1]) - std::get<2>(at2[0]), team.t().sync + 2 * team.t().poll);
+  ASSERT_EQ(at1.size(), 1u);
+  EXPECT_EQ(std::get<0>(at1[0]), 0);
+  EXPECT_EQ(team[1].stats().requests_sent, 2u);
+  EXPECT_EQ(team[2].stats().requests_received, 2u);
+  EXPECT_EQ(team[0].stats().requests_received, 0u);
+  EXPECT_EQ(team[1].requests_pending(), 0u);
+}
+
+TEST(Mac, RequestsNeedFieldsAndABoundedQueue) {
+  MacParams p;
+  FakeTeam none(1, p);
+  EXPECT_FALSE(none[0].request({0, 1, 1}));
+  EXPECT_EQ(none[0].stats().requests_dropped, 1u);
+  p.request_fields = 2;
+  p.request_queue = 3;
+  FakeTeam team(1, p);
+  for (int k = 0; k < 3; ++k) EXPECT_TRUE(team[0].request({0, 1, 1}));
+  EXPECT_FALSE(team[0].request({0, 1, 1}));
+  EXPECT_EQ(team[0].stats().requests_dropped, 1u);
+  team[0].power_off();
+  EXPECT_EQ(team[0].requests_pending(), 0u);
 }
 
 }  // namespace

@@ -145,5 +145,39 @@ TEST(Messages, NoneIdIsNeverAValidSender) {
   EXPECT_FALSE(decode(wire, l).has_value());
 }
 
+TEST(Messages, DataCarriesItsAddressedRequestFieldsUsedOrNot) {
+  for (const int w : {1, 2}) {
+    Layout l;
+    l.id_bytes = w;
+    l.requests = 3;
+    Layout plain = l;
+    plain.requests = 0;
+    EXPECT_EQ(logical_size(MsgType::data, l),
+              logical_size(MsgType::data, plain) + 3 * (static_cast<std::size_t>(w) + 2));
+    Message m;
+    m.type = MsgType::data;
+    m.id = 5;
+    m.board.active_set = 4;
+    m.requests[0] = {9, 2, 200};
+    m.requests[1] = {static_cast<RobotId>(w == 2 ? 700 : 0), 255, 0};
+    m.request_count = 2;
+    std::vector<std::uint8_t> wire;
+    encode(m, l, wire);
+    EXPECT_EQ(wire.size(), wire_size(MsgType::data, l));
+    const auto back = decode(wire, l);
+    ASSERT_TRUE(back.has_value());
+    EXPECT_EQ(back->board, m.board);
+    ASSERT_EQ(back->request_count, 2);  // the unused third field is not a request
+    EXPECT_EQ(back->requests[0], m.requests[0]);
+    EXPECT_EQ(back->requests[1], m.requests[1]);
+    // Without request fields the same message is the old data message.
+    wire.clear();
+    encode(m, plain, wire);
+    const auto old = decode(wire, plain);
+    ASSERT_TRUE(old.has_value());
+    EXPECT_EQ(old->request_count, 0);
+  }
+}
+
 }  // namespace
 }  // namespace gremlins::mac

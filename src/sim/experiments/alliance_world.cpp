@@ -35,10 +35,20 @@ void check_medium(const AllianceMedium& m, std::size_t robots, double, const Con
 // boards are indexed by task as they arrive (SignBoardView's receive hook).
 class AllianceWorld::MacComms final : public behavior::Comms {
  public:
-  MacComms(mac::SignBoardView& view, const behavior::TaskTable& table, const TeamRecorder& rec)
+  MacComms(mac::Mac& view, const behavior::TaskTable& table, const TeamRecorder& rec)
       : view_(view), table_(table), rec_(rec), by_task_(table.task_count() + 1u) {
     view_.set_receive_hook(
         [this](mac::RobotId from, const mac::BoardCopy& c) { receive(from, c); });
+    view_.set_request_hook([this](mac::RobotId from, const mac::MacRequest& q, des::Time at) {
+      if (!handler_) return;
+      behavior::Request r;
+      r.from = from;
+      r.to = q.to;
+      r.what = q.what;
+      r.arg = q.arg;
+      r.received = at;
+      handler_(r);
+    });
   }
   void post(const behavior::Board& b) override {
     mac::SignBoard s;
@@ -60,6 +70,16 @@ class AllianceWorld::MacComms final : public behavior::Comms {
       if (c.received <= now) out.push_back(c);
   }
   double broadcast_period_s() const override { return rec_mean_period(); }
+  // Requests ride in the data slots (mac.request_fields, at least 1 where requests are
+  // used): their latency is the frame's.
+  bool send_request(behavior::RobotId to, std::uint8_t what, std::uint8_t arg) override {
+    mac::MacRequest q;
+    q.to = to;
+    q.what = what;
+    q.arg = arg;
+    return view_.request(q);
+  }
+  void on_request(RequestHandler h) override { handler_ = std::move(h); }
 
  private:
   double rec_mean_period() const {
@@ -93,7 +113,8 @@ class AllianceWorld::MacComms final : public behavior::Comms {
     it->received = copy.received;
   }
 
-  mac::SignBoardView& view_;
+  mac::Mac& view_;
+  RequestHandler handler_;
   const behavior::TaskTable& table_;
   const TeamRecorder& rec_;
   std::vector<std::vector<behavior::PeerClaim>> by_task_;

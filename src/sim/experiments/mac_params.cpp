@@ -2,6 +2,8 @@
 
 #include <string>
 
+#include "mac/messages.hpp"
+
 namespace gremlins::sim {
 
 Schema<mac::MacParams> mac_schema() {
@@ -75,6 +77,10 @@ Schema<mac::MacParams> mac_schema() {
   s.boolean("board_progress", &P::board_progress, d.board_progress,
             "data messages carry the ALLIANCE completed-set mask and task instance (always "
             "on when ALLIANCE runs over the MAC)");
+  s.integer("request_fields", &P::request_fields, d.request_fields, 0, mac::kMaxRequestFields, "1",
+            "addressed request fields per data message (0: none; the mission needs at least 1)");
+  s.integer("request_queue", &P::request_queue, d.request_queue, 1, 1'000'000, "1",
+            "outgoing addressed requests a robot queues at most (more are dropped)");
   return s;
 }
 
