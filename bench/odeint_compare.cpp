@@ -22,7 +22,7 @@
 #include <vector>
 
 #include "des/simulator.hpp"
-#include "robot/climb_trial.hpp"
+#include "sim/climb_trial.hpp"
 
 using namespace gremlins;
 using State = std::vector<double>;
@@ -38,21 +38,21 @@ struct Row {
   bool failed = false;
 };
 
-robot::ClimbResult reference() {
-  robot::ClimbParams p;
-  p.gait = robot::table_5_1();
+sim::ClimbResult reference() {
+  sim::ClimbParams p;
+  p.gait = behavior::table_5_1();
   p.robots = 3;
   p.randomize = false;
   p.record_segments = true;
   p.solver.relative_tolerance = 1e-11;
   p.solver.absolute_tolerance = 1e-13;
   des::Simulator sim;
-  return robot::run_climb_trial(sim, p, des::RandomStreams(1, 0));
+  return sim::run_climb_trial(sim, p, des::RandomStreams(1, 0));
 }
 
 using Stepper = std::function<long(robot::ChainPlant&, State&, double, double)>;
 
-Row replay(const robot::ClimbResult& ref, const std::vector<double>& scale, const std::string& m,
+Row replay(const sim::ClimbResult& ref, const std::vector<double>& scale, const std::string& m,
            const std::string& setting, const Stepper& step) {
   robot::ChainPlant plant(ref.bodies, world::Staircase{}, 0.10, 0.015, 0.05, 2.0, 1.0);
   Row row{m, setting};

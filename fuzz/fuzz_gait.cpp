@@ -1,15 +1,15 @@
 // Gait tables: input that parses as JSON is the "gait" value of a climb document
 // (resolved through the climb kind: a name, "single-leg-N" or a table object, checked
-// by robot::validate); any other input is one transition condition ("1F(1)") for
-// robot::parse_condition, which must format back to a condition that parses the same.
+// by behavior::validate); any other input is one transition condition ("1F(1)") for
+// behavior::parse_condition, which must format back to a condition that parses the same.
 
 #include <cstddef>
 #include <cstdint>
 #include <cstdlib>
 #include <string>
 
+#include "behavior/gait_table.hpp"
 #include "fuzz_support.hpp"
-#include "robot/gait_table.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   using namespace gremlins;
@@ -23,10 +23,10 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     return 0;
   }
   if (gait.is_discarded()) {
-    robot::GaitCondition c;
-    if (!robot::parse_condition(text, c)) return 0;
-    robot::GaitCondition again;
-    if (!robot::parse_condition(robot::format_condition(c), again)) std::abort();
+    behavior::GaitCondition c;
+    if (!behavior::parse_condition(text, c)) return 0;
+    behavior::GaitCondition again;
+    if (!behavior::parse_condition(behavior::format_condition(c), again)) std::abort();
     if (again.robot != c.robot || again.sensor != c.sensor || again.actuated != c.actuated)
       std::abort();
     return 0;

@@ -27,19 +27,17 @@ gremlins_test(sim_tests
   sim/phy_params_test.cpp
   sim/mac_team_test.cpp
   sim/config_error_test.cpp
-  sim/fuzz_regressions_test.cpp)
+  sim/fuzz_regressions_test.cpp
+  sim/climb_trial_test.cpp)
 
 gremlins_test(robot_tests
   robot/ode_solver_test.cpp
   robot/dc_motor_test.cpp
   robot/nimh_battery_test.cpp
   robot/scissor_lift_test.cpp
-  robot/gait_table_test.cpp
   robot/chain_plant_test.cpp
-  robot/climb_trial_test.cpp
   robot/climb_trials_scenario_test.cpp
   robot/distribution_test.cpp
-  robot/gait_executor_test.cpp
   robot/robot_params_test.cpp
   robot/climb_validation_test.cpp
   robot/climb_validation_scenario_test.cpp)
@@ -85,10 +83,13 @@ gremlins_test(behavior_tests
   behavior/task_table_test.cpp
   behavior/motivation_test.cpp
   behavior/controller_test.cpp
-  behavior/ideal_medium_test.cpp)
+  behavior/ideal_medium_test.cpp
+  behavior/gait_table_test.cpp
+  behavior/gait_executor_test.cpp)
 
 # The layer graph is enforced: a header of a layer not on the link line is not found.
-foreach(probe phy_includes_mac:gremlins_phy behavior_includes_mac:gremlins_behavior)
+foreach(probe phy_includes_mac:gremlins_phy behavior_includes_mac:gremlins_behavior
+              robot_includes_behavior:gremlins_robot behavior_includes_robot:gremlins_behavior)
   string(REPLACE ":" ";" parts ${probe})
   list(GET parts 0 file)
   list(GET parts 1 lib)
@@ -97,7 +98,7 @@ foreach(probe phy_includes_mac:gremlins_phy behavior_includes_mac:gremlins_behav
   add_test(NAME layering_${file}_fails
            COMMAND ${CMAKE_COMMAND} --build ${CMAKE_BINARY_DIR} --target layering_${file})
   set_tests_properties(layering_${file}_fails PROPERTIES
-                       PASS_REGULAR_EXPRESSION "mac/[a-z_]+\\.hpp: No such file")
+                       PASS_REGULAR_EXPRESSION "[a-z]+/[a-z_]+\\.hpp: No such file")
 endforeach()
 
 add_test(NAME sensitivity_openturns_test

@@ -1,6 +1,5 @@
 add_library(gremlins_robot ode_solver.cpp dc_motor.cpp nimh_battery.cpp scissor_lift.cpp
-            distribution.cpp gait_table.cpp gait_executor.cpp chain_plant.cpp climb_trial.cpp
-            drive_plant.cpp ir_latch.cpp)
+            distribution.cpp chain_plant.cpp drive_plant.cpp ir_latch.cpp)
 gremlins_layer(gremlins_robot robot)
 # robot -> world: the climbing chain's contacts are with the staircase geometry (plain
 # geometry, no further dependencies).

@@ -1,5 +1,5 @@
 #pragma once
-// The continuous part of a climbing chain as an OdeSystem (see climb_trial.hpp for the
+// The continuous part of a climbing chain as an OdeSystem (see sim/climb_trial.hpp for the
 // model). The discrete mode (commands, levels, contacts) is held in `Mode` and changes
 // only between integrations, at kernel events; within a mode the right-hand side and the
 // root functions are smooth.

@@ -32,3 +32,5 @@ target_sources(gremlins_sim PRIVATE trace.cpp alliance_trace.cpp experiments/all
                experiments/alliance_world.cpp experiments/alliance_takeover.cpp
                experiments/alliance_tasks.cpp)
 target_sources(gremlins_sim PRIVATE design.cpp sensitivity.cpp experiments/ishigami.cpp)
+# The climbing trial wires the chain plant (robot) to the gait executor (behavior).
+target_sources(gremlins_sim PRIVATE climb_trial.cpp)

@@ -7,7 +7,7 @@
 #include <cstdint>
 #include <string>
 
-#include "robot/gait_table.hpp"
+#include "behavior/gait_table.hpp"
 #include "sim/experiment_spec.hpp"
 #include "sim/registry.hpp"
 #include "sim/runner.hpp"
@@ -82,13 +82,13 @@ TEST(FuzzRegressions, NormalDistributionWithLoAboveHiIsRejected) {
   EXPECT_THAT(msg, HasSubstr("variation.initial_dod"));
 }
 
-// Bug in src/robot/gait_table.cpp:11: the robot number of a condition is accumulated in
+// Bug in src/behavior/gait_table.cpp:11: the robot number of a condition is accumulated in
 // an int without a bound (signed overflow, UBSan), so "4294967297F(1)" reads as robot 1.
 // Input: fuzz/regressions/fuzz_gait/condition-robot-overflow.
 TEST(FuzzRegressions, GaitConditionWithAHugeRobotNumberIsMalformed) {
-  robot::GaitCondition c;
-  EXPECT_FALSE(robot::parse_condition("4294967297F(1)", c));
-  EXPECT_FALSE(robot::parse_condition("99999999999S(0)", c));
+  behavior::GaitCondition c;
+  EXPECT_FALSE(behavior::parse_condition("4294967297F(1)", c));
+  EXPECT_FALSE(behavior::parse_condition("99999999999S(0)", c));
 }
 
 // Bug in src/sim/sweep_spec.cpp:38-39: an integral range near INT64_MAX computes

@@ -26,9 +26,9 @@ class ClimbExperiment final : public TypedExperiment<ClimbConfig> {
   const Schema<ClimbConfig>& schema() const override {
     static const Schema<ClimbConfig> s = [] {
       Schema<ClimbConfig> s = climb_schema<ClimbConfig>();
-      s.number("trace_dt_s", &robot::ClimbParams::trace_dt_s, 0.5, Bounds::between(0, 1e8), "s",
+      s.number("trace_dt_s", &ClimbParams::trace_dt_s, 0.5, Bounds::between(0, 1e8), "s",
                "trace sample interval (samples are also taken at every event; 0 = no trace)");
-      s.boolean("randomize", &robot::ClimbParams::randomize, false,
+      s.boolean("randomize", &ClimbParams::randomize, false,
                 "draw robot variation and faults from (seed, run); false = nominal robots");
       s.integer("trial", &ClimbConfig::trial, std::int64_t{0}, std::int64_t{0},
                 std::int64_t{10'000'000}, "1",
@@ -44,8 +44,7 @@ class ClimbExperiment final : public TypedExperiment<ClimbConfig> {
     const des::RandomStreams streams(ctx.seed, ctx.run);
     const RunTimer timer;
     des::Simulator sim;
-    const auto r =
-        robot::run_climb_trial(sim, p, streams, "trial/" + std::to_string(c.trial) + "/", true);
+    const auto r = run_climb_trial(sim, p, streams, "trial/" + std::to_string(c.trial) + "/", true);
     const Elapsed elapsed = timer.elapsed();
     RunResult res;
     res.metrics["outcome"] = r.outcome;

@@ -1,5 +1,5 @@
 #pragma once
-// Kind "climb": one stair-climbing trial (robot/climb_trial.hpp) with a trace of the lift
+// Kind "climb": one stair-climbing trial (sim/climb_trial.hpp) with a trace of the lift
 // heights, currents, bus voltages and gait state, and the list of plant and gait events.
 // With randomize = false (the default) every robot has the distributions' mean constants
 // and no hazard fires: the nominal climb. With randomize = true the trial is drawn from

@@ -29,7 +29,7 @@ struct TrialSummary {
 
 // Runs trials [0, n) on `threads` threads. Trial t always draws from the streams
 // "trial/<t>/..." and lands in slot t, so the result does not depend on the thread count.
-std::vector<TrialSummary> run_trials(const robot::ClimbParams& p, const des::RandomStreams& streams,
+std::vector<TrialSummary> run_trials(const ClimbParams& p, const des::RandomStreams& streams,
                                      std::int64_t n, unsigned threads) {
   std::vector<TrialSummary> out(static_cast<std::size_t>(n));
   std::atomic<std::int64_t> next{0};
@@ -39,8 +39,7 @@ std::vector<TrialSummary> run_trials(const robot::ClimbParams& p, const des::Ran
     try {
       for (std::int64_t t; (t = next.fetch_add(1)) < n;) {
         des::Simulator sim;
-        const auto r =
-            robot::run_climb_trial(sim, p, streams, "trial/" + std::to_string(t) + "/", false);
+        const auto r = run_climb_trial(sim, p, streams, "trial/" + std::to_string(t) + "/", false);
         out[static_cast<std::size_t>(t)] = {r.outcome,       r.mechanism, r.cause,
                                             r.stair_reached, r.time_s,    r.solver.steps};
       }

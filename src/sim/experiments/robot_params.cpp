@@ -6,9 +6,10 @@
 namespace gremlins::sim {
 
 using namespace robot;
+using namespace behavior;
 
 namespace {
-constexpr int kMaxRobots = robot::kMaxChainRobots;
+constexpr int kMaxRobots = behavior::kMaxChainRobots;
 // A coupling plate with about 5 mm of play taken up by 10 N (docs/robot.md): assumed,
 // the thesis gives no figure.
 constexpr double kCouplingStiffness = 0.0;

@@ -7,7 +7,7 @@
 
 #include <cstdint>
 
-#include "robot/climb_trial.hpp"
+#include "sim/climb_trial.hpp"
 #include "sim/schema.hpp"
 
 namespace gremlins::sim {
@@ -17,21 +17,21 @@ Schema<robot::BatteryParams> battery_schema();
 Schema<robot::LiftParams> lift_schema();
 // `sparse_option`: offer "sparse" (KLU), for systems with a sparse Jacobian (the chain).
 Schema<robot::SolverOptions> solver_schema(double rtol, double atol, bool sparse_option = false);
-Schema<robot::BodyParams> body_schema();
-Schema<robot::VariationParams> variation_schema();
-Schema<robot::FaultParams> fault_schema(const robot::FaultParams& defaults);
-Schema<robot::ExecutorParams> executor_schema();
+Schema<BodyParams> body_schema();
+Schema<VariationParams> variation_schema();
+Schema<FaultParams> fault_schema(const FaultParams& defaults);
+Schema<behavior::ExecutorParams> executor_schema();
 Schema<world::StairsParams> stairs_schema();
 
 // The calibrated defaults (docs/robot.md, "Calibration against table C.1").
-robot::FaultParams calibrated_faults();
-robot::VariationParams calibrated_variation();
+FaultParams calibrated_faults();
+VariationParams calibrated_variation();
 
 // Configurations of the climb experiments: the plant and gait parameters plus their own.
-struct ClimbConfig : robot::ClimbParams {
+struct ClimbConfig : ClimbParams {
   std::int64_t trial = 0;  // the trial whose streams are used
 };
-struct ClimbTrialsConfig : robot::ClimbParams {
+struct ClimbTrialsConfig : ClimbParams {
   std::int64_t trials = 340;
   std::int64_t threads = 0;                // 0 = every hardware thread
   std::int64_t validation_draws = 10'000;  // bootstrap samples per KS test
@@ -42,19 +42,19 @@ struct ClimbTrialsConfig : robot::ClimbParams {
 template <class Cfg>
 Schema<Cfg> climb_schema();
 
-Json gait_to_json(const robot::GaitTable& t);
+Json gait_to_json(const behavior::GaitTable& t);
 
 // The constraints between fields that no single field's bounds express, checked when a
 // document is resolved (so `gremlins validate` and a sweep's up-front check catch them).
 // Each failure is ConfigSource::fail at the key path of the field that has to change.
 // `base` is the path of the group within the document ("" or "body").
 void check_lift(const robot::LiftParams& l, const ConfigSource& src, const std::string& base);
-void check_body(const robot::BodyParams& b, const ConfigSource& src, const std::string& base);
-void check_climb(const robot::ClimbParams& c, const ConfigSource& src);
+void check_body(const BodyParams& b, const ConfigSource& src, const std::string& base);
+void check_climb(const ClimbParams& c, const ConfigSource& src);
 
 // "m:ss".
 std::string min_sec(double seconds);
 // The parameters as run: the robot count follows the gait table.
-robot::ClimbParams prepared(const robot::ClimbParams& c);
+ClimbParams prepared(const ClimbParams& c);
 
 }  // namespace gremlins::sim

@@ -6,7 +6,7 @@
 // "1F(1)" = robot 1's front kicking-plate bumper actuated, "3S(0)" = robot 3's base-tier
 // stair switch open. Robots are numbered from 1 at the front of the chain.
 //
-// Executor semantics (climb_trial.hpp): on entering a state the lifts are driven to their
+// Executor semantics (gait_executor.hpp): on entering a state the lifts are driven to their
 // targets (each runs to its opto limit switch) and the drive is switched on or off. The
 // transitions are evaluated when every lift has reached its limit ("settled"), and again
 // at every sensor change after that; the first true transition is taken. The optional
@@ -17,7 +17,7 @@
 #include <string>
 #include <vector>
 
-namespace gremlins::robot {
+namespace gremlins::behavior {
 
 // The longest chain a table may describe. It bounds the memory a configuration can ask
 // for and keeps robot numbers in "kF(1)" far from int overflow.
@@ -78,4 +78,4 @@ GaitTable table_5_1();
 // leads to the done state.
 GaitTable generate_single_leg_gait(int n);
 
-}  // namespace gremlins::robot
+}  // namespace gremlins::behavior

@@ -1,4 +1,4 @@
-#include "robot/climb_trial.hpp"
+#include "sim/climb_trial.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -8,7 +8,10 @@
 
 #include "robot/chain_plant.hpp"
 
-namespace gremlins::robot {
+namespace gremlins::sim {
+
+using namespace robot;
+using namespace behavior;
 
 namespace {
 
@@ -594,4 +597,4 @@ ClimbResult run_climb_trial(des::Simulator& sim, const ClimbParams& p,
   return trial.result();
 }
 
-}  // namespace gremlins::robot
+}  // namespace gremlins::sim

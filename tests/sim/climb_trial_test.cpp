@@ -1,4 +1,4 @@
-#include "robot/climb_trial.hpp"
+#include "sim/climb_trial.hpp"
 
 #include <gtest/gtest.h>
 
@@ -6,7 +6,10 @@
 #include <functional>
 #include <string>
 
-namespace gremlins::robot {
+namespace gremlins::sim {
+using namespace robot;
+using namespace behavior;
+
 namespace {
 
 const des::RandomStreams kStreams(7, 0);
@@ -265,4 +268,4 @@ TEST(ClimbTrial, SameSeedAndRunGiveIdenticalTrials) {
 }
 
 }  // namespace
-}  // namespace gremlins::robot
+}  // namespace gremlins::sim

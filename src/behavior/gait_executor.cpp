@@ -1,8 +1,8 @@
-#include "robot/gait_executor.hpp"
+#include "behavior/gait_executor.hpp"
 
 #include <utility>
 
-namespace gremlins::robot {
+namespace gremlins::behavior {
 
 GaitExecutor::GaitExecutor(des::Simulator& sim, const GaitTable& table, const ExecutorParams& p,
                            GaitPlant& plant, StopHandler on_stop, Logger log)
@@ -112,4 +112,4 @@ void GaitExecutor::evaluate() {
   }
 }
 
-}  // namespace gremlins::robot
+}  // namespace gremlins::behavior

@@ -1,13 +1,13 @@
 // The executor against a scripted plant: it sees only the GaitPlant interface.
 
-#include "robot/gait_executor.hpp"
+#include "behavior/gait_executor.hpp"
 
 #include <gtest/gtest.h>
 
 #include <string>
 #include <vector>
 
-namespace gremlins::robot {
+namespace gremlins::behavior {
 namespace {
 
 // A plant whose lifts reach their limits `lift_s` after a command, and whose switches
@@ -158,4 +158,4 @@ TEST(GaitExecutor, TableLoopingWithoutTimePassingIsStopped) {
 }
 
 }  // namespace
-}  // namespace gremlins::robot
+}  // namespace gremlins::behavior

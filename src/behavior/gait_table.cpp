@@ -1,8 +1,8 @@
-#include "robot/gait_table.hpp"
+#include "behavior/gait_table.hpp"
 
 #include <cctype>
 
-namespace gremlins::robot {
+namespace gremlins::behavior {
 
 bool parse_condition(const std::string& text, GaitCondition& out) {
   std::size_t i = 0;
@@ -122,4 +122,4 @@ GaitTable generate_single_leg_gait(int n) {
   return t;
 }
 
-}  // namespace gremlins::robot
+}  // namespace gremlins::behavior

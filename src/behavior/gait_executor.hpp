@@ -5,7 +5,7 @@
 // bumper F and stair switch S as its controller reads them, and its lift's opto limit
 // switches), lift and drive commands out, plus the wheel odometry the else-branch needs. It
 // holds no plant model, no random numbers and no fault logic, so it can run any plant
-// that offers these signals (the simulated chain of climb_trial.hpp, or another robot
+// that offers these signals (the simulated chain of sim/climb_trial.hpp, or another robot
 // model) on any des::Simulator, including one shared with other activities.
 //
 // Semantics: on entering a state every robot's lift is commanded towards its target
@@ -25,10 +25,10 @@
 #include <functional>
 #include <string>
 
+#include "behavior/gait_table.hpp"
 #include "des/simulator.hpp"
-#include "robot/gait_table.hpp"
 
-namespace gremlins::robot {
+namespace gremlins::behavior {
 
 struct ExecutorParams {
   double lift_timeout_s = 40.0;   // watchdog: a state's lifts must settle within this
@@ -107,4 +107,4 @@ class GaitExecutor {
   bool lift_armed_ = false, state_armed_ = false, time_armed_ = false;
 };
 
-}  // namespace gremlins::robot
+}  // namespace gremlins::behavior

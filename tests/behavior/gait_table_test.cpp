@@ -1,8 +1,8 @@
-#include "robot/gait_table.hpp"
+#include "behavior/gait_table.hpp"
 
 #include <gtest/gtest.h>
 
-namespace gremlins::robot {
+namespace gremlins::behavior {
 namespace {
 
 TEST(GaitTable, ParsesThesisConditionNotation) {
@@ -94,4 +94,4 @@ TEST(GaitTable, GeneratorScalesToLongChains) {
 }
 
 }  // namespace
-}  // namespace gremlins::robot
+}  // namespace gremlins::behavior

@@ -42,9 +42,12 @@
 // - "stalled": none of these causes is present and the gait cannot proceed ("lift-slow",
 //   "no-progress", "done-below-top", "time-limit", "gait-loop", "solver-failure").
 //
+// Layering: the trial lives in sim because it wires a robot-layer plant to a behavior-layer
+// executor (neither of those layers depends on the other).
+//
 // Kernel: a trial runs on a des::Simulator passed in by reference, from the time it is
 // started; it schedules only its own events and cancels the pending ones when it ends, so
-// the kernel can be shared with other activities. The gait executor (gait_executor.hpp)
+// the kernel can be shared with other activities. The gait executor (behavior/gait_executor.hpp)
 // sees the chain only through the GaitPlant interface the trial implements.
 
 #include <cstdint>
@@ -54,24 +57,24 @@
 #include <string>
 #include <vector>
 
+#include "behavior/gait_executor.hpp"
+#include "behavior/gait_table.hpp"
 #include "des/random_streams.hpp"
 #include "robot/chain_plant.hpp"
 #include "robot/dc_motor.hpp"
 #include "robot/distribution.hpp"
-#include "robot/gait_executor.hpp"
-#include "robot/gait_table.hpp"
 #include "robot/nimh_battery.hpp"
 #include "robot/ode_solver.hpp"
 #include "robot/scissor_lift.hpp"
 #include "world/staircase.hpp"
 
-namespace gremlins::robot {
+namespace gremlins::sim {
 
 struct BodyParams {
-  MotorParams lift_motor{};
-  MotorParams drive_motor{};
-  LiftParams lift{};
-  BatteryParams battery{};
+  robot::MotorParams lift_motor{};
+  robot::MotorParams drive_motor{};
+  robot::LiftParams lift{};
+  robot::BatteryParams battery{};
   double base_mass_kg = 0.25;  // base tier: battery, drive motors, PCB
   double top_mass_kg = 0.35;   // lift, support and top tiers
   double wheel_radius_m = 0.015;
@@ -83,13 +86,13 @@ struct BodyParams {
 };
 
 struct VariationParams {
-  Distribution initial_dod = Distribution::uniform(0.65, 0.93);  // q0 / Q per robot
-  Distribution resistance_factor = Distribution::normal(1, 0.05, 0.8, 1.2);
-  Distribution torque_constant_factor = Distribution::normal(1, 0.03, 0.9, 1.1);
+  robot::Distribution initial_dod = robot::Distribution::uniform(0.65, 0.93);  // q0 / Q per robot
+  robot::Distribution resistance_factor = robot::Distribution::normal(1, 0.05, 0.8, 1.2);
+  robot::Distribution torque_constant_factor = robot::Distribution::normal(1, 0.03, 0.9, 1.1);
   // Per-robot factor f on the lift motor's no-load speed at the same stall torque (K / f,
   // R / f: a winding variant), so the lifts run at different speeds (thesis 7.3).
   // 1 = every lift alike.
-  Distribution lift_speed_factor = Distribution::fixed(1);
+  robot::Distribution lift_speed_factor = robot::Distribution::fixed(1);
 };
 
 struct FaultParams {
@@ -107,16 +110,16 @@ struct ClimbParams {
   double pitch_m = 0.10;               // front-to-front distance of coupled robots
   double opposed_motion_load_n = 2.0;  // extra lift load while a neighbour moves opposite
   // Spring of the coupling between neighbours whose lifts move in opposite directions
-  // (ChainPlant::Fight) [N/m]; 0 = no fight beyond opposed_motion_load_n.
+  // (robot::ChainPlant::Fight) [N/m]; 0 = no fight beyond opposed_motion_load_n.
   double coupling_stiffness_n_per_m = 0;
   double coupling_slip_force_n = 0;  // the fight's force saturates here (the coupling slips)
   BodyParams body{};
   VariationParams variation{};
   FaultParams faults{};
-  ExecutorParams executor{};
-  SolverOptions solver{1e-4, 1e-6, 100'000, 0.0, 0, 0};
+  behavior::ExecutorParams executor{};
+  robot::SolverOptions solver{1e-4, 1e-6, 100'000, 0.0, 0, 0};
   world::StairsParams stairs{};
-  GaitTable gait = table_5_1();
+  behavior::GaitTable gait = behavior::table_5_1();
   double trace_dt_s = 0;  // > 0: record a trace sample at least this often
   bool randomize = true;  // false: every robot at the distributions' means, no faults
   bool record_segments = false;
@@ -142,7 +145,7 @@ struct PlantEvent {
 struct PlantSegment {
   double t0 = 0, t1 = 0;
   std::vector<double> y0, y1;
-  ChainPlant::Mode mode;
+  robot::ChainPlant::Mode mode;
 };
 
 struct ClimbResult {
@@ -154,12 +157,12 @@ struct ClimbResult {
   int final_state = 0;
   int transitions = 0;
   std::vector<double> initial_dod, charge_used_ah, min_bus_v;
-  SolverCounters solver{};
+  robot::SolverCounters solver{};
   std::uint64_t kernel_events = 0;
   std::vector<PlantEvent> events;
   std::vector<TraceSample> trace;
-  std::vector<PlantSegment> segments;  // only if record_segments
-  std::vector<RobotBody> bodies;       // the robots' constants after variation
+  std::vector<PlantSegment> segments;    // only if record_segments
+  std::vector<robot::RobotBody> bodies;  // the robots' constants after variation
 };
 
 // One trial on a kernel owned by the caller. Random draws come from `streams` under names
@@ -191,4 +194,4 @@ ClimbResult run_climb_trial(des::Simulator& sim, const ClimbParams& p,
                             const des::RandomStreams& streams, const std::string& prefix = "",
                             bool log_events = false);
 
-}  // namespace gremlins::robot
+}  // namespace gremlins::sim
