@@ -122,4 +122,47 @@ GaitTable generate_single_leg_gait(int n) {
   return t;
 }
 
+GaitTable generate_travelling_wave_gait(int n) {
+  GaitTable t;
+  t.name = "wave-" + std::to_string(n);
+  t.robots = n;
+  // Classes: 1 = odd robots, 0 = even robots (a tread is two pitches, so robots of one
+  // class meet risers together). States: 0 drive to the first contact; 1 + c "lower"
+  // (all lifts retracted, stopped: the raised class lands) before class c rises; 3 + c
+  // "wave" (class c extended, driving); 5 done.
+  const int lower[2] = {2, 1}, wave[2] = {4, 3}, done = 5;
+  const auto cls = [](int k) { return k % 2; };
+  const auto lifts = [n](int c) {
+    std::vector<bool> v(static_cast<std::size_t>(n), false);
+    for (int k = 1; k <= n; ++k) v[static_cast<std::size_t>(k - 1)] = c >= 0 && k % 2 == c;
+    return v;
+  };
+  t.states.resize(6);
+  auto& drive = t.states[0];
+  drive.lifts = lifts(-1);
+  drive.forward = true;
+  for (int k = 1; k <= n; ++k)
+    drive.transitions.push_back({k, GaitSensor::front_bumper, true, lower[cls(k)]});
+  drive.else_next = done;
+  for (int c : {1, 0}) {
+    auto& low = t.states[static_cast<std::size_t>(lower[c])];
+    low.lifts = lifts(-1);
+    low.forward = false;
+    for (int k = 1; k <= n; ++k)
+      if (cls(k) == c) low.transitions.push_back({k, GaitSensor::front_bumper, true, wave[c]});
+    low.else_next = wave[c];  // stopped: taken once settled if no class-c bumper is pressed
+    auto& w = t.states[static_cast<std::size_t>(wave[c])];
+    w.lifts = lifts(c);
+    w.forward = true;
+    for (int k = 1; k <= n; ++k)
+      if (cls(k) != c) w.transitions.push_back({k, GaitSensor::front_bumper, true, lower[1 - c]});
+    w.else_next = done;
+  }
+  auto& end = t.states[done];
+  end.lifts = lifts(-1);
+  end.forward = true;
+  end.done = true;
+  return t;
+}
+
 }  // namespace gremlins::behavior

@@ -78,4 +78,24 @@ GaitTable table_5_1();
 // leads to the done state.
 GaitTable generate_single_leg_gait(int n);
 
+// The travelling square wave for a chain of n robots (thesis 5.3.4: "a travelling square
+// wave that meshes mechanically with the staircase"; name "wave-N"). The pitch is half a
+// tread, so robots two apart (one class: the odd robots, or the even ones) meet risers
+// together; the wave raises one class while the other stands. States:
+//   0 drive (all retracted, forward): kF(1) -> "lower" of k's class;
+//   1 / 2 "lower" before the odd / even class rises (all retracted, stopped: the raised
+//     class lands on the tread it has cleared): a bumper of that class -> its "wave";
+//     else (settled, none pressed) -> its "wave" too;
+//   3 / 4 "wave" (odd / even class extended, forward): a bumper of the other class ->
+//     the other class's "lower"; else (no riser for else_after_m, or blocked) -> done;
+//   5 done (all retracted).
+// Lowering before raising means no lift ever extends while a neighbour retracts, the
+// motion the thesis (7.3) found stalls the lift motors. Only the bumpers condition the
+// transitions; the stair switches are not needed, because a raised robot is lowered only
+// after the other class has met its risers, a pitch (half a tread) later, when it is over
+// the tread. n = 1 cannot climb (no neighbour carries a raised robot). It is not table
+// 5.1 at n = 3 (that table overlaps opposed lift motions, see docs/robot.md).
+GaitTable generate_travelling_wave_gait(int n);
+GaitTable generate_travelling_wave_gait(int n);
+
 }  // namespace gremlins::behavior

@@ -93,5 +93,56 @@ TEST(GaitTable, GeneratorScalesToLongChains) {
   }
 }
 
+TEST(GaitTable, TravellingWaveRaisesOneClassAtATimeAndNeverOpposesNeighbours) {
+  for (int n : {1, 2, 3, 4, 50, kMaxChainRobots}) {
+    const auto t = generate_travelling_wave_gait(n);
+    ASSERT_EQ(validate(t), "") << n;
+    EXPECT_EQ(t.name, "wave-" + std::to_string(n));
+    ASSERT_EQ(t.states.size(), 6u);
+    EXPECT_TRUE(t.states[5].done);
+    for (const auto& s : t.states) {
+      int up_odd = 0, up_even = 0;
+      for (int k = 1; k <= n; ++k)
+        if (s.lifts[static_cast<std::size_t>(k - 1)]) ++(k % 2 ? up_odd : up_even);
+      EXPECT_TRUE(up_odd == 0 || up_even == 0) << n;
+      // A raised class is raised whole: robots a tread apart meet risers together.
+      if (up_odd) {
+        EXPECT_EQ(up_odd, (n + 1) / 2);
+      }
+      if (up_even) {
+        EXPECT_EQ(up_even, n / 2);
+      }
+      // Every condition is a front bumper; a raised state waits on the other class.
+      for (const auto& c : s.transitions) {
+        EXPECT_EQ(c.sensor, GaitSensor::front_bumper);
+        EXPECT_TRUE(c.actuated);
+        if (up_odd) {
+          EXPECT_EQ(c.robot % 2, 0);
+        }
+        if (up_even) {
+          EXPECT_EQ(c.robot % 2, 1);
+        }
+      }
+    }
+    // No state change makes one lift extend while a neighbour retracts (thesis 7.3: that
+    // is when the lift motors stall).
+    for (const auto& s : t.states) {
+      std::vector<int> next;
+      for (const auto& c : s.transitions) next.push_back(c.next);
+      if (s.else_next >= 0) next.push_back(s.else_next);
+      for (int m : next) {
+        const auto& to = t.states[static_cast<std::size_t>(m)];
+        bool ext = false, ret = false;
+        for (int k = 0; k < n; ++k) {
+          const auto i = static_cast<std::size_t>(k);
+          ext = ext || (!s.lifts[i] && to.lifts[i]);
+          ret = ret || (s.lifts[i] && !to.lifts[i]);
+        }
+        EXPECT_FALSE(ext && ret) << n;
+      }
+    }
+  }
+}
+
 }  // namespace
 }  // namespace gremlins::behavior

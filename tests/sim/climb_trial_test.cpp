@@ -121,6 +121,27 @@ TEST(ClimbTrial, GeneratedGaitClimbsWithLongerChains) {
   }
 }
 
+TEST(ClimbTrial, TravellingWaveClimbsWithAnyChainOfTwoOrMore) {
+  for (int n : {2, 3, 6}) {
+    auto p = nominal(generate_travelling_wave_gait(n));
+    const auto r = run_trial(p, kStreams, "", true);
+    EXPECT_EQ(r.outcome, "success") << n << ": " << r.cause;
+    for (int k = 1; k <= n; ++k)
+      EXPECT_NE(find(r, "landed on level 3", k - 1), nullptr) << n << ", robot " << k;
+  }
+  // One robot has no neighbours to carry it over a riser.
+  const auto one = run_trial(nominal(generate_travelling_wave_gait(1)), kStreams, "", false);
+  EXPECT_NE(one.outcome, "success");
+}
+
+TEST(ClimbTrial, TravellingWaveClimbsALongerStaircase) {
+  auto p = nominal(generate_travelling_wave_gait(4));
+  p.stairs.count = 6;
+  const auto r = run_trial(p, kStreams, "", false);
+  EXPECT_EQ(r.outcome, "success") << r.cause;
+  EXPECT_EQ(r.stair_reached, 6);
+}
+
 ClimbParams faulty() {
   auto p = nominal(table_5_1());
   p.randomize = true;

@@ -196,9 +196,17 @@ GaitTable gait_from_json(const Json& v, const ConfigSource& src, const std::stri
         if (n >= 1 && n <= kMaxRobots) return generate_single_leg_gait(n);
       }
     }
+    if (name.rfind("wave-", 0) == 0) {
+      const std::string digits = name.substr(5);
+      if (!digits.empty() && digits.size() <= 4 &&
+          digits.find_first_not_of("0123456789") == std::string::npos) {
+        const int n = std::stoi(digits);
+        if (n >= 1 && n <= kMaxRobots) return generate_travelling_wave_gait(n);
+      }
+    }
     src.fail(path,
-             "\"table-5.1\" (= \"table-5.1-adapted\"), \"table-5.1-printed\", \"single-leg-N\" "
-             "(1 <= N <= " +
+             "\"table-5.1\" (= \"table-5.1-adapted\"), \"table-5.1-printed\", \"single-leg-N\", "
+             "\"wave-N\" (1 <= N <= " +
                  std::to_string(kMaxRobots) + ") or a table object",
              &v);
   }
@@ -282,7 +290,7 @@ GaitTable gait_object_from_json(const Json& v, const ConfigSource& src, const st
 
 Json gait_to_json(const GaitTable& t) {
   if (t.name == "table-5.1" || t.name == "table-5.1-adapted" || t.name == "table-5.1-printed" ||
-      t.name.rfind("single-leg-", 0) == 0)
+      t.name.rfind("single-leg-", 0) == 0 || t.name.rfind("wave-", 0) == 0)
     return Json(t.name);
   Json states = Json::array();
   for (const auto& st : t.states) {
@@ -462,7 +470,7 @@ Schema<Cfg> climb_schema() {
   Schema<Cfg> s;
   const ClimbParams d;
   s.template custom<GaitTable>("gait", &ClimbParams::gait, table_5_1(), "gait table", "",
-                               "\"table-5.1\" | \"single-leg-N\" | table object", gait_from_json,
+                               "\"table-5.1\" | \"single-leg-N\" | \"wave-N\" | table object", gait_from_json,
                                gait_to_json,
                                "gait control table; its column count sets the number of robots");
   s.number("pitch_m", &ClimbParams::pitch_m, d.pitch_m, Bounds::above(0), "m",
