@@ -1,11 +1,11 @@
 """Reader of gremlins traces (docs/trace.md), shared by the plotting scripts.
 
-    from trace import read_trace, motivation_curves, active_intervals
+    from trace import read_trace, motivation_curves, active_intervals, lift_timeline
     header, events = read_trace("run.trace")
 """
 import json
 
-SUPPORTED_VERSIONS = {1}
+SUPPORTED_VERSIONS = {1, 2}
 
 
 def read_trace(path):
@@ -65,4 +65,37 @@ def active_intervals(events, t_end=None):
             out.setdefault(e["robot"], []).append((t0, e["t"], s))
     for r, (t0, s) in open_.items():
         out.setdefault(r, []).append((t0, t_end, s))
+    return out
+
+
+def lift_timeline(header, events, t_end=None):
+    """{robot: [(start, end, state)]} for a climb trace (kind "climb"): each lift's state,
+    "retracted", "extending", "extended" or "retracting", from the `climb` records (the
+    lifts' motion after each gait state's commands) and the `lift` limit-switch records.
+    Lifts start retracted at t = 0; a lift stopped between its limits (a jam) keeps its
+    last motion until the end."""
+    if t_end is None:
+        t_end = max((e["t"] for e in events), default=0.0)
+    robots = header["robots"]
+    state = {r: ("retracted", 0.0) for r in range(1, robots + 1)}
+    out = {r: [] for r in state}
+
+    def change(r, t, s):
+        s0, t0 = state[r]
+        if s0 == s:
+            return
+        if t > t0:
+            out[r].append((t0, t, s0))
+        state[r] = (s, t)
+
+    for e in events:
+        if e["ev"] == "climb":
+            for r, m in enumerate(e["lifts"], start=1):
+                if m:
+                    change(r, e["t"], "extending" if m > 0 else "retracting")
+        elif e["ev"] == "lift":
+            change(e["robot"], e["t"], "extended" if e["at"] > 0 else "retracted")
+    for r, (s, t0) in state.items():
+        if t_end > t0:
+            out[r].append((t0, t_end, s))
     return out

@@ -400,6 +400,12 @@ class ClimbTrial::Impl final : private GaitPlant {
       for (std::size_t k = 0; k < n(); ++k) y_[ChainPlant::at(k, 3)] = 0;
     }
     mode().forward = forward;
+    // The executor commands the drive last on entering a state, after every lift.
+    if (log_) {
+      GaitStep step{t_, executor_.state(), y_[plant_.x_index()], {}};
+      for (std::size_t k = 0; k < n(); ++k) step.lifts.push_back(rm(k).lift_cmd);
+      result_.steps.push_back(std::move(step));
+    }
   }
 
   // The executor stopped: classify by what is present in the model.

@@ -132,6 +132,15 @@ struct TraceSample {
   std::vector<double> base_z, lift_ext, lift_current, drive_current, bus_v;
 };
 
+// One gait state entered (recorded with log_events): the lifts' motion just after the
+// state's commands (+1 extending, -1 retracting, 0 at rest), robot 1 first.
+struct GaitStep {
+  double t = 0;  // [s] since start()
+  int state = 0;
+  double x = 0;  // [m] chain position (front of robot 1)
+  std::vector<int> lifts;
+};
+
 struct PlantEvent {
   std::int64_t kernel_ns = 0;
   double plant_t = 0;
@@ -160,6 +169,7 @@ struct ClimbResult {
   robot::SolverCounters solver{};
   std::uint64_t kernel_events = 0;
   std::vector<PlantEvent> events;
+  std::vector<GaitStep> steps;  // only with log_events
   std::vector<TraceSample> trace;
   std::vector<PlantSegment> segments;    // only if record_segments
   std::vector<robot::RobotBody> bodies;  // the robots' constants after variation

@@ -1,7 +1,7 @@
 #pragma once
 // `gremlins run FILE --trace PATH`: the run's change points as JSON lines (docs/trace.md
 // defines the format). The first line names the format and its version and describes
-// the run: {"format": "gremlins-trace", "version": 1, "kind": ..., ...}; every further
+// the run: {"format": "gremlins-trace", "version": 2, "kind": ..., ...}; every further
 // line is one event {"t": seconds, "ev": name, ...}, in simulated-time order.
 //
 // Lines go to a temporary file beside PATH, renamed onto PATH by commit(): a run that
@@ -17,7 +17,7 @@
 
 namespace gremlins::sim {
 
-inline constexpr int kTraceVersion = 1;
+inline constexpr int kTraceVersion = 2;
 
 class TraceWriter {
  public:

@@ -88,7 +88,7 @@ expect_fail "unknown command" "unknown command" frobnicate
 # --trace: JSON lines with a versioned header; nothing written on bad input
 "$bin" run "$src/experiments/alliance-takeover.json" --trace "$work/t.trace" --out "$work/t.json" \
   && [ "$(head -1 "$work/t.trace" | python3 -c 'import json,sys; d=json.load(sys.stdin); print(d["format"], d["version"], d["kind"])')" = \
-       "gremlins-trace 1 alliance-takeover" ] && ok || bad "--trace header"
+       "gremlins-trace 2 alliance-takeover" ] && ok || bad "--trace header"
 python3 -c '
 import json, sys
 evs = [json.loads(l) for l in open(sys.argv[1]).readlines()[1:]]
@@ -96,6 +96,26 @@ assert evs and all("t" in e and "ev" in e for e in evs)
 assert [e["t"] for e in evs] == sorted(e["t"] for e in evs)
 assert {"activate", "deactivate", "motivation", "board"} <= {e["ev"] for e in evs}
 ' "$work/t.trace" && ok || bad "--trace events"
+# the climb's trace: gait states, lift limits, samples and the outcome; none in the metrics
+"$bin" run "$src/experiments/climb.json" --trace "$work/c.trace" --out "$work/c.json" \
+  && PYTHONPATH="$src/scripts" python3 -c '
+import json, sys
+from trace import read_trace, lift_timeline
+h, evs = read_trace(sys.argv[1])
+assert h["kind"] == "climb" and h["robots"] == 3 and h["staircase"]["steps"] == 3
+assert [e["t"] for e in evs] == sorted(e["t"] for e in evs)
+kinds = {e["ev"] for e in evs}
+assert {"climb", "lift", "plant", "sample", "climb_end", "end"} <= kinds, kinds
+climbs = [e for e in evs if e["ev"] == "climb"]
+assert [e["state"] for e in climbs] == [0, 1, 2, 3, 4, 5, 6, 2, 3, 4, 5, 6, 7, 8]
+assert all(len(e["lifts"]) == 3 and set(e["lifts"]) <= {-1, 0, 1} for e in climbs)
+assert evs[-2]["ev"] == "climb_end" and evs[-2]["outcome"] == "success" and evs[-1]["ev"] == "end"
+tl = lift_timeline(h, evs)
+assert all(tl[r][-1][2] == "retracted" for r in (1, 2, 3)), tl
+assert sum(1 for r in tl for s in tl[r] if s[2] == "extended") >= 9
+m = json.load(open(sys.argv[2]))["metrics"]
+assert "trace" not in m and m["outcome"] == "success"
+' "$work/c.trace" "$work/c.json" && ok || bad "climb --trace records"
 expect_fail "trace on bad input" "key 'alliance.psi_s'" run "$src/experiments/alliance-takeover.json" \
   --set alliance.psi_s=100 --trace "$work/never.trace"
 [ ! -e "$work/never.trace" ] && ok || bad "trace written on bad input"

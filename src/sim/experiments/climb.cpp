@@ -4,10 +4,78 @@
 #include "des/simulator.hpp"
 #include "sim/experiments/robot_params.hpp"
 #include "sim/run_timer.hpp"
+#include "sim/trace.hpp"
+
+#include <algorithm>
+#include <string>
+#include <utility>
+#include <vector>
 
 namespace gremlins::sim {
 
 namespace {
+
+// The climb's trace (docs/trace.md, kind "climb"): `climb` at every gait state entered,
+// `lift` at every opto limit switch, `plant` for the other plant events, `sample` every
+// trace_dt_s, then `climb_end` and `end`; merged in time order (ties keep this order).
+void write_trace(TraceWriter& w, const ClimbParams& p, const ClimbResult& r) {
+  Json states = Json::array();
+  for (const auto& st : p.gait.states) {
+    Json lifts = Json::array();
+    for (bool b : st.lifts) lifts.push_back(b ? 1 : 0);
+    states.push_back(Json{{"lifts", lifts}, {"forward", st.forward}, {"done", st.done}});
+  }
+  Json stairs = Json{{"rise_m", p.stairs.rise_m},
+                     {"tread_m", p.stairs.tread_m},
+                     {"steps", p.stairs.count},
+                     {"first_face_m", p.stairs.first_face_m}};
+  w.header("climb", Json{{"robots", p.robots},
+                         {"gait", p.gait.name},
+                         {"gait_states", states},
+                         {"pitch_m", p.pitch_m},
+                         {"staircase", stairs}});
+  std::vector<std::pair<double, Json>> lines;
+  for (const auto& st : r.steps)
+    lines.emplace_back(
+        st.t,
+        Json{
+            {"t", st.t}, {"ev", "climb"}, {"state", st.state}, {"lifts", st.lifts}, {"x_m", st.x}});
+  for (const auto& e : r.events) {
+    if (e.what.rfind("state ", 0) == 0 || e.what.rfind("finish", 0) == 0) continue;
+    if (e.what == "extended limit" || e.what == "retracted limit")
+      lines.emplace_back(e.plant_t, Json{{"t", e.plant_t},
+                                         {"ev", "lift"},
+                                         {"robot", e.robot},
+                                         {"at", e.what == "extended limit" ? 1 : -1}});
+    else
+      lines.emplace_back(
+          e.plant_t, Json{{"t", e.plant_t}, {"ev", "plant"}, {"robot", e.robot}, {"what", e.what}});
+  }
+  for (const auto& s : r.trace)
+    lines.emplace_back(s.t, Json{{"t", s.t},
+                                 {"ev", "sample"},
+                                 {"state", s.state},
+                                 {"x_m", s.x},
+                                 {"base_z_m", s.base_z},
+                                 {"lift_extension_m", s.lift_ext},
+                                 {"lift_current_a", s.lift_current},
+                                 {"drive_current_a", s.drive_current},
+                                 {"bus_v", s.bus_v}});
+  std::stable_sort(lines.begin(), lines.end(),
+                   [](const auto& a, const auto& b) { return a.first < b.first; });
+  for (const auto& [t, j] : lines) w.line(j.dump());
+  w.line(Json{{"t", r.time_s},
+              {"ev", "climb_end"},
+              {"outcome", r.outcome},
+              {"mechanism", r.mechanism},
+              {"cause", r.cause},
+              {"stair_reached", r.stair_reached}}
+             .dump());
+  w.line(Json{{"t", r.time_s},
+              {"ev", "end"},
+              {"reason", r.outcome == "success" ? std::string("done") : "failed: " + r.mechanism}}
+             .dump());
+}
 
 class ClimbExperiment final : public TypedExperiment<ClimbConfig> {
  public:
@@ -27,7 +95,8 @@ class ClimbExperiment final : public TypedExperiment<ClimbConfig> {
     static const Schema<ClimbConfig> s = [] {
       Schema<ClimbConfig> s = climb_schema<ClimbConfig>();
       s.number("trace_dt_s", &ClimbParams::trace_dt_s, 0.5, Bounds::between(0, 1e8), "s",
-               "trace sample interval (samples are also taken at every event; 0 = no trace)");
+               "interval of the `sample` records in the --trace file (samples are also taken "
+               "at every event; 0 = none)");
       s.boolean("randomize", &ClimbParams::randomize, false,
                 "draw robot variation and faults from (seed, run); false = nominal robots");
       s.integer("trial", &ClimbConfig::trial, std::int64_t{0}, std::int64_t{0},
@@ -70,34 +139,7 @@ class ClimbExperiment final : public TypedExperiment<ClimbConfig> {
                             {"what", e.what},
                             {"solver_steps", e.solver_steps}});
     res.metrics["events"] = events;
-    Json trace = Json::object();
-    Json t = Json::array(), st = Json::array(), x = Json::array();
-    for (const auto& s : r.trace) {
-      t.push_back(s.t);
-      st.push_back(s.state);
-      x.push_back(s.x);
-    }
-    trace["t_s"] = t;
-    trace["state"] = st;
-    trace["chain_x_m"] = x;
-    for (int k = 0; k < p.robots; ++k) {
-      Json bz = Json::array(), le = Json::array(), lc = Json::array(), dc = Json::array(),
-           bv = Json::array();
-      for (const auto& s : r.trace) {
-        const auto i = static_cast<std::size_t>(k);
-        bz.push_back(s.base_z[i]);
-        le.push_back(s.lift_ext[i]);
-        lc.push_back(s.lift_current[i]);
-        dc.push_back(s.drive_current[i]);
-        bv.push_back(s.bus_v[i]);
-      }
-      trace["robot_" + std::to_string(k + 1)] = Json{{"base_z_m", bz},
-                                                     {"lift_extension_m", le},
-                                                     {"lift_current_a", lc},
-                                                     {"drive_current_a", dc},
-                                                     {"bus_v", bv}};
-    }
-    res.metrics["trace"] = trace;
+    if (ctx.trace) write_trace(*ctx.trace, p, r);
     report_clock(res.timing, elapsed, r.time_s);
     return res;
   }
