@@ -14,19 +14,30 @@ ScissorLift::ScissorLift(LiftParams p)
     : p_(p),
       s0_(p.arm_m * std::cos(p.theta_min_deg * kDeg)),
       travel_(s0_ - p.arm_m * std::cos(p.theta_max_deg * kDeg)),
-      sin_min_(std::sin(theta(0))) {}
+      sin_min_(sine(0)) {}
+
+// cos(theta) = s / arm_m; theta is in [0, pi], so sin(theta) = sqrt(1 - cos^2) >= 0. The
+// plant evaluates these at every right-hand side and root evaluation: a square root
+// instead of acos and sin (or tan) is the same function at a fraction of the cost.
+double ScissorLift::cosine(double u) const {
+  return std::clamp((s0_ - u) / p_.arm_m, -1.0, 1.0);
+}
+
+double ScissorLift::sine(double u) const {
+  const double c = cosine(u);
+  return std::sqrt(std::max(0.0, 1.0 - c * c));
+}
 
 double ScissorLift::theta(double u) const {
-  const double c = std::clamp((s0_ - u) / p_.arm_m, -1.0, 1.0);
-  return std::acos(c);
+  return std::acos(cosine(u));
 }
 
 double ScissorLift::extension(double u) const {
-  return p_.stages * p_.arm_m * (std::sin(theta(u)) - sin_min_);
+  return p_.stages * p_.arm_m * (sine(u) - sin_min_);
 }
 
 double ScissorLift::mechanical_advantage(double u) const {
-  return p_.stages / std::tan(theta(u));
+  return p_.stages * cosine(u) / sine(u);
 }
 
 double ScissorLift::gravity_torque(double u, double w_n) const {

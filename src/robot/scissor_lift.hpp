@@ -48,7 +48,9 @@ class ScissorLift {
   LiftParams p_;
   double s0_;
   double travel_;
-  double sin_min_;  // sin(theta(0)), so that extension(0) == 0 exactly
+  double cosine(double u) const;  // cos(theta(u))
+  double sine(double u) const;    // sin(theta(u)), without the angle
+  double sin_min_;                // sin(theta(0)), so that extension(0) == 0 exactly
 };
 
 }  // namespace gremlins::robot
