@@ -470,8 +470,8 @@ Schema<Cfg> climb_schema() {
   Schema<Cfg> s;
   const ClimbParams d;
   s.template custom<GaitTable>("gait", &ClimbParams::gait, table_5_1(), "gait table", "",
-                               "\"table-5.1\" | \"single-leg-N\" | \"wave-N\" | table object", gait_from_json,
-                               gait_to_json,
+                               "\"table-5.1\" | \"single-leg-N\" | \"wave-N\" | table object",
+                               gait_from_json, gait_to_json,
                                "gait control table; its column count sets the number of robots");
   s.number("pitch_m", &ClimbParams::pitch_m, d.pitch_m, Bounds::above(0), "m",
            "front-to-front distance of coupled robots");
