@@ -72,6 +72,15 @@ TEST(RobotParams, HugeRobotNumbersInGaitConditionsAreRejectedWithoutOverflow) {
       [4294967296], "done": true}]}})j",
                "gait.states[0].lifts");
   expect_error("climb", R"j({"gait": "single-leg-4294967297"})j", "gait");
+  expect_error("climb", R"j({"gait": "wave-0"})j", "\"wave-N\"");
+  expect_error("climb", R"j({"gait": "wave-1001"})j", "\"wave-N\"");
+}
+
+TEST(RobotParams, TravellingWaveIsSelectedByNameAndEmittedAsIt) {
+  const auto* k = builtin_registry().find("climb");
+  ASSERT_NE(k, nullptr);
+  const Json r = k->resolve(Json{{"gait", "wave-50"}}, ConfigSource("exp.json"));
+  EXPECT_EQ(r.at("gait"), "wave-50");
 }
 
 TEST(RobotParams, CrossFieldConstraintsAreCheckedAtResolve) {
