@@ -55,19 +55,16 @@ class TypedExperiment : public ExperimentKind {
  public:
   std::vector<ParamInfo> params() const override { return schema().params(); }
   Json resolve(const Json& params, const ConfigSource& src) const override {
-    const Cfg cfg = schema().parse(params, src);
-    check(cfg, src);
-    return schema().emit(cfg);
+    return schema().emit(schema().parse(params, src));
   }
   RunResult run(const Json& resolved, const RunContext& ctx) const override {
     return run_typed(schema().parse(resolved, ConfigSource("<resolved config>")), ctx);
   }
 
  protected:
+  // The kind's parameters and the constraints between them (Schema::check), all checked
+  // when the document is resolved, so `validate` and a sweep's up-front check catch them.
   virtual const Schema<Cfg>& schema() const = 0;
-  // Constraints between fields, checked when the document is resolved (so `validate`
-  // and a sweep's up-front check catch them); fails through src with the key path.
-  virtual void check(const Cfg&, const ConfigSource&) const {}
   virtual RunResult run_typed(const Cfg& cfg, const RunContext& ctx) const = 0;
 };
 

@@ -11,6 +11,13 @@ std::string format_number(double v) {
   return buf;
 }
 
+Bounds time_bounds(Bounds b) {
+  if (b.lo == 0 && b.lo_open) b = {kTimeResolutionS, b.hi, false, b.hi_open};
+  if (b.lo < -kMaxTimeS) b = {-kMaxTimeS, b.hi, false, b.hi_open};
+  if (b.hi > kMaxTimeS) b = {b.lo, kMaxTimeS, b.lo_open, false};
+  return b;
+}
+
 std::string Bounds::describe() const {
   const bool has_lo = std::isfinite(lo) && lo > -9.0e15;
   const bool has_hi = std::isfinite(hi) && hi < 9.0e15;

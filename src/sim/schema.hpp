@@ -51,6 +51,17 @@ struct Bounds {
 
 std::string format_number(double v);
 
+// Every time parameter (unit "s") becomes a des::Time, int64 nanoseconds (+-292 years),
+// and is added to the clock and to other times. kMaxTimeS (about 31.7 years) keeps any
+// sum of a few such values inside int64; kTimeResolutionS is the kernel's tick, so a
+// positive time never rounds to zero.
+inline constexpr double kMaxTimeS = 1.0e9;
+inline constexpr double kTimeResolutionS = 1.0e-9;
+
+// `b` narrowed to what a time parameter may take: |t| <= kMaxTimeS, and a bound "> 0"
+// becomes ">= kTimeResolutionS". Schema::number applies it to every parameter in "s".
+Bounds time_bounds(Bounds b);
+
 template <class Cfg>
 class Schema {
  public:
@@ -86,9 +97,11 @@ class Schema {
     return *this;
   }
 
-  // Real parameter (JSON integer or float) within bounds.
+  // Real parameter (JSON integer or float) within bounds; in unit "s", within
+  // time_bounds(b).
   Schema& number(std::string key, double Cfg::*member, double def, Bounds b, std::string unit,
                  std::string meaning) {
+    if (unit == "s") b = time_bounds(b);
     std::string constraint = b.describe();
     std::string expected = "a number" + (constraint.empty() ? "" : " " + constraint);
     add(

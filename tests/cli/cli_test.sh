@@ -75,7 +75,7 @@ expect_fail "unknown key" "typo.json: unknown key 'lsp': did you mean 'lps'?" ru
 printf '{"kind": "phold", "lps": "ten"}' >"$work/type.json"
 expect_fail "wrong type" "type.json: key 'lps': expected an integer in [1, 100000000], got \"ten\"" run "$work/type.json"
 printf '{"kind": "phold", "lookahead_s": -1}' >"$work/range.json"
-expect_fail "out of range" "range.json: key 'lookahead_s': expected a number >= 0, got -1" validate "$work/range.json"
+expect_fail "out of range" "range.json: key 'lookahead_s': expected a number in [0, 1000000], got -1" validate "$work/range.json"
 printf '{"kind": "phold", ' >"$work/broken.json"
 expect_fail "malformed" "broken.json: malformed JSON" run "$work/broken.json"
 expect_fail "unreadable" "$work/absent.json: cannot read file" run "$work/absent.json"

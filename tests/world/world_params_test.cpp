@@ -56,5 +56,25 @@ TEST(WorldParams, CrossFieldConstraintsNameTheKey) {
             std::string::npos);
 }
 
+// The constraints are the schema's own check: a kind that embeds world_schema() as a
+// group catches them when its document is resolved, with the value that breaks one.
+TEST(WorldParams, CrossFieldConstraintsHoldWhenEmbeddedAsAGroup) {
+  struct Doc {
+    WorldConfig world;
+  };
+  Schema<Doc> doc;
+  doc.group("world", &Doc::world, world_schema(), "world");
+  try {
+    doc.parse(Json::parse(R"({"world": {"footprint": {"plate_overlap_m": 0.2}}})"),
+              ConfigSource("test.json"));
+    ADD_FAILURE() << "no error";
+  } catch (const ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("key 'world.footprint.plate_overlap_m': expected a plate "
+                                         "overlap below footprint.length_m, got 0.2"),
+              std::string::npos)
+        << e.what();
+  }
+}
+
 }  // namespace
 }  // namespace gremlins::sim

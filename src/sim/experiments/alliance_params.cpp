@@ -143,13 +143,14 @@ void check_alliance(const AllianceConfig& c, std::size_t robots, std::size_t set
   struct Named {
     const char* key;
     const PerSetValue* v;
+    bool time;
   };
-  const Named all[] = {{"theta", &c.theta},
-                       {"delta_fast_per_s", &c.delta_fast},
-                       {"delta_slow_per_s", &c.delta_slow},
-                       {"phi_s", &c.phi_s},
-                       {"psi_s", &c.psi_s},
-                       {"lambda_s", &c.lambda_s}};
+  const Named all[] = {{"theta", &c.theta, false},
+                       {"delta_fast_per_s", &c.delta_fast, false},
+                       {"delta_slow_per_s", &c.delta_slow, false},
+                       {"phi_s", &c.phi_s, true},
+                       {"psi_s", &c.psi_s, true},
+                       {"lambda_s", &c.lambda_s, true}};
   for (const auto& n : all) {
     const PerSetValue& v = *n.v;
     if (v.is_default()) continue;
@@ -168,6 +169,11 @@ void check_alliance(const AllianceConfig& c, std::size_t robots, std::size_t set
           const Json got = v.rows[r][k];
           src.fail(rp + (v.rows[r].size() == 1 ? std::string() : at_index(k)),
                    "a value > 0 (a non-positive rate, threshold or time is contradictory)", &got);
+        }
+        if (n.time && !time_bounds(Bounds::above(0)).contains(v.rows[r][k])) {
+          const Json got = v.rows[r][k];
+          src.fail(rp + (v.rows[r].size() == 1 ? std::string() : at_index(k)),
+                   "a time " + time_bounds(Bounds::above(0)).describe() + " s", &got);
         }
       }
     }

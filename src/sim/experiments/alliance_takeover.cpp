@@ -138,7 +138,7 @@ class AllianceTakeoverExperiment final : public TypedExperiment<TakeoverConfig> 
           "stage_durations_s", &C::stage_durations_s, kDefaultStageDurations, "[number]", "s",
           "> 0, one per stage",
           [](const Json& v, const ConfigSource& src, const std::string& path) {
-            return parse_numbers(v, src, path, Bounds::above(0));
+            return parse_numbers(v, src, path, time_bounds(Bounds::above(0)));
           },
           [](const std::vector<double>& d) { return Json(d); },
           "time each stage takes (performer and takers alike)");
@@ -149,30 +149,29 @@ class AllianceTakeoverExperiment final : public TypedExperiment<TakeoverConfig> 
                "simulated time (the longest a run may take)");
       add_medium_params(s);
       s.group("alliance", &C::alliance, alliance_schema(), "ALLIANCE parameters");
+      s.check([](const C& c, const ConfigSource& src, const std::string&) {
+        if (static_cast<std::int64_t>(c.stage_durations_s.size()) != c.stages) {
+          const Json got = c.stage_durations_s;
+          src.fail("stage_durations_s",
+                   "one duration per stage (stages = " + std::to_string(c.stages) + ")", &got);
+        }
+        if (c.stall_stage > c.stages) {
+          const Json got = c.stall_stage;
+          src.fail("stall_stage", "0 or a stage 1.." + std::to_string(c.stages), &got);
+        }
+        if (c.alliance.class_weights.size() != 1 &&
+            static_cast<std::int64_t>(c.alliance.class_weights.size()) != c.stages) {
+          const Json got = c.alliance.class_weights;
+          src.fail("alliance.class_weights",
+                   "one weight or one per stage (" + std::to_string(c.stages) + ")", &got);
+        }
+        const auto robots = static_cast<std::size_t>(c.observers) + 1;
+        check_alliance(c.alliance, robots, static_cast<std::size_t>(c.stages), src, "alliance");
+        check_medium(c, robots, c.duration_s, src);
+      });
       return s;
     }();
     return s;
-  }
-
-  void check(const TakeoverConfig& c, const ConfigSource& src) const override {
-    if (static_cast<std::int64_t>(c.stage_durations_s.size()) != c.stages) {
-      const Json got = c.stage_durations_s;
-      src.fail("stage_durations_s",
-               "one duration per stage (stages = " + std::to_string(c.stages) + ")", &got);
-    }
-    if (c.stall_stage > c.stages) {
-      const Json got = c.stall_stage;
-      src.fail("stall_stage", "0 or a stage 1.." + std::to_string(c.stages), &got);
-    }
-    if (c.alliance.class_weights.size() != 1 &&
-        static_cast<std::int64_t>(c.alliance.class_weights.size()) != c.stages) {
-      const Json got = c.alliance.class_weights;
-      src.fail("alliance.class_weights",
-               "one weight or one per stage (" + std::to_string(c.stages) + ")", &got);
-    }
-    const auto robots = static_cast<std::size_t>(c.observers) + 1;
-    check_alliance(c.alliance, robots, static_cast<std::size_t>(c.stages), src, "alliance");
-    check_medium(c, robots, c.duration_s, src);
   }
 
   RunResult run_typed(const TakeoverConfig& cfg, const RunContext& ctx) const override {

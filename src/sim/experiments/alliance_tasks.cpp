@@ -193,8 +193,9 @@ Matrix parse_matrix(const Json& v, const ConfigSource& src, const std::string& p
         row.push_back(std::nullopt);
         continue;
       }
-      if (!x.is_number() || !(x.get<double>() > 0) || !std::isfinite(x.get<double>()))
-        src.fail(rp + "[" + std::to_string(j) + "]", "a duration > 0 s or null", &x);
+      if (!x.is_number() || !time_bounds(Bounds::above(0)).contains(x.get<double>()))
+        src.fail(rp + "[" + std::to_string(j) + "]",
+                 "a duration " + time_bounds(Bounds::above(0)).describe() + " s or null", &x);
       row.push_back(x.get<double>());
     }
     m.push_back(std::move(row));
@@ -240,9 +241,10 @@ class AllianceTasksExperiment final : public TypedExperiment<TasksConfig> {
                 src.fail(kp, "an object {\"robot\": i, \"time_s\": t}", &e);
               if (!e["robot"].is_number_integer() || e["robot"].get<std::int64_t>() < 0)
                 src.fail(kp + ".robot", "a robot index >= 0", &e["robot"]);
-              if (!e["time_s"].is_number() || !(e["time_s"].get<double>() >= 0) ||
-                  !std::isfinite(e["time_s"].get<double>()))
-                src.fail(kp + ".time_s", "a time >= 0 s", &e["time_s"]);
+              if (!e["time_s"].is_number() ||
+                  !Bounds::between(0, kMaxTimeS).contains(e["time_s"].get<double>()))
+                src.fail(kp + ".time_s",
+                         "a time " + Bounds::between(0, kMaxTimeS).describe() + " s", &e["time_s"]);
               out.push_back({e["robot"].get<std::int64_t>(), e["time_s"].get<double>()});
             }
             return out;
@@ -266,44 +268,43 @@ class AllianceTasksExperiment final : public TypedExperiment<TasksConfig> {
           "alliance", &C::alliance,
           alliance_schema({"delta_fast_per_s", "delta_slow_per_s", "phi_s", "psi_s", "lambda_s"}),
           "ALLIANCE parameters (null per-set keys: derived from the durations)");
+      s.check([](const C& c, const ConfigSource& src, const std::string&) {
+        const auto& d = c.durations_s;
+        for (std::size_t i = 0; i < d.size(); ++i)
+          if (std::none_of(d[i].begin(), d[i].end(), [](const auto& x) { return x.has_value(); })) {
+            const Json got = matrix_json({d[i]});
+            src.fail("durations_s[" + std::to_string(i) + "]",
+                     "at least one task the robot can do (a row of nulls is a robot without a "
+                     "task)",
+                     &got[0]);
+          }
+        for (std::size_t j = 0; j < d[0].size(); ++j) {
+          bool any = false;
+          for (const auto& row : d) any = any || row[j].has_value();
+          if (!any) {
+            const Json got = matrix_json(d);
+            src.fail(
+                "durations_s",
+                "every task doable by some robot (column " + std::to_string(j) + " has only nulls)",
+                &got);
+          }
+        }
+        if (d[0].size() > static_cast<std::size_t>(behavior::kMaxSets)) {
+          const Json got = d[0].size();
+          src.fail("durations_s", "at most " + std::to_string(behavior::kMaxSets) + " tasks", &got);
+        }
+        for (std::size_t k = 0; k < c.failures.size(); ++k)
+          if (static_cast<std::size_t>(c.failures[k].robot) >= d.size()) {
+            const Json got = c.failures[k].robot;
+            src.fail("failures[" + std::to_string(k) + "].robot",
+                     "a robot index below " + std::to_string(d.size()), &got);
+          }
+        check_alliance(c.alliance, d.size(), d[0].size(), src, "alliance");
+        check_medium(c, d.size(), c.duration_s, src);
+      });
       return s;
     }();
     return s;
-  }
-
-  void check(const TasksConfig& c, const ConfigSource& src) const override {
-    const auto& d = c.durations_s;
-    for (std::size_t i = 0; i < d.size(); ++i)
-      if (std::none_of(d[i].begin(), d[i].end(), [](const auto& x) { return x.has_value(); })) {
-        const Json got = matrix_json({d[i]});
-        src.fail("durations_s[" + std::to_string(i) + "]",
-                 "at least one task the robot can do (a row of nulls is a robot without a "
-                 "task)",
-                 &got[0]);
-      }
-    for (std::size_t j = 0; j < d[0].size(); ++j) {
-      bool any = false;
-      for (const auto& row : d) any = any || row[j].has_value();
-      if (!any) {
-        const Json got = matrix_json(d);
-        src.fail(
-            "durations_s",
-            "every task doable by some robot (column " + std::to_string(j) + " has only nulls)",
-            &got);
-      }
-    }
-    if (d[0].size() > static_cast<std::size_t>(behavior::kMaxSets)) {
-      const Json got = d[0].size();
-      src.fail("durations_s", "at most " + std::to_string(behavior::kMaxSets) + " tasks", &got);
-    }
-    for (std::size_t k = 0; k < c.failures.size(); ++k)
-      if (static_cast<std::size_t>(c.failures[k].robot) >= d.size()) {
-        const Json got = c.failures[k].robot;
-        src.fail("failures[" + std::to_string(k) + "].robot",
-                 "a robot index below " + std::to_string(d.size()), &got);
-      }
-    check_alliance(c.alliance, d.size(), d[0].size(), src, "alliance");
-    check_medium(c, d.size(), c.duration_s, src);
   }
 
   RunResult run_typed(const TasksConfig& cfg, const RunContext& ctx) const override {

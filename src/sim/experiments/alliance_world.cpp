@@ -18,8 +18,16 @@ Schema<behavior::IdealMediumParams> ideal_medium_schema() {
   return s;
 }
 
-void check_medium(const AllianceMedium& m, std::size_t robots, double, const ConfigSource& src) {
+void check_medium(const AllianceMedium& m, std::size_t robots, double duration_s,
+                  const ConfigSource& src) {
   if (m.medium != "mac") return;
+  if (duration_s >= phy::kMaxSimulatedS) {
+    const Json got = duration_s;
+    src.fail("duration_s",
+             "less than " + format_number(phy::kMaxSimulatedS) +
+                 " s with medium \"mac\" (the PHY's picosecond clock covers 106 days)",
+             &got);
+  }
   const mac::Layout l = mac::layout_of(m.mac);
   if (robots > static_cast<std::size_t>(l.max_id()) + 1) {
     const Json got = robots;

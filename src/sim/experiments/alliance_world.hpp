@@ -66,8 +66,8 @@ void add_medium_params(Schema<Cfg>& s) {
            "snr_db");
 }
 
-// Checks the medium against the team (mac): team size against the id width, and the MAC's
-// timing assumptions (check_team).
+// Checks the medium against the team (mac): team size against the id width, the MAC's
+// timing assumptions (check_team), and duration_s within the PHY's picosecond clock.
 void check_medium(const AllianceMedium& m, std::size_t robots, double duration_s,
                   const ConfigSource& src);
 

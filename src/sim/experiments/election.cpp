@@ -40,13 +40,25 @@ class ElectionExperiment final : public TypedExperiment<ElectionConfig> {
                "sequential: time between successive power-ups");
       s.number("window_s", &ElectionConfig::window_s, 1.0, Bounds::between(0, 3600), "s",
                "window: power-up instants uniform in [0, window_s]");
+      s.check([](const ElectionConfig& c, const ConfigSource& src, const std::string& base) {
+        // A robot powered up after the run's end never joins: the run could not form.
+        const bool seq = c.power_up == "sequential";
+        const double last = seq ? c.interval_s * static_cast<double>(c.robots - 1) : c.window_s;
+        if (last >= c.duration_s) {
+          const Json v = seq ? c.interval_s : c.window_s;
+          src.fail(join_path(base, seq ? "interval_s" : "window_s"),
+                   std::string("power-ups that end before duration_s (") +
+                       format_number(c.duration_s) + " s; the last robot powers up at " +
+                       format_number(last) + " s)",
+                   &v);
+        }
+      });
       return s;
     }();
     return s;
   }
 
   RunResult run_typed(const ElectionConfig& cfg, const RunContext& ctx) const override {
-    check_team_size(cfg.robots, cfg.mac);
     const des::RandomStreams streams(ctx.seed, ctx.run);
     TeamRecorder rec;
     Team team(cfg.phy, cfg.mac, static_cast<int>(cfg.robots), cfg.snr_db, streams, &rec,

@@ -142,14 +142,18 @@ class FailureDetectionExperiment final : public TypedExperiment<FailureConfig> {
                "which robot fails in each trial");
       s.integer("trials", &FailureConfig::trials, std::int64_t{20}, std::int64_t{1},
                 std::int64_t{1'000'000}, "1", "failures per run (each after the team re-formed)");
+      s.check([](const FailureConfig& c, const ConfigSource& src, const std::string& base) {
+        if (c.robots < 2) {
+          const Json v = c.robots;
+          src.fail(join_path(base, "robots"), "at least 2 robots (a victim and a survivor)", &v);
+        }
+      });
       return s;
     }();
     return s;
   }
 
   RunResult run_typed(const FailureConfig& cfg, const RunContext& ctx) const override {
-    check_team_size(cfg.robots, cfg.mac);
-    if (cfg.robots < 2) throw ConfigError("failure-detection needs robots >= 2");
     const des::RandomStreams streams(ctx.seed, ctx.run);
     Trials trials(cfg, streams);
     auto& sim = trials.team().sim();

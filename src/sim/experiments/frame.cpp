@@ -41,7 +41,6 @@ class FrameExperiment final : public TypedExperiment<FrameConfig> {
   }
 
   RunResult run_typed(const FrameConfig& cfg, const RunContext& ctx) const override {
-    check_team_size(cfg.robots, cfg.mac);
     const des::RandomStreams streams(ctx.seed, ctx.run);
     TeamRecorder rec;
     Team team(cfg.phy, cfg.mac, static_cast<int>(cfg.robots), cfg.snr_db, streams, &rec,

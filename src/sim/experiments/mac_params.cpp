@@ -75,6 +75,20 @@ Schema<mac::MacParams> mac_schema() {
   s.boolean("board_progress", &P::board_progress, d.board_progress,
             "data messages carry the ALLIANCE completed-set mask and task instance (always "
             "on when ALLIANCE runs over the MAC)");
+  s.check([](const P& p, const ConfigSource& src, const std::string& base) {
+    // Both windows grow from the first value up to the second (params.hpp).
+    if (p.claim_slots_max < p.claim_slots_min) {
+      const Json v = p.claim_slots_max;
+      src.fail(join_path(base, "claim_slots_max"),
+               "at least claim_slots_min (" + std::to_string(p.claim_slots_min) + ")", &v);
+    }
+    if (p.join_backoff_max < p.join_backoff_initial) {
+      const Json v = p.join_backoff_max;
+      src.fail(join_path(base, "join_backoff_max"),
+               "at least join_backoff_initial (" + std::to_string(p.join_backoff_initial) + ")",
+               &v);
+    }
+  });
   return s;
 }
 

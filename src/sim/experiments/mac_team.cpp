@@ -11,14 +11,6 @@
 
 namespace gremlins::sim {
 
-void check_team_size(std::int64_t robots, const mac::MacParams& p) {
-  const mac::Layout l{p.id_bytes, false};
-  if (robots > static_cast<std::int64_t>(l.max_id()) + 1)
-    throw ConfigError("robots = " + std::to_string(robots) + " needs wider ids: mac.id_bytes = " +
-                      std::to_string(p.id_bytes) + " carries at most " +
-                      std::to_string(l.max_id() + 1) + " robots (set mac.id_bytes = 2)");
-}
-
 phy::PhyParams mac_phy_defaults() {
   phy::PhyParams p;
   p.framing.crc = true;

@@ -92,9 +92,6 @@ class Team {
   std::vector<std::unique_ptr<mac::Mac>> macs_;
 };
 
-// Validates the team size against the id width (throws ConfigError).
-void check_team_size(std::int64_t robots, const mac::MacParams& p);
-
 class TeamRecorder : public mac::MacObserver {
  public:
   struct Event {

@@ -82,11 +82,13 @@ class PholdExperiment final : public TypedExperiment<PholdConfig> {
                 std::int64_t{100'000'000}, "1", "number of logical processes");
       s.integer("events_per_lp", &PholdConfig::events_per_lp, std::int64_t{16}, std::int64_t{1},
                 std::int64_t{1'000'000}, "1", "initial events per logical process");
-      s.number("lookahead_s", &PholdConfig::lookahead_s, 0.1, Bounds::at_least(0), "s",
+      // An increment is lookahead + up to ~37 means (the largest exponential draw of a
+      // 53-bit uniform): 1e6 s each keeps now + increment inside des::Time's int64 ns.
+      s.number("lookahead_s", &PholdConfig::lookahead_s, 0.1, Bounds::between(0, 1.0e6), "s",
                "fixed part of every increment");
-      s.number("mean_delay_s", &PholdConfig::mean_delay_s, 1.0, Bounds::above(0), "s",
+      s.number("mean_delay_s", &PholdConfig::mean_delay_s, 1.0, Bounds{0, 1.0e6, true, false}, "s",
                "mean of the exponential part of every increment (and of the initial times)");
-      s.number("end_time_s", &PholdConfig::end_time_s, 200.0, Bounds::between(0, 9.0e9), "s",
+      s.number("end_time_s", &PholdConfig::end_time_s, 200.0, Bounds::between(0, kMaxTimeS), "s",
                "events with time <= end_time run; the default gives about 2.9 million "
                "events at the default lps");
       s.number("quantum_s", &PholdConfig::quantum_s, 0.0, Bounds::between(0, 1.0e6), "s",

@@ -135,44 +135,49 @@ Schema<WorldConfig> world_schema() {
   s.group("drive", &WorldConfig::drive, drive_schema(), "drive motors, encoders and pack");
   s.group("ir_noise", &WorldConfig::ir_noise, ir_noise_schema(),
           "receiver noise of the CPLD latch");
+  s.check(check_world_config);
   return s;
 }
 
 void check_world_config(const WorldConfig& c, const ConfigSource& src, const std::string& base) {
-  auto key = [&](const char* k) { return join_path(base, k); };
+  const auto fail = [&](const char* k, double got, const std::string& expected) {
+    const Json v = got;
+    src.fail(join_path(base, k), expected, &v);
+  };
   const auto& f = c.footprint;
   if (f.plate_overlap_m >= f.length_m)
-    src.fail(key("footprint.plate_overlap_m"), "a plate overlap below footprint.length_m");
+    fail("footprint.plate_overlap_m", f.plate_overlap_m,
+         "a plate overlap below footprint.length_m");
   if (f.front_switch_offset_m > f.width_m / 2)
-    src.fail(key("footprint.front_switch_offset_m"),
-             "a switch offset within footprint.width_m / 2");
+    fail("footprint.front_switch_offset_m", f.front_switch_offset_m,
+         "a switch offset within footprint.width_m / 2");
   if (f.rear_plate_width_m > f.width_m)
-    src.fail(key("footprint.rear_plate_width_m"), "a plate no wider than footprint.width_m");
+    fail("footprint.rear_plate_width_m", f.rear_plate_width_m,
+         "a plate no wider than footprint.width_m");
   if (f.switch_travel_m <= c.prediction.contact_slop_m)
-    src.fail(key("footprint.switch_travel_m"),
-             "a switch travel above prediction.contact_slop_m (switches must close at contact)");
+    fail("footprint.switch_travel_m", f.switch_travel_m,
+         "a switch travel above prediction.contact_slop_m (switches must close at contact)");
   if (f.taper_tolerance_m > f.rear_plate_width_m / 2 - f.front_switch_offset_m + 1e-12)
-    src.fail(key("footprint.taper_tolerance_m"),
-             "a tolerance at most rear_plate_width_m / 2 - front_switch_offset_m (both switches "
-             "must still land on the plate)");
+    fail("footprint.taper_tolerance_m", f.taper_tolerance_m,
+         "a tolerance at most rear_plate_width_m / 2 - front_switch_offset_m (both switches "
+         "must still land on the plate)");
   if (c.optics.ring_radius_m >= std::min(f.length_m, f.width_m) / 2)
-    src.fail(key("optics.ring_radius_m"),
-             "a ring inside the footprint (below min(length, width) / 2)");
+    fail("optics.ring_radius_m", c.optics.ring_radius_m,
+         "a ring inside the footprint (below min(length, width) / 2)");
   if (c.arena.stairs_width_m > c.arena.side_m)
-    src.fail(key("arena.stairs_width_m"), "a riser no wider than arena.side_m");
+    fail("arena.stairs_width_m", c.arena.stairs_width_m, "a riser no wider than arena.side_m");
   if (2 * (c.arena.boundary_margin_m + f.radius_m()) >= c.arena.side_m)
-    src.fail(key("arena.boundary_margin_m"),
-             "a margin that leaves room for a robot inside the arena");
+    fail("arena.boundary_margin_m", c.arena.boundary_margin_m,
+         "a margin that leaves room for a robot inside the arena");
   if (c.prediction.min_step_s >= c.prediction.horizon_s)
-    src.fail(key("prediction.min_step_s"), "a step below prediction.horizon_s");
+    fail("prediction.min_step_s", c.prediction.min_step_s, "a step below prediction.horizon_s");
   if (c.prediction.time_tolerance_s > c.prediction.min_step_s)
-    src.fail(key("prediction.time_tolerance_s"), "a tolerance at most prediction.min_step_s");
+    fail("prediction.time_tolerance_s", c.prediction.time_tolerance_s,
+         "a tolerance at most prediction.min_step_s");
 }
 
 WorldConfig parse_world_config(const Json& v, const ConfigSource& src, const std::string& base) {
-  WorldConfig c = world_schema().parse(v, src, base);
-  check_world_config(c, src, base);
-  return c;
+  return world_schema().parse(v, src, base);
 }
 
 }  // namespace gremlins::sim

@@ -30,14 +30,16 @@ Schema<world::OpticsParams> optics_schema();
 Schema<world::PredictionParams> prediction_schema();
 Schema<robot::DriveParams> drive_schema();
 Schema<robot::IrNoiseParams> ir_noise_schema();
-// Groups "arena", "footprint", "optics", "prediction", "drive", "ir_noise".
+// Groups "arena", "footprint", "optics", "prediction", "drive", "ir_noise", and the
+// constraints between them (check_world_config) as the schema's check, so a kind that
+// embeds this schema as a group checks them when its document is resolved.
 Schema<WorldConfig> world_schema();
 
-// Cross-field constraints, checked when an experiment is resolved: throws ConfigError
-// through `src` naming the key under `base` (e.g. "world") that breaks one.
+// Cross-field constraints: throws ConfigError through `src` naming the key under `base`
+// (e.g. "world") that breaks one, with its value.
 void check_world_config(const WorldConfig& c, const ConfigSource& src, const std::string& base);
 
-// Parses and checks in one call.
+// world_schema().parse: parses and checks in one call.
 WorldConfig parse_world_config(const Json& v, const ConfigSource& src, const std::string& base);
 
 }  // namespace gremlins::sim
