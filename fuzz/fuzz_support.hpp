@@ -104,12 +104,15 @@ inline std::vector<sim::Override> bounding_overrides(const sim::Json& resolved) 
 }
 
 // Parses, resolves, bounds and runs one experiment document, then serialises the
-// result document as `gremlins run` prints it. ConfigError is the expected outcome of
-// bad input; any other exception is reported.
+// result document as `gremlins run` prints it. ConfigError while parsing or resolving is
+// the expected outcome of bad input; a ConfigError from the run of a document that
+// resolved is a finding too (a constraint `gremlins validate` and a sweep's up-front
+// check miss), as is any other exception.
 inline void run_bounded(const std::string& document, const std::vector<sim::Override>& overrides) {
   const auto& registry = sim::builtin_registry();
+  sim::ExperimentSpec spec;
   try {
-    sim::ExperimentSpec spec = sim::parse_experiment(document, "fuzz.json", overrides);
+    spec = sim::parse_experiment(document, "fuzz.json", overrides);
     const sim::Json resolved = sim::resolve_experiment(spec, registry);
     (void)resolved.dump(2);
     std::vector<sim::Override> all = overrides;
@@ -117,11 +120,19 @@ inline void run_bounded(const std::string& document, const std::vector<sim::Over
     if (!bounds.empty()) {
       all.insert(all.end(), bounds.begin(), bounds.end());
       spec = sim::parse_experiment(document, "fuzz.json", all);
+      (void)sim::resolve_experiment(spec, registry);
     }
+  } catch (const sim::ConfigError& e) {
+    (void)std::string(e.what());
+    return;
+  } catch (const std::exception& e) {
+    report("exception other than ConfigError", &e);
+  }
+  try {
     const sim::Json doc = sim::run_experiment(spec, registry);
     (void)doc.dump(2);
   } catch (const sim::ConfigError& e) {
-    (void)std::string(e.what());
+    report("ConfigError from the run of a document that resolved", &e);
   } catch (const std::exception& e) {
     report("exception other than ConfigError", &e);
   }

@@ -14,9 +14,13 @@ timeout_s=${GREMLINS_FUZZ_TIMEOUT:-20}
 build=${GREMLINS_FUZZ_BUILD:-build-fuzz}
 targets=(fuzz_experiment fuzz_sweep fuzz_mac_decode fuzz_deframer fuzz_uart fuzz_gait fuzz_alliance)
 
-cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_COMPILER=clang++ \
-  -DGREMLINS_FUZZ=ON -DGREMLINS_TESTS=OFF -DGREMLINS_BENCHMARKS=OFF -DGREMLINS_MPI=OFF \
-  $(command -v ccache >/dev/null && echo -DCMAKE_CXX_COMPILER_LAUNCHER=ccache) >/dev/null
+# A build folder configured before (e.g. CI's sanitizer test build, .ci/run, which also
+# holds the targets) keeps its other options; a new one builds only what fuzzing needs.
+options=(-DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_COMPILER=clang++ -DGREMLINS_FUZZ=ON)
+[ -f "$build/CMakeCache.txt" ] ||
+  options+=(-DGREMLINS_TESTS=OFF -DGREMLINS_BENCHMARKS=OFF -DGREMLINS_MPI=OFF)
+command -v ccache >/dev/null && options+=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
+cmake -S . -B "$build" "${options[@]}" >/dev/null
 cmake --build "$build" -j"${GREMLINS_JOBS:-2}" --target "${targets[@]}"
 [ "$seconds" = 0 ] && exit 0
 
