@@ -14,8 +14,9 @@ timeout_s=${GREMLINS_FUZZ_TIMEOUT:-20}
 build=${GREMLINS_FUZZ_BUILD:-build-fuzz}
 targets=(fuzz_experiment fuzz_sweep fuzz_mac_decode fuzz_deframer fuzz_uart fuzz_gait fuzz_alliance)
 
-# A build folder configured before (e.g. CI's sanitizer test build, .ci/run, which also
-# holds the targets) keeps its other options; a new one builds only what fuzzing needs.
+# A build folder configured before keeps its other options (e.g. GREMLINS_TESTS=ON, to
+# run the unit tests in the same instrumented build); a new one builds only what
+# fuzzing needs.
 options=(-DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_COMPILER=clang++ -DGREMLINS_FUZZ=ON)
 [ -f "$build/CMakeCache.txt" ] ||
   options+=(-DGREMLINS_TESTS=OFF -DGREMLINS_BENCHMARKS=OFF -DGREMLINS_MPI=OFF)
