@@ -29,7 +29,9 @@ gremlins_test(sim_tests
   sim/mac_team_test.cpp
   sim/config_error_test.cpp
   sim/fuzz_regressions_test.cpp
-  sim/climb_trial_test.cpp)
+  sim/climb_trial_test.cpp
+
+  sim/registry_test.cpp)
 
 gremlins_test(robot_tests
   robot/ode_solver_test.cpp
