@@ -14,6 +14,8 @@
 #include "sim/build_info.hpp"
 #include "sim/experiment_spec.hpp"
 #include "sim/registry.hpp"
+#include "sim/replay_pack.hpp"
+#include "sim/replay_page.hpp"
 #include "sim/runner.hpp"
 #include "sim/sweep.hpp"
 #include "sim/sweep_spec.hpp"
@@ -38,6 +40,7 @@ const char* const kUsage =
     "       gremlins sweep FILE [--jobs N] [--out DIR] [--resume] [--quiet]\n"
     "       gremlins validate FILE [--set dotted.key=value]...   (an experiment or a sweep)\n"
     "       gremlins describe [KIND]\n"
+    "       gremlins replay TRACE -o PAGE.html [--budget-mb MB] [--pose-tolerance-m M]\n"
     "       gremlins --version\n";
 
 struct UsageError : std::runtime_error {
@@ -219,6 +222,43 @@ int cmd_describe(const std::vector<std::string>& args) {
   return kOk;
 }
 
+// Packs a trace into one self-contained HTML page (sim/replay_page.hpp).
+int cmd_replay(const std::vector<std::string>& args) {
+  po::options_description opts("options");
+  sim::ReplayOptions ro;
+  opts.add_options()("trace", po::value<std::string>(), "trace file (gremlins run --trace)")(
+      "out,o", po::value<std::string>(), "the HTML page to write")(
+      "budget-mb", po::value<double>(), "size above which poses are thinned (MB, default 18)")(
+      "pose-tolerance-m", po::value<double>(),
+      "pose records predicted this closely by the arc are dropped (m, default 0.001)");
+  const auto vm = parse(args, opts, "trace", 1);
+  if (!vm.count("trace")) throw UsageError("replay needs a TRACE");
+  if (!vm.count("out")) throw UsageError("replay needs -o PAGE.html");
+  if (vm.count("budget-mb")) {
+    const double mb = vm["budget-mb"].as<double>();
+    if (!(mb >= 0.01 && mb <= 1e5))
+      throw UsageError("--budget-mb: expected a size in [0.01, 100000] MB");
+    ro.budget_bytes = mb * 1e6;
+  }
+  if (vm.count("pose-tolerance-m")) {
+    ro.pose_tolerance_m = vm["pose-tolerance-m"].as<double>();
+    if (!(ro.pose_tolerance_m >= 0 && ro.pose_tolerance_m <= 1))
+      throw UsageError("--pose-tolerance-m: expected a distance in [0, 1] m");
+  }
+  const std::string path = vm["trace"].as<std::string>();
+  std::ifstream in(path);
+  if (!in) throw std::runtime_error(path + ": cannot open the trace");
+  sim::ReplayStats st;
+  const std::string page = sim::replay_html(sim::pack_trace(in, path, ro, &st));
+  sim::write_file_atomically(vm["out"].as<std::string>(), page);
+  std::fprintf(stderr,
+               "replay: %zu events read, %zu packed (%zu poses dropped, thinning %g s), "
+               "%.2f MB -> %s\n",
+               st.events_read, st.events_packed, st.poses_dropped, st.min_interval_s,
+               static_cast<double>(page.size()) / 1e6, vm["out"].as<std::string>().c_str());
+  return kOk;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -239,6 +279,7 @@ int main(int argc, char** argv) {
     if (command == "sweep") return cmd_sweep(args);
     if (command == "validate") return cmd_validate(args);
     if (command == "describe") return cmd_describe(args);
+    if (command == "replay") return cmd_replay(args);
     throw UsageError("unknown command \"" + command + "\"");
   } catch (const UsageError& e) {
     std::cerr << "gremlins: " << e.what() << "\n" << kUsage;

@@ -27,7 +27,9 @@ gremlins_test(sim_tests
   sim/phy_params_test.cpp
   sim/mac_team_test.cpp
   sim/config_error_test.cpp
-  sim/fuzz_regressions_test.cpp)
+  sim/fuzz_regressions_test.cpp
+  sim/replay_pack_test.cpp
+  sim/replay_page_test.cpp)
 
 gremlins_test(robot_tests
   robot/ode_solver_test.cpp

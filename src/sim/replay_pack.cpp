@@ -1,0 +1,225 @@
+#include "sim/replay_pack.hpp"
+
+#include <cmath>
+#include <map>
+#include <stdexcept>
+#include <unordered_map>
+#include <vector>
+
+#include "sim/json.hpp"
+
+namespace gremlins::sim {
+
+namespace {
+
+struct Stream {
+  std::string name;
+  std::vector<Json> records;
+};
+
+double quantum(const std::string& column) {
+  if (column == "charge_ah") return 1e6;
+  return 1e3;
+}
+
+bool integral(double v) {
+  return std::abs(v) < 9e15 && std::floor(v) == v;
+}
+
+Json encode_column(const std::vector<const Json*>& recs, const std::string& col) {
+  bool all_num = true, all_bool = true, all_str = true, all_int = true;
+  for (const Json* r : recs) {
+    const auto it = r->find(col);
+    if (it == r->end()) {
+      all_num = all_bool = all_str = false;
+      break;
+    }
+    if (!it->is_number()) all_num = false;
+    if (!it->is_boolean()) all_bool = false;
+    if (!it->is_string()) all_str = false;
+    if (it->is_number() && !integral(it->get<double>())) all_int = false;
+  }
+  Json out = Json::object();
+  if (all_num) {
+    const double q = all_int && col != "t" ? 1.0 : quantum(col);
+    const bool delta = col == "t";
+    Json v = Json::array();
+    std::int64_t prev = 0;
+    for (const Json* r : recs) {
+      const auto k = static_cast<std::int64_t>(std::llround(r->at(col).get<double>() * q));
+      v.push_back(delta ? k - prev : k);
+      prev = k;
+    }
+    out["q"] = q;
+    if (delta) out["d"] = 1;
+    out["v"] = std::move(v);
+  } else if (all_bool) {
+    Json v = Json::array();
+    for (const Json* r : recs) v.push_back(r->at(col).get<bool>() ? 1 : 0);
+    out["q"] = 1;
+    out["bool"] = 1;
+    out["v"] = std::move(v);
+  } else if (all_str) {
+    std::map<std::string, int> index;
+    Json s = Json::array(), i = Json::array();
+    for (const Json* r : recs) {
+      const auto& str = r->at(col).get_ref<const std::string&>();
+      auto [it, added] = index.emplace(str, static_cast<int>(index.size()));
+      if (added) s.push_back(str);
+      i.push_back(it->second);
+    }
+    out["s"] = std::move(s);
+    out["i"] = std::move(i);
+  } else {
+    Json a = Json::array();
+    for (const Json* r : recs) {
+      const auto it = r->find(col);
+      a.push_back(it == r->end() ? Json(nullptr) : *it);
+    }
+    out["a"] = std::move(a);
+  }
+  return out;
+}
+
+Json encode_stream(const std::vector<const Json*>& recs) {
+  std::vector<std::string> cols;
+  for (const Json* r : recs)
+    for (auto it = r->begin(); it != r->end(); ++it)
+      if (it.key() != "ev" && std::find(cols.begin(), cols.end(), it.key()) == cols.end())
+        cols.push_back(it.key());
+  Json c = Json::object();
+  for (const auto& col : cols) c[col] = encode_column(recs, col);
+  return Json{{"n", recs.size()}, {"cols", std::move(c)}};
+}
+
+double num(const Json& r, const char* key, double dflt = 0) {
+  const auto it = r.find(key);
+  return it != r.end() && it->is_number() ? it->get<double>() : dflt;
+}
+
+// Arc from (x, y, theta) after dt at (v, omega); docs/trace.md.
+void arc(double& x, double& y, double& th, double v, double om, double dt) {
+  if (std::abs(om) < 1e-12) {
+    x += v * dt * std::cos(th);
+    y += v * dt * std::sin(th);
+    return;
+  }
+  const double t2 = th + om * dt;
+  x += v / om * (std::sin(t2) - std::sin(th));
+  y -= v / om * (std::cos(t2) - std::cos(th));
+  th = t2;
+}
+
+// Indices of the records of `s` to keep; `min_dt` > 0 thins per robot.
+std::vector<const Json*> select(const Stream& s, double tol, double min_dt, std::size_t* dropped) {
+  const bool pose = s.name == "pose";
+  const bool thin = min_dt > 0 && (pose || s.name == "battery");
+  if (!pose && !thin) {
+    std::vector<const Json*> all;
+    all.reserve(s.records.size());
+    for (const auto& r : s.records) all.push_back(&r);
+    return all;
+  }
+  // last record index per robot, so that it is always kept
+  std::unordered_map<std::int64_t, std::size_t> last;
+  for (std::size_t i = 0; i < s.records.size(); ++i)
+    last[static_cast<std::int64_t>(num(s.records[i], "robot", -1))] = i;
+  std::unordered_map<std::int64_t, const Json*> kept;
+  std::vector<const Json*> out;
+  for (std::size_t i = 0; i < s.records.size(); ++i) {
+    const Json& r = s.records[i];
+    const auto robot = static_cast<std::int64_t>(num(r, "robot", -1));
+    const auto k = kept.find(robot);
+    bool keep = k == kept.end() || last[robot] == i;
+    if (!keep) {
+      const Json& p = *k->second;
+      const double dt = num(r, "t") - num(p, "t");
+      bool predicted = false;
+      if (pose && num(r, "v") == num(p, "v") && num(r, "omega") == num(p, "omega")) {
+        double x = num(p, "x"), y = num(p, "y"), th = num(p, "theta");
+        arc(x, y, th, num(p, "v"), num(p, "omega"), dt);
+        predicted = std::hypot(x - num(r, "x"), y - num(r, "y")) <= tol &&
+                    std::abs(std::remainder(th - num(r, "theta"), 2 * M_PI)) <= 1e-3;
+      }
+      keep = !predicted && (!thin || dt >= min_dt);
+    }
+    if (keep) {
+      out.push_back(&r);
+      kept[robot] = &r;
+    } else if (pose) {
+      ++*dropped;
+    }
+  }
+  return out;
+}
+
+}  // namespace
+
+std::string pack_trace(std::istream& in, const std::string& name, const ReplayOptions& opt,
+                       ReplayStats* stats) {
+  std::string line;
+  if (!std::getline(in, line)) throw std::runtime_error(name + ": empty file, expected a trace");
+  Json header = Json::parse(line, nullptr, false);
+  if (header.is_discarded() || !header.is_object())
+    throw std::runtime_error(name + ": line 1: expected the trace header (a JSON object)");
+  if (header.value("format", std::string()) != "gremlins-trace")
+    throw std::runtime_error(name + ": line 1: key 'format': expected \"gremlins-trace\"");
+  const auto ver = header.find("version");
+  if (ver == header.end() || !ver->is_number_integer() || (*ver != 1 && *ver != 2))
+    throw std::runtime_error(name + ": line 1: key 'version': expected 1 or 2, got " +
+                             (ver == header.end() ? std::string("nothing") : ver->dump()) +
+                             " (this replay is older than the trace)");
+  std::vector<Stream> streams;
+  std::unordered_map<std::string, std::size_t> index;
+  std::size_t n = 1, events = 0;
+  double t_first = 0, t_last = 0;
+  while (std::getline(in, line)) {
+    ++n;
+    if (line.find_first_not_of(" \t\r") == std::string::npos) continue;
+    Json e = Json::parse(line, nullptr, false);
+    const auto t = e.is_object() ? e.find("t") : e.end();
+    const auto ev = e.is_object() ? e.find("ev") : e.end();
+    if (e.is_discarded() || !e.is_object() || t == e.end() || !t->is_number() || ev == e.end() ||
+        !ev->is_string())
+      throw std::runtime_error(name + ": line " + std::to_string(n) +
+                               ": expected an event object with a number 't' and a string 'ev'");
+    const double tv = t->get<double>();
+    if (events == 0) t_first = tv;
+    t_last = std::max(t_last, tv);
+    ++events;
+    const std::string evname = ev->get<std::string>();
+    auto [it, added] = index.emplace(evname, streams.size());
+    if (added) streams.push_back(Stream{evname, {}});
+    streams[it->second].records.push_back(std::move(e));
+  }
+  if (in.bad()) throw std::runtime_error(name + ": read error");
+  double min_dt = 0;
+  std::string text;
+  std::size_t dropped = 0, packed = 0;
+  for (;;) {
+    dropped = packed = 0;
+    Json s = Json::object();
+    for (const auto& st : streams) {
+      const auto recs = select(st, opt.pose_tolerance_m, min_dt, &dropped);
+      packed += recs.size();
+      s[st.name] = encode_stream(recs);
+    }
+    Json doc = {{"header", header},
+                {"t0", events ? t_first : 0.0},
+                {"t1", t_last},
+                {"pack",
+                 {{"events_read", events},
+                  {"events_packed", packed},
+                  {"poses_dropped", dropped},
+                  {"pose_tolerance_m", opt.pose_tolerance_m},
+                  {"min_interval_s", min_dt}}},
+                {"streams", std::move(s)}};
+    text = doc.dump();
+    if (static_cast<double>(text.size()) <= opt.budget_bytes || min_dt > 1e6) break;
+    min_dt = min_dt == 0 ? 0.5 : 2 * min_dt;
+  }
+  if (stats) *stats = ReplayStats{events, packed, dropped, min_dt, text.size()};
+  return text;
+}
+
+}  // namespace gremlins::sim

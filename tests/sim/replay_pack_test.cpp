@@ -1,0 +1,129 @@
+#include "sim/replay_pack.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <sstream>
+#include <string>
+
+#include "sim/json.hpp"
+
+namespace gremlins::sim {
+namespace {
+
+const char* const kHeader =
+    R"({"format":"gremlins-trace","version":2,"kind":"mission","robots":1})";
+
+Json pack(const std::string& body, const ReplayOptions& o = {}, ReplayStats* st = nullptr) {
+  std::istringstream in(std::string(kHeader) + "\n" + body);
+  return Json::parse(pack_trace(in, "run.trace", o, st));
+}
+
+std::string error_of(const std::string& text) {
+  std::istringstream in(text);
+  try {
+    pack_trace(in, "run.trace");
+  } catch (const std::runtime_error& e) {
+    return e.what();
+  }
+  return "";
+}
+
+// Decodes a numeric column (delta-coded or not) to doubles.
+std::vector<double> numbers(const Json& col) {
+  std::vector<double> out;
+  std::int64_t acc = 0;
+  for (const auto& v : col.at("v")) {
+    acc = col.contains("d") ? acc + v.get<std::int64_t>() : v.get<std::int64_t>();
+    out.push_back(static_cast<double>(acc) / col.at("q").get<double>());
+  }
+  return out;
+}
+
+std::string pose(double t, double x, double y, double th, double v, double om) {
+  std::ostringstream s;
+  s.precision(17);
+  s << R"({"t":)" << t << R"(,"ev":"pose","robot":0,"x":)" << x << R"(,"y":)" << y << R"(,"theta":)"
+    << th << R"(,"v":)" << v << R"(,"omega":)" << om << "}\n";
+  return s.str();
+}
+
+TEST(ReplayPack, RefusesUnknownVersionsAndNonTraces) {
+  EXPECT_EQ(error_of(R"({"format":"gremlins-trace","version":3})"),
+            "run.trace: line 1: key 'version': expected 1 or 2, got 3 (this replay is older than "
+            "the trace)");
+  EXPECT_EQ(error_of(R"({"format":"other","version":1})"),
+            "run.trace: line 1: key 'format': expected \"gremlins-trace\"");
+  EXPECT_EQ(error_of("not json"), "run.trace: line 1: expected the trace header (a JSON object)");
+  EXPECT_EQ(error_of(""), "run.trace: empty file, expected a trace");
+  EXPECT_EQ(error_of(std::string(kHeader) + "\n{\"t\":0,\"ev\":\"end\"}\n{\"ev\":\"x\"}\n"),
+            "run.trace: line 3: expected an event object with a number 't' and a string 'ev'");
+}
+
+TEST(ReplayPack, AcceptsVersionOneAndAHeaderOnlyTrace) {
+  std::istringstream in(R"({"format":"gremlins-trace","version":1,"kind":"phold"})");
+  const Json d = Json::parse(pack_trace(in, "x"));
+  EXPECT_EQ(d.at("header").at("kind"), "phold");
+  EXPECT_TRUE(d.at("streams").empty());
+}
+
+TEST(ReplayPack, DropsPoseSamplesOnTheArcAndKeepsChangesOfMotion) {
+  // a circle at v = 0.1 m/s, omega = 0.5 rad/s sampled at 2 Hz, then a stop
+  std::string body;
+  const double v = 0.1, om = 0.5;
+  for (int k = 0; k <= 10; ++k) {
+    const double t = 0.5 * k, th = om * t;
+    body += pose(t, v / om * std::sin(th), -v / om * (std::cos(th) - 1), th, v, om);
+  }
+  body += pose(5.2, 0.1, 0.2, 2.6, 0, 0);
+  ReplayStats st;
+  const Json d = pack(body, {}, &st);
+  const Json& p = d.at("streams").at("pose");
+  EXPECT_EQ(p.at("n"), 2);  // the segment's start and the stop
+  EXPECT_EQ(st.poses_dropped, 10u);
+  EXPECT_EQ(numbers(p.at("cols").at("t")), (std::vector<double>{0, 5.2}));
+  // a sample off the arc by 5 mm is kept
+  body = pose(0, 0, 0, 0, 0.1, 0) + pose(1, 0.105, 0, 0, 0.1, 0) + pose(2, 0.2, 0, 0, 0, 0);
+  EXPECT_EQ(pack(body).at("streams").at("pose").at("n"), 3);
+}
+
+TEST(ReplayPack, EncodesColumnsByType) {
+  const Json d = pack(
+      R"({"t":0.5,"ev":"leds","robot":0,"quadrants":5,"fine":true}
+{"t":1.25,"ev":"leds","robot":0,"quadrants":1,"fine":false}
+{"t":1.25,"ev":"fsm","robot":0,"state":"docking"}
+{"t":2,"ev":"fsm","robot":0,"state":"climbing"}
+{"t":3,"ev":"fsm","robot":0,"state":"docking"}
+{"t":4,"ev":"climb","state":2,"lifts":[1,-1,0],"x_m":0.1234567}
+)");
+  const Json& s = d.at("streams");
+  EXPECT_EQ(s.at("leds").at("cols").at("t").at("v"), (Json{500, 750}));
+  EXPECT_EQ(s.at("leds").at("cols").at("quadrants").at("q"), 1);
+  EXPECT_EQ(s.at("leds").at("cols").at("fine").at("v"), (Json{1, 0}));
+  EXPECT_EQ(s.at("fsm").at("cols").at("state").at("s"), (Json{"docking", "climbing"}));
+  EXPECT_EQ(s.at("fsm").at("cols").at("state").at("i"), (Json{0, 1, 0}));
+  EXPECT_EQ(s.at("climb").at("cols").at("lifts").at("a"), (Json{Json{1, -1, 0}}));
+  EXPECT_EQ(s.at("climb").at("cols").at("x_m").at("v"), (Json{123}));
+  EXPECT_EQ(d.at("t0"), 0.5);
+  EXPECT_EQ(d.at("t1"), 4);
+}
+
+TEST(ReplayPack, ThinsPosesUntilTheDocumentFitsTheBudget) {
+  std::string body;
+  for (int k = 0; k < 2000; ++k)  // a change of motion every 0.1 s: nothing is predicted
+    body += pose(0.1 * k, 0.001 * k, 0, 0, (k % 2) ? 0.01 : 0.02, 0);
+  ReplayStats full, thin;
+  pack(body, {}, &full);
+  EXPECT_EQ(full.min_interval_s, 0);
+  ReplayOptions o;
+  o.budget_bytes = static_cast<double>(full.bytes) / 4;
+  const Json d = pack(body, o, &thin);
+  EXPECT_LE(static_cast<double>(thin.bytes), o.budget_bytes);
+  EXPECT_GE(thin.min_interval_s, 0.5);
+  EXPECT_EQ(d.at("pack").at("min_interval_s"), thin.min_interval_s);
+  const auto t = numbers(d.at("streams").at("pose").at("cols").at("t"));
+  EXPECT_DOUBLE_EQ(t.back(), 199.9);  // the last record is kept
+}
+
+}  // namespace
+}  // namespace gremlins::sim
