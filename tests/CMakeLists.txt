@@ -105,3 +105,9 @@ endforeach()
 add_test(NAME sensitivity_openturns_test
          COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli/sensitivity_openturns_test.py
                  $<TARGET_FILE:gremlins>)
+
+# The HTML replay in headless Chromium (skipped when chromium is not installed).
+add_test(NAME replay_browser_test
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/replay/browser_test.py
+                 $<TARGET_FILE:gremlins> ${PROJECT_SOURCE_DIR} --out ${CMAKE_BINARY_DIR}/replay-test)
+set_tests_properties(replay_browser_test PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)

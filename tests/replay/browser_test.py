@@ -1,0 +1,308 @@
+#!/usr/bin/python3
+"""The replay in a real browser: headless Chromium (Debian's `chromium`) driven through
+the DevTools protocol over a pipe (--remote-debugging-pipe; no node, no download).
+
+    /usr/bin/python3 tests/replay/browser_test.py GREMLINS SOURCE_DIR [--out DIR]
+
+For each trace (a synthetic mission trace from make_trace.py, a real alliance-takeover
+trace, and the default mission's trace once the kind "mission" exists) it writes the page
+with `gremlins replay`, opens it, moves the slider to given times and compares what the
+page drew (window.gremlinsReplay.drawn()) with the trace as scripts/trace.py reads it:
+robot count, positions and headings (arc formula), active sets, FSM states, LED masks,
+battery voltages, chain links. It plays for a second and checks that time advanced at no
+more than 30 frames per second, fails on any console error or uncaught exception, and
+saves a screenshot per trace in DIR (default: a temporary folder), which must not be
+blank. Exits 77 (CTest SKIP) when chromium is not installed.
+"""
+import argparse
+import base64
+import json
+import os
+import shutil
+import subprocess
+import sys
+import tempfile
+import time
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+
+
+class Browser:
+    """One headless Chromium and one page, spoken to over the DevTools pipe."""
+
+    def __init__(self, exe, profile):
+        to_child_r, self.to_child = os.pipe()
+        self.from_child, from_child_w = os.pipe()
+
+        def fds():
+            os.dup2(to_child_r, 3)
+            os.dup2(from_child_w, 4)
+
+        self.proc = subprocess.Popen(
+            [exe, "--headless", "--no-sandbox", "--disable-gpu", "--hide-scrollbars",
+             "--no-first-run", "--no-default-browser-check", "--window-size=1400,900",
+             "--remote-debugging-pipe", f"--user-data-dir={profile}", "about:blank"],
+            pass_fds=(3, 4), preexec_fn=fds, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+        os.close(to_child_r)
+        os.close(from_child_w)
+        self.buf = b""
+        self.next_id = 0
+        self.events = []
+        self.session = None
+        target = self.call("Target.createTarget", {"url": "about:blank"})["targetId"]
+        self.session = self.call("Target.attachToTarget", {"targetId": target, "flatten": True})["sessionId"]
+        for domain in ("Page", "Runtime", "Log"):
+            self.call(domain + ".enable")
+        self.call("Emulation.setDeviceMetricsOverride",
+                  {"width": 1400, "height": 900, "deviceScaleFactor": 1, "mobile": False})
+
+    def _read(self, timeout):
+        deadline = time.time() + timeout
+        while b"\0" not in self.buf:
+            if time.time() > deadline:
+                raise TimeoutError("no answer from chromium")
+            import select
+            r, _, _ = select.select([self.from_child], [], [], 0.5)
+            if r:
+                chunk = os.read(self.from_child, 1 << 20)
+                if not chunk:
+                    raise RuntimeError("chromium closed the DevTools pipe")
+                self.buf += chunk
+        msg, self.buf = self.buf.split(b"\0", 1)
+        return json.loads(msg)
+
+    def call(self, method, params=None, timeout=60):
+        self.next_id += 1
+        msg = {"id": self.next_id, "method": method, "params": params or {}}
+        if self.session and not method.startswith("Target."):
+            msg["sessionId"] = self.session
+        os.write(self.to_child, json.dumps(msg).encode() + b"\0")
+        while True:
+            m = self._read(timeout)
+            if m.get("id") == self.next_id:
+                if "error" in m:
+                    raise RuntimeError(f"{method}: {m['error']}")
+                return m.get("result", {})
+            self.events.append(m)
+
+    def wait_event(self, method, timeout=60):
+        for i, e in enumerate(self.events):
+            if e.get("method") == method:
+                return self.events.pop(i)
+        while True:
+            m = self._read(timeout)
+            if m.get("method") == method:
+                return m
+            self.events.append(m)
+
+    def eval(self, expr):
+        r = self.call("Runtime.evaluate", {"expression": expr, "returnByValue": True, "awaitPromise": True})
+        if "exceptionDetails" in r:
+            raise RuntimeError(f"page script failed: {r['exceptionDetails'].get('text')}: "
+                               f"{r['exceptionDetails'].get('exception', {}).get('description')}")
+        return r["result"].get("value")
+
+    def console_errors(self):
+        out = []
+        for e in self.events:
+            m, p = e.get("method"), e.get("params", {})
+            if m == "Runtime.exceptionThrown":
+                d = p.get("exceptionDetails", {})
+                out.append("exception: " + str(d.get("exception", {}).get("description") or d.get("text")))
+            elif m == "Runtime.consoleAPICalled" and p.get("type") in ("error", "assert"):
+                out.append("console." + p["type"] + ": " + " ".join(str(a.get("value", a.get("description"))) for a in p.get("args", [])))
+            elif m == "Log.entryAdded" and p.get("entry", {}).get("level") == "error":
+                out.append("log: " + p["entry"].get("text", ""))
+        return out
+
+    def close(self):
+        try:
+            self.call("Browser.close", timeout=10)
+        except Exception:
+            pass
+        try:
+            self.proc.wait(timeout=10)
+        except subprocess.TimeoutExpired:
+            self.proc.kill()
+        os.close(self.to_child)
+        os.close(self.from_child)
+
+
+def screenshot_ok(png_path):
+    try:
+        from PIL import Image
+    except ImportError:
+        return True, "PIL absent: not checked"
+    im = Image.open(png_path).convert("L").resize((140, 90))
+    px = list(im.getdata())
+    mean = sum(px) / len(px)
+    var = sum((p - mean) ** 2 for p in px) / len(px)
+    return var > 50 and len(set(px)) > 20, f"pixel variance {var:.0f}, {len(set(px))} grey levels"
+
+
+def probe_times(events, t0, t1, n=9):
+    """n times spread over [t0, t1], each moved to at least 5 ms from every event time
+    (the page keeps times to the millisecond)."""
+    stamps = sorted({e["t"] for e in events})
+    import bisect
+    out = []
+    for k in range(n):
+        t = t0 + (t1 - t0) * (k + 0.5) / n
+        for _ in range(200):
+            i = bisect.bisect_left(stamps, t)
+            near = [abs(stamps[j] - t) for j in (i - 1, i) if 0 <= j < len(stamps)]
+            if not near or min(near) >= 0.005:
+                break
+            t += 0.0037
+        out.append(round(t, 4))
+    return out
+
+
+def expected(trace_mod, header, events, t):
+    robots = sorted({e["robot"] for e in events if "robot" in e} | set(range(header.get("robots", 0))))
+    poses = trace_mod.poses(events)
+    out = {}
+    for r in robots:
+        p = trace_mod.pose_at(poses.get(r, []), t)
+        out[r] = {
+            "pose": p,
+            "set": trace_mod.active_set_at(events, r, t),
+            "fsm": trace_mod.last_value(events, "fsm", "state", r, t),
+            "leds": trace_mod.last_value(events, "leds", "quadrants", r, t, 0),
+            "battery_v": trace_mod.last_value(events, "battery", "v", r, t),
+        }
+    links = set()
+    for e in events:
+        if e["t"] > t:
+            break
+        if e["ev"] == "couple":
+            links.add((e["follower"], e["leader"]))
+        elif e["ev"] == "decouple":
+            links = {k for k in links if e["robot"] not in k}
+    return out, links
+
+
+def check_page(browser, page, trace_path, trace_mod, shot, label):
+    header, events = trace_mod.read_trace(trace_path)
+    failures = []
+    browser.events.clear()
+    browser.call("Page.navigate", {"url": "file://" + os.path.abspath(page)})
+    browser.wait_event("Page.loadEventFired")
+    info = browser.eval("({range: gremlinsReplay.range, robots: gremlinsReplay.robots})")
+    t0, t1 = info["range"]
+    times = probe_times(events, t0, t1)
+    checked = 0
+    for t in times:
+        st = browser.eval(
+            "(function(){const s=document.getElementById('slider'); s.value=%r;"
+            "s.dispatchEvent(new Event('input')); return gremlinsReplay.drawn();})()" % t)
+        exp, exp_links = expected(trace_mod, header, events, st["t"])
+        if abs(st["t"] - t) > 1e-6:
+            failures.append(f"{label}: slider at {t} drew t = {st['t']}")
+        if len(st["robots"]) != len(exp):
+            failures.append(f"{label} t={t}: {len(st['robots'])} robots drawn, trace has {len(exp)}")
+        for r in st["robots"]:
+            e = exp.get(r["id"])
+            if e is None:
+                failures.append(f"{label} t={t}: robot {r['id']} drawn, not in the trace")
+                continue
+            if e["pose"] is None:
+                if r["x"] is not None:
+                    failures.append(f"{label} t={t}: robot {r['id']} has a pose, the trace has none")
+            else:
+                dx, dy = r["x"] - e["pose"][0], r["y"] - e["pose"][1]
+                import math
+                dth = math.remainder(r["theta"] - e["pose"][2], 2 * math.pi)
+                if math.hypot(dx, dy) > 0.003 or abs(dth) > 0.005:
+                    failures.append(f"{label} t={t}: robot {r['id']} drawn at ({r['x']:.4f}, {r['y']:.4f}, "
+                                    f"{r['theta']:.4f}), trace says {tuple(round(v, 4) for v in e['pose'])}")
+            if r["set"] != e["set"]:
+                failures.append(f"{label} t={t}: robot {r['id']} active set {r['set']}, trace says {e['set']}")
+            if r["fsm"] != e["fsm"]:
+                failures.append(f"{label} t={t}: robot {r['id']} fsm {r['fsm']}, trace says {e['fsm']}")
+            if r["leds"] != e["leds"]:
+                failures.append(f"{label} t={t}: robot {r['id']} leds {r['leds']}, trace says {e['leds']}")
+            bv, ev_ = r["battery_v"], e["battery_v"]
+            if (bv is None) != (ev_ is None) or (bv is not None and abs(bv - ev_) > 0.0011):
+                failures.append(f"{label} t={t}: robot {r['id']} battery {bv}, trace says {ev_}")
+            checked += 1
+        if {tuple(k) for k in st["links"]} != exp_links:
+            failures.append(f"{label} t={t}: links {st['links']}, trace says {sorted(exp_links)}")
+    # play for a second at speed 4: time advances, at most 30 drawings per second
+    browser.eval("document.getElementById('slider').value=%r;"
+                 "document.getElementById('slider').dispatchEvent(new Event('input'));"
+                 "document.getElementById('speed').value='4'; gremlinsReplay.play(); 0" % t0)
+    time.sleep(1.5)
+    played = browser.eval("({t: gremlinsReplay.time(), fps: gremlinsReplay.fps()})")
+    browser.eval("gremlinsReplay.pause(); 0")
+    if t1 - t0 > 1 and not played["t"] > t0 + 1:
+        failures.append(f"{label}: playing 1.5 s at speed 4 moved time from {t0} to {played['t']}")
+    if played["fps"] > 31:
+        failures.append(f"{label}: {played['fps']} drawings in a second, more than 30")
+    # a frame in the middle for the screenshot
+    browser.eval("gremlinsReplay.seek(%r); 0" % ((t0 + t1) / 2))
+    png = browser.call("Page.captureScreenshot", {"format": "png"})["data"]
+    with open(shot, "wb") as f:
+        f.write(base64.b64decode(png))
+    ok, why = screenshot_ok(shot)
+    if not ok:
+        failures.append(f"{label}: the screenshot {shot} is blank ({why})")
+    failures += [f"{label}: {m}" for m in browser.console_errors()]
+    print(f"{label}: {len(times)} times, {checked} robot states checked, played to t={played['t']:.2f} "
+          f"at {played['fps']} fps; screenshot {shot} ({why})")
+    return failures
+
+
+def main():
+    ap = argparse.ArgumentParser()
+    ap.add_argument("gremlins")
+    ap.add_argument("source")
+    ap.add_argument("--out")
+    a = ap.parse_args()
+    exe = shutil.which("chromium") or shutil.which("chromium-browser")
+    if not exe:
+        print("SKIP: chromium is not installed (apt-get install chromium; scripts/install-deps.sh does)")
+        return 77
+    sys.path.insert(0, os.path.join(a.source, "scripts"))
+    import trace as trace_mod
+
+    work = tempfile.mkdtemp(prefix="gremlins-replay-test.")
+    out = a.out or work
+    os.makedirs(out, exist_ok=True)
+    cases = []
+    syn = os.path.join(work, "synthetic.trace")
+    subprocess.run([sys.executable, os.path.join(HERE, "make_trace.py"), syn, "--robots", "4", "--duration", "240"], check=True)
+    cases.append(("synthetic mission", syn))
+    at = os.path.join(work, "takeover.trace")
+    subprocess.run([a.gremlins, "run", os.path.join(a.source, "experiments", "alliance-takeover.json"),
+                    "--set", "observers=2", "--trace", at], check=True, stdout=subprocess.DEVNULL)
+    cases.append(("alliance-takeover", at))
+    mission = [os.path.join(a.source, "experiments", f) for f in sorted(os.listdir(os.path.join(a.source, "experiments")))
+               if f.endswith(".json") and '"mission"' in open(os.path.join(a.source, "experiments", f)).read()[:4000]]
+    for m in mission[:1]:
+        try:
+            kind = json.load(open(m)).get("kind")
+        except ValueError:
+            kind = None
+        if kind == "mission":
+            mt = os.path.join(work, "mission.trace")
+            subprocess.run([a.gremlins, "run", m, "--trace", mt], check=True, stdout=subprocess.DEVNULL)
+            cases.append(("mission", mt))
+    failures = []
+    browser = Browser(exe, os.path.join(work, "profile"))
+    try:
+        for label, tr in cases:
+            page = os.path.join(work, label.replace(" ", "-") + ".html")
+            subprocess.run([a.gremlins, "replay", tr, "-o", page], check=True, stderr=subprocess.DEVNULL)
+            failures += check_page(browser, page, tr, trace_mod, os.path.join(out, label.replace(" ", "-") + ".png"), label)
+    finally:
+        browser.close()
+    for f in failures:
+        print("FAIL", f)
+    if a.out:
+        shutil.rmtree(work, ignore_errors=True)
+    return 1 if failures else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
