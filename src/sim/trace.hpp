@@ -17,7 +17,7 @@
 
 namespace gremlins::sim {
 
-inline constexpr int kTraceVersion = 1;
+inline constexpr int kTraceVersion = 2;
 
 class TraceWriter {
  public:

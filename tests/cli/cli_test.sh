@@ -88,7 +88,7 @@ expect_fail "unknown command" "unknown command" frobnicate
 # --trace: JSON lines with a versioned header; nothing written on bad input
 "$bin" run "$src/experiments/alliance-takeover.json" --trace "$work/t.trace" --out "$work/t.json" \
   && [ "$(head -1 "$work/t.trace" | python3 -c 'import json,sys; d=json.load(sys.stdin); print(d["format"], d["version"], d["kind"])')" = \
-       "gremlins-trace 1 alliance-takeover" ] && ok || bad "--trace header"
+       "gremlins-trace 2 alliance-takeover" ] && ok || bad "--trace header"
 python3 -c '
 import json, sys
 evs = [json.loads(l) for l in open(sys.argv[1]).readlines()[1:]]

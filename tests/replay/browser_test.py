@@ -226,6 +226,12 @@ def check_page(browser, page, trace_path, trace_mod, shot, label):
             if (bv is None) != (ev_ is None) or (bv is not None and abs(bv - ev_) > 0.0011):
                 failures.append(f"{label} t={t}: robot {r['id']} battery {bv}, trace says {ev_}")
             checked += 1
+        climb = [e for e in events if e["ev"] == "climb" and e["t"] <= st["t"]]
+        got = st.get("climb")
+        if climb and (not got or got["state"] != climb[-1]["state"] or got["lifts"] != climb[-1]["lifts"]):
+            failures.append(f"{label} t={t}: climb drawn {got}, trace says state {climb[-1]['state']} lifts {climb[-1]['lifts']}")
+        if not climb and got:
+            failures.append(f"{label} t={t}: climb {got} drawn before the first climb record")
         if {tuple(k) for k in st["links"]} != exp_links:
             failures.append(f"{label} t={t}: links {st['links']}, trace says {sorted(exp_links)}")
     # play for a second at speed 4: time advances, at most 30 drawings per second
@@ -277,6 +283,10 @@ def main():
     subprocess.run([a.gremlins, "run", os.path.join(a.source, "experiments", "alliance-takeover.json"),
                     "--set", "observers=2", "--trace", at], check=True, stdout=subprocess.DEVNULL)
     cases.append(("alliance-takeover", at))
+    cl = os.path.join(work, "climb.trace")
+    subprocess.run([a.gremlins, "run", os.path.join(a.source, "experiments", "climb.json"), "--trace", cl],
+                   check=True, stdout=subprocess.DEVNULL)
+    cases.append(("climb", cl))
     mission = [os.path.join(a.source, "experiments", f) for f in sorted(os.listdir(os.path.join(a.source, "experiments")))
                if f.endswith(".json") and '"mission"' in open(os.path.join(a.source, "experiments", f)).read()[:4000]]
     for m in mission[:1]:

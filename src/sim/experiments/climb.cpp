@@ -4,16 +4,74 @@
 #include "des/simulator.hpp"
 #include "sim/experiments/robot_params.hpp"
 #include "sim/run_timer.hpp"
+#include "sim/trace.hpp"
 
 namespace gremlins::sim {
 
 namespace {
 
+void append_numbers(std::string& b, const char* key, const std::vector<double>& v) {
+  b += ",\"";
+  b += key;
+  b += "\":[";
+  for (std::size_t i = 0; i < v.size(); ++i) {
+    if (i) b += ',';
+    b += trace_number(v[i]);
+  }
+  b += ']';
+}
+
+// docs/trace.md, version 2: `climb` at every gait state change (lifts: the move each lift
+// makes on entering the state: 1 extend, -1 retract, 0 keeps the previous state's target),
+// `climb_sample` at every trace sample, then `climb_end` and `end`.
+void write_trace(TraceWriter& w, const robot::ClimbParams& p, const robot::ClimbResult& r) {
+  w.header("climb", Json{{"robots", p.robots},
+                         {"gait", p.gait.name},
+                         {"staircase",
+                          {{"rise_m", p.stairs.rise_m},
+                           {"tread_m", p.stairs.tread_m},
+                           {"steps", p.stairs.count},
+                           {"first_face_m", p.stairs.first_face_m}}},
+                         {"footprint", {{"length_m", p.pitch_m}}}});
+  std::string b;
+  int state = -1;
+  std::vector<bool> targets(static_cast<std::size_t>(p.robots), false);
+  for (const auto& s : r.trace) {
+    if (s.state != state && s.state >= 0 && s.state < static_cast<int>(p.gait.states.size())) {
+      const auto& next = p.gait.states[static_cast<std::size_t>(s.state)].lifts;
+      b = "{\"t\":" + trace_number(s.t) + ",\"ev\":\"climb\",\"state\":" + std::to_string(s.state) +
+          ",\"lifts\":[";
+      for (std::size_t i = 0; i < targets.size(); ++i) {
+        const bool target = i < next.size() && next[i];
+        if (i) b += ',';
+        b += state < 0 || target != targets[i] ? (target ? "1" : "-1") : "0";
+        targets[i] = target;
+      }
+      b += "],\"x_m\":" + trace_number(s.x) + "}";
+      w.line(b);
+      state = s.state;
+    }
+    b = "{\"t\":" + trace_number(s.t) + ",\"ev\":\"climb_sample\",\"x_m\":" + trace_number(s.x);
+    append_numbers(b, "base_z_m", s.base_z);
+    append_numbers(b, "lift_extension_m", s.lift_ext);
+    append_numbers(b, "lift_current_a", s.lift_current);
+    append_numbers(b, "drive_current_a", s.drive_current);
+    append_numbers(b, "bus_v", s.bus_v);
+    b += '}';
+    w.line(b);
+  }
+  const double t_end = r.trace.empty() ? r.time_s : std::max(r.time_s, r.trace.back().t);
+  const Json end = {
+      {"t", t_end}, {"ev", "climb_end"}, {"outcome", r.outcome}, {"mechanism", r.mechanism}};
+  w.line(end.dump());
+  w.line(Json{{"t", t_end}, {"ev", "end"}, {"reason", r.outcome}}.dump());
+}
+
 class ClimbExperiment final : public TypedExperiment<ClimbConfig> {
  public:
   std::string name() const override { return "climb"; }
   std::string summary() const override {
-    return "one stair-climbing trial of the Gremlin chain with a trace (table 5.1)";
+    return "one stair-climbing trial of the Gremlin chain (table 5.1); --trace records it";
   }
 
   Json resolve(const Json& params, const ConfigSource& src) const override {
@@ -71,34 +129,7 @@ class ClimbExperiment final : public TypedExperiment<ClimbConfig> {
                             {"what", e.what},
                             {"solver_steps", e.solver_steps}});
     res.metrics["events"] = events;
-    Json trace = Json::object();
-    Json t = Json::array(), st = Json::array(), x = Json::array();
-    for (const auto& s : r.trace) {
-      t.push_back(s.t);
-      st.push_back(s.state);
-      x.push_back(s.x);
-    }
-    trace["t_s"] = t;
-    trace["state"] = st;
-    trace["chain_x_m"] = x;
-    for (int k = 0; k < p.robots; ++k) {
-      Json bz = Json::array(), le = Json::array(), lc = Json::array(), dc = Json::array(),
-           bv = Json::array();
-      for (const auto& s : r.trace) {
-        const auto i = static_cast<std::size_t>(k);
-        bz.push_back(s.base_z[i]);
-        le.push_back(s.lift_ext[i]);
-        lc.push_back(s.lift_current[i]);
-        dc.push_back(s.drive_current[i]);
-        bv.push_back(s.bus_v[i]);
-      }
-      trace["robot_" + std::to_string(k + 1)] = Json{{"base_z_m", bz},
-                                                     {"lift_extension_m", le},
-                                                     {"lift_current_a", lc},
-                                                     {"drive_current_a", dc},
-                                                     {"bus_v", bv}};
-    }
-    res.metrics["trace"] = trace;
+    if (ctx.trace) write_trace(*ctx.trace, p, r);
     report_clock(res.timing, elapsed, r.time_s);
     return res;
   }
