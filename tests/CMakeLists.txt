@@ -111,3 +111,5 @@ add_test(NAME replay_browser_test
          COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/replay/browser_test.py
                  $<TARGET_FILE:gremlins> ${PROJECT_SOURCE_DIR} --out ${CMAKE_BINARY_DIR}/replay-test)
 set_tests_properties(replay_browser_test PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)
+add_test(NAME plots_test COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli/plots_test.py
+                                 $<TARGET_FILE:gremlins> ${PROJECT_SOURCE_DIR})

@@ -1,0 +1,110 @@
+#!/usr/bin/python3
+"""The plotting scripts on small real and synthetic inputs: each writes its PNG (a real
+image, not empty), and bad input exits 2 with a message naming the file and the key.
+
+    /usr/bin/python3 tests/cli/plots_test.py GREMLINS SOURCE_DIR
+"""
+import json
+import os
+import shutil
+import subprocess
+import sys
+import tempfile
+
+gremlins, src = os.path.abspath(sys.argv[1]), os.path.abspath(sys.argv[2])
+py = sys.executable
+scripts = os.path.join(src, "scripts")
+work = tempfile.mkdtemp(prefix="gremlins-plots.")
+failures = []
+
+
+def run(args, **kw):
+    return subprocess.run(args, capture_output=True, text=True, **kw)
+
+
+def expect_png(label, args, names):
+    r = run([py] + args)
+    if r.returncode != 0:
+        failures.append(f"{label}: exit {r.returncode}: {r.stderr.strip()[-300:]}")
+        return
+    for n in names:
+        p = os.path.join(work, n)
+        if not os.path.exists(p) or os.path.getsize(p) < 5000:
+            failures.append(f"{label}: {n} missing or too small")
+        else:
+            with open(p, "rb") as f:
+                if f.read(8) != b"\x89PNG\r\n\x1a\n":
+                    failures.append(f"{label}: {n} is not a PNG")
+
+
+def expect_bad(label, args, needle):
+    r = run([py] + args)
+    if r.returncode != 2 or needle not in r.stderr:
+        failures.append(f"{label}: expected exit 2 and {needle!r}, got {r.returncode}: {r.stderr.strip()}")
+
+
+ex = os.path.join(src, "experiments")
+at = os.path.join(work, "at.trace")
+run([gremlins, "run", os.path.join(ex, "alliance-takeover.json"), "--trace", at], check=True)
+syn = os.path.join(work, "syn.trace")
+run([py, os.path.join(src, "tests", "replay", "make_trace.py"), syn], check=True)
+cl = os.path.join(work, "climb.trace")
+run([gremlins, "run", os.path.join(ex, "climb.json"), "--trace", cl], check=True)
+ct = os.path.join(work, "ct.json")
+with open(ct, "w") as f:
+    f.write(run([gremlins, "run", os.path.join(ex, "climb-trials.json"), "--set", "trials=40"], check=True).stdout)
+fr = os.path.join(work, "frame.json")
+with open(fr, "w") as f:
+    f.write(run([gremlins, "run", os.path.join(ex, "frame.json"), "--set", "duration_s=60"], check=True).stdout)
+fd = os.path.join(work, "fd.json")
+with open(fd, "w") as f:
+    f.write(run([gremlins, "run", os.path.join(ex, "failure-detection.json"), "--set", "trials=3",
+                 "--set", "duration_s=300"], check=True).stdout)
+sw = os.path.join(work, "sweep.json")
+with open(sw, "w") as f:
+    json.dump({"sweep": "tiny", "base": os.path.join(ex, "alliance-takeover.json"),
+               "grid": {"alliance.delta_slow_per_s": [3.2, 6.4], "alliance.phi_s": [30, 60], "alliance.psi_s": [5, 10]},
+               "replications": 2, "seed": 1}, f)
+run([gremlins, "sweep", sw, "--out", os.path.join(work, "sw"), "--quiet", "--jobs", "1"], check=True)
+dock = os.path.join(work, "dock.json")
+with open(dock, "w") as f:
+    json.dump({"kind": "docking-trials", "metrics": {"docking_time_by_failures": [
+        {"failed_attempts": 0, "mean": 90, "sd": 20, "ci95": 5, "p50": 88, "p95": 130, "n": 50},
+        {"failed_attempts": 1, "mean": 121, "sd": 22, "ci95": [112, 130], "p50": 118, "p95": 160, "n": 20}]}}, f)
+
+expect_png("plot_alliance takeover", [os.path.join(scripts, "plot_alliance.py"), at, "--out", work],
+           ["alliance-takeover-active.png", "alliance-takeover-motivation.png"])
+expect_png("plot_alliance mission", [os.path.join(scripts, "plot_alliance.py"), syn, "--out", work, "--name", "m"],
+           ["m-active.png", "m-motivation.png"])
+expect_png("plot_climb lifts", [os.path.join(scripts, "plot_climb.py"), "lifts", cl, "--out", work], ["climb-lifts.png"])
+expect_png("plot_climb times", [os.path.join(scripts, "plot_climb.py"), "times", ct, "--out", work], ["climb-times.png"])
+expect_png("plot_mac", [os.path.join(scripts, "plot_mac.py"), "--frame", fr, "--detection", fd, "--out", work], ["mac-vs-n.png"])
+expect_png("plot_docking", [os.path.join(scripts, "plot_docking.py"), dock, "--out", work], ["docking-fig79.png"])
+res = os.path.join(work, "sw", "results.jsonl")
+expect_png("plot_sweep_map heatmap", [os.path.join(scripts, "plot_sweep_map.py"), res, "--x", "alliance.delta_slow_per_s",
+                                      "--y", "alliance.phi_s", "--where", "alliance.psi_s=10", "--metric", "takeover_time_s",
+                                      "--out", work, "--name", "map"], ["map.png"])
+expect_png("plot_sweep_map multiples", [os.path.join(scripts, "plot_sweep_map.py"), res, "--x", "alliance.delta_slow_per_s",
+                                        "--y", "alliance.psi_s", "--where", "alliance.phi_s=60", "--metric", "task_done",
+                                        "--style", "multiples", "--out", work, "--name", "mult"], ["mult.png"])
+
+v3 = os.path.join(work, "v3.trace")
+with open(v3, "w") as f:
+    f.write('{"format":"gremlins-trace","version":3,"kind":"mission"}\n')
+expect_bad("unknown trace version", [os.path.join(scripts, "plot_alliance.py"), v3, "--out", work],
+           "key 'version': expected one of [1, 2], got 3")
+expect_bad("lifts without climb records", [os.path.join(scripts, "plot_climb.py"), "lifts", at, "--out", work],
+           "no `climb` records")
+expect_bad("docking without rows", [os.path.join(scripts, "plot_docking.py"), fr, "--out", work],
+           "key 'metrics.docking_time_by_failures'")
+expect_bad("sweep key not fixed", [os.path.join(scripts, "plot_sweep_map.py"), res, "--x", "alliance.delta_slow_per_s",
+                                   "--y", "alliance.phi_s", "--metric", "takeover_time_s", "--out", work],
+           "'alliance.psi_s' takes 2 values")
+expect_bad("sweep unknown key", [os.path.join(scripts, "plot_sweep_map.py"), res, "--x", "nope", "--y", "alliance.phi_s",
+                                 "--metric", "takeover_time_s", "--out", work], "'nope' is not a swept key")
+
+for f in failures:
+    print("FAIL", f)
+print(f"plots: {len(failures)} failures")
+shutil.rmtree(work, ignore_errors=True)
+sys.exit(1 if failures else 0)
