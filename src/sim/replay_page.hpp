@@ -9,8 +9,9 @@
 // The page exposes window.gremlinsReplay: state(t) -> {t, robots: [{id, x, y, theta, set,
 // set_name, fsm, power, leds, fine, ir, battery_v, charge_ah, roles, motivation}], links,
 // frame, climb, ...} computed from the packed data; drawn() -> the state of the last
-// drawing; seek(t); time(); range; play(); pause(); fps() (frames drawn in the last second).
-// The template is src/sim/replay_page.html, compiled into the binary.
+// drawing; seek(t); time(); range; play(); pause(); fps() (frames drawn in the last second);
+// drawMs() (mean cost of the last 60 drawings, ms). The template is src/sim/replay_page.html,
+// compiled into the binary.
 
 #include <string>
 #include <string_view>
