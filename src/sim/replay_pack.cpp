@@ -193,28 +193,48 @@ std::string pack_trace(std::istream& in, const std::string& name, const ReplayOp
     streams[it->second].records.push_back(std::move(e));
   }
   if (in.bad()) throw std::runtime_error(name + ": read error");
+  // Streams that are never thinned are encoded once; pose and battery again per interval.
+  const auto thinnable = [](const std::string& n) { return n == "pose" || n == "battery"; };
+  std::vector<std::string> encoded(streams.size());
+  std::size_t fixed_records = 0;
+  for (std::size_t i = 0; i < streams.size(); ++i) {
+    if (thinnable(streams[i].name)) continue;
+    std::size_t none = 0;
+    const auto recs = select(streams[i], opt.pose_tolerance_m, 0, &none);
+    fixed_records += recs.size();
+    encoded[i] = encode_stream(recs).dump();
+  }
   double min_dt = 0;
   std::string text;
   std::size_t dropped = 0, packed = 0;
   for (;;) {
-    dropped = packed = 0;
-    Json s = Json::object();
-    for (const auto& st : streams) {
-      const auto recs = select(st, opt.pose_tolerance_m, min_dt, &dropped);
+    dropped = 0;
+    packed = fixed_records;
+    for (std::size_t i = 0; i < streams.size(); ++i) {
+      if (!thinnable(streams[i].name)) continue;
+      const auto recs = select(streams[i], opt.pose_tolerance_m, min_dt, &dropped);
       packed += recs.size();
-      s[st.name] = encode_stream(recs);
+      encoded[i] = encode_stream(recs).dump();
     }
-    Json doc = {{"header", header},
-                {"t0", events ? t_first : 0.0},
-                {"t1", t_last},
-                {"pack",
-                 {{"events_read", events},
-                  {"events_packed", packed},
-                  {"poses_dropped", dropped},
-                  {"pose_tolerance_m", opt.pose_tolerance_m},
-                  {"min_interval_s", min_dt}}},
-                {"streams", std::move(s)}};
-    text = doc.dump();
+    const Json meta = {{"header", header},
+                       {"t0", events ? t_first : 0.0},
+                       {"t1", t_last},
+                       {"pack",
+                        {{"events_read", events},
+                         {"events_packed", packed},
+                         {"poses_dropped", dropped},
+                         {"pose_tolerance_m", opt.pose_tolerance_m},
+                         {"min_interval_s", min_dt}}}};
+    text = meta.dump();
+    text.pop_back();  // the closing brace: the streams follow
+    text += ",\"streams\":{";
+    for (std::size_t i = 0; i < streams.size(); ++i) {
+      if (i) text += ',';
+      text += Json(streams[i].name).dump();
+      text += ':';
+      text += encoded[i];
+    }
+    text += "}}";
     if (static_cast<double>(text.size()) <= opt.budget_bytes || min_dt > 1e6) break;
     min_dt = min_dt == 0 ? 0.5 : 2 * min_dt;
   }

@@ -3,6 +3,7 @@
 replay's tests, before and besides the mission experiment's own traces.
 
     /usr/bin/python3 tests/replay/make_trace.py OUT [--robots N] [--duration S] [--seed K]
+        [--pose-rate HZ] [--segment-s MIN,MAX]
 
 What it is: a deterministic (seeded) script of a mission, not a model. Robots power up,
 one becomes the MAC and docking leader, the others wander on arcs and turns inside the
@@ -32,9 +33,11 @@ def main():
     ap.add_argument("--duration", type=float, default=300.0, help="simulated seconds")
     ap.add_argument("--seed", type=int, default=1)
     ap.add_argument("--pose-rate", type=float, default=2.0)
+    ap.add_argument("--segment-s", default="1.5,4.0", help="range of a motion segment's duration (s): MIN,MAX")
     a = ap.parse_args()
     rng = random.Random(a.seed)
     n, T = a.robots, a.duration
+    seg_lo, seg_hi = (float(v) for v in a.segment_s.split(","))
     side = max(2.0, 0.6 * math.sqrt(n))
     W, Y0 = 0.6, side / 2 - 0.3
     L, B = 0.17, 0.12
@@ -79,7 +82,7 @@ def main():
             v, om = (0.08, 0.0) if straight else (0.0, rng.choice([-1, 1]) * 0.9)
             if straight and not (0.25 < x < side - 0.25 and 0.25 < y < side - 0.25):
                 v, om = 0.06, 0.9 * (1 if ((side / 2 - x) * math.sin(th) - (side / 2 - y) * math.cos(th)) < 0 else -1)
-            dur = rng.uniform(1.5, 4.0)
+            dur = rng.uniform(seg_lo, seg_hi)
             add(t, "pose", robot=r, x=r6(x), y=r6(y), theta=r6(th), v=v, omega=om)
             k = 1
             while k / a.pose_rate < dur:
