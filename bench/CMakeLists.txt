@@ -10,3 +10,6 @@ target_link_libraries(alliance_bench PRIVATE gremlins_behavior)
 # Per-robot cost of the docking world at 3, 100 and 1000 robots: build/bench/world_bench.
 add_executable(world_bench world_bench.cpp)
 target_link_libraries(world_bench PRIVATE gremlins_world gremlins_robot benchmark::benchmark)
+# Cost of one trace line (format + write) with sim::TraceWriter: build/bench/trace_bench.
+add_executable(trace_bench trace_bench.cpp)
+target_link_libraries(trace_bench PRIVATE gremlins_sim benchmark::benchmark)

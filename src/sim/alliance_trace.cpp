@@ -6,7 +6,7 @@ namespace {
 void head(std::string& b, des::Time t, const char* ev, behavior::RobotId r) {
   b.clear();
   b += "{\"t\":";
-  b += trace_number(t.to_seconds());
+  append_trace_number(b, t.to_seconds());
   b += ",\"ev\":\"";
   b += ev;
   b += "\",\"robot\":";
@@ -31,9 +31,17 @@ void AllianceTrace::deactivated(behavior::RobotId r, behavior::SetId s, des::Tim
 void AllianceTrace::motivation(behavior::RobotId r, behavior::SetId s, des::Time t, double m,
                                double rate, double theta, behavior::RateReason reason) {
   head(buf_, t, "motivation", r);
-  buf_ += ",\"set\":" + std::to_string(s) + ",\"m\":" + trace_number(m) +
-          ",\"rate\":" + trace_number(rate) + ",\"theta\":" + trace_number(theta) +
-          ",\"reason\":\"" + behavior::reason_name(reason) + "\"}";
+  buf_ += ",\"set\":";
+  buf_ += std::to_string(s);
+  buf_ += ",\"m\":";
+  append_trace_number(buf_, m);
+  buf_ += ",\"rate\":";
+  append_trace_number(buf_, rate);
+  buf_ += ",\"theta\":";
+  append_trace_number(buf_, theta);
+  buf_ += ",\"reason\":\"";
+  buf_ += behavior::reason_name(reason);
+  buf_ += "\"}";
   w_.line(buf_);
 }
 

@@ -1,5 +1,6 @@
 #include "sim/trace.hpp"
 
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <cerrno>
@@ -26,13 +27,15 @@ TraceWriter::TraceWriter(std::string path) : path_(std::move(path)) {
   if (fd < 0)
     throw std::runtime_error(path_ + ": cannot create the trace file: " + std::strerror(errno));
   tmp_ = name.data();
+  ::fchmod(fd, 0644);  // mkstemp creates 0600; a trace is an ordinary output file
   f_ = ::fdopen(fd, "w");
   if (!f_) {
     ::close(fd);
     ::unlink(tmp_.c_str());
     throw std::runtime_error(path_ + ": cannot open the trace file");
   }
-  std::setvbuf(f_, nullptr, _IOFBF, 1 << 16);
+  std::setvbuf(f_, nullptr, _IONBF, 0);  // lines are gathered in buf_
+  buf_.reserve(kBufferBytes + 4096);
 }
 
 TraceWriter::~TraceWriter() {
@@ -49,14 +52,22 @@ void TraceWriter::header(const std::string& kind, const Json& meta) {
 }
 
 void TraceWriter::line(std::string_view json) {
-  std::fwrite(json.data(), 1, json.size(), f_);
-  std::fputc('\n', f_);
+  buf_.append(json);
+  buf_ += '\n';
   ++lines_;
+  if (buf_.size() >= kBufferBytes) flush_buffer();
+}
+
+void TraceWriter::flush_buffer() {
+  if (!buf_.empty() && std::fwrite(buf_.data(), 1, buf_.size(), f_) != buf_.size())
+    write_failed_ = true;
+  buf_.clear();
 }
 
 void TraceWriter::commit() {
   if (committed_) return;
-  const bool ok = std::fflush(f_) == 0 && ::fsync(::fileno(f_)) == 0;
+  flush_buffer();
+  const bool ok = !write_failed_ && std::fflush(f_) == 0 && ::fsync(::fileno(f_)) == 0;
   const bool closed = std::fclose(f_) == 0;
   f_ = nullptr;
   if (!ok || !closed) {
@@ -72,10 +83,19 @@ void TraceWriter::commit() {
 }
 
 std::string trace_number(double v) {
-  if (!std::isfinite(v)) return "null";
+  std::string s;
+  append_trace_number(s, v);
+  return s;
+}
+
+void append_trace_number(std::string& out, double v) {
+  if (!std::isfinite(v)) {
+    out += "null";
+    return;
+  }
   char buf[32];
   const auto r = std::to_chars(buf, buf + sizeof buf, v);
-  return std::string(buf, r.ptr);
+  out.append(buf, r.ptr);
 }
 
 }  // namespace gremlins::sim

@@ -30,7 +30,9 @@ class TraceWriter {
   // The first line: format, version, kind, then the members of `meta`. Once.
   void header(const std::string& kind, const Json& meta);
   bool has_header() const { return header_; }
-  // One event line (a complete JSON object without the newline).
+  // One event line (a complete JSON object without the newline). Lines are gathered in
+  // memory and written kBufferBytes at a time (one write(2) each); a failed write is
+  // reported by commit().
   void line(std::string_view json);
   // Flushes and renames the temporary onto the path.
   void commit();
@@ -38,14 +40,21 @@ class TraceWriter {
   std::size_t lines() const { return lines_; }
 
  private:
-  std::string path_, tmp_;
+  static constexpr std::size_t kBufferBytes = 1 << 18;
+  void flush_buffer();
+
+  std::string path_, tmp_, buf_;
   std::FILE* f_ = nullptr;
+  bool write_failed_ = false;
   bool header_ = false;
   bool committed_ = false;
   std::size_t lines_ = 0;
 };
 
-// Formats a double for a trace line: shortest round-trip form (like JSON numbers).
+// Formats a double for a trace line: shortest round-trip form (like JSON numbers); null
+// for NaN and infinities.
 std::string trace_number(double v);
+// The same, appended to `out` without a temporary string.
+void append_trace_number(std::string& out, double v);
 
 }  // namespace gremlins::sim
