@@ -101,6 +101,17 @@ expect_fail "trace on bad input" "key 'alliance.psi_s'" run "$src/experiments/al
 [ ! -e "$work/never.trace" ] && ok || bad "trace written on bad input"
 "$bin" run "$src/experiments/phold.json" "${small[@]}" --trace "$work/p.trace" >/dev/null \
   && [ "$(wc -l <"$work/p.trace")" -eq 1 ] && ok || bad "a kind without events writes the header only"
+# replay: one self-contained page from a trace; bad traces and usage exit 2, write nothing
+"$bin" replay "$work/t.trace" -o "$work/t.html" 2>/dev/null && grep -q 'window.gremlinsReplay' "$work/t.html" \
+  && ! grep -Eq '(src|href)="https?://' "$work/t.html" && ok || bad "replay of a trace"
+printf '{"format":"gremlins-trace","version":3}\n' >"$work/v3.trace"
+expect_fail "replay of version 3" "v3.trace: line 1: key 'version': expected 1 or 2, got 3" \
+  replay "$work/v3.trace" -o "$work/v3.html"
+[ ! -e "$work/v3.html" ] && ok || bad "replay wrote a page for a bad trace"
+printf '{"format":"gremlins-trace","version":2}\n{"t":1}\n' >"$work/bad.trace"
+expect_fail "replay of a bad line" "bad.trace: line 2: expected an event object" replay "$work/bad.trace" -o "$work/b.html"
+expect_fail "replay without -o" "replay needs -o PAGE.html" replay "$work/t.trace"
+expect_fail "replay of a missing file" "nope.trace: cannot open the trace" replay "$work/nope.trace" -o "$work/n.html"
 
 ls -A "$work" | grep -q '\.tmp-' && bad "temporary file left behind" || ok
 
