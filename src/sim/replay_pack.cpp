@@ -1,6 +1,8 @@
 #include "sim/replay_pack.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <map>
 #include <stdexcept>
 #include <unordered_map>
@@ -28,6 +30,7 @@ bool integral(double v) {
 
 Json encode_column(const std::vector<const Json*>& recs, const std::string& col) {
   bool all_num = true, all_bool = true, all_str = true, all_int = true;
+  double max_abs = 0;
   for (const Json* r : recs) {
     const auto it = r->find(col);
     if (it == r->end()) {
@@ -37,8 +40,14 @@ Json encode_column(const std::vector<const Json*>& recs, const std::string& col)
     if (!it->is_number()) all_num = false;
     if (!it->is_boolean()) all_bool = false;
     if (!it->is_string()) all_str = false;
-    if (it->is_number() && !integral(it->get<double>())) all_int = false;
+    if (it->is_number()) {
+      const double v = it->get<double>();
+      if (!integral(v)) all_int = false;
+      max_abs = std::max(max_abs, std::abs(v));
+    }
   }
+  // integers of the quantum must stay exact in JavaScript (2^53) and in int64
+  if (all_num && max_abs * (all_int && col != "t" ? 1.0 : quantum(col)) > 9e15) all_num = false;
   Json out = Json::object();
   if (all_num) {
     const double q = all_int && col != "t" ? 1.0 : quantum(col);

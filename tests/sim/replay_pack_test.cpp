@@ -108,6 +108,13 @@ TEST(ReplayPack, EncodesColumnsByType) {
   EXPECT_EQ(d.at("t1"), 4);
 }
 
+TEST(ReplayPack, KeepsNumbersTooLargeForTheQuantumAsWritten) {
+  const Json d = pack(R"({"t":1,"ev":"x","big":1e300,"n":12345678901234567}
+)");
+  EXPECT_EQ(d.at("streams").at("x").at("cols").at("big").at("a"), (Json{1e300}));
+  EXPECT_EQ(d.at("streams").at("x").at("cols").at("n").at("a"), (Json{12345678901234567}));
+}
+
 TEST(ReplayPack, ThinsPosesUntilTheDocumentFitsTheBudget) {
   std::string body;
   for (int k = 0; k < 2000; ++k)  // a change of motion every 0.1 s: nothing is predicted
