@@ -30,8 +30,9 @@ gremlins_test(sim_tests
   sim/config_error_test.cpp
   sim/fuzz_regressions_test.cpp
   sim/climb_trial_test.cpp
-
-  sim/registry_test.cpp)
+  sim/registry_test.cpp
+  sim/replay_pack_test.cpp
+  sim/replay_page_test.cpp)
 
 gremlins_test(robot_tests
   robot/ode_solver_test.cpp
@@ -107,3 +108,11 @@ endforeach()
 add_test(NAME sensitivity_openturns_test
          COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli/sensitivity_openturns_test.py
                  $<TARGET_FILE:gremlins>)
+
+# The HTML replay in headless Chromium (skipped when chromium is not installed).
+add_test(NAME replay_browser_test
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/replay/browser_test.py
+                 $<TARGET_FILE:gremlins> ${PROJECT_SOURCE_DIR} --out ${CMAKE_BINARY_DIR}/replay-test)
+set_tests_properties(replay_browser_test PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)
+add_test(NAME plots_test COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli/plots_test.py
+                                 $<TARGET_FILE:gremlins> ${PROJECT_SOURCE_DIR})

@@ -96,23 +96,20 @@ assert evs and all("t" in e and "ev" in e for e in evs)
 assert [e["t"] for e in evs] == sorted(e["t"] for e in evs)
 assert {"activate", "deactivate", "motivation", "board"} <= {e["ev"] for e in evs}
 ' "$work/t.trace" && ok || bad "--trace events"
-# the climb's trace: gait states, lift limits, samples and the outcome; none in the metrics
+# the climb's trace: gait states, samples and the outcome; none in the metrics
 "$bin" run "$src/experiments/climb.json" --trace "$work/c.trace" --out "$work/c.json" \
   && PYTHONPATH="$src/scripts" python3 -c '
 import json, sys
-from trace import read_trace, lift_timeline
+from trace import read_trace
 h, evs = read_trace(sys.argv[1])
 assert h["kind"] == "climb" and h["robots"] == 3 and h["staircase"]["steps"] == 3
 assert [e["t"] for e in evs] == sorted(e["t"] for e in evs)
 kinds = {e["ev"] for e in evs}
-assert {"climb", "lift", "plant", "sample", "climb_end", "end"} <= kinds, kinds
+assert {"climb", "climb_sample", "climb_end", "end"} <= kinds, kinds
 climbs = [e for e in evs if e["ev"] == "climb"]
 assert [e["state"] for e in climbs] == [0, 1, 2, 3, 4, 5, 6, 2, 3, 4, 5, 6, 7, 8]
 assert all(len(e["lifts"]) == 3 and set(e["lifts"]) <= {-1, 0, 1} for e in climbs)
 assert evs[-2]["ev"] == "climb_end" and evs[-2]["outcome"] == "success" and evs[-1]["ev"] == "end"
-tl = lift_timeline(h, evs)
-assert all(tl[r][-1][2] == "retracted" for r in (1, 2, 3)), tl
-assert sum(1 for r in tl for s in tl[r] if s[2] == "extended") >= 9
 m = json.load(open(sys.argv[2]))["metrics"]
 assert "trace" not in m and m["outcome"] == "success"
 ' "$work/c.trace" "$work/c.json" && ok || bad "climb --trace records"
@@ -121,6 +118,17 @@ expect_fail "trace on bad input" "key 'alliance.psi_s'" run "$src/experiments/al
 [ ! -e "$work/never.trace" ] && ok || bad "trace written on bad input"
 "$bin" run "$src/experiments/phold.json" "${small[@]}" --trace "$work/p.trace" >/dev/null \
   && [ "$(wc -l <"$work/p.trace")" -eq 1 ] && ok || bad "a kind without events writes the header only"
+# replay: one self-contained page from a trace; bad traces and usage exit 2, write nothing
+"$bin" replay "$work/t.trace" -o "$work/t.html" 2>/dev/null && grep -q 'window.gremlinsReplay' "$work/t.html" \
+  && ! grep -Eq '(src|href)="https?://' "$work/t.html" && ok || bad "replay of a trace"
+printf '{"format":"gremlins-trace","version":3}\n' >"$work/v3.trace"
+expect_fail "replay of version 3" "v3.trace: line 1: key 'version': expected 1 or 2, got 3" \
+  replay "$work/v3.trace" -o "$work/v3.html"
+[ ! -e "$work/v3.html" ] && ok || bad "replay wrote a page for a bad trace"
+printf '{"format":"gremlins-trace","version":2}\n{"t":1}\n' >"$work/bad.trace"
+expect_fail "replay of a bad line" "bad.trace: line 2: expected an event object" replay "$work/bad.trace" -o "$work/b.html"
+expect_fail "replay without -o" "replay needs -o PAGE.html" replay "$work/t.trace"
+expect_fail "replay of a missing file" "nope.trace: cannot open the trace" replay "$work/nope.trace" -o "$work/n.html"
 
 ls -A "$work" | grep -q '\.tmp-' && bad "temporary file left behind" || ok
 

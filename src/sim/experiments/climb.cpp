@@ -6,82 +6,72 @@
 #include "sim/run_timer.hpp"
 #include "sim/trace.hpp"
 
-#include <algorithm>
-#include <string>
-#include <utility>
-#include <vector>
-
 namespace gremlins::sim {
 
 namespace {
 
-// The climb's trace (docs/trace.md, kind "climb"): `climb` at every gait state entered,
-// `lift` at every opto limit switch, `plant` for the other plant events, `sample` every
-// trace_dt_s, then `climb_end` and `end`; merged in time order (ties keep this order).
-void write_trace(TraceWriter& w, const ClimbParams& p, const ClimbResult& r) {
-  Json states = Json::array();
-  for (const auto& st : p.gait.states) {
-    Json lifts = Json::array();
-    for (bool b : st.lifts) lifts.push_back(b ? 1 : 0);
-    states.push_back(Json{{"lifts", lifts}, {"forward", st.forward}, {"done", st.done}});
+void append_numbers(std::string& b, const char* key, const std::vector<double>& v) {
+  b += ",\"";
+  b += key;
+  b += "\":[";
+  for (std::size_t i = 0; i < v.size(); ++i) {
+    if (i) b += ',';
+    b += trace_number(v[i]);
   }
-  Json stairs = Json{{"rise_m", p.stairs.rise_m},
-                     {"tread_m", p.stairs.tread_m},
-                     {"steps", p.stairs.count},
-                     {"first_face_m", p.stairs.first_face_m}};
+  b += ']';
+}
+
+// docs/trace.md, version 2: `climb` at every gait state change (lifts: the move each lift
+// makes on entering the state: 1 extend, -1 retract, 0 keeps the previous state's target),
+// `climb_sample` at every trace sample, then `climb_end` and `end`.
+void write_trace(TraceWriter& w, const ClimbParams& p, const ClimbResult& r) {
   w.header("climb", Json{{"robots", p.robots},
                          {"gait", p.gait.name},
-                         {"gait_states", states},
-                         {"pitch_m", p.pitch_m},
-                         {"staircase", stairs}});
-  std::vector<std::pair<double, Json>> lines;
-  for (const auto& st : r.steps)
-    lines.emplace_back(
-        st.t,
-        Json{
-            {"t", st.t}, {"ev", "climb"}, {"state", st.state}, {"lifts", st.lifts}, {"x_m", st.x}});
-  for (const auto& e : r.events) {
-    if (e.what.rfind("state ", 0) == 0 || e.what.rfind("finish", 0) == 0) continue;
-    if (e.what == "extended limit" || e.what == "retracted limit")
-      lines.emplace_back(e.plant_t, Json{{"t", e.plant_t},
-                                         {"ev", "lift"},
-                                         {"robot", e.robot},
-                                         {"at", e.what == "extended limit" ? 1 : -1}});
-    else
-      lines.emplace_back(
-          e.plant_t, Json{{"t", e.plant_t}, {"ev", "plant"}, {"robot", e.robot}, {"what", e.what}});
+                         {"staircase",
+                          {{"rise_m", p.stairs.rise_m},
+                           {"tread_m", p.stairs.tread_m},
+                           {"steps", p.stairs.count},
+                           {"first_face_m", p.stairs.first_face_m}}},
+                         {"footprint", {{"length_m", p.pitch_m}}}});
+  std::string b;
+  int state = -1;
+  std::vector<bool> targets(static_cast<std::size_t>(p.robots), false);
+  for (const auto& s : r.trace) {
+    if (s.state != state && s.state >= 0 && s.state < static_cast<int>(p.gait.states.size())) {
+      const auto& next = p.gait.states[static_cast<std::size_t>(s.state)].lifts;
+      b = "{\"t\":" + trace_number(s.t) + ",\"ev\":\"climb\",\"state\":" + std::to_string(s.state) +
+          ",\"lifts\":[";
+      for (std::size_t i = 0; i < targets.size(); ++i) {
+        const bool target = i < next.size() && next[i];
+        if (i) b += ',';
+        b += state < 0 || target != targets[i] ? (target ? "1" : "-1") : "0";
+        targets[i] = target;
+      }
+      b += "],\"x_m\":" + trace_number(s.x) + "}";
+      w.line(b);
+      state = s.state;
+    }
+    b = "{\"t\":" + trace_number(s.t) + ",\"ev\":\"climb_sample\",\"x_m\":" + trace_number(s.x);
+    append_numbers(b, "base_z_m", s.base_z);
+    append_numbers(b, "lift_extension_m", s.lift_ext);
+    append_numbers(b, "lift_current_a", s.lift_current);
+    append_numbers(b, "drive_current_a", s.drive_current);
+    append_numbers(b, "bus_v", s.bus_v);
+    b += '}';
+    w.line(b);
   }
-  for (const auto& s : r.trace)
-    lines.emplace_back(s.t, Json{{"t", s.t},
-                                 {"ev", "sample"},
-                                 {"state", s.state},
-                                 {"x_m", s.x},
-                                 {"base_z_m", s.base_z},
-                                 {"lift_extension_m", s.lift_ext},
-                                 {"lift_current_a", s.lift_current},
-                                 {"drive_current_a", s.drive_current},
-                                 {"bus_v", s.bus_v}});
-  std::stable_sort(lines.begin(), lines.end(),
-                   [](const auto& a, const auto& b) { return a.first < b.first; });
-  for (const auto& [t, j] : lines) w.line(j.dump());
-  w.line(Json{{"t", r.time_s},
-              {"ev", "climb_end"},
-              {"outcome", r.outcome},
-              {"mechanism", r.mechanism},
-              {"cause", r.cause},
-              {"stair_reached", r.stair_reached}}
-             .dump());
-  w.line(Json{{"t", r.time_s},
-              {"ev", "end"},
-              {"reason", r.outcome == "success" ? std::string("done") : "failed: " + r.mechanism}}
-             .dump());
+  const double t_end = r.trace.empty() ? r.time_s : std::max(r.time_s, r.trace.back().t);
+  const Json end = {
+      {"t", t_end}, {"ev", "climb_end"}, {"outcome", r.outcome}, {"mechanism", r.mechanism}};
+  w.line(end.dump());
+  w.line(Json{{"t", t_end}, {"ev", "end"}, {"reason", r.outcome}}.dump());
 }
 
 class ClimbExperiment final : public TypedExperiment<ClimbConfig> {
  public:
   std::string name() const override { return "climb"; }
   std::string summary() const override {
-    return "one stair-climbing trial of the Gremlin chain with a trace (table 5.1)";
+    return "one stair-climbing trial of the Gremlin chain (table 5.1); --trace records it";
   }
 
   Json resolve(const Json& params, const ConfigSource& src) const override {
@@ -95,8 +85,7 @@ class ClimbExperiment final : public TypedExperiment<ClimbConfig> {
     static const Schema<ClimbConfig> s = [] {
       Schema<ClimbConfig> s = climb_schema<ClimbConfig>();
       s.number("trace_dt_s", &ClimbParams::trace_dt_s, 0.5, Bounds::between(0, 1e8), "s",
-               "interval of the `sample` records in the --trace file (samples are also taken "
-               "at every event; 0 = none)");
+               "trace sample interval (samples are also taken at every event; 0 = no trace)");
       s.boolean("randomize", &ClimbParams::randomize, false,
                 "draw robot variation and faults from (seed, run); false = nominal robots");
       s.integer("trial", &ClimbConfig::trial, std::int64_t{0}, std::int64_t{0},
