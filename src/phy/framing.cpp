@@ -4,12 +4,23 @@
 
 namespace gremlins::phy {
 
-std::uint16_t crc16_ccitt(std::span<const std::uint8_t> bytes, std::uint16_t crc) {
-  for (const std::uint8_t b : bytes) {
-    crc ^= static_cast<std::uint16_t>(b << 8);
+namespace {
+constexpr std::array<std::uint16_t, 256> make_crc_table() {
+  std::array<std::uint16_t, 256> t{};
+  for (int b = 0; b < 256; ++b) {
+    auto crc = static_cast<std::uint16_t>(b << 8);
     for (int k = 0; k < 8; ++k)
       crc = static_cast<std::uint16_t>((crc & 0x8000) ? (crc << 1) ^ 0x1021 : crc << 1);
+    t[static_cast<std::size_t>(b)] = crc;
   }
+  return t;
+}
+constexpr std::array<std::uint16_t, 256> kCrcTable = make_crc_table();
+}  // namespace
+
+std::uint16_t crc16_ccitt(std::span<const std::uint8_t> bytes, std::uint16_t crc) {
+  for (const std::uint8_t b : bytes)
+    crc = static_cast<std::uint16_t>((crc << 8) ^ kCrcTable[((crc >> 8) ^ b) & 0xFF]);
   return crc;
 }
 

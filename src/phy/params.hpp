@@ -82,6 +82,15 @@ struct UartParams {
   // runs fast. 0 by default (crystal clocks are within +-100 ppm; UBRR rounding for
   // 2400 baud on a 7.3728 MHz crystal is exact). The transmitter is exact.
   double clock_offset_ppm = 0.0;
+  // How a receiver decodes an error-free stretch of one carrier. true (default): once its
+  // UART has read a byte that starts on one of the transmission's byte boundaries and no
+  // bit error follows in the piece, the remaining whole bytes are taken from the
+  // transmitted cells, their sampling instants computed in closed form on the receiver's
+  // sample grid (uart_receiver.hpp); the bytes, their times, the packets and every counter
+  // are identical to sampling each bit (tests/phy/transceiver_test.cpp compares the two
+  // on noisy, colliding teams). false: every bit is sampled (the reference path). Not a
+  // model parameter: a choice of algorithm, kept so the equivalence can be rechecked.
+  bool byte_decode = true;
 };
 
 struct FramingParams {

@@ -1,6 +1,7 @@
 #include "phy/transceiver.hpp"
 
 #include <algorithm>
+#include <bit>
 #include <cassert>
 #include <cmath>
 #include <string>
@@ -24,11 +25,14 @@ Transceiver::Transceiver(Channel& ch, int id, Position at)
       id_(id),
       pos_(at),
       noise_key_(ch.streams().key("phy/noise/rx/" + std::to_string(id))),
+      byte_decode_(ch.params().uart.byte_decode),
       clock_rng_(ch.streams().stream("phy/uart/rx/" + std::to_string(id))),
       committed_{UartReceiver(uart_tick_ps(ch.params().radio.bit_rate_bps,
                                            ch.params().uart.clock_offset_ppm)),
                  Deframer(&ch.params().framing), 0, 0, ReceiverStats{}},
-      ahead_(committed_) {}
+      ahead_(committed_) {
+  byte_decode_ = byte_decode_ && committed_.uart.aligned_frames_exact(ch.bit_ps());
+}
 
 double Transceiver::power_from(Position from) {
   if (from.x_m != memo_from_.x_m || from.y_m != memo_from_.y_m || pos_.x_m != memo_at_.x_m ||
@@ -205,6 +209,18 @@ void Transceiver::build_piece(Ps t, double theta) {
   buf_.push_back(0);
   ch_.error_table(strong->p_dbm)
       .apply(buf_.data(), w0, *track, s, n, detail::piece_key(noise_key_, ++piece_serial_));
+  piece_.clean_from = kNoClean;
+  if (single && byte_decode_) {
+    // The first cell after the last flipped one (cells before s are never read).
+    piece_.clean_from = s;
+    for (std::int64_t i = nw - 1; i >= 0; --i) {
+      const std::uint64_t d = buf_[static_cast<std::size_t>(i)] ^ src[w0 + i];
+      if (d) {
+        piece_.clean_from = std::max(s, (w0 + i) * 64 + 64 - std::countl_zero(d));
+        break;
+      }
+    }
+  }
   piece_.kind = PieceKind::carrier;
   piece_.tx = &x;
   piece_.track = track;
@@ -228,6 +244,7 @@ void Transceiver::build_noise(Ps t, Ps run_t0, std::uint64_t run_key, bool befor
     buf_[static_cast<std::size_t>(i)] = detail::draw(run_key, static_cast<std::uint64_t>(w0 + i));
   buf_[static_cast<std::size_t>(nw)] = 0;
   piece_.kind = PieceKind::noise;
+  piece_.clean_from = kNoClean;
   piece_.tx = nullptr;
   piece_.track = nullptr;
   piece_.run_t0 = run_t0;
@@ -270,26 +287,70 @@ void Transceiver::speculate() {
   }
 }
 
+bool Transceiver::take_byte(RxState& s, std::uint8_t value, bool framing_error, Ps time_ps,
+                            bool stop_at_packet, DeframedPacket* out) {
+  ++s.stats.bytes;
+  if (framing_error) ++s.stats.framing_errors;
+  if (!s.deframer.push(value, framing_error)) return false;
+  ++s.stats.packets;
+  s.last_byte_ps = time_ps;
+  DeframedPacket& p = stop_at_packet ? *out : scratch_;
+  s.deframer.packet_into(p);
+  if (p.corrupt) ++s.stats.corrupt_packets;
+  if (stop_at_packet) return true;
+  deliver(p, ceil_time(time_ps));
+  return false;
+}
+
 bool Transceiver::decode(RxState& s, Ps limit, bool stop_at_packet, DeframedPacket* out) {
   const Ps lim = std::min(limit, piece_.seg.end_ps());
   bool stopped = false;
-  if (s.t < lim) {
+  const Transmission* x =
+      piece_.kind == PieceKind::carrier && piece_.clean_from != kNoClean ? piece_.tx : nullptr;
+  while (s.t < lim) {
+    std::int64_t locked = -1;
+    Ps frame_start = 0;
     stopped = s.uart.run(piece_.seg, lim, [&](const UartByte& b) {
-      ++s.stats.bytes;
-      if (b.framing_error) ++s.stats.framing_errors;
-      if (!s.deframer.push(b.value, b.framing_error)) return false;
-      ++s.stats.packets;
-      s.last_byte_ps = b.time_ps;
-      DeframedPacket& p = stop_at_packet ? *out : scratch_;
-      s.deframer.packet_into(p);
-      if (p.corrupt) ++s.stats.corrupt_packets;
-      if (stop_at_packet) return true;
-      deliver(p, ceil_time(b.time_ps));
-      return false;
+      if (take_byte(s, b.value, b.framing_error, b.time_ps, stop_at_packet, out)) return true;
+      if (!x || b.framing_error || b.start_ps < x->start_ps) return false;
+      const std::int64_t c = x->cell_of(b.start_ps);
+      if (c % 10 != 0 || c < piece_.clean_from ||
+          b.start_ps - (x->start_ps + c * x->cell_ps) >= s.uart.tick_ps())
+        return false;
+      locked = c / 10;  // aligned on byte `locked` with no error from its first cell on
+      frame_start = b.start_ps;
+      return true;
     });
+    if (locked < 0) break;
+    stopped = decode_bytes(s, lim, locked, frame_start, stop_at_packet, out);
+    if (stopped) break;
+    x = nullptr;  // the rest of this call: at most a partial byte before lim
   }
   s.t = stopped ? s.last_byte_ps + 1 : std::max(s.t, limit);
   return stopped;
+}
+
+bool Transceiver::decode_bytes(RxState& s, Ps lim, std::int64_t locked, Ps frame_start,
+                               bool stop_at_packet, DeframedPacket* out) {
+  const Transmission& x = *piece_.tx;
+  const std::int64_t bytes = static_cast<std::int64_t>(x.cells.size()) / 10;
+  const std::uint64_t* w = x.cells.words().data();
+  for (std::int64_t k = locked + 1; k < bytes; ++k) {
+    const Ps st = s.uart.frame_start_after(frame_start, x.start_ps + 10 * k * x.cell_ps);
+    const Ps t = s.uart.byte_time(st);
+    if (t >= lim) break;
+    frame_start = st;
+    ++s.stats.byte_decoded;
+    const std::uint64_t i = static_cast<std::uint64_t>(10 * k + 1);
+    std::uint64_t v = w[i >> 6] >> (i & 63);
+    if ((i & 63) > 56) v |= w[(i >> 6) + 1] << (64 - (i & 63));
+    if (take_byte(s, static_cast<std::uint8_t>(v), false, t, stop_at_packet, out)) {
+      s.uart.resume_after_frame(frame_start);
+      return true;
+    }
+  }
+  s.uart.resume_after_frame(frame_start);
+  return false;
 }
 
 void Transceiver::deliver(const DeframedPacket& p, des::Time at) {

@@ -28,6 +28,15 @@
 // If the line changes before that event, the event is cancelled and the decode is redone
 // from the committed state up to the change; the noise is counter-based (noise.hpp), so
 // a redo sees the same bits. Kernel events per packet per receiver: O(1).
+//
+// Byte-level decoding (UartParams::byte_decode, default on): on a single-carrier piece
+// the receiver notes the first cell after its last bit error. Once its UART delivers a
+// byte without framing error that started on one of the transmission's byte boundaries
+// at or after that cell, every later whole byte of the transmission is read from the
+// transmitted cells and timed in closed form (UartReceiver::frame_start_after), instead
+// of sampling its bits; a byte that would end at or after the decode limit is left to
+// the sampling UART, resumed in the exact state it would have had. The result (bytes,
+// times, packets, counters) is identical to sampling every bit.
 
 #include <cstdint>
 #include <deque>
@@ -53,7 +62,8 @@ struct ReceiverStats {
   std::uint64_t framing_errors = 0;
   std::uint64_t packets = 0;
   std::uint64_t corrupt_packets = 0;
-  std::uint64_t redecodes = 0;  // speculative decodes discarded by an earlier line change
+  std::uint64_t redecodes = 0;     // speculative decodes discarded by an earlier line change
+  std::uint64_t byte_decoded = 0;  // bytes of `bytes` read by byte-level decoding
 };
 
 class Transceiver {
@@ -117,6 +127,7 @@ class Transceiver {
     double p_dbm;
   };
   enum class PieceKind : std::uint8_t { noise, carrier };
+  static constexpr std::int64_t kNoClean = INT64_MAX;
   struct Piece {
     PieceKind kind = PieceKind::noise;
     LineSegment seg;
@@ -126,6 +137,9 @@ class Transceiver {
     Transmission* tx = nullptr;
     std::int64_t base_cell = 0;  // tx cell index of seg cell 0
     Ps start_ps = 0;
+    // First tx cell from which the line equals tx->cells up to the transmission's end
+    // (no bit error from there on); kNoClean for superposed carriers.
+    std::int64_t clean_from = kNoClean;
     // noise pieces: a run of cells on one grid
     Ps run_t0 = 0;
     std::uint64_t run_key = 0;
@@ -139,6 +153,14 @@ class Transceiver {
   void build_noise(Ps t, Ps run_t0, std::uint64_t run_key, bool before);
   void speculate();
   bool decode(RxState& s, Ps limit, bool stop_at_packet, DeframedPacket* out);
+  // Byte-level decode (UartParams::byte_decode) of the clean tail of a carrier piece from
+  // byte `locked` (aligned, started at frame_start) on; see decode().
+  bool decode_bytes(RxState& s, Ps lim, std::int64_t locked, Ps frame_start, bool stop_at_packet,
+                    DeframedPacket* out);
+  // Feeds one decoded byte to the deframer; true if the caller must stop (a packet
+  // completed with stop_at_packet).
+  bool take_byte(RxState& s, std::uint8_t value, bool framing_error, Ps time_ps,
+                 bool stop_at_packet, DeframedPacket* out);
   void deliver(const DeframedPacket& p, des::Time at);
   void on_event();
   void start_next_tx();
@@ -149,6 +171,7 @@ class Transceiver {
   Position pos_;
   RadioState state_ = RadioState::off;
   std::uint64_t noise_key_;
+  bool byte_decode_;
   des::Engine clock_rng_;
   std::vector<Active> active_;
   Position memo_from_{1e300, 1e300}, memo_at_{1e300, 1e300};

@@ -53,6 +53,40 @@ class UartReceiver {
   bool hunting() const { return phase_ == Phase::hunt; }
   Ps tick_ps() const { return tick_; }
 
+  // Byte-level decoding of an error-free line (used by Transceiver when
+  // UartParams::byte_decode is on). After a frame whose start bit was sample 1 at
+  // frame_start and whose stop bit voted 1, a back-to-back frame on a clean line is
+  // detected at the first tick of the grid frame_start + Z tick_ps at or after its start
+  // boundary B; the frame is read correctly whatever that offset in [0, tick) is iff
+  // every vote sample of every bit stays inside its cell (aligned_frames_exact).
+  // frame_start_after(frame_start, B): the next frame's sample 1; byte_time(start): its
+  // delivery instant (stop bit's sample 10).
+  Ps frame_start_after(Ps frame_start, Ps boundary) const {
+    const Ps d = boundary - frame_start;
+    return frame_start + (d + tick_ - 1) / tick_ * tick_;
+  }
+  Ps byte_time(Ps frame_start) const { return frame_start + kSpan * tick_; }
+  // True iff, for every offset r in [0, tick) of sample 1 after a cell boundary, the
+  // three votes of each of the 10 bits fall inside that bit's cell of length cell_ps and
+  // the hunt after the stop bit resumes inside the stop cell (so it sees the next start
+  // edge). Holds for |clock offset| up to about 2 %.
+  bool aligned_frames_exact(Ps cell_ps) const {
+    for (Ps i = 0; i < 10; ++i)
+      if ((16 * i + 7) * tick_ < i * cell_ps ||
+          (tick_ - 1) + (16 * i + 9) * tick_ >= (i + 1) * cell_ps)
+        return false;
+    return (kSpan + 1) * tick_ >= 9 * cell_ps && (tick_ - 1) + (kSpan + 1) * tick_ < 10 * cell_ps;
+  }
+  // Puts the receiver in the state it is in after such a frame: hunting from the sample
+  // after the stop bit's sample 10, previous sample 1, tick grid anchored at frame_start.
+  void resume_after_frame(Ps frame_start) {
+    phase_ = Phase::hunt;
+    start_ = frame_start;
+    tick0_ = frame_start;
+    hunt_from_ = frame_start + (kSpan + 1) * tick_;
+    prev_ = true;
+  }
+
   // Decodes seg up to limit_ps; sink(const UartByte&) returns true to stop after that
   // byte. Returns true if stopped by the sink.
   template <class Sink>
@@ -171,13 +205,37 @@ bool UartReceiver::run(const LineSegment& seg, Ps limit_ps, Sink&& sink) {
       }
       if (phase_ == Phase::hunt) continue;
     }
-    // Slow path: one vote sample at a time.
+    // Slow path: one bit at a time, with one cell lookup when its three vote samples lie
+    // in one cell of the segment (the cell following the previous bit's, usually), else
+    // one vote sample at a time.
+    std::int64_t cell = -1;
     for (;;) {
-      const Ps ts = sample_time(bit_, j_);
+      Ps ts = sample_time(bit_, j_);
       if (ts >= limit_ps) return false;
-      const bool lv = seg.level_at(ts);
-      lows_ = static_cast<std::uint8_t>(lows_ + (lv ? 0 : 1));
-      if (++j_ < 3) continue;
+      bool lv;
+      const Ps t2 = ts + 2 * tick_;
+      if (j_ == 0 && ts >= seg.t0_ps && t2 < limit_ps && t2 < seg.end_ps()) {
+        if (cell < 0) {
+          cell = seg.cell_at(ts);
+        } else {
+          while (ts >= seg.t0_ps + (cell + 1) * seg.cell_ps) ++cell;
+        }
+        if (t2 < seg.t0_ps + (cell + 1) * seg.cell_ps) {
+          lv = seg.level(cell);
+          lows_ = lv ? 0 : 3;
+          j_ = 3;
+          ts = t2;
+        } else {
+          lv = seg.level(cell);
+          lows_ = static_cast<std::uint8_t>(lows_ + (lv ? 0 : 1));
+          ++j_;
+          continue;
+        }
+      } else {
+        lv = seg.level_at(ts);
+        lows_ = static_cast<std::uint8_t>(lows_ + (lv ? 0 : 1));
+        if (++j_ < 3) continue;
+      }
       const bool v = lows_ < 2;
       j_ = 0;
       lows_ = 0;

@@ -239,5 +239,97 @@ TEST(Transceiver, PowerOffDropsTheQueueAndTheEndOfItsCarrierDoesNotReviveIt) {
   EXPECT_EQ(b.got.back().data, kData);
 }
 
+// A busy little team: 8 radios on a line (links from about 12 to 40 dB), each sending
+// packets of random length at random times (many overlap), one radio switched off and on
+// again, all with the sampling UART or with byte-level decoding. Everything delivered
+// and counted must be identical.
+struct Trace {
+  std::vector<ReceivedPacket> got;
+  std::vector<ReceiverStats> stats;
+};
+
+Trace busy_team(PhyParams p, bool byte_decode, std::uint64_t seed) {
+  p.uart.byte_decode = byte_decode;
+  Bench b(std::move(p), seed);
+  constexpr int kRadios = 8;
+  std::vector<Transceiver*> r;
+  for (int i = 0; i < kRadios; ++i) {
+    r.push_back(&b.ch.add_transceiver({distance_for_snr_db(b.ch.params().radio, 40) +
+                                           i * distance_for_snr_db(b.ch.params().radio, 14) / 8,
+                                       0}));
+    b.listen(*r.back());
+    r.back()->power_on();
+  }
+  des::Engine rng(seed * 7 + 3);
+  for (int k = 0; k < 400; ++k) {
+    const int who = static_cast<int>(rng() % kRadios);
+    const Time at = Time::ms(static_cast<std::int64_t>(5 + rng() % 60'000));
+    std::vector<std::uint8_t> data(1 + rng() % 24);
+    for (auto& d : data) d = static_cast<std::uint8_t>(rng());
+    b.sim.schedule_at(at, [&, who, data] { r[static_cast<std::size_t>(who)]->send(data); });
+  }
+  b.sim.schedule_at(Time::s(20), [&] { r[3]->power_off(); });
+  b.sim.schedule_at(Time::ms(20'333), [&] { r[3]->power_on(); });
+  b.sim.run_until(Time::s(62));
+  Trace t;
+  t.got = std::move(b.got);
+  for (auto* x : r) t.stats.push_back(x->stats());
+  return t;
+}
+
+void expect_same(const Trace& a, const Trace& b) {
+  ASSERT_EQ(a.got.size(), b.got.size());
+  for (std::size_t i = 0; i < a.got.size(); ++i) {
+    EXPECT_EQ(a.got[i].receiver, b.got[i].receiver) << i;
+    EXPECT_EQ(a.got[i].sender, b.got[i].sender) << i;
+    EXPECT_EQ(a.got[i].data, b.got[i].data) << i;
+    EXPECT_EQ(a.got[i].arrival, b.got[i].arrival) << i;
+    EXPECT_EQ(a.got[i].corrupt, b.got[i].corrupt) << i;
+  }
+  ASSERT_EQ(a.stats.size(), b.stats.size());
+  for (std::size_t i = 0; i < a.stats.size(); ++i) {
+    EXPECT_EQ(a.stats[i].bytes, b.stats[i].bytes) << i;
+    EXPECT_EQ(a.stats[i].framing_errors, b.stats[i].framing_errors) << i;
+    EXPECT_EQ(a.stats[i].packets, b.stats[i].packets) << i;
+    EXPECT_EQ(a.stats[i].corrupt_packets, b.stats[i].corrupt_packets) << i;
+  }
+}
+
+TEST(Transceiver, ByteLevelDecodingDeliversExactlyWhatSamplingEveryBitDoes) {
+  struct Case {
+    const char* name;
+    PhyParams p;
+  };
+  std::vector<Case> cases;
+  cases.push_back({"defaults", PhyParams{}});
+  PhyParams esc;
+  esc.framing.escaping = true;
+  esc.framing.crc = true;
+  cases.push_back({"crc+escaping", esc});
+  PhyParams fast;
+  fast.uart.clock_offset_ppm = 15000;  // 1.5 % fast clock: sample phases drift per byte
+  cases.push_back({"clock +1.5%", fast});
+  PhyParams slow;
+  slow.uart.clock_offset_ppm = -15000;
+  slow.radio.capture_threshold_db = 6;
+  cases.push_back({"clock -1.5%, capture", slow});
+  for (const auto& c : cases) {
+    SCOPED_TRACE(c.name);
+    const Trace bits = busy_team(c.p, false, 11);
+    const Trace bytes = busy_team(c.p, true, 11);
+    expect_same(bits, bytes);
+    std::uint64_t all = 0, fast_bytes = 0, sampled_fast = 0;
+    for (const auto& s : bytes.stats) {
+      all += s.bytes;
+      fast_bytes += s.byte_decoded;
+    }
+    for (const auto& s : bits.stats) sampled_fast += s.byte_decoded;
+    EXPECT_EQ(sampled_fast, 0u);
+    // The shortcut is exercised (the rest is mostly noise between packets).
+    EXPECT_GT(fast_bytes, all / 8) << fast_bytes << " of " << all;
+    EXPECT_GT(bits.got.size(), 500u);
+  }
+}
+
 }  // namespace
 }  // namespace gremlins::phy

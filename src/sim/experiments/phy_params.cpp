@@ -125,6 +125,9 @@ Schema<phy::UartParams> uart_schema() {
   Schema<U> s;
   s.number("clock_offset_ppm", &U::clock_offset_ppm, 0.0, Bounds::between(-100000, 100000), "ppm",
            "receiver UART clock error; positive = fast");
+  s.boolean("byte_decode", &U::byte_decode, true,
+            "decode error-free stretches of one carrier byte by byte once aligned (identical "
+            "results); false: sample every bit (reference path)");
   return s;
 }
 
