@@ -355,13 +355,32 @@ bool Transceiver::decode_bytes(RxState& s, Ps lim, std::int64_t locked, Ps frame
 
 void Transceiver::deliver(const DeframedPacket& p, des::Time at) {
   if (!on_receive_) return;
-  ReceivedPacket rp;
+  fill(p, at);
+  emit();
+}
+
+void Transceiver::fill(const DeframedPacket& p, des::Time at) {
+  // A callback may make this receiver deliver again (a reply sent at once commits its
+  // decode): nested deliveries use their own packet.
+  ReceivedPacket& rp = delivering_ == 0 ? rx_packet_ : nested_.emplace_back();
   rp.receiver = id_;
   rp.sender = p.sender;
   rp.data.assign(p.data.begin(), p.data.begin() + p.length);
   rp.arrival = at;
   rp.corrupt = p.corrupt;
-  on_receive_(rp);
+}
+
+void Transceiver::emit() {
+  const bool outer = delivering_ == 0;
+  ++delivering_;
+  if (outer) {
+    on_receive_(rx_packet_);
+  } else {
+    const ReceivedPacket rp = std::move(nested_.back());
+    nested_.pop_back();
+    on_receive_(rp);
+  }
+  --delivering_;
 }
 
 void Transceiver::on_event() {
@@ -369,9 +388,13 @@ void Transceiver::on_event() {
   committed_ = ahead_;
   ahead_valid_ = false;
   if (ahead_has_packet_) {
-    const DeframedPacket p = ahead_packet_;
+    if (!on_receive_) {
+      speculate();
+      return;
+    }
+    fill(ahead_packet_, sim_.now());
     speculate();
-    deliver(p, sim_.now());
+    emit();
     return;
   }
   // Noise checkpoint: continue the same run of noise cells.

@@ -162,6 +162,9 @@ class Transceiver {
   bool take_byte(RxState& s, std::uint8_t value, bool framing_error, Ps time_ps,
                  bool stop_at_packet, DeframedPacket* out);
   void deliver(const DeframedPacket& p, des::Time at);
+  // deliver() in two steps: copy the packet out, then call on_receive_ with it.
+  void fill(const DeframedPacket& p, des::Time at);
+  void emit();
   void on_event();
   void start_next_tx();
 
@@ -184,6 +187,9 @@ class Transceiver {
   bool ahead_has_packet_ = false;
   DeframedPacket ahead_packet_;
   DeframedPacket scratch_;
+  ReceivedPacket rx_packet_;  // reused: no allocation per delivered packet
+  std::vector<ReceivedPacket> nested_;
+  int delivering_ = 0;
   des::EventId pending_;
   Piece piece_;
   std::vector<std::uint64_t> buf_;
