@@ -19,6 +19,7 @@
 // - A body longer than max_body_bytes is abandoned silently; so is an EOM with no id.
 // Framing errors outside a packet are ignored (appendix B relies on them there).
 
+#include <algorithm>
 #include <array>
 #include <cstdint>
 #include <span>
@@ -55,6 +56,19 @@ struct DeframedPacket {
 class Deframer {
  public:
   explicit Deframer(const FramingParams* f) : f_(f) {}
+  // Copies copy only the body bytes received so far (receivers copy their decoder state
+  // for every speculative decode; the rest of the buffer is never read).
+  Deframer(const Deframer& o) { *this = o; }
+  Deframer& operator=(const Deframer& o) {
+    f_ = o.f_;
+    state_ = o.state_;
+    escape_ = o.escape_;
+    corrupt_ = o.corrupt_;
+    len_ = o.len_;
+    done_corrupt_ = o.done_corrupt_;
+    std::copy_n(o.body_.begin(), len_, body_.begin());
+    return *this;
+  }
 
   // Feeds one byte; true when it completed a packet (then packet() returns it, until the
   // next push).
