@@ -35,10 +35,18 @@ const ErrorTable& Channel::error_table(double p_dbm) {
     snr = k * step;
     key = static_cast<std::uint64_t>(static_cast<std::int64_t>(k));
   }
+  const bool on_grid = step > 0 && std::isfinite(p_dbm);
+  if (on_grid) {
+    // The grid index is the key: look up before paying for the power function.
+    const auto it = tables_.find(key);
+    if (it != tables_.end()) return *it->second;
+  }
   const double sigma = sigma_for_snr_db(snr);
-  if (!(step > 0 && std::isfinite(p_dbm))) key = std::bit_cast<std::uint64_t>(sigma);
-  const auto it = tables_.find(key);
-  if (it != tables_.end()) return *it->second;
+  if (!on_grid) {
+    key = std::bit_cast<std::uint64_t>(sigma);
+    const auto it = tables_.find(key);
+    if (it != tables_.end()) return *it->second;
+  }
   if (tables_.size() >= kMaxTables) tables_.clear();
   ++tables_built_;
   return *tables_.emplace(key, std::make_unique<ErrorTable>(sigma)).first->second;
