@@ -310,19 +310,20 @@ bool Transceiver::decode(RxState& s, Ps limit, bool stop_at_packet, DeframedPack
   while (s.t < lim) {
     std::int64_t locked = -1;
     Ps frame_start = 0;
+    bool stop_level = true;
     stopped = s.uart.run(piece_.seg, lim, [&](const UartByte& b) {
       if (take_byte(s, b.value, b.framing_error, b.time_ps, stop_at_packet, out)) return true;
-      if (!x || b.framing_error || b.start_ps < x->start_ps) return false;
+      if (!x || b.start_ps < x->start_ps) return false;
       const std::int64_t c = x->cell_of(b.start_ps);
-      if (c % 10 != 0 || c < piece_.clean_from ||
-          b.start_ps - (x->start_ps + c * x->cell_ps) >= s.uart.tick_ps())
+      if (c < piece_.clean_from || b.start_ps - (x->start_ps + c * x->cell_ps) >= s.uart.tick_ps())
         return false;
-      locked = c / 10;  // aligned on byte `locked` with no error from its first cell on
+      locked = c;  // a frame started on the boundary of cell c, no bit error from c on
       frame_start = b.start_ps;
+      stop_level = !b.framing_error;
       return true;
     });
     if (locked < 0) break;
-    stopped = decode_bytes(s, lim, locked, frame_start, stop_at_packet, out);
+    stopped = decode_bytes(s, lim, locked, frame_start, stop_level, stop_at_packet, out);
     if (stopped) break;
     x = nullptr;  // the rest of this call: at most a partial byte before lim
   }
@@ -331,25 +332,33 @@ bool Transceiver::decode(RxState& s, Ps limit, bool stop_at_packet, DeframedPack
 }
 
 bool Transceiver::decode_bytes(RxState& s, Ps lim, std::int64_t locked, Ps frame_start,
-                               bool stop_at_packet, DeframedPacket* out) {
+                               bool stop_level, bool stop_at_packet, DeframedPacket* out) {
   const Transmission& x = *piece_.tx;
-  const std::int64_t bytes = static_cast<std::int64_t>(x.cells.size()) / 10;
+  const auto n = static_cast<std::int64_t>(x.cells.size());
   const std::uint64_t* w = x.cells.words().data();
-  for (std::int64_t k = locked + 1; k < bytes; ++k) {
-    const Ps st = s.uart.frame_start_after(frame_start, x.start_ps + 10 * k * x.cell_ps);
+  std::int64_t c = locked;
+  bool prev = stop_level;
+  for (;;) {
+    // The hunt resumes inside cell c + 9: the next start bit is the next falling edge.
+    const auto k = static_cast<std::int64_t>(detail::next_falling_edge(
+        w, static_cast<std::size_t>(n), static_cast<std::size_t>(c + 10), true));
+    if (k + 10 > n) break;  // no whole frame left in the transmission
+    const Ps st = s.uart.frame_start_after(frame_start, x.start_ps + k * x.cell_ps);
     const Ps t = s.uart.byte_time(st);
     if (t >= lim) break;
     frame_start = st;
+    c = k;
     ++s.stats.byte_decoded;
-    const std::uint64_t i = static_cast<std::uint64_t>(10 * k + 1);
+    const auto i = static_cast<std::uint64_t>(k + 1);
     std::uint64_t v = w[i >> 6] >> (i & 63);
-    if ((i & 63) > 56) v |= w[(i >> 6) + 1] << (64 - (i & 63));
-    if (take_byte(s, static_cast<std::uint8_t>(v), false, t, stop_at_packet, out)) {
-      s.uart.resume_after_frame(frame_start);
+    if ((i & 63) > 55) v |= w[(i >> 6) + 1] << (64 - (i & 63));
+    prev = ((v >> 8) & 1u) != 0;
+    if (take_byte(s, static_cast<std::uint8_t>(v), !prev, t, stop_at_packet, out)) {
+      s.uart.resume_after_frame(frame_start, prev);
       return true;
     }
   }
-  s.uart.resume_after_frame(frame_start);
+  s.uart.resume_after_frame(frame_start, prev);
   return false;
 }
 

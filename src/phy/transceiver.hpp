@@ -31,12 +31,15 @@
 //
 // Byte-level decoding (UartParams::byte_decode, default on): on a single-carrier piece
 // the receiver notes the first cell after its last bit error. Once its UART delivers a
-// byte without framing error that started on one of the transmission's byte boundaries
-// at or after that cell, every later whole byte of the transmission is read from the
-// transmitted cells and timed in closed form (UartReceiver::frame_start_after), instead
-// of sampling its bits; a byte that would end at or after the decode limit is left to
-// the sampling UART, resumed in the exact state it would have had. The result (bytes,
-// times, packets, counters) is identical to sampling every bit.
+// byte whose start bit began on a cell boundary (within one sample tick) at or after that
+// cell, the UART's future on this piece is fixed by the transmitted cells: each next
+// frame starts at the next falling edge after the previous frame's stop cell, on the
+// receiver's tick grid (UartReceiver::frame_start_after), and reads its 10 cells, framing
+// errors included (a UART misaligned in the preamble stays misaligned until the sync
+// bytes realign it, as when sampling). Those frames are read from the cells instead of
+// sampling their bits; a frame that would end at or after the decode limit or past the
+// transmission is left to the sampling UART, resumed in the exact state it would have had.
+// The result (bytes, times, packets, counters) is identical to sampling every bit.
 
 #include <cstdint>
 #include <deque>
@@ -153,10 +156,11 @@ class Transceiver {
   void build_noise(Ps t, Ps run_t0, std::uint64_t run_key, bool before);
   void speculate();
   bool decode(RxState& s, Ps limit, bool stop_at_packet, DeframedPacket* out);
-  // Byte-level decode (UartParams::byte_decode) of the clean tail of a carrier piece from
-  // byte `locked` (aligned, started at frame_start) on; see decode().
-  bool decode_bytes(RxState& s, Ps lim, std::int64_t locked, Ps frame_start, bool stop_at_packet,
-                    DeframedPacket* out);
+  // Byte-level decode (UartParams::byte_decode) of the clean tail of a carrier piece after
+  // the frame that started at frame_start on the boundary of cell `locked` (its stop bit
+  // read as stop_level); see decode().
+  bool decode_bytes(RxState& s, Ps lim, std::int64_t locked, Ps frame_start, bool stop_level,
+                    bool stop_at_packet, DeframedPacket* out);
   // Feeds one decoded byte to the deframer; true if the caller must stop (a packet
   // completed with stop_at_packet).
   bool take_byte(RxState& s, std::uint8_t value, bool framing_error, Ps time_ps,

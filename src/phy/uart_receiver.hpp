@@ -55,10 +55,10 @@ class UartReceiver {
 
   // Byte-level decoding of an error-free line (used by Transceiver when
   // UartParams::byte_decode is on). After a frame whose start bit was sample 1 at
-  // frame_start and whose stop bit voted 1, a back-to-back frame on a clean line is
-  // detected at the first tick of the grid frame_start + Z tick_ps at or after its start
-  // boundary B; the frame is read correctly whatever that offset in [0, tick) is iff
-  // every vote sample of every bit stays inside its cell (aligned_frames_exact).
+  // frame_start, the next frame on a clean line of bit-time cells is detected at the
+  // first tick of the grid frame_start + Z tick_ps at or after the next falling edge B;
+  // it is read correctly whatever that offset in [0, tick) is iff every vote sample of
+  // every bit stays inside its cell (aligned_frames_exact).
   // frame_start_after(frame_start, B): the next frame's sample 1; byte_time(start): its
   // delivery instant (stop bit's sample 10).
   Ps frame_start_after(Ps frame_start, Ps boundary) const {
@@ -78,13 +78,14 @@ class UartReceiver {
     return (kSpan + 1) * tick_ >= 9 * cell_ps && (tick_ - 1) + (kSpan + 1) * tick_ < 10 * cell_ps;
   }
   // Puts the receiver in the state it is in after such a frame: hunting from the sample
-  // after the stop bit's sample 10, previous sample 1, tick grid anchored at frame_start.
-  void resume_after_frame(Ps frame_start) {
+  // after the stop bit's sample 10, previous sample = that sample (stop_level), tick grid
+  // anchored at frame_start.
+  void resume_after_frame(Ps frame_start, bool stop_level) {
     phase_ = Phase::hunt;
     start_ = frame_start;
     tick0_ = frame_start;
     hunt_from_ = frame_start + (kSpan + 1) * tick_;
-    prev_ = true;
+    prev_ = stop_level;
   }
 
   // Decodes seg up to limit_ps; sink(const UartByte&) returns true to stop after that
