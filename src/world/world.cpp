@@ -3,7 +3,10 @@
 #include <algorithm>
 #include <cassert>
 #include <cmath>
+#include <iterator>
+#include <limits>
 
+#include "world/centre_cone.hpp"
 #include "world/crossing.hpp"
 
 namespace gremlins::world {
@@ -73,6 +76,26 @@ double World::speed_bound(int id) const {
   return bodies_[b.root].seg.speed_bound(norm(b.offset.p) + p_.footprint.radius_m());
 }
 
+double World::centre_speed(int id) const {
+  const Body& b = bodies_[id];
+  return bodies_[b.root].seg.speed_bound(norm(b.offset.p));
+}
+
+double World::ring_speed(int id) const {
+  const Body& b = bodies_[id];
+  return bodies_[b.root].seg.speed_bound(norm(b.offset.p) + p_.optics.ring_radius_m);
+}
+
+void World::set_leds(int id, LedState s) {
+  Body& b = bodies_[id];
+  b.lit_since_affected = b.lit_since_affected || b.leds.any() || s.any();
+  b.leds = s;
+  const auto it = std::lower_bound(emitters_.begin(), emitters_.end(), id);
+  const bool listed = it != emitters_.end() && *it == id;
+  if (s.any() && !listed) emitters_.insert(it, id);
+  if (!s.any() && listed) emitters_.erase(it);
+}
+
 void World::anchor_chain(int root_id, double t) {
   for (int m : bodies_[root_id].chain) {
     grid_.set(m, pose(m, t).p);
@@ -135,54 +158,28 @@ bool World::in_boundary_zone(int id, double t) const {
 
 namespace {
 
-// Speed and turn-rate bounds of the bodies of a prediction, for the terms' safe times.
-struct Rates {
-  const std::vector<double>* speed = nullptr;
-  const std::vector<double>* turn = nullptr;
-  double horizon = 0;
-};
-
-// Max over the active sources of the emitters of min(cone margin, occlusion clearances),
-// with its safe time (crossing.hpp) when `rates` are given.
+// Max over the active sources of the emitters of min(cone margin, occlusion clearances)
+// [m]: the brute-force value behind visible() (predictions use the angular margins of
+// centre_cone.hpp, which have the same sign).
 double receiver_margin_at(const OpticalArray& optics, const Footprint& fp, int r, int self,
                           const Pose& me, const std::vector<int>& ids,
                           const std::vector<Pose>& poses, const std::vector<Quad>& quads,
-                          const std::vector<LedState>& leds, const Rates& rates = {},
-                          double* safe = nullptr) {
-  SafeMax best;
+                          const std::vector<LedState>& leds) {
+  double best = -std::numeric_limits<double>::infinity();
   const OpticalElement& rec = optics.receiver(r);
   const Frame mf(me);
   const Vec2 R = mf.to_world(rec.p);
   const double rad = fp.params().radius_m();
-  std::size_t me_k = 0;
-  for (std::size_t k = 0; k < ids.size(); ++k)
-    if (ids[k] == self) me_k = k;
-  auto speed = [&](std::size_t k) { return rates.speed ? (*rates.speed)[k] : 0.0; };
-  auto turn = [&](std::size_t k) { return rates.turn ? (*rates.turn)[k] : 0.0; };
   auto source = [&](std::size_t e, const Frame& ef, const OpticalElement& led) {
-    const double m = OpticalArray::cone_margin(led, ef, rec, mf);
+    double m = OpticalArray::cone_margin(led, ef, rec, mf);
+    if (m <= best) return;
     const Vec2 E = ef.to_world(led.p);
-    // The cone terms move with both bodies and turn with them over |d| (plus what the
-    // bodies can travel within the horizon).
-    const double v = speed(e) + speed(me_k);
-    const double cone_rate = v + (turn(e) + turn(me_k)) * (norm(R - E) + v * rates.horizon);
-    SafeMin pair;
-    pair.add(m, safe_time(m, cone_rate));
-    if (m <= best.value) {
-      best.add_dominated(pair.safe());
-      return;
-    }
-    for (std::size_t o = 0; o < ids.size(); ++o) {
+    for (std::size_t o = 0; o < ids.size() && m > best; ++o) {
       if (o == e || ids[o] == self) continue;
-      if (point_segment_distance(poses[o].p, E, R) - rad >= pair.value) continue;
-      const double c = signed_distance(E, R, quads[o]);
-      pair.add(c, safe_time(c, v + speed(o)));
-      if (pair.value <= best.value) {
-        best.add_dominated(pair.safe());
-        return;
-      }
+      if (point_segment_distance(poses[o].p, E, R) - rad >= m) continue;
+      m = std::min(m, signed_distance(E, R, quads[o]));
     }
-    best.add(pair.value, pair.safe());
+    best = std::max(best, m);
   };
   for (std::size_t e = 0; e < ids.size(); ++e) {
     if (ids[e] == self || !leds[e].any()) continue;
@@ -192,8 +189,7 @@ double receiver_margin_at(const OpticalArray& optics, const Footprint& fp, int r
         source(e, ef, optics.led(j));
     if (leds[e].fine) source(e, ef, optics.fine_led());
   }
-  if (safe) *safe = best.safe();
-  return best.value;
+  return best;
 }
 
 }  // namespace
@@ -231,6 +227,7 @@ bool World::sees(int id, int r, int emitter, int led, double t) const {
 
 WorldEvent World::next_motion_event(int id, double t) {
   rebin(t);
+  ++stats_.motion_predictions;
   const int r = bodies_[id].root;
   const std::vector<int>& ch = bodies_[r].chain;
   const auto& pp = p_.prediction;
@@ -241,6 +238,23 @@ WorldEvent World::next_motion_event(int id, double t) {
   for (int m : ch) moving = moving || speed_bound(m) > 0;
   for (int k : cand_) moving = moving || speed_bound(k) > 0;
   if (!moving) return {};
+  // Candidates that cannot come within reach of a member within the horizon, given both
+  // speed bounds, cannot change a term before t + horizon: leave them out (they still make
+  // the result a horizon event rather than none).
+  {
+    const double gap = 2 * p_.footprint.radius_m() + travel + pp.contact_slop_m;
+    std::erase_if(cand_, [&](int k) {
+      const Vec2 pk = pose(k, t).p;
+      const double sk = speed_bound(k);
+      for (int m : ch)
+        if (norm(pose(m, t).p - pk) - gap <= (speed_bound(m) + sk) * pp.horizon_s) return false;
+      return true;
+    });
+    bool near_moving = false;
+    for (int m : ch) near_moving = near_moving || speed_bound(m) > 0;
+    for (int k : cand_) near_moving = near_moving || speed_bound(k) > 0;
+    if (!near_moving) return {t + pp.horizon_s, t + pp.horizon_s, WorldEventKind::horizon};
+  }
   // Switch points see the chain mates as well as the candidates.
   std::vector<int> all(ch.begin(), ch.end());
   all.insert(all.end(), cand_.begin(), cand_.end());
@@ -249,13 +263,20 @@ WorldEvent World::next_motion_event(int id, double t) {
   std::vector<double> speed(all.size());
   for (std::size_t k = 0; k < all.size(); ++k) speed[k] = speed_bound(all[k]);
   const std::size_t nc = ch.size();
+  const double t1 = t + pp.horizon_s;
+  const double rad = p_.footprint.radius_m();
   auto eval = [&](double tau, std::vector<double>& out, std::vector<double>& safe) {
+    ++stats_.motion_evaluations;
     out.assign(2 + 3 * nc, 0);
     safe.assign(2 + 3 * nc, 0);
     for (std::size_t k = 0; k < all.size(); ++k) {
       poses[k] = pose(all[k], tau);
       quads[k] = fp_.quad(poses[k]);
     }
+    // A term whose lower bound from the centres (the corners lie within `rad`) cannot reach
+    // 0 before t1 enters as that bound: same sign, no step limit within the horizon.
+    const double left = t1 - tau;
+    auto far = [&](double lb, double rate) { return lb > 0 && lb >= rate * left; };
     SafeMin contact, wall;
     for (std::size_t m = 0; m < nc; ++m) {
       const double wd = arena_.wall_distance(quads[m]);
@@ -263,25 +284,38 @@ WorldEvent World::next_motion_event(int id, double t) {
       wall.add(wd - p_.arena.boundary_margin_m,
                safe_time(wd - p_.arena.boundary_margin_m, speed[m]));
       for (std::size_t k = nc; k < all.size(); ++k) {
+        const double rate = speed[m] + speed[k];
+        const double lb = norm(poses[m].p - poses[k].p) - 2 * rad - pp.contact_slop_m;
+        if (far(lb, rate)) {
+          contact.add(lb, safe_time(lb, rate));
+          continue;
+        }
         const double d = signed_distance(quads[m], quads[k]) - pp.contact_slop_m;
-        contact.add(d, safe_time(d, speed[m] + speed[k]));
+        contact.add(d, safe_time(d, rate));
       }
-      const Vec2 sw[2] = {poses[m].to_world(fp_.front_left_switch()),
-                          poses[m].to_world(fp_.front_right_switch())};
+      const Frame mf(poses[m]);
+      const Vec2 sw[2] = {mf.to_world(fp_.front_left_switch()),
+                          mf.to_world(fp_.front_right_switch())};
       for (int s = 0; s < 2; ++s) {
         SafeMin sm;
         const double dw = arena_.wall_distance(sw[s]) - travel;
         sm.add(dw, safe_time(dw, speed[m]));
         for (std::size_t k = 0; k < all.size(); ++k) {
           if (k == m) continue;
-          const double d = signed_distance(sw[s], quads[k]) - travel;
           // Chain mates move rigidly with this member: their distance is constant.
-          sm.add(d, safe_time(d, k < nc ? 0.0 : speed[m] + speed[k]));
+          const double rate = k < nc ? 0.0 : speed[m] + speed[k];
+          const double lb = norm(sw[s] - poses[k].p) - rad - travel;
+          if (k >= nc && far(lb, rate)) {
+            sm.add(lb, safe_time(lb, rate));
+            continue;
+          }
+          const double d = signed_distance(sw[s], quads[k]) - travel;
+          sm.add(d, safe_time(d, rate));
         }
         out[2 + 3 * m + s] = sm.value;
         safe[2 + 3 * m + s] = sm.safe();
       }
-      const double st = arena_.riser_distance(poses[m].to_world(fp_.stair_switch())) - travel;
+      const double st = arena_.riser_distance(mf.to_world(fp_.stair_switch())) - travel;
       out[2 + 3 * m + 2] = st;
       safe[2 + 3 * m + 2] = safe_time(st, speed[m]);
     }
@@ -290,9 +324,8 @@ WorldEvent World::next_motion_event(int id, double t) {
     out[1] = wall.value;
     safe[1] = wall.safe();
   };
-  const double t1 = t + pp.horizon_s;
   const Crossing c =
-      first_crossing(eval, t, t1, pp.min_step_s, pp.time_tolerance_s, f0_, f1_, fm_, safe_);
+      first_crossing(eval, t, t1, pp.min_step_s, pp.time_tolerance_s, f0_, f1_, fm_, safe_, flo_);
   if (!c.found()) return {t1, t1, WorldEventKind::horizon};
   WorldEventKind k = WorldEventKind::switches;
   if (c.index == 0) k = f0_[0] > 0 ? WorldEventKind::contact : WorldEventKind::horizon;
@@ -302,8 +335,14 @@ WorldEvent World::next_motion_event(int id, double t) {
 
 WorldEvent World::next_optical_event(int id, double t) {
   rebin(t);
+  ++stats_.optical_predictions;
   const auto& pp = p_.prediction;
-  neighbours(id, t, optics_.max_range() + p_.footprint.radius_m(), cand_);
+  const std::uint8_t listen = bodies_[id].listen;
+  if (listen == 0 || emitters_.empty()) return {};
+  const double horizon = pp.horizon_s;
+  const double rad = p_.footprint.radius_m();
+  const double rho = p_.optics.ring_radius_m;
+  neighbours(id, t, optics_.max_range() + rad, cand_);
   bool emitters = false, moving = speed_bound(id) > 0;
   for (int k : cand_) {
     if (k == id) continue;
@@ -311,40 +350,245 @@ WorldEvent World::next_optical_event(int id, double t) {
     moving = moving || speed_bound(k) > 0;
   }
   if (!emitters || !moving) return {};
-  std::vector<Pose> poses(cand_.size());
-  std::vector<Quad> quads(cand_.size());
-  std::vector<LedState> leds(cand_.size());
-  std::vector<double> speed(cand_.size()), turn(cand_.size());
-  for (std::size_t k = 0; k < cand_.size(); ++k) {
-    leds[k] = bodies_[cand_[k]].leds;
-    speed[k] = speed_bound(cand_[k]);
-    turn[k] = turn_rate(cand_[k]);
-  }
-  const Rates rates{&speed, &turn, pp.horizon_s};
-  auto eval = [&](double tau, std::vector<double>& out, std::vector<double>& safe) {
-    out.resize(kReceivers);
-    safe.resize(kReceivers);
-    for (std::size_t k = 0; k < cand_.size(); ++k) {
-      poses[k] = pose(cand_[k], tau);
-      quads[k] = fp_.quad(poses[k]);
-    }
-    const Pose me = pose(id, tau);
-    for (int r = 0; r < kReceivers; ++r)
-      out[r] =
-          receiver_margin_at(optics_, fp_, r, id, me, cand_, poses, quads, leds, rates, &safe[r]);
+  const WorldEvent horizon_event{t + horizon, t + horizon, WorldEventKind::horizon};
+  // Emitters that can come within range of a listened receiver before the horizon, and the
+  // bodies that can come within reach of a line between them and id (every point of a line
+  // E-R lies within rho of the segment between the two centres).
+  const Pose me0 = pose(id, t);
+  const double ring_me = ring_speed(id);
+  auto source_range = [&](LedState l) {
+    return std::max(l.quadrants ? p_.optics.led_range_m : 0.0,
+                    l.fine ? p_.optics.fine_led_range_m : 0.0);
   };
-  const double t1 = t + pp.horizon_s;
+  emit_.clear();
+  occ_.clear();
+  for (int k : cand_) {
+    if (k == id || !bodies_[k].leds.any()) continue;
+    const double gap = norm(pose(k, t).p - me0.p) - 2 * rho - source_range(bodies_[k].leds);
+    if (gap <= (ring_speed(k) + ring_me) * horizon) emit_.push_back(k);
+  }
+  if (emit_.empty()) return horizon_event;
+  for (int k : cand_) {
+    if (k == id) continue;
+    const Vec2 pk = pose(k, t).p;
+    const double sk = speed_bound(k);
+    for (int e : emit_) {
+      if (e == k) continue;
+      const double gap = point_segment_distance(pk, pose(e, t).p, me0.p) - rho - rad;
+      if (gap <= (sk + ring_speed(e) + ring_me) * horizon) {
+        occ_.push_back(k);
+        break;
+      }
+    }
+  }
+  bool near_moving = speed_bound(id) > 0;
+  for (int k : emit_) near_moving = near_moving || speed_bound(k) > 0;
+  for (int k : occ_) near_moving = near_moving || speed_bound(k) > 0;
+  if (!near_moving) return horizon_event;
+
+  struct Src {
+    int id;
+    LedState leds;
+    bool rigid;  // in id's chain: every cone and range term is constant
+    double turn, centre, ring;
+    Pose pose{};
+  };
+  struct Occ {
+    int id;
+    double speed;
+    Vec2 centre{};
+    Quad quad{};
+  };
+  std::vector<Src> src;
+  src.reserve(emit_.size());
+  for (int k : emit_)
+    src.push_back({k, bodies_[k].leds, bodies_[k].root == bodies_[id].root, turn_rate(k),
+                   centre_speed(k), ring_speed(k)});
+  std::vector<Occ> occ;
+  occ.reserve(occ_.size());
+  for (int k : occ_) occ.push_back({k, speed_bound(k)});
+  const double turn_me = turn_rate(id), centre_me = centre_speed(id);
+  const ConeShape led_cone(optics_.led(0).half_angle, rho);
+  const ConeShape fine_cone(optics_.fine_led().half_angle, rho);
+  const ConeShape rec_cone(optics_.receiver(0).half_angle, rho);
+
+  auto eval = [&](double tau, std::vector<double>& out, std::vector<double>& safe) {
+    ++stats_.optical_evaluations;
+    out.clear();
+    safe.clear();
+    const Pose me = pose(id, tau);
+    const Frame mf(me);
+    for (Src& s : src) s.pose = pose(s.id, tau);
+    for (Occ& o : occ) {
+      const Pose q = pose(o.id, tau);
+      o.centre = q.p;
+      o.quad = fp_.quad(q);
+    }
+    for (int r = 0; r < kReceivers; ++r) {
+      if (!(listen & (1u << r))) continue;
+      const OpticalElement& rec = optics_.receiver(r);
+      const Vec2 R = mf.to_world(rec.p);
+      SafeMax best;
+      for (const Src& s : src) {
+        const double w_e = s.rigid ? 0 : s.turn, w_r = s.rigid ? 0 : turn_me;
+        const double v_e = s.rigid ? 0 : ring_me + s.centre;  // R against the emitter's centre
+        const double v_r = s.rigid ? 0 : s.ring + centre_me;  // an LED against id's centre
+        const double v_range = s.rigid ? 0 : s.ring + ring_me;
+        const double v_line = s.ring + ring_me;
+        // The receiver's cone against the emitter's centre, widened by the ring: if even
+        // that misses, no LED of this emitter is in the cone (and each LED's own safe time
+        // is at least the one computed here; centre_cone.hpp).
+        const Vec2 dc = s.pose.p - me.p;
+        const double dcc = norm(dc);
+        if (dcc > 3 * rho) {
+          const double bc = wrap_angle(std::atan2(dc.y, dc.x) - me.theta - rec.axis);
+          const double u = rec.half_angle - std::abs(bc) + std::asin(rho / dcc);
+          if (u < 0) {
+            best.add(u, centre_cone_safe_time({u, dcc - rho, true}, rec_cone, w_r, v_r));
+            continue;
+          }
+        }
+        const Vec2 dr = R - s.pose.p;
+        const double d_r = norm(dr);
+        const double over = source_range(s.leds) - (d_r - rho);
+        if (over < 0) {
+          best.add(over, safe_time(over, v_range));
+          continue;
+        }
+        const Frame ef(s.pose);
+        // One source: its emission-cone term is given, the rest is evaluated as needed.
+        auto source = [&](const OpticalElement& led, double cone, double cone_safe) {
+          SafeMin pair;
+          pair.add(cone, cone_safe);
+          auto done = [&] {
+            if (pair.value <= best.value) {
+              best.add_dominated(pair.safe());
+              return true;
+            }
+            if (pair.value <= 0) {
+              best.add(pair.value, pair.safe());
+              return true;
+            }
+            return false;
+          };
+          if (done()) return;
+          const Vec2 E = ef.to_world(led.p);
+          const double mr = led.range - norm(R - E);
+          pair.add(mr, safe_time(mr, v_range));
+          if (done()) return;
+          const CentreCone cr = centre_cone(me, rec.axis, rec_cone, E);
+          pair.add(cr.margin, centre_cone_safe_time(cr, rec_cone, w_r, v_r));
+          if (done()) return;
+          for (const Occ& o : occ) {
+            if (o.id == s.id) continue;
+            const double rate = v_line + o.speed;
+            const double lb = point_segment_distance(o.centre, E, R) - rad;
+            if (lb > 0 && safe_time(lb, rate) >= pair.pos) continue;
+            const double c = signed_distance(E, R, o.quad);
+            pair.add(c, safe_time(c, rate));
+            if (done()) return;
+          }
+          best.add(pair.value, pair.safe());
+        };
+        if (!(d_r > rho)) {  // overlapping bodies only: no rate bound, minimum steps
+          auto direct = [&](const OpticalElement& led, const ConeShape& cone) {
+            source(led, centre_cone(s.pose, led.axis, cone, R).margin, 0);
+          };
+          for (int j = 0; j < kLeds; ++j)
+            if (s.leds.quadrants & LedState::bit(OpticalArray::quadrant_of(j)))
+              direct(optics_.led(j), led_cone);
+          if (s.leds.fine) direct(optics_.fine_led(), fine_cone);
+          continue;
+        }
+        const double psi = wrap_angle(std::atan2(dr.y, dr.x) - s.pose.theta);
+        if (s.leds.quadrants) {
+          // Every ring LED sees R at the same distance and bearing from the emitter's
+          // centre, so their emission-cone terms share one rate bound: the LEDs with a
+          // positive term (at most two) and otherwise only the one closest to it matter.
+          const double star = centre_half_angle(d_r, led_cone);
+          int closest = -1;
+          double closest_m = -std::numeric_limits<double>::infinity();
+          bool positive = false;
+          for (int j = 0; j < kLeds; ++j) {
+            if (!(s.leds.quadrants & LedState::bit(OpticalArray::quadrant_of(j)))) continue;
+            const OpticalElement& led = optics_.led(j);
+            const double m = star - std::abs(wrap_near(psi - led.axis));
+            if (m > 0) {
+              positive = true;
+              source(led, m, centre_cone_safe_time({m, d_r, true}, led_cone, w_e, v_e));
+            } else if (m > closest_m) {
+              closest_m = m;
+              closest = j;
+            }
+          }
+          if (!positive && closest >= 0)
+            source(optics_.led(closest), closest_m,
+                   centre_cone_safe_time({closest_m, d_r, true}, led_cone, w_e, v_e));
+        }
+        if (s.leds.fine) {
+          const OpticalElement& led = optics_.fine_led();
+          const double m = centre_half_angle(d_r, fine_cone) - std::abs(wrap_near(psi - led.axis));
+          source(led, m, centre_cone_safe_time({m, d_r, true}, fine_cone, w_e, v_e));
+        }
+      }
+      out.push_back(best.value);
+      safe.push_back(best.safe());
+    }
+  };
+  const double t1 = t + horizon;
   const Crossing c =
-      first_crossing(eval, t, t1, pp.min_step_s, pp.time_tolerance_s, f0_, f1_, fm_, safe_);
+      first_crossing(eval, t, t1, pp.min_step_s, pp.time_tolerance_s, f0_, f1_, fm_, safe_, flo_);
   if (!c.found()) return {t1, t1, WorldEventKind::horizon};
   return {c.t, c.before, WorldEventKind::optics};
 }
 
 void World::affected_by(int id, double t, std::vector<int>& out) {
+  affected_by(id, t, out, aff2_);
+  std::vector<int> merged;
+  merged.reserve(out.size() + aff2_.size());
+  std::set_union(out.begin(), out.end(), aff2_.begin(), aff2_.end(), std::back_inserter(merged));
+  out.swap(merged);
+}
+
+void World::affected_by(int id, double t, std::vector<int>& motion, std::vector<int>& optics) {
   rebin(t);
-  const double r = optics_.max_range() + 2 * p_.footprint.radius_m() +
-                   p_.footprint.switch_travel_m + p_.prediction.contact_slop_m;
-  neighbours(id, t, r, out);
+  const double rad = p_.footprint.radius_m();
+  // Anchors drift from the poses between rebins; widen by that drift on both sides so the
+  // lists hold every body whose own query would find id.
+  const double drift = 2 * vcap_ * (t - std::min(last_rebin_, t));
+  neighbours(id, t, 2 * rad + p_.footprint.switch_travel_m + p_.prediction.contact_slop_m + drift,
+             motion);
+  const int r = bodies_[id].root;
+  Body& b = bodies_[id];
+  const bool lit = b.lit_since_affected || b.leds.any();
+  b.lit_since_affected = false;
+  optics.clear();
+  if (emitters_.empty() && !lit) {
+    optics = bodies_[r].chain;
+    std::sort(optics.begin(), optics.end());
+    return;
+  }
+  const double reach_h = reach(t, t + p_.prediction.horizon_s);
+  const double range = optics_.max_range();
+  neighbours(id, t, range + 2 * rad + drift, near_);
+  const bool few = emitters_.size() <= 16;
+  for (int k : near_) {
+    if (bodies_[k].root == r) {
+      optics.push_back(k);
+      continue;
+    }
+    if (bodies_[k].listen == 0) continue;
+    bool needed = lit || !few;
+    if (!needed) {
+      const Vec2 pk = pose(k, t).p;
+      for (int e : emitters_)
+        if (e != k && norm(pose(e, t).p - pk) <= range + rad + reach_h + drift) {
+          needed = true;
+          break;
+        }
+    }
+    if (needed) optics.push_back(k);
+  }
 }
 
 Alignment World::alignment(int follower, int leader, double t) const {
