@@ -50,6 +50,7 @@ struct CentreCone {
   // False when D <= rho (P within the ring: only for overlapping bodies); margin is then
   // the angle margin seen from the element itself and has no rate bound.
   bool regular = true;
+  double beta = 0;  // wrap(beta) [rad]
 };
 
 // The margin of point `p` against the element on `axis` (body frame) of a body at `body`.
@@ -58,8 +59,20 @@ CentreCone centre_cone(const Pose& body, double axis, const ConeShape& cone, Vec
 // A lower bound on the time the margin of `c` needs to change sign [s], for a body turning at
 // most at `turn_rate` [rad/s] and a relative speed of P and the centre of at most
 // `rel_speed` [m/s] (+inf when neither moves; 0 when !c.regular).
+//
+// With rel_speed == 0 and the signed rate of beta given (`beta_rate` = -omega of the body,
+// P and C at rest: a turn in place against a body at rest), the result is the exact time of
+// the next sign change instead: beta moves linearly, so the margin reaches 0 after
+// |m| / |beta_rate| when |beta| grows from inside or shrinks from outside, after
+// (2 |beta| + m) / |beta_rate| from inside while |beta| shrinks (through the axis), and
+// after (2 pi - |beta| - beta*) / |beta_rate| from outside while |beta| grows (round the back).
+// With rel_speed > 0, the same two "moving away" cases still give a bound when the turn
+// dominates (|beta_rate| > rel_speed / D_lo, so beta's rate keeps its sign over the step):
+// beta must travel |beta| + beta*(D_lo), resp. 2 pi - |beta| - h, at a rate of at most
+// |beta_rate| + rel_speed / D_lo. The larger of the two bounds is returned.
 double centre_cone_safe_time(const CentreCone& c, const ConeShape& cone, double turn_rate,
-                             double rel_speed);
+                             double rel_speed,
+                             double beta_rate = std::numeric_limits<double>::quiet_NaN());
 
 // wrap_angle (geometry.hpp) for |a| < 3 pi, without a division.
 inline double wrap_near(double a) {

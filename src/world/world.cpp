@@ -52,21 +52,21 @@ Pose World::pose(int id, double t) const {
 
 void World::place(int id, const Pose& pose, double t) {
   assert(bodies_[id].root == id && bodies_[id].chain.size() == 1);
-  bodies_[id].seg = {pose, t, 0, 0};
+  set_segment(id, {pose, t, 0, 0});
   bodies_[id].blocked = false;
   grid_.set(id, pose.p);
 }
 
 void World::set_motion(int id, double t, double v, double omega) {
   Body& r = bodies_[bodies_[id].root];
-  r.seg = {r.seg.pose_at(t), t, v, omega};
+  set_segment(bodies_[id].root, {r.seg.pose_at(t), t, v, omega});
   r.blocked = false;
   anchor_chain(bodies_[id].root, t);
 }
 
 void World::stop(int id, double t) {
   Body& r = bodies_[bodies_[id].root];
-  r.seg = {r.seg.pose_at(t), t, 0, 0};
+  set_segment(bodies_[id].root, {r.seg.pose_at(t), t, 0, 0});
   r.blocked = true;
   anchor_chain(bodies_[id].root, t);
 }
@@ -86,7 +86,16 @@ double World::ring_speed(int id) const {
   return bodies_[b.root].seg.speed_bound(norm(b.offset.p) + p_.optics.ring_radius_m);
 }
 
+void World::set_segment(int root_id, const MotionSegment& seg) {
+  Body& b = bodies_[root_id];
+  const bool was = b.seg.moving();
+  b.seg = seg;
+  if (was != seg.moving()) moving_roots_ += seg.moving() ? 1 : -1;
+  if (!was && seg.moving() && moving_roots_ == 1) wake_all_ = true;
+}
+
 void World::set_leds(int id, LedState s) {
+  if (s.any() && emitters_.empty()) wake_all_ = true;
   Body& b = bodies_[id];
   b.lit_since_affected = b.lit_since_affected || b.leds.any() || s.any();
   b.leds = s;
@@ -234,10 +243,9 @@ WorldEvent World::next_motion_event(int id, double t) {
   const double travel = p_.footprint.switch_travel_m;
   neighbours(r, t, 2 * p_.footprint.radius_m() + travel + pp.contact_slop_m, cand_);
   std::erase_if(cand_, [&](int k) { return bodies_[k].root == r; });
-  bool moving = false;
-  for (int m : ch) moving = moving || speed_bound(m) > 0;
-  for (int k : cand_) moving = moving || speed_bound(k) > 0;
-  if (!moving) return {};
+  // Nothing can change while the world is at rest; otherwise a body beyond the
+  // candidates may arrive after the horizon, so the result is at least a horizon event.
+  if (moving_roots_ == 0) return {};
   // Candidates that cannot come within reach of a member within the horizon, given both
   // speed bounds, cannot change a term before t + horizon: leave them out (they still make
   // the result a horizon event rather than none).
@@ -343,13 +351,10 @@ WorldEvent World::next_optical_event(int id, double t) {
   const double rad = p_.footprint.radius_m();
   const double rho = p_.optics.ring_radius_m;
   neighbours(id, t, optics_.max_range() + rad, cand_);
-  bool emitters = false, moving = speed_bound(id) > 0;
-  for (int k : cand_) {
-    if (k == id) continue;
-    emitters = emitters || bodies_[k].leds.any();
-    moving = moving || speed_bound(k) > 0;
-  }
-  if (!emitters || !moving) return {};
+  // Nothing can change while the world is at rest; otherwise an emitter or occluder
+  // beyond the candidates may arrive after the horizon, so the result is at least a
+  // horizon event.
+  if (moving_roots_ == 0) return {};
   const WorldEvent horizon_event{t + horizon, t + horizon, WorldEventKind::horizon};
   // Emitters that can come within range of a listened receiver before the horizon, and the
   // bodies that can come within reach of a line between them and id (every point of a line
@@ -391,6 +396,7 @@ WorldEvent World::next_optical_event(int id, double t) {
     LedState leds;
     bool rigid;  // in id's chain: every cone and range term is constant
     double turn, centre, ring;
+    double beta_rate;  // -omega: the rate of a bearing against its cone while at rest
     Pose pose{};
   };
   struct Occ {
@@ -403,11 +409,13 @@ WorldEvent World::next_optical_event(int id, double t) {
   src.reserve(emit_.size());
   for (int k : emit_)
     src.push_back({k, bodies_[k].leds, bodies_[k].root == bodies_[id].root, turn_rate(k),
-                   centre_speed(k), ring_speed(k)});
+                   centre_speed(k), ring_speed(k), -bodies_[bodies_[k].root].seg.omega});
   std::vector<Occ> occ;
   occ.reserve(occ_.size());
   for (int k : occ_) occ.push_back({k, speed_bound(k)});
   const double turn_me = turn_rate(id), centre_me = centre_speed(id);
+  const double beta_rate_me = -bodies_[bodies_[id].root].seg.omega;
+  constexpr double kNoRate = std::numeric_limits<double>::quiet_NaN();
   const ConeShape led_cone(optics_.led(0).half_angle, rho);
   const ConeShape fine_cone(optics_.fine_led().half_angle, rho);
   const ConeShape rec_cone(optics_.receiver(0).half_angle, rho);
@@ -435,15 +443,20 @@ WorldEvent World::next_optical_event(int id, double t) {
         const double v_r = s.rigid ? 0 : s.ring + centre_me;  // an LED against id's centre
         const double v_range = s.rigid ? 0 : s.ring + ring_me;
         const double v_line = s.ring + ring_me;
+        const double b_e = s.rigid ? kNoRate : s.beta_rate, b_r = s.rigid ? kNoRate : beta_rate_me;
         // The receiver's cone against the emitter's centre, widened by the ring: if even
         // that misses, no LED of this emitter is in the cone (and each LED's own safe time
-        // is at least the one computed here; centre_cone.hpp).
+        // is at least the one computed here, centre_cone.hpp; the directional bound is not
+        // used for it).
         const Vec2 dc = s.pose.p - me.p;
         const double dcc = norm(dc);
         if (dcc > 3 * rho) {
           const double bc = wrap_angle(std::atan2(dc.y, dc.x) - me.theta - rec.axis);
-          const double u = rec.half_angle - std::abs(bc) + std::asin(rho / dcc);
-          if (u < 0) {
+          const double pad = std::asin(rho / dcc);
+          const double u = rec.half_angle - std::abs(bc) + pad;
+          // Pruned only well outside, so that near the edge the search follows the LEDs'
+          // own margins rather than this bound's.
+          if (u < -pad) {
             best.add(u, centre_cone_safe_time({u, dcc - rho, true}, rec_cone, w_r, v_r));
             continue;
           }
@@ -477,7 +490,7 @@ WorldEvent World::next_optical_event(int id, double t) {
           pair.add(mr, safe_time(mr, v_range));
           if (done()) return;
           const CentreCone cr = centre_cone(me, rec.axis, rec_cone, E);
-          pair.add(cr.margin, centre_cone_safe_time(cr, rec_cone, w_r, v_r));
+          pair.add(cr.margin, centre_cone_safe_time(cr, rec_cone, w_r, v_r, b_r));
           if (done()) return;
           for (const Occ& o : occ) {
             if (o.id == s.id) continue;
@@ -503,32 +516,36 @@ WorldEvent World::next_optical_event(int id, double t) {
         const double psi = wrap_angle(std::atan2(dr.y, dr.x) - s.pose.theta);
         if (s.leds.quadrants) {
           // Every ring LED sees R at the same distance and bearing from the emitter's
-          // centre, so their emission-cone terms share one rate bound: the LEDs with a
-          // positive term (at most two) and otherwise only the one closest to it matter.
+          // centre: the LEDs with a positive term (at most two) are evaluated in full; the
+          // others enter together as their largest margin with the smallest of their safe
+          // times (an LED turning towards R may be farther than one turning away).
           const double star = centre_half_angle(d_r, led_cone);
-          int closest = -1;
-          double closest_m = -std::numeric_limits<double>::infinity();
-          bool positive = false;
+          double neg_m = -std::numeric_limits<double>::infinity();
+          double neg_safe = std::numeric_limits<double>::infinity();
+          int neg_led = -1;
           for (int j = 0; j < kLeds; ++j) {
             if (!(s.leds.quadrants & LedState::bit(OpticalArray::quadrant_of(j)))) continue;
             const OpticalElement& led = optics_.led(j);
-            const double m = star - std::abs(wrap_near(psi - led.axis));
+            const double b = wrap_near(psi - led.axis);
+            const double m = star - std::abs(b);
+            const double st = centre_cone_safe_time({m, d_r, true, b}, led_cone, w_e, v_e, b_e);
             if (m > 0) {
-              positive = true;
-              source(led, m, centre_cone_safe_time({m, d_r, true}, led_cone, w_e, v_e));
-            } else if (m > closest_m) {
-              closest_m = m;
-              closest = j;
+              source(led, m, st);
+            } else {
+              neg_safe = std::min(neg_safe, st);
+              if (m > neg_m) {
+                neg_m = m;
+                neg_led = j;
+              }
             }
           }
-          if (!positive && closest >= 0)
-            source(optics_.led(closest), closest_m,
-                   centre_cone_safe_time({closest_m, d_r, true}, led_cone, w_e, v_e));
+          if (neg_led >= 0) source(optics_.led(neg_led), neg_m, neg_safe);
         }
         if (s.leds.fine) {
           const OpticalElement& led = optics_.fine_led();
-          const double m = centre_half_angle(d_r, fine_cone) - std::abs(wrap_near(psi - led.axis));
-          source(led, m, centre_cone_safe_time({m, d_r, true}, fine_cone, w_e, v_e));
+          const double b = wrap_near(psi - led.axis);
+          const double m = centre_half_angle(d_r, fine_cone) - std::abs(b);
+          source(led, m, centre_cone_safe_time({m, d_r, true, b}, fine_cone, w_e, v_e, b_e));
         }
       }
       out.push_back(best.value);
@@ -552,6 +569,15 @@ void World::affected_by(int id, double t, std::vector<int>& out) {
 
 void World::affected_by(int id, double t, std::vector<int>& motion, std::vector<int>& optics) {
   rebin(t);
+  if (wake_all_) {
+    // The world was at rest or dark: every prediction may have been "none".
+    wake_all_ = false;
+    motion.resize(bodies_.size());
+    for (int k = 0; k < size(); ++k) motion[k] = k;
+    optics = motion;
+    for (Body& b : bodies_) b.lit_since_affected = false;
+    return;
+  }
   const double rad = p_.footprint.radius_m();
   // Anchors drift from the poses between rebins; widen by that drift on both sides so the
   // lists hold every body whose own query would find id.
@@ -608,6 +634,7 @@ Alignment World::couple(int follower, int leader, double t) {
     const Pose rel = relative(fpose, pose(m, t));
     bodies_[m].offset = relative(root_pose, compose(target, rel));
   }
+  set_segment(follower, {fpose, t, 0, 0});
   for (int m : moved) bodies_[m].root = lr;
   bodies_[follower].chain.clear();
   auto& ch = bodies_[lr].chain;
@@ -626,7 +653,7 @@ void World::decouple(int id, double t) {
   for (int m : members) poses.push_back(pose(m, t));
   ch.erase(it, ch.end());
   Body& b = bodies_[id];
-  b.seg = {poses[0], t, 0, 0};
+  set_segment(id, {poses[0], t, 0, 0});
   b.blocked = false;
   for (std::size_t k = 0; k < members.size(); ++k) {
     bodies_[members[k]].root = id;

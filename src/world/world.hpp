@@ -13,8 +13,10 @@
 // footprint enters or leaves the boundary zone ("boundary"); next_optical_event(id, t)
 // returns the first change of any of the body's four receivers' visibility ("optics").
 // Without a change within horizon_s while something relevant moves, the result is a
-// "horizon" event at t + horizon_s (re-predict then); with nothing moving it is "none" at
-// +infinity. Optical predictions cover only the receivers the body listens to
+// "horizon" event at t + horizon_s (re-predict then); it is "none" at +infinity only while
+// the whole world is at rest (and, for optics, while no LED is on or the body listens to
+// nothing). When the world leaves rest or its first LED comes on, the next affected_by()
+// lists every body. Optical predictions cover only the receivers the body listens to
 // (set_listening(); all four by default): a change of an unlistened receiver is no event.
 // Whenever a body's segment, LEDs or coupling change, the predictions of the bodies
 // returned by affected_by() are stale and must be recomputed: that is the only coupling
@@ -143,6 +145,7 @@ class World {
     std::vector<int> chain;           // of a root: its members, front to rear (itself first)
   };
 
+  void set_segment(int root_id, const MotionSegment& seg);
   double speed_bound(int id) const;
   // Speed bounds of the body's centre and of its ring of optical elements [m/s].
   double centre_speed(int id) const;
@@ -161,8 +164,12 @@ class World {
   OpticalArray optics_;
   SpatialGrid grid_;
   std::vector<Body> bodies_;
-  std::vector<int> emitters_;
-  PredictionStats stats_;  // bodies with an LED on, ascending
+  std::vector<int> emitters_;  // bodies with an LED on, ascending
+  int moving_roots_ = 0;       // roots whose segment moves
+  // Set when the world leaves rest or its first LED comes on: the next affected_by lists
+  // every body, since any prediction may have been "none".
+  bool wake_all_ = false;
+  PredictionStats stats_;
   double last_rebin_ = 0;
   double vcap_ = 0;
   // Scratch buffers of the predictions.
