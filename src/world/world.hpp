@@ -142,7 +142,9 @@ class World {
     std::uint8_t listen = 0x0f;
     bool blocked = false;
     bool lit_since_affected = false;  // emitted at some time since the last affected_by
-    std::vector<int> chain;           // of a root: its members, front to rear (itself first)
+    // Largest |v| and |omega| of the segments replaced since the last affected_by (roots).
+    double prev_v = 0, prev_w = 0;
+    std::vector<int> chain;  // of a root: its members, front to rear (itself first)
   };
 
   void set_segment(int root_id, const MotionSegment& seg);
