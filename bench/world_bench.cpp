@@ -107,7 +107,11 @@ class Loop {
         continue;
       }
       const world::WorldEvent e = pending_[k];
-      if (e.kind == WorldEventKind::contact) {
+      const bool leader_waits = scene_ == Scene::mission && k == 0;  // never drives
+      if (leader_waits) {
+        if (e.kind == WorldEventKind::contact) w_.stop(k, e.before);
+        push_motion(k, it.t);
+      } else if (e.kind == WorldEventKind::contact) {
         w_.stop(k, e.before);
         plants_[k].set_stalled(e.before, true);
         changed(k, it.t);
