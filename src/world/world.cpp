@@ -334,6 +334,17 @@ WorldEvent World::next_motion_event(int id, double t) {
     out[1] = wall.value;
     safe[1] = wall.safe();
   };
+  // Already in contact and driving deeper into it (both stopped at the same crossing found
+  // by two predictions a hair apart): that is a contact now, not a state to leave.
+  bool self_moving = false;
+  for (int m : ch) self_moving = self_moving || speed_bound(m) > 0;
+  if (self_moving) {
+    eval(t, f0_, safe_);
+    if (f0_[0] <= 0) {
+      eval(t + pp.min_step_s, f1_, safe_);
+      if (f1_[0] < f0_[0]) return {t, t, WorldEventKind::contact};
+    }
+  }
   const Crossing c =
       first_crossing(eval, t, t1, pp.min_step_s, pp.time_tolerance_s, f0_, f1_, fm_, safe_, flo_);
   if (!c.found()) return {t1, t1, WorldEventKind::horizon};

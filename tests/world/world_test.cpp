@@ -209,6 +209,23 @@ TEST(World, RobotsStopOnContactWithEachOther) {
   EXPECT_EQ(aff, (std::vector<int>{0, 1}));
 }
 
+TEST(World, DrivingDeeperIntoAContactIsAContactAtOnce) {
+  // Two robots stopped inside the contact slop of each other (their two predictions found
+  // the same crossing a hair apart): driving on into the other is a contact straight away,
+  // backing off is free.
+  World w({}, 2);
+  w.place(0, {{0.4, 0.7}, 0}, 0);
+  w.place(1, {{0.4 + 0.12 + 2e-4, 0.7}, kPi}, 0);
+  w.set_motion(0, 1, 0.1, 0);
+  const WorldEvent e = w.next_motion_event(0, 1);
+  EXPECT_EQ(e.kind, WorldEventKind::contact);
+  EXPECT_EQ(e.t, 1.0);
+  w.set_motion(0, 1, -0.1, 0);
+  EXPECT_NE(w.next_motion_event(0, 1).kind, WorldEventKind::contact);
+  // The one at rest is not in contact by its own motion: no event for it.
+  EXPECT_NE(w.next_motion_event(1, 1).kind, WorldEventKind::contact);
+}
+
 TEST(World, CoupledRobotMovesWithItsPartner) {
   World w({}, 2);
   const double slop = 5e-4;
