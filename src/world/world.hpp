@@ -11,7 +11,7 @@
 // footprints comes within contact_slop of a wall or a robot outside the chain ("contact"),
 // (b) a front-plate or stair switch of the chain opens or closes ("switches"), or (c) a
 // footprint enters or leaves the boundary zone ("boundary"); next_optical_event(id, t)
-// returns the first change of any of the body's four receivers' visibility ("optics").
+// returns the first change of the visibility of a receiver the body listens to ("optics").
 // Without a change within horizon_s while something relevant moves, the result is a
 // "horizon" event at t + horizon_s (re-predict then); it is "none" at +infinity only while
 // the whole world is at rest (and, for optics, while no LED is on or the body listens to
