@@ -6,10 +6,13 @@
 // place, the motions of the find-leader and docking behaviours), stops on contact and
 // backs off, turns at the boundary; every change re-predicts the robots affected_by() it.
 // Robot 0 lights all four quadrants (the docking leader); "all_emit" lights every robot's
-// front quadrant instead (the worst case for the optics). The arena grows with N at the
-// thesis density (world_params.hpp). Counters: rtf = simulated / wall-clock seconds,
-// us_per_robot_s = wall microseconds per simulated robot-second, events_per_s = world
-// events per simulated second.
+// front quadrant instead (the worst case for the optics). BM_WorldMission is the mission's
+// case: the docking leader at rest with its quadrants and fine LED on, the others spinning
+// or driving arcs and listening to one receiver each. The arena grows with N at the thesis
+// density (world_params.hpp). Counters: rtf = simulated / wall-clock seconds, rtf_cpu =
+// simulated / thread CPU seconds, us_per_robot_s = wall microseconds per simulated
+// robot-second, events_per_s = world events per simulated second, and the predictions per
+// simulated second with their evaluations per prediction (World::stats()).
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
