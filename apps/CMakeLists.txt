@@ -1,5 +1,5 @@
 # The experiment run when `gremlins run` is given no file, embedded at build time.
-set(GREMLINS_DEFAULT_EXPERIMENT ${PROJECT_SOURCE_DIR}/experiments/phold.json)
+set(GREMLINS_DEFAULT_EXPERIMENT ${PROJECT_SOURCE_DIR}/experiments/mission.json)
 file(READ ${GREMLINS_DEFAULT_EXPERIMENT} GREMLINS_DEFAULT_EXPERIMENT_TEXT)
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${GREMLINS_DEFAULT_EXPERIMENT})
 configure_file(default_experiment.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/default_experiment.hpp @ONLY)

@@ -1,5 +1,10 @@
-# ALLIANCE: motivational behaviours, behaviour classes, the ideal broadcast medium.
-# Reaches the radio only through the Comms interface (comms.hpp).
-add_library(gremlins_behavior task_table.cpp motivation.cpp controller.cpp ideal_medium.cpp)
+# ALLIANCE: motivational behaviours, behaviour classes, the ideal broadcast medium; the
+# mission's eight behaviour sets (one file each, named after the set) and its FSM.
+# Reaches the radio only through the Comms interface (comms.hpp), the robot and the world
+# only through MissionSensors / MissionActuators.
+add_library(gremlins_behavior task_table.cpp motivation.cpp controller.cpp ideal_medium.cpp
+  mission_set.cpp mission_fsm.cpp leader.cpp find_leader_methodical.cpp find_leader_wander.cpp
+  determine_relative_position.cpp navigate_to_rear.cpp docking_approach.cpp docking_align.cpp
+  perform_dock.cpp)
 gremlins_layer(gremlins_behavior behavior)
 target_link_libraries(gremlins_behavior PUBLIC gremlins_des)

@@ -22,6 +22,7 @@ std::vector<RobotBody> make_bodies(const ClimbParams& p, const des::RandomStream
     const auto& v = p.variation;
     auto draw = [&](const Distribution& d) { return p.randomize ? d.sample(rng) : d.mean(); };
     dod.push_back(draw(v.initial_dod));
+    if (static_cast<std::size_t>(k) < p.start_dod.size()) dod.back() = p.start_dod[k];
     MotorParams lm = p.body.lift_motor, dm = p.body.drive_motor;
     lm.resistance_ohm *= draw(v.resistance_factor);
     lm.torque_constant *= draw(v.torque_constant_factor);

@@ -118,6 +118,10 @@ struct ClimbParams {
   world::StairsParams stairs{};
   GaitTable gait = table_5_1();
   double trace_dt_s = 0;  // > 0: record a trace sample at least this often
+  // Depth of discharge of robot k + 1 at the start, overriding the draw from
+  // variation.initial_dod (which is still drawn, so the other draws do not move); empty:
+  // every robot draws. The mission passes the charge left after docking.
+  std::vector<double> start_dod;
   bool randomize = true;  // false: every robot at the distributions' means, no faults
   bool record_segments = false;
 };

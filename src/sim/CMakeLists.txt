@@ -28,6 +28,8 @@ target_sources(gremlins_sim PRIVATE experiments/mac_params.cpp experiments/mac_t
                experiments/mac_predictions.cpp experiments/election.cpp
                experiments/world_params.cpp
                experiments/failure_detection.cpp experiments/frame.cpp)
+target_sources(gremlins_sim PRIVATE experiments/mission_params.cpp experiments/mission_run.cpp
+               experiments/mission.cpp)
 target_sources(gremlins_sim PRIVATE trace.cpp alliance_trace.cpp experiments/alliance_params.cpp
                experiments/alliance_world.cpp experiments/alliance_takeover.cpp
                experiments/alliance_tasks.cpp)

@@ -10,6 +10,7 @@
 #include "sim/experiments/frame.hpp"
 #include "sim/experiments/ishigami.hpp"
 #include "sim/experiments/link.hpp"
+#include "sim/experiments/mission.hpp"
 #include "sim/experiments/motor_step.hpp"
 #include "sim/experiments/phold.hpp"
 #include "sim/experiments/phy_throughput.hpp"
@@ -51,6 +52,8 @@ const Registry& builtin_registry() {
     r.add(make_alliance_takeover_experiment());
     r.add(make_alliance_tasks_experiment());
     r.add(make_ishigami_experiment());
+    r.add(make_mission_experiment());
+    r.add(make_docking_trials_experiment());
     return r;
   }();
   return registry;

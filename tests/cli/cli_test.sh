@@ -55,8 +55,8 @@ strip='json.dumps({k: v for k, v in d.items() if k != "timing"})'
   "$(json_get "$work/c.json" 'd["metrics"]["fingerprint"]')" ] && ok || bad "--seed had no effect"
 
 # run with no file runs the embedded default and prints to stdout
-"$bin" run --set end_time_s=1 >"$work/default.json" && \
-  [ "$(json_get "$work/default.json" 'd["experiment"], d["kind"]')" = "phold phold" ] \
+"$bin" run --set climb=false --set duration_s=20 >"$work/default.json" && \
+  [ "$(json_get "$work/default.json" 'd["experiment"], d["kind"]')" = "mission mission" ] \
   && ok || bad "default experiment"
 
 # validate and describe

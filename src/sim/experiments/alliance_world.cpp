@@ -100,7 +100,8 @@ class AllianceWorld::MacComms final : public behavior::Comms {
 };
 
 AllianceWorld::AllianceWorld(const AllianceMedium& m, const behavior::TaskTable& table, int robots,
-                             double rho_s, double retention_s, const des::RandomStreams& streams)
+                             double rho_s, double retention_s, const des::RandomStreams& streams,
+                             bool warm_start)
     : kind_(m.medium), rho_s_(rho_s) {
   if (m.medium == "mac") {
     mac::MacParams mp = m.mac;
@@ -111,7 +112,7 @@ AllianceWorld::AllianceWorld(const AllianceMedium& m, const behavior::TaskTable&
       mac_comms_.push_back(std::make_unique<MacComms>(team_->mac(r), table, *rec_));
       endpoints_.push_back(mac_comms_.back().get());
     }
-    team_->warm_start(0);
+    if (warm_start) team_->warm_start(0);
     return;
   }
   own_sim_ = std::make_unique<des::Simulator>();
@@ -142,6 +143,10 @@ void AllianceWorld::kill(int robot) {
   } else {
     ideal_->kill(static_cast<behavior::RobotId>(robot));
   }
+}
+
+void AllianceWorld::power_on(int robot) {
+  if (team_) team_->mac(robot).power_on();
 }
 
 double AllianceWorld::broadcast_period_s() const {

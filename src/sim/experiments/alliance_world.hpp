@@ -73,8 +73,10 @@ void check_medium(const AllianceMedium& m, std::size_t robots, double duration_s
 
 class AllianceWorld {
  public:
+  // warm_start false (medium mac): every radio stays off until power_on(r), and the team
+  // elects its leader itself (the mission's power-up sequence).
   AllianceWorld(const AllianceMedium& m, const behavior::TaskTable& table, int robots, double rho_s,
-                double retention_s, const des::RandomStreams& streams);
+                double retention_s, const des::RandomStreams& streams, bool warm_start = true);
   ~AllianceWorld();
   AllianceWorld(const AllianceWorld&) = delete;
   AllianceWorld& operator=(const AllianceWorld&) = delete;
@@ -83,6 +85,11 @@ class AllianceWorld {
   behavior::Comms& comms(int robot);
   // Robot dies: silent on the medium from now on.
   void kill(int robot);
+  // Medium mac: powers robot's radio up (cold start); no-op on the ideal medium.
+  void power_on(int robot);
+  // The MAC team and its recorder (medium mac), null on the ideal medium.
+  Team* team() { return team_.get(); }
+  TeamRecorder* recorder() { return rec_.get(); }
   // rho (ideal) or the mean frame period measured so far (mac; 0 before two frames).
   double broadcast_period_s() const;
   // Medium-specific metrics: "medium", and for the MAC its frames, boards received and

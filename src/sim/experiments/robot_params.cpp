@@ -492,5 +492,6 @@ Schema<Cfg> climb_schema() {
 
 template Schema<ClimbConfig> climb_schema<ClimbConfig>();
 template Schema<ClimbTrialsConfig> climb_schema<ClimbTrialsConfig>();
+template Schema<robot::ClimbParams> climb_schema<robot::ClimbParams>();
 
 }  // namespace gremlins::sim

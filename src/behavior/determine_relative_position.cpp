@@ -1,0 +1,39 @@
+#include "behavior/determine_relative_position.hpp"
+
+#include <array>
+
+namespace gremlins::behavior {
+
+namespace {
+constexpr std::array<std::uint8_t, 4> kOrder = {kPort, kStarboard, kFront, kRear};
+}
+
+void DetermineRelativePosition::start() {
+  x_.mem.partner = x_.sense.docking_leader();
+  x_.act.request(x_.mem.partner, Request::partner_found, 0);
+  k_ = 0;
+  ask();
+}
+
+void DetermineRelativePosition::ask() {
+  x_.act.request(x_.mem.partner, Request::quadrants, kOrder[static_cast<std::size_t>(k_)]);
+  after(x_.p.look_s / 2, [this] {
+    x_.sense.receivers();
+    after(x_.p.look_s / 2, [this] {
+      if (x_.sense.receivers() != 0) {
+        x_.mem.side = kOrder[static_cast<std::size_t>(k_)];
+        x_.act.request(x_.mem.partner, Request::quadrants, kAllQuadrants);
+        complete();
+        return;
+      }
+      if (++k_ == static_cast<int>(kOrder.size())) {
+        x_.act.request(x_.mem.partner, Request::abort, 0);
+        fail();
+        return;
+      }
+      ask();
+    });
+  });
+}
+
+}  // namespace gremlins::behavior

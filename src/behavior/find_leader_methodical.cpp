@@ -1,0 +1,55 @@
+#include "behavior/find_leader_methodical.hpp"
+
+#include <cmath>
+#include <numbers>
+
+namespace gremlins::behavior {
+
+void FindLeaderMethodical::start() {
+  x_.sense.receivers();  // reset the latch
+  in_turn_ = 0;
+  step_ = Step::turning;
+  after(x_.p.poll_s, [this] { look(); });
+}
+
+void FindLeaderMethodical::look() {
+  if (x_.sense.receivers() != 0) {
+    x_.act.halt();
+    x_.mem.found = true;
+    complete();
+    return;
+  }
+  const int steps = static_cast<int>(std::ceil(2 * std::numbers::pi / x_.p.spin_step_rad));
+  if (in_turn_ >= steps) {
+    ++spins_;
+    ++legs_;
+    in_turn_ = 0;
+    step_ = Step::leg;
+    x_.act.drive(x_.p.search_leg_m);
+    return;
+  }
+  ++in_turn_;
+  step_ = Step::turning;
+  x_.act.turn(x_.p.spin_step_rad);
+}
+
+void FindLeaderMethodical::motion_done() {
+  if (step_ == Step::escape) in_turn_ = 0;
+  after(x_.p.poll_s, [this] { look(); });
+}
+
+void FindLeaderMethodical::escape() {
+  x_.act.halt();
+  step_ = Step::escape;
+  x_.act.turn(-std::numbers::pi / 2);
+}
+
+void FindLeaderMethodical::contact() {
+  escape();
+}
+
+void FindLeaderMethodical::boundary() {
+  if (step_ == Step::leg) escape();
+}
+
+}  // namespace gremlins::behavior

@@ -1,0 +1,53 @@
+#include "behavior/find_leader_wander.hpp"
+
+namespace gremlins::behavior {
+
+namespace {
+constexpr double kGoldenAngleRad = 2.39996;
+}
+
+void FindLeaderWander::start() {
+  x_.sense.receivers();
+  turning_ = false;
+  x_.act.drive(x_.p.wander_leg_m);
+  after(x_.p.poll_s, [this] { poll(); });
+}
+
+void FindLeaderWander::stop() {
+  x_.act.halt();
+}
+
+void FindLeaderWander::poll() {
+  if (x_.sense.receivers() != 0) {
+    x_.act.halt();
+    x_.mem.found = true;
+    complete();
+    return;
+  }
+  after(x_.p.poll_s, [this] { poll(); });
+}
+
+void FindLeaderWander::change_direction() {
+  x_.act.halt();
+  turning_ = true;
+  x_.act.turn(kGoldenAngleRad);
+}
+
+void FindLeaderWander::motion_done() {
+  if (turning_) {
+    turning_ = false;
+    x_.act.drive(x_.p.wander_leg_m);
+  } else {
+    change_direction();
+  }
+}
+
+void FindLeaderWander::contact() {
+  change_direction();
+}
+
+void FindLeaderWander::boundary() {
+  if (!turning_) change_direction();
+}
+
+}  // namespace gremlins::behavior

@@ -1,0 +1,29 @@
+#pragma once
+// Behaviour set find-leader-wander (thesis 5.3.1 step 3, the alternative): drive straight,
+// reading the receivers while moving, until the boundary (or a contact, or the end of a
+// leg), then change direction by a fixed turn of 137.5 degrees (the golden angle, so
+// successive legs sweep every direction without a random draw). Completes when a
+// receiver sees the docking leader's LEDs.
+
+#include "behavior/mission_set.hpp"
+
+namespace gremlins::behavior {
+
+class FindLeaderWander final : public MissionSet {
+ public:
+  using MissionSet::MissionSet;
+  void motion_done() override;
+  void contact() override;
+  void boundary() override;
+
+ protected:
+  void start() override;
+  void stop() override;
+
+ private:
+  void poll();
+  void change_direction();
+  bool turning_ = false;
+};
+
+}  // namespace gremlins::behavior

@@ -1,0 +1,48 @@
+#include "behavior/mission_set.hpp"
+
+namespace gremlins::behavior {
+
+const char* request_name(Request r) {
+  switch (r) {
+    case Request::quadrants:
+      return "quadrant";
+    case Request::partner_found:
+      return "partner_found";
+    case Request::will_dock:
+      return "will_dock";
+    case Request::fine_led:
+      return "fine_led";
+    case Request::abort:
+      return "abort";
+  }
+  return "?";
+}
+
+void MissionSet::activate(Controller& c) {
+  c_ = &c;
+  start();
+}
+
+void MissionSet::deactivate() {
+  if (!c_) return;
+  c_ = nullptr;
+  x_.sim.cancel(timer_);
+  stop();
+}
+
+void MissionSet::after(double s, std::function<void()> f) {
+  x_.sim.cancel(timer_);
+  timer_ = x_.sim.schedule(des::Time::from_seconds(s), [this, f = std::move(f)] {
+    if (c_) f();
+  });
+}
+
+void MissionSet::complete() {
+  if (c_) c_->complete(id_);
+}
+
+void MissionSet::fail() {
+  if (c_) c_->fail(id_);
+}
+
+}  // namespace gremlins::behavior

@@ -1,0 +1,161 @@
+#include "sim/experiments/mission.hpp"
+
+#include <unistd.h>
+
+#include <atomic>
+#include <cmath>
+#include <exception>
+#include <iostream>
+#include <map>
+#include <mutex>
+#include <thread>
+
+#include "sim/experiments/mission_run.hpp"
+#include "sim/run_timer.hpp"
+#include "sim/statistics.hpp"
+
+namespace gremlins::sim {
+
+namespace {
+
+class MissionExperiment final : public TypedExperiment<MissionConfig> {
+ public:
+  std::string name() const override { return "mission"; }
+  std::string summary() const override {
+    return "the Gremlin mission: power-up, election, placement, docking under ALLIANCE, climb, "
+           "decoupling";
+  }
+
+ protected:
+  const Schema<MissionConfig>& schema() const override {
+    static const Schema<MissionConfig> s = mission_schema(false);
+    return s;
+  }
+  void check(const MissionConfig& c, const ConfigSource& src) const override {
+    check_mission(c, src);
+  }
+  RunResult run_typed(const MissionConfig& cfg, const RunContext& ctx) const override {
+    RunResult out;
+    out.metrics = run_mission(cfg, ctx.seed, ctx.run, ctx.trace, &out.timing);
+    return out;
+  }
+};
+
+class DockingTrialsExperiment final : public TypedExperiment<MissionConfig> {
+ public:
+  std::string name() const override { return "docking-trials"; }
+  std::string summary() const override {
+    return "docking time against failed attempts over many missions (thesis figure 7.9)";
+  }
+
+ protected:
+  const Schema<MissionConfig>& schema() const override {
+    static const Schema<MissionConfig> s = mission_schema(true);
+    return s;
+  }
+  void check(const MissionConfig& c, const ConfigSource& src) const override {
+    check_mission(c, src);
+  }
+  RunResult run_typed(const MissionConfig& c, const RunContext& ctx) const override {
+    MissionConfig cfg = c;
+    cfg.climb = false;
+    const auto n = static_cast<std::size_t>(cfg.trials);
+    const unsigned hw = std::max(1u, std::thread::hardware_concurrency());
+    const unsigned threads = static_cast<unsigned>(
+        std::min<std::size_t>(cfg.threads > 0 ? static_cast<std::size_t>(cfg.threads) : hw, n));
+    const std::uint64_t seed = des::RandomStreams(ctx.seed, ctx.run).key("docking-trials");
+    std::vector<Json> results(n);
+    std::atomic<std::size_t> next{0}, done{0};
+    std::exception_ptr error;
+    std::mutex mu;
+    const bool tty = ::isatty(STDERR_FILENO) == 1;
+    const RunTimer timer;
+    auto work = [&] {
+      try {
+        for (std::size_t t; (t = next.fetch_add(1)) < n;) {
+          results[t] = run_mission(cfg, seed, t, nullptr, nullptr);
+          const std::size_t k = ++done;
+          if (tty && (k % 10 == 0 || k == n)) {
+            const std::lock_guard lock(mu);
+            std::cerr << "\rdocking-trials: " << k << "/" << n << std::flush;
+            if (k == n) std::cerr << "\n";
+          }
+        }
+      } catch (...) {
+        const std::lock_guard lock(mu);
+        if (!error) error = std::current_exception();
+        next.store(n);
+      }
+    };
+    std::vector<std::thread> pool;
+    for (unsigned k = 1; k < threads; ++k) pool.emplace_back(work);
+    work();
+    for (auto& th : pool) th.join();
+    if (error) std::rethrow_exception(error);
+    const Elapsed elapsed = timer.elapsed();
+
+    std::map<int, std::vector<double>> by_failures;
+    std::size_t not_formed = 0, docks = 0, with_takeover = 0, takeovers = 0;
+    double simulated = 0, sx = 0, sy = 0, sxx = 0, sxy = 0;
+    std::size_t m = 0;
+    for (const auto& r : results) {
+      simulated += r["simulated_s"].get<double>();
+      for (const auto& d : r["docks"]) {
+        ++docks;
+        const int k = d["takeovers"].get<int>();
+        takeovers += static_cast<std::size_t>(k);
+        with_takeover += k > 0;
+      }
+      if (r["docking_time_s"].is_null()) {
+        ++not_formed;
+        continue;
+      }
+      const int f = r["failed_attempts"].get<int>();
+      const double y = r["docking_time_s"].get<double>();
+      by_failures[f].push_back(y);
+      sx += f;
+      sy += y;
+      sxx += static_cast<double>(f) * f;
+      sxy += f * y;
+      ++m;
+    }
+    RunResult out;
+    auto& mt = out.metrics;
+    Json rows = Json::array();
+    for (auto& [f, v] : by_failures) {
+      const Summary s = summarize(v);
+      rows.push_back({{"failed_attempts", f},
+                      {"mean", s.mean},
+                      {"sd", s.sd},
+                      {"ci95", s.n >= 2 ? Json::array({s.ci95_low, s.ci95_high}) : Json(nullptr)},
+                      {"p50", s.p50},
+                      {"p95", s.p95},
+                      {"n", s.n}});
+    }
+    mt["trials"] = n;
+    mt["docking_time_by_failures"] = rows;
+    mt["chains_not_formed"] = not_formed;
+    mt["docks"] = docks;
+    mt["takeovers_per_dock"] = docks ? static_cast<double>(takeovers) / docks : 0.0;
+    mt["share_of_docks_with_takeover"] = docks ? static_cast<double>(with_takeover) / docks : 0.0;
+    const double md = static_cast<double>(m);
+    const double den = md * sxx - sx * sx;
+    mt["seconds_per_failed_attempt"] =
+        m >= 2 && den > 0 ? Json((md * sxy - sx * sy) / den) : Json(nullptr);
+    report_clock(out.timing, elapsed, simulated);
+    out.timing["threads"] = threads;
+    out.reference["thesis_seconds_per_failed_attempt"] = 30;
+    return out;
+  }
+};
+
+}  // namespace
+
+std::unique_ptr<ExperimentKind> make_mission_experiment() {
+  return std::make_unique<MissionExperiment>();
+}
+std::unique_ptr<ExperimentKind> make_docking_trials_experiment() {
+  return std::make_unique<DockingTrialsExperiment>();
+}
+
+}  // namespace gremlins::sim

@@ -1,0 +1,147 @@
+#include "sim/experiments/mission_run.hpp"
+#include "sim/experiments/robot_params.hpp"
+
+namespace gremlins::sim {
+
+namespace {
+
+Schema<behavior::MissionSetParams> sets_schema() {
+  using P = behavior::MissionSetParams;
+  const P d;
+  Schema<P> s;
+  s.number("poll_s", &P::poll_s, d.poll_s, Bounds::above(0), "s",
+           "receivers read this often while a set watches them (assumption: 20 Hz latch poll)");
+  s.number("spin_step_rad", &P::spin_step_rad, d.spin_step_rad, Bounds{0, 3.2, true, false}, "rad",
+           "find-leader-methodical: spin step (30 deg keeps the 45 deg cones overlapping)");
+  s.number("search_leg_m", &P::search_leg_m, d.search_leg_m, Bounds::above(0), "m",
+           "find-leader-methodical: leg between two spins (a fifth of the arena)");
+  s.number("wander_leg_m", &P::wander_leg_m, d.wander_leg_m, Bounds::above(0), "m",
+           "find-leader-wander: longest straight leg");
+  s.number("look_s", &P::look_s, d.look_s, Bounds::above(0), "s",
+           "determine-relative-position: wait per quadrant request (must exceed the request "
+           "latency; two 0.5 s frames)");
+  s.number("standoff_m", &P::standoff_m, d.standoff_m, Bounds::above(0), "m",
+           "navigate-to-rear: approach start behind the leader's centre");
+  s.number("side_clearance_m", &P::side_clearance_m, d.side_clearance_m, Bounds::above(0), "m",
+           "navigate-to-rear: side offset of the waypoints around the leader");
+  s.integer("nav_passes", &P::nav_passes, d.nav_passes, 1, 10, "1",
+            "navigate-to-rear: planning passes (later ones from the approach point)");
+  s.number("beam_lost_s", &P::beam_lost_s, d.beam_lost_s, Bounds::above(0), "s",
+           "docking-approach: the fine LED may be unseen this long");
+  s.number("align_back_m", &P::align_back_m, d.align_back_m, Bounds::above(0), "m",
+           "docking-align: reverse distance");
+  s.number("align_turn_rad", &P::align_turn_rad, d.align_turn_rad, Bounds::above(0), "rad",
+           "docking-align: turn toward the pressed switch (2 deg)");
+  s.integer("align_tries", &P::align_tries, d.align_tries, 0, 100, "1",
+            "docking-align: re-approaches before the set fails");
+  return s;
+}
+
+Schema<MissionFaults> faults_schema() {
+  using F = MissionFaults;
+  const F d;
+  Schema<F> s;
+  s.integer("kill_robot", &F::kill_robot, d.kill_robot, std::int64_t{-1}, std::int64_t{65534}, "1",
+            "robot that dies at kill_at_s (-1: none)");
+  s.choice("kill_role", &F::kill_role, d.kill_role,
+           {"none", "docking_leader", "mac_leader", "docking"},
+           "pick the robot that dies by its role at kill_at_s instead of by id");
+  s.number("kill_at_s", &F::kill_at_s, d.kill_at_s, Bounds::at_least(0), "s", "time of death");
+  s.integer("deaf_robot", &F::deaf_robot, d.deaf_robot, std::int64_t{-1}, std::int64_t{65534}, "1",
+            "robot whose radio is off for a while (-1: none)");
+  s.number("deaf_from_s", &F::deaf_from_s, d.deaf_from_s, Bounds::at_least(0), "s",
+           "start of the deaf window");
+  s.number("deaf_for_s", &F::deaf_for_s, d.deaf_for_s, Bounds::at_least(0), "s",
+           "length of the deaf window");
+  s.integer("brownout_robot", &F::brownout_robot, d.brownout_robot, std::int64_t{-1},
+            std::int64_t{65534}, "1", "robot that starts nearly empty (-1: none)");
+  s.number("brownout_dod", &F::brownout_dod, d.brownout_dod, Bounds{0, 1, false, true}, "1",
+           "its starting depth of discharge");
+  s.integer("misaligned_robot", &F::misaligned_robot, d.misaligned_robot, std::int64_t{-1},
+            std::int64_t{65534}, "1", "robot whose approach always ends off-centre (-1: none)");
+  s.number("misalignment_m", &F::misalignment_m, d.misalignment_m, Bounds::at_least(0), "m",
+           "its lateral offset (beyond the taper's 2 cm it cannot dock)");
+  return s;
+}
+
+}  // namespace
+
+Schema<MissionConfig> mission_schema(bool docking_trials) {
+  using C = MissionConfig;
+  const C d;
+  Schema<C> s;
+  s.integer("robots", &C::robots, d.robots, std::int64_t{2}, std::int64_t{1000}, "1",
+            "team size (thesis: 3)");
+  s.number("power_interval_s", &C::power_interval_s, d.power_interval_s, Bounds::at_least(0), "s",
+           "robots are powered up this far apart, in id order (thesis set-up: 2 s)");
+  s.number("duration_s", &C::duration_s, d.duration_s, Bounds::above(0), "s",
+           "longest mission (then the result is time_limit)");
+  s.choice("search", &C::search, d.search, {"methodical", "wander"},
+           "find-leader set the robots use (thesis 5.3.1 gives both)");
+  s.number("initial_dod", &C::initial_dod, d.initial_dod, Bounds{0, 1, false, true}, "1",
+           "depth of discharge of every pack at power-up (assumption: so that the climb starts "
+           "inside the calibrated 0.65-0.93 range after docking)");
+  s.number("drive_duty", &C::drive_duty, d.drive_duty, Bounds{0, 1, true, false}, "1",
+           "wheel duty of straight legs (assumption: about 8 cm/s)");
+  s.number("turn_duty", &C::turn_duty, d.turn_duty, Bounds{0, 1, true, false}, "1",
+           "wheel duty of turns in place (assumption)");
+  s.number("estimate_position_sd_m", &C::estimate_position_sd_m, d.estimate_position_sd_m,
+           Bounds::at_least(0), "m",
+           "sd of each coordinate of the leader estimate (the outcome of figure 5.9 steps 1-3; "
+           "assumption, sets how often a dock misses the 2 cm taper)");
+  s.number("estimate_heading_sd_rad", &C::estimate_heading_sd_rad, d.estimate_heading_sd_rad,
+           Bounds::at_least(0), "rad", "sd of the estimate's heading (assumption)");
+  s.number("dock_duration_s", &C::dock_duration_s, d.dock_duration_s, Bounds::above(0), "s",
+           "perform-dock: lift up, plate down, coupling screw (assumption)");
+  s.number("dock_current_a", &C::dock_current_a, d.dock_current_a, Bounds::at_least(0), "A",
+           "perform-dock: lift and screw motor current drawn from the pack (assumption)");
+  s.number("riser_gap_m", &C::riser_gap_m, d.riser_gap_m, Bounds::above(0), "m",
+           "placement: the leader's front stops this far from the riser (climb model's "
+           "first_face_m)");
+  s.number("decouple_s", &C::decouple_s, d.decouple_s, Bounds::at_least(0), "s",
+           "decoupling: time per coupling screw (assumption)");
+  s.number("retreat_back_m", &C::retreat_back_m, d.retreat_back_m, Bounds::at_least(0), "m",
+           "after a failed attempt the robot reverses this far (assumption)");
+  s.number("retreat_side_m", &C::retreat_side_m, d.retreat_side_m, Bounds::at_least(0), "m",
+           "then turns left and drives this far, off the leader's centre line, so that it "
+           "does not block the next approach (assumption; the thesis's failed robot waits "
+           "behind the leader)");
+  s.group("world", &C::world, world_schema(), "docking world and drive plant (docs/world.md)");
+  s.group("sets", &C::sets, sets_schema(), "behaviour set parameters (docs/behavior.md)");
+  s.group("alliance", &C::alliance, alliance_schema(), "ALLIANCE parameters");
+  s.group("faults", &C::faults, faults_schema(), "injected faults");
+  add_medium_params(s);
+  if (docking_trials) {
+    s.integer("trials", &C::trials, d.trials, std::int64_t{1}, std::int64_t{1'000'000}, "1",
+              "missions (without the climb)");
+    s.integer("threads", &C::threads, d.threads, std::int64_t{0}, std::int64_t{1024}, "1",
+              "worker threads (0 = every hardware thread); results do not depend on it");
+  } else {
+    s.boolean("climb", &C::climb, d.climb, "climb once the chain has formed");
+    s.group("climb_params", &C::climb_params, climb_schema<robot::ClimbParams>(),
+            "climbing model (robot::ClimbTrial; robots and start charge come from the mission)");
+  }
+  return s;
+}
+
+void check_mission(const MissionConfig& c, const ConfigSource& src) {
+  check_world_config(c.world, src, "world");
+  check_alliance(c.alliance, static_cast<std::size_t>(c.robots), 8, src, "alliance");
+  check_medium(c, static_cast<std::size_t>(c.robots), c.duration_s, src);
+  const auto check_id = [&](std::int64_t id, const char* key) {
+    if (id >= c.robots) {
+      const Json got = id;
+      src.fail(std::string("faults.") + key, "-1 or a robot id below robots", &got);
+    }
+  };
+  check_id(c.faults.kill_robot, "kill_robot");
+  check_id(c.faults.deaf_robot, "deaf_robot");
+  check_id(c.faults.brownout_robot, "brownout_robot");
+  check_id(c.faults.misaligned_robot, "misaligned_robot");
+  if (c.sets.look_s <= c.ideal.latency_s && c.medium == "ideal") {
+    const Json got = c.sets.look_s;
+    src.fail("sets.look_s", "longer than ideal.latency_s (a request must arrive first)", &got);
+  }
+}
+
+}  // namespace gremlins::sim

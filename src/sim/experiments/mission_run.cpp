@@ -1,0 +1,967 @@
+#include "sim/experiments/mission_run.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <memory>
+#include <numbers>
+#include <optional>
+#include <random>
+
+#include "behavior/controller.hpp"
+#include "behavior/determine_relative_position.hpp"
+#include "behavior/docking_align.hpp"
+#include "behavior/docking_approach.hpp"
+#include "behavior/find_leader_methodical.hpp"
+#include "behavior/find_leader_wander.hpp"
+#include "behavior/leader.hpp"
+#include "behavior/mission_fsm.hpp"
+#include "behavior/navigate_to_rear.hpp"
+#include "behavior/perform_dock.hpp"
+#include "robot/drive_plant.hpp"
+#include "sim/alliance_trace.hpp"
+#include "sim/experiments/robot_params.hpp"
+#include "sim/run_timer.hpp"
+#include "sim/trace.hpp"
+#include "world/world.hpp"
+
+namespace gremlins::sim {
+
+using behavior::MissionState;
+using behavior::Request;
+using behavior::SetId;
+
+namespace {
+
+// Set ids of the mission's table: three single-set tasks and the docking class.
+constexpr SetId kLeaderSet = 1, kMethodical = 2, kWander = 3, kDetermine = 4, kNavigate = 5,
+                kApproach = 6, kAlign = 7, kPerform = 8;
+constexpr int kSets = 8;
+
+behavior::TaskTable mission_table() {
+  return behavior::TaskTable(
+      kSets, {{"docking", {kDetermine, kNavigate, kApproach, kAlign, kPerform}}},
+      {"leader", "find-leader-methodical", "find-leader-wander", "determine-relative-position",
+       "navigate-to-rear", "docking-approach", "docking-align", "perform-dock"});
+}
+
+bool in_class(SetId s) {
+  return s >= kDetermine && s <= kPerform;
+}
+
+double wrap(double a) {
+  return std::remainder(a, 2 * std::numbers::pi);
+}
+
+class Mission;
+
+// One robot as the controller sees it: the mission's sensors and actuators over the world
+// and the drive plant, and ALLIANCE's sensory feedback.
+class Robot final : public behavior::MissionSensors,
+                    public behavior::MissionActuators,
+                    public behavior::Sensors {
+ public:
+  Robot(Mission& m, int id);
+  std::uint8_t receivers() override;
+  behavior::BumperState bumpers() override;
+  std::optional<behavior::RelativePose> leader_estimate() override;
+  behavior::RobotId docking_leader() const override;
+  void drive(double distance_m) override;
+  void turn(double angle_rad) override;
+  void forward() override;
+  void halt() override;
+  void set_leds(std::uint8_t quadrants, bool fine) override;
+  void request(behavior::RobotId to, Request what, int arg) override;
+  void perform_dock(behavior::RobotId leader) override;
+  bool applicable(behavior::TaskId task, SetId entry) const override;
+
+  behavior::MissionSet* active_set() const;
+  void command(double dl, double dr, double distance_revs);
+  void enter(MissionState s);
+
+  Mission& m_;
+  int id_;
+  std::unique_ptr<robot::DrivePlant> plant;
+  std::unique_ptr<behavior::Controller> ctl;
+  behavior::MissionMemory mem;
+  std::vector<std::unique_ptr<behavior::MissionSet>> sets;  // index set - 1
+  behavior::MissionFsm fsm;
+  des::Engine est_rng;
+  bool alive = true, docked = false, scripted = false;
+  std::function<void()> script_next;
+  des::EventId motion_ev, world_ev, dock_ev;
+  std::uint8_t last_ir = 0;
+  behavior::BumperState last_bumpers{};
+  double q0_ah = 0;
+  std::vector<double> phase_q;  // charge drawn at each phase start [Ah]
+};
+
+struct DockRecord {
+  double start_s = -1, end_s = -1;
+  int failed_attempts = 0, takeovers = 0;
+  int follower = -1, leader = -1;
+};
+
+class Mission final : public behavior::AllianceObserver {
+ public:
+  Mission(const MissionConfig& cfg, std::uint64_t seed, std::uint64_t run, TraceWriter* trace)
+      : cfg_(cfg),
+        n_(static_cast<int>(cfg.robots)),
+        streams_(seed, run),
+        table_(mission_table()),
+        medium_(cfg, table_, n_, cfg.alliance.rho_s, cfg.alliance.tau_s, streams_, false),
+        sim_(medium_.sim()),
+        world_(cfg.world.world(), n_),
+        trace_(trace) {}
+
+  Json run(Json* timing);
+
+  // The one place where world predictions are made: every robot whose prediction `id`'s
+  // change makes stale is re-predicted and its next world event scheduled.
+  void predict(int id);
+  void world_event(int id, world::WorldEventKind k);
+  void deliver(int from, int to, Request what, int arg);
+  void dock_done(int follower, int leader);
+  void kill(int id, const std::string& why);
+  // A robot whose docking attempt failed backs off retreat_back_m, turns left and drives
+  // retreat_side_m, off the leader's centre line, before it may search again.
+  void retreat(int id);
+  double t() const { return sim_.now().to_seconds(); }
+  double request_latency_s() const {
+    const double p = medium_.broadcast_period_s();
+    return cfg_.medium == "mac" ? (p > 0 ? p : 0.5) : cfg_.ideal.latency_s;
+  }
+
+  // Trace records (mission_trace_spec.md).
+  void tr_pose(int id);
+  void tr(const Json& j) {
+    if (trace_) trace_->line(j.dump());
+  }
+  Json ev(const char* name) const {
+    Json j;
+    j["t"] = t();
+    j["ev"] = name;
+    return j;
+  }
+
+  // AllianceObserver
+  void activated(behavior::RobotId r, SetId s, des::Time t, behavior::ActivationCause c) override;
+  void deactivated(behavior::RobotId r, SetId s, des::Time t, behavior::EndCause c) override;
+  void motivation(behavior::RobotId r, SetId s, des::Time t, double m, double rate, double theta,
+                  behavior::RateReason reason) override {
+    if (atrace_) atrace_->motivation(r, s, t, m, rate, theta, reason);
+  }
+  void claim_heard(behavior::RobotId a, behavior::RobotId b, SetId s, des::Time t) override {
+    if (atrace_) atrace_->claim_heard(a, b, s, t);
+  }
+
+  const MissionConfig& cfg_;
+  int n_;
+  des::RandomStreams streams_;
+  behavior::TaskTable table_;
+  AllianceWorld medium_;
+  des::Simulator& sim_;
+  world::World world_;
+  TraceWriter* trace_;
+  std::optional<AllianceTrace> atrace_;
+  std::vector<std::unique_ptr<Robot>> robots_;
+  std::vector<int> affected_;
+
+  MissionState phase_ = MissionState::power_up;
+  int mac_leader_ = -1, docking_leader_ = -1;
+  std::optional<double> election_s_, placement_s_, chain_s_;
+  std::vector<DockRecord> docks_;
+  DockRecord current_;
+  int in_class_ = 0, max_in_class_ = 0;
+  double overlap_since_ = 0, max_overlap_s_ = 0;
+  std::uint16_t instance_ = 0;
+  std::string end_reason_ = "time_limit";
+  std::vector<std::string> events_;  // named fault outcomes
+  Json climb_ = nullptr;
+  std::uint64_t dock_attempts_ = 0, dock_failures_ = 0;
+  std::vector<double> phase_start_;  // mission time of each phase start
+  std::vector<double> deaf_until_;
+};
+
+Robot::Robot(Mission& m, int id)
+    : m_(m),
+      id_(id),
+      est_rng(m.streams_.stream("mission/robot/" + std::to_string(id) + "/estimate")) {
+  const auto& cfg = m.cfg_;
+  double dod = cfg.initial_dod;
+  if (id == cfg.faults.brownout_robot) dod = cfg.faults.brownout_dod;
+  q0_ah = dod * cfg.world.drive.battery.capacity_ah;
+  plant = std::make_unique<robot::DrivePlant>(
+      cfg.world.drive, m.streams_.stream("mission/robot/" + std::to_string(id) + "/drive"), q0_ah,
+      0.0);
+}
+
+behavior::MissionSet* Robot::active_set() const {
+  if (!ctl || !ctl->running()) return nullptr;
+  const SetId s = ctl->active();
+  if (s == behavior::kIdle) return nullptr;
+  return sets[static_cast<std::size_t>(s) - 1].get();
+}
+
+std::uint8_t Robot::receivers() {
+  if (!alive) return 0;
+  const std::uint8_t v = m_.world_.visible(id_, m_.t());
+  if (m_.trace_ && v != last_ir) {
+    Json j = m_.ev("ir");
+    j["robot"] = id_;
+    j["receivers"] = v;
+    m_.tr(j);
+  }
+  last_ir = v;
+  return v;
+}
+
+behavior::BumperState Robot::bumpers() {
+  const world::Bumpers b = m_.world_.bumpers(id_, m_.t());
+  return {b.front_left, b.front_right, b.stair};
+}
+
+std::optional<behavior::RelativePose> Robot::leader_estimate() {
+  const int l = m_.docking_leader_;
+  if (l < 0 || l == id_) return std::nullopt;
+  const double t = m_.t();
+  const world::Pose me = m_.world_.pose(id_, t), lp = m_.world_.pose(l, t);
+  const double dx = lp.p.x - me.p.x, dy = lp.p.y - me.p.y;
+  const double c = std::cos(me.theta), s = std::sin(me.theta);
+  std::normal_distribution<double> pos(0, m_.cfg_.estimate_position_sd_m),
+      head(0, m_.cfg_.estimate_heading_sd_rad);
+  behavior::RelativePose r;
+  r.x = c * dx + s * dy + pos(est_rng);
+  r.y = -s * dx + c * dy + pos(est_rng);
+  r.theta = wrap(lp.theta - me.theta + head(est_rng));
+  if (id_ == m_.cfg_.faults.misaligned_robot) r.y += m_.cfg_.faults.misalignment_m;
+  return r;
+}
+
+behavior::RobotId Robot::docking_leader() const {
+  return static_cast<behavior::RobotId>(std::max(m_.docking_leader_, 0));
+}
+
+void Robot::command(double dl, double dr, double distance_revs) {
+  if (!alive) return;
+  const double t = m_.t();
+  m_.sim_.cancel(motion_ev);
+  if (m_.world_.blocked(id_)) plant->set_stalled(t, false);
+  const robot::BodyMotion bm = plant->command(t, dl, dr);
+  m_.world_.set_motion(id_, t, bm.v, bm.omega);
+  m_.tr_pose(id_);
+  if (distance_revs > 0) {
+    const double rate = plant->wheel_revs(0, t + 1) - plant->wheel_revs(0, t);
+    if (rate > 0) {
+      motion_ev = m_.sim_.schedule(des::Time::from_seconds(distance_revs / rate), [this] {
+        halt();
+        if (scripted) {
+          if (script_next) script_next();
+        } else if (auto* s = active_set()) {
+          s->motion_done();
+        }
+      });
+    }
+  }
+  m_.predict(id_);
+}
+
+void Robot::drive(double d) {
+  const auto& p = m_.cfg_.world.drive;
+  const double duty = d >= 0 ? m_.cfg_.drive_duty : -m_.cfg_.drive_duty;
+  command(duty, duty, std::abs(d) / (2 * std::numbers::pi * p.wheel_radius_m));
+}
+
+void Robot::turn(double a) {
+  const auto& p = m_.cfg_.world.drive;
+  const double duty = a >= 0 ? m_.cfg_.turn_duty : -m_.cfg_.turn_duty;
+  command(-duty, duty, std::abs(a) * p.track_m / 2 / (2 * std::numbers::pi * p.wheel_radius_m));
+}
+
+void Robot::forward() {
+  command(m_.cfg_.drive_duty, m_.cfg_.drive_duty, 0);
+}
+
+void Robot::halt() {
+  m_.sim_.cancel(motion_ev);
+  if (!m_.world_.segment(id_).moving() && plant->motion().v == 0 && plant->motion().omega == 0)
+    return;
+  const double t = m_.t();
+  plant->command(t, 0, 0);
+  m_.world_.set_motion(id_, t, 0, 0);
+  m_.tr_pose(id_);
+  m_.predict(id_);
+}
+
+void Robot::set_leds(std::uint8_t quadrants, bool fine) {
+  m_.world_.set_leds(id_, world::LedState{quadrants, fine});
+  if (m_.trace_) {
+    Json j = m_.ev("leds");
+    j["robot"] = id_;
+    j["quadrants"] = quadrants;
+    j["fine"] = fine;
+    m_.tr(j);
+  }
+}
+
+void Robot::request(behavior::RobotId to, Request what, int arg) {
+  if (!alive || m_.t() < m_.deaf_until_[static_cast<std::size_t>(id_)]) return;
+  const int from = id_;
+  m_.sim_.schedule(des::Time::from_seconds(m_.request_latency_s()),
+                   [this, from, to, what, arg] { m_.deliver(from, to, what, arg); });
+}
+
+void Robot::perform_dock(behavior::RobotId leader) {
+  const double t = m_.t();
+  plant->set_auxiliary_current(t, m_.cfg_.dock_current_a);
+  const int l = leader;
+  dock_ev = m_.sim_.schedule(des::Time::from_seconds(m_.cfg_.dock_duration_s), [this, l] {
+    const double now = m_.t();
+    plant->set_auxiliary_current(now, 0);
+    bool ok = false;
+    world::Alignment a;
+    if (alive && m_.robots_[static_cast<std::size_t>(l)]->alive && l == m_.docking_leader_) {
+      a = m_.world_.couple(id_, l, now);
+      ok = a.aligned;
+    }
+    ++m_.dock_attempts_;
+    if (!ok) ++m_.dock_failures_;
+    if (m_.trace_) {
+      Json j = m_.ev("dock_attempt");
+      j["follower"] = id_;
+      j["leader"] = l;
+      j["ok"] = ok;
+      j["offset_m"] = a.lateral_offset_m;
+      j["heading_deg"] = a.heading_error_rad * 180 / std::numbers::pi;
+      m_.tr(j);
+    }
+    if (auto* s = active_set(); s && s->id() == kPerform) s->dock_result(ok);
+    if (ok) m_.dock_done(id_, l);
+  });
+}
+
+bool Robot::applicable(behavior::TaskId, SetId entry) const {
+  if (!alive || scripted || m_.phase_ != MissionState::docking) return false;
+  const bool leader = m_.docking_leader_ == id_;
+  const bool docked = m_.world_.chain(m_.world_.root(id_)).size() > 1;
+  switch (entry) {
+    case kLeaderSet:
+      return leader;
+    case kMethodical:
+      return !leader && !docked && !mem.found && m_.cfg_.search == "methodical";
+    case kWander:
+      return !leader && !docked && !mem.found && m_.cfg_.search == "wander";
+    case kDetermine:
+      return !leader && !docked && mem.found && m_.docking_leader_ >= 0;
+    default:
+      return false;
+  }
+}
+
+void Robot::enter(MissionState s) {
+  if (fsm.state() == s) return;
+  if (!behavior::allowed(fsm.state(), s)) return;
+  fsm.enter(s);
+  if (m_.trace_) {
+    Json j = m_.ev("fsm");
+    j["robot"] = id_;
+    j["state"] = behavior::state_name(s);
+    m_.tr(j);
+  }
+}
+
+void Mission::tr_pose(int id) {
+  if (!trace_) return;
+  const double now = t();
+  const world::Pose p = world_.pose(id, now);
+  const auto& seg = world_.segment(id);
+  Json j = ev("pose");
+  j["robot"] = id;
+  j["x"] = p.p.x;
+  j["y"] = p.p.y;
+  j["theta"] = p.theta;
+  j["v"] = seg.v;
+  j["omega"] = seg.omega;
+  tr(j);
+}
+
+void Mission::predict(int id) {
+  const double now = t();
+  affected_.clear();
+  world_.affected_by(id, now, affected_);
+  for (const int j : affected_) {
+    Robot& r = *robots_[static_cast<std::size_t>(j)];
+    sim_.cancel(r.world_ev);
+    if (!world_.segment(j).moving()) continue;
+    const world::WorldEvent e = world_.next_motion_event(j, now);
+    if (!std::isfinite(e.t)) continue;
+    const auto k = e.kind;
+    r.world_ev = sim_.schedule_at(std::max(sim_.now(), des::Time::from_seconds(e.t)),
+                                  [this, j, k] { world_event(j, k); });
+  }
+}
+
+void Mission::world_event(int id, world::WorldEventKind k) {
+  Robot& r = *robots_[static_cast<std::size_t>(id)];
+  const double now = t();
+  if (k == world::WorldEventKind::contact) {
+    sim_.cancel(r.motion_ev);
+    world_.stop(id, now);
+    r.plant->command(now, 0, 0);
+    tr_pose(id);
+    predict(id);
+    if (r.scripted) {
+      if (r.script_next) r.script_next();
+    } else if (auto* s = r.active_set()) {
+      s->contact();
+    }
+    return;
+  }
+  if (k == world::WorldEventKind::switches && trace_) {
+    const auto b = r.bumpers();
+    if (b.front_left != r.last_bumpers.front_left || b.front_right != r.last_bumpers.front_right ||
+        b.stair != r.last_bumpers.stair) {
+      Json j = ev("bumper");
+      j["robot"] = id;
+      j["front_left"] = b.front_left;
+      j["front_right"] = b.front_right;
+      j["stair"] = b.stair;
+      tr(j);
+      r.last_bumpers = b;
+    }
+  }
+  predict(id);
+  if (k == world::WorldEventKind::boundary && world_.in_boundary_zone(id, now) && !r.scripted) {
+    if (auto* s = r.active_set()) s->boundary();
+  }
+}
+
+void Mission::deliver(int from, int to, Request what, int arg) {
+  Robot& r = *robots_.at(static_cast<std::size_t>(to));
+  if (!r.alive || t() < deaf_until_[static_cast<std::size_t>(to)]) return;
+  if (trace_) {
+    Json j = ev("request");
+    j["from"] = from;
+    j["to"] = to;
+    j["what"] = behavior::request_name(what);
+    j["arg"] = arg;
+    tr(j);
+  }
+  if (auto* s = r.active_set()) s->request(static_cast<behavior::RobotId>(from), what, arg);
+}
+
+void Mission::activated(behavior::RobotId r, SetId s, des::Time at, behavior::ActivationCause c) {
+  if (atrace_) atrace_->activated(r, s, at, c);
+  if (s != kDetermine) return;
+  if (current_.start_s < 0) current_.start_s = at.to_seconds();
+  if (in_class_ > 0) ++current_.takeovers;
+  if (++in_class_ == 2) overlap_since_ = at.to_seconds();
+  max_in_class_ = std::max(max_in_class_, in_class_);
+}
+
+void Mission::deactivated(behavior::RobotId r, SetId s, des::Time at, behavior::EndCause c) {
+  if (atrace_) atrace_->deactivated(r, s, at, c);
+  if (!in_class(s)) return;
+  const bool done = c == behavior::EndCause::completed;
+  if (done && s != kPerform) return;
+  if (in_class_-- == 2) max_overlap_s_ = std::max(max_overlap_s_, at.to_seconds() - overlap_since_);
+  Robot& rb = *robots_[r];
+  if (!done) {
+    ++current_.failed_attempts;
+    rb.mem.found = false;
+    if (rb.alive && docking_leader_ >= 0) rb.request(rb.mem.partner, Request::abort, 0);
+    if (rb.alive) sim_.schedule(des::Time{}, [this, r] { retreat(r); });
+  }
+}
+
+void Mission::retreat(int id) {
+  Robot& r = *robots_[static_cast<std::size_t>(id)];
+  if (!r.alive || r.docked || phase_ != MissionState::docking) return;
+  r.scripted = true;
+  auto step = std::make_shared<int>(0);
+  r.script_next = [this, &r, step] {
+    switch ((*step)++) {
+      case 0:
+        return r.drive(-cfg_.retreat_back_m);
+      case 1:
+        return r.turn(std::numbers::pi / 2);
+      case 2:
+        return r.drive(cfg_.retreat_side_m);
+      default:
+        r.scripted = false;
+        sim_.schedule(des::Time{}, [&r] { r.script_next = nullptr; });
+    }
+  };
+  r.script_next();
+}
+
+void Mission::dock_done(int follower, int leader) {
+  Robot& f = *robots_[static_cast<std::size_t>(follower)];
+  f.docked = true;
+  current_.end_s = t();
+  current_.follower = follower;
+  current_.leader = leader;
+  docks_.push_back(current_);
+  current_ = DockRecord{};
+  if (trace_) {
+    Json j = ev("couple");
+    j["follower"] = follower;
+    j["leader"] = leader;
+    tr(j);
+  }
+  // The docked robot is the new docking leader (5.3.1 step 10).
+  Robot& old = *robots_[static_cast<std::size_t>(leader)];
+  if (auto* s = old.active_set(); s && s->id() == kLeaderSet)
+    static_cast<behavior::Leader*>(s)->relieve();
+  if (trace_) {
+    Json j = ev("role");
+    j["robot"] = leader;
+    j["role"] = "docking_leader";
+    j["on"] = false;
+    tr(j);
+    j["robot"] = follower;
+    j["on"] = true;
+    tr(j);
+  }
+  docking_leader_ = follower;
+  ++instance_;
+  for (auto& r : robots_) {
+    r->mem.found = false;
+    if (r->alive && r->ctl) r->ctl->set_instance(1, instance_);
+  }
+  const int root = world_.root(follower);
+  if (static_cast<int>(world_.chain(root).size()) == n_) {
+    chain_s_ = t();
+    phase_ = MissionState::climbing;
+    sim_.stop();
+    return;
+  }
+  f.ctl->activate_now(kLeaderSet);
+}
+
+void Mission::kill(int id, const std::string& why) {
+  Robot& r = *robots_[static_cast<std::size_t>(id)];
+  if (!r.alive) return;
+  r.halt();
+  r.alive = false;
+  sim_.cancel(r.motion_ev);
+  sim_.cancel(r.dock_ev);
+  if (r.ctl) r.ctl->stop();
+  world_.set_leds(id, {});
+  medium_.kill(id);
+  r.enter(MissionState::failed);
+  events_.push_back("robot " + std::to_string(id) + " died (" + why + ")");
+  if (trace_) {
+    Json j = ev("power");
+    j["robot"] = id;
+    j["on"] = false;
+    tr(j);
+  }
+  if (id == docking_leader_) {
+    // The chain's rear robot is gone: the robot coupled in front of it (if any) calls for
+    // partners from now on; with none left the mission cannot continue.
+    const int root = world_.root(id);
+    const auto& chain = world_.chain(root);
+    int next = -1;
+    for (std::size_t k = 0; k < chain.size(); ++k)
+      if (chain[k] == id && k > 0) next = chain[k - 1];
+    docking_leader_ = next;
+    ++instance_;
+    for (auto& o : robots_) {
+      o->mem.found = false;
+      if (o->alive && o->ctl) o->ctl->set_instance(1, instance_);
+    }
+    if (next >= 0 && robots_[static_cast<std::size_t>(next)]->alive) {
+      world_.decouple(id, t());
+      robots_[static_cast<std::size_t>(next)]->ctl->activate_now(kLeaderSet);
+      events_.push_back("robot " + std::to_string(next) + " is the new docking leader");
+    } else {
+      end_reason_ = "failed: docking leader " + std::to_string(id) + " died";
+      phase_ = MissionState::failed;
+      sim_.stop();
+    }
+  }
+}
+
+Json Mission::run(Json* timing) {
+  const double side = world_.arena().side();
+  const auto& fp = cfg_.world.footprint;
+  deaf_until_.assign(static_cast<std::size_t>(n_), 0);
+  if (trace_) {
+    Json meta = alliance_trace_meta(table_);
+    meta["version"] = 2;
+    meta["robots"] = n_;
+    meta["medium"] = cfg_.medium;
+    meta["arena"] = {{"side_m", side},
+                     {"stairs_width_m", cfg_.world.arena.stairs_width_m},
+                     {"stairs_y0_m", (side - cfg_.world.arena.stairs_width_m) / 2}};
+    meta["footprint"] = {{"length_m", fp.length_m}, {"width_m", fp.width_m}};
+    meta["staircase"] = {{"rise_m", cfg_.climb_params.stairs.rise_m},
+                         {"tread_m", cfg_.climb_params.stairs.tread_m},
+                         {"steps", cfg_.climb_params.stairs.count}};
+    meta["pose_rate_hz"] = 2;
+    Json states = Json::array();
+    for (int s = 0; s < behavior::kMissionStates; ++s)
+      states.push_back(behavior::state_name(static_cast<MissionState>(s)));
+    meta["fsm_states"] = states;
+    trace_->header("mission", meta);
+    atrace_.emplace(*trace_);
+  }
+
+  // Robots and their poses: robot 0 (powered first) mid-arena, the rest scattered over the
+  // arena's -x half (rejection sampling keeps footprints apart).
+  const auto alliance_p = [&](int r) {
+    return alliance_params_for(cfg_.alliance, static_cast<std::size_t>(r),
+                               static_cast<std::size_t>(kSets));
+  };
+  des::Engine place = streams_.stream("mission/placement");
+  std::uniform_real_distribution<double> ux(0.15, 0.45 * side), uy(0.15, side - 0.15),
+      uth(-std::numbers::pi, std::numbers::pi);
+  std::vector<world::Pose> poses;
+  const double clearance = 2 * fp.radius_m() + 0.05;
+  for (int i = 0; i < n_; ++i) {
+    robots_.push_back(std::make_unique<Robot>(*this, i));
+    world::Pose p{{side / 2, side / 2}, uth(place)};
+    if (i > 0) {
+      for (int tries = 0; tries < 10000; ++tries) {
+        p = world::Pose{{ux(place), uy(place)}, uth(place)};
+        bool ok = std::hypot(p.p.x - side / 2, p.p.y - side / 2) > clearance;
+        for (const auto& q : poses) ok = ok && std::hypot(p.p.x - q.p.x, p.p.y - q.p.y) > clearance;
+        if (ok) break;
+      }
+    }
+    poses.push_back(p);
+    world_.place(i, p, 0);
+  }
+  for (int i = 0; i < n_; ++i) {
+    Robot& r = *robots_[static_cast<std::size_t>(i)];
+    r.ctl = std::make_unique<behavior::Controller>(sim_, static_cast<behavior::RobotId>(i), table_,
+                                                   alliance_p(i), medium_.comms(i), r, this);
+    const behavior::MissionContext ctx{sim_, r, r, cfg_.sets, r.mem};
+    r.sets.push_back(std::make_unique<behavior::Leader>(ctx, kLeaderSet));
+    r.sets.push_back(std::make_unique<behavior::FindLeaderMethodical>(ctx, kMethodical));
+    r.sets.push_back(std::make_unique<behavior::FindLeaderWander>(ctx, kWander));
+    r.sets.push_back(std::make_unique<behavior::DetermineRelativePosition>(ctx, kDetermine));
+    r.sets.push_back(std::make_unique<behavior::NavigateToRear>(ctx, kNavigate));
+    r.sets.push_back(std::make_unique<behavior::DockingApproach>(ctx, kApproach));
+    r.sets.push_back(std::make_unique<behavior::DockingAlign>(ctx, kAlign));
+    r.sets.push_back(std::make_unique<behavior::PerformDock>(ctx, kPerform));
+    for (int s = 1; s <= kSets; ++s)
+      r.ctl->set_action(static_cast<SetId>(s), r.sets[static_cast<std::size_t>(s) - 1].get());
+    r.phase_q.assign(6, 0);
+  }
+  phase_start_.assign(6, 0);
+  auto mark_phase = [&](int k) {
+    phase_start_[static_cast<std::size_t>(k)] = t();
+    for (auto& r : robots_)
+      r->phase_q[static_cast<std::size_t>(k)] = r->plant->charge_drawn_ah(t()) - r->q0_ah;
+    if (trace_) {
+      for (auto& r : robots_) {
+        Json j = ev("battery");
+        j["robot"] = r->id_;
+        j["charge_ah"] = r->plant->charge_drawn_ah(t());
+        j["v"] = r->plant->bus_voltage();
+        tr(j);
+      }
+    }
+  };
+
+  // Docking phase: every controller starts; the docking leader runs its set at once.
+  auto start_docking = [&] {
+    placement_s_ = t();
+    phase_ = MissionState::docking;
+    mark_phase(2);
+    des::Engine phases = streams_.stream("alliance/update-phase");
+    std::uniform_real_distribution<double> u(0, cfg_.alliance.update_period_s);
+    for (auto& r : robots_) {
+      r->scripted = false;
+      if (!r->alive) continue;
+      r->enter(MissionState::docking);
+      r->ctl->start(des::Time::from_seconds(u(phases)) %
+                    des::Time::from_seconds(cfg_.alliance.update_period_s));
+    }
+    if (docking_leader_ >= 0 && robots_[static_cast<std::size_t>(docking_leader_)]->alive)
+      robots_[static_cast<std::size_t>(docking_leader_)]->ctl->activate_now(kLeaderSet);
+  };
+
+  // Placement: the docking leader is driven (remote control in the thesis; a script here,
+  // on the true pose) to face the riser riser_gap_m in front of it, on the stairs' centre
+  // line.
+  auto start_placement = [&] {
+    election_s_ = t();
+    phase_ = MissionState::placement;
+    mark_phase(1);
+    docking_leader_ = mac_leader_;
+    if (trace_) {
+      Json j = ev("role");
+      j["robot"] = mac_leader_;
+      j["role"] = "mac_leader";
+      j["on"] = true;
+      tr(j);
+      j["role"] = "docking_leader";
+      tr(j);
+    }
+    Robot& l = *robots_[static_cast<std::size_t>(docking_leader_)];
+    l.enter(MissionState::placement);
+    l.scripted = true;
+    const world::Vec2 goal{side - cfg_.riser_gap_m - fp.length_m / 2, side / 2};
+    auto step = std::make_shared<int>(0);
+    l.script_next = [this, &l, goal, step, start_docking]() mutable {
+      const world::Pose p = world_.pose(l.id_, t());
+      const double dx = goal.x - p.p.x, dy = goal.y - p.p.y;
+      const int k = (*step)++;
+      if (k == 0 && std::hypot(dx, dy) > 0.005) return l.turn(wrap(std::atan2(dy, dx) - p.theta));
+      if (k <= 1 && std::hypot(dx, dy) > 0.005) return l.drive(std::hypot(dx, dy));
+      if (k <= 2 && std::abs(wrap(-p.theta)) > 0.002) return l.turn(wrap(-p.theta));
+      auto next = start_docking;
+      l.scripted = false;
+      sim_.schedule(des::Time{}, [next] { next(); });
+      l.script_next = nullptr;  // destroys this lambda: nothing of it is used after
+    };
+    l.script_next();
+  };
+
+  // Power-up and election.
+  des::Time last_on;
+  for (int i = 0; i < n_; ++i) {
+    const des::Time at = des::Time::from_seconds(cfg_.power_interval_s * i);
+    last_on = std::max(last_on, at);
+    sim_.schedule_at(at, [this, i] {
+      Robot& r = *robots_[static_cast<std::size_t>(i)];
+      if (!r.alive) return;
+      r.enter(MissionState::election);
+      medium_.power_on(i);
+      if (trace_) {
+        Json j = ev("power");
+        j["robot"] = i;
+        j["on"] = true;
+        tr(j);
+      }
+    });
+  }
+  bool placement_started = false;
+  if (TeamRecorder* rec = medium_.recorder()) {
+    Team* team = medium_.team();
+    rec->on_frame = [&, team, last_on](const TeamRecorder::Frame& f) {
+      if (trace_) {
+        Json j = ev("mac_frame");
+        j["leader"] = f.leader;
+        Json slots = Json::array();
+        for (const auto m : team->mac(f.leader).members()) slots.push_back(m);
+        j["slots"] = slots;
+        j["period_s"] = medium_.broadcast_period_s();
+        tr(j);
+      }
+      if (!placement_started && sim_.now() >= last_on && team->formed() && team->powered() == n_) {
+        placement_started = true;
+        mac_leader_ = team->leader();
+        sim_.schedule(des::Time{}, start_placement);
+      }
+    };
+  } else {
+    sim_.schedule_at(last_on, [&] {
+      placement_started = true;
+      mac_leader_ = 0;
+      start_placement();
+    });
+  }
+
+  // Faults.
+  const auto& fl = cfg_.faults;
+  if (fl.kill_robot >= 0 || fl.kill_role != "none") {
+    sim_.schedule_at(des::Time::from_seconds(fl.kill_at_s), [this, &fl] {
+      int id = static_cast<int>(fl.kill_robot);
+      if (fl.kill_role == "docking_leader") id = docking_leader_;
+      if (fl.kill_role == "mac_leader") id = medium_.team() ? medium_.team()->leader() : 0;
+      if (fl.kill_role == "docking") {
+        id = -1;
+        for (auto& r : robots_)
+          if (r->alive && r->ctl && in_class(r->ctl->active())) id = r->id_;
+      }
+      if (id >= 0 && id < n_) kill(id, "fault at " + trace_number(fl.kill_at_s) + " s");
+    });
+  }
+  if (fl.deaf_robot >= 0 && fl.deaf_robot < n_) {
+    deaf_until_[static_cast<std::size_t>(fl.deaf_robot)] = fl.deaf_from_s + fl.deaf_for_s;
+    // Before deaf_from_s the robot hears: deaf_until_ applies from deaf_from_s only.
+    const double until = fl.deaf_from_s + fl.deaf_for_s;
+    deaf_until_[static_cast<std::size_t>(fl.deaf_robot)] = 0;
+    sim_.schedule_at(des::Time::from_seconds(fl.deaf_from_s), [this, &fl, until] {
+      deaf_until_[static_cast<std::size_t>(fl.deaf_robot)] = until;
+      if (medium_.team()) medium_.team()->mac(static_cast<int>(fl.deaf_robot)).power_off();
+      sim_.schedule_at(des::Time::from_seconds(until), [this, &fl] {
+        if (medium_.team() && robots_[static_cast<std::size_t>(fl.deaf_robot)]->alive)
+          medium_.team()->mac(static_cast<int>(fl.deaf_robot)).power_on();
+      });
+    });
+  }
+  // Brown-out: a robot whose bus falls below the brown-out voltage dies (checked at the
+  // pose rate; the drive plant's bus is held per segment).
+  const double brownout_v = cfg_.climb_params.body.brownout_v;
+  std::function<void()> monitor = [&] {
+    for (auto& r : robots_)
+      if (r->alive && r->plant->bus_voltage() < brownout_v && r->plant->bus_voltage() > 0)
+        kill(r->id_, "brown-out");
+    if (trace_) {
+      for (auto& r : robots_)
+        if (r->alive && world_.segment(r->id_).moving()) tr_pose(r->id_);
+    }
+    if (phase_ == MissionState::docking || phase_ == MissionState::placement ||
+        phase_ == MissionState::power_up)
+      sim_.schedule(des::Time::from_seconds(0.5), [&] { monitor(); });
+  };
+  sim_.schedule(des::Time::from_seconds(0.5), [&] { monitor(); });
+
+  const des::Time limit = des::Time::from_seconds(cfg_.duration_s);
+  const RunTimer timer;
+  sim_.run_until(limit);
+  if (in_class_ >= 2) max_overlap_s_ = std::max(max_overlap_s_, t() - overlap_since_);
+
+  // Climb and decoupling.
+  if (chain_s_) {
+    mark_phase(3);
+    for (auto& r : robots_) {
+      if (r->ctl) r->ctl->stop();
+      r->enter(MissionState::climbing);
+    }
+    if (!cfg_.climb) {
+      end_reason_ = "done";
+      for (auto& r : robots_) r->fsm = behavior::MissionFsm{};
+    } else {
+      robot::ClimbParams cp = cfg_.climb_params;
+      if (cp.gait.robots != n_) cp.gait = robot::generate_single_leg_gait(n_);
+      cp = prepared(cp);
+      const auto& chain = world_.chain(world_.root(0));
+      cp.start_dod.clear();
+      for (const int id : chain) {
+        const Robot& r = *robots_[static_cast<std::size_t>(id)];
+        cp.start_dod.push_back(r.plant->charge_drawn_ah(t()) /
+                               cfg_.world.drive.battery.capacity_ah);
+      }
+      const double climb_start = t();
+      robot::ClimbTrial trial(sim_, cp, streams_, "climb/");
+      trial.start();
+      while (!trial.finished() && sim_.now() < limit && sim_.step()) {
+      }
+      const robot::ClimbResult& res = trial.result();
+      const bool finished = trial.finished();
+      climb_ = {{"outcome", finished ? res.outcome : "time_limit"},
+                {"mechanism", finished ? res.mechanism : "time-limit"},
+                {"time_s", finished ? res.time_s : t() - climb_start},
+                {"stair_reached", res.stair_reached}};
+      Json climb_q = Json::array();
+      if (finished) {
+        for (std::size_t k = 0; k < chain.size(); ++k)
+          robots_[static_cast<std::size_t>(chain[k])]->phase_q[4] =
+              k < res.charge_used_ah.size() ? res.charge_used_ah[k] : 0;
+      }
+      if (trace_) {
+        Json j = ev("climb_end");
+        j["outcome"] = climb_["outcome"];
+        j["mechanism"] = climb_["mechanism"];
+        tr(j);
+      }
+      if (finished && res.outcome == "success") {
+        phase_start_[4] = t();
+        for (auto& r : robots_) r->enter(MissionState::decoupling);
+        // Decoupling at the top, rear robot first, decouple_s each.
+        std::vector<int> order(chain.begin(), chain.end());
+        for (std::size_t k = order.size(); k-- > 1;) {
+          sim_.schedule(
+              des::Time::from_seconds(cfg_.decouple_s * static_cast<double>(order.size() - k)),
+              [this, id = order[k]] {
+                world_.decouple(id, t());
+                if (trace_) {
+                  Json j = ev("decouple");
+                  j["robot"] = id;
+                  tr(j);
+                }
+              });
+        }
+        const des::Time end =
+            sim_.now() +
+            des::Time::from_seconds(cfg_.decouple_s * static_cast<double>(order.size() - 1));
+        sim_.run_until(std::min(end, limit));
+        for (auto& r : robots_) r->enter(MissionState::done);
+        end_reason_ = "done";
+      } else {
+        for (auto& r : robots_) r->enter(MissionState::failed);
+        end_reason_ = "failed: climb " + climb_["outcome"].get<std::string>();
+      }
+    }
+  } else if (end_reason_ == "time_limit") {
+    for (auto& r : robots_) r->enter(MissionState::failed);
+  }
+  const Elapsed elapsed = timer.elapsed();
+  if (trace_) {
+    Json j = ev("end");
+    j["reason"] = end_reason_;
+    tr(j);
+  }
+
+  Json m;
+  m["robots"] = n_;
+  m["result"] = end_reason_;
+  m["election_time_s"] = election_s_ ? Json(*election_s_) : Json(nullptr);
+  m["mac_leader"] = mac_leader_ >= 0 ? Json(mac_leader_) : Json(nullptr);
+  m["placement_done_s"] = placement_s_ ? Json(*placement_s_) : Json(nullptr);
+  Json docks = Json::array();
+  int total_failed = 0, total_takeovers = 0, docks_with_takeover = 0;
+  for (const auto& d : docks_) {
+    docks.push_back({{"start_s", d.start_s},
+                     {"duration_s", d.end_s - d.start_s},
+                     {"failed_attempts", d.failed_attempts},
+                     {"takeovers", d.takeovers},
+                     {"follower", d.follower},
+                     {"leader", d.leader}});
+    total_failed += d.failed_attempts;
+    total_takeovers += d.takeovers;
+    docks_with_takeover += d.takeovers > 0;
+  }
+  m["docks"] = docks;
+  m["failed_attempts"] = total_failed + current_.failed_attempts;
+  m["takeovers"] = total_takeovers + current_.takeovers;
+  m["docks_with_takeover"] = docks_with_takeover;
+  m["chain_time_s"] = chain_s_ ? Json(*chain_s_) : Json(nullptr);
+  m["docking_time_s"] =
+      chain_s_ && !docks_.empty() ? Json(*chain_s_ - docks_.front().start_s) : Json(nullptr);
+  m["dock_attempts"] = dock_attempts_;
+  m["dock_failures"] = dock_failures_;
+  m["max_in_docking_class"] = max_in_class_;
+  m["max_docking_overlap_s"] = max_overlap_s_;
+  m["climb"] = climb_.is_null() ? Json({{"outcome", "not_started"}, {"time_s", nullptr}}) : climb_;
+  static const char* const phases[] = {"election", "placement", "docking", "climbing"};
+  Json charge = Json::array();
+  for (auto& r : robots_) {
+    Json c;
+    // phase_q[k]: drawn at the start of phase k (0 election, 1 placement, 2 docking,
+    // 3 climbing); phase_q[4]: the climb's own charge.
+    const double end_q = r->plant->charge_drawn_ah(t()) - r->q0_ah;
+    const double p1 = election_s_ ? r->phase_q[1] : end_q;
+    const double p2 = placement_s_ ? r->phase_q[2] : end_q;
+    const double p3 = chain_s_ ? r->phase_q[3] : end_q;
+    c[phases[0]] = p1;
+    c[phases[1]] = p2 - p1;
+    c[phases[2]] = p3 - p2;
+    c[phases[3]] = r->phase_q[4];
+    charge.push_back(c);
+  }
+  m["charge_used_ah"] = charge;
+  Json fault_events = Json::array();
+  for (const auto& e : events_) fault_events.push_back(e);
+  m["fault_events"] = fault_events;
+  medium_.add_metrics(m);
+  m["kernel_events"] = sim_.stats().executed;
+  m["simulated_s"] = t();
+  if (timing) report_clock(*timing, elapsed, t());
+  return m;
+}
+
+}  // namespace
+
+Json run_mission(const MissionConfig& cfg, std::uint64_t seed, std::uint64_t run,
+                 TraceWriter* trace, Json* timing) {
+  Mission m(cfg, seed, run, trace);
+  return m.run(timing);
+}
+
+}  // namespace gremlins::sim
