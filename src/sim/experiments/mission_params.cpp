@@ -100,6 +100,10 @@ Schema<MissionConfig> mission_schema(bool docking_trials) {
            "first_face_m)");
   s.number("decouple_s", &C::decouple_s, d.decouple_s, Bounds::at_least(0), "s",
            "decoupling: time per coupling screw (assumption)");
+  s.number("start_spread_s", &C::start_spread_s, d.start_spread_s, Bounds::at_least(0), "s",
+           "each follower's controller starts U(0, start_spread_s) after the placement "
+           "(assumption: the robots notice the end of the placement at different times; with "
+           "0 every follower claims the docking class within one board period of the others)");
   s.number("retreat_back_m", &C::retreat_back_m, d.retreat_back_m, Bounds::at_least(0), "m",
            "after a failed attempt the robot reverses this far (assumption)");
   s.number("retreat_side_m", &C::retreat_side_m, d.retreat_side_m, Bounds::at_least(0), "m",

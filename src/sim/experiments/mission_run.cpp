@@ -672,12 +672,22 @@ Json Mission::run(Json* timing) {
     mark_phase(2);
     des::Engine phases = streams_.stream("alliance/update-phase");
     std::uniform_real_distribution<double> u(0, cfg_.alliance.update_period_s);
+    des::Engine spread = streams_.stream("mission/start");
+    std::uniform_real_distribution<double> us(0, cfg_.start_spread_s);
     for (auto& r : robots_) {
       r->scripted = false;
       if (!r->alive) continue;
       r->enter(MissionState::docking);
-      r->ctl->start(des::Time::from_seconds(u(phases)) %
-                    des::Time::from_seconds(cfg_.alliance.update_period_s));
+      const double delay = r->id_ == docking_leader_ ? 0.0 : us(spread);
+      const des::Time phase = des::Time::from_seconds(u(phases)) %
+                              des::Time::from_seconds(cfg_.alliance.update_period_s);
+      if (delay == 0) {
+        r->ctl->start(phase);
+      } else {
+        sim_.schedule(des::Time::from_seconds(delay), [&r = *r, phase] {
+          if (r.alive) r.ctl->start(phase);
+        });
+      }
     }
     if (docking_leader_ >= 0 && robots_[static_cast<std::size_t>(docking_leader_)]->alive)
       robots_[static_cast<std::size_t>(docking_leader_)]->ctl->activate_now(kLeaderSet);

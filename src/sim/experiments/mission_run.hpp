@@ -74,6 +74,7 @@ struct MissionConfig : AllianceMedium {
   double dock_current_a = 0.25;
   double riser_gap_m = 0.10;
   double decouple_s = 6;
+  double start_spread_s = 10;
   double retreat_back_m = 0.35;
   double retreat_side_m = 0.30;
   bool climb = true;
