@@ -27,7 +27,8 @@ gremlins_test(sim_tests
   sim/phy_params_test.cpp
   sim/mac_team_test.cpp
   sim/config_error_test.cpp
-  sim/fuzz_regressions_test.cpp)
+  sim/fuzz_regressions_test.cpp
+  sim/mission_test.cpp)
 
 gremlins_test(robot_tests
   robot/ode_solver_test.cpp
@@ -85,7 +86,10 @@ gremlins_test(behavior_tests
   behavior/task_table_test.cpp
   behavior/motivation_test.cpp
   behavior/controller_test.cpp
-  behavior/ideal_medium_test.cpp)
+  behavior/ideal_medium_test.cpp
+  behavior/mission_fsm_test.cpp
+  behavior/docking_align_test.cpp
+  behavior/determine_relative_position_test.cpp)
 
 # The layer graph is enforced: a header of a layer not on the link line is not found.
 foreach(probe phy_includes_mac:gremlins_phy behavior_includes_mac:gremlins_behavior)

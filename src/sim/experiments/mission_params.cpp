@@ -61,6 +61,8 @@ Schema<MissionFaults> faults_schema() {
             std::int64_t{65534}, "1", "robot whose approach always ends off-centre (-1: none)");
   s.number("misalignment_m", &F::misalignment_m, d.misalignment_m, Bounds::at_least(0), "m",
            "its lateral offset (beyond the taper's 2 cm it cannot dock)");
+  s.number("misaligned_until_s", &F::misaligned_until_s, d.misaligned_until_s, Bounds::at_least(0),
+           "s", "the misalignment lasts until then");
   return s;
 }
 

@@ -233,7 +233,8 @@ std::optional<behavior::RelativePose> Robot::leader_estimate() {
   r.x = c * dx + s * dy + pos(est_rng);
   r.y = -s * dx + c * dy + pos(est_rng);
   r.theta = wrap(lp.theta - me.theta + head(est_rng));
-  if (id_ == m_.cfg_.faults.misaligned_robot) r.y += m_.cfg_.faults.misalignment_m;
+  if (id_ == m_.cfg_.faults.misaligned_robot && t < m_.cfg_.faults.misaligned_until_s)
+    r.y += m_.cfg_.faults.misalignment_m;
   return r;
 }
 

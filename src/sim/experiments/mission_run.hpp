@@ -57,6 +57,7 @@ struct MissionFaults {
   // plate: its docks fail the taper test until another robot takes over).
   std::int64_t misaligned_robot = -1;
   double misalignment_m = 0.05;
+  double misaligned_until_s = 1e9;  // the plate is straightened then
 };
 
 struct MissionConfig : AllianceMedium {

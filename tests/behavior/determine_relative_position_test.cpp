@@ -1,0 +1,44 @@
+#include "behavior/determine_relative_position.hpp"
+
+#include <gtest/gtest.h>
+
+#include "mission_fakes.hpp"
+
+namespace gremlins::behavior {
+namespace {
+
+using testing::Harness;
+
+TEST(DetermineRelativePosition, AsksPortStarboardFrontRearAndNotesTheFirstSeen) {
+  Harness h(static_cast<DetermineRelativePosition*>(nullptr));
+  h.start();
+  // Only the leader's front quadrant is in view: the robot is in front of the leader.
+  auto lit = [&] {
+    const auto r = h.world.requests();
+    return r.back().req == Request::quadrants ? r.back().arg : -1;
+  };
+  while (!h.end && h.sim.step()) h.world.visible = lit() == kFront ? kFront : 0;
+  ASSERT_TRUE(h.end);
+  EXPECT_EQ(*h.end, EndCause::completed);
+  EXPECT_EQ(h.mem.side, kFront);
+  const auto r = h.world.requests();
+  ASSERT_GE(r.size(), 5u);
+  EXPECT_EQ(r[0].req, Request::partner_found);
+  EXPECT_EQ(r[1].arg, kPort);
+  EXPECT_EQ(r[2].arg, kStarboard);
+  EXPECT_EQ(r[3].arg, kFront);
+  EXPECT_EQ(r.back().arg, kAllQuadrants);  // relit when done
+}
+
+TEST(DetermineRelativePosition, AcquiescesWhenNoQuadrantIsSeen) {
+  Harness h(static_cast<DetermineRelativePosition*>(nullptr));
+  h.start();
+  while (!h.end && h.sim.step()) {
+  }
+  ASSERT_TRUE(h.end);
+  EXPECT_EQ(*h.end, EndCause::failed);
+  EXPECT_EQ(h.world.requests().back().req, Request::abort);
+}
+
+}  // namespace
+}  // namespace gremlins::behavior

@@ -1,0 +1,111 @@
+// Scenario tests of the mission and docking-trials experiments: properties of the science
+// over seeds (who leads, whether the chain forms, how ALLIANCE shares the docking class,
+// what faults end in), not golden numbers.
+#include <gtest/gtest.h>
+
+#include <string>
+
+#include "sim/runner.hpp"
+
+namespace gremlins::sim {
+namespace {
+
+const char* const kMission =
+    R"({"kind": "mission", "medium": "mac", "alliance": {"delta_slow_per_s": 1.28,
+  "phi_s": 120, "lambda_s": [100000, 120, 120, 120, 120, 120, 120, 120]}})";
+
+Json run(std::vector<std::string> sets, std::uint64_t seed = 1) {
+  std::vector<Override> o;
+  for (const auto& s : sets) o.push_back(parse_override(s));
+  ExperimentSpec spec = parse_experiment(kMission, "mission_test.json", o);
+  spec.seed = seed;
+  return run_experiment(spec, builtin_registry(), nullptr);
+}
+
+bool named(const Json& m) {
+  const std::string r = m["result"].get<std::string>();
+  return r == "done" || r == "time_limit" || r.rfind("failed: ", 0) == 0;
+}
+
+TEST(Mission, FirstRobotPoweredIsMacLeaderOnMostSeeds) {
+  int first = 0;
+  for (std::uint64_t s = 1; s <= 8; ++s) {
+    const Json m = run({"climb=false", "duration_s=15"}, s)["metrics"];
+    ASSERT_FALSE(m["election_time_s"].is_null()) << "seed " << s;
+    first += m["mac_leader"] == 0;
+  }
+  EXPECT_GE(first, 6);
+}
+
+TEST(Mission, ThreeRobotsFormTheChainAndStartTheClimb) {
+  const Json m = run({})["metrics"];
+  ASSERT_FALSE(m["chain_time_s"].is_null());
+  EXPECT_EQ(m["docks"].size(), 2u);
+  EXPECT_NE(m["climb"]["outcome"], "not_started");
+  EXPECT_TRUE(named(m));
+  // The climb starts from what docking left: the docking phase drew charge.
+  for (const auto& c : m["charge_used_ah"]) EXPECT_GT(c["docking"].get<double>(), 0);
+}
+
+TEST(Mission, ARobotThatCannotAlignIsOvertakenAndTheChainStillForms) {
+  const Json m =
+      run({"climb=false", "faults.misaligned_robot=1", "faults.misaligned_until_s=200"})["metrics"];
+  ASSERT_FALSE(m["chain_time_s"].is_null());
+  EXPECT_EQ(m["docks"][0]["follower"], 2);
+  EXPECT_GE(m["failed_attempts"].get<int>(), 1);
+}
+
+TEST(Mission, TwoInTheDockingClassOnlyBrieflyDuringATakeover) {
+  for (std::uint64_t s = 1; s <= 6; ++s) {
+    const Json m = run({"climb=false"}, s)["metrics"];
+    ASSERT_TRUE(m["frame_period_s"].is_number()) << "seed " << s;
+    const double frame = m["frame_period_s"].get<double>();
+    EXPECT_LE(m["max_in_docking_class"].get<int>(), 2) << "seed " << s;
+    // psi plus one frame, plus one motivation update to act on the board.
+    EXPECT_LE(m["max_docking_overlap_s"].get<double>(), 10 + frame + 0.1) << "seed " << s;
+  }
+}
+
+TEST(Mission, KillingTheDockingLeaderEndsInANewLeaderOrANamedFailure) {
+  for (const char* at : {"faults.kill_at_s=45", "faults.kill_at_s=75"}) {
+    const Json m = run({"climb=false", "faults.kill_role=docking_leader", at})["metrics"];
+    EXPECT_TRUE(named(m)) << at;
+    ASSERT_FALSE(m["fault_events"].empty()) << at;
+    const std::string r = m["result"].get<std::string>();
+    const bool new_leader = m["fault_events"].size() > 1;
+    EXPECT_TRUE(new_leader || r.rfind("failed: docking leader", 0) == 0) << at << ": " << r;
+  }
+}
+
+TEST(Mission, KillingTheMacLeaderEndsWithANamedResult) {
+  const Json m =
+      run({"climb=false", "faults.kill_role=mac_leader", "faults.kill_at_s=75"})["metrics"];
+  EXPECT_TRUE(named(m));
+  EXPECT_FALSE(m["fault_events"].empty());
+}
+
+TEST(Mission, ADeafRadioOrABrownOutEndsWithANamedResult) {
+  EXPECT_TRUE(named(run({"climb=false", "faults.deaf_robot=2", "faults.deaf_from_s=30",
+                         "faults.deaf_for_s=30"})["metrics"]));
+  const Json b = run({"climb=false", "faults.brownout_robot=1"})["metrics"];
+  EXPECT_TRUE(named(b));
+}
+
+TEST(Mission, SameSeedGivesByteIdenticalMetrics) {
+  const Json a = run({}, 3)["metrics"];
+  const Json b = run({}, 3)["metrics"];
+  EXPECT_EQ(a.dump(), b.dump());
+}
+
+TEST(DockingTrials, ResultsDoNotDependOnTheThreadCount) {
+  const char* doc = R"({"kind": "docking-trials", "trials": 6, "alliance": {"delta_slow_per_s":
+    1.28, "phi_s": 120, "lambda_s": [100000, 120, 120, 120, 120, 120, 120, 120]}})";
+  auto go = [&](const char* threads) {
+    ExperimentSpec spec = parse_experiment(doc, "t.json", {parse_override(threads)});
+    return run_experiment(spec, builtin_registry(), nullptr)["metrics"].dump();
+  };
+  EXPECT_EQ(go("threads=1"), go("threads=2"));
+}
+
+}  // namespace
+}  // namespace gremlins::sim
