@@ -36,7 +36,7 @@ class MissionExperiment final : public TypedExperiment<MissionConfig> {
   }
   RunResult run_typed(const MissionConfig& cfg, const RunContext& ctx) const override {
     RunResult out;
-    out.metrics = run_mission(cfg, ctx.seed, ctx.run, ctx.trace, &out.timing);
+    out.metrics = run_mission(cfg, ctx.seed, ctx.run, ctx.trace, &out.timing, true);
     return out;
   }
 };

@@ -1,7 +1,10 @@
 #include "sim/experiments/mission_run.hpp"
 
+#include <unistd.h>
+
 #include <algorithm>
 #include <cmath>
+#include <iostream>
 #include <memory>
 #include <numbers>
 #include <optional>
@@ -162,6 +165,7 @@ class Mission final : public behavior::AllianceObserver {
   des::Simulator& sim_;
   world::World world_;
   TraceWriter* trace_;
+  bool progress_ = false;
   std::optional<AllianceTrace> atrace_;
   std::vector<std::unique_ptr<Robot>> robots_;
   std::vector<int> affected_;
@@ -808,7 +812,15 @@ Json Mission::run(Json* timing) {
   // Brown-out: a robot whose bus falls below the brown-out voltage dies (checked at the
   // pose rate; the drive plant's bus is held per segment).
   const double brownout_v = cfg_.climb_params.body.brownout_v;
+  const bool tty = progress_ && ::isatty(STDERR_FILENO) == 1;
+  const RunTimer wall;
+  double shown = 0;
   std::function<void()> monitor = [&] {
+    if (tty && wall.elapsed().wall_s > shown + 2) {
+      shown = wall.elapsed().wall_s;
+      std::cerr << "\rmission: " << static_cast<long>(t()) << " s of " << cfg_.duration_s
+                << " s simulated, " << docks_.size() << " docks" << std::flush;
+    }
     for (auto& r : robots_)
       if (r->alive && r->plant->bus_voltage() < brownout_v && r->plant->bus_voltage() > 0)
         kill(r->id_, "brown-out");
@@ -825,6 +837,7 @@ Json Mission::run(Json* timing) {
   const des::Time limit = des::Time::from_seconds(cfg_.duration_s);
   const RunTimer timer;
   sim_.run_until(limit);
+  if (tty && shown > 0) std::cerr << "\n";
   if (in_class_ >= 2) max_overlap_s_ = std::max(max_overlap_s_, t() - overlap_since_);
 
   // Climb and decoupling.
@@ -970,8 +983,9 @@ Json Mission::run(Json* timing) {
 }  // namespace
 
 Json run_mission(const MissionConfig& cfg, std::uint64_t seed, std::uint64_t run,
-                 TraceWriter* trace, Json* timing) {
+                 TraceWriter* trace, Json* timing, bool progress) {
   Mission m(cfg, seed, run, trace);
+  m.progress_ = progress;
   return m.run(timing);
 }
 

@@ -94,8 +94,10 @@ struct MissionConfig : AllianceMedium {
 Schema<MissionConfig> mission_schema(bool docking_trials);
 void check_mission(const MissionConfig& c, const ConfigSource& src);
 
-// Runs one mission; the climb only if cfg.climb. Returns the metrics and fills `timing`.
+// Runs one mission; the climb only if cfg.climb. Returns the metrics and fills `timing`
+// (if not null). With `progress`, a line on stderr every 2 s of wall time while docking,
+// only when stderr is a terminal.
 Json run_mission(const MissionConfig& cfg, std::uint64_t seed, std::uint64_t run,
-                 TraceWriter* trace, Json* timing);
+                 TraceWriter* trace, Json* timing, bool progress = false);
 
 }  // namespace gremlins::sim
