@@ -19,7 +19,7 @@ void DockingAlign::check() {
     return;
   }
   if ((!b.front_left && !b.front_right) || tries_ >= x_.p.align_tries) {
-    x_.act.request(x_.mem.partner, Request::abort, 0);
+    x_.act.request(x_.mem.partner, MissionRequest::abort, 0);
     fail();
     return;
   }

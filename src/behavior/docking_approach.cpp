@@ -24,7 +24,7 @@ void DockingApproach::poll() {
     lost_s_ += x_.p.poll_s;
     if (lost_s_ >= x_.p.beam_lost_s) {
       x_.act.halt();
-      x_.act.request(x_.mem.partner, Request::abort, 0);
+      x_.act.request(x_.mem.partner, MissionRequest::abort, 0);
       fail();
       return;
     }

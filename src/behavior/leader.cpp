@@ -11,21 +11,21 @@ void Leader::stop() {
   x_.act.set_leds(0, false);
 }
 
-void Leader::request(RobotId, Request what, int arg) {
+void Leader::request(RobotId, MissionRequest what, int arg) {
   switch (what) {
-    case Request::quadrants:
+    case MissionRequest::quadrants:
       x_.mem.request_mask = static_cast<std::uint8_t>(arg & kAllQuadrants);
       x_.act.set_leds(x_.mem.request_mask, false);
       break;
-    case Request::fine_led:
+    case MissionRequest::fine_led:
       x_.act.set_leds(0, true);
       break;
-    case Request::abort:
+    case MissionRequest::abort:
       x_.mem.request_mask = kAllQuadrants;
       x_.act.set_leds(kAllQuadrants, false);
       break;
-    case Request::partner_found:
-    case Request::will_dock:
+    case MissionRequest::partner_found:
+    case MissionRequest::will_dock:
       break;
   }
 }

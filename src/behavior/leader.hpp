@@ -12,7 +12,7 @@ namespace gremlins::behavior {
 class Leader final : public MissionSet {
  public:
   using MissionSet::MissionSet;
-  void request(RobotId from, Request what, int arg) override;
+  void request(RobotId from, MissionRequest what, int arg) override;
   // The new docking leader has taken over: the set completes.
   void relieve() { complete(); }
 

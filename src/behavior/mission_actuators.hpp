@@ -15,8 +15,8 @@ namespace gremlins::behavior {
 // Addressed requests (thesis 5.3.1): switch the leader's quadrants to the mask `arg`
 // (determine-relative-position), "partner found", "I will dock", light the fine rear LED
 // and darken the quadrants (navigate-to-rear step 4), and "attempt over" (relight all).
-enum class Request : std::uint8_t { quadrants, partner_found, will_dock, fine_led, abort };
-const char* request_name(Request r);
+enum class MissionRequest : std::uint8_t { quadrants, partner_found, will_dock, fine_led, abort };
+const char* request_name(MissionRequest r);
 
 class MissionActuators {
  public:
@@ -30,7 +30,7 @@ class MissionActuators {
   virtual void forward() = 0;
   virtual void halt() = 0;
   virtual void set_leds(std::uint8_t quadrants, bool fine) = 0;
-  virtual void request(RobotId to, Request what, int arg) = 0;
+  virtual void request(RobotId to, MissionRequest what, int arg) = 0;
   // Raise the lift, lower the front plate over `leader`'s rear plate and drive the
   // coupling screw; dock_result(ok) when done (ok = coupled).
   virtual void perform_dock(RobotId leader) = 0;

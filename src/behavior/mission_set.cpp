@@ -2,17 +2,17 @@
 
 namespace gremlins::behavior {
 
-const char* request_name(Request r) {
+const char* request_name(MissionRequest r) {
   switch (r) {
-    case Request::quadrants:
+    case MissionRequest::quadrants:
       return "quadrant";
-    case Request::partner_found:
+    case MissionRequest::partner_found:
       return "partner_found";
-    case Request::will_dock:
+    case MissionRequest::will_dock:
       return "will_dock";
-    case Request::fine_led:
+    case MissionRequest::fine_led:
       return "fine_led";
-    case Request::abort:
+    case MissionRequest::abort:
       return "abort";
   }
   return "?";

@@ -47,7 +47,7 @@ class MissionSet : public BehaviorSet {
   virtual void contact() {}
   virtual void boundary() {}
   virtual void dock_result(bool) {}
-  virtual void request(RobotId, Request, int) {}
+  virtual void request(RobotId, MissionRequest, int) {}
 
  protected:
   virtual void start() = 0;

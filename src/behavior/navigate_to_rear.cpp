@@ -67,7 +67,7 @@ void NavigateToRear::next() {
     return;
   }
   if (k_ == legs_.size()) {
-    x_.act.request(x_.mem.partner, Request::fine_led, 0);
+    x_.act.request(x_.mem.partner, MissionRequest::fine_led, 0);
     complete();
     return;
   }
@@ -85,7 +85,7 @@ void NavigateToRear::motion_done() {
 
 void NavigateToRear::contact() {
   x_.act.halt();
-  x_.act.request(x_.mem.partner, Request::abort, 0);
+  x_.act.request(x_.mem.partner, MissionRequest::abort, 0);
   fail();
 }
 

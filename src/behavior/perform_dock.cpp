@@ -3,7 +3,7 @@
 namespace gremlins::behavior {
 
 void PerformDock::start() {
-  x_.act.request(x_.mem.partner, Request::will_dock, 0);
+  x_.act.request(x_.mem.partner, MissionRequest::will_dock, 0);
   x_.act.perform_dock(x_.mem.partner);
 }
 
@@ -11,7 +11,7 @@ void PerformDock::dock_result(bool ok) {
   if (ok) {
     complete();
   } else {
-    x_.act.request(x_.mem.partner, Request::abort, 0);
+    x_.act.request(x_.mem.partner, MissionRequest::abort, 0);
     fail();
   }
 }

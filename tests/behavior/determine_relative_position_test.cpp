@@ -15,7 +15,7 @@ TEST(DetermineRelativePosition, AsksPortStarboardFrontRearAndNotesTheFirstSeen) 
   // Only the leader's front quadrant is in view: the robot is in front of the leader.
   auto lit = [&] {
     const auto r = h.world.requests();
-    return r.back().req == Request::quadrants ? r.back().arg : -1;
+    return r.back().req == MissionRequest::quadrants ? r.back().arg : -1;
   };
   while (!h.end && h.sim.step()) h.world.visible = lit() == kFront ? kFront : 0;
   ASSERT_TRUE(h.end);
@@ -23,7 +23,7 @@ TEST(DetermineRelativePosition, AsksPortStarboardFrontRearAndNotesTheFirstSeen) 
   EXPECT_EQ(h.mem.side, kFront);
   const auto r = h.world.requests();
   ASSERT_GE(r.size(), 5u);
-  EXPECT_EQ(r[0].req, Request::partner_found);
+  EXPECT_EQ(r[0].req, MissionRequest::partner_found);
   EXPECT_EQ(r[1].arg, kPort);
   EXPECT_EQ(r[2].arg, kStarboard);
   EXPECT_EQ(r[3].arg, kFront);
@@ -37,7 +37,7 @@ TEST(DetermineRelativePosition, AcquiescesWhenNoQuadrantIsSeen) {
   }
   ASSERT_TRUE(h.end);
   EXPECT_EQ(*h.end, EndCause::failed);
-  EXPECT_EQ(h.world.requests().back().req, Request::abort);
+  EXPECT_EQ(h.world.requests().back().req, MissionRequest::abort);
 }
 
 }  // namespace

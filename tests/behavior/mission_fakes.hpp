@@ -14,6 +14,8 @@ class NullComms final : public Comms {
   void post(const Board&) override {}
   void claims(TaskId, des::Time, des::Time, std::vector<PeerClaim>&) override {}
   double broadcast_period_s() const override { return 1; }
+  bool send_request(RobotId, std::uint8_t, std::uint8_t) override { return true; }
+  void on_request(RequestHandler) override {}
 };
 
 class World final : public MissionSensors, public MissionActuators, public Sensors {
@@ -28,7 +30,7 @@ class World final : public MissionSensors, public MissionActuators, public Senso
   struct Cmd {
     char what;  // d drive, t turn, f forward, h halt, r request, p perform dock
     double amount = 0;
-    Request req = Request::abort;
+    MissionRequest req = MissionRequest::abort;
     int arg = 0;
   };
   void drive(double d) override { log.push_back({'d', d}); }
@@ -36,7 +38,7 @@ class World final : public MissionSensors, public MissionActuators, public Senso
   void forward() override { log.push_back({'f'}); }
   void halt() override { log.push_back({'h'}); }
   void set_leds(std::uint8_t q, bool) override { leds = q; }
-  void request(RobotId, Request r, int arg) override { log.push_back({'r', 0, r, arg}); }
+  void request(RobotId, MissionRequest r, int arg) override { log.push_back({'r', 0, r, arg}); }
   void perform_dock(RobotId) override { log.push_back({'p'}); }
   std::vector<Cmd> requests() const {
     std::vector<Cmd> out;

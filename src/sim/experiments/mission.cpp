@@ -28,11 +28,14 @@ class MissionExperiment final : public TypedExperiment<MissionConfig> {
 
  protected:
   const Schema<MissionConfig>& schema() const override {
-    static const Schema<MissionConfig> s = mission_schema(false);
+    static const Schema<MissionConfig> s = [] {
+      Schema<MissionConfig> s = mission_schema(false);
+      s.check([](const MissionConfig& c, const ConfigSource& src, const std::string&) {
+        check_mission(c, src);
+      });
+      return s;
+    }();
     return s;
-  }
-  void check(const MissionConfig& c, const ConfigSource& src) const override {
-    check_mission(c, src);
   }
   RunResult run_typed(const MissionConfig& cfg, const RunContext& ctx) const override {
     RunResult out;
@@ -50,11 +53,14 @@ class DockingTrialsExperiment final : public TypedExperiment<MissionConfig> {
 
  protected:
   const Schema<MissionConfig>& schema() const override {
-    static const Schema<MissionConfig> s = mission_schema(true);
+    static const Schema<MissionConfig> s = [] {
+      Schema<MissionConfig> s = mission_schema(true);
+      s.check([](const MissionConfig& c, const ConfigSource& src, const std::string&) {
+        check_mission(c, src);
+      });
+      return s;
+    }();
     return s;
-  }
-  void check(const MissionConfig& c, const ConfigSource& src) const override {
-    check_mission(c, src);
   }
   RunResult run_typed(const MissionConfig& c, const RunContext& ctx) const override {
     MissionConfig cfg = c;

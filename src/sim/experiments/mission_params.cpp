@@ -124,8 +124,8 @@ Schema<MissionConfig> mission_schema(bool docking_trials) {
               "worker threads (0 = every hardware thread); results do not depend on it");
   } else {
     s.boolean("climb", &C::climb, d.climb, "climb once the chain has formed");
-    s.group("climb_params", &C::climb_params, climb_schema<robot::ClimbParams>(),
-            "climbing model (robot::ClimbTrial; robots and start charge come from the mission)");
+    s.group("climb_params", &C::climb_params, climb_schema<ClimbParams>(),
+            "climbing model (ClimbTrial; robots and start charge come from the mission)");
   }
   return s;
 }

@@ -29,8 +29,8 @@
 
 namespace gremlins::sim {
 
+using behavior::MissionRequest;
 using behavior::MissionState;
-using behavior::Request;
 using behavior::SetId;
 
 namespace {
@@ -73,7 +73,7 @@ class Robot final : public behavior::MissionSensors,
   void forward() override;
   void halt() override;
   void set_leds(std::uint8_t quadrants, bool fine) override;
-  void request(behavior::RobotId to, Request what, int arg) override;
+  void request(behavior::RobotId to, MissionRequest what, int arg) override;
   void perform_dock(behavior::RobotId leader) override;
   bool applicable(behavior::TaskId task, SetId entry) const override;
 
@@ -122,7 +122,7 @@ class Mission final : public behavior::AllianceObserver {
   // change makes stale is re-predicted and its next world event scheduled.
   void predict(int id);
   void world_event(int id, world::WorldEventKind k);
-  void deliver(int from, int to, Request what, int arg);
+  void deliver(int from, int to, MissionRequest what, int arg);
   void dock_done(int follower, int leader);
   void kill(int id, const std::string& why);
   // A robot whose docking attempt failed backs off retreat_back_m, turns left and drives
@@ -308,7 +308,7 @@ void Robot::set_leds(std::uint8_t quadrants, bool fine) {
   }
 }
 
-void Robot::request(behavior::RobotId to, Request what, int arg) {
+void Robot::request(behavior::RobotId to, MissionRequest what, int arg) {
   if (!alive || m_.t() < m_.deaf_until_[static_cast<std::size_t>(id_)]) return;
   const int from = id_;
   m_.sim_.schedule(des::Time::from_seconds(m_.request_latency_s()),
@@ -440,7 +440,7 @@ void Mission::world_event(int id, world::WorldEventKind k) {
   }
 }
 
-void Mission::deliver(int from, int to, Request what, int arg) {
+void Mission::deliver(int from, int to, MissionRequest what, int arg) {
   Robot& r = *robots_.at(static_cast<std::size_t>(to));
   if (!r.alive || t() < deaf_until_[static_cast<std::size_t>(to)]) return;
   if (trace_) {
@@ -473,7 +473,7 @@ void Mission::deactivated(behavior::RobotId r, SetId s, des::Time at, behavior::
   if (!done) {
     ++current_.failed_attempts;
     rb.mem.found = false;
-    if (rb.alive && docking_leader_ >= 0) rb.request(rb.mem.partner, Request::abort, 0);
+    if (rb.alive && docking_leader_ >= 0) rb.request(rb.mem.partner, MissionRequest::abort, 0);
     if (rb.alive) sim_.schedule(des::Time{}, [this, r] { retreat(r); });
   }
 }
@@ -851,8 +851,8 @@ Json Mission::run(Json* timing) {
       end_reason_ = "done";
       for (auto& r : robots_) r->fsm = behavior::MissionFsm{};
     } else {
-      robot::ClimbParams cp = cfg_.climb_params;
-      if (cp.gait.robots != n_) cp.gait = robot::generate_single_leg_gait(n_);
+      ClimbParams cp = cfg_.climb_params;
+      if (cp.gait.robots != n_) cp.gait = behavior::generate_single_leg_gait(n_);
       cp = prepared(cp);
       const auto& chain = world_.chain(world_.root(0));
       cp.start_dod.clear();
@@ -862,11 +862,11 @@ Json Mission::run(Json* timing) {
                                cfg_.world.drive.battery.capacity_ah);
       }
       const double climb_start = t();
-      robot::ClimbTrial trial(sim_, cp, streams_, "climb/");
+      ClimbTrial trial(sim_, cp, streams_, "climb/");
       trial.start();
       while (!trial.finished() && sim_.now() < limit && sim_.step()) {
       }
-      const robot::ClimbResult& res = trial.result();
+      const ClimbResult& res = trial.result();
       const bool finished = trial.finished();
       climb_ = {{"outcome", finished ? res.outcome : "time_limit"},
                 {"mechanism", finished ? res.mechanism : "time-limit"},

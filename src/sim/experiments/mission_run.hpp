@@ -4,7 +4,7 @@
 // PHY by default), the first robot powered (the MAC leader, and the first docking
 // leader) is driven in front of the stairs by a script (placement; the thesis used
 // remote control), the others find it and dock one after another under ALLIANCE (the
-// eight behaviour sets of src/behavior), the chain climbs (robot::ClimbTrial on the same
+// eight behaviour sets of src/behavior), the chain climbs (ClimbTrial on the same
 // kernel, starting from the charge left after docking) and decouples at the top.
 //
 // Names (docs/behavior.md, "Mission"): the MAC leader runs the frames; it is the first
@@ -20,13 +20,13 @@
 //
 // Random streams: "mission/placement", "mission/robot/<i>/drive" (slip),
 // "mission/robot/<i>/estimate", "alliance/update-phase", the medium's and, for the climb,
-// "climb/..." (robot::ClimbTrial with prefix "climb/").
+// "climb/..." (ClimbTrial with prefix "climb/").
 
 #include <cstdint>
 #include <string>
 
 #include "behavior/mission_set_params.hpp"
-#include "robot/climb_trial.hpp"
+#include "sim/climb_trial.hpp"
 #include "sim/experiments/alliance_params.hpp"
 #include "sim/experiments/alliance_world.hpp"
 #include "sim/experiments/world_params.hpp"
@@ -82,7 +82,7 @@ struct MissionConfig : AllianceMedium {
   WorldConfig world;
   behavior::MissionSetParams sets;
   AllianceConfig alliance;
-  robot::ClimbParams climb_params;
+  ClimbParams climb_params;
   MissionFaults faults;
   // docking-trials only.
   std::int64_t trials = 200;
