@@ -29,6 +29,7 @@ gremlins_test(sim_tests
   sim/mac_team_test.cpp
   sim/config_error_test.cpp
   sim/fuzz_regressions_test.cpp
+  sim/mission_test.cpp
   sim/climb_trial_test.cpp
   sim/registry_test.cpp
   sim/replay_pack_test.cpp
@@ -89,6 +90,9 @@ gremlins_test(behavior_tests
   behavior/motivation_test.cpp
   behavior/controller_test.cpp
   behavior/ideal_medium_test.cpp
+  behavior/mission_fsm_test.cpp
+  behavior/docking_align_test.cpp
+  behavior/determine_relative_position_test.cpp
   behavior/gait_table_test.cpp
   behavior/gait_executor_test.cpp)
 

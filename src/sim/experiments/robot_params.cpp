@@ -501,5 +501,6 @@ Schema<Cfg> climb_schema() {
 
 template Schema<ClimbConfig> climb_schema<ClimbConfig>();
 template Schema<ClimbTrialsConfig> climb_schema<ClimbTrialsConfig>();
+template Schema<ClimbParams> climb_schema<ClimbParams>();
 
 }  // namespace gremlins::sim
