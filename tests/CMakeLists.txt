@@ -91,6 +91,7 @@ gremlins_test(behavior_tests
   behavior/ideal_medium_test.cpp
   behavior/mission_fsm_test.cpp
   behavior/docking_align_test.cpp
+  behavior/docking_approach_test.cpp
   behavior/determine_relative_position_test.cpp
   behavior/gait_table_test.cpp
   behavior/gait_executor_test.cpp)

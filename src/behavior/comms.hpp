@@ -9,6 +9,7 @@
 // the peers whose latest received board shows a set of that task, so that a motivation
 // update costs the number of claimants of its task, never a scan of all peers.
 
+#include <cstddef>
 #include <cstdint>
 #include <functional>
 #include <vector>
@@ -61,6 +62,10 @@ class Comms {
   // Returns false if the medium could not queue it (the MAC's queue is full, or the
   // layout carries no requests).
   virtual bool send_request(RobotId to, std::uint8_t what, std::uint8_t arg) = 0;
+  // Requests accepted by send_request that have not yet gone on the air (over the MAC:
+  // still queued for one of this robot's data slots). The ideal medium sends at once (its
+  // fixed latency_s is the flight time), so it reports 0.
+  virtual std::size_t requests_pending() const { return 0; }
   // Sets the function called for every request addressed to this robot, at its receive
   // time, on the kernel (replaces any earlier one).
   using RequestHandler = std::function<void(const Request&)>;

@@ -17,6 +17,12 @@ void DetermineRelativePosition::start() {
 
 void DetermineRelativePosition::ask() {
   x_.act.request(x_.mem.partner, MissionRequest::quadrants, kOrder[static_cast<std::size_t>(k_)]);
+  // The look starts when the request has gone on the air (over the MAC it may wait
+  // frames for a data slot behind "partner found"), not when it was queued.
+  after_sent([this] { look(); });
+}
+
+void DetermineRelativePosition::look() {
   after(x_.p.look_s / 2, [this] {
     x_.sense.receivers();
     after(x_.p.look_s / 2, [this] {

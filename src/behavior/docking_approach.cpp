@@ -20,7 +20,8 @@ void DockingApproach::poll() {
       moving_ = true;
       x_.act.forward();
     }
-  } else {
+  } else if (x_.sense.requests_sent()) {
+    // The beam counts as lost only once the fine-LED request has gone on the air.
     lost_s_ += x_.p.poll_s;
     if (lost_s_ >= x_.p.beam_lost_s) {
       x_.act.halt();

@@ -42,6 +42,10 @@ class MissionSensors {
   virtual std::optional<RelativePose> leader_estimate() = 0;
   // The robot that currently calls for a partner (the docking leader), heard on the radio.
   virtual RobotId docking_leader() const = 0;
+  // True once every request this robot sent has gone on the air (Comms::requests_pending
+  // is 0): a set that waits for a request's effect (a quadrant, the fine LED) starts its
+  // clock from here, so its timeouts do not depend on the medium's queueing delay.
+  virtual bool requests_sent() const { return true; }
 };
 
 }  // namespace gremlins::behavior

@@ -37,6 +37,14 @@ void MissionSet::after(double s, std::function<void()> f) {
   });
 }
 
+void MissionSet::after_sent(std::function<void()> f) {
+  if (x_.sense.requests_sent()) {
+    f();
+    return;
+  }
+  after(x_.p.poll_s, [this, f = std::move(f)]() mutable { after_sent(std::move(f)); });
+}
+
 void MissionSet::complete() {
   if (c_) c_->complete(id_);
 }

@@ -53,6 +53,10 @@ class MissionSet : public BehaviorSet {
   virtual void start() = 0;
   virtual void stop() {}
   void after(double s, std::function<void()> f);
+  // Calls f once every request this robot sent has gone on the air
+  // (MissionSensors::requests_sent), checking every poll_s; at once if it has. Uses the
+  // set's one timer.
+  void after_sent(std::function<void()> f);
   void complete();
   void fail();
 

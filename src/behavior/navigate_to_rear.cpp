@@ -67,8 +67,11 @@ void NavigateToRear::next() {
     return;
   }
   if (k_ == legs_.size()) {
+    // Figure 5.9 (c)-(d): the leader lights its fine docking LED before the approach
+    // starts (5.3.1: "the only LED actively emitting ... is the fine docking LED"), so
+    // the set completes once the request has gone on the air.
     x_.act.request(x_.mem.partner, MissionRequest::fine_led, 0);
-    complete();
+    after_sent([this] { complete(); });
     return;
   }
   const Leg l = legs_[k_++];

@@ -70,10 +70,14 @@ struct OpticsParams {
   double ring_radius_m = 0.04;  // radius of the LED circle and of the receivers (assumption)
   // LED j (0..15) points at 11.25 + 22.5 j degrees from the front, so quadrant front holds
   // the four LEDs within +-45 degrees of the front, and so on (figure 6.17 layout).
-  double led_half_angle_deg = 15;      // emission half-angle of a superbright 5 mm LED (assumption)
-  double led_range_m = 1.2;            // detection range of a ring LED (assumption)
-  double fine_led_half_angle_deg = 3;  // "narrow beam" (6.3.3); assumption
-  double fine_led_range_m = 0.6;       // assumption
+  double led_half_angle_deg = 15;  // emission half-angle of a superbright 5 mm LED (assumption)
+  double led_range_m = 1.2;        // detection range of a ring LED (assumption)
+  // "Narrow beam" (6.3.3); the thesis gives no part. 10 degrees is the half-intensity
+  // half-angle of a narrow-angle 5 mm IR emitter (the TSAL6100 class); assumption. The
+  // beam must be wider than the navigation's own error at the approach point (about
+  // 12 mm at 0.25 m, docs/world.md), or the approach rarely finds it.
+  double fine_led_half_angle_deg = 10;
+  double fine_led_range_m = 0.6;        // assumption
   double receiver_half_angle_deg = 45;  // reception half-angle of a 38 kHz module (assumption)
 };
 

@@ -30,6 +30,28 @@ TEST(DetermineRelativePosition, AsksPortStarboardFrontRearAndNotesTheFirstSeen) 
   EXPECT_EQ(r.back().arg, kAllQuadrants);  // relit when done
 }
 
+TEST(DetermineRelativePosition, TheLookStartsOnlyOnceTheRequestHasGoneOnTheAir) {
+  Harness h(static_cast<DetermineRelativePosition*>(nullptr));
+  // The requests wait for a data slot and the leader still lights all four quadrants:
+  // reading the latch now would take any quadrant for the one asked for.
+  h.world.sent = false;
+  h.world.visible = kAllQuadrants;
+  h.start();
+  while (!h.end && h.sim.step() && h.sim.now() < des::Time::from_seconds(5)) {
+  }
+  EXPECT_FALSE(h.end);
+  ASSERT_EQ(h.world.requests().size(), 2u);  // partner found, port; nothing more yet
+  h.world.sent = true;
+  auto lit = [&] {
+    const auto r = h.world.requests();
+    return r.back().req == MissionRequest::quadrants ? r.back().arg : -1;
+  };
+  while (!h.end && h.sim.step()) h.world.visible = lit() == kFront ? kFront : 0;
+  ASSERT_TRUE(h.end);
+  EXPECT_EQ(*h.end, EndCause::completed);
+  EXPECT_EQ(h.mem.side, kFront);
+}
+
 TEST(DetermineRelativePosition, AcquiescesWhenNoQuadrantIsSeen) {
   Harness h(static_cast<DetermineRelativePosition*>(nullptr));
   h.start();

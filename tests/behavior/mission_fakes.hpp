@@ -25,6 +25,7 @@ class World final : public MissionSensors, public MissionActuators, public Senso
   BumperState bumpers() override { return bump; }
   std::optional<RelativePose> leader_estimate() override { return estimate; }
   RobotId docking_leader() const override { return 0; }
+  bool requests_sent() const override { return sent; }
   bool applicable(TaskId, SetId) const override { return true; }
   // Actuators: a log of commands.
   struct Cmd {
@@ -48,6 +49,7 @@ class World final : public MissionSensors, public MissionActuators, public Senso
   }
 
   std::uint8_t visible = 0;
+  bool sent = true;  // every request has gone on the air (MissionSensors::requests_sent)
   BumperState bump{};
   std::optional<RelativePose> estimate;
   std::uint8_t leds = 0;

@@ -164,7 +164,7 @@ TEST_F(Beam, FineLedIsNarrow) {
   w.set_leds(0, {0, true});
   w.place(1, {{0.2, 0.75}, 0}, 0);  // behind A, facing it
   EXPECT_EQ(w.visible(1, 0), 1u << int(ReceiverId::front));
-  w.place(1, {{0.2, 0.75 + 0.03}, 0}, 0);  // 3 cm off at 26 cm: 6.6 deg > 3 deg
+  w.place(1, {{0.2, 0.75 + 0.06}, 0}, 0);  // 6 cm off at 26 cm: 13 deg > 10 deg
   EXPECT_EQ(w.visible(1, 0), 0u);
 }
 

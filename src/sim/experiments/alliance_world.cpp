@@ -88,6 +88,7 @@ class AllianceWorld::MacComms final : public behavior::Comms {
     return view_.request(q);
   }
   void on_request(RequestHandler h) override { handler_ = std::move(h); }
+  std::size_t requests_pending() const override { return view_.requests_pending(); }
 
  private:
   double rec_mean_period() const {

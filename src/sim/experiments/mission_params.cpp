@@ -1,3 +1,5 @@
+#include <algorithm>
+
 #include "sim/experiments/mission_run.hpp"
 #include "sim/experiments/robot_params.hpp"
 
@@ -133,7 +135,10 @@ Schema<MissionConfig> mission_schema(bool docking_trials) {
 void check_mission(const MissionConfig& c, const ConfigSource& src) {
   check_world_config(c.world, src, "world");
   check_alliance(c.alliance, static_cast<std::size_t>(c.robots), 8, src, "alliance");
-  check_medium(c, static_cast<std::size_t>(c.robots), c.duration_s, src);
+  // As run: at least one request field in the data message (mission_run.cpp).
+  AllianceMedium as_run = c;
+  as_run.mac.request_fields = std::max(as_run.mac.request_fields, 1);
+  check_medium(as_run, static_cast<std::size_t>(c.robots), c.duration_s, src);
   const auto check_id = [&](std::int64_t id, const char* key) {
     if (id >= c.robots) {
       const Json got = id;

@@ -68,6 +68,7 @@ class Robot final : public behavior::MissionSensors,
   behavior::BumperState bumpers() override;
   std::optional<behavior::RelativePose> leader_estimate() override;
   behavior::RobotId docking_leader() const override;
+  bool requests_sent() const override;
   void drive(double distance_m) override;
   void turn(double angle_rad) override;
   void forward() override;
@@ -104,6 +105,15 @@ struct DockRecord {
   int follower = -1, leader = -1;
 };
 
+// The medium of a mission: its addressed requests ride in the MAC's data slots, so the
+// data message carries at least one request field whatever mac.request_fields says (as
+// AllianceWorld forces mac.board_progress on).
+AllianceMedium mission_medium(const AllianceMedium& m) {
+  AllianceMedium out = m;
+  out.mac.request_fields = std::max(out.mac.request_fields, 1);
+  return out;
+}
+
 class Mission final : public behavior::AllianceObserver {
  public:
   Mission(const MissionConfig& cfg, std::uint64_t seed, std::uint64_t run, TraceWriter* trace)
@@ -111,7 +121,8 @@ class Mission final : public behavior::AllianceObserver {
         n_(static_cast<int>(cfg.robots)),
         streams_(seed, run),
         table_(mission_table()),
-        medium_(cfg, table_, n_, cfg.alliance.rho_s, cfg.alliance.tau_s, streams_, false),
+        medium_(mission_medium(cfg), table_, n_, cfg.alliance.rho_s, cfg.alliance.tau_s, streams_,
+                false),
         sim_(medium_.sim()),
         world_(cfg.world.world(), n_),
         trace_(trace) {}
@@ -129,10 +140,6 @@ class Mission final : public behavior::AllianceObserver {
   // retreat_side_m, off the leader's centre line, before it may search again.
   void retreat(int id);
   double t() const { return sim_.now().to_seconds(); }
-  double request_latency_s() const {
-    const double p = medium_.broadcast_period_s();
-    return cfg_.medium == "mac" ? (p > 0 ? p : 0.5) : cfg_.ideal.latency_s;
-  }
 
   // Trace records (mission_trace_spec.md).
   void tr_pose(int id);
@@ -182,7 +189,8 @@ class Mission final : public behavior::AllianceObserver {
   std::vector<std::string> events_;  // named fault outcomes
   Json climb_ = nullptr;
   std::uint64_t dock_attempts_ = 0, dock_failures_ = 0;
-  std::vector<double> phase_start_;  // mission time of each phase start
+  std::uint64_t requests_unsent_ = 0;  // requests the medium could not queue
+  std::vector<double> phase_start_;    // mission time of each phase start
   std::vector<double> deaf_until_;
 };
 
@@ -310,9 +318,16 @@ void Robot::set_leds(std::uint8_t quadrants, bool fine) {
 
 void Robot::request(behavior::RobotId to, MissionRequest what, int arg) {
   if (!alive || m_.t() < m_.deaf_until_[static_cast<std::size_t>(id_)]) return;
-  const int from = id_;
-  m_.sim_.schedule(des::Time::from_seconds(m_.request_latency_s()),
-                   [this, from, to, what, arg] { m_.deliver(from, to, what, arg); });
+  // Through the medium: over the MAC in this robot's next data slot (mac.request_fields),
+  // over the ideal medium after its latency; a request the medium cannot queue is lost
+  // like one in a lost packet (the sets retry on their own timeouts).
+  if (!m_.medium_.comms(id_).send_request(to, static_cast<std::uint8_t>(what),
+                                          static_cast<std::uint8_t>(arg)))
+    ++m_.requests_unsent_;
+}
+
+bool Robot::requests_sent() const {
+  return m_.medium_.comms(id_).requests_pending() == 0;
 }
 
 void Robot::perform_dock(behavior::RobotId leader) {
@@ -641,6 +656,11 @@ Json Mission::run(Json* timing) {
     Robot& r = *robots_[static_cast<std::size_t>(i)];
     r.ctl = std::make_unique<behavior::Controller>(sim_, static_cast<behavior::RobotId>(i), table_,
                                                    alliance_p(i), medium_.comms(i), r, this);
+    medium_.comms(i).on_request([this, i](const behavior::Request& q) {
+      // Wire data: a code outside the mission's requests is ignored.
+      if (q.what > static_cast<std::uint8_t>(MissionRequest::abort) || q.from >= n_) return;
+      deliver(q.from, i, static_cast<MissionRequest>(q.what), q.arg);
+    });
     const behavior::MissionContext ctx{sim_, r, r, cfg_.sets, r.mem};
     r.sets.push_back(std::make_unique<behavior::Leader>(ctx, kLeaderSet));
     r.sets.push_back(std::make_unique<behavior::FindLeaderMethodical>(ctx, kMethodical));
@@ -950,6 +970,7 @@ Json Mission::run(Json* timing) {
       chain_s_ && !docks_.empty() ? Json(*chain_s_ - docks_.front().start_s) : Json(nullptr);
   m["dock_attempts"] = dock_attempts_;
   m["dock_failures"] = dock_failures_;
+  m["requests_unsent"] = requests_unsent_;
   m["max_in_docking_class"] = max_in_class_;
   m["max_docking_overlap_s"] = max_overlap_s_;
   m["climb"] = climb_.is_null() ? Json({{"outcome", "not_started"}, {"time_s", nullptr}}) : climb_;
