@@ -9,7 +9,8 @@
 // start to full chain), climb {outcome, mechanism, time_s, stair_reached},
 // charge_used_ah per robot per phase {election, placement, docking, climbing},
 // max_in_docking_class and max_docking_overlap_s (robots in the class at once, and the
-// longest such overlap), fault_events, the medium's metrics; timing.real_time_factor.
+// longest such overlap), requests_unsent (requests the medium could not queue),
+// fault_events, the medium's metrics; timing.real_time_factor.
 //
 // Kind "docking-trials" (experiments/docking-trials.json): `trials` missions without the
 // climb, threaded (trial t draws from its own streams and lands in slot t, so results do
