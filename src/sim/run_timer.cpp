@@ -11,16 +11,16 @@ double wall_seconds() {
 }
 }  // namespace
 
-double thread_cpu_seconds() {
+double process_cpu_seconds() {
   timespec ts{};
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
   return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
 }
 
-RunTimer::RunTimer() : wall0_(wall_seconds()), cpu0_(thread_cpu_seconds()) {}
+RunTimer::RunTimer() : wall0_(wall_seconds()), cpu0_(process_cpu_seconds()) {}
 
 Elapsed RunTimer::elapsed() const {
-  return {wall_seconds() - wall0_, thread_cpu_seconds() - cpu0_};
+  return {wall_seconds() - wall0_, process_cpu_seconds() - cpu0_};
 }
 
 void report_clock(Json& timing, const Elapsed& e, double simulated_s) {

@@ -1,8 +1,11 @@
 #pragma once
 // The clocks of one run and the "timing" fields of every experiment with a simulated
-// clock: run_s (wall seconds), cpu_s (this thread's CPU seconds), real_time_factor
-// (simulated seconds per wall second) and real_time_factor_cpu (per CPU second: what an
-// unloaded core would give, useful on a shared machine).
+// clock: run_s (wall seconds), cpu_s (the process's CPU seconds, every thread included, so a
+// run that uses worker threads is charged for all of them), real_time_factor (simulated
+// seconds per wall second) and real_time_factor_cpu (per CPU second: what an unloaded core
+// would give, useful on a shared machine). Inside a sweep that runs several experiments
+// at once (`--jobs` > 1) the process's CPU time includes the runs alongside; give cpu_s
+// weight only with one job.
 
 #include "sim/json.hpp"
 
@@ -13,8 +16,8 @@ struct Elapsed {
   double cpu_s = 0;
 };
 
-// CPU time of the calling thread, in seconds.
-double thread_cpu_seconds();
+// CPU time of the whole process (every thread, user and system), in seconds.
+double process_cpu_seconds();
 
 class RunTimer {
  public:
