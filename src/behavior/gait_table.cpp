@@ -126,42 +126,51 @@ GaitTable generate_travelling_wave_gait(int n) {
   GaitTable t;
   t.name = "wave-" + std::to_string(n);
   t.robots = n;
-  // Classes: 1 = odd robots, 0 = even robots (a tread is two pitches, so robots of one
-  // class meet risers together). States: 0 drive to the first contact; 1 + c "lower"
-  // (all lifts retracted, stopped: the raised class lands) before class c rises; 3 + c
-  // "wave" (class c extended, driving); 5 done.
-  const int lower[2] = {2, 1}, wave[2] = {4, 3}, done = 5;
-  const auto cls = [](int k) { return k % 2; };
-  const auto lifts = [n](int c) {
-    std::vector<bool> v(static_cast<std::size_t>(n), false);
-    for (int k = 1; k <= n; ++k) v[static_cast<std::size_t>(k - 1)] = c >= 0 && k % 2 == c;
+  using Set = std::vector<bool>;
+  const auto set_of = [n](auto in) {
+    Set v(static_cast<std::size_t>(n), false);
+    for (int k = 1; k <= n; ++k) v[static_cast<std::size_t>(k - 1)] = in(k);
     return v;
   };
-  t.states.resize(6);
-  auto& drive = t.states[0];
-  drive.lifts = lifts(-1);
-  drive.forward = true;
-  for (int k = 1; k <= n; ++k)
-    drive.transitions.push_back({k, GaitSensor::front_bumper, true, lower[cls(k)]});
-  drive.else_next = done;
-  for (int c : {1, 0}) {
-    auto& low = t.states[static_cast<std::size_t>(lower[c])];
-    low.lifts = lifts(-1);
-    low.forward = false;
-    for (int k = 1; k <= n; ++k)
-      if (cls(k) == c) low.transitions.push_back({k, GaitSensor::front_bumper, true, wave[c]});
-    low.else_next = wave[c];  // stopped: taken once settled if no class-c bumper is pressed
-    auto& w = t.states[static_cast<std::size_t>(wave[c])];
-    w.lifts = lifts(c);
-    w.forward = true;
-    for (int k = 1; k <= n; ++k)
-      if (cls(k) != c) w.transitions.push_back({k, GaitSensor::front_bumper, true, lower[1 - c]});
-    w.else_next = done;
+  const auto state = [](Set lifts, bool forward, GaitCondition c) {
+    GaitState s;
+    s.lifts = std::move(lifts);
+    s.forward = forward;
+    s.transitions.push_back(c);
+    return s;
+  };
+  const auto F = [](int k, bool on, int next) {
+    return GaitCondition{k, GaitSensor::front_bumper, on, next};
+  };
+  const auto S = [](int k, bool on, int next) {
+    return GaitCondition{k, GaitSensor::stair_switch, on, next};
+  };
+  // One block of five states per wave front r = 1, 3, 5, ... that has a neighbour r + 1;
+  // then the rear state and done.
+  const int blocks = n / 2;
+  const int rear = 2 + 5 * blocks, done = rear + 1;
+  t.states.push_back(state(set_of([](int) { return false; }), true, F(1, true, 1)));
+  t.states.push_back(state(set_of([](int k) { return k == 1; }), false, S(1, true, 2)));
+  for (int b = 0; b < blocks; ++b) {
+    const int r = 2 * b + 1, first = 2 + 5 * b;
+    const auto odd = [r](int k) { return k >= r && (k - r) % 2 == 0; };  // r's class
+    const auto even = [r](int k) { return k > r && (k - r) % 2 == 1; };  // r + 1's class
+    t.states.push_back(state(set_of(even), true, S(r + 1, true, first + 1)));
+    t.states.push_back(
+        state(set_of([&](int k) { return k == r || even(k); }), false, F(r, false, first + 2)));
+    t.states.push_back(state(set_of(odd), true, S(r, true, first + 3)));
+    t.states.push_back(state(set_of([&](int k) { return even(k) || (k == r + 2 && k == n); }), true,
+                             S(r + 1, true, first + 4)));
+    GaitState loop = state(set_of(even), true, F(r, true, first));
+    loop.else_next = first + 5;  // the next block's first state, or the rear state
+    t.states.push_back(loop);
   }
-  auto& end = t.states[done];
-  end.lifts = lifts(-1);
+  t.states.push_back(state(set_of([n](int k) { return k == n; }), true, S(n, true, done)));
+  GaitState end;
+  end.lifts = set_of([](int) { return false; });
   end.forward = true;
   end.done = true;
+  t.states.push_back(end);
   return t;
 }
 

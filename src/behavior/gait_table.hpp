@@ -78,24 +78,35 @@ GaitTable table_5_1();
 // leads to the done state.
 GaitTable generate_single_leg_gait(int n);
 
-// The travelling square wave for a chain of n robots (thesis 5.3.4: "a travelling square
-// wave that meshes mechanically with the staircase"; name "wave-N"). The pitch is half a
-// tread, so robots two apart (one class: the odd robots, or the even ones) meet risers
-// together; the wave raises one class while the other stands. States:
-//   0 drive (all retracted, forward): kF(1) -> "lower" of k's class;
-//   1 / 2 "lower" before the odd / even class rises (all retracted, stopped: the raised
-//     class lands on the tread it has cleared): a bumper of that class -> its "wave";
-//     else (settled, none pressed) -> its "wave" too;
-//   3 / 4 "wave" (odd / even class extended, forward): a bumper of the other class ->
-//     the other class's "lower"; else (no riser for else_after_m, or blocked) -> done;
-//   5 done (all retracted).
-// Lowering before raising means no lift ever extends while a neighbour retracts, the
-// motion the thesis (7.3) found stalls the lift motors. Only the bumpers condition the
-// transitions; the stair switches are not needed, because a raised robot is lowered only
-// after the other class has met its risers, a pitch (half a tread) later, when it is over
-// the tread. n = 1 cannot climb (no neighbour carries a raised robot). It is not table
-// 5.1 at n = 3 (that table overlaps opposed lift motions, see docs/robot.md).
-GaitTable generate_travelling_wave_gait(int n);
+// The travelling square wave for a chain of n >= 1 robots (thesis 5.3.4: "a travelling
+// square wave that meshes mechanically with the staircase"; name "wave-N"), derived from
+// table 5.1: for n = 3 it is table_5_1_adapted() state for state, condition for
+// condition (gait_table_test compares them entry by entry). The pitch is half a tread, so
+// robots two apart meet risers together; the wave raises one such class while the other
+// stands. Table 5.1's robots 1, 2, 3 play three roles: the wave front r (robot 1), its
+// neighbour r + 1 (robot 2, the other class) and the rear robot n (robot 3). States:
+//   0 approach (all retracted, forward): 1F(1) -> 1;
+//   1 front up (robot 1 extended, stopped): 1S(1) -> the first block;
+//   one block of five states per wave front r = 1, 3, 5, ... with r + 1 <= n, in which
+//   robots ahead of r (already on the top tread) stay retracted, and with A = {r, r + 2,
+//   ...} and B = {r + 1, r + 3, ...}:
+//     b+0 B extended, forward: (r+1)S(1) -> b+1;
+//     b+1 r and B extended, stopped (r rises ahead of its riser): rF(0) -> b+2;
+//     b+2 A extended, forward: rS(1) -> b+3;
+//     b+3 B extended, and robot r + 2 if it is the rear robot (it lands a pitch later, as
+//         robot 3 does in table 5.1's state 5), forward: (r+1)S(1) -> b+4;
+//     b+4 B extended, forward: rF(1) (r meets the next riser) -> b+0; else (r is on the
+//         top tread: no riser within else_after_m, or the chain is blocked behind it) ->
+//         the next block, whose front is r + 2;
+//   rear (robot n extended, forward): nS(1) -> done;
+//   done (all retracted).
+// The conditions come from the bumpers and stair switches of the front, its neighbour
+// and the rear robot only; the other robots follow their class, in step with them
+// because the pitch meshes with the treads. Unlike the earlier class-alternating wave it
+// moves opposed lifts at once (b+2 retracts B while A extends, as table 5.1's state 4
+// retracts robot 2 while robot 3 extends), which costs the lift motors the
+// opposed-motion load (thesis 7.3). n = 1 cannot climb (no neighbour carries a raised
+// robot). A staircase needs at least 2 stairs (as for table 5.1).
 GaitTable generate_travelling_wave_gait(int n);
 
 }  // namespace gremlins::behavior

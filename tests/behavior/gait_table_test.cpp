@@ -57,6 +57,7 @@ TEST(GaitTable, PrintedTableIsAsInTheThesisAndAdaptedDiffersInThreeEntries) {
   for (std::size_t s = 0; s < 9; ++s) {
     EXPECT_EQ(printed.states[s].lifts, adapted.states[s].lifts) << s;
     changed += printed.states[s].forward != adapted.states[s].forward;
+    changed += printed.states[s].else_next != adapted.states[s].else_next;
     if (s < 8)
       changed += format_condition(printed.states[s].transitions[0]) !=
                  format_condition(adapted.states[s].transitions[0]);
@@ -93,54 +94,60 @@ TEST(GaitTable, GeneratorScalesToLongChains) {
   }
 }
 
-TEST(GaitTable, TravellingWaveRaisesOneClassAtATimeAndNeverOpposesNeighbours) {
-  for (int n : {1, 2, 3, 4, 50, kMaxChainRobots}) {
+void expect_same_table(const GaitTable& a, const GaitTable& b) {
+  ASSERT_EQ(a.robots, b.robots);
+  ASSERT_EQ(a.states.size(), b.states.size());
+  for (std::size_t s = 0; s < a.states.size(); ++s) {
+    const auto &x = a.states[s], &y = b.states[s];
+    EXPECT_EQ(x.lifts, y.lifts) << "state " << s;
+    EXPECT_EQ(x.forward, y.forward) << "state " << s;
+    EXPECT_EQ(x.else_next, y.else_next) << "state " << s;
+    EXPECT_EQ(x.else_after_m, y.else_after_m) << "state " << s;
+    EXPECT_EQ(x.done, y.done) << "state " << s;
+    ASSERT_EQ(x.transitions.size(), y.transitions.size()) << "state " << s;
+    for (std::size_t c = 0; c < x.transitions.size(); ++c) {
+      EXPECT_EQ(format_condition(x.transitions[c]), format_condition(y.transitions[c]))
+          << "state " << s << ", condition " << c;
+      EXPECT_EQ(x.transitions[c].next, y.transitions[c].next) << "state " << s;
+    }
+  }
+}
+
+TEST(GaitTable, TravellingWaveOfThreeIsTheAdaptedTable51) {
+  expect_same_table(generate_travelling_wave_gait(3), table_5_1_adapted());
+}
+
+TEST(GaitTable, TravellingWaveHasOneBlockPerWaveFrontAndRaisesWholeClasses) {
+  for (int n : {1, 2, 3, 4, 5, 50, 51, kMaxChainRobots}) {
     const auto t = generate_travelling_wave_gait(n);
     ASSERT_EQ(validate(t), "") << n;
     EXPECT_EQ(t.name, "wave-" + std::to_string(n));
-    ASSERT_EQ(t.states.size(), 6u);
-    EXPECT_TRUE(t.states[5].done);
-    for (const auto& s : t.states) {
-      int up_odd = 0, up_even = 0;
-      for (int k = 1; k <= n; ++k)
-        if (s.lifts[static_cast<std::size_t>(k - 1)]) ++(k % 2 ? up_odd : up_even);
-      EXPECT_TRUE(up_odd == 0 || up_even == 0) << n;
-      // A raised class is raised whole: robots a tread apart meet risers together.
-      if (up_odd) {
-        EXPECT_EQ(up_odd, (n + 1) / 2);
+    const int blocks = n / 2;
+    ASSERT_EQ(t.states.size(), static_cast<std::size_t>(2 + 5 * blocks + 2)) << n;
+    EXPECT_TRUE(t.states.back().done);
+    for (std::size_t s = 0; s + 1 < t.states.size(); ++s)
+      EXPECT_EQ(t.states[s].transitions.size(), 1u) << n << ", state " << s;
+    const auto up = [&](std::size_t s, int k) { return t.states[s].lifts[std::size_t(k - 1)]; };
+    for (int b = 0; b < blocks; ++b) {
+      const int r = 2 * b + 1;
+      const auto first = static_cast<std::size_t>(2 + 5 * b);
+      for (std::size_t s = first; s < first + 5; ++s)
+        for (int k = 1; k < r; ++k) EXPECT_FALSE(up(s, k)) << n << ": on the top already";
+      // The climbing states raise one class whole: robots a tread apart meet risers
+      // together.
+      for (int k = r; k <= n; ++k) {
+        EXPECT_EQ(up(first, k), (k - r) % 2 == 1) << n << ", robot " << k;      // r + 1's class
+        EXPECT_EQ(up(first + 2, k), (k - r) % 2 == 0) << n << ", robot " << k;  // r's class
+        EXPECT_EQ(up(first + 4, k), (k - r) % 2 == 1) << n << ", robot " << k;
       }
-      if (up_even) {
-        EXPECT_EQ(up_even, n / 2);
-      }
-      // Every condition is a front bumper; a raised state waits on the other class.
-      for (const auto& c : s.transitions) {
-        EXPECT_EQ(c.sensor, GaitSensor::front_bumper);
-        EXPECT_TRUE(c.actuated);
-        if (up_odd) {
-          EXPECT_EQ(c.robot % 2, 0);
-        }
-        if (up_even) {
-          EXPECT_EQ(c.robot % 2, 1);
-        }
-      }
+      // The loop: back while r meets risers, on to the next front at the top.
+      EXPECT_EQ(format_condition(t.states[first + 4].transitions[0]), std::to_string(r) + "F(1)");
+      EXPECT_EQ(t.states[first + 4].transitions[0].next, static_cast<int>(first));
+      EXPECT_EQ(t.states[first + 4].else_next, static_cast<int>(first + 5));
     }
-    // No state change makes one lift extend while a neighbour retracts (thesis 7.3: that
-    // is when the lift motors stall).
-    for (const auto& s : t.states) {
-      std::vector<int> next;
-      for (const auto& c : s.transitions) next.push_back(c.next);
-      if (s.else_next >= 0) next.push_back(s.else_next);
-      for (int m : next) {
-        const auto& to = t.states[static_cast<std::size_t>(m)];
-        bool ext = false, ret = false;
-        for (int k = 0; k < n; ++k) {
-          const auto i = static_cast<std::size_t>(k);
-          ext = ext || (!s.lifts[i] && to.lifts[i]);
-          ret = ret || (s.lifts[i] && !to.lifts[i]);
-        }
-        EXPECT_FALSE(ext && ret) << n;
-      }
-    }
+    // The rear robot crosses the top riser last.
+    const auto& rear = t.states[t.states.size() - 2];
+    EXPECT_EQ(format_condition(rear.transitions[0]), std::to_string(n) + "S(1)");
   }
 }
 

@@ -122,7 +122,7 @@ TEST(ClimbTrial, GeneratedGaitClimbsWithLongerChains) {
 }
 
 TEST(ClimbTrial, TravellingWaveClimbsWithAnyChainOfTwoOrMore) {
-  for (int n : {2, 3, 6}) {
+  for (int n : {2, 3, 5, 6}) {
     auto p = nominal(generate_travelling_wave_gait(n));
     const auto r = run_trial(p, kStreams, "", true);
     EXPECT_EQ(r.outcome, "success") << n << ": " << r.cause;
