@@ -18,6 +18,7 @@ gremlins_test(sim_tests
   sim/schema_test.cpp
   sim/experiment_spec_test.cpp
   sim/runner_test.cpp
+  sim/run_timer_test.cpp
   sim/atomic_file_test.cpp
   sim/statistics_test.cpp
   sim/sweep_test.cpp
