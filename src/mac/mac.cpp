@@ -210,6 +210,12 @@ bool Mac::in_fleet(const Message& m) const {
 void Mac::receive(const RadioPacket& pk) {
   if (role_ == Role::off) return;
   ++stats_.packets_received;
+  if (p_.ignore_phantoms && !pk.carrier) {
+    // Receiver noise read as a packet: no robot sent it, so it is neither a message nor
+    // a sign of colliding claimants.
+    ++stats_.phantoms_ignored;
+    return;
+  }
   if (pk.corrupt) {
     ++stats_.packets_rejected;
     rejected(pk.arrival);

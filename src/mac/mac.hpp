@@ -81,6 +81,7 @@ struct MacStats {
   std::uint64_t frames = 0;  // frames run as leader
   std::uint64_t packets_received = 0;
   std::uint64_t packets_rejected = 0;  // corrupt or failed decode
+  std::uint64_t phantoms_ignored = 0;  // decoded with no carrier in range (ignore_phantoms)
   std::uint64_t joins_sent = 0;
   std::uint64_t boards_sent = 0;
   std::uint64_t requests_sent = 0;

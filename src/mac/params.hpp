@@ -86,6 +86,14 @@ struct MacParams {
   // mass power-up whose listen ends during the first claimant's sync claims as well.
   // Assumption: true (the thesis's radio exposes its detector output to the UART).
   bool claim_carrier_sense = true;
+  // A packet received with no carrier in range (RadioPacket::carrier false: the
+  // receiver's noise in silence read as a packet, which at the default PHY happens about
+  // once every few seconds of silence) is ignored. Without it such a phantom restarts a
+  // listener's listen as if claimants had collided, so the first robot powered, alone on
+  // the air, often never claims before the second one does (thesis 7.2: the first robot
+  // powered becomes the leader). Assumption: true (as claim_carrier_sense, it uses the
+  // ASK detector's output); false = every unusable packet counts as a collision.
+  bool ignore_phantoms = true;
   // A leader without members ends each frame with an idle of U{0..lone_jitter_slots-1}
   // sync slots: two lone leaders whose frames coincide (half duplex: neither hears the
   // other) drift apart until one hears the other and the lower id yields. 1 = no jitter.

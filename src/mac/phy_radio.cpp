@@ -52,8 +52,11 @@ void PhyRadio::send(std::span<const std::uint8_t> payload) {
 }
 
 void PhyRadio::on_receive(std::function<void(const RadioPacket&)> f) {
-  t_.on_receive([f = std::move(f)](const phy::ReceivedPacket& p) {
-    f(RadioPacket{p.data, p.arrival, p.corrupt});
+  t_.on_receive([this, f = std::move(f)](const phy::ReceivedPacket& p) {
+    // The packet began about one airtime of its length before it ended.
+    const des::Time span = airtime(p.data.size());
+    const des::Time from = p.arrival > span ? p.arrival - span : des::Time{};
+    f(RadioPacket{p.data, p.arrival, p.corrupt, t_.carrier_since(from)});
   });
 }
 

@@ -26,6 +26,9 @@ struct RadioPacket {
   std::span<const std::uint8_t> data;
   des::Time arrival;
   bool corrupt = false;  // the receiver's own judgement (PHY framing error / CRC)
+  // A carrier was in range while the packet was received (the detector saw energy);
+  // false: decoded from receiver noise in silence, a phantom.
+  bool carrier = true;
 };
 
 class Radio {

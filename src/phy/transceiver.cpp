@@ -107,6 +107,8 @@ void Transceiver::carrier_stop(Transmission& tx) {
   const double theta = listening() ? theta_at(to_ps(sim_.now())) : 0;
   active_.erase(
       std::find_if(active_.begin(), active_.end(), [&](const Active& a) { return a.tx == &tx; }));
+  carrier_seen_ = true;
+  carrier_end_ = sim_.now();
   if (listening()) {
     build_piece(to_ps(sim_.now()), theta);
     speculate();

@@ -87,6 +87,12 @@ class Transceiver {
   RadioState state() const { return state_; }
   // An in-range carrier of another radio is on the air now.
   bool carrier_present() const { return !active_.empty(); }
+  // An in-range carrier of another radio was on the air at some instant of [from, now]
+  // (the detector saw energy): false for a packet the receiver decoded from its own noise
+  // in silence (no carrier = fair random cells, which a deframer can read as a packet).
+  bool carrier_since(des::Time from) const {
+    return !active_.empty() || (carrier_seen_ && carrier_end_ >= from);
+  }
   bool listening() const { return state_ == RadioState::rx; }
 
   void power_on();
@@ -181,6 +187,8 @@ class Transceiver {
   bool byte_decode_;
   des::Engine clock_rng_;
   std::vector<Active> active_;
+  bool carrier_seen_ = false;  // some in-range carrier has stopped (carrier_end_ valid)
+  des::Time carrier_end_{};    // when the last in-range carrier stopped
   Position memo_from_{1e300, 1e300}, memo_at_{1e300, 1e300};
   double memo_p_ = 0;
 

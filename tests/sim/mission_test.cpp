@@ -27,14 +27,13 @@ bool named(const Json& m) {
   return r == "done" || r == "time_limit" || r.rfind("failed: ", 0) == 0;
 }
 
-TEST(Mission, FirstRobotPoweredIsMacLeaderOnMostSeeds) {
-  int first = 0;
+TEST(Mission, FirstRobotPoweredIsMacLeader) {
+  // Thesis 7.2: with robots powered 2 s apart the first one powered leads the frames.
   for (std::uint64_t s = 1; s <= 8; ++s) {
     const Json m = run({"climb=false", "duration_s=15"}, s)["metrics"];
     ASSERT_FALSE(m["election_time_s"].is_null()) << "seed " << s;
-    first += m["mac_leader"] == 0;
+    EXPECT_EQ(m["mac_leader"], 0) << "seed " << s;
   }
-  EXPECT_GE(first, 6);
 }
 
 TEST(Mission, ThreeRobotsFormTheChainAndStartTheClimb) {

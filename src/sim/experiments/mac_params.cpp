@@ -48,6 +48,8 @@ Schema<mac::MacParams> mac_schema() {
             1'000'000, "1", "randomised listen: claim slots per member of the lost team");
   s.boolean("claim_carrier_sense", &P::claim_carrier_sense, d.claim_carrier_sense,
             "a claim that falls while a carrier is on the air is put off (carrier detect)");
+  s.boolean("ignore_phantoms", &P::ignore_phantoms, d.ignore_phantoms,
+            "a packet decoded with no carrier in range (receiver noise) is ignored");
   s.integer("claim_slots_max", &P::claim_slots_max, d.claim_slots_max, 1, 1'000'000, "1",
             "power-up listen: the claim window doubles per unusable packet heard, up to this");
   s.integer("lone_jitter_slots", &P::lone_jitter_slots, d.lone_jitter_slots, 1, 1'000'000, "1",
