@@ -148,6 +148,7 @@ void Mac::start_as_leader(const std::vector<RobotId>& members) {
   radio_.power_on();
   role_ = Role::leader;
   leader_ = id_;
+  handing_over_ = stepping_down_ = false;
   members_.clear();
   for (const auto r : members) members_.push_back({r});
   timer_ = sim_.schedule(radio_.turn_on(), priority::slot, [this] { start_frame(); });
@@ -170,6 +171,7 @@ void Mac::power_off() {
   leader_ = layout_.none();
   members_.clear();
   leaving_ = false;
+  handing_over_ = stepping_down_ = false;
   requests_.clear();
   radio_.power_off();
 }
@@ -180,6 +182,15 @@ void Mac::leave() {
     return;
   }
   power_off();
+}
+
+bool Mac::hand_over(RobotId to) {
+  if (role_ != Role::leader || p_.schedule != Schedule::ar_tdma || to == id_) return false;
+  if (std::none_of(members_.begin(), members_.end(), [&](const Member& x) { return x.id == to; }))
+    return false;
+  handover_to_ = to;
+  handing_over_ = true;
+  return true;
 }
 
 std::uint32_t Mac::fleet() const {
@@ -654,6 +665,16 @@ void Mac::start_frame() {
     });
     return;
   }
+  if (handing_over_) {
+    // The successor is polled first, so it ranks first in every follower's poll list.
+    const auto it = std::find_if(members_.begin(), members_.end(),
+                                 [&](const Member& x) { return x.id == handover_to_; });
+    if (it != members_.end()) {
+      std::rotate(members_.begin(), it, it + 1);
+      stepping_down_ = true;
+    }
+    handing_over_ = false;
+  }
   s.count = static_cast<std::uint32_t>(members_.size());
   if (obs_) obs_->frame_started(id_, frame_start_, members_.size());
   send(s);
@@ -751,6 +772,15 @@ void Mac::update_join_slots(int successes, int collisions) {
 }
 
 void Mac::end_frame() {
+  if (stepping_down_) {
+    // Hand-over: stop leading. The claim waits behind the followers' sync deadline and
+    // every ranked claim, so the successor (rank 0) claims first and this robot joins.
+    stepping_down_ = false;
+    const auto team = static_cast<std::uint32_t>(members_.size());
+    const des::Time behind = p_.missed_syncs * t_.frame_longest(team) + t_.guard;
+    start_listen(team, behind, -1, team + 1);
+    return;
+  }
   des::Time next = std::max(sim_.now(), frame_start_ + t_.min_frame_period);
   if (jitter_frames_ > 0) --jitter_frames_;
   lone_frames_ = members().empty() ? lone_frames_ + 1 : 0;

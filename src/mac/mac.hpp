@@ -108,6 +108,14 @@ class Mac final : public SignBoardView {
   // leader's next join slots and then switches off; any other role switches off at once
   // (a leader's team treats that as its death).
   void leave();
+  // Hands the leader role to member `to` (ar_tdma leader only; returns false otherwise,
+  // or if `to` is not a member). No message of the thesis does this, so it is built from
+  // the re-election: the next frame polls `to` first, which puts it first in the poll
+  // list every follower keeps; after that frame this robot stops leading and listens.
+  // The followers' sync deadline fires (missed_syncs frames), they claim in poll order,
+  // `to` claims first, and this robot, whose claim is put off behind every ranked one,
+  // joins the new team. Cost: one failure-detection latency plus listen_s.
+  bool hand_over(RobotId to);
 
   RobotId id() const { return id_; }
   Role role() const { return role_; }
@@ -244,6 +252,9 @@ class Mac final : public SignBoardView {
   std::size_t listen_known_ = 0;
   int defer_ = 0;  // power-up listens restarted by unusable packets
   bool leaving_ = false;
+  RobotId handover_to_ = 0;     // valid while handing_over_
+  bool handing_over_ = false;   // hand_over(): poll handover_to_ first, then step down
+  bool stepping_down_ = false;  // this frame is the last one led before the hand-over
 
   // sign-boards
   SignBoard own_;

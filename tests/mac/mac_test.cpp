@@ -339,6 +339,30 @@ TEST(Mac, RankedClaimsElectExactlyOneLeaderAfterTheLeaderDies) {
   }
 }
 
+TEST(Mac, HandOverMakesTheNamedMemberLeaderAndTheOldLeaderJoinsIt) {
+  for (const int to : {2, 4}) {
+    FakeTeam team(5);
+    team[0].power_on();
+    team.at(2.0, [&] {
+      for (int i = 1; i < 5; ++i) team[i].power_on();
+    });
+    ASSERT_LT(formed_at(team, 4, Time::s(300)), Time::s(300));
+    EXPECT_FALSE(team[1].hand_over(2));  // only the leader can
+    EXPECT_FALSE(team[0].hand_over(7));  // only to a member
+    const auto elected = team.log.leaders.size();
+    const auto removed = team.log.removed.size();
+    ASSERT_TRUE(team[0].hand_over(static_cast<RobotId>(to)));
+    team.sim.run_until(team.sim.now() + Time::s(60));
+    EXPECT_EQ(team.log.leaders.size(), elected + 1) << to;  // one election, the successor
+    EXPECT_EQ(team.log.leaders.back().first, to);
+    EXPECT_EQ(team[to].role(), Role::leader);
+    EXPECT_EQ(team.leaders(), 1);
+    EXPECT_EQ(team[0].role(), Role::follower);
+    EXPECT_EQ(team[to].members().size(), 4u) << "everybody, the old leader included";
+    EXPECT_EQ(team.log.removed.size(), removed);
+  }
+}
+
 TEST(Mac, LeaveRequestInAJoinSlotRemovesTheMemberAtOnce) {
   FakeTeam team(4);
   team[0].power_on();

@@ -36,6 +36,20 @@ TEST(Mission, FirstRobotPoweredIsMacLeader) {
   }
 }
 
+TEST(Mission, WithTheOptionTheMacRoleFollowsTheDockingLeader) {
+  for (std::uint64_t s = 1; s <= 3; ++s) {
+    const Json m = run({"climb=false", "mac_follows_docking_leader=true"}, s)["metrics"];
+    ASSERT_FALSE(m["chain_time_s"].is_null()) << "seed " << s;
+    EXPECT_EQ(m["mac_leader"], 0) << "seed " << s;
+    EXPECT_GE(m["mac_handovers"].get<int>(), 1) << "seed " << s;
+    // The run ends at the last dock, so the frames are led by the first dock's follower.
+    EXPECT_EQ(m["mac_leader_final"], m["docks"][0]["follower"]) << "seed " << s;
+  }
+  const Json off = run({"climb=false"})["metrics"];
+  EXPECT_EQ(off["mac_handovers"], 0);
+  EXPECT_EQ(off["mac_leader_final"], off["mac_leader"]);
+}
+
 TEST(Mission, ThreeRobotsFormTheChainAndStartTheClimb) {
   const Json m = run({})["metrics"];
   ASSERT_FALSE(m["chain_time_s"].is_null());

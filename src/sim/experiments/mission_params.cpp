@@ -104,6 +104,10 @@ Schema<MissionConfig> mission_schema(bool docking_trials) {
            "first_face_m)");
   s.number("decouple_s", &C::decouple_s, d.decouple_s, Bounds::at_least(0), "s",
            "decoupling: time per coupling screw (assumption)");
+  s.boolean("mac_follows_docking_leader", &C::mac_follows_docking_leader,
+            d.mac_follows_docking_leader,
+            "after each dock the MAC leader hands the frames to the new docking leader "
+            "(medium mac; default off: the thesis describes no hand-over)");
   s.number("start_spread_s", &C::start_spread_s, d.start_spread_s, Bounds::at_least(0), "s",
            "each follower's controller starts U(0, start_spread_s) after the placement "
            "(assumption: the robots notice the end of the placement at different times; with "

@@ -179,6 +179,8 @@ class Mission final : public behavior::AllianceObserver {
 
   MissionState phase_ = MissionState::power_up;
   int mac_leader_ = -1, docking_leader_ = -1;
+  int mac_leader_now_ = -1;          // leader of the latest MAC frame
+  std::uint64_t mac_handovers_ = 0;  // hand-overs started (mac_follows_docking_leader)
   std::optional<double> election_s_, placement_s_, chain_s_;
   std::vector<DockRecord> docks_;
   DockRecord current_;
@@ -543,6 +545,12 @@ void Mission::dock_done(int follower, int leader) {
     tr(j);
   }
   docking_leader_ = follower;
+  if (cfg_.mac_follows_docking_leader && medium_.team()) {
+    Team& team = *medium_.team();
+    const int ml = team.leader();
+    if (ml >= 0 && ml != follower && team.mac(ml).hand_over(static_cast<mac::RobotId>(follower)))
+      ++mac_handovers_;
+  }
   ++instance_;
   for (auto& r : robots_) {
     r->mem.found = false;
@@ -727,12 +735,11 @@ Json Mission::run(Json* timing) {
     mark_phase(1);
     docking_leader_ = mac_leader_;
     if (trace_) {
+      // (The mac_leader role is traced at the MAC's frames.)
       Json j = ev("role");
       j["robot"] = mac_leader_;
-      j["role"] = "mac_leader";
-      j["on"] = true;
-      tr(j);
       j["role"] = "docking_leader";
+      j["on"] = true;
       tr(j);
     }
     Robot& l = *robots_[static_cast<std::size_t>(docking_leader_)];
@@ -777,6 +784,21 @@ Json Mission::run(Json* timing) {
   if (TeamRecorder* rec = medium_.recorder()) {
     Team* team = medium_.team();
     rec->on_frame = [&, team, last_on](const TeamRecorder::Frame& f) {
+      if (static_cast<int>(f.leader) != mac_leader_now_) {
+        if (trace_) {
+          Json j = ev("role");
+          j["role"] = "mac_leader";
+          if (mac_leader_now_ >= 0) {
+            j["robot"] = mac_leader_now_;
+            j["on"] = false;
+            tr(j);
+          }
+          j["robot"] = f.leader;
+          j["on"] = true;
+          tr(j);
+        }
+        mac_leader_now_ = static_cast<int>(f.leader);
+      }
       if (trace_) {
         Json j = ev("mac_frame");
         j["leader"] = f.leader;
@@ -947,6 +969,8 @@ Json Mission::run(Json* timing) {
   m["result"] = end_reason_;
   m["election_time_s"] = election_s_ ? Json(*election_s_) : Json(nullptr);
   m["mac_leader"] = mac_leader_ >= 0 ? Json(mac_leader_) : Json(nullptr);
+  m["mac_leader_final"] = mac_leader_now_ >= 0 ? Json(mac_leader_now_) : Json(nullptr);
+  m["mac_handovers"] = mac_handovers_;
   m["placement_done_s"] = placement_s_ ? Json(*placement_s_) : Json(nullptr);
   Json docks = Json::array();
   int total_failed = 0, total_takeovers = 0, docks_with_takeover = 0;

@@ -76,6 +76,11 @@ struct MissionConfig : AllianceMedium {
   double riser_gap_m = 0.10;
   double decouple_s = 6;
   double start_spread_s = 10;
+  // The MAC leader role follows the docking leader: after every dock the MAC leader
+  // hands the frames to the new docking leader (mac::Mac::hand_over, built from the
+  // ranked re-election). Default false: the thesis hints at it (5.3.1) but describes no
+  // hand-over, and 7.2 keeps the first robot powered as MAC leader until it dies.
+  bool mac_follows_docking_leader = false;
   double retreat_back_m = 0.35;
   double retreat_side_m = 0.30;
   bool climb = true;
