@@ -55,6 +55,7 @@ gremlins_test(world_tests
   world/arena_test.cpp
   world/spatial_grid_test.cpp
   world/optics_test.cpp
+  world/centre_cone_test.cpp
   world/crossing_test.cpp
   world/docking_test.cpp
   world/world_test.cpp

@@ -1,4 +1,4 @@
 # Plain geometry of the arena: depends on nothing internal.
 add_library(gremlins_world staircase.cpp geometry.cpp motion_segment.cpp footprint.cpp arena.cpp
-            spatial_grid.cpp optics.cpp docking.cpp world.cpp)
+            spatial_grid.cpp optics.cpp centre_cone.cpp docking.cpp world.cpp)
 gremlins_layer(gremlins_world world)

@@ -65,10 +65,19 @@ struct SafeMax {
 };
 
 // eval(t, f, safe) fills f and safe (same size n). The vectors are scratch space.
+//
+// Refinement. Within the bracket [lo, hi] (no change at lo, a change at hi) each trial
+// point is classified exactly as bisection would (changed or not, over every f_i), so the
+// earliest change is found under the same min_step condition; only the choice of the trial
+// point differs: regula falsi on the first changed f_i with the Illinois modification
+// (the retained end's value is halved when the same end is kept twice), kept at least
+// tol / 2 inside the bracket, with a bisection step whenever two trials failed to halve
+// the bracket. Margins that are locally smooth (every world margin is, between kinks of
+// its min / max) then need a few evaluations instead of log2(step / tol).
 template <class Eval>
 Crossing first_crossing(Eval&& eval, double t0, double t1, double min_step, double tol,
                         std::vector<double>& f0, std::vector<double>& f, std::vector<double>& fm,
-                        std::vector<double>& safe) {
+                        std::vector<double>& safe, std::vector<double>& flo) {
   eval(t0, f0, safe);
   const std::size_t n = f0.size();
   auto changed = [&](const std::vector<double>& g) {
@@ -76,31 +85,65 @@ Crossing first_crossing(Eval&& eval, double t0, double t1, double min_step, doub
       if ((g[i] > 0) != (f0[i] > 0)) return static_cast<int>(i);
     return -1;
   };
+  flo = f0;
   double t = t0;
   double smallest = std::numeric_limits<double>::infinity();
   for (double v : safe) smallest = std::min(smallest, v);
   while (t < t1) {
     const double tn = std::min(t1, t + std::max(smallest, min_step));
     eval(tn, f, safe);
-    if (changed(f) >= 0) {
+    int i = changed(f);
+    if (i >= 0) {
       double lo = t, hi = tn;
+      double glo = flo[i], ghi = f[i];
+      int kept = 0;  // +1: hi moved last, -1: lo moved last
+      double w_prev = 2 * (hi - lo), w_prev2 = 2 * (hi - lo);
       while (hi - lo > tol) {
-        const double mid = 0.5 * (lo + hi);
-        eval(mid, fm, safe);
-        if (changed(fm) >= 0) {
-          hi = mid;
+        const double w = hi - lo;
+        double x = lo + 0.5 * w;
+        if (w <= 0.5 * w_prev2 && glo != ghi) x = lo + w * glo / (glo - ghi);
+        if (!(x >= lo + 0.5 * tol)) x = lo + 0.5 * tol;
+        if (!(x <= hi - 0.5 * tol)) x = hi - 0.5 * tol;
+        eval(x, fm, safe);
+        const int j = changed(fm);
+        if (j >= 0) {
+          hi = x;
           f.swap(fm);
+          if (j != i) {
+            i = j;
+            glo = flo[i];
+            kept = 0;
+          } else if (kept == 1) {
+            glo *= 0.5;
+          }
+          ghi = f[i];
+          kept = 1;
         } else {
-          lo = mid;
+          lo = x;
+          flo.swap(fm);
+          glo = flo[i];
+          if (kept == -1) ghi *= 0.5;
+          kept = -1;
         }
+        w_prev2 = w_prev;
+        w_prev = w;
       }
       return {hi, lo, changed(f)};
     }
+    flo.swap(f);
     smallest = std::numeric_limits<double>::infinity();
     for (double v : safe) smallest = std::min(smallest, v);
     t = tn;
   }
   return {};
+}
+
+template <class Eval>
+Crossing first_crossing(Eval&& eval, double t0, double t1, double min_step, double tol,
+                        std::vector<double>& f0, std::vector<double>& f, std::vector<double>& fm,
+                        std::vector<double>& safe) {
+  std::vector<double> flo;
+  return first_crossing(eval, t0, t1, min_step, tol, f0, f, fm, safe, flo);
 }
 
 }  // namespace gremlins::world

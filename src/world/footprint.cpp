@@ -76,8 +76,9 @@ double signed_distance(Vec2 a, Vec2 b, const Quad& q) {
 
 Quad Footprint::quad(const Pose& pose) const {
   const double hl = p_.length_m / 2, hw = p_.width_m / 2;
-  return {{pose.to_world({-hl, -hw}), pose.to_world({hl, -hw}), pose.to_world({hl, hw}),
-           pose.to_world({-hl, hw})}};
+  const Frame f(pose);
+  return {
+      {f.to_world({-hl, -hw}), f.to_world({hl, -hw}), f.to_world({hl, hw}), f.to_world({-hl, hw})}};
 }
 
 }  // namespace gremlins::world

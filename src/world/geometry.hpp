@@ -35,8 +35,15 @@ inline Vec2 unit(double th) {
   return {std::cos(th), std::sin(th)};
 }
 
-// Angle wrapped into (-pi, pi].
+// Angle wrapped into (-pi, pi]. Within (-3 pi, 3 pi) one exact addition (Sterbenz) gives
+// the same result as the remainder.
 inline double wrap_angle(double a) {
+  constexpr double pi = std::numbers::pi, two_pi = 2 * std::numbers::pi;
+  if (a > -3 * pi && a < 3 * pi) {
+    if (a > pi) return a - two_pi;
+    if (a <= -pi) return a + two_pi;
+    return a;
+  }
   a = std::remainder(a, 2 * std::numbers::pi);
   return a <= -std::numbers::pi ? a + 2 * std::numbers::pi : a;
 }

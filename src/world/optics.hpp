@@ -13,9 +13,9 @@
 //
 // where n1, n2 are the inward normals of the emission cone's edges and n3, n4 those of the
 // reception cone (both half-angles below 90 degrees), and each clearance is the signed
-// distance between the segment and an occluding footprint. visible <=> m > 0, and m's rate
-// of change is bounded by the bodies' point speeds (docs/world.md), which is what the
-// conservative advancement of world/crossing.hpp needs.
+// distance between the segment and an occluding footprint. visible <=> m > 0. World's
+// predictions use the cone terms in the equivalent angular form of world/centre_cone.hpp,
+// whose rates follow the bodies' turn rates (docs/world.md, "Next-event prediction").
 
 #include <array>
 #include <cstdint>

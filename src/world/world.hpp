@@ -11,12 +11,16 @@
 // footprints comes within contact_slop of a wall or a robot outside the chain ("contact"),
 // (b) a front-plate or stair switch of the chain opens or closes ("switches"), or (c) a
 // footprint enters or leaves the boundary zone ("boundary"); next_optical_event(id, t)
-// returns the first change of any of the body's four receivers' visibility ("optics").
+// returns the first change of the visibility of a receiver the body listens to ("optics").
 // Without a change within horizon_s while something relevant moves, the result is a
-// "horizon" event at t + horizon_s (re-predict then); with nothing moving it is "none" at
-// +infinity. Whenever a body's segment, LEDs or coupling change, the predictions of the
-// bodies returned by affected_by() are stale and must be recomputed: that is the only
-// coupling between robots, so a command costs a few neighbours' predictions, not N.
+// "horizon" event at t + horizon_s (re-predict then); it is "none" at +infinity only while
+// the whole world is at rest (and, for optics, while no LED is on or the body listens to
+// nothing). When the world leaves rest or its first LED comes on, the next affected_by()
+// lists every body. Optical predictions cover only the receivers the body listens to
+// (set_listening(); all four by default): a change of an unlistened receiver is no event.
+// Whenever a body's segment, LEDs or coupling change, the predictions of the bodies
+// returned by affected_by() are stale and must be recomputed: that is the only coupling
+// between robots, so a command costs a few neighbours' predictions, not N.
 //
 // Contact model (a simplification, docs/world.md): a body that reaches contact stops
 // (stop()), with no sliding, pushing or rebound; it stays stopped, pressing, until the
@@ -54,6 +58,14 @@ struct Bumpers {
   bool stair = false;
 };
 
+// Work counters of the predictions (for benchmarks and tests of their cost).
+struct PredictionStats {
+  std::int64_t motion_predictions = 0;
+  std::int64_t motion_evaluations = 0;  // evaluations of the motion margins
+  std::int64_t optical_predictions = 0;
+  std::int64_t optical_evaluations = 0;  // evaluations of the listened receivers' margins
+};
+
 class World {
  public:
   World(WorldParams p, int robots);
@@ -65,16 +77,30 @@ class World {
 
   // Puts an uncoupled body at rest at `pose` at time t.
   void place(int id, const Pose& pose, double t);
-  // From time t the chain of `id` follows (v, omega) (see motion_segment.hpp).
-  void set_motion(int id, double t, double v, double omega);
+  // From time t the chain of `id` follows (v, omega) (see motion_segment.hpp). Returns
+  // false, leaving the chain stopped and blocked (pressing, its wheels stalled), when the
+  // chain was stopped by a contact at this same instant t and the new motion drives deeper
+  // into that contact: the contact was reported at t already, nothing can have moved since,
+  // and reporting it again would answer every such command with another contact at the
+  // same instant (a loop in zero simulated time). A motion that leaves the contact, or the
+  // same command at any later time, is accepted.
+  bool set_motion(int id, double t, double v, double omega);
   // Stops the chain of `id` at its pose at time t (a contact); blocked() is then true
-  // until the next set_motion.
+  // until the next accepted set_motion.
   void stop(int id, double t);
   bool blocked(int id) const { return bodies_[bodies_[id].root].blocked; }
   Pose pose(int id, double t) const;
   const MotionSegment& segment(int id) const { return bodies_[bodies_[id].root].seg; }
-  void set_leds(int id, LedState s) { bodies_[id].leds = s; }
+  void set_leds(int id, LedState s);
   LedState leds(int id) const { return bodies_[id].leds; }
+  // The receivers (bit r = receiver r, as visible()) whose changes next_optical_event(id)
+  // predicts; default all four. A robot searching the leader listens to one receiver, one
+  // in docking-approach to its front receiver. Changing it makes id's own optical
+  // prediction stale (only id's).
+  void set_listening(int id, std::uint8_t receiver_mask) {
+    bodies_[id].listen = receiver_mask & 0x0f;
+  }
+  std::uint8_t listening(int id) const { return bodies_[id].listen; }
 
   // Sensors at time t (geometry only; noise and latching are robot::IrLatch's).
   Bumpers bumpers(int id, double t) const;
@@ -88,9 +114,17 @@ class World {
   bool sees(int id, int r, int emitter, int led, double t) const;
 
   WorldEvent next_motion_event(int id, double t);
+  const PredictionStats& stats() const { return stats_; }
   WorldEvent next_optical_event(int id, double t);
-  // Bodies (ascending, `id`'s chain included) whose predictions change with `id`'s.
+  // Bodies (ascending, `id`'s chain included) whose predictions change with `id`'s: the
+  // union of the two lists of the overload below.
   void affected_by(int id, double t, std::vector<int>& out);
+  // The same split by prediction (both ascending): `motion` the bodies whose
+  // next_motion_event is stale (within contact reach of id's chain over the horizon),
+  // `optics` those whose next_optical_event is (id's chain, and listeners within optical
+  // reach when id emits, emitted since the last call, or may cut a line of sight to an
+  // emitter near them).
+  void affected_by(int id, double t, std::vector<int>& motion, std::vector<int>& optics);
 
   // Docking (thesis 6.2.2, 5.3.1 perform-dock).
   Alignment alignment(int follower, int leader, double t) const;
@@ -111,11 +145,20 @@ class World {
     int root = 0;
     Pose offset{};  // in the root's frame
     LedState leds{};
+    std::uint8_t listen = 0x0f;
     bool blocked = false;
+    double stopped_at = -1;           // time of the last stop() (roots)
+    bool lit_since_affected = false;  // emitted at some time since the last affected_by
+    // Largest |v| and |omega| of the segments replaced since the last affected_by (roots).
+    double prev_v = 0, prev_w = 0;
     std::vector<int> chain;  // of a root: its members, front to rear (itself first)
   };
 
+  void set_segment(int root_id, const MotionSegment& seg);
   double speed_bound(int id) const;
+  // Speed bounds of the body's centre and of its ring of optical elements [m/s].
+  double centre_speed(int id) const;
+  double ring_speed(int id) const;
   double turn_rate(int id) const { return std::abs(bodies_[bodies_[id].root].seg.omega); }
   void anchor_chain(int root_id, double t);
   void rebin(double t);
@@ -130,11 +173,17 @@ class World {
   OpticalArray optics_;
   SpatialGrid grid_;
   std::vector<Body> bodies_;
+  std::vector<int> emitters_;  // bodies with an LED on, ascending
+  int moving_roots_ = 0;       // roots whose segment moves
+  // Set when the world leaves rest or its first LED comes on: the next affected_by lists
+  // every body, since any prediction may have been "none".
+  bool wake_all_ = false;
+  PredictionStats stats_;
   double last_rebin_ = 0;
   double vcap_ = 0;
   // Scratch buffers of the predictions.
-  std::vector<int> cand_, tmp_;
-  std::vector<double> f0_, f1_, fm_, safe_;
+  std::vector<int> cand_, tmp_, near_, emit_, occ_, aff2_;
+  std::vector<double> f0_, f1_, fm_, safe_, flo_;
 };
 
 }  // namespace gremlins::world

@@ -209,6 +209,60 @@ TEST(World, RobotsStopOnContactWithEachOther) {
   EXPECT_EQ(aff, (std::vector<int>{0, 1}));
 }
 
+TEST(World, DrivingDeeperIntoAContactIsAContactAtOnce) {
+  // Two robots stopped inside the contact slop of each other (their two predictions found
+  // the same crossing a hair apart): driving on into the other is a contact straight away,
+  // backing off is free.
+  World w({}, 2);
+  w.place(0, {{0.4, 0.7}, 0}, 0);
+  w.place(1, {{0.4 + 0.12 + 2e-4, 0.7}, kPi}, 0);
+  w.set_motion(0, 1, 0.1, 0);
+  const WorldEvent e = w.next_motion_event(0, 1);
+  EXPECT_EQ(e.kind, WorldEventKind::contact);
+  EXPECT_EQ(e.t, 1.0);
+  w.set_motion(0, 1, -0.1, 0);
+  EXPECT_NE(w.next_motion_event(0, 1).kind, WorldEventKind::contact);
+  // The one at rest is not in contact by its own motion: no event for it.
+  EXPECT_NE(w.next_motion_event(1, 1).kind, WorldEventKind::contact);
+}
+
+TEST(World, AContactIsNotReportedTwiceAtTheSameInstant) {
+  // A robot that a turn drives into a wall: the contact is reported once; the same command
+  // again at that instant leaves it stopped and pressing (no second contact, which would
+  // answer each re-command with another contact in zero time); a command away from the
+  // wall at that instant, or the deeper one a moment later, is accepted.
+  World w({}, 1);
+  const double side = w.arena().side();
+  w.place(0, {{side - 0.5, 0.3}, 0}, 0);
+  ASSERT_TRUE(w.set_motion(0, 0, 0.1, 0));
+  double t = 0;
+  WorldEvent e = w.next_motion_event(0, t);
+  while (e.kind != WorldEventKind::contact) e = w.next_motion_event(0, t = e.t);
+  w.stop(0, e.t);
+  const Pose at = w.pose(0, e.t);
+  // Turning in place swings a front corner deeper into the wall: a contact at once when
+  // commanded later, so the same command right at the contact would loop.
+  EXPECT_FALSE(w.set_motion(0, e.t, 0, -0.5));
+  EXPECT_TRUE(w.blocked(0));
+  EXPECT_FALSE(w.segment(0).moving());
+  EXPECT_EQ(w.next_motion_event(0, e.t).kind, WorldEventKind::none);
+  EXPECT_FALSE(w.set_motion(0, e.t, 0.1, 0));
+  EXPECT_EQ(w.pose(0, e.t + 5).p.x, at.p.x);
+  // Reversing leaves the contact: accepted.
+  EXPECT_TRUE(w.set_motion(0, e.t, -0.1, 0));
+  EXPECT_FALSE(w.blocked(0));
+  EXPECT_NE(w.next_motion_event(0, e.t).kind, WorldEventKind::contact);
+  // Pressing again later: accepted, and a contact at once, reported once more.
+  w.stop(0, e.t);
+  const double later = e.t + 0.5;
+  EXPECT_TRUE(w.set_motion(0, later, 0.1, 0));
+  const WorldEvent again = w.next_motion_event(0, later);
+  EXPECT_EQ(again.kind, WorldEventKind::contact);
+  EXPECT_EQ(again.t, later);
+  w.stop(0, later);
+  EXPECT_FALSE(w.set_motion(0, later, 0.1, 0));
+}
+
 TEST(World, CoupledRobotMovesWithItsPartner) {
   World w({}, 2);
   const double slop = 5e-4;
@@ -239,6 +293,197 @@ TEST(World, CouplingFailsBeyondTheTaper) {
   const Alignment a = w.couple(1, 0, 0);
   EXPECT_FALSE(a.aligned);
   EXPECT_EQ(w.root(1), 1);
+}
+
+}  // namespace
+}  // namespace gremlins::world
+
+namespace gremlins::world {
+namespace {
+
+// Drives `n` robots with random commands for `span` seconds, re-predicting only the bodies
+// affected_by() lists (motion and optics apart), and checks before every command that each
+// pending prediction still agrees with a fresh one: the lists are complete.
+// A pending prediction `b` still holds if a fresh one `a` agrees with it, or if `b` is only a
+// horizon event (a re-prediction then) where nothing is left to happen.
+bool same(const WorldEvent& a, const WorldEvent& b) {
+  if (b.kind == WorldEventKind::horizon && a.kind == WorldEventKind::none) return true;
+  return a.kind == b.kind && (a.t == b.t || std::abs(a.t - b.t) <= 1e-6);
+}
+
+void check_affected_lists(int n, bool many_emitters, std::uint64_t seed, double span) {
+  World w({}, n);
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> u(0, 1);
+  const double side = w.arena().side();
+  std::vector<Vec2> placed;
+  for (int i = 0; i < n; ++i) {
+    Vec2 p;
+    for (bool ok = false; !ok;) {
+      p = {0.15 + (side - 0.3) * u(rng), 0.15 + (side - 0.3) * u(rng)};
+      ok = true;
+      for (const Vec2& q : placed) ok = ok && norm(p - q) > 0.17;
+    }
+    placed.push_back(p);
+    w.place(i, {p, 2 * kPi * u(rng)}, 0);
+    if (many_emitters && i % 2 == 0)
+      w.set_leds(i, {static_cast<std::uint8_t>(1 + i % 15), i % 4 == 0});
+    w.set_listening(i, static_cast<std::uint8_t>(i % 3 == 0 ? 0x0f : 1u << (i % 4)));
+  }
+  w.set_leds(0, {0x0f, true});
+  std::vector<WorldEvent> motion(n), optics(n);
+  std::vector<double> motion_at(n, 0), optics_at(n, 0);
+  for (int i = 0; i < n; ++i) {
+    motion[i] = w.next_motion_event(i, 0);
+    optics[i] = w.next_optical_event(i, 0);
+  }
+  std::vector<int> am, ao;
+  int checked = 0;
+  for (double t = 0.05; t < span; t += 0.05 + 0.2 * u(rng)) {
+    // Every pending prediction whose event lies ahead must be what a fresh prediction from
+    // the same time gives in the current world.
+    for (int i = 0; i < n; ++i) {
+      if (motion[i].t > t + 1e-6) {
+        const WorldEvent f = w.next_motion_event(i, motion_at[i]);
+        ASSERT_TRUE(same(f, motion[i]))
+            << "motion of " << i << " at " << t << ": " << f.t << " " << to_string(f.kind)
+            << " instead of " << motion[i].t << " " << to_string(motion[i].kind);
+        ++checked;
+      }
+      if (optics[i].t > t + 1e-6) {
+        const WorldEvent f = w.next_optical_event(i, optics_at[i]);
+        ASSERT_TRUE(same(f, optics[i]))
+            << "optics of " << i << " at " << t << ": " << f.t << " " << to_string(f.kind)
+            << " instead of " << optics[i].t << " " << to_string(optics[i].kind);
+        ++checked;
+      }
+    }
+    const int k = static_cast<int>(u(rng) * n);
+    const double r = u(rng);
+    if (r < 0.1 && k % 2 == 0) {
+      w.set_leds(k, {static_cast<std::uint8_t>(u(rng) * 16), u(rng) < 0.5});
+    } else {
+      const double v = r < 0.4 ? 0 : 0.12 * (u(rng) - 0.2), om = 3 * (u(rng) - 0.5);
+      w.set_motion(k, t, v, om);
+    }
+    w.affected_by(k, t, am, ao);
+    for (int j : am) {
+      motion[j] = w.next_motion_event(j, t);
+      motion_at[j] = t;
+    }
+    for (int j : ao) {
+      optics[j] = w.next_optical_event(j, t);
+      optics_at[j] = t;
+    }
+  }
+  EXPECT_GT(checked, 50);
+}
+
+TEST(World, AffectedListsKeepEveryPredictionValid) {
+  check_affected_lists(6, false, 11, 20);
+  check_affected_lists(12, true, 12, 20);
+  check_affected_lists(30, true, 13, 8);
+  check_affected_lists(30, false, 14, 8);
+}
+
+}  // namespace
+}  // namespace gremlins::world
+
+namespace gremlins::world {
+namespace {
+
+// visible() restricted to the listened receivers.
+std::uint8_t heard(const World& w, int id, double t) {
+  return w.visible(id, t) & w.listening(id);
+}
+
+TEST(World, OnlyListenedReceiversArePredicted) {
+  // Leader at rest with all four quadrants; robot 1 spins in place 0.6 m away: each of its
+  // receivers sees the leader in turn.
+  World w({}, 2);
+  w.place(0, {{0.5, 0.75}, 0}, 0);
+  w.place(1, {{1.1, 0.75}, 0}, 0);
+  w.set_leds(0, {0x0f, false});
+  w.set_motion(1, 0, 0, 2.0);
+  const WorldEvent all = w.next_optical_event(1, 0);
+  ASSERT_EQ(all.kind, WorldEventKind::optics);
+  // Listening to the front receiver only: the first event is the first change of bit 0.
+  w.set_listening(1, 1u << int(ReceiverId::front));
+  EXPECT_EQ(w.listening(1), 1u);
+  const WorldEvent front = w.next_optical_event(1, 0);
+  ASSERT_EQ(front.kind, WorldEventKind::optics);
+  EXPECT_GE(front.t, all.t);
+  const double bf = first_change([&](double s) { return heard(w, 1, s); }, 0, 4, 5e-5);
+  EXPECT_NEAR(front.t, bf, 6e-5);
+  // Nothing listened: nothing predicted.
+  w.set_listening(1, 0);
+  EXPECT_EQ(w.next_optical_event(1, 0).kind, WorldEventKind::none);
+}
+
+TEST(World, TurnInPlaceCrossingsAreFoundInFewEvaluations) {
+  // A robot spinning in place against a leader at rest: the receiver cone crossings are
+  // solved in closed form (centre_cone.hpp), so a prediction needs a handful of
+  // evaluations, and every crossing matches brute-force sampling.
+  World w({}, 2);
+  w.place(0, {{0.5, 0.75}, 0}, 0);
+  w.place(1, {{1.2, 0.9}, 0.3}, 0);
+  w.set_leds(0, {0x0f, true});
+  w.set_listening(1, 1u << int(ReceiverId::port));
+  w.set_motion(1, 0, 0, -1.8);
+  double t = 0;
+  int events = 0;
+  while (t < 8) {
+    const auto before = w.stats().optical_evaluations;
+    const WorldEvent e = w.next_optical_event(1, t);
+    ASSERT_NE(e.kind, WorldEventKind::none);
+    EXPECT_LE(w.stats().optical_evaluations - before, 8) << "at " << t;
+    if (e.kind == WorldEventKind::optics) {
+      const double bf = first_change([&](double s) { return heard(w, 1, s); }, t, e.t + 1e-3, 2e-5);
+      EXPECT_NEAR(e.t, bf, 3e-5);
+      ++events;
+    }
+    t = e.t;
+  }
+  EXPECT_GE(events, 4);
+}
+
+TEST(World, OpticalEventsMatchBruteForceWithManyEmitters) {
+  // Random scenes of eight robots, half of them emitting random quadrants and fine LEDs,
+  // all moving (spins, arcs, lines), each listening to a random set of receivers: the
+  // first predicted change of the listened bits is the first sampled one.
+  std::mt19937_64 rng(21);
+  std::uniform_real_distribution<double> u(0, 1);
+  int compared = 0;
+  for (int scene = 0; scene < 24; ++scene) {
+    World w({}, 8);
+    for (int i = 0; i < 8; ++i) {
+      w.place(i,
+              {{0.2 + (i % 4) * 0.35 + 0.05 * u(rng), 0.3 + (i / 4) * 0.5 + 0.05 * u(rng)},
+               2 * kPi * u(rng)},
+              0);
+      if (i % 2 == 0) w.set_leds(i, {static_cast<std::uint8_t>(1 + u(rng) * 15), u(rng) < 0.5});
+      w.set_listening(i, static_cast<std::uint8_t>(1 + u(rng) * 15));
+      const double kind = u(rng);
+      const double v = kind < 0.3 ? 0 : 0.12 * (u(rng) - 0.3);
+      w.set_motion(i, 0, v, kind < 0.6 ? 3 * (u(rng) - 0.5) : 0);
+    }
+    const int id = 1 + 2 * (scene % 4);
+    double t = 0;
+    for (int k = 0; k < 3 && t < 2; ++k) {
+      const WorldEvent e = w.next_optical_event(id, t);
+      const double end = e.kind == WorldEventKind::horizon ? e.t : e.t + 1e-3;
+      const double bf = first_change([&](double s) { return heard(w, id, s); }, t, end, 2e-4);
+      if (e.kind == WorldEventKind::optics) {
+        EXPECT_NEAR(e.t, bf, 2.1e-4) << "scene " << scene << " from " << t;
+        ++compared;
+      } else {
+        EXPECT_TRUE(std::isinf(bf) || bf >= e.t) << "scene " << scene << " missed " << bf;
+        break;
+      }
+      t = e.t;
+    }
+  }
+  EXPECT_GT(compared, 20);
 }
 
 }  // namespace

@@ -252,7 +252,9 @@ void Robot::command(double dl, double dr, double distance_revs) {
   m_.sim_.cancel(motion_ev);
   if (m_.world_.blocked(id_)) plant->set_stalled(t, false);
   const robot::BodyMotion bm = plant->command(t, dl, dr);
-  m_.world_.set_motion(id_, t, bm.v, bm.omega);
+  // Refused: driving deeper into the contact just reported; the robot presses, stalled,
+  // until its next command (the motion's own timer below still runs).
+  const bool moves = m_.world_.set_motion(id_, t, bm.v, bm.omega);
   m_.tr_pose(id_);
   if (distance_revs > 0) {
     const double rate = plant->wheel_revs(0, t + 1) - plant->wheel_revs(0, t);
@@ -267,6 +269,7 @@ void Robot::command(double dl, double dr, double distance_revs) {
       });
     }
   }
+  if (!moves) plant->set_stalled(t, true);
   m_.predict(id_);
 }
 
@@ -288,7 +291,8 @@ void Robot::forward() {
 
 void Robot::halt() {
   m_.sim_.cancel(motion_ev);
-  if (!m_.world_.segment(id_).moving() && plant->motion().v == 0 && plant->motion().omega == 0)
+  if (!m_.world_.segment(id_).moving() && plant->motion().v == 0 && plant->motion().omega == 0 &&
+      plant->motor_current_a(0) == 0 && plant->motor_current_a(1) == 0)
     return;
   const double t = m_.t();
   plant->command(t, 0, 0);
