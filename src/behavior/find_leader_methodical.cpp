@@ -34,6 +34,7 @@ void FindLeaderMethodical::look() {
 }
 
 void FindLeaderMethodical::motion_done() {
+  if (step_ == Step::back) return escape();
   if (step_ == Step::escape) in_turn_ = 0;
   after(x_.p.poll_s, [this] { look(); });
 }
@@ -45,7 +46,10 @@ void FindLeaderMethodical::escape() {
 }
 
 void FindLeaderMethodical::contact() {
-  escape();
+  x_.act.halt();
+  if (step_ == Step::back) return escape();  // backed into something: turn from here
+  step_ = Step::back;
+  x_.act.drive(-x_.p.contact_back_m);
 }
 
 void FindLeaderMethodical::boundary() {

@@ -1,9 +1,9 @@
 #pragma once
 // Behaviour set find-leader-methodical (thesis 5.3.1 step 3): spin in place in steps,
 // reading the receivers after each step; after a full turn without seeing the docking
-// leader drive a short leg and spin again; at the boundary of the mission area (or on a
-// contact) turn right by 90 degrees. Completes when a receiver sees the leader's LEDs
-// (MissionMemory::found). Progress: the spins and legs made (spins(), legs()).
+// leader drive a short leg and spin again; at the boundary of the mission area turn right
+// by 90 degrees, on a contact reverse contact_back_m first. Completes when a receiver sees the
+// leader's LEDs (MissionMemory::found). Progress: the spins and legs made (spins(), legs()).
 
 #include "behavior/mission_set.hpp"
 
@@ -22,7 +22,7 @@ class FindLeaderMethodical final : public MissionSet {
   void start() override;
 
  private:
-  enum class Step { turning, leg, escape };
+  enum class Step { turning, leg, back, escape };
   void look();
   void escape();
   Step step_ = Step::turning;

@@ -9,6 +9,7 @@ constexpr double kGoldenAngleRad = 2.39996;
 void FindLeaderWander::start() {
   x_.sense.receivers();
   turning_ = false;
+  backing_ = false;
   x_.act.drive(x_.p.wander_leg_m);
   after(x_.p.poll_s, [this] { poll(); });
 }
@@ -34,7 +35,10 @@ void FindLeaderWander::change_direction() {
 }
 
 void FindLeaderWander::motion_done() {
-  if (turning_) {
+  if (backing_) {
+    backing_ = false;
+    change_direction();
+  } else if (turning_) {
     turning_ = false;
     x_.act.drive(x_.p.wander_leg_m);
   } else {
@@ -43,11 +47,18 @@ void FindLeaderWander::motion_done() {
 }
 
 void FindLeaderWander::contact() {
-  change_direction();
+  x_.act.halt();
+  if (backing_) {  // backed into something: turn from here
+    backing_ = false;
+    return change_direction();
+  }
+  turning_ = false;
+  backing_ = true;
+  x_.act.drive(-x_.p.contact_back_m);
 }
 
 void FindLeaderWander::boundary() {
-  if (!turning_) change_direction();
+  if (!turning_ && !backing_) change_direction();
 }
 
 }  // namespace gremlins::behavior

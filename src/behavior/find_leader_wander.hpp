@@ -1,9 +1,9 @@
 #pragma once
 // Behaviour set find-leader-wander (thesis 5.3.1 step 3, the alternative): drive straight,
-// reading the receivers while moving, until the boundary (or a contact, or the end of a
-// leg), then change direction by a fixed turn of 137.5 degrees (the golden angle, so
-// successive legs sweep every direction without a random draw). Completes when a
-// receiver sees the docking leader's LEDs.
+// reading the receivers while moving, until the boundary (or a contact, after which it
+// reverses contact_back_m first, or the end of a leg), then change direction by a fixed turn of
+// 137.5 degrees (the golden angle, so successive legs sweep every direction without a random draw).
+// Completes when a receiver sees the docking leader's LEDs.
 
 #include "behavior/mission_set.hpp"
 
@@ -24,6 +24,7 @@ class FindLeaderWander final : public MissionSet {
   void poll();
   void change_direction();
   bool turning_ = false;
+  bool backing_ = false;
 };
 
 }  // namespace gremlins::behavior

@@ -17,6 +17,11 @@ struct MissionSetParams {
   double search_leg_m = 0.3;
   // find-leader-wander: a straight leg of at most wander_leg_m, then a turn.
   double wander_leg_m = 1.0;
+  // Both searches: on a contact the robot first reverses contact_back_m, then turns
+  // (assumption: a turn in place with a corner against another robot or a wall only
+  // presses harder in the contact model, which neither slides nor pushes, so two searching
+  // robots that touched would turn against each other for ever; 5 cm clears a corner).
+  double contact_back_m = 0.05;
   // determine-relative-position: after each request the robot waits this long for the
   // quadrant change to arrive and the latch to fill (assumption: two frames of 0.5 s).
   double look_s = 1.0;

@@ -17,6 +17,9 @@ Schema<behavior::MissionSetParams> sets_schema() {
            "find-leader-methodical: leg between two spins (a fifth of the arena)");
   s.number("wander_leg_m", &P::wander_leg_m, d.wander_leg_m, Bounds::above(0), "m",
            "find-leader-wander: longest straight leg");
+  s.number("contact_back_m", &P::contact_back_m, d.contact_back_m, Bounds::at_least(0), "m",
+           "both searches: reverse this far after a contact before turning (a turn in place "
+           "against another robot only presses harder in the contact model)");
   s.number("look_s", &P::look_s, d.look_s, Bounds::above(0), "s",
            "determine-relative-position: wait per quadrant request (must exceed the request "
            "latency; two 0.5 s frames)");
@@ -112,6 +115,21 @@ Schema<MissionConfig> mission_schema(bool docking_trials) {
            "then turns left and drives this far, off the leader's centre line, so that it "
            "does not block the next approach (assumption; the thesis's failed robot waits "
            "behind the leader)");
+  s.number("look_frames", &C::look_frames, d.look_frames, Bounds::at_least(0), "1",
+           "determine-relative-position waits max(sets.look_s, look_frames x the request "
+           "latency) per quadrant request; the latency is the MAC frame period measured when "
+           "docking starts (0.9 s at 3 robots, 8 s at 30, 20 s at 100), so the leader's "
+           "quadrant change arrives before the latch is reset at half the wait (3: the change "
+           "lands by 1 frame, the reset at 1.5)");
+  s.number("tau_frames", &C::tau_frames, d.tau_frames, Bounds::at_least(0), "1",
+           "alliance.tau_s is raised to tau_frames x the request latency (the MAC frame period "
+           "when docking starts): a board is heard once per frame, so with tau below a frame "
+           "a robot that is docking looks gone between two of its boards (2: one board may be "
+           "lost)");
+  s.number("psi_frames", &C::psi_frames, d.psi_frames, Bounds::at_least(0), "1",
+           "alliance.psi_s of every set is raised to psi_frames x the same latency (at most "
+           "lambda_s): robots that claim the docking class within one frame of each other "
+           "hear each other's claims a frame late and must not all yield before that");
   s.group("world", &C::world, world_schema(), "docking world and drive plant (docs/world.md)");
   s.group("sets", &C::sets, sets_schema(), "behaviour set parameters (docs/behavior.md)");
   s.group("alliance", &C::alliance, alliance_schema(), "ALLIANCE parameters");

@@ -114,7 +114,8 @@ class Mission final : public behavior::AllianceObserver {
         medium_(cfg, table_, n_, cfg.alliance.rho_s, cfg.alliance.tau_s, streams_, false),
         sim_(medium_.sim()),
         world_(cfg.world.world(), n_),
-        trace_(trace) {}
+        trace_(trace),
+        sets_(cfg.sets) {}
 
   Json run(Json* timing);
 
@@ -165,6 +166,7 @@ class Mission final : public behavior::AllianceObserver {
   des::Simulator& sim_;
   world::World world_;
   TraceWriter* trace_;
+  behavior::MissionSetParams sets_;  // cfg_.sets, look_s scaled with the frame (look_frames)
   bool progress_ = false;
   std::optional<AllianceTrace> atrace_;
   std::vector<std::unique_ptr<Robot>> robots_;
@@ -645,7 +647,7 @@ Json Mission::run(Json* timing) {
     Robot& r = *robots_[static_cast<std::size_t>(i)];
     r.ctl = std::make_unique<behavior::Controller>(sim_, static_cast<behavior::RobotId>(i), table_,
                                                    alliance_p(i), medium_.comms(i), r, this);
-    const behavior::MissionContext ctx{sim_, r, r, cfg_.sets, r.mem};
+    const behavior::MissionContext ctx{sim_, r, r, sets_, r.mem};
     r.sets.push_back(std::make_unique<behavior::Leader>(ctx, kLeaderSet));
     r.sets.push_back(std::make_unique<behavior::FindLeaderMethodical>(ctx, kMethodical));
     r.sets.push_back(std::make_unique<behavior::FindLeaderWander>(ctx, kWander));
@@ -677,6 +679,20 @@ Json Mission::run(Json* timing) {
   // Docking phase: every controller starts; the docking leader runs its set at once.
   auto start_docking = [&] {
     placement_s_ = t();
+    // Timing scaled with the frame (look_frames, tau_frames, psi_frames): the controllers,
+    // not started yet, are made again with the scaled parameters.
+    const double latency = request_latency_s();
+    sets_.look_s = std::max(cfg_.sets.look_s, cfg_.look_frames * latency);
+    for (auto& r : robots_) {
+      behavior::AllianceParams ap = alliance_p(r->id_);
+      ap.tau_s = std::max(ap.tau_s, cfg_.tau_frames * latency);
+      for (auto& sp : ap.sets)
+        sp.psi_s = std::min(sp.lambda_s, std::max(sp.psi_s, cfg_.psi_frames * latency));
+      r->ctl = std::make_unique<behavior::Controller>(sim_, static_cast<behavior::RobotId>(r->id_),
+                                                      table_, ap, medium_.comms(r->id_), *r, this);
+      for (int s = 1; s <= kSets; ++s)
+        r->ctl->set_action(static_cast<SetId>(s), r->sets[static_cast<std::size_t>(s) - 1].get());
+    }
     phase_ = MissionState::docking;
     mark_phase(2);
     des::Engine phases = streams_.stream("alliance/update-phase");

@@ -78,6 +78,13 @@ struct MissionConfig : AllianceMedium {
   double start_spread_s = 10;
   double retreat_back_m = 0.35;
   double retreat_side_m = 0.30;
+  // determine-relative-position waits at least look_frames request latencies (one MAC
+  // frame each) per quadrant request, measured when docking starts (see mission_params.cpp).
+  double look_frames = 3;
+  // ALLIANCE's tau and psi are at least tau_frames and psi_frames frame periods (psi at
+  // most lambda), measured when docking starts: a peer's claim is heard once per frame.
+  double tau_frames = 2;
+  double psi_frames = 2;
   bool climb = true;
   WorldConfig world;
   behavior::MissionSetParams sets;
