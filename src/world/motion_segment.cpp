@@ -5,6 +5,7 @@
 namespace gremlins::world {
 
 Pose MotionSegment::pose_at(double t) const {
+  if (!moving()) return {start.p, wrap_angle(start.theta)};  // at rest: no trigonometry
   const double s = t - t0;
   const double th0 = start.theta;
   const double dth = omega * s;

@@ -285,6 +285,12 @@ WorldEvent World::next_motion_event(int id, double t) {
   std::vector<Quad> quads(all.size());
   std::vector<double> speed(all.size());
   for (std::size_t k = 0; k < all.size(); ++k) speed[k] = speed_bound(all[k]);
+  // Bodies at rest keep their pose and corners over the whole search: computed once.
+  for (std::size_t k = 0; k < all.size(); ++k) {
+    if (speed[k] > 0) continue;
+    poses[k] = pose(all[k], t);
+    quads[k] = fp_.quad(poses[k]);
+  }
   const std::size_t nc = ch.size();
   const double t1 = t + pp.horizon_s;
   const double rad = p_.footprint.radius_m();
@@ -293,6 +299,7 @@ WorldEvent World::next_motion_event(int id, double t) {
     out.assign(2 + 3 * nc, 0);
     safe.assign(2 + 3 * nc, 0);
     for (std::size_t k = 0; k < all.size(); ++k) {
+      if (speed[k] == 0) continue;
       poses[k] = pose(all[k], tau);
       quads[k] = fp_.quad(poses[k]);
     }

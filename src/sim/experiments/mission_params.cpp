@@ -80,7 +80,15 @@ Schema<MissionConfig> mission_schema(bool docking_trials) {
   s.number("power_interval_s", &C::power_interval_s, d.power_interval_s, Bounds::at_least(0), "s",
            "robots are powered up this far apart, in id order (thesis set-up: 2 s)");
   s.number("duration_s", &C::duration_s, d.duration_s, Bounds::above(0), "s",
-           "longest mission (then the result is time_limit)");
+           "longest mission (then the result is time_limit), unless duration_per_robot_s "
+           "makes it longer");
+  s.number("duration_per_robot_s", &C::duration_per_robot_s, d.duration_per_robot_s,
+           Bounds::at_least(0), "s",
+           "the mission may last duration_per_robot_s x robots when that is longer than "
+           "duration_s (docks come one after another: about 60 s each at 10 robots, 130 s "
+           "at 30). Default 0, off: at initial_dod 0.6 searching robots brown out after "
+           "about 2000-3000 s of driving, so at 30 robots (150 s per robot) 16 robots die "
+           "before the chain forms and a longer limit only adds brown-outs");
   s.choice("search", &C::search, d.search, {"methodical", "wander"},
            "find-leader set the robots use (thesis 5.3.1 gives both)");
   s.number("initial_dod", &C::initial_dod, d.initial_dod, Bounds{0, 1, false, true}, "1",
@@ -130,6 +138,12 @@ Schema<MissionConfig> mission_schema(bool docking_trials) {
            "alliance.psi_s of every set is raised to psi_frames x the same latency (at most "
            "lambda_s): robots that claim the docking class within one frame of each other "
            "hear each other's claims a frame late and must not all yield before that");
+  s.number("reference_frame_s", &C::reference_frame_s, d.reference_frame_s, Bounds::above(0), "s",
+           "the frame period the docking class's ALLIANCE times are meant for (the 3-robot "
+           "frame, 0.9 s); with a longer frame period P measured when docking starts, the "
+           "class's delta_slow is divided and its phi and lambda are multiplied by "
+           "P / reference_frame_s, because a dock is a chain of requests one frame each: "
+           "otherwise at 30 robots (8 s frames) every dock outlasts the takeover time");
   s.group("world", &C::world, world_schema(), "docking world and drive plant (docs/world.md)");
   s.group("sets", &C::sets, sets_schema(), "behaviour set parameters (docs/behavior.md)");
   s.group("alliance", &C::alliance, alliance_schema(), "ALLIANCE parameters");
@@ -151,7 +165,7 @@ Schema<MissionConfig> mission_schema(bool docking_trials) {
 void check_mission(const MissionConfig& c, const ConfigSource& src) {
   check_world_config(c.world, src, "world");
   check_alliance(c.alliance, static_cast<std::size_t>(c.robots), 8, src, "alliance");
-  check_medium(c, static_cast<std::size_t>(c.robots), c.duration_s, src);
+  check_medium(c, static_cast<std::size_t>(c.robots), c.limit_s(), src);
   const auto check_id = [&](std::int64_t id, const char* key) {
     if (id >= c.robots) {
       const Json got = id;

@@ -166,6 +166,9 @@ class Mission final : public behavior::AllianceObserver {
   des::Simulator& sim_;
   world::World world_;
   TraceWriter* trace_;
+  des::Time last_frame_t_;
+  int last_frame_leader_ = -1;
+  double last_frame_s_ = 0;          // period of the latest MAC frame [s]
   behavior::MissionSetParams sets_;  // cfg_.sets, look_s scaled with the frame (look_frames)
   bool progress_ = false;
   std::optional<AllianceTrace> atrace_;
@@ -681,13 +684,22 @@ Json Mission::run(Json* timing) {
     placement_s_ = t();
     // Timing scaled with the frame (look_frames, tau_frames, psi_frames): the controllers,
     // not started yet, are made again with the scaled parameters.
-    const double latency = request_latency_s();
+    // The latest frame period: the mean over the run so far includes the short frames of
+    // the power-up, when fewer robots had slots.
+    const double latency = std::max(request_latency_s(), last_frame_s_);
     sets_.look_s = std::max(cfg_.sets.look_s, cfg_.look_frames * latency);
     for (auto& r : robots_) {
       behavior::AllianceParams ap = alliance_p(r->id_);
       ap.tau_s = std::max(ap.tau_s, cfg_.tau_frames * latency);
       for (auto& sp : ap.sets)
         sp.psi_s = std::min(sp.lambda_s, std::max(sp.psi_s, cfg_.psi_frames * latency));
+      const double slow = std::max(1.0, latency / cfg_.reference_frame_s);
+      for (SetId s = kDetermine; s <= kPerform; ++s) {
+        auto& sp = ap.sets[static_cast<std::size_t>(s) - 1];
+        sp.delta_slow /= slow;
+        sp.phi_s *= slow;
+        sp.lambda_s *= slow;
+      }
       r->ctl = std::make_unique<behavior::Controller>(sim_, static_cast<behavior::RobotId>(r->id_),
                                                       table_, ap, medium_.comms(r->id_), *r, this);
       for (int s = 1; s <= kSets; ++s)
@@ -777,6 +789,10 @@ Json Mission::run(Json* timing) {
   if (TeamRecorder* rec = medium_.recorder()) {
     Team* team = medium_.team();
     rec->on_frame = [&, team, last_on](const TeamRecorder::Frame& f) {
+      if (f.leader == last_frame_leader_ && f.t > last_frame_t_)
+        last_frame_s_ = (f.t - last_frame_t_).to_seconds();
+      last_frame_leader_ = f.leader;
+      last_frame_t_ = f.t;
       if (trace_) {
         Json j = ev("mac_frame");
         j["leader"] = f.leader;
@@ -838,7 +854,7 @@ Json Mission::run(Json* timing) {
   std::function<void()> monitor = [&] {
     if (tty && wall.elapsed().wall_s > shown + 2) {
       shown = wall.elapsed().wall_s;
-      std::cerr << "\rmission: " << static_cast<long>(t()) << " s of " << cfg_.duration_s
+      std::cerr << "\rmission: " << static_cast<long>(t()) << " s of " << cfg_.limit_s()
                 << " s simulated, " << docks_.size() << " docks" << std::flush;
     }
     for (auto& r : robots_)
@@ -854,7 +870,7 @@ Json Mission::run(Json* timing) {
   };
   sim_.schedule(des::Time::from_seconds(0.5), [&] { monitor(); });
 
-  const des::Time limit = des::Time::from_seconds(cfg_.duration_s);
+  const des::Time limit = des::Time::from_seconds(cfg_.limit_s());
   const RunTimer timer;
   sim_.run_until(limit);
   if (tty && shown > 0) std::cerr << "\n";

@@ -22,6 +22,7 @@
 // "mission/robot/<i>/estimate", "alliance/update-phase", the medium's and, for the climb,
 // "climb/..." (ClimbTrial with prefix "climb/").
 
+#include <algorithm>
 #include <cstdint>
 #include <string>
 
@@ -65,6 +66,11 @@ struct MissionConfig : AllianceMedium {
   std::int64_t robots = 3;
   double power_interval_s = 2;
   double duration_s = 1800;
+  // The mission lasts at most max(duration_s, duration_per_robot_s x robots).
+  double duration_per_robot_s = 0;
+  double limit_s() const {
+    return std::max(duration_s, duration_per_robot_s * static_cast<double>(robots));
+  }
   std::string search = "methodical";
   double initial_dod = 0.6;
   double drive_duty = 0.6;
@@ -85,6 +91,9 @@ struct MissionConfig : AllianceMedium {
   // most lambda), measured when docking starts: a peer's claim is heard once per frame.
   double tau_frames = 2;
   double psi_frames = 2;
+  // The docking class's delta_slow is divided, and its phi and lambda multiplied, by
+  // max(1, frame period / reference_frame_s) (see mission_params.cpp).
+  double reference_frame_s = 1;
   bool climb = true;
   WorldConfig world;
   behavior::MissionSetParams sets;
