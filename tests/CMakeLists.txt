@@ -93,6 +93,8 @@ gremlins_test(behavior_tests
   behavior/mission_fsm_test.cpp
   behavior/docking_align_test.cpp
   behavior/determine_relative_position_test.cpp
+  behavior/find_leader_methodical_test.cpp
+  behavior/find_leader_wander_test.cpp
   behavior/gait_table_test.cpp
   behavior/gait_executor_test.cpp)
 

@@ -37,6 +37,23 @@ TEST(Mission, FirstRobotPoweredIsMacLeaderOnMostSeeds) {
   EXPECT_GE(first, 6);
 }
 
+TEST(Mission, TenRobotsDockMostOfTheChainWhenEveryRobotSearches) {
+  // As experiments/mission.json: the search sets neither yield to nor wait for peers, and
+  // the request waits and ALLIANCE times grow with the 2.9 s frame of ten robots. With the
+  // searchers yielding to each other (delta_slow 1.28, psi 10 for every set) seeds 1 and 2
+  // made 5 and 7 of the 9 docks in 1800 s; before the frame scaling, 3.
+  std::size_t docks = 0;
+  for (std::uint64_t s = 1; s <= 2; ++s) {
+    const Json m = run({"climb=false", "robots=10", "world.prediction.horizon_s=0.5",
+                        "alliance.delta_slow_per_s=[1.28,12.8,12.8,1.28,1.28,1.28,1.28,1.28]",
+                        "alliance.psi_s=[10,120,120,10,10,10,10,10]"},
+                       s)["metrics"];
+    EXPECT_TRUE(named(m)) << "seed " << s;
+    docks += m["docks"].size();
+  }
+  EXPECT_GE(docks, 15u);
+}
+
 TEST(Mission, ThreeRobotsFormTheChainAndStartTheClimb) {
   const Json m = run({})["metrics"];
   ASSERT_FALSE(m["chain_time_s"].is_null());
