@@ -704,6 +704,7 @@ Json Mission::run(Json* timing) {
                                                       table_, ap, medium_.comms(r->id_), *r, this);
       for (int s = 1; s <= kSets; ++s)
         r->ctl->set_action(static_cast<SetId>(s), r->sets[static_cast<std::size_t>(s) - 1].get());
+      if (instance_ > 0) r->ctl->set_instance(1, instance_);  // a leader died in placement
     }
     phase_ = MissionState::docking;
     mark_phase(2);
