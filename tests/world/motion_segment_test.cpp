@@ -69,5 +69,17 @@ TEST(MotionSegment, PointVelocityMatchesFiniteDifference) {
   EXPECT_LE(norm(v), s.speed_bound(norm(local)) + 1e-12);
 }
 
+TEST(MotionSegment, ARestingSegmentKeepsItsStartPoseWrapped) {
+  // The shortcut at rest gives what the closed form gives: the start, heading wrapped.
+  const MotionSegment s{{{0.3, 0.4}, 3 * std::numbers::pi / 2}, 1, 0, 0};
+  ASSERT_FALSE(s.moving());
+  const Pose p = s.pose_at(7.5);
+  EXPECT_EQ(p.p.x, 0.3);
+  EXPECT_EQ(p.p.y, 0.4);
+  EXPECT_NEAR(p.theta, -std::numbers::pi / 2, 1e-12);
+  const MotionSegment moving{s.start, 1, 0, 1e-9};
+  EXPECT_NEAR(moving.pose_at(7.5).theta, p.theta, 1e-8);
+}
+
 }  // namespace
 }  // namespace gremlins::world
