@@ -56,6 +56,7 @@ gremlins_test(world_tests
   world/arena_test.cpp
   world/spatial_grid_test.cpp
   world/optics_test.cpp
+  world/centre_cone_test.cpp
   world/crossing_test.cpp
   world/docking_test.cpp
   world/world_test.cpp
@@ -94,6 +95,8 @@ gremlins_test(behavior_tests
   behavior/docking_align_test.cpp
   behavior/docking_approach_test.cpp
   behavior/determine_relative_position_test.cpp
+  behavior/find_leader_methodical_test.cpp
+  behavior/find_leader_wander_test.cpp
   behavior/gait_table_test.cpp
   behavior/gait_executor_test.cpp)
 

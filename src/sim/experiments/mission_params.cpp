@@ -19,6 +19,9 @@ Schema<behavior::MissionSetParams> sets_schema() {
            "find-leader-methodical: leg between two spins (a fifth of the arena)");
   s.number("wander_leg_m", &P::wander_leg_m, d.wander_leg_m, Bounds::above(0), "m",
            "find-leader-wander: longest straight leg");
+  s.number("contact_back_m", &P::contact_back_m, d.contact_back_m, Bounds::at_least(0), "m",
+           "both searches: reverse this far after a contact before turning (a turn in place "
+           "against another robot only presses harder in the contact model)");
   s.number("look_s", &P::look_s, d.look_s, Bounds::above(0), "s",
            "determine-relative-position: wait per quadrant request (must exceed the request "
            "latency; two 0.5 s frames)");
@@ -79,7 +82,15 @@ Schema<MissionConfig> mission_schema(bool docking_trials) {
   s.number("power_interval_s", &C::power_interval_s, d.power_interval_s, Bounds::at_least(0), "s",
            "robots are powered up this far apart, in id order (thesis set-up: 2 s)");
   s.number("duration_s", &C::duration_s, d.duration_s, Bounds::above(0), "s",
-           "longest mission (then the result is time_limit)");
+           "longest mission (then the result is time_limit), unless duration_per_robot_s "
+           "makes it longer");
+  s.number("duration_per_robot_s", &C::duration_per_robot_s, d.duration_per_robot_s,
+           Bounds::at_least(0), "s",
+           "the mission may last duration_per_robot_s x robots when that is longer than "
+           "duration_s (docks come one after another: about 60 s each at 10 robots, 130 s "
+           "at 30). Default 0, off: at initial_dod 0.6 searching robots brown out after "
+           "about 2000-3000 s of driving, so at 30 robots (150 s per robot) 16 robots die "
+           "before the chain forms and a longer limit only adds brown-outs");
   s.choice("search", &C::search, d.search, {"methodical", "wander"},
            "find-leader set the robots use (thesis 5.3.1 gives both)");
   s.number("initial_dod", &C::initial_dod, d.initial_dod, Bounds{0, 1, false, true}, "1",
@@ -118,6 +129,27 @@ Schema<MissionConfig> mission_schema(bool docking_trials) {
            "then turns left and drives this far, off the leader's centre line, so that it "
            "does not block the next approach (assumption; the thesis's failed robot waits "
            "behind the leader)");
+  s.number("look_frames", &C::look_frames, d.look_frames, Bounds::at_least(0), "1",
+           "determine-relative-position waits max(sets.look_s, look_frames x the request "
+           "latency) per quadrant request; the latency is the MAC frame period measured when "
+           "docking starts (0.9 s at 3 robots, 8 s at 30, 20 s at 100), so the leader's "
+           "quadrant change arrives before the latch is reset at half the wait (3: the change "
+           "lands by 1 frame, the reset at 1.5)");
+  s.number("tau_frames", &C::tau_frames, d.tau_frames, Bounds::at_least(0), "1",
+           "alliance.tau_s is raised to tau_frames x the request latency (the MAC frame period "
+           "when docking starts): a board is heard once per frame, so with tau below a frame "
+           "a robot that is docking looks gone between two of its boards (2: one board may be "
+           "lost)");
+  s.number("psi_frames", &C::psi_frames, d.psi_frames, Bounds::at_least(0), "1",
+           "alliance.psi_s of every set is raised to psi_frames x the same latency (at most "
+           "lambda_s): robots that claim the docking class within one frame of each other "
+           "hear each other's claims a frame late and must not all yield before that");
+  s.number("reference_frame_s", &C::reference_frame_s, d.reference_frame_s, Bounds::above(0), "s",
+           "the frame period the docking class's ALLIANCE times are meant for (the 3-robot "
+           "frame, 0.9 s); with a longer frame period P measured when docking starts, the "
+           "class's delta_slow is divided and its phi and lambda are multiplied by "
+           "P / reference_frame_s, because a dock is a chain of requests one frame each: "
+           "otherwise at 30 robots (8 s frames) every dock outlasts the takeover time");
   s.group("world", &C::world, world_schema(), "docking world and drive plant (docs/world.md)");
   s.group("sets", &C::sets, sets_schema(), "behaviour set parameters (docs/behavior.md)");
   s.group("alliance", &C::alliance, alliance_schema(), "ALLIANCE parameters");
@@ -142,7 +174,7 @@ void check_mission(const MissionConfig& c, const ConfigSource& src) {
   // As run: at least one request field in the data message (mission_run.cpp).
   AllianceMedium as_run = c;
   as_run.mac.request_fields = std::max(as_run.mac.request_fields, 1);
-  check_medium(as_run, static_cast<std::size_t>(c.robots), c.duration_s, src);
+  check_medium(as_run, static_cast<std::size_t>(c.robots), c.limit_s(), src);
   const auto check_id = [&](std::int64_t id, const char* key) {
     if (id >= c.robots) {
       const Json got = id;

@@ -125,7 +125,8 @@ class Mission final : public behavior::AllianceObserver {
                 false),
         sim_(medium_.sim()),
         world_(cfg.world.world(), n_),
-        trace_(trace) {}
+        trace_(trace),
+        sets_(cfg.sets) {}
 
   Json run(Json* timing);
 
@@ -140,6 +141,12 @@ class Mission final : public behavior::AllianceObserver {
   // retreat_side_m, off the leader's centre line, before it may search again.
   void retreat(int id);
   double t() const { return sim_.now().to_seconds(); }
+  // A request's latency at most, for scaling timeouts: the mean frame period over the
+  // MAC (0.5 s before two frames), ideal.latency_s on the ideal medium.
+  double request_latency_s() const {
+    const double p = medium_.broadcast_period_s();
+    return cfg_.medium == "mac" ? (p > 0 ? p : 0.5) : cfg_.ideal.latency_s;
+  }
 
   // Trace records (mission_trace_spec.md).
   void tr_pose(int id);
@@ -172,6 +179,10 @@ class Mission final : public behavior::AllianceObserver {
   des::Simulator& sim_;
   world::World world_;
   TraceWriter* trace_;
+  des::Time last_frame_t_;
+  int last_frame_leader_ = -1;
+  double last_frame_s_ = 0;          // period of the latest MAC frame [s]
+  behavior::MissionSetParams sets_;  // cfg_.sets, look_s scaled with the frame (look_frames)
   bool progress_ = false;
   std::optional<AllianceTrace> atrace_;
   std::vector<std::unique_ptr<Robot>> robots_;
@@ -262,7 +273,9 @@ void Robot::command(double dl, double dr, double distance_revs) {
   m_.sim_.cancel(motion_ev);
   if (m_.world_.blocked(id_)) plant->set_stalled(t, false);
   const robot::BodyMotion bm = plant->command(t, dl, dr);
-  m_.world_.set_motion(id_, t, bm.v, bm.omega);
+  // Refused: driving deeper into the contact just reported; the robot presses, stalled,
+  // until its next command (the motion's own timer below still runs).
+  const bool moves = m_.world_.set_motion(id_, t, bm.v, bm.omega);
   m_.tr_pose(id_);
   if (distance_revs > 0) {
     const double rate = plant->wheel_revs(0, t + 1) - plant->wheel_revs(0, t);
@@ -277,6 +290,7 @@ void Robot::command(double dl, double dr, double distance_revs) {
       });
     }
   }
+  if (!moves) plant->set_stalled(t, true);
   m_.predict(id_);
 }
 
@@ -298,7 +312,8 @@ void Robot::forward() {
 
 void Robot::halt() {
   m_.sim_.cancel(motion_ev);
-  if (!m_.world_.segment(id_).moving() && plant->motion().v == 0 && plant->motion().omega == 0)
+  if (!m_.world_.segment(id_).moving() && plant->motion().v == 0 && plant->motion().omega == 0 &&
+      plant->motor_current_a(0) == 0 && plant->motor_current_a(1) == 0)
     return;
   const double t = m_.t();
   plant->command(t, 0, 0);
@@ -669,7 +684,7 @@ Json Mission::run(Json* timing) {
       if (q.what > static_cast<std::uint8_t>(MissionRequest::abort) || q.from >= n_) return;
       deliver(q.from, i, static_cast<MissionRequest>(q.what), q.arg);
     });
-    const behavior::MissionContext ctx{sim_, r, r, cfg_.sets, r.mem};
+    const behavior::MissionContext ctx{sim_, r, r, sets_, r.mem};
     r.sets.push_back(std::make_unique<behavior::Leader>(ctx, kLeaderSet));
     r.sets.push_back(std::make_unique<behavior::FindLeaderMethodical>(ctx, kMethodical));
     r.sets.push_back(std::make_unique<behavior::FindLeaderWander>(ctx, kWander));
@@ -701,6 +716,30 @@ Json Mission::run(Json* timing) {
   // Docking phase: every controller starts; the docking leader runs its set at once.
   auto start_docking = [&] {
     placement_s_ = t();
+    // Timing scaled with the frame (look_frames, tau_frames, psi_frames): the controllers,
+    // not started yet, are made again with the scaled parameters.
+    // The latest frame period: the mean over the run so far includes the short frames of
+    // the power-up, when fewer robots had slots.
+    const double latency = std::max(request_latency_s(), last_frame_s_);
+    sets_.look_s = std::max(cfg_.sets.look_s, cfg_.look_frames * latency);
+    for (auto& r : robots_) {
+      behavior::AllianceParams ap = alliance_p(r->id_);
+      ap.tau_s = std::max(ap.tau_s, cfg_.tau_frames * latency);
+      for (auto& sp : ap.sets)
+        sp.psi_s = std::min(sp.lambda_s, std::max(sp.psi_s, cfg_.psi_frames * latency));
+      const double slow = std::max(1.0, latency / cfg_.reference_frame_s);
+      for (SetId s = kDetermine; s <= kPerform; ++s) {
+        auto& sp = ap.sets[static_cast<std::size_t>(s) - 1];
+        sp.delta_slow /= slow;
+        sp.phi_s *= slow;
+        sp.lambda_s *= slow;
+      }
+      r->ctl = std::make_unique<behavior::Controller>(sim_, static_cast<behavior::RobotId>(r->id_),
+                                                      table_, ap, medium_.comms(r->id_), *r, this);
+      for (int s = 1; s <= kSets; ++s)
+        r->ctl->set_action(static_cast<SetId>(s), r->sets[static_cast<std::size_t>(s) - 1].get());
+      if (instance_ > 0) r->ctl->set_instance(1, instance_);  // a leader died in placement
+    }
     phase_ = MissionState::docking;
     mark_phase(2);
     des::Engine phases = streams_.stream("alliance/update-phase");
@@ -799,6 +838,10 @@ Json Mission::run(Json* timing) {
         }
         mac_leader_now_ = static_cast<int>(f.leader);
       }
+      if (f.leader == last_frame_leader_ && f.t > last_frame_t_)
+        last_frame_s_ = (f.t - last_frame_t_).to_seconds();
+      last_frame_leader_ = f.leader;
+      last_frame_t_ = f.t;
       if (trace_) {
         Json j = ev("mac_frame");
         j["leader"] = f.leader;
@@ -860,7 +903,7 @@ Json Mission::run(Json* timing) {
   std::function<void()> monitor = [&] {
     if (tty && wall.elapsed().wall_s > shown + 2) {
       shown = wall.elapsed().wall_s;
-      std::cerr << "\rmission: " << static_cast<long>(t()) << " s of " << cfg_.duration_s
+      std::cerr << "\rmission: " << static_cast<long>(t()) << " s of " << cfg_.limit_s()
                 << " s simulated, " << docks_.size() << " docks" << std::flush;
     }
     for (auto& r : robots_)
@@ -876,7 +919,7 @@ Json Mission::run(Json* timing) {
   };
   sim_.schedule(des::Time::from_seconds(0.5), [&] { monitor(); });
 
-  const des::Time limit = des::Time::from_seconds(cfg_.duration_s);
+  const des::Time limit = des::Time::from_seconds(cfg_.limit_s());
   const RunTimer timer;
   sim_.run_until(limit);
   if (tty && shown > 0) std::cerr << "\n";
