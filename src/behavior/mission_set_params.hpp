@@ -33,6 +33,11 @@ struct MissionSetParams {
   // Planning passes: the first from where the leader was found, the later ones from the
   // approach point (assumption: two, one sweep through the beam to correct the drift).
   int nav_passes = 2;
+  // A contact on the way: reverse contact_back_m and plan again from a new estimate, at
+  // most nav_contact_replans times per activation, then fail (assumption: a robot that
+  // started pressed against a wall or a waiting robot would otherwise fail every attempt
+  // at its first leg).
+  int nav_contact_replans = 2;
   // docking-approach: the beam may be lost for this long before the set gives up [s]
   // (assumption: the beam narrows to millimetres at the plate, so the last 6 cm at the
   // drive speed are driven blind).

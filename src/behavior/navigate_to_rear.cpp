@@ -15,6 +15,8 @@ double wrap(double a) {
 
 void NavigateToRear::start() {
   pass_ = 0;
+  replans_ = 0;
+  backing_ = false;
   plan();
 }
 
@@ -83,11 +85,23 @@ void NavigateToRear::next() {
 }
 
 void NavigateToRear::motion_done() {
+  if (backing_) {
+    backing_ = false;
+    pass_ = 0;  // a fresh plan, with all its passes
+    plan();
+    return;
+  }
   next();
 }
 
 void NavigateToRear::contact() {
   x_.act.halt();
+  if (!backing_ && replans_ < x_.p.nav_contact_replans) {
+    ++replans_;
+    backing_ = true;
+    x_.act.drive(-x_.p.contact_back_m);
+    return;
+  }
   x_.act.request(x_.mem.partner, MissionRequest::abort, 0);
   fail();
 }

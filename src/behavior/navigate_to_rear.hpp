@@ -9,7 +9,8 @@
 // primitives (wheel slip makes the real path differ). At the approach point it estimates
 // again (the sweep through the rear beam happens there) and corrects, nav_passes passes
 // in all, so the error left is that of the last, short legs. Step 4: it asks the leader for
-// the fine LED and completes. A contact on the way fails the set.
+// the fine LED and completes. A contact on the way: reverse contact_back_m and plan
+// again, at most nav_contact_replans times, then the set fails.
 
 #include <vector>
 
@@ -34,6 +35,8 @@ class NavigateToRear final : public MissionSet {
   void plan();
   void next();
   int pass_ = 0;
+  int replans_ = 0;
+  bool backing_ = false;  // reversing off a contact, then plan again
   std::vector<Leg> legs_;
   std::size_t k_ = 0;
 };

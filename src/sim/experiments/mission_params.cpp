@@ -29,6 +29,9 @@ Schema<behavior::MissionSetParams> sets_schema() {
            "navigate-to-rear: approach start behind the leader's centre");
   s.number("side_clearance_m", &P::side_clearance_m, d.side_clearance_m, Bounds::above(0), "m",
            "navigate-to-rear: side offset of the waypoints around the leader");
+  s.integer("nav_contact_replans", &P::nav_contact_replans, d.nav_contact_replans, 0, 100, "1",
+            "navigate-to-rear: after a contact reverse contact_back_m and plan again this many "
+            "times at most, then fail (assumption)");
   s.integer("nav_passes", &P::nav_passes, d.nav_passes, 1, 10, "1",
             "navigate-to-rear: planning passes (later ones from the approach point)");
   s.number("beam_lost_s", &P::beam_lost_s, d.beam_lost_s, Bounds::above(0), "s",
@@ -133,8 +136,8 @@ Schema<MissionConfig> mission_schema(bool docking_trials) {
            "determine-relative-position waits max(sets.look_s, look_frames x the request "
            "latency) per quadrant request; the latency is the MAC frame period measured when "
            "docking starts (0.9 s at 3 robots, 8 s at 30, 20 s at 100), so the leader's "
-           "quadrant change arrives before the latch is reset at half the wait (3: the change "
-           "lands by 1 frame, the reset at 1.5)");
+           "quadrant change arrives before the latch is reset at half the wait (0, off: the "
+           "look starts only once the request is on the air, which already covers that)");
   s.number("tau_frames", &C::tau_frames, d.tau_frames, Bounds::at_least(0), "1",
            "alliance.tau_s is raised to tau_frames x the request latency (the MAC frame period "
            "when docking starts): a board is heard once per frame, so with tau below a frame "

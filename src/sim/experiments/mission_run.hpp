@@ -91,7 +91,9 @@ struct MissionConfig : AllianceMedium {
   double retreat_side_m = 0.30;
   // determine-relative-position waits at least look_frames request latencies (one MAC
   // frame each) per quadrant request, measured when docking starts (see mission_params.cpp).
-  double look_frames = 3;
+  // Default 0 (off): the look already starts when the request is on the air
+  // (MissionSensors::requests_sent), so neither the queue nor the frame shortens it.
+  double look_frames = 0;
   // ALLIANCE's tau and psi are at least tau_frames and psi_frames frame periods (psi at
   // most lambda), measured when docking starts: a peer's claim is heard once per frame.
   double tau_frames = 2;
