@@ -94,6 +94,7 @@ gremlins_test(behavior_tests
   behavior/docking_align_test.cpp
   behavior/docking_approach_test.cpp
   behavior/determine_relative_position_test.cpp
+  behavior/navigate_sweep_test.cpp
   behavior/gait_table_test.cpp
   behavior/gait_executor_test.cpp)
 

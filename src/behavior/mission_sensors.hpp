@@ -3,12 +3,14 @@
 // receivers as the controller reads them from the CPLD latch, the front-plate and stair
 // switches, and the docking leader's relative pose as the robot's dead reckoning estimates
 // it. The mission assembly (sim/experiments/mission.cpp) implements it over the world and
-// the drive plant; tests implement it with fakes.
+// the drive plant; tests implement it with fakes. The wheel encoders' odometer serves
+// navigate-to-rear's counted sweep (sets.navigate = "sweep", navigate_sweep.hpp).
 //
 // Simplification (docs/behavior.md, "Mission"): leader_estimate() stands for what the
 // parallel run and the counted sweep of figure 5.9 (steps 1-3) tell the robot about the
 // leader's rear beam: the true relative pose with Gaussian errors whose sds are
-// parameters. The sweep's counting itself is not simulated.
+// parameters; it is what sets.navigate = "estimate" (the default) uses. With "sweep" the
+// counting itself is simulated (navigate_sweep.hpp) and the estimate is not read.
 
 #include <cstdint>
 #include <optional>
@@ -46,6 +48,14 @@ class MissionSensors {
   // is 0): a set that waits for a request's effect (a quadrant, the fine LED) starts its
   // clock from here, so its timeouts do not depend on the medium's queueing delay.
   virtual bool requests_sent() const { return true; }
+  // The wheel encoders (thesis 6.3.1): the mean of the two wheels' encoder distances since
+  // power-up [m], counts x 2 pi r / counts per turn, so it moves in steps of half a
+  // count's distance. Single-channel encoders count either direction, so it never
+  // decreases; an in-place turn by a adds about |a| wheel_track_m() / 2. Wheel slip makes
+  // it differ from the ground distance (robot/drive_plant.hpp).
+  virtual double odometer_m() = 0;
+  // The wheel separation the controller converts turns with [m].
+  virtual double wheel_track_m() const = 0;
 };
 
 }  // namespace gremlins::behavior

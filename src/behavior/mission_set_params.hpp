@@ -4,6 +4,8 @@
 // Experiment keys: group "sets" of a mission experiment (sim/experiments/mission.cpp);
 // docs/behavior.md, "Mission", has the table.
 
+#include <string>
+
 namespace gremlins::behavior {
 
 struct MissionSetParams {
@@ -28,6 +30,21 @@ struct MissionSetParams {
   // Planning passes: the first from where the leader was found, the later ones from the
   // approach point (assumption: two, one sweep through the beam to correct the drift).
   int nav_passes = 2;
+  // navigate-to-rear's procedure: "estimate" (navigate_to_rear.hpp: steps 1-3 of figure
+  // 5.9 by their outcome, the leader estimate) or "sweep" (navigate_sweep.hpp: the four
+  // steps driven by the receivers and the encoders). Default "estimate": docs/behavior.md
+  // gives the docking-trials figures of both and why.
+  std::string navigate = "estimate";
+  // sweep: a watched leg (parallel run, drive-around, sweep) longer than this means the
+  // beam was missed and the set fails [m] (assumption: the 5' arena's side, 1.5 m).
+  double sweep_max_m = 1.5;
+  // sweep: the fine beam is looked for this far either way across the line of sight
+  // after closing in [m] (assumption: three times the beam's 4 cm half-width at 0.25 m).
+  double sweep_search_m = 0.15;
+  // sweep: the rear quadrant's emission half-angle as the controller knows the leader's
+  // array, for the distance from the chord [deg] (the outer rear LEDs at 33.75 degrees
+  // from the axis plus their 15 degree half-angle, world::OpticsParams defaults).
+  double rear_beam_half_angle_deg = 48.75;
   // docking-approach: the beam may be lost for this long before the set gives up [s]
   // (assumption: the beam narrows to millimetres at the plate, so the last 6 cm at the
   // drive speed are driven blind).

@@ -26,6 +26,8 @@ class World final : public MissionSensors, public MissionActuators, public Senso
   std::optional<RelativePose> leader_estimate() override { return estimate; }
   RobotId docking_leader() const override { return 0; }
   bool requests_sent() const override { return sent; }
+  double odometer_m() override { return odometer; }
+  double wheel_track_m() const override { return track; }
   bool applicable(TaskId, SetId) const override { return true; }
   // Actuators: a log of commands.
   struct Cmd {
@@ -49,6 +51,8 @@ class World final : public MissionSensors, public MissionActuators, public Senso
   }
 
   std::uint8_t visible = 0;
+  double odometer = 0;  // MissionSensors::odometer_m
+  double track = 0.09;
   bool sent = true;  // every request has gone on the air (MissionSensors::requests_sent)
   BumperState bump{};
   std::optional<RelativePose> estimate;

@@ -28,6 +28,16 @@ Schema<behavior::MissionSetParams> sets_schema() {
            "navigate-to-rear: side offset of the waypoints around the leader");
   s.integer("nav_passes", &P::nav_passes, d.nav_passes, 1, 10, "1",
             "navigate-to-rear: planning passes (later ones from the approach point)");
+  s.choice("navigate", &P::navigate, d.navigate, {"estimate", "sweep"},
+           "navigate-to-rear: steps 1-3 of figure 5.9 by their outcome (the leader estimate) "
+           "or the counted sweep driven by the receivers and encoders");
+  s.number("sweep_max_m", &P::sweep_max_m, d.sweep_max_m, Bounds::above(0), "m",
+           "navigate sweep: longest watched leg before the set fails (the arena's side)");
+  s.number("sweep_search_m", &P::sweep_search_m, d.sweep_search_m, Bounds::above(0), "m",
+           "navigate sweep: the fine beam is looked for this far either way");
+  s.number("rear_beam_half_angle_deg", &P::rear_beam_half_angle_deg, d.rear_beam_half_angle_deg,
+           Bounds{0, 90, false, false}, "deg",
+           "navigate sweep: the rear quadrant's half-angle, for the distance from the chord");
   s.number("beam_lost_s", &P::beam_lost_s, d.beam_lost_s, Bounds::above(0), "s",
            "docking-approach: the fine LED may be unseen this long");
   s.number("align_back_m", &P::align_back_m, d.align_back_m, Bounds::above(0), "m",

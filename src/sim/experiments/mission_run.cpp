@@ -18,6 +18,7 @@
 #include "behavior/find_leader_wander.hpp"
 #include "behavior/leader.hpp"
 #include "behavior/mission_fsm.hpp"
+#include "behavior/navigate_sweep.hpp"
 #include "behavior/navigate_to_rear.hpp"
 #include "behavior/perform_dock.hpp"
 #include "robot/drive_plant.hpp"
@@ -69,6 +70,8 @@ class Robot final : public behavior::MissionSensors,
   std::optional<behavior::RelativePose> leader_estimate() override;
   behavior::RobotId docking_leader() const override;
   bool requests_sent() const override;
+  double odometer_m() override;
+  double wheel_track_m() const override;
   void drive(double distance_m) override;
   void turn(double angle_rad) override;
   void forward() override;
@@ -328,6 +331,18 @@ void Robot::request(behavior::RobotId to, MissionRequest what, int arg) {
 
 bool Robot::requests_sent() const {
   return m_.medium_.comms(id_).requests_pending() == 0;
+}
+
+double Robot::odometer_m() {
+  // The encoders' counts (drive_plant.hpp: rim revolutions, slip included), as distance.
+  const auto& p = m_.cfg_.world.drive;
+  const double t = m_.t();
+  const auto counts = plant->encoder_count(0, t) + plant->encoder_count(1, t);
+  return static_cast<double>(counts) * std::numbers::pi * p.wheel_radius_m / p.counts_per_rev;
+}
+
+double Robot::wheel_track_m() const {
+  return m_.cfg_.world.drive.track_m;
 }
 
 void Robot::perform_dock(behavior::RobotId leader) {
@@ -666,7 +681,11 @@ Json Mission::run(Json* timing) {
     r.sets.push_back(std::make_unique<behavior::FindLeaderMethodical>(ctx, kMethodical));
     r.sets.push_back(std::make_unique<behavior::FindLeaderWander>(ctx, kWander));
     r.sets.push_back(std::make_unique<behavior::DetermineRelativePosition>(ctx, kDetermine));
-    r.sets.push_back(std::make_unique<behavior::NavigateToRear>(ctx, kNavigate));
+    if (cfg_.sets.navigate == "sweep") {
+      r.sets.push_back(std::make_unique<behavior::NavigateSweep>(ctx, kNavigate));
+    } else {
+      r.sets.push_back(std::make_unique<behavior::NavigateToRear>(ctx, kNavigate));
+    }
     r.sets.push_back(std::make_unique<behavior::DockingApproach>(ctx, kApproach));
     r.sets.push_back(std::make_unique<behavior::DockingAlign>(ctx, kAlign));
     r.sets.push_back(std::make_unique<behavior::PerformDock>(ctx, kPerform));
