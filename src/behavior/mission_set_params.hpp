@@ -41,6 +41,11 @@ struct MissionSetParams {
   // sweep: the fine beam is looked for this far either way across the line of sight
   // after closing in [m] (assumption: three times the beam's 4 cm half-width at 0.25 m).
   double sweep_search_m = 0.15;
+  // sweep: when a sweep leg reaches the arena's boundary the robot closes in on the leader
+  // by sweep_close_m and sweeps again, at most sweep_closes times (assumption: a fifth
+  // of the 1.2 m ring LED range; three closes span most of it).
+  double sweep_close_m = 0.2;
+  int sweep_closes = 3;
   // sweep: the rear quadrant's emission half-angle as the controller knows the leader's
   // array, for the distance from the chord [deg] (the outer rear LEDs at 33.75 degrees
   // from the axis plus their 15 degree half-angle, world::OpticsParams defaults).

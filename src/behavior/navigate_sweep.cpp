@@ -20,6 +20,8 @@ void NavigateSweep::start() {
   done_ = nullptr;
   on_end_ = nullptr;
   side_ = x_.mem.side;
+  closes_ = 0;
+  sweeping_ = false;
   if (side_ != kFront && side_ != kRear && side_ != kPort && side_ != kStarboard) {
     give_up();
     return;
@@ -175,7 +177,28 @@ void NavigateSweep::face(std::uint8_t receiver, Step then) {
   }
 }
 
+void NavigateSweep::boundary() {
+  // The beam reaches the arena's boundary before it ends: the chord cannot be measured
+  // here. Close in on the leader by sweep_close_m and sweep again.
+  if (!sweeping_ || !watching_) return;
+  sweeping_ = false;
+  if (++closes_ > x_.p.sweep_closes) {
+    give_up();
+    return;
+  }
+  x_.act.halt();
+  // Back off the boundary first, so that the faces spin clear of the wall.
+  move(false, -leg_dir_ * x_.p.sweep_close_m, [this] {
+    face(kFront, [this] {
+      move(false, x_.p.sweep_close_m,
+           [this] { move(true, right() * kQuarter, [this] { sweep(1, sweep_then_); }); });
+    });
+  });
+}
+
 void NavigateSweep::sweep(double dir, Step then) {
+  sweeping_ = true;
+  sweep_then_ = then;
   // (b) on through the beam until it is lost, then back counting the chord.
   go(false, dir * x_.p.sweep_max_m);
   until(kAllQuadrants, false, [this, dir, then] {
@@ -186,6 +209,7 @@ void NavigateSweep::sweep(double dir, Step then) {
       until(kAllQuadrants, false, [this, dir, then] {
         o2_ = x_.sense.odometer_m();
         chord_ = o2_ - o1_;
+        sweeping_ = false;
         x_.act.halt();
         // (c) back to the chord's midpoint.
         move(false, dir * (x_.sense.odometer_m() - (o1_ + o2_) / 2), then);
@@ -212,6 +236,7 @@ void NavigateSweep::move(bool spin, double amount, Step then) {
 
 void NavigateSweep::go(bool spin, double amount) {
   done_ = nullptr;
+  if (!spin) leg_dir_ = amount >= 0 ? 1.0 : -1.0;
   if (spin) {
     x_.act.turn(amount);
   } else {
@@ -261,6 +286,7 @@ void NavigateSweep::contact() {
 }
 
 void NavigateSweep::give_up() {
+  sweeping_ = false;
   watching_ = false;
   done_ = nullptr;
   on_end_ = nullptr;

@@ -37,6 +37,10 @@
 // angle with the wheel track). Its resolution is the encoder's (half a count of distance)
 // and the poll period times the turn rate.
 //
+// A sweep leg that reaches the arena's boundary (the boundary event) before the beam ends
+// backs off sweep_close_m, faces the leader, closes in by sweep_close_m and sweeps again, at most
+// sweep_closes times (an addition: the thesis's arena is no wider than the rear beam).
+//
 // A watched leg ends in failure (the robot acquiesces: abort to the leader) when it
 // exceeds sweep_max_m, a face when the spin exceeds 1.5 turns without an arc, a
 // geometry that has no solution fails likewise, and any contact fails the set.
@@ -55,6 +59,7 @@ class NavigateSweep final : public MissionSet {
   using MissionSet::MissionSet;
   void motion_done() override;
   void contact() override;
+  void boundary() override;
 
   // Step 2's geometry: the leader's pose in the frame of a robot at the midpoint of a chord
   // of length `chord` [m] that faces the leader after turning gamma [rad] (counter-
@@ -98,8 +103,12 @@ class NavigateSweep final : public MissionSet {
   bool watching_ = false;
   Step done_, on_end_;
   double o1_ = 0, o2_ = 0;
-  double chord_ = 0;     // the last sweep's chord [m of odometer]
-  double face_mid_ = 0;  // the odometer at the middle of the last face's arc [m]
+  double chord_ = 0;       // the last sweep's chord [m of odometer]
+  double face_mid_ = 0;    // the odometer at the middle of the last face's arc [m]
+  bool sweeping_ = false;  // a sweep's watched legs run
+  Step sweep_then_;
+  int closes_ = 0;      // boundary restarts of this activation
+  double leg_dir_ = 1;  // sign of the last watched drive
   std::vector<Leg> legs_;
   std::size_t k_ = 0;
 };

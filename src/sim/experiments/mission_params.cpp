@@ -35,6 +35,10 @@ Schema<behavior::MissionSetParams> sets_schema() {
            "navigate sweep: longest watched leg before the set fails (the arena's side)");
   s.number("sweep_search_m", &P::sweep_search_m, d.sweep_search_m, Bounds::above(0), "m",
            "navigate sweep: the fine beam is looked for this far either way");
+  s.number("sweep_close_m", &P::sweep_close_m, d.sweep_close_m, Bounds::above(0), "m",
+           "navigate sweep: step towards the leader when a sweep reaches the boundary");
+  s.integer("sweep_closes", &P::sweep_closes, d.sweep_closes, 0, 100, "1",
+            "navigate sweep: boundary restarts before the set fails");
   s.number("rear_beam_half_angle_deg", &P::rear_beam_half_angle_deg, d.rear_beam_half_angle_deg,
            Bounds{0, 90, false, false}, "deg",
            "navigate sweep: the rear quadrant's half-angle, for the distance from the chord");
