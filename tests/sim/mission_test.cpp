@@ -47,6 +47,22 @@ TEST(Mission, ThreeRobotsFormTheChainAndStartTheClimb) {
   for (const auto& c : m["charge_used_ah"]) EXPECT_GT(c["docking"].get<double>(), 0);
 }
 
+TEST(Mission, TheCountedSweepNavigationFormsTheChainOnMostSeeds) {
+  // sets.navigate=sweep: navigate-to-rear from the receivers and encoders alone (figure
+  // 5.9's counted sweep, navigate_sweep.hpp), no leader estimate. Attempts fail more often
+  // than with the estimate (contacts while sweeping, the fine beam missed), but ALLIANCE
+  // retries and the chain still forms on most seeds.
+  int formed = 0;
+  for (std::uint64_t s = 1; s <= 6; ++s) {
+    const Json m = run({"climb=false", "sets.navigate=sweep"}, s)["metrics"];
+    EXPECT_TRUE(named(m)) << "seed " << s;
+    if (m["chain_time_s"].is_null()) continue;
+    ++formed;
+    EXPECT_EQ(m["docks"].size(), 2u) << "seed " << s;
+  }
+  EXPECT_GE(formed, 4);
+}
+
 TEST(Mission, ARobotThatCannotAlignIsOvertakenAndTheChainStillForms) {
   // Robot 1's estimate is 2 cm off for 200 s: its attempts fail and, on most seeds, robot
   // 2 docks first. Seeds where robot 1 is itself the (MAC and so docking) leader do not
