@@ -153,7 +153,14 @@ INSTANTIATE_TEST_SUITE_P(
     ::testing::Values(Case{kStarboard, 0.05, -0.4, 2.0}, Case{kStarboard, -0.15, -0.3, 0.3},
                       Case{kPort, 0.1, 0.35, -1.0}, Case{kPort, -0.1, 0.5, 3.0},
                       Case{kRear, -0.5, 0.1, 0.5}, Case{kRear, -0.35, -0.2, -2.5},
-                      Case{kFront, 0.4, 0.05, 1.0}, Case{kFront, 0.5, -0.2, -2.0}));
+                      Case{kFront, 0.4, 0.05, 1.0}, Case{kFront, 0.5, -0.2, -2.0}),
+    [](const ::testing::TestParamInfo<Case>& i) {
+      const char* n = i.param.side == kFront  ? "front"
+                      : i.param.side == kRear ? "rear"
+                      : i.param.side == kPort ? "port"
+                                              : "starboard";
+      return std::string(n) + std::to_string(i.index);
+    });
 
 TEST(NavigateSweep, ThePortSideIsTheStarboardProcedureMirrored) {
   Harness h(static_cast<NavigateSweep*>(nullptr));
