@@ -114,6 +114,32 @@ assert evs[-2]["ev"] == "climb_end" and evs[-2]["outcome"] == "success" and evs[
 m = json.load(open(sys.argv[2]))["metrics"]
 assert "trace" not in m and m["outcome"] == "success"
 ' "$work/c.trace" "$work/c.json" && ok || bad "climb --trace records"
+# the mission's trace: the climb's gait states and samples on the mission's clock, battery
+# at the pose rate; the metrics outside the climb are those of the untraced run
+"$bin" run "$src/experiments/mission.json" --trace "$work/m.trace" --out "$work/m.json" \
+  && "$bin" run "$src/experiments/mission.json" --out "$work/m0.json" \
+  && PYTHONPATH="$src/scripts" python3 -c '
+import json, sys
+from trace import read_trace
+h, evs = read_trace(sys.argv[1])
+assert h["kind"] == "mission" and h["pose_rate_hz"] == 2 and h["staircase"]["pitch_m"] > 0
+assert [e["t"] for e in evs] == sorted(e["t"] for e in evs)
+m, m0 = (json.load(open(p))["metrics"] for p in sys.argv[2:4])
+climbs = [e for e in evs if e["ev"] == "climb"]
+samples = [e for e in evs if e["ev"] == "climb_sample"]
+assert climbs and samples and climbs[0]["t"] >= m["chain_time_s"], (len(climbs), len(samples))
+assert climbs[0]["chain"] and sorted(climbs[0]["chain"]) == [0, 1, 2]
+assert all(len(s["base_z_m"]) == 3 for s in samples)
+end = [e for e in evs if e["ev"] == "climb_end"][0]
+assert abs(end["t"] - (m["chain_time_s"] + m["climb"]["time_s"])) < 1.0, (end["t"], m["chain_time_s"])
+# battery: every robot at 2 Hz until the chain forms (and at each phase change)
+for r in range(3):
+    b = [e["t"] for e in evs if e["ev"] == "battery" and e["robot"] == r and e["t"] <= m["chain_time_s"]]
+    assert len(b) >= 2 * m["chain_time_s"] - 2 and max(y - x for x, y in zip(b, b[1:])) <= 0.5 + 1e-9, len(b)
+for k in m:
+    if k not in ("climb", "charge_used_ah", "kernel_events", "simulated_s"):
+        assert m[k] == m0[k], k
+' "$work/m.trace" "$work/m.json" "$work/m0.json" && ok || bad "mission --trace records"
 expect_fail "trace on bad input" "key 'alliance.psi_s'" run "$src/experiments/alliance-takeover.json" \
   --set alliance.psi_s=100 --trace "$work/never.trace"
 [ ! -e "$work/never.trace" ] && ok || bad "trace written on bad input"

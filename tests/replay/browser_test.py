@@ -92,6 +92,9 @@ def check_page(browser, page, trace_path, trace_mod, shot, label):
     info = browser.eval("({range: gremlinsReplay.range, robots: gremlinsReplay.robots})")
     t0, t1 = info["range"]
     times = probe_times(events, t0, t1)
+    climbs = [e["t"] for e in events if e["ev"] in ("climb", "climb_end")]
+    if climbs:  # a few more inside the climb, for the side view
+        times += probe_times(events, min(climbs), max(climbs), 4)
     checked = 0
     for t in times:
         st = browser.eval(
@@ -133,6 +136,16 @@ def check_page(browser, page, trace_path, trace_mod, shot, label):
             failures.append(f"{label} t={t}: climb drawn {got}, trace says state {climb[-1]['state']} lifts {climb[-1]['lifts']}")
         if not climb and got:
             failures.append(f"{label} t={t}: climb {got} drawn before the first climb record")
+        if climb and climb[-1].get("chain") is not None and got and got.get("chain") != climb[-1]["chain"]:
+            failures.append(f"{label} t={t}: climb chain {got.get('chain')}, trace says {climb[-1]['chain']}")
+        samples = [e for e in events if e["ev"] == "climb_sample" and e["t"] <= st["t"]]
+        smp = st.get("climb_sample")
+        if samples:
+            want = samples[-1]
+            if not smp or abs(smp["x_m"] - want["x_m"]) > 0.0011 or len(smp["base_z_m"]) != len(want["base_z_m"]) \
+                    or max(abs(a - b) for a, b in zip(smp["base_z_m"], want["base_z_m"])) > 0.0011:
+                failures.append(f"{label} t={t}: climb sample drawn {smp}, trace says x_m {want['x_m']} "
+                                f"base_z_m {want['base_z_m']}")
         if {tuple(k) for k in st["links"]} != exp_links:
             failures.append(f"{label} t={t}: links {st['links']}, trace says {sorted(exp_links)}")
     # play for a second at speed 4: time advances, at most 30 drawings per second
@@ -199,6 +212,12 @@ def main():
             mt = os.path.join(work, "mission.trace")
             subprocess.run([a.gremlins, "run", m, "--trace", mt], check=True, stdout=subprocess.DEVNULL)
             cases.append(("mission", mt))
+            # the mission's climb is in its trace: gait states and samples for the side view
+            evs = trace_mod.read_trace(mt)[1]
+            if json.load(open(m)).get("climb", True) and not (
+                    any(e["ev"] == "climb" for e in evs) and any(e["ev"] == "climb_sample" for e in evs)):
+                print("FAIL mission: the trace of", m, "has no climb / climb_sample records")
+                return 1
     failures = []
     browser = Browser(exe, os.path.join(work, "profile"))
     try:

@@ -112,6 +112,11 @@ Schema<MissionConfig> mission_schema(bool docking_trials) {
            "then turns left and drives this far, off the leader's centre line, so that it "
            "does not block the next approach (assumption; the thesis's failed robot waits "
            "behind the leader)");
+  s.number("trace_pose_rate_hz", &C::trace_pose_rate_hz, d.trace_pose_rate_hz,
+           Bounds::between(0.01, 1000), "1/s",
+           "--trace only: moving robots' poses and every robot's battery are written this "
+           "often (and the climb's samples); the results do not depend on it except the "
+           "climb's, within the solver tolerance (docs/trace.md)");
   s.group("world", &C::world, world_schema(), "docking world and drive plant (docs/world.md)");
   s.group("sets", &C::sets, sets_schema(), "behaviour set parameters (docs/behavior.md)");
   s.group("alliance", &C::alliance, alliance_schema(), "ALLIANCE parameters");

@@ -134,8 +134,15 @@ class Mission final : public behavior::AllianceObserver {
     return cfg_.medium == "mac" ? (p > 0 ? p : 0.5) : cfg_.ideal.latency_s;
   }
 
-  // Trace records (mission_trace_spec.md).
+  // Trace records (docs/trace.md, version 2).
   void tr_pose(int id);
+  // `battery` of robot `r` now, from its drive plant (or, with `charge_ah`, that charge).
+  void tr_battery(int id, double charge_ah, double v);
+  // The climb's records (`climb` at each gait state change, `climb_sample` at each
+  // sample) for the trial's samples from index `from` on; the trial's times are relative
+  // to `t0`. Returns the next index.
+  std::size_t tr_climb(const ClimbResult& r, std::size_t from, double t0,
+                       const behavior::GaitTable& gait, const std::vector<int>& chain);
   void tr(const Json& j) {
     if (trace_) trace_->line(j.dump());
   }
@@ -165,6 +172,9 @@ class Mission final : public behavior::AllianceObserver {
   des::Simulator& sim_;
   world::World world_;
   TraceWriter* trace_;
+  std::uint64_t trace_ticks_ = 0;  // kernel events of the trace's sampling (not counted)
+  int climb_state_ = -1;           // the last gait state written as a `climb` record
+  std::vector<int> climb_targets_;
   bool progress_ = false;
   std::optional<AllianceTrace> atrace_;
   std::vector<std::unique_ptr<Robot>> robots_;
@@ -389,6 +399,60 @@ void Mission::tr_pose(int id) {
   tr(j);
 }
 
+void Mission::tr_battery(int id, double charge_ah, double v) {
+  Json j = ev("battery");
+  j["robot"] = id;
+  j["charge_ah"] = charge_ah;
+  j["v"] = v;
+  tr(j);
+}
+
+std::size_t Mission::tr_climb(const ClimbResult& r, std::size_t from, double t0,
+                              const behavior::GaitTable& gait, const std::vector<int>& chain) {
+  const std::size_t n = chain.size();
+  if (climb_targets_.size() != n) climb_targets_.assign(n, 0);
+  std::string b;
+  for (; from < r.trace.size(); ++from) {
+    const TraceSample& s = r.trace[from];
+    const std::string at = trace_number(t0 + s.t);
+    if (s.state != climb_state_ && s.state >= 0 && s.state < static_cast<int>(gait.states.size())) {
+      const auto& next = gait.states[static_cast<std::size_t>(s.state)].lifts;
+      b = "{\"t\":" + at + ",\"ev\":\"climb\",\"state\":" + std::to_string(s.state) +
+          ",\"lifts\":[";
+      for (std::size_t i = 0; i < n; ++i) {
+        const int target = i < next.size() && next[i] ? 1 : 0;
+        if (i) b += ',';
+        b += climb_state_ < 0 || target != climb_targets_[i] ? (target ? "1" : "-1") : "0";
+        climb_targets_[i] = target;
+      }
+      b += "],\"x_m\":" + trace_number(s.x) + ",\"chain\":[";
+      for (std::size_t i = 0; i < n; ++i) b += (i ? "," : "") + std::to_string(chain[i]);
+      b += "]}";
+      trace_->line(b);
+      climb_state_ = s.state;
+    }
+    const auto numbers = [&b](const char* key, const std::vector<double>& v) {
+      b += ",\"";
+      b += key;
+      b += "\":[";
+      for (std::size_t i = 0; i < v.size(); ++i) {
+        if (i) b += ',';
+        append_trace_number(b, v[i]);
+      }
+      b += ']';
+    };
+    b = "{\"t\":" + at + ",\"ev\":\"climb_sample\",\"x_m\":" + trace_number(s.x);
+    numbers("base_z_m", s.base_z);
+    numbers("lift_extension_m", s.lift_ext);
+    numbers("lift_current_a", s.lift_current);
+    numbers("drive_current_a", s.drive_current);
+    numbers("bus_v", s.bus_v);
+    b += '}';
+    trace_->line(b);
+  }
+  return from;
+}
+
 void Mission::predict(int id) {
   const double now = t();
   affected_.clear();
@@ -602,8 +666,10 @@ Json Mission::run(Json* timing) {
     meta["footprint"] = {{"length_m", fp.length_m}, {"width_m", fp.width_m}};
     meta["staircase"] = {{"rise_m", cfg_.climb_params.stairs.rise_m},
                          {"tread_m", cfg_.climb_params.stairs.tread_m},
-                         {"steps", cfg_.climb_params.stairs.count}};
-    meta["pose_rate_hz"] = 2;
+                         {"steps", cfg_.climb_params.stairs.count},
+                         {"first_face_m", cfg_.climb_params.stairs.first_face_m},
+                         {"pitch_m", cfg_.climb_params.pitch_m}};
+    meta["pose_rate_hz"] = cfg_.trace_pose_rate_hz;
     Json states = Json::array();
     for (int s = 0; s < behavior::kMissionStates; ++s)
       states.push_back(behavior::state_name(static_cast<MissionState>(s)));
@@ -660,13 +726,8 @@ Json Mission::run(Json* timing) {
     for (auto& r : robots_)
       r->phase_q[static_cast<std::size_t>(k)] = r->plant->charge_drawn_ah(t()) - r->q0_ah;
     if (trace_) {
-      for (auto& r : robots_) {
-        Json j = ev("battery");
-        j["robot"] = r->id_;
-        j["charge_ah"] = r->plant->charge_drawn_ah(t());
-        j["v"] = r->plant->bus_voltage();
-        tr(j);
-      }
+      for (auto& r : robots_)
+        tr_battery(r->id_, r->plant->charge_drawn_ah(t()), r->plant->bus_voltage());
     }
   };
 
@@ -824,15 +885,27 @@ Json Mission::run(Json* timing) {
     for (auto& r : robots_)
       if (r->alive && r->plant->bus_voltage() < brownout_v && r->plant->bus_voltage() > 0)
         kill(r->id_, "brown-out");
-    if (trace_) {
-      for (auto& r : robots_)
-        if (r->alive && world_.segment(r->id_).moving()) tr_pose(r->id_);
-    }
     if (phase_ == MissionState::docking || phase_ == MissionState::placement ||
         phase_ == MissionState::power_up)
       sim_.schedule(des::Time::from_seconds(0.5), [&] { monitor(); });
   };
   sim_.schedule(des::Time::from_seconds(0.5), [&] { monitor(); });
+  // The trace's samples (only with --trace): moving robots' poses and every live robot's
+  // battery at trace_pose_rate_hz until the chain has formed (then the climb's samples).
+  // Their kernel events are not counted in kernel_events, so the metrics do not change.
+  const des::Time sample_dt = des::Time::from_seconds(1 / cfg_.trace_pose_rate_hz);
+  std::function<void()> sample = [&] {
+    ++trace_ticks_;
+    for (auto& r : robots_) {
+      if (!r->alive) continue;
+      if (world_.segment(r->id_).moving()) tr_pose(r->id_);
+      tr_battery(r->id_, r->plant->charge_drawn_ah(t()), r->plant->bus_voltage());
+    }
+    if (phase_ == MissionState::docking || phase_ == MissionState::placement ||
+        phase_ == MissionState::power_up)
+      sim_.schedule(sample_dt, [&] { sample(); });
+  };
+  if (trace_) sim_.schedule(sample_dt, [&] { sample(); });
 
   const des::Time limit = des::Time::from_seconds(cfg_.duration_s);
   const RunTimer timer;
@@ -862,12 +935,32 @@ Json Mission::run(Json* timing) {
                                cfg_.world.drive.battery.capacity_ah);
       }
       const double climb_start = t();
+      // With --trace the climb samples at the pose rate (its integration then stops at
+      // every sample: the climb's figures can move within the solver tolerance).
+      if (trace_) cp.trace_dt_s = 1 / cfg_.trace_pose_rate_hz;
+      std::vector<double> start_q;
+      for (const int id : chain)
+        start_q.push_back(robots_[static_cast<std::size_t>(id)]->plant->charge_drawn_ah(t()));
       ClimbTrial trial(sim_, cp, streams_, "climb/");
       trial.start();
+      std::size_t written = 0;
       while (!trial.finished() && sim_.now() < limit && sim_.step()) {
+        if (trace_) written = tr_climb(trial.result(), written, climb_start, cp.gait, chain);
       }
       const ClimbResult& res = trial.result();
       const bool finished = trial.finished();
+      if (trace_) {
+        tr_climb(res, written, climb_start, cp.gait, chain);
+        // The climb's charge (its own battery model) on top of the charge at its start;
+        // the bus voltage of the last sample.
+        for (std::size_t k = 0; k < chain.size(); ++k) {
+          const double used = k < res.charge_used_ah.size() ? res.charge_used_ah[k] : 0;
+          const double v = !res.trace.empty() && k < res.trace.back().bus_v.size()
+                               ? res.trace.back().bus_v[k]
+                               : robots_[static_cast<std::size_t>(chain[k])]->plant->bus_voltage();
+          tr_battery(chain[k], start_q[k] + used, v);
+        }
+      }
       climb_ = {{"outcome", finished ? res.outcome : "time_limit"},
                 {"mechanism", finished ? res.mechanism : "time-limit"},
                 {"time_s", finished ? res.time_s : t() - climb_start},
@@ -974,7 +1067,7 @@ Json Mission::run(Json* timing) {
   for (const auto& e : events_) fault_events.push_back(e);
   m["fault_events"] = fault_events;
   medium_.add_metrics(m);
-  m["kernel_events"] = sim_.stats().executed;
+  m["kernel_events"] = sim_.stats().executed - trace_ticks_;
   m["simulated_s"] = t();
   if (timing) report_clock(*timing, elapsed, t());
   return m;

@@ -79,6 +79,7 @@ struct MissionConfig : AllianceMedium {
   double retreat_back_m = 0.35;
   double retreat_side_m = 0.30;
   bool climb = true;
+  double trace_pose_rate_hz = 2;  // --trace only: pose and battery samples per second
   WorldConfig world;
   behavior::MissionSetParams sets;
   AllianceConfig alliance;
