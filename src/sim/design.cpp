@@ -65,12 +65,18 @@ Json RangeAxis::scalar(double u) const {
 Json RangeAxis::value(double u) const {
   Json v = scalar(u);
   if (per_set == 0) return v;
-  return Json(std::vector<Json>(per_set, v));
+  if (sets.empty() || !base.is_array() || base.size() != per_set)
+    return Json(std::vector<Json>(per_set, v));
+  Json out = base;
+  for (const auto k : sets) out[k - 1] = v;
+  return out;
 }
 
 Json RangeAxis::to_json() const {
   if (!choices.empty()) return Json(choices);
-  return Json{{"lo", lo}, {"hi", hi}, {"log", log}};
+  Json j{{"lo", lo}, {"hi", hi}, {"log", log}};
+  if (!sets.empty()) j["sets"] = sets;
+  return j;
 }
 
 std::vector<double> unit_points(DesignMethod method, Scramble scramble, std::size_t n,

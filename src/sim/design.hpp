@@ -28,7 +28,9 @@
 //   Integer keys (the base experiment's resolved value there is an integer) are rounded
 //   to the nearest integer (half away from zero) and clamped into [lo, hi].
 //   A key whose resolved value is an array (one value per behaviour set) gets the one
-//   design value repeated for every element: the scalar applies to every set.
+//   design value repeated for every element: the scalar applies to every set; with
+//   "sets": [k, ...] (1-based set numbers) only those elements take the value and the
+//   others keep the base experiment's (e.g. every set's lambda but the leader's).
 
 #include <cstdint>
 #include <string>
@@ -51,7 +53,9 @@ struct RangeAxis {
   std::vector<Json> choices;  // non-empty: a list of choices, lo/hi unused
   // Bound from the resolved base experiment (see the rules above).
   bool integer = false;
-  std::size_t per_set = 0;  // > 0: the key holds this many values; the value is repeated
+  std::size_t per_set = 0;        // > 0: the key holds this many values; the value is repeated
+  std::vector<std::size_t> sets;  // non-empty: only these elements (1-based) take the value
+  Json base;                      // the base experiment's list at the key (per_set > 0)
 
   // The value of coordinate u in [0, 1).
   Json value(double u) const;

@@ -1,5 +1,6 @@
 #include "sim/sweep_spec.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -96,7 +97,21 @@ RangeAxis parse_range(const std::string& key, const Json& r, const ConfigSource&
     return axis;
   }
   if (!r.is_object()) src.fail(path, "{\"lo\", \"hi\", \"log\"} or a list of choices", &r);
-  reject_unknown(r, {"lo", "hi", "log"}, src, path);
+  reject_unknown(r, {"lo", "hi", "log", "sets"}, src, path);
+  if (r.contains("sets")) {
+    const Json& ss = r["sets"];
+    const std::string sp = join_path(path, "sets");
+    if (!ss.is_array() || ss.empty())
+      src.fail(sp, "a non-empty list of behaviour set numbers (1-based)", &ss);
+    for (const auto& v : ss) {
+      if (!v.is_number_integer() || v.get<std::int64_t>() < 1 || v.get<std::int64_t>() > 1024)
+        src.fail(sp, "set numbers from 1 to 1024", &v);
+      const auto k = static_cast<std::size_t>(v.get<std::int64_t>());
+      if (std::find(axis.sets.begin(), axis.sets.end(), k) != axis.sets.end())
+        src.fail(sp, "distinct set numbers", &v);
+      axis.sets.push_back(k);
+    }
+  }
   for (const char* k : {"lo", "hi"}) {
     if (!r.contains(k) || !r[k].is_number() || !std::isfinite(r[k].get<double>()) ||
         std::abs(r[k].get<double>()) > 1e300)
@@ -435,6 +450,23 @@ SweepSpec parse_sweep(const Json& doc, const std::string& source_name, const std
       if (v->is_array() && !v->empty()) {
         axis.per_set = v->size();
         elem = &(*v)[0];
+        axis.base = *v;
+      }
+      if (!axis.sets.empty()) {
+        if (axis.per_set == 0)
+          src.fail("ranges." + axis.path + ".sets",
+                   "a key that holds one value per behaviour set (the base's value there is "
+                   "not a list)",
+                   &doc["ranges"][axis.path]["sets"]);
+        for (const auto k : axis.sets) {
+          if (k > axis.per_set) {
+            const Json got = k;
+            src.fail("ranges." + axis.path + ".sets",
+                     "set numbers from 1 to " + std::to_string(axis.per_set) +
+                         " (the base's list has " + std::to_string(axis.per_set) + " values)",
+                     &got);
+          }
+        }
       }
       axis.integer = elem->is_number_integer();
       if (axis.integer && axis.choices.empty() &&

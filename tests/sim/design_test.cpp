@@ -127,6 +127,11 @@ TEST(RangeAxis, MapsLinearLogChoicesIntegersAndPerSetKeys) {
   RangeAxis set = lin;
   set.per_set = 3;
   EXPECT_EQ(set.value(0.25), Json::parse("[0.0, 0.0, 0.0]"));
+  // "sets": only those elements (1-based) take the value; the others keep the base's.
+  set.sets = {2, 3};
+  set.base = Json::parse("[100000, 7, 7]");
+  EXPECT_EQ(set.value(0.25), Json::parse("[100000, 0.0, 0.0]"));
+  EXPECT_EQ(set.to_json()["sets"], Json::parse("[2, 3]"));
 }
 
 }  // namespace

@@ -334,6 +334,37 @@ TEST(SweepDesign, AScalarOnAPerSetKeyAppliesToEverySet) {
   EXPECT_EQ(pt["rate"][0], pt["rate"][2]);
 }
 
+TEST(SweepDesign, SetsRestrictAPerSetRangeToThoseSets) {
+  Registry reg;
+  reg.add(std::make_unique<PerSet>());
+  const SweepSpec s = parse_sweep(Json::parse(R"({"base": {"kind": "per_set", "rate": [9, 1, 1]},
+    "design": {"method": "random", "samples": 4},
+    "ranges": {"rate": {"lo": 2, "hi": 4, "sets": [2, 3]}}})"),
+                                  "d.json", ".", &reg);
+  for (std::size_t p = 0; p < s.points(); ++p) {
+    const Json pt = s.point(p);
+    ASSERT_EQ(pt["rate"].size(), 3u);
+    EXPECT_EQ(pt["rate"][0].get<double>(), 9.0);  // set 1 keeps the base's value
+    EXPECT_GE(pt["rate"][1].get<double>(), 2.0);
+    EXPECT_EQ(pt["rate"][1], pt["rate"][2]);
+  }
+  EXPECT_THAT(sweep_error(R"({"base": {"kind": "per_set"}, "design": {"method": "random",
+    "samples": 4}, "ranges": {"rate": {"lo": 2, "hi": 4, "sets": [4]}}})",
+                          &reg),
+              HasSubstr("key 'ranges.rate.sets': expected set numbers from 1 to 3"));
+  EXPECT_THAT(sweep_error(R"({"base": {"kind": "per_set"}, "design": {"method": "random",
+    "samples": 4}, "ranges": {"rate": {"lo": 2, "hi": 4, "sets": [2, 2]}}})",
+                          &reg),
+              HasSubstr("key 'ranges.rate.sets': expected distinct set numbers"));
+  EXPECT_THAT(sweep_error(R"({"base": {"kind": "ishigami"}, "design": {"method": "random",
+    "samples": 4}, "ranges": {"x1": {"lo": 2, "hi": 4, "sets": [1]}}})"),
+              HasSubstr("key 'ranges.x1.sets': expected a key that holds one value per "
+                        "behaviour set"));
+  EXPECT_THAT(sweep_error(R"({"base": {"kind": "ishigami"}, "design": {"method": "random",
+    "samples": 4}, "ranges": {"x1": {"lo": 2, "hi": 4, "sets": []}}})"),
+              HasSubstr("key 'ranges.x1.sets': expected a non-empty list"));
+}
+
 TEST(SweepDesign, BadDesignsAreRejectedWithTheKeyPath) {
   EXPECT_THAT(sweep_error(R"({"base": {"kind": "ishigami"}, "design": {"method": "sobol",
     "samples": 8}, "ranges": {"x1": {"lo": 1, "hi": 1}}})"),
