@@ -5,6 +5,7 @@
 
 #include <string>
 
+#include "sim/config_error.hpp"
 #include "sim/runner.hpp"
 
 namespace gremlins::sim {
@@ -25,6 +26,33 @@ Json run(std::vector<std::string> sets, std::uint64_t seed = 1) {
 bool named(const Json& m) {
   const std::string r = m["result"].get<std::string>();
   return r == "done" || r == "time_limit" || r.rfind("failed: ", 0) == 0;
+}
+
+// The message of a mission that does not resolve, or "" if it does.
+std::string resolve_error(std::vector<std::string> sets) {
+  std::vector<Override> o;
+  for (const auto& s : sets) o.push_back(parse_override(s));
+  try {
+    (void)resolve_experiment(parse_experiment(kMission, "mission_test.json", o),
+                             builtin_registry());
+  } catch (const ConfigError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(Mission, CrossFieldConstraintsAreCheckedWhenTheDocumentResolves) {
+  // The last power-up must fall within the run (it used to end in time_limit).
+  EXPECT_NE(resolve_error({"power_interval_s=1000"})
+                .find("key 'power_interval_s': expected power-ups that end before duration_s"),
+            std::string::npos);
+  EXPECT_EQ(resolve_error({"power_interval_s=899", "duration_s=1800"}), "");
+  // The placed leader must stand inside the arena (a 2 m gap put it beyond the -x wall).
+  EXPECT_NE(resolve_error({"riser_gap_m=2"})
+                .find("key 'riser_gap_m': expected a gap that leaves the placed leader inside"),
+            std::string::npos);
+  // ... of the arena as scaled with the team (area_per_robot_m2).
+  EXPECT_EQ(resolve_error({"riser_gap_m=2", "robots=20"}), "");
 }
 
 TEST(Mission, FirstRobotPoweredIsMacLeaderOnMostSeeds) {

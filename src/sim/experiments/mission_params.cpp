@@ -1,5 +1,6 @@
 #include "sim/experiments/mission_run.hpp"
 #include "sim/experiments/robot_params.hpp"
+#include "world/arena.hpp"
 
 namespace gremlins::sim {
 
@@ -149,6 +150,25 @@ void check_mission(const MissionConfig& c, const ConfigSource& src) {
   check_id(c.faults.deaf_robot, "deaf_robot");
   check_id(c.faults.brownout_robot, "brownout_robot");
   check_id(c.faults.misaligned_robot, "misaligned_robot");
+  // Power-up: the last robot is switched on before the run ends.
+  if (c.power_interval_s * static_cast<double>(c.robots - 1) >= c.duration_s) {
+    const Json got = c.power_interval_s;
+    src.fail("power_interval_s",
+             "power-ups that end before duration_s (" + format_number(c.duration_s) +
+                 " s): (robots - 1) x power_interval_s < duration_s",
+             &got);
+  }
+  // Placement: the docking leader's goal, riser_gap_m in front of the riser, keeps its
+  // footprint inside the arena's boundary margin.
+  const double side = world::arena_side_m(c.world.arena, static_cast<int>(c.robots));
+  if (c.riser_gap_m + c.world.footprint.length_m + c.world.arena.boundary_margin_m > side) {
+    const Json got = c.riser_gap_m;
+    src.fail("riser_gap_m",
+             "a gap that leaves the placed leader inside the arena: riser_gap_m + "
+             "world.footprint.length_m + world.arena.boundary_margin_m <= the arena's side (" +
+                 format_number(side) + " m)",
+             &got);
+  }
   if (c.sets.look_s <= c.ideal.latency_s && c.medium == "ideal") {
     const Json got = c.sets.look_s;
     src.fail("sets.look_s", "longer than ideal.latency_s (a request must arrive first)", &got);
