@@ -61,8 +61,22 @@ def main():
         ax.plot(xs, [r["p50"] for r in rows], "_", color="k", ms=14, label="median")
     if all(isinstance(r.get("p95"), (int, float)) for r in rows):
         ax.plot(xs, [r["p95"] for r in rows], "v", color="C3", ms=5, label="p95")
+    # The axis shows every mean, median and p95 and the intervals of bars with n >= 5; the
+    # wider intervals of sparse bars (a t interval over 2 runs) run off it, marked by an
+    # arrow at the edge.
+    tops = [m + h for m, h, r in zip(ms, hi, rows) if r["n"] >= 5] + list(ms)
+    tops += [r["p95"] for r in rows if isinstance(r.get("p95"), (int, float))]
+    ytop = 1.2 * max(tops)
+    ax.set_ylim(0, ytop)
+    cut = False
     for x, m, h, r in zip(xs, ms, hi, rows):
-        ax.text(x, m + h, f"n={r['n']}", ha="center", va="bottom", fontsize=8)
+        ax.text(x, min(m + h, 0.93 * ytop), f"n={r['n']}", ha="center", va="bottom", fontsize=8)
+        if m + h > ytop:
+            ax.annotate("", xy=(x, ytop), xytext=(x, 0.9 * ytop), arrowprops={"arrowstyle": "->", "color": "C0"})
+            cut = True
+    if cut:
+        ax.text(0.99, 0.01, "arrows: interval beyond the axis", transform=ax.transAxes, ha="right",
+                va="bottom", fontsize=7, color="C0")
     w = [r["n"] for r in rows]
     if len(xs) >= 2:
         sw = sum(w)

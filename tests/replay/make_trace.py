@@ -10,7 +10,10 @@ one becomes the MAC and docking leader, the others wander on arcs and turns insi
 arena (pose records at every change of motion and at 2 Hz while moving, exactly on the
 arc), their LEDs, IR receivers and bumpers change, they dock behind the leader in a
 line, the chain climbs the stairs (climb records with lift masks), decouples and ends.
-Every record type of the version-2 table appears at least once.
+Every record type of the version-2 table appears at least once. The record mix is the
+mission experiment's: every powered robot's battery at the pose rate until the climb,
+climb_sample records (every robot's five values) at the pose rate during the climb, a
+mac_frame per frame period (docs/trace.md, version 2).
 """
 import argparse
 import json
@@ -51,8 +54,10 @@ def main():
     t_elect, t_place, t_dock, t_climb, t_decouple = 0.05 * T, 0.10 * T, 0.60 * T, 0.75 * T, 0.95 * T
     leader = n - 1
     # power up and election
+    p_on = []
     for r in range(n):
         tp = rng.uniform(0, 0.02 * T)
+        p_on.append(tp)
         add(tp, "power", robot=r, on=True)
         add(tp, "fsm", robot=r, state="power_up")
         add(tp + 0.01, "fsm", robot=r, state="election")
@@ -65,6 +70,14 @@ def main():
     while t < T:
         add(t, "mac_frame", leader=leader, slots=list(range(n)), period_s=r6(period))
         t += period
+    # battery of every powered robot at the pose rate until the climb (as the mission)
+    t_climb0 = t_climb
+    for r in range(n):
+        k = math.floor(p_on[r] * a.pose_rate) + 1
+        while k / a.pose_rate < t_climb0:
+            tb = k / a.pose_rate
+            add(tb, "battery", robot=r, charge_ah=r6(0.002 * tb + 1e-4 * r), v=r6(7.2 - 0.0004 * tb - 0.001 * (r % 7)))
+            k += 1
     # placement: wander on arcs and turns
     for r in range(n):
         x, y, th = rng.uniform(0.2, side - 0.4), rng.uniform(0.2, side - 0.2), rng.uniform(-math.pi, math.pi)
@@ -133,11 +146,22 @@ def main():
         add(tc, "activate", robot=r, set=6, cause="ordered")
     while tc < t_decouple:
         lifts = [(1 if (state + i) % 3 == 0 else (-1 if (state + i) % 3 == 1 else 0)) for i in range(n)]
-        add(tc, "climb", state=state, lifts=lifts, x_m=r6(x_m))
+        add(tc, "climb", state=state, lifts=lifts, x_m=r6(x_m), chain=list(range(leader, -1, -1)))
         add(tc, "battery", robot=state % n, charge_ah=r6(0.002 * tc), v=r6(7.1 - 0.0005 * tc))
+        dt = rng.uniform(2, 6)
+        k = 0
+        while k / a.pose_rate < dt:  # climb samples at the pose rate, as the mission writes them
+            ts, f = tc + k / a.pose_rate, k / a.pose_rate / dt
+            ext = [r6(0.06 * f if l > 0 else 0.06 * (1 - f) if l < 0 else 0.0) for l in lifts]
+            add(ts, "climb_sample", x_m=r6(x_m + 0.03 * f),
+                base_z_m=[r6(min(3, (state + i) // 3) * 0.05 + e) for i, e in enumerate(ext)],
+                lift_extension_m=ext, lift_current_a=[r6(0.4 * abs(l)) for l in lifts],
+                drive_current_a=[r6(0.15 + 0.01 * (i % 5)) for i in range(n)],
+                bus_v=[r6(7.1 - 0.0005 * ts - 0.001 * (i % 7)) for i in range(n)])
+            k += 1
         state += 1
         x_m += 0.03
-        tc += rng.uniform(2, 6)
+        tc += dt
     add(tc, "climb_end", outcome="success", mechanism="none")
     for r in range(n):
         add(tc + 0.1 * r, "decouple", robot=r)
