@@ -73,10 +73,27 @@ inline constexpr Cap kCaps[] = {
 };
 inline constexpr const char* kListsCutToOne[] = {"snr_db", "time_constants_s", "preamble_lens"};
 
-// The overrides that bound a run of this resolved configuration.
-inline std::vector<sim::Override> bounding_overrides(const sim::Json& resolved) {
+// Kinds whose runs are cheap per simulated second get a longer cap, so that a fuzzed run
+// reaches their later phases: 40 s of a mission hold its election, the placement and the
+// start of docking under ALLIANCE (the first dock ends after about 60 s, the 3-robot
+// chain after about 100 s, beyond the cap: 120 s cost about 0.6 s per input under ASan).
+struct KindCap {
+  const char* kind;
+  const char* key;
+  double max;
+};
+inline constexpr KindCap kKindCaps[] = {
+    {"mission", "duration_s", 40.0},
+    {"docking-trials", "duration_s", 40.0},
+};
+
+// The overrides that bound a run of this resolved configuration of kind `kind`.
+inline std::vector<sim::Override> bounding_overrides(const sim::Json& resolved,
+                                                     const std::string& kind = "") {
   std::vector<sim::Override> out;
-  for (const auto& cap : kCaps) {
+  for (auto cap : kCaps) {
+    for (const auto& k : kKindCaps)
+      if (kind == k.kind && std::string_view(cap.key) == k.key) cap.max = k.max;
     const auto it = resolved.find(cap.key);
     if (it == resolved.end() || !it->is_number() || it->get<double>() <= cap.max) continue;
     sim::Json v = it->is_number_integer() ? sim::Json(static_cast<std::int64_t>(cap.max))
@@ -116,7 +133,7 @@ inline void run_bounded(const std::string& document, const std::vector<sim::Over
     const sim::Json resolved = sim::resolve_experiment(spec, registry);
     (void)resolved.dump(2);
     std::vector<sim::Override> all = overrides;
-    const auto bounds = bounding_overrides(resolved);
+    const auto bounds = bounding_overrides(resolved, spec.kind);
     if (!bounds.empty()) {
       all.insert(all.end(), bounds.begin(), bounds.end());
       spec = sim::parse_experiment(document, "fuzz.json", all);
