@@ -5,11 +5,13 @@ the DevTools protocol over a pipe (--remote-debugging-pipe; no node, no download
     /usr/bin/python3 tests/replay/browser_test.py GREMLINS SOURCE_DIR [--out DIR]
 
 For each trace (a synthetic mission trace from make_trace.py, a real alliance-takeover
-trace, and the default mission's trace once the kind "mission" exists) it writes the page
+trace, a real climb trace and the default mission's trace, which must hold the climb's
+records) it writes the page
 with `gremlins replay`, opens it, moves the slider to given times and compares what the
 page drew (window.gremlinsReplay.drawn()) with the trace as scripts/trace.py reads it:
 robot count, positions and headings (arc formula), active sets, FSM states, LED masks,
-battery voltages, chain links. It plays for a second and checks that time advanced at no
+battery voltages, chain links, and in the climb the side view's gait state, lifts, chain
+and climb sample (four more times inside the climb). It plays for a second and checks that time advanced at no
 more than 30 frames per second, fails on any console error or uncaught exception, and
 saves a screenshot per trace in DIR (default: a temporary folder), which must not be
 blank. Exits 77 (CTest SKIP) when chromium is not installed.
