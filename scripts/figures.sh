@@ -4,7 +4,9 @@
 # NAME: alliance (7.7/7.8 from alliance-takeover), climb-times (7.11), climb-lifts,
 # mac (frame period and detection latency against N), sweep-map, replay (screenshots),
 # docking (7.9; needs the docking-trials kind), mission (7.4/7.5 and the replay; needs
-# the mission kind). Matplotlib from Debian's /usr/bin/python3; runs go to out/figures.
+# the mission kind), mission-sobol (Sobol' indices of the mission's chain_time_s: 8192
+# runs, about 5 minutes on 2 cores). Matplotlib from Debian's /usr/bin/python3; runs go
+# to out/figures.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 G=${GREMLINS_BIN:-build/apps/gremlins}
@@ -72,8 +74,14 @@ fig_mission() {
   $PY scripts/replay_shot.py "$O/mission.html" "$F/replay-mission.png"
 }
 
+fig_mission_sobol() {
+  rm -rf "$O/mission-sobol"
+  "$G" sweep experiments/sweep-mission-sobol.json --jobs "${GREMLINS_JOBS:-2}" --out "$O/mission-sobol" --quiet
+  $PY scripts/plot_sensitivity.py "$O/mission-sobol/summary.json" --metric chain_time_s --out "$F"
+}
+
 names=("$@")
-[ ${#names[@]} -gt 0 ] || names=(alliance climb-times climb-lifts mac sweep-map replay docking mission)
+[ ${#names[@]} -gt 0 ] || names=(alliance climb-times climb-lifts mac sweep-map replay docking mission mission-sobol)
 for n in "${names[@]}"; do
   f="fig_${n//-/_}"
   declare -F "$f" >/dev/null || { echo "unknown figure '$n' (see the header of scripts/figures.sh)" >&2; exit 2; }
