@@ -120,10 +120,12 @@ void arc(double& x, double& y, double& th, double v, double om, double dt) {
 }
 
 // Indices of the records of `s` to keep; `min_dt` > 0 thins per robot.
-std::vector<const Json*> select(const Stream& s, double tol, double min_dt, std::size_t* dropped) {
-  const bool pose = s.name == "pose";
-  const bool thin = min_dt > 0 && (pose || s.name == "battery");
-  if (!pose && !thin) {
+std::vector<const Json*> select(const Stream& s, const ReplayOptions& opt, double min_dt,
+                                std::size_t* dropped) {
+  const double tol = opt.pose_tolerance_m;
+  const bool pose = s.name == "pose", battery = s.name == "battery";
+  const bool thin = min_dt > 0 && (pose || battery || s.name == "climb_sample");
+  if (!pose && !battery && !thin) {
     std::vector<const Json*> all;
     all.reserve(s.records.size());
     for (const auto& r : s.records) all.push_back(&r);
@@ -150,6 +152,9 @@ std::vector<const Json*> select(const Stream& s, double tol, double min_dt, std:
         predicted = std::hypot(x - num(r, "x"), y - num(r, "y")) <= tol &&
                     std::abs(std::remainder(th - num(r, "theta"), 2 * M_PI)) <= 1e-3;
       }
+      if (battery)
+        predicted = std::abs(num(r, "v") - num(p, "v")) <= opt.battery_tolerance_v &&
+                    std::abs(num(r, "charge_ah") - num(p, "charge_ah")) <= opt.battery_tolerance_ah;
       keep = !predicted && (!thin || dt >= min_dt);
     }
     if (keep) {
@@ -202,14 +207,17 @@ std::string pack_trace(std::istream& in, const std::string& name, const ReplayOp
     streams[it->second].records.push_back(std::move(e));
   }
   if (in.bad()) throw std::runtime_error(name + ": read error");
-  // Streams that are never thinned are encoded once; pose and battery again per interval.
-  const auto thinnable = [](const std::string& n) { return n == "pose" || n == "battery"; };
+  // Streams that are never thinned are encoded once; pose, battery and climb_sample again
+  // per interval.
+  const auto thinnable = [](const std::string& n) {
+    return n == "pose" || n == "battery" || n == "climb_sample";
+  };
   std::vector<std::string> encoded(streams.size());
   std::size_t fixed_records = 0;
   for (std::size_t i = 0; i < streams.size(); ++i) {
     if (thinnable(streams[i].name)) continue;
     std::size_t none = 0;
-    const auto recs = select(streams[i], opt.pose_tolerance_m, 0, &none);
+    const auto recs = select(streams[i], opt, 0, &none);
     fixed_records += recs.size();
     encoded[i] = encode_stream(recs).dump();
   }
@@ -221,7 +229,7 @@ std::string pack_trace(std::istream& in, const std::string& name, const ReplayOp
     packed = fixed_records;
     for (std::size_t i = 0; i < streams.size(); ++i) {
       if (!thinnable(streams[i].name)) continue;
-      const auto recs = select(streams[i], opt.pose_tolerance_m, min_dt, &dropped);
+      const auto recs = select(streams[i], opt, min_dt, &dropped);
       packed += recs.size();
       encoded[i] = encode_stream(recs).dump();
     }
@@ -233,6 +241,8 @@ std::string pack_trace(std::istream& in, const std::string& name, const ReplayOp
                          {"events_packed", packed},
                          {"poses_dropped", dropped},
                          {"pose_tolerance_m", opt.pose_tolerance_m},
+                         {"battery_tolerance_v", opt.battery_tolerance_v},
+                         {"battery_tolerance_ah", opt.battery_tolerance_ah},
                          {"min_interval_s", min_dt}}}};
     text = meta.dump();
     text.pop_back();  // the closing brace: the streams follow

@@ -15,11 +15,17 @@
 //   - a pose record that the arc from the robot's last kept record predicts within
 //     ReplayOptions::pose_tolerance_m (and 1 mrad), at the same (v, omega), is dropped:
 //     this removes the pose_rate_hz samples of an unchanged segment and loses nothing;
+//   - a battery record within ReplayOptions::battery_tolerance_v and battery_tolerance_ah
+//     of the robot's last kept one is dropped (the page shows the kept one): this removes
+//     most pose_rate_hz samples of a slowly discharging robot and loses at most those
+//     tolerances;
 //   - if the document still exceeds ReplayOptions::budget_bytes, pose and battery records
-//     closer than a minimum interval to the robot's last kept one are dropped, the
-//     interval doubling from 0.5 s until the document fits; the page then blends the arc
-//     into the next kept record, so positions stay continuous but are approximate.
-//   - the last pose and battery record of every robot is always kept.
+//     closer than a minimum interval to the robot's last kept one, and climb_sample
+//     records closer than it to the last kept sample, are dropped, the interval doubling
+//     from 0.5 s until the document fits; the page then blends the arc into the next kept
+//     record, so positions stay continuous but are approximate.
+//   - the last pose and battery record of every robot and the last climb sample are
+//     always kept.
 // Nothing else is dropped.
 
 #include <cstddef>
@@ -35,6 +41,11 @@ struct ReplayOptions {
   // Distance below which a pose record counts as predicted by the previous segment (m).
   // Default 1 mm, well below a footprint (0.17 m) and a pixel of a 2 m arena at 800 px.
   double pose_tolerance_m = 1e-3;
+  // Change of bus voltage (V) and of charge drawn (Ah) below which a battery record counts
+  // as the robot's previous one. Defaults 0.5 mV (the packed quantum is 1 mV) and 0.1 mAh
+  // (the page shows whole mAh).
+  double battery_tolerance_v = 5e-4;
+  double battery_tolerance_ah = 1e-4;
 };
 
 struct ReplayStats {

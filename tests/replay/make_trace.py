@@ -76,7 +76,10 @@ def main():
         k = math.floor(p_on[r] * a.pose_rate) + 1
         while k / a.pose_rate < t_climb0:
             tb = k / a.pose_rate
-            add(tb, "battery", robot=r, charge_ah=r6(0.002 * tb + 1e-4 * r), v=r6(7.2 - 0.0004 * tb - 0.001 * (r % 7)))
+            # as the mission's drive plant: 0.12 A of electronics (0.033 mAh/s), the bus
+            # voltage held per motion segment (here: 1 mV steps every 50 s)
+            add(tb, "battery", robot=r, charge_ah=r6(0.226 + 3.4e-5 * tb + 1e-4 * r),
+                v=r6(round(7.37 - 2e-5 * tb - 0.001 * (r % 7), 3)))
             k += 1
     # placement: wander on arcs and turns
     for r in range(n):

@@ -87,6 +87,28 @@ TEST(ReplayPack, DropsPoseSamplesOnTheArcAndKeepsChangesOfMotion) {
   EXPECT_EQ(pack(body).at("streams").at("pose").at("n"), 3);
 }
 
+TEST(ReplayPack, DropsBatterySamplesWithinTheToleranceOfTheLastKept) {
+  // charge drawn at 0.033 mAh/s sampled at 2 Hz, the voltage held; then a 10 mV step
+  std::string body;
+  const auto battery = [](double t, double q, double v) {
+    return "{\"t\":" + std::to_string(t) +
+           ",\"ev\":\"battery\",\"robot\":0,\"charge_ah\":" + std::to_string(q) +
+           ",\"v\":" + std::to_string(v) + "}\n";
+  };
+  for (int k = 0; k <= 20; ++k) body += battery(0.5 * k, 0.2 + 3.3e-5 * 0.5 * k, 7.3);
+  body += battery(10.5, 0.2 + 3.3e-5 * 10.5, 7.29);
+  const Json d = pack(body);
+  const Json& b = d.at("streams").at("battery");
+  // kept: the first, one every 0.1 mAh (every 3.5 s: t = 3.5, 7), the step and the last
+  EXPECT_EQ(numbers(b.at("cols").at("t")), (std::vector<double>{0, 3.5, 7, 10.5}));
+  EXPECT_EQ(d.at("pack").at("battery_tolerance_ah"), 1e-4);
+  // with no tolerance every sample is kept
+  ReplayOptions all;
+  all.battery_tolerance_v = 0;
+  all.battery_tolerance_ah = 0;
+  EXPECT_EQ(pack(body, all).at("streams").at("battery").at("n"), 22);
+}
+
 TEST(ReplayPack, EncodesColumnsByType) {
   const Json d = pack(
       R"({"t":0.5,"ev":"leds","robot":0,"quadrants":5,"fine":true}
@@ -130,6 +152,25 @@ TEST(ReplayPack, ThinsPosesUntilTheDocumentFitsTheBudget) {
   EXPECT_EQ(d.at("pack").at("min_interval_s"), thin.min_interval_s);
   const auto t = numbers(d.at("streams").at("pose").at("cols").at("t"));
   EXPECT_DOUBLE_EQ(t.back(), 199.9);  // the last record is kept
+}
+
+TEST(ReplayPack, ThinsClimbSamplesToo) {
+  std::string body;
+  for (int k = 0; k < 2000; ++k)  // a sample every 0.1 s, three robots' values
+    body += "{\"t\":" + std::to_string(0.1 * k) +
+            ",\"ev\":\"climb_sample\",\"x_m\":" + std::to_string(0.001 * k) +
+            ",\"base_z_m\":[0.1,0.2,0.3],\"bus_v\":[7.1,7.2,7.3]}\n";
+  ReplayStats full, thin;
+  const Json all = pack(body, {}, &full);
+  EXPECT_EQ(all.at("streams").at("climb_sample").at("n"), 2000);
+  ReplayOptions o;
+  o.budget_bytes = static_cast<double>(full.bytes) / 4;
+  const Json d = pack(body, o, &thin);
+  EXPECT_LE(static_cast<double>(thin.bytes), o.budget_bytes);
+  EXPECT_GE(thin.min_interval_s, 0.5);
+  const auto t = numbers(d.at("streams").at("climb_sample").at("cols").at("t"));
+  EXPECT_LT(t.size(), 500u);
+  EXPECT_NEAR(t.back(), 199.9, 1e-9);  // the last sample is kept
 }
 
 }  // namespace
