@@ -2,6 +2,7 @@
 
 #include "sim/experiments/mission_run.hpp"
 #include "sim/experiments/robot_params.hpp"
+#include "world/arena.hpp"
 
 namespace gremlins::sim {
 
@@ -167,6 +168,11 @@ Schema<MissionConfig> mission_schema(bool docking_trials) {
            "class's delta_slow is divided and its phi and lambda are multiplied by "
            "P / reference_frame_s, because a dock is a chain of requests one frame each: "
            "otherwise at 30 robots (8 s frames) every dock outlasts the takeover time");
+  s.number("trace_pose_rate_hz", &C::trace_pose_rate_hz, d.trace_pose_rate_hz,
+           Bounds::between(0.01, 1000), "1/s",
+           "--trace only: moving robots' poses and every robot's battery are written this "
+           "often (and the climb's samples); the results do not depend on it except the "
+           "climb's, within the solver tolerance (docs/trace.md)");
   s.group("world", &C::world, world_schema(), "docking world and drive plant (docs/world.md)");
   s.group("sets", &C::sets, sets_schema(), "behaviour set parameters (docs/behavior.md)");
   s.group("alliance", &C::alliance, alliance_schema(), "ALLIANCE parameters");
@@ -202,6 +208,25 @@ void check_mission(const MissionConfig& c, const ConfigSource& src) {
   check_id(c.faults.deaf_robot, "deaf_robot");
   check_id(c.faults.brownout_robot, "brownout_robot");
   check_id(c.faults.misaligned_robot, "misaligned_robot");
+  // Power-up: the last robot is switched on before the run ends.
+  if (c.power_interval_s * static_cast<double>(c.robots - 1) >= c.limit_s()) {
+    const Json got = c.power_interval_s;
+    src.fail("power_interval_s",
+             "power-ups that end before duration_s (the run's end, " + format_number(c.limit_s()) +
+                 " s with duration_per_robot_s): (robots - 1) x power_interval_s < that",
+             &got);
+  }
+  // Placement: the docking leader's goal, riser_gap_m in front of the riser, keeps its
+  // footprint inside the arena's boundary margin.
+  const double side = world::arena_side_m(c.world.arena, static_cast<int>(c.robots));
+  if (c.riser_gap_m + c.world.footprint.length_m + c.world.arena.boundary_margin_m > side) {
+    const Json got = c.riser_gap_m;
+    src.fail("riser_gap_m",
+             "a gap that leaves the placed leader inside the arena: riser_gap_m + "
+             "world.footprint.length_m + world.arena.boundary_margin_m <= the arena's side (" +
+                 format_number(side) + " m)",
+             &got);
+  }
   if (c.sets.look_s <= c.ideal.latency_s && c.medium == "ideal") {
     const Json got = c.sets.look_s;
     src.fail("sets.look_s", "longer than ideal.latency_s (a request must arrive first)", &got);

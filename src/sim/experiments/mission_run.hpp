@@ -102,6 +102,7 @@ struct MissionConfig : AllianceMedium {
   // max(1, frame period / reference_frame_s) (see mission_params.cpp).
   double reference_frame_s = 1;
   bool climb = true;
+  double trace_pose_rate_hz = 2;  // --trace only: pose and battery samples per second
   WorldConfig world;
   behavior::MissionSetParams sets;
   AllianceConfig alliance;
