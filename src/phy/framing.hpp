@@ -76,6 +76,13 @@ class Deframer {
   DeframedPacket packet() const;
   void packet_into(DeframedPacket& out) const;
   bool in_packet() const { return state_ != State::idle; }
+  // Fewest bytes that can complete a packet from this state (>= 1): an EOM once the body
+  // holds an id and the CRC; idle, a SOM first. Escapes and restarts only add bytes.
+  int bytes_to_complete() const {
+    const int need = 1 + (f_->crc ? 2 : 0);  // body bytes before an EOM completes
+    if (state_ == State::idle) return 1 + need + 1;
+    return std::max(need - len_, 0) + 1;
+  }
   void reset() { state_ = State::idle; }
 
  private:

@@ -255,6 +255,7 @@ void Transceiver::build_noise(Ps t, Ps run_t0, std::uint64_t run_key, bool befor
 
 void Transceiver::commit_to(Ps t) {
   sim_.cancel(pending_);
+  lazy_ = false;
   if (ahead_valid_ && ahead_.t == t && !ahead_has_packet_) {
     committed_ = ahead_;
   } else {
@@ -264,7 +265,28 @@ void Transceiver::commit_to(Ps t) {
   ahead_valid_ = false;
 }
 
+Ps Transceiver::packet_horizon_ps(const RxState& s) const {
+  return s.uart.earliest_byte_ps(s.deframer.bytes_to_complete());
+}
+
 void Transceiver::speculate() {
+  if (piece_.kind == PieceKind::noise) {
+    // No packet can complete before the horizon: decoding ahead would be wasted whenever
+    // a carrier starts first (the usual case: the gaps between slots). Decode lazily,
+    // either at the carrier's start (commit_to) or at a checkpoint at the horizon: when
+    // the horizon covers the window, or in the first window after a carrier (long idle
+    // stretches keep the growing windows and their few events).
+    const Ps h = std::min(packet_horizon_ps(committed_), piece_.seg.end_ps()) / 1000 * 1000;
+    const bool first = piece_.start_ps == piece_.run_t0;
+    if (h > committed_.t && h > to_ps(sim_.now()) && (first || h >= piece_.limit_ps)) {
+      piece_.limit_ps = std::min(piece_.limit_ps, h);
+      ahead_valid_ = false;
+      lazy_ = true;
+      pending_ =
+          sim_.schedule_at(ceil_time(piece_.limit_ps), priority::radio, [this] { on_event(); });
+      return;
+    }
+  }
   if (piece_.kind == PieceKind::noise && !noise_started_) {
     // Decode noise only once nothing else happens at this instant (a carrier starting
     // at the same time, back to back, would discard the work at once).
@@ -394,7 +416,15 @@ void Transceiver::emit() {
 
 void Transceiver::on_event() {
   pending_ = {};
-  committed_ = ahead_;
+  if (lazy_) {
+    // A lazy noise checkpoint: nothing was decoded ahead, and nothing completes before it.
+    lazy_ = false;
+    [[maybe_unused]] const bool stopped = decode(committed_, piece_.limit_ps, true, &ahead_packet_);
+    assert(!stopped);
+    ahead_has_packet_ = false;
+  } else {
+    committed_ = ahead_;
+  }
   ahead_valid_ = false;
   if (ahead_has_packet_) {
     if (!on_receive_) {

@@ -155,6 +155,8 @@ class Transceiver {
   void build_piece(Ps t, double theta);
   void build_noise(Ps t, Ps run_t0, std::uint64_t run_key, bool before);
   void speculate();
+  // Earliest instant a packet can complete from decoder state s (a lower bound).
+  Ps packet_horizon_ps(const RxState& s) const;
   bool decode(RxState& s, Ps limit, bool stop_at_packet, DeframedPacket* out);
   // Byte-level decode (UartParams::byte_decode) of the clean tail of a carrier piece after
   // the frame that started at frame_start on the boundary of cell `locked` (its stop bit
@@ -188,6 +190,7 @@ class Transceiver {
   RxState committed_;
   RxState ahead_;
   bool ahead_valid_ = false;
+  bool lazy_ = false;  // pending_ is a lazy noise checkpoint (speculate())
   bool ahead_has_packet_ = false;
   DeframedPacket ahead_packet_;
   DeframedPacket scratch_;

@@ -88,6 +88,16 @@ class UartReceiver {
     prev_ = stop_level;
   }
 
+  // Earliest instant at which the k-th byte (k >= 1) from now can be delivered, whatever
+  // the line does: the current frame's stop bit (or, hunting, a start bit at the next
+  // sample) gives the first, and each further frame takes at least kSpan + 1 ticks (its
+  // hunt starts one tick after the previous stop bit's sample 10). A rejected start bit
+  // only delays bytes, so this is a lower bound.
+  Ps earliest_byte_ps(int k) const {
+    const Ps first = (phase_ == Phase::frame ? start_ : hunt_from_) + kSpan * tick_;
+    return first + static_cast<Ps>(k - 1) * (kSpan + 1) * tick_;
+  }
+
   // Decodes seg up to limit_ps; sink(const UartByte&) returns true to stop after that
   // byte. Returns true if stopped by the sink.
   template <class Sink>

@@ -149,5 +149,34 @@ TEST(Framing, Crc16CcittFalseCheckValue) {
   EXPECT_EQ(crc16_ccitt(s), 0x29B1);
 }
 
+TEST(Framing, NoPacketCompletesInFewerBytesThanBytesToComplete) {
+  // Byte streams rich in markers: from every state, the next completion takes at least
+  // bytes_to_complete() pushes.
+  std::mt19937_64 rng(3);
+  for (bool crc : {false, true})
+    for (bool escaping : {false, true}) {
+      FramingParams f;
+      f.crc = crc;
+      f.escaping = escaping;
+      Deframer d(&f);
+      std::vector<int> need;  // bytes_to_complete before each push
+      int completions = 0;
+      for (int i = 0; i < 20000; ++i) {
+        need.push_back(d.bytes_to_complete());
+        const std::uint64_t r = rng();
+        const std::uint8_t pick[] = {f.som, f.eom, f.esc, static_cast<std::uint8_t>(r >> 8)};
+        const std::uint8_t b = pick[r % 4];
+        if (d.push(b, (r >> 20) % 16 == 0)) {
+          ++completions;
+          // Every state since the previous completion allowed this one no earlier.
+          for (std::size_t j = 0; j < need.size(); ++j)
+            EXPECT_LE(need[j], static_cast<int>(need.size() - j)) << crc << escaping << i;
+          need.clear();
+        }
+      }
+      EXPECT_GT(completions, 100) << crc << escaping;
+    }
+}
+
 }  // namespace
 }  // namespace gremlins::phy

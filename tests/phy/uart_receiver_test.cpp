@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <random>
+#include <utility>
 #include <vector>
 
 #include "phy/framing.hpp"
@@ -160,6 +162,37 @@ TEST(UartReceiver, OddWakeOffsetsLockOntoTheNextEvenState) {
     const auto r = decode_from_wake(line, cell * kCell + kCell / 3);
     EXPECT_EQ(r.state % 2, 0) << cell;
     EXPECT_EQ(r.state, (cell / 2 + 1) * 2 % 10) << cell;
+  }
+}
+
+TEST(UartReceiver, NoByteArrivesBeforeItsEarliestInstant) {
+  // Random lines (noise-like and byte-like), decoded in slices: after every slice the
+  // k-th byte still to come must not arrive before earliest_byte_ps(k).
+  std::mt19937_64 rng(7);
+  for (int trial = 0; trial < 40; ++trial) {
+    BitVector cells;
+    cells.resize_zero(600);
+    for (std::size_t i = 0; i < cells.size(); ++i) cells.set(i, (rng() & 1u) != 0);
+    cells.words().push_back(0);
+    const auto seg = LineSegment::make(0, kCell, cells.words().data(),
+                                       static_cast<std::int64_t>(cells.size()), true);
+    UartReceiver u(uart_tick_ps(2400, trial % 2 ? 1000 : -800));
+    u.reset(static_cast<Ps>(rng() % 1000) * 1000, seg.level_at(0));
+    std::vector<Ps> times;
+    std::vector<std::pair<std::size_t, UartReceiver>> snapshots;
+    const Ps step = kCell * 7 / 3 + static_cast<Ps>(rng() % 1000);
+    for (Ps lim = step; lim < seg.end_ps(); lim += step) {
+      snapshots.emplace_back(times.size(), u);
+      u.run(seg, lim, [&](const UartByte& b) {
+        times.push_back(b.time_ps);
+        return false;
+      });
+    }
+    ASSERT_GT(times.size(), 20u);
+    for (const auto& [done, state] : snapshots)
+      for (std::size_t k = 1; done + k - 1 < times.size() && k <= 4; ++k)
+        EXPECT_GE(times[done + k - 1], state.earliest_byte_ps(static_cast<int>(k)))
+            << trial << " " << done << " " << k;
   }
 }
 
