@@ -43,6 +43,9 @@ SlicerTrack make_slicer_track(const BitVector& clean, std::int64_t start_cell, d
     b = std::min(b, q);
   }
   t.theta.back() = static_cast<float>(th);
+  t.tail_qmin = t.block_qmin;
+  for (std::size_t b = t.tail_qmin.size(); b-- > 1;)
+    t.tail_qmin[b - 1] = std::min(t.tail_qmin[b - 1], t.tail_qmin[b]);
   return t;
 }
 
@@ -59,6 +62,7 @@ ErrorTable::ErrorTable(double sigma) : sigma_(sigma) {
     thr32_[static_cast<std::size_t>(q)] =
         static_cast<std::uint64_t>(std::llround(std::ldexp(p, 32)));
     log1m_p_[static_cast<std::size_t>(q)] = std::log1p(-p);
+    hazard_[static_cast<std::size_t>(q)] = -std::log1p(-p);
     const double none = std::pow(1.0 - p, static_cast<double>(kBlock));
     none_[static_cast<std::size_t>(q)] =
         none >= 1.0 ? ~std::uint64_t{0} : static_cast<std::uint64_t>(std::ldexp(none, 64));
@@ -109,6 +113,73 @@ void ErrorTable::apply(std::uint64_t* words, std::int64_t w0, const SlicerTrack&
       }
       ++c;
       r = detail::draw(key, counter++);
+    }
+  }
+}
+
+void ErrorTable::apply_packet(std::uint64_t* words, std::int64_t w0, const SlicerTrack& track,
+                              std::int64_t from, std::int64_t to, std::uint64_t key) const {
+  from = std::max(from, track.start_cell);
+  if (from >= to) return;
+  constexpr std::int64_t B = kBlock;
+  // Counters: per-cell uniforms of dense blocks at (block << 6) + i as in apply(); the
+  // exponential and thinning draws from 2^62 on.
+  std::uint64_t counter = std::uint64_t{1} << 62;
+  auto exponential = [&] { return -std::log(detail::unit_open0(detail::draw(key, counter++))); };
+  double e = -1;  // drawn at the first block that can hold an error
+  for (std::int64_t b = from / B; b <= (to - 1) / B; ++b) {
+    const std::int64_t lo = std::max(from, b * B);
+    const std::uint8_t qtail = track.tail_qmin[static_cast<std::size_t>(b)];
+    const double ptail = p_[qtail];
+    if (ptail <= 0) return;  // no cell from here on can err
+    if (ptail <= kDirectAbove && ptail * static_cast<double>(to - lo) <= 1.0) {
+      // The rest at the tail's bound: candidates at hazard -ln(1 - ptail) per cell.
+      const double h = hazard_[qtail];
+      if (e < 0) e = exponential();
+      for (std::int64_t c = lo;;) {
+        const double k = std::floor(e / h);
+        if (k >= static_cast<double>(to - c)) return;
+        c += static_cast<std::int64_t>(k);
+        const double p = p_[track.q[static_cast<std::size_t>(c)]];
+        const double u = detail::unit_open0(detail::draw(key, counter++));
+        if (u * ptail <= p) words[(c >> 6) - w0] ^= std::uint64_t{1} << (c & 63);
+        ++c;
+        e = exponential();
+      }
+    }
+    const std::uint8_t qmin = track.block_qmin[static_cast<std::size_t>(b)];
+    const double pmax = p_[qmin];
+    if (pmax <= 0) continue;
+    const std::int64_t hi = std::min(to, (b + 1) * B);
+    if (pmax > kDirectAbove) {
+      std::uint64_t dc = static_cast<std::uint64_t>(b) << 6;
+      for (std::int64_t c = lo; c < hi; c += 2) {
+        const std::uint64_t r = detail::draw(key, dc++);
+        for (std::int64_t h = 0; h < 2 && c + h < hi; ++h) {
+          const std::int64_t cc = c + h;
+          const std::uint64_t u = (r >> (32 * h)) & 0xFFFFFFFFu;
+          if (u < thr32_[track.q[static_cast<std::size_t>(cc)]])
+            words[(cc >> 6) - w0] ^= std::uint64_t{1} << (cc & 63);
+        }
+      }
+      continue;
+    }
+    const double h = hazard_[qmin];
+    if (e < 0) e = exponential();
+    std::int64_t c = lo;
+    while (c < hi) {
+      const double span = h * static_cast<double>(hi - c);
+      if (e >= span) {
+        e -= span;
+        break;
+      }
+      const auto k = std::min(static_cast<std::int64_t>(e / h), hi - 1 - c);
+      c += k;  // the candidate cell: the variate ran out inside it
+      const double p = p_[track.q[static_cast<std::size_t>(c)]];
+      const double u = detail::unit_open0(detail::draw(key, counter++));
+      if (u * pmax <= p) words[(c >> 6) - w0] ^= std::uint64_t{1} << (c & 63);
+      ++c;
+      e = exponential();
     }
   }
 }

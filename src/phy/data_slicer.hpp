@@ -45,6 +45,7 @@ struct SlicerTrack {
   std::vector<float> theta;              // theta at the start of cell (index - start_cell)
   std::vector<std::uint8_t> q;           // quantised margin per absolute cell index
   std::vector<std::uint8_t> block_qmin;  // per kBlock-cell block, min q over covered cells
+  std::vector<std::uint8_t> tail_qmin;   // per block b, min of block_qmin over blocks >= b
   // Threshold at the start of absolute cell c (start_cell <= c <= size).
   double theta_at(std::int64_t c) const { return theta[static_cast<std::size_t>(c - start_cell)]; }
 };
@@ -71,6 +72,18 @@ class ErrorTable {
   // `key` (noise.hpp) and depend only on (key, absolute cell), not on from/to.
   void apply(std::uint64_t* words, std::int64_t w0, const SlicerTrack& track, std::int64_t from,
              std::int64_t to, std::uint64_t key) const;
+  // The same Bernoulli(p) per cell, drawn per packet (SlicerParams::packet_error_draws):
+  // the candidates of the per-block bound p_max form one inhomogeneous Bernoulli process
+  // over [from, to), sampled by inversion: an exponential variate E is spent at
+  // -ln(1 - p_max) per cell, block by block, and a candidate falls where it runs out (so
+  // P(candidate at a cell | none before) = p_max exactly); candidates are thinned to p
+  // as in apply(), blocks with p_max > 1/8 get one uniform per cell. Once the bound over
+  // the whole rest of the packet (tail_qmin) expects at most one candidate there, the
+  // rest is one homogeneous process at that bound, thinned to each cell's p: a settled
+  // packet at a good SNR costs a few blocks and one variate. Equal to apply() in
+  // distribution, not draw for draw, and the draws depend on [from, to): one call per key.
+  void apply_packet(std::uint64_t* words, std::int64_t w0, const SlicerTrack& track,
+                    std::int64_t from, std::int64_t to, std::uint64_t key) const;
 
  private:
   double sigma_;
@@ -78,6 +91,7 @@ class ErrorTable {
   std::array<double, 256> log1m_p_{};
   std::array<std::uint64_t, 256> none_{};   // P(no candidate in kBlock cells) * 2^64
   std::array<std::uint64_t, 256> thr32_{};  // p * 2^32
+  std::array<double, 256> hazard_{};        // -ln(1 - p) per cell
   static constexpr double kDirectAbove = 1.0 / 8;
 };
 

@@ -207,8 +207,13 @@ void Transceiver::build_piece(Ps t, double theta) {
   const std::int64_t nw = (n + 63) / 64 - w0;
   buf_.assign(src + w0, src + w0 + nw);
   buf_.push_back(0);
-  ch_.error_table(strong->p_dbm)
-      .apply(buf_.data(), w0, *track, s, n, detail::piece_key(noise_key_, ++piece_serial_));
+  const ErrorTable& table = ch_.error_table(strong->p_dbm);
+  const std::uint64_t key = detail::piece_key(noise_key_, ++piece_serial_);
+  if (ch_.params().slicer.packet_error_draws) {
+    table.apply_packet(buf_.data(), w0, *track, s, n, key);
+  } else {
+    table.apply(buf_.data(), w0, *track, s, n, key);
+  }
   piece_.clean_from = kNoClean;
   if (single && byte_decode_) {
     // The first cell after the last flipped one (cells before s are never read).

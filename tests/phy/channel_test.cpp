@@ -44,9 +44,10 @@ struct Outcomes {
 
 // Packets from one transmitter to receivers at off-grid SNRs around 21-24 dB, where
 // about one short packet in ten is lost.
-Outcomes run_link(double step_db, std::uint64_t seed) {
+Outcomes run_link(double step_db, std::uint64_t seed, bool packet_draws = true) {
   PhyParams p;
   p.slicer.snr_step_db = step_db;
+  p.slicer.packet_error_draws = packet_draws;
   des::Simulator sim;
   Channel ch(sim, p, des::RandomStreams(seed, 0));
   auto& tx = ch.add_transceiver({0, 0});
@@ -92,6 +93,20 @@ TEST(Channel, SnrGridGivesTheSamePacketOutcomesAsExactPowersInDistribution) {
   ASSERT_LT(lost, exact.packets / 2);
   EXPECT_LT(std::abs(z_two_proportions(grid.intact, exact.intact, grid.packets)), 4.0);
   EXPECT_LT(std::abs(z_two_proportions(grid.corrupt, exact.corrupt, grid.packets)), 4.0);
+}
+
+TEST(Channel, PerPacketErrorDrawsGiveTheSamePacketOutcomesAsPerBlockDraws) {
+  // The default per-packet draws against the per-block reference path, independent
+  // seeds, in a regime where one packet in ten is lost: intact and corrupt counts agree
+  // within 4 standard errors.
+  const Outcomes packet = run_link(0.02, 21, true);
+  const Outcomes block = run_link(0.02, 22, false);
+  ASSERT_EQ(packet.packets, block.packets);
+  const int lost = block.packets - block.intact;
+  ASSERT_GT(lost, 50);
+  ASSERT_LT(lost, block.packets / 2);
+  EXPECT_LT(std::abs(z_two_proportions(packet.intact, block.intact, packet.packets)), 4.0);
+  EXPECT_LT(std::abs(z_two_proportions(packet.corrupt, block.corrupt, packet.packets)), 4.0);
 }
 
 TEST(Channel, NoiseCellsShorterThanTheMinimumAreClampedNotDividedByZero) {

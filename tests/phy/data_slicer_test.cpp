@@ -2,7 +2,10 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <bit>
 #include <cmath>
+#include <vector>
 
 #include "phy/framing.hpp"
 #include "phy/noise.hpp"
@@ -96,6 +99,100 @@ TEST(DataSlicer, NoiselessChannelNeverFlips) {
   std::vector<std::uint64_t> w = v.words();
   e.apply(w.data(), 0, track, 1, static_cast<std::int64_t>(v.size()), 1);
   EXPECT_EQ(w, v.words());
+}
+
+// Two-sample chi-square statistic over histograms a and b (equal totals), bins with no
+// count in either skipped; *df gets the degrees of freedom.
+double chi_square_two_sample(const std::vector<double>& a, const std::vector<double>& b, int* df) {
+  double x = 0;
+  *df = -1;
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    if (a[i] + b[i] <= 0) continue;
+    x += (a[i] - b[i]) * (a[i] - b[i]) / (a[i] + b[i]);
+    ++*df;
+  }
+  return x;
+}
+// Upper 0.1 % point of chi-square with df degrees of freedom (Wilson-Hilferty).
+double chi_square_999(int df) {
+  const double k = df, z = 3.09;
+  return k * std::pow(1 - 2 / (9 * k) + z * std::sqrt(2 / (9 * k)), 3);
+}
+
+TEST(DataSlicer, PerPacketDrawsMatchPerBlockDrawsInDistribution) {
+  // A real packet from a discharged slicer (the preamble's first 0 bits are coin tosses,
+  // the settled body rarely errs) at 13 dB effective SNR: the number of errors per packet
+  // and where they fall agree between the two paths (chi-square, 0.1 %), and both match
+  // the sum of the cells' probabilities.
+  FramingParams f;
+  f.crc = true;
+  std::vector<std::uint8_t> data(40);
+  for (std::size_t i = 0; i < data.size(); ++i) data[i] = static_cast<std::uint8_t>(i * 53 + 7);
+  BitVector v = uart_line_bits(encode_packet(f, 0x81, data));
+  const auto n = static_cast<std::int64_t>(v.size());
+  v.words().push_back(0);
+  const auto k = SlicerCoefficients::make(kCellS, 4e-3, true);
+  const auto track = make_slicer_track(v, 3, 0.0, k);
+  const ErrorTable e(sigma_for_snr_db(13.0));
+  double expected = 0;
+  for (std::int64_t c = 3; c < n; ++c) expected += e.p(track.q[static_cast<std::size_t>(c)]);
+  constexpr int kBins = 16, kCountCap = 24, kReps = 6000;
+  std::vector<double> count[2], where[2];
+  double total[2] = {0, 0};
+  for (int path = 0; path < 2; ++path) {
+    count[path].assign(kCountCap + 1, 0);
+    where[path].assign(kBins, 0);
+    for (int r = 0; r < kReps; ++r) {
+      std::vector<std::uint64_t> w = v.words();
+      const std::uint64_t key = detail::piece_key(1000 + path, static_cast<std::uint64_t>(r));
+      if (path == 0) {
+        e.apply(w.data(), 0, track, 3, n, key);
+      } else {
+        e.apply_packet(w.data(), 0, track, 3, n, key);
+      }
+      int errors = 0;
+      for (std::int64_t c = 0; c < n; ++c) {
+        const auto i = static_cast<std::size_t>(c);
+        if (((w[i >> 6] ^ v.words()[i >> 6]) >> (i & 63)) & 1u) {
+          ASSERT_GE(c, 3);  // nothing before `from`
+          ++errors;
+          where[path][static_cast<std::size_t>(c * kBins / n)] += 1;
+        }
+      }
+      count[path][static_cast<std::size_t>(std::min(errors, kCountCap))] += 1;
+      total[path] += errors;
+    }
+    const double mean = total[path] / kReps;
+    EXPECT_NEAR(mean, expected, 5 * std::sqrt(expected / kReps)) << path;
+  }
+  ASSERT_GT(expected, 2.0);  // informative: several errors per packet
+  int df = 0;
+  const double xc = chi_square_two_sample(count[0], count[1], &df);
+  EXPECT_LT(xc, chi_square_999(df)) << "error counts, df " << df;
+  const double xw = chi_square_two_sample(where[0], where[1], &df);
+  EXPECT_LT(xw, chi_square_999(df)) << "error positions, df " << df;
+}
+
+TEST(DataSlicer, PerPacketDrawsKeepTheBernoulliRateAtRareErrors) {
+  // Settled alternating cells at 16 dB: errors are rare (the regime of a 30 dB team),
+  // the variate crosses many blocks between candidates.
+  const auto k = SlicerCoefficients::make(kCellS, 4e-3, true);
+  const auto v = alternating(64 * 64);
+  const auto track = make_slicer_track(v, 0, 0.5, k);
+  const ErrorTable e(sigma_for_snr_db(16.0));
+  double expected = 0;
+  for (std::size_t c = 0; c < v.size(); ++c) expected += e.p(track.q[c]);
+  double flips = 0;
+  const int reps = 400;
+  for (int r = 0; r < reps; ++r) {
+    std::vector<std::uint64_t> w = v.words();
+    e.apply_packet(w.data(), 0, track, 0, static_cast<std::int64_t>(v.size()),
+                   detail::piece_key(77, static_cast<std::uint64_t>(r)));
+    for (std::size_t i = 0; i < w.size(); ++i) flips += std::popcount(w[i] ^ v.words()[i]);
+  }
+  ASSERT_GT(expected * reps, 100);
+  ASSERT_LT(expected, 10);
+  EXPECT_NEAR(flips / reps, expected, 5 * std::sqrt(expected / reps));
 }
 
 }  // namespace
