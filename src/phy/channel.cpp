@@ -47,7 +47,10 @@ const ErrorTable& Channel::error_table(double p_dbm) {
     const auto it = tables_.find(key);
     if (it != tables_.end()) return *it->second;
   }
-  if (tables_.size() >= kMaxTables) tables_.clear();
+  if (tables_.size() >= kMaxTables) {
+    tables_.clear();
+    ++table_generation_;
+  }
   ++tables_built_;
   return *tables_.emplace(key, std::make_unique<ErrorTable>(sigma)).first->second;
 }

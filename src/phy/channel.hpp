@@ -50,6 +50,9 @@ class Channel {
   // which changes no result: a table is a pure function of its key).
   const ErrorTable& error_table(double p_dbm);
   std::uint64_t error_tables_built() const { return tables_built_; }
+  // Changes whenever the cache is emptied: a table reference obtained under the same
+  // generation is still valid (receivers memoise their last table with it).
+  std::uint64_t error_table_generation() const { return table_generation_; }
   static constexpr std::size_t kMaxTables = 8192;
   std::uint64_t transmissions_started() const { return next_serial_; }
 
@@ -74,6 +77,7 @@ class Channel {
   std::uint64_t next_serial_ = 0;
   std::unordered_map<std::uint64_t, std::unique_ptr<ErrorTable>> tables_;
   std::uint64_t tables_built_ = 0;
+  std::uint64_t table_generation_ = 0;
 };
 
 }  // namespace gremlins::phy

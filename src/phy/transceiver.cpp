@@ -207,7 +207,13 @@ void Transceiver::build_piece(Ps t, double theta) {
   const std::int64_t nw = (n + 63) / 64 - w0;
   buf_.assign(src + w0, src + w0 + nw);
   buf_.push_back(0);
-  const ErrorTable& table = ch_.error_table(strong->p_dbm);
+  if (!memo_table_ || memo_table_p_ != strong->p_dbm ||
+      memo_table_gen_ != ch_.error_table_generation()) {
+    memo_table_ = &ch_.error_table(strong->p_dbm);
+    memo_table_p_ = strong->p_dbm;
+    memo_table_gen_ = ch_.error_table_generation();
+  }
+  const ErrorTable& table = *memo_table_;
   const std::uint64_t key = detail::piece_key(noise_key_, ++piece_serial_);
   if (ch_.params().slicer.packet_error_draws) {
     table.apply_packet(buf_.data(), w0, *track, s, n, key);

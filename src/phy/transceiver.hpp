@@ -185,6 +185,11 @@ class Transceiver {
   std::vector<Active> active_;
   Position memo_from_{1e300, 1e300}, memo_at_{1e300, 1e300};
   double memo_p_ = 0;
+  // The error table of the last carrier level this receiver decoded at (Channel cache
+  // generation memo_table_gen_).
+  const ErrorTable* memo_table_ = nullptr;
+  double memo_table_p_ = 0;
+  std::uint64_t memo_table_gen_ = 0;
 
   // receiver
   RxState committed_;
