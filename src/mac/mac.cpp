@@ -160,6 +160,7 @@ void Mac::start_as_follower(RobotId leader, std::uint32_t team_size, std::uint32
   leader_ = leader;
   team_size_ = team_size;
   my_slot_ = slot;
+  last_sync_ = sim_.now();
   deadline_ = sim_.schedule(radio_.turn_on() + p_.missed_syncs * t_.frame_longest(team_size),
                             priority::slot, [this] { leader_lost(); });
 }
@@ -359,6 +360,7 @@ void Mac::become_joiner() {
 
 void Mac::become_follower(RobotId leader) {
   sim_.cancel(deadline_);
+  last_sync_ = sim_.now();
   relinquished_ = 0;
   role_ = Role::follower;
   leader_ = leader;
@@ -375,6 +377,17 @@ void Mac::leader_lost() {
   // Claim in the order of the leader's poll list, at this robot's position in it.
   const int rank = p_.schedule == Schedule::ar_tdma ? poll_rank_ : -1;
   start_listen(team_size_, des::Time::zero(), rank, team_size_);
+}
+
+bool Mac::successor(RobotId claimant) const {
+  if (p_.schedule != Schedule::ar_tdma) return false;
+  // Its own leader's sync is overdue: a whole longest frame (and the guard) has passed
+  // since the last one.
+  if (sim_.now() - last_sync_ <= t_.frame_longest(team_size_) + t_.guard) return false;
+  const auto in = [claimant](const std::vector<RobotId>& v) {
+    return std::find(v.begin(), v.end(), claimant) != v.end();
+  };
+  return in(last_polls_) || in(heard_polls_);
 }
 
 void Mac::arm_leader_deadline(std::uint32_t team_size) {
@@ -486,10 +499,12 @@ void Mac::on_follower(const Message& m, des::Time at) {
   }
   switch (m.type) {
     case MsgType::sync:
-      if (!mine && (m.count > team_size_ || (m.count == team_size_ && m.id > leader_))) {
+      if (!mine &&
+          (m.count > team_size_ || (m.count == team_size_ && m.id > leader_) || successor(m.id))) {
         // * the smaller team yields (equal teams: the lower id): follow the other leader
         // (an adopted team is in its list; otherwise this robot is not polled there and
         // rejoins at its join query)
+        // * a teammate that leads after this robot's own leader missed a sync succeeds it
         leader_ = m.id;
         if (obs_) obs_->joined(id_, leader_, sim_.now());
       } else if (!mine) {
@@ -497,6 +512,7 @@ void Mac::on_follower(const Message& m, des::Time at) {
       }
       team_size_ = m.count;
       arm_leader_deadline(m.count);
+      last_sync_ = sim_.now();
       in_frame_ = true;
       polled_ = false;
       polls_after_own_ = -1;

@@ -158,6 +158,13 @@ class Mac final : public SignBoardView {
   void become_follower(RobotId leader);
   void leader_lost();
   void arm_leader_deadline(std::uint32_t team_size);
+  // Succession rule (ar_tdma): a follower whose leader's sync is overdue by more than one
+  // longest frame (it missed at least one) follows a sync from `claimant` if the claimant
+  // is in its leader's poll list: that teammate declared the leader lost first (it missed
+  // an earlier sync) and leads the adopted team, in which this follower is polled.
+  // Without it the follower ignored the smaller adopted team (it does not count the dead
+  // leader), missed its polls and was removed, then lost the dead leader and rejoined.
+  bool successor(RobotId claimant) const;
   void arm_joiner_deadline();
   bool want_data();
   void join_failed();
@@ -231,6 +238,7 @@ class Mac final : public SignBoardView {
   std::uint32_t my_slot_ = 0;    // sync_assigned
   std::int64_t data_slot_ = -1;  // ar_tdma: granted data slot this frame
   std::vector<RobotId> heard_polls_, last_polls_;
+  des::Time last_sync_;  // a follower: when its leader's last sync arrived
   bool awaiting_ = false;
   int fails_ = 0;
   int skip_ = 0;

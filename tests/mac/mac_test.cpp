@@ -339,6 +339,53 @@ TEST(Mac, RankedClaimsElectExactlyOneLeaderAfterTheLeaderDies) {
   }
 }
 
+TEST(Mac, AFollowerThatMissedASyncLeadsAndTheOthersSucceedToItWithoutRemovals) {
+  // The leader's last sync before it dies is lost at follower X only: X times out one
+  // frame before the others and claims while they still wait for the dead leader. By the
+  // succession rule they follow X's adopted team at its first sync: no one else loses a
+  // leader, and with missed_polls = 1 no one is removed for missing X's first polls
+  // (without the rule: every other follower loses the dead leader later and is removed).
+  MacParams p;
+  p.missed_polls = 1;
+  constexpr int kN = 30;
+  FakeTeam team(kN, p);
+  team[0].power_on();
+  team.at(2.0, [&] {
+    for (int i = 1; i < kN; ++i) team[i].power_on();
+  });
+  ASSERT_LT(formed_at(team, kN - 1, Time::s(900)), Time::s(900));
+  const RobotId x = team[0].members().front();  // first in the poll list: claims first
+  bool armed = true;
+  Time dropped_at;
+  team.medium.set_drop_filter([&](const FakeMedium::Transmission& tx, int to) {
+    if (!armed || to != x || tx.from != 0) return false;
+    const auto m = decode(tx.payload, Layout{});
+    if (!m || m->type != MsgType::sync) return false;
+    armed = false;
+    dropped_at = tx.start;
+    team.at(tx.start.to_seconds() + 1.0, [&] { team[0].power_off(); });
+    return true;
+  });
+  const std::size_t lost0 = team.log.lost.size(), removed0 = team.log.removed.size();
+  const std::size_t leaders0 = team.log.leaders.size();
+  team.sim.run_until(team.sim.now() + Time::s(200));
+  ASSERT_FALSE(armed);
+  ASSERT_EQ(team.log.leaders.size(), leaders0 + 1);
+  EXPECT_EQ(team.log.leaders.back().first, x);
+  // X claimed before the others' deadlines: the case the rule is for.
+  const Time others_deadline = dropped_at + 2 * team.t().frame_longest(kN - 1);
+  ASSERT_LT(team.log.leaders.back().second, others_deadline);
+  EXPECT_EQ(team.log.lost.size(), lost0 + 1);  // X only
+  // Removals by the new leader (X itself missed the old leader's poll in the frame of
+  // the lost sync and may have been removed then).
+  std::size_t removed_after = 0;
+  for (std::size_t k = removed0; k < team.log.removed.size(); ++k)
+    removed_after += team.log.removed[k].second > dropped_at + Time::s(1) ? 1 : 0;
+  EXPECT_EQ(removed_after, 0u);
+  EXPECT_EQ(team[x].members().size(), static_cast<std::size_t>(kN - 2));
+  EXPECT_EQ(team.leaders(), 1);
+}
+
 TEST(Mac, LeaveRequestInAJoinSlotRemovesTheMemberAtOnce) {
   FakeTeam team(4);
   team[0].power_on();
