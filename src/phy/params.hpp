@@ -75,13 +75,15 @@ struct SlicerParams {
   // which changes an error probability near 1e-3 by about 1% (d ln p / d snr ~ x^2 ln10/20
   // with x = margin / sigma ~ 3): far below the uncertainty of detector_loss_db.
   double snr_step_db = 0.02;
-  // How bit errors are drawn (data_slicer.hpp). true (default): per packet, one
-  // exponential variate spent block by block across the receiver's copy of the packet
-  // (an error-free block costs a subtraction). false: per 16-cell block, one hash per
-  // block (the reference path). The two give the same error distribution, not the same
-  // draws (tests/phy/data_slicer_test.cpp and channel_test.cpp compare them). Not a
-  // model parameter: a choice of algorithm, kept so the equivalence can be rechecked.
-  bool packet_error_draws = true;
+  // How bit errors are drawn (data_slicer.hpp). true: per packet, one exponential
+  // variate spent block by block across the receiver's copy of the packet (an error-free
+  // block costs a subtraction). false (default): per 16-cell block, one hash per block.
+  // The two give the same error distribution, not the same draws
+  // (tests/phy/data_slicer_test.cpp and channel_test.cpp compare them). The per-packet
+  // path saves 5-8 % at 1000 robots and nothing measurable at 100; it is not the default
+  // because every published figure that depends on bit errors would move draw for draw
+  // for that gain (docs/phy.md). Not a model parameter: a choice of algorithm.
+  bool packet_error_draws = false;
 };
 
 struct UartParams {

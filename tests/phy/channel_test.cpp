@@ -44,7 +44,7 @@ struct Outcomes {
 
 // Packets from one transmitter to receivers at off-grid SNRs around 21-24 dB, where
 // about one short packet in ten is lost.
-Outcomes run_link(double step_db, std::uint64_t seed, bool packet_draws = true) {
+Outcomes run_link(double step_db, std::uint64_t seed, bool packet_draws = false) {
   PhyParams p;
   p.slicer.snr_step_db = step_db;
   p.slicer.packet_error_draws = packet_draws;
