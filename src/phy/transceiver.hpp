@@ -25,6 +25,10 @@
 // of its state until the first packet completes or the piece ends; it schedules one
 // kernel event at that packet's arrival (or, in noise, a checkpoint after 128, 256, ...
 // up to 4096 cells; noise decoding starts only after the other events of its instant).
+// Noise is decoded lazily: before the earliest instant a packet can complete from the
+// receiver's state (UartReceiver::earliest_byte_ps, Deframer::bytes_to_complete) nothing
+// is decoded ahead; the first window after a carrier, and any window the bound covers,
+// only schedules a checkpoint there, and a carrier that starts first decodes the gap.
 // If the line changes before that event, the event is cancelled and the decode is redone
 // from the committed state up to the change; the noise is counter-based (noise.hpp), so
 // a redo sees the same bits. Kernel events per packet per receiver: O(1).
