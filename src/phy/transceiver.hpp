@@ -25,6 +25,10 @@
 // of its state until the first packet completes or the piece ends; it schedules one
 // kernel event at that packet's arrival (or, in noise, a checkpoint after 128, 256, ...
 // up to 4096 cells; noise decoding starts only after the other events of its instant).
+// Noise is decoded lazily: before the earliest instant a packet can complete from the
+// receiver's state (UartReceiver::earliest_byte_ps, Deframer::bytes_to_complete) nothing
+// is decoded ahead; the first window after a carrier, and any window the bound covers,
+// only schedules a checkpoint there, and a carrier that starts first decodes the gap.
 // If the line changes before that event, the event is cancelled and the decode is redone
 // from the committed state up to the change; the noise is counter-based (noise.hpp), so
 // a redo sees the same bits. Kernel events per packet per receiver: O(1).
@@ -161,6 +165,8 @@ class Transceiver {
   void build_piece(Ps t, double theta);
   void build_noise(Ps t, Ps run_t0, std::uint64_t run_key, bool before);
   void speculate();
+  // Earliest instant a packet can complete from decoder state s (a lower bound).
+  Ps packet_horizon_ps(const RxState& s) const;
   bool decode(RxState& s, Ps limit, bool stop_at_packet, DeframedPacket* out);
   // Byte-level decode (UartParams::byte_decode) of the clean tail of a carrier piece after
   // the frame that started at frame_start on the boundary of cell `locked` (its stop bit
@@ -191,11 +197,17 @@ class Transceiver {
   des::Time carrier_end_{};    // when the last in-range carrier stopped
   Position memo_from_{1e300, 1e300}, memo_at_{1e300, 1e300};
   double memo_p_ = 0;
+  // The error table of the last carrier level this receiver decoded at (Channel cache
+  // generation memo_table_gen_).
+  const ErrorTable* memo_table_ = nullptr;
+  double memo_table_p_ = 0;
+  std::uint64_t memo_table_gen_ = 0;
 
   // receiver
   RxState committed_;
   RxState ahead_;
   bool ahead_valid_ = false;
+  bool lazy_ = false;  // pending_ is a lazy noise checkpoint (speculate())
   bool ahead_has_packet_ = false;
   DeframedPacket ahead_packet_;
   DeframedPacket scratch_;
