@@ -361,172 +361,174 @@ TEST(Mac, HandOverMakesTheNamedMemberLeaderAndTheOldLeaderJoinsIt) {
     EXPECT_EQ(team[to].members().size(), 4u) << "everybody, the old leader included";
     EXPECT_EQ(team.log.removed.size(), removed);
   }
-  TEST(Mac, AFollowerThatMissedASyncLeadsAndTheOthersSucceedToItWithoutRemovals) {
-    // The leader's last sync before it dies is lost at follower X only: X times out one
-    // frame before the others and claims while they still wait for the dead leader. By the
-    // succession rule they follow X's adopted team at its first sync: no one else loses a
-    // leader, and with missed_polls = 1 no one is removed for missing X's first polls
-    // (without the rule: every other follower loses the dead leader later and is removed).
+}
+
+TEST(Mac, AFollowerThatMissedASyncLeadsAndTheOthersSucceedToItWithoutRemovals) {
+  // The leader's last sync before it dies is lost at follower X only: X times out one
+  // frame before the others and claims while they still wait for the dead leader. By the
+  // succession rule they follow X's adopted team at its first sync: no one else loses a
+  // leader, and with missed_polls = 1 no one is removed for missing X's first polls
+  // (without the rule: every other follower loses the dead leader later and is removed).
+  MacParams p;
+  p.missed_polls = 1;
+  constexpr int kN = 30;
+  FakeTeam team(kN, p);
+  team[0].power_on();
+  team.at(2.0, [&] {
+    for (int i = 1; i < kN; ++i) team[i].power_on();
+  });
+  ASSERT_LT(formed_at(team, kN - 1, Time::s(900)), Time::s(900));
+  const RobotId x = team[0].members().front();  // first in the poll list: claims first
+  bool armed = true;
+  Time dropped_at;
+  team.medium.set_drop_filter([&](const FakeMedium::Transmission& tx, int to) {
+    if (!armed || to != x || tx.from != 0) return false;
+    const auto m = decode(tx.payload, Layout{});
+    if (!m || m->type != MsgType::sync) return false;
+    armed = false;
+    dropped_at = tx.start;
+    team.at(tx.start.to_seconds() + 1.0, [&] { team[0].power_off(); });
+    return true;
+  });
+  const std::size_t lost0 = team.log.lost.size(), removed0 = team.log.removed.size();
+  const std::size_t leaders0 = team.log.leaders.size();
+  team.sim.run_until(team.sim.now() + Time::s(200));
+  ASSERT_FALSE(armed);
+  ASSERT_EQ(team.log.leaders.size(), leaders0 + 1);
+  EXPECT_EQ(team.log.leaders.back().first, x);
+  // X claimed before the others' deadlines: the case the rule is for.
+  const Time others_deadline = dropped_at + 2 * team.t().frame_longest(kN - 1);
+  ASSERT_LT(team.log.leaders.back().second, others_deadline);
+  EXPECT_EQ(team.log.lost.size(), lost0 + 1);  // X only
+  // Removals by the new leader (X itself missed the old leader's poll in the frame of
+  // the lost sync and may have been removed then).
+  std::size_t removed_after = 0;
+  for (std::size_t k = removed0; k < team.log.removed.size(); ++k)
+    removed_after += team.log.removed[k].second > dropped_at + Time::s(1) ? 1 : 0;
+  EXPECT_EQ(removed_after, 0u);
+  EXPECT_EQ(team[x].members().size(), static_cast<std::size_t>(kN - 2));
+  EXPECT_EQ(team.leaders(), 1);
+}
+
+TEST(Mac, LeaveRequestInAJoinSlotRemovesTheMemberAtOnce) {
+  FakeTeam team(4);
+  team[0].power_on();
+  for (int i = 1; i < 4; ++i) team.at(2.0 * i, [&, i] { team[i].power_on(); });
+  team.sim.run_until(Time::s(20));
+  ASSERT_EQ(team[0].members().size(), 3u);
+  team[2].leave();
+  team.sim.run_until(Time::s(24));
+  ASSERT_EQ(team.log.left.size(), 1u);
+  EXPECT_EQ(team.log.left[0].first, 2);
+  EXPECT_TRUE(team.log.removed.empty());  // dropped by request, not by missed polls
+  EXPECT_EQ(team[2].role(), Role::off);
+  EXPECT_EQ(team[0].members(), (std::vector<RobotId>{1, 3}));
+}
+
+TEST(Mac, SuperposedSyncsOfLockstepClaimantsMakeAPhantomLeaderWithoutTheCrc) {
+  // Robots 1 and 2 claim in the same instant; their syncs OR into a sync from 1|2 = 3.
+  for (const bool crc : {false, true}) {
     MacParams p;
-    p.missed_polls = 1;
-    constexpr int kN = 30;
-    FakeTeam team(kN, p);
-    team[0].power_on();
-    team.at(2.0, [&] {
-      for (int i = 1; i < kN; ++i) team[i].power_on();
+    p.claim_slots_min = 1;    // both claim in the same instant
+    p.lone_jitter_slots = 1;  // and stay in lockstep
+    p.new_leader_jitter_frames = 0;
+    p.lone_relinquish_frames = 0;
+    p.listen_s = 1.5;  // above the longest silence without jitter
+    FakeTiming t;
+    t.crc = crc;
+    FakeTeam team(5, p, t);
+    team.at(0.0, [&] {
+      team[1].power_on();
+      team[2].power_on();
     });
-    ASSERT_LT(formed_at(team, kN - 1, Time::s(900)), Time::s(900));
-    const RobotId x = team[0].members().front();  // first in the poll list: claims first
-    bool armed = true;
-    Time dropped_at;
-    team.medium.set_drop_filter([&](const FakeMedium::Transmission& tx, int to) {
-      if (!armed || to != x || tx.from != 0) return false;
-      const auto m = decode(tx.payload, Layout{});
-      if (!m || m->type != MsgType::sync) return false;
-      armed = false;
-      dropped_at = tx.start;
-      team.at(tx.start.to_seconds() + 1.0, [&] { team[0].power_off(); });
-      return true;
-    });
-    const std::size_t lost0 = team.log.lost.size(), removed0 = team.log.removed.size();
-    const std::size_t leaders0 = team.log.leaders.size();
-    team.sim.run_until(team.sim.now() + Time::s(200));
-    ASSERT_FALSE(armed);
-    ASSERT_EQ(team.log.leaders.size(), leaders0 + 1);
-    EXPECT_EQ(team.log.leaders.back().first, x);
-    // X claimed before the others' deadlines: the case the rule is for.
-    const Time others_deadline = dropped_at + 2 * team.t().frame_longest(kN - 1);
-    ASSERT_LT(team.log.leaders.back().second, others_deadline);
-    EXPECT_EQ(team.log.lost.size(), lost0 + 1);  // X only
-    // Removals by the new leader (X itself missed the old leader's poll in the frame of
-    // the lost sync and may have been removed then).
-    std::size_t removed_after = 0;
-    for (std::size_t k = removed0; k < team.log.removed.size(); ++k)
-      removed_after += team.log.removed[k].second > dropped_at + Time::s(1) ? 1 : 0;
-    EXPECT_EQ(removed_after, 0u);
-    EXPECT_EQ(team[x].members().size(), static_cast<std::size_t>(kN - 2));
-    EXPECT_EQ(team.leaders(), 1);
-  }
-
-  TEST(Mac, LeaveRequestInAJoinSlotRemovesTheMemberAtOnce) {
-    FakeTeam team(4);
-    team[0].power_on();
-    for (int i = 1; i < 4; ++i) team.at(2.0 * i, [&, i] { team[i].power_on(); });
-    team.sim.run_until(Time::s(20));
-    ASSERT_EQ(team[0].members().size(), 3u);
-    team[2].leave();
-    team.sim.run_until(Time::s(24));
-    ASSERT_EQ(team.log.left.size(), 1u);
-    EXPECT_EQ(team.log.left[0].first, 2);
-    EXPECT_TRUE(team.log.removed.empty());  // dropped by request, not by missed polls
-    EXPECT_EQ(team[2].role(), Role::off);
-    EXPECT_EQ(team[0].members(), (std::vector<RobotId>{1, 3}));
-  }
-
-  TEST(Mac, SuperposedSyncsOfLockstepClaimantsMakeAPhantomLeaderWithoutTheCrc) {
-    // Robots 1 and 2 claim in the same instant; their syncs OR into a sync from 1|2 = 3.
-    for (const bool crc : {false, true}) {
-      MacParams p;
-      p.claim_slots_min = 1;    // both claim in the same instant
-      p.lone_jitter_slots = 1;  // and stay in lockstep
-      p.new_leader_jitter_frames = 0;
-      p.lone_relinquish_frames = 0;
-      p.listen_s = 1.5;  // above the longest silence without jitter
-      FakeTiming t;
-      t.crc = crc;
-      FakeTeam team(5, p, t);
-      team.at(0.0, [&] {
-        team[1].power_on();
-        team[2].power_on();
-      });
-      team.at(1.0, [&] { team[0].power_on(); });
-      team.sim.run_until(Time::s(30));
-      bool phantom = false;
-      for (const auto& [r, l] : team.log.joined_to) phantom = phantom || l == 3;
-      EXPECT_EQ(phantom, !crc) << "crc " << crc;
-      if (crc) {
-        EXPECT_GT(team[0].stats().packets_rejected, 0u);
-      }
+    team.at(1.0, [&] { team[0].power_on(); });
+    team.sim.run_until(Time::s(30));
+    bool phantom = false;
+    for (const auto& [r, l] : team.log.joined_to) phantom = phantom || l == 3;
+    EXPECT_EQ(phantom, !crc) << "crc " << crc;
+    if (crc) {
+      EXPECT_GT(team[0].stats().packets_rejected, 0u);
     }
   }
+}
 
-  TEST(Mac, WireIdsOutsideTheFleetAreIgnoredAndSizeNothing) {
-    MacParams p;
-    p.id_bytes = 2;
-    p.fleet_size = 3;
-    FakeTeam team(3, p);
-    auto& rogue = team.medium.add();  // a radio without a MAC: sends what we like
-    team[1].power_on();
-    rogue.power_on();
-    const Layout l{2, false};
-    std::vector<std::uint8_t> data, sync;
-    Message d;
-    d.type = MsgType::data;
-    d.id = 60000;  // a phantom id: 60000 board slots if it sized the store
-    encode(d, l, data);
-    Message s;
-    s.type = MsgType::sync;
-    s.id = 2;
-    s.count = 65000;  // a team size that would stretch the follower deadline to hours
-    encode(s, l, sync);
-    team.at(0.5, [&] { rogue.send(data); });
-    team.at(1.2, [&] { rogue.send(sync); });
-    team.sim.run_until(Time::ms(1500));
-    EXPECT_FALSE(team[1].latest(60000).has_value());
-    EXPECT_TRUE(team[1].peers().empty());
-    EXPECT_EQ(team[1].stats().packets_received, 2u);
-    EXPECT_EQ(team[1].stats().packets_rejected, 2u);
-    EXPECT_EQ(team[1].role(), Role::listening);  // neither counted as a team's packet
-  }
+TEST(Mac, WireIdsOutsideTheFleetAreIgnoredAndSizeNothing) {
+  MacParams p;
+  p.id_bytes = 2;
+  p.fleet_size = 3;
+  FakeTeam team(3, p);
+  auto& rogue = team.medium.add();  // a radio without a MAC: sends what we like
+  team[1].power_on();
+  rogue.power_on();
+  const Layout l{2, false};
+  std::vector<std::uint8_t> data, sync;
+  Message d;
+  d.type = MsgType::data;
+  d.id = 60000;  // a phantom id: 60000 board slots if it sized the store
+  encode(d, l, data);
+  Message s;
+  s.type = MsgType::sync;
+  s.id = 2;
+  s.count = 65000;  // a team size that would stretch the follower deadline to hours
+  encode(s, l, sync);
+  team.at(0.5, [&] { rogue.send(data); });
+  team.at(1.2, [&] { rogue.send(sync); });
+  team.sim.run_until(Time::ms(1500));
+  EXPECT_FALSE(team[1].latest(60000).has_value());
+  EXPECT_TRUE(team[1].peers().empty());
+  EXPECT_EQ(team[1].stats().packets_received, 2u);
+  EXPECT_EQ(team[1].stats().packets_rejected, 2u);
+  EXPECT_EQ(team[1].role(), Role::listening);  // neither counted as a team's packet
+}
 
-  TEST(Mac, AddressedRequestsRideInDataSlotsFirstInFirstOut) {
-    MacParams p;
-    p.request_fields = 1;
-    FakeTeam team(3, p);
-    team[0].power_on();
-    team.at(2.0, [&] { team[1].power_on(); });
-    team.at(4.0, [&] { team[2].power_on(); });
-    std::vector<std::tuple<RobotId, int, Time>> at2, at1;
-    team[2].set_request_hook([&](RobotId from, const MacRequest& q, Time t) {
-      at2.emplace_back(from, q.what * 256 + q.arg, t);
-    });
-    team[1].set_request_hook([&](RobotId from, const MacRequest& q, Time t) {
-      at1.emplace_back(from, q.what * 256 + q.arg, t);
-    });
-    team.at(12.0, [&] {
-      EXPECT_TRUE(team[1].request({2, 1, 10}));
-      EXPECT_TRUE(team[1].request({2, 2, 20}));
-      EXPECT_TRUE(team[0].request({1, 3, 30}));
-    });
-    team.sim.run_until(Time::s(20));
-    ASSERT_EQ(at2.size(), 2u);
-    EXPECT_EQ(std::get<0>(at2[0]), 1);
-    EXPECT_EQ(std::get<1>(at2[0]), 1 * 256 + 10);
-    EXPECT_EQ(std::get<1>(at2[1]), 2 * 256 + 20);
-    // One field per data slot: the second request waits a frame.
-    EXPECT_GT(std::get<2>(at2[1]) - std::get<2>(at2[0]), team.t().sync + 2 * team.t().poll);
-    ASSERT_EQ(at1.size(), 1u);
-    EXPECT_EQ(std::get<0>(at1[0]), 0);
-    EXPECT_EQ(team[1].stats().requests_sent, 2u);
-    EXPECT_EQ(team[2].stats().requests_received, 2u);
-    EXPECT_EQ(team[0].stats().requests_received, 0u);
-    EXPECT_EQ(team[1].requests_pending(), 0u);
-  }
+TEST(Mac, AddressedRequestsRideInDataSlotsFirstInFirstOut) {
+  MacParams p;
+  p.request_fields = 1;
+  FakeTeam team(3, p);
+  team[0].power_on();
+  team.at(2.0, [&] { team[1].power_on(); });
+  team.at(4.0, [&] { team[2].power_on(); });
+  std::vector<std::tuple<RobotId, int, Time>> at2, at1;
+  team[2].set_request_hook([&](RobotId from, const MacRequest& q, Time t) {
+    at2.emplace_back(from, q.what * 256 + q.arg, t);
+  });
+  team[1].set_request_hook([&](RobotId from, const MacRequest& q, Time t) {
+    at1.emplace_back(from, q.what * 256 + q.arg, t);
+  });
+  team.at(12.0, [&] {
+    EXPECT_TRUE(team[1].request({2, 1, 10}));
+    EXPECT_TRUE(team[1].request({2, 2, 20}));
+    EXPECT_TRUE(team[0].request({1, 3, 30}));
+  });
+  team.sim.run_until(Time::s(20));
+  ASSERT_EQ(at2.size(), 2u);
+  EXPECT_EQ(std::get<0>(at2[0]), 1);
+  EXPECT_EQ(std::get<1>(at2[0]), 1 * 256 + 10);
+  EXPECT_EQ(std::get<1>(at2[1]), 2 * 256 + 20);
+  // One field per data slot: the second request waits a frame.
+  EXPECT_GT(std::get<2>(at2[1]) - std::get<2>(at2[0]), team.t().sync + 2 * team.t().poll);
+  ASSERT_EQ(at1.size(), 1u);
+  EXPECT_EQ(std::get<0>(at1[0]), 0);
+  EXPECT_EQ(team[1].stats().requests_sent, 2u);
+  EXPECT_EQ(team[2].stats().requests_received, 2u);
+  EXPECT_EQ(team[0].stats().requests_received, 0u);
+  EXPECT_EQ(team[1].requests_pending(), 0u);
+}
 
-  TEST(Mac, RequestsNeedFieldsAndABoundedQueue) {
-    MacParams p;
-    FakeTeam none(1, p);
-    EXPECT_FALSE(none[0].request({0, 1, 1}));
-    EXPECT_EQ(none[0].stats().requests_dropped, 1u);
-    p.request_fields = 2;
-    p.request_queue = 3;
-    FakeTeam team(1, p);
-    for (int k = 0; k < 3; ++k) EXPECT_TRUE(team[0].request({0, 1, 1}));
-    EXPECT_FALSE(team[0].request({0, 1, 1}));
-    EXPECT_EQ(team[0].stats().requests_dropped, 1u);
-    team[0].power_off();
-    EXPECT_EQ(team[0].requests_pending(), 0u);
-  }
+TEST(Mac, RequestsNeedFieldsAndABoundedQueue) {
+  MacParams p;
+  FakeTeam none(1, p);
+  EXPECT_FALSE(none[0].request({0, 1, 1}));
+  EXPECT_EQ(none[0].stats().requests_dropped, 1u);
+  p.request_fields = 2;
+  p.request_queue = 3;
+  FakeTeam team(1, p);
+  for (int k = 0; k < 3; ++k) EXPECT_TRUE(team[0].request({0, 1, 1}));
+  EXPECT_FALSE(team[0].request({0, 1, 1}));
+  EXPECT_EQ(team[0].stats().requests_dropped, 1u);
+  team[0].power_off();
+  EXPECT_EQ(team[0].requests_pending(), 0u);
+}
 
 }  // namespace
 }  // namespace gremlins::mac
