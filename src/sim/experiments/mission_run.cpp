@@ -461,7 +461,9 @@ std::size_t Mission::tr_climb(const ClimbResult& r, std::size_t from, double t0,
   std::string b;
   for (; from < r.trace.size(); ++from) {
     const TraceSample& s = r.trace[from];
-    const std::string at = trace_number(t0 + s.t);
+    // On the mission's clock; never past now (t0 + s.t can exceed the kernel's time by a
+    // rounding error, which would put the sample after a record written at now).
+    const std::string at = trace_number(std::min(t0 + s.t, t()));
     if (s.state != climb_state_ && s.state >= 0 && s.state < static_cast<int>(gait.states.size())) {
       const auto& next = gait.states[static_cast<std::size_t>(s.state)].lifts;
       b = "{\"t\":" + at + ",\"ev\":\"climb\",\"state\":" + std::to_string(s.state) +
