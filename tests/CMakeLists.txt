@@ -95,6 +95,7 @@ gremlins_test(behavior_tests
   behavior/docking_align_test.cpp
   behavior/docking_approach_test.cpp
   behavior/navigate_to_rear_test.cpp
+  behavior/rear_route_test.cpp
   behavior/determine_relative_position_test.cpp
   behavior/find_leader_methodical_test.cpp
   behavior/find_leader_wander_test.cpp

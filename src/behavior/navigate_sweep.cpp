@@ -88,33 +88,8 @@ void NavigateSweep::locate() {
 void NavigateSweep::plan(const RelativePose& est) {
   // As navigate_to_rear.cpp: waypoints in the robot's frame around the leader on the side
   // it is on, to standoff_m behind its centre on the centre line, facing it.
-  legs_.clear();
   k_ = 0;
-  const double c = std::cos(est.theta), s = std::sin(est.theta);
-  auto to_robot = [&](double lx, double ly) {
-    return std::pair{est.x + c * lx - s * ly, est.y + s * lx + c * ly};
-  };
-  const double rx = -(c * est.x + s * est.y), ry = -(-s * est.x + c * est.y);
-  const double back = -x_.p.standoff_m, clear = x_.p.side_clearance_m;
-  const double side = ry >= 0 ? 1.0 : -1.0;
-  std::vector<std::pair<double, double>> pts;
-  if (rx > back + 0.05) {
-    if (std::abs(ry) < clear) pts.push_back(to_robot(std::max(rx, back), side * clear));
-    pts.push_back(to_robot(back, side * clear));
-  }
-  pts.push_back(to_robot(back, 0));
-  double px = 0, py = 0, heading = 0;
-  for (const auto& [wx, wy] : pts) {
-    const double dx = wx - px, dy = wy - py, d = std::hypot(dx, dy);
-    if (d < 1e-3) continue;
-    const double bearing = std::atan2(dy, dx);
-    legs_.push_back({true, std::remainder(bearing - heading, 2 * std::numbers::pi)});
-    legs_.push_back({false, d});
-    heading = bearing;
-    px = wx;
-    py = wy;
-  }
-  legs_.push_back({true, std::remainder(est.theta - heading, 2 * std::numbers::pi)});
+  legs_ = rear_route(est, x_.p.standoff_m, x_.p.side_clearance_m, 0);
   next_leg();
 }
 

@@ -51,6 +51,7 @@
 #include <vector>
 
 #include "behavior/mission_set.hpp"
+#include "behavior/rear_route.hpp"
 
 namespace gremlins::behavior {
 
@@ -74,10 +75,7 @@ class NavigateSweep final : public MissionSet {
 
  private:
   using Step = std::function<void()>;
-  struct Leg {
-    bool turn;
-    double amount;
-  };
+  using Leg = RouteLeg;
   void light(MissionRequest what, std::uint8_t quadrants, Step then);
   void face(std::uint8_t receiver, Step then);
   // Step 1's sweep with the first leg in direction dir (+1 forward, -1 reverse); sets

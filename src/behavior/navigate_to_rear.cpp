@@ -1,17 +1,8 @@
 #include "behavior/navigate_to_rear.hpp"
 
 #include <cmath>
-#include <numbers>
 
 namespace gremlins::behavior {
-
-namespace {
-
-double wrap(double a) {
-  return std::remainder(a, 2 * std::numbers::pi);
-}
-
-}  // namespace
 
 void NavigateToRear::start() {
   pass_ = 0;
@@ -29,36 +20,9 @@ void NavigateToRear::plan() {
     fail();
     return;
   }
-  // Leader frame L: origin at the leader's centre, x along its heading. The robot's own
-  // frame (dead reckoning) starts at the origin with heading 0.
-  const double c = std::cos(est->theta), s = std::sin(est->theta);
-  auto to_robot = [&](double lx, double ly) {
-    return std::pair{est->x + c * lx - s * ly, est->y + s * lx + c * ly};
-  };
-  // The robot in L.
-  const double rx = -(c * est->x + s * est->y), ry = -(-s * est->x + c * est->y);
-  const double back = -x_.p.standoff_m, clear = x_.p.side_clearance_m;
-  double side = ry >= 0 ? 1.0 : -1.0;
-  if (x_.mem.side == kPort) side = 1.0;
-  if (x_.mem.side == kStarboard) side = -1.0;
-  std::vector<std::pair<double, double>> pts;
-  if (rx > back + 0.05) {
-    if (std::abs(ry) < clear) pts.push_back(to_robot(std::max(rx, back), side * clear));
-    pts.push_back(to_robot(back, side * clear));
-  }
-  pts.push_back(to_robot(back, 0));
-  double px = 0, py = 0, heading = 0;
-  for (const auto& [wx, wy] : pts) {
-    const double dx = wx - px, dy = wy - py, d = std::hypot(dx, dy);
-    if (d < 1e-3) continue;
-    const double bearing = std::atan2(dy, dx);
-    legs_.push_back({true, wrap(bearing - heading)});
-    legs_.push_back({false, d});
-    heading = bearing;
-    px = wx;
-    py = wy;
-  }
-  legs_.push_back({true, wrap(est->theta - heading)});
+  // The side the leader was seen from (determine-relative-position), else the robot's.
+  const int side = x_.mem.side == kPort ? 1 : x_.mem.side == kStarboard ? -1 : 0;
+  legs_ = rear_route(*est, x_.p.standoff_m, x_.p.side_clearance_m, side);
   next();
 }
 

@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "behavior/mission_set.hpp"
+#include "behavior/rear_route.hpp"
 
 namespace gremlins::behavior {
 
@@ -28,10 +29,7 @@ class NavigateToRear final : public MissionSet {
   void start() override;
 
  private:
-  struct Leg {
-    bool turn;
-    double amount;
-  };
+  using Leg = RouteLeg;
   void plan();
   void next();
   int pass_ = 0;

@@ -9,15 +9,17 @@ namespace {
 
 using testing::Harness;
 
+// The quadrant the leader was last asked to light, or -1 if the last request was another.
+int lit(const Harness& h) {
+  const auto r = h.world.requests();
+  return r.back().req == MissionRequest::quadrants ? r.back().arg : -1;
+}
+
 TEST(DetermineRelativePosition, AsksPortStarboardFrontRearAndNotesTheFirstSeen) {
   Harness h(static_cast<DetermineRelativePosition*>(nullptr));
   h.start();
   // Only the leader's front quadrant is in view: the robot is in front of the leader.
-  auto lit = [&] {
-    const auto r = h.world.requests();
-    return r.back().req == MissionRequest::quadrants ? r.back().arg : -1;
-  };
-  while (!h.end && h.sim.step()) h.world.visible = lit() == kFront ? kFront : 0;
+  while (!h.end && h.sim.step()) h.world.visible = lit(h) == kFront ? kFront : 0;
   ASSERT_TRUE(h.end);
   EXPECT_EQ(*h.end, EndCause::completed);
   EXPECT_EQ(h.mem.side, kFront);
@@ -42,11 +44,7 @@ TEST(DetermineRelativePosition, TheLookStartsOnlyOnceTheRequestHasGoneOnTheAir) 
   EXPECT_FALSE(h.end);
   ASSERT_EQ(h.world.requests().size(), 2u);  // partner found, port; nothing more yet
   h.world.sent = true;
-  auto lit = [&] {
-    const auto r = h.world.requests();
-    return r.back().req == MissionRequest::quadrants ? r.back().arg : -1;
-  };
-  while (!h.end && h.sim.step()) h.world.visible = lit() == kFront ? kFront : 0;
+  while (!h.end && h.sim.step()) h.world.visible = lit(h) == kFront ? kFront : 0;
   ASSERT_TRUE(h.end);
   EXPECT_EQ(*h.end, EndCause::completed);
   EXPECT_EQ(h.mem.side, kFront);
