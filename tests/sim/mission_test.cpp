@@ -95,6 +95,16 @@ TEST(Mission, TenRobotsDockMostOfTheChainWhenEveryRobotSearches) {
   EXPECT_GE(docks, 15u);
 }
 
+TEST(Mission, TheReceiverModulesNoiseReachesTheSets) {
+  // world.ir_noise applies to the latch the sets read: receivers that miss nearly every
+  // burst (0.999^50 per 50 ms poll) hardly ever see the leader, and nobody docks.
+  const Json deaf =
+      run({"climb=false", "duration_s=400", "world.ir_noise.miss_probability=0.999"})["metrics"];
+  EXPECT_TRUE(deaf["docks"].empty());
+  const Json m = run({"climb=false", "duration_s=400"})["metrics"];
+  EXPECT_FALSE(m["docks"].empty());
+}
+
 TEST(Mission, ThreeRobotsFormTheChainAndStartTheClimb) {
   const Json m = run({})["metrics"];
   ASSERT_FALSE(m["chain_time_s"].is_null());

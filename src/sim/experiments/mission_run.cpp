@@ -22,6 +22,7 @@
 #include "behavior/navigate_to_rear.hpp"
 #include "behavior/perform_dock.hpp"
 #include "robot/drive_plant.hpp"
+#include "robot/ir_latch.hpp"
 #include "sim/alliance_trace.hpp"
 #include "sim/experiments/robot_params.hpp"
 #include "sim/run_timer.hpp"
@@ -93,6 +94,8 @@ class Robot final : public behavior::MissionSensors,
   std::vector<std::unique_ptr<behavior::MissionSet>> sets;  // index set - 1
   behavior::MissionFsm fsm;
   des::Engine est_rng;
+  des::Engine ir_rng;     // the receiver modules' misses and false detections
+  double ir_read_s = -1;  // time of the last latch read (-1: none yet)
   bool alive = true, docked = false, scripted = false;
   std::function<void()> script_next;
   des::EventId motion_ev, world_ev, dock_ev;
@@ -223,7 +226,8 @@ class Mission final : public behavior::AllianceObserver {
 Robot::Robot(Mission& m, int id)
     : m_(m),
       id_(id),
-      est_rng(m.streams_.stream("mission/robot/" + std::to_string(id) + "/estimate")) {
+      est_rng(m.streams_.stream("mission/robot/" + std::to_string(id) + "/estimate")),
+      ir_rng(m.streams_.stream("mission/robot/" + std::to_string(id) + "/ir")) {
   const auto& cfg = m.cfg_;
   double dod = cfg.initial_dod;
   if (id == cfg.faults.brownout_robot) dod = cfg.faults.brownout_dod;
@@ -242,7 +246,27 @@ behavior::MissionSet* Robot::active_set() const {
 
 std::uint8_t Robot::receivers() {
   if (!alive) return 0;
-  const std::uint8_t v = m_.world_.visible(id_, m_.t());
+  const double now = m_.t();
+  const std::uint8_t seen = m_.world_.visible(id_, now);
+  // The CPLD latch over the window since the last read (robot::IrLatch's noise, world
+  // group "ir_noise"), with the geometry sampled at the read standing for the whole
+  // window: a receiver that sees an LED is latched unless every detection interval of
+  // the window missed (miss_probability per interval); any receiver may be latched by a
+  // false detection (Poisson, false_rate_per_s). Simplification: a beam that appears and
+  // vanishes between two reads is not seen, one seen at the read counts for the window.
+  const robot::IrNoiseParams& np = m_.cfg_.world.ir_noise;
+  const double window = ir_read_s < 0 ? np.detection_interval_s : now - ir_read_s;
+  ir_read_s = now;
+  const double intervals = std::max(1.0, std::floor(window / np.detection_interval_s));
+  const double p_all_missed = std::pow(np.miss_probability, intervals);
+  const double p_false = 1 - std::exp(-np.false_rate_per_s * window);
+  std::uniform_real_distribution<double> u(0, 1);
+  std::uint8_t v = 0;
+  for (int r = 0; r < robot::IrLatch::kReceivers; ++r) {
+    const double miss = u(ir_rng), fake = u(ir_rng);  // two draws per receiver and read
+    const bool detected = ((seen >> r) & 1) && miss >= p_all_missed;
+    if (detected || fake < p_false) v = static_cast<std::uint8_t>(v | (1u << r));
+  }
   if (m_.trace_ && v != last_ir) {
     Json j = m_.ev("ir");
     j["robot"] = id_;
