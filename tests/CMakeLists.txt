@@ -19,6 +19,7 @@ gremlins_test(sim_tests
   sim/experiment_spec_test.cpp
   sim/runner_test.cpp
   sim/run_timer_test.cpp
+  sim/parallel_for_test.cpp
   sim/atomic_file_test.cpp
   sim/statistics_test.cpp
   sim/sweep_test.cpp

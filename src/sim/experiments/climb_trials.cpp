@@ -1,10 +1,7 @@
 #include "sim/experiments/climb_trials.hpp"
 
 #include <algorithm>
-#include <atomic>
-#include <exception>
 #include <map>
-#include <mutex>
 #include <thread>
 
 #include "des/random_streams.hpp"
@@ -12,6 +9,7 @@
 #include "sim/experiments/climb_validation.hpp"
 #include "sim/experiments/robot_params.hpp"
 #include "sim/experiments/table_c1.hpp"
+#include "sim/parallel_for.hpp"
 #include "sim/run_timer.hpp"
 
 namespace gremlins::sim {
@@ -32,28 +30,11 @@ struct TrialSummary {
 std::vector<TrialSummary> run_trials(const ClimbParams& p, const des::RandomStreams& streams,
                                      std::int64_t n, unsigned threads) {
   std::vector<TrialSummary> out(static_cast<std::size_t>(n));
-  std::atomic<std::int64_t> next{0};
-  std::exception_ptr error;
-  std::mutex error_mutex;
-  auto work = [&] {
-    try {
-      for (std::int64_t t; (t = next.fetch_add(1)) < n;) {
-        des::Simulator sim;
-        const auto r = run_climb_trial(sim, p, streams, "trial/" + std::to_string(t) + "/", false);
-        out[static_cast<std::size_t>(t)] = {r.outcome,       r.mechanism, r.cause,
-                                            r.stair_reached, r.time_s,    r.solver.steps};
-      }
-    } catch (...) {
-      const std::lock_guard lock(error_mutex);
-      if (!error) error = std::current_exception();
-      next.store(n);
-    }
-  };
-  std::vector<std::thread> pool;
-  for (unsigned k = 1; k < threads; ++k) pool.emplace_back(work);
-  work();
-  for (auto& th : pool) th.join();
-  if (error) std::rethrow_exception(error);
+  parallel_for(out.size(), threads, [&](std::size_t t) {
+    des::Simulator sim;
+    const auto r = run_climb_trial(sim, p, streams, "trial/" + std::to_string(t) + "/", false);
+    out[t] = {r.outcome, r.mechanism, r.cause, r.stair_reached, r.time_s, r.solver.steps};
+  });
   return out;
 }
 

@@ -4,13 +4,13 @@
 
 #include <atomic>
 #include <cmath>
-#include <exception>
 #include <iostream>
 #include <map>
 #include <mutex>
 #include <thread>
 
 #include "sim/experiments/mission_run.hpp"
+#include "sim/parallel_for.hpp"
 #include "sim/run_timer.hpp"
 #include "sim/statistics.hpp"
 
@@ -71,33 +71,19 @@ class DockingTrialsExperiment final : public TypedExperiment<MissionConfig> {
         std::min<std::size_t>(cfg.threads > 0 ? static_cast<std::size_t>(cfg.threads) : hw, n));
     const std::uint64_t seed = des::RandomStreams(ctx.seed, ctx.run).key("docking-trials");
     std::vector<Json> results(n);
-    std::atomic<std::size_t> next{0}, done{0};
-    std::exception_ptr error;
+    std::atomic<std::size_t> done{0};
     std::mutex mu;
     const bool tty = ::isatty(STDERR_FILENO) == 1;
     const RunTimer timer;
-    auto work = [&] {
-      try {
-        for (std::size_t t; (t = next.fetch_add(1)) < n;) {
-          results[t] = run_mission(cfg, seed, t, nullptr, nullptr);
-          const std::size_t k = ++done;
-          if (tty && (k % 10 == 0 || k == n)) {
-            const std::lock_guard lock(mu);
-            std::cerr << "\rdocking-trials: " << k << "/" << n << std::flush;
-            if (k == n) std::cerr << "\n";
-          }
-        }
-      } catch (...) {
+    parallel_for(n, threads, [&](std::size_t t) {
+      results[t] = run_mission(cfg, seed, t, nullptr, nullptr);
+      const std::size_t k = ++done;
+      if (tty && (k % 10 == 0 || k == n)) {
         const std::lock_guard lock(mu);
-        if (!error) error = std::current_exception();
-        next.store(n);
+        std::cerr << "\rdocking-trials: " << k << "/" << n << std::flush;
+        if (k == n) std::cerr << "\n";
       }
-    };
-    std::vector<std::thread> pool;
-    for (unsigned k = 1; k < threads; ++k) pool.emplace_back(work);
-    work();
-    for (auto& th : pool) th.join();
-    if (error) std::rethrow_exception(error);
+    });
     const Elapsed elapsed = timer.elapsed();
 
     std::map<int, std::vector<double>> by_failures;
