@@ -5,11 +5,14 @@
 
 namespace gremlins::world {
 
-double arena_side_m(const ArenaParams& p, int robots) {
-  return std::max(p.side_m, std::sqrt(robots * p.area_per_robot_m2));
+double arena_side_m(const ArenaParams& p, int robots, double chain_pitch_m) {
+  const double density = std::max(p.side_m, std::sqrt(robots * p.area_per_robot_m2));
+  if (p.chain_margin_m < 0) return density;
+  return std::max(density, robots * chain_pitch_m + p.chain_margin_m);
 }
 
-Arena::Arena(ArenaParams p, int robots) : p_(p), side_(arena_side_m(p, robots)) {}
+Arena::Arena(ArenaParams p, int robots, double chain_pitch_m)
+    : p_(p), side_(arena_side_m(p, robots, chain_pitch_m)) {}
 
 double Arena::wall_distance(Vec2 p) const {
   return std::min({p.x, side_ - p.x, p.y, side_ - p.y});

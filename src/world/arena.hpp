@@ -11,7 +11,8 @@ namespace gremlins::world {
 
 class Arena {
  public:
-  Arena(ArenaParams p, int robots);
+  // The side: arena_side_m (world_params.hpp), with the footprint's docked pitch.
+  Arena(ArenaParams p, int robots, double chain_pitch_m);
   double side() const { return side_; }
   const ArenaParams& params() const { return p_; }
   // Signed distance of a point or footprint from the nearest wall (negative outside).

@@ -31,7 +31,7 @@ const char* to_string(WorldEventKind k) {
 
 World::World(WorldParams p, int robots)
     : p_(p),
-      arena_(p.arena, robots),
+      arena_(p.arena, robots, p.footprint.pitch_m()),
       fp_(p.footprint),
       optics_(p.optics),
       grid_(arena_.side(), p.prediction.grid_cell_m, robots),

@@ -16,6 +16,12 @@ struct ArenaParams {
   // max(side_m, sqrt(robots * area_per_robot_m2)). Default 5' x 5' / 3 robots, so three
   // robots get exactly the thesis arena and 50..1000 robots the same density.
   double area_per_robot_m2 = 0.774192;
+  // The side is also at least robots x the docked pitch (FootprintParams::pitch_m) +
+  // chain_margin_m, so the straight chain the team forms fits between the riser and the
+  // far wall (at the density above a 100-robot chain of 9.9 m would not fit in an 8.8 m
+  // arena). 1 m (assumption): the placed leader's gap to the riser, the approach
+  // standoff behind the rear and room to drive round it. Below 0: no such floor.
+  double chain_margin_m = 1.0;
   // Width of the first riser along the +x wall [m] (assumption: the thesis gives the rise
   // and tread, 20 cm each, not the width; 0.5 m fits a chain of 10 cm robots with room
   // for heading errors).
@@ -104,6 +110,6 @@ struct WorldParams {
 };
 
 // The arena side for a team of `robots` [m].
-double arena_side_m(const ArenaParams& p, int robots);
+double arena_side_m(const ArenaParams& p, int robots, double chain_pitch_m);
 
 }  // namespace gremlins::world

@@ -16,6 +16,9 @@ Schema<ArenaParams> arena_schema() {
   s.number("area_per_robot_m2", &ArenaParams::area_per_robot_m2, d.area_per_robot_m2,
            Bounds::at_least(0), "m^2",
            "the side grows to sqrt(robots * this) for large teams (5'x5' / 3 robots)");
+  s.number("chain_margin_m", &ArenaParams::chain_margin_m, d.chain_margin_m, Bounds{}, "m",
+           "the side is at least robots x the docked pitch + this, so the chain fits (< 0: "
+           "no such floor)");
   s.number("stairs_width_m", &ArenaParams::stairs_width_m, d.stairs_width_m, Bounds::above(0), "m",
            "width of the first riser on the +x wall (assumption)");
   s.number("boundary_margin_m", &ArenaParams::boundary_margin_m, d.boundary_margin_m,
