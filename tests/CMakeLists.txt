@@ -100,6 +100,7 @@ gremlins_test(behavior_tests
   behavior/determine_relative_position_test.cpp
   behavior/find_leader_methodical_test.cpp
   behavior/find_leader_wander_test.cpp
+  behavior/leader_test.cpp
   behavior/navigate_sweep_test.cpp
   behavior/gait_table_test.cpp
   behavior/gait_executor_test.cpp)

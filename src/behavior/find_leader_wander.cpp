@@ -10,6 +10,7 @@ void FindLeaderWander::start() {
   x_.sense.receivers();
   turning_ = false;
   backing_ = false;
+  jams_ = 0;
   x_.act.drive(x_.p.wander_leg_m);
   after(x_.p.poll_s, [this] { poll(); });
 }
@@ -31,7 +32,7 @@ void FindLeaderWander::poll() {
 void FindLeaderWander::change_direction() {
   x_.act.halt();
   turning_ = true;
-  x_.act.turn(kGoldenAngleRad);
+  x_.act.turn((jams_ == 0 ? 1.0 : jam_turn_sign(jams_)) * kGoldenAngleRad);
 }
 
 void FindLeaderWander::motion_done() {
@@ -42,6 +43,7 @@ void FindLeaderWander::motion_done() {
     turning_ = false;
     x_.act.drive(x_.p.wander_leg_m);
   } else {
+    jams_ = 0;  // a whole leg
     change_direction();
   }
 }
@@ -54,7 +56,7 @@ void FindLeaderWander::contact() {
   }
   turning_ = false;
   backing_ = true;
-  x_.act.drive(-x_.p.contact_back_m);
+  x_.act.drive(jam_back_m(++jams_, x_.p.contact_back_m));
 }
 
 void FindLeaderWander::boundary() {

@@ -4,6 +4,19 @@
 // caller's id from it), switches its quadrants as a partner requests (quadrant mask,
 // fine LED, attempt over), and goes dark when relieved: a robot docked behind it is the
 // new docking leader. It never ends by itself.
+//
+// With sets.leader_arbitrates (default off) the leader serves one partner at a time
+// (5.3.1: it "answers the queries of the docking robot until it has docked"). The first
+// robot whose request arrives while none is served becomes the partner. A second robot's
+// "partner found" that arrives within the leader's ALLIANCE tau of the partner's is a
+// simultaneous claim: the leader answers "busy" and that robot leaves the docking class.
+// One that arrives later is a takeover (the claimant grew impatient with the partner): it
+// becomes the partner, and the old one, whose requests are then answered "busy", yields.
+// Requests of a robot that is not the partner are otherwise ignored; the partner's
+// "attempt over" frees the leader. The thesis names no "busy" message; off, every
+// claimant is answered and acquiescence alone sorts them out. At 30 robots arbitration
+// made fewer docks, not more (docs/behavior.md: every late claimant is a takeover, so the
+// partner changes too often), which is why it is off.
 
 #include "behavior/mission_set.hpp"
 
@@ -15,10 +28,21 @@ class Leader final : public MissionSet {
   void request(RobotId from, MissionRequest what, int arg) override;
   // The new docking leader has taken over: the set completes.
   void relieve() { complete(); }
+  // The partner being served (arbitration on), if any.
+  bool serving() const { return serving_; }
+  RobotId partner() const { return partner_; }
 
  protected:
   void start() override;
   void stop() override;
+
+ private:
+  // Arbitration: true if the request is to be answered.
+  bool admit(RobotId from, MissionRequest what);
+
+  bool serving_ = false;
+  RobotId partner_ = 0;
+  des::Time served_since_;
 };
 
 }  // namespace gremlins::behavior

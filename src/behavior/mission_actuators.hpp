@@ -14,8 +14,16 @@ namespace gremlins::behavior {
 
 // Addressed requests (thesis 5.3.1): switch the leader's quadrants to the mask `arg`
 // (determine-relative-position), "partner found", "I will dock", light the fine rear LED
-// and darken the quadrants (navigate-to-rear step 4), and "attempt over" (relight all).
-enum class MissionRequest : std::uint8_t { quadrants, partner_found, will_dock, fine_led, abort };
+// and darken the quadrants (navigate-to-rear step 4), "attempt over" (relight all), and the
+// leader's answer "busy" (it serves another partner: leader.hpp, sets.leader_arbitrates).
+enum class MissionRequest : std::uint8_t {
+  quadrants,
+  partner_found,
+  will_dock,
+  fine_led,
+  abort,
+  busy
+};
 const char* request_name(MissionRequest r);
 
 class MissionActuators {

@@ -14,6 +14,8 @@ const char* request_name(MissionRequest r) {
       return "fine_led";
     case MissionRequest::abort:
       return "abort";
+    case MissionRequest::busy:
+      return "busy";
   }
   return "?";
 }
@@ -43,6 +45,13 @@ void MissionSet::after_sent(std::function<void()> f) {
     return;
   }
   after(x_.p.poll_s, [this, f = std::move(f)]() mutable { after_sent(std::move(f)); });
+}
+
+void MissionSet::request(RobotId from, MissionRequest what, int) {
+  // The docking leader serves another partner: a set of the docking class yields.
+  if (what == MissionRequest::busy && from == x_.mem.partner && c_ &&
+      c_->table().class_of(id_) >= 0)
+    fail();
 }
 
 void MissionSet::complete() {

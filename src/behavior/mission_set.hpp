@@ -25,6 +25,17 @@ struct MissionMemory {
   std::uint8_t request_mask = kAllQuadrants;  // leader set: quadrants as last requested
 };
 
+// The searches' way out of a jam (find_leader_methodical.hpp): after the n-th consecutive
+// contact (n >= 1) the robot moves jam_back_m(n, back) (reverse `back`, forward every
+// fourth contact) and turns jam_turn_sign(n) x its escape angle (the first contact's turn
+// as before, then alternating).
+inline double jam_back_m(int n, double back) {
+  return n % 4 == 0 ? back : -back;
+}
+inline double jam_turn_sign(int n) {
+  return n % 2 == 1 ? 1.0 : -1.0;
+}
+
 struct MissionContext {
   des::Simulator& sim;
   MissionSensors& sense;
@@ -47,7 +58,9 @@ class MissionSet : public BehaviorSet {
   virtual void contact() {}
   virtual void boundary() {}
   virtual void dock_result(bool) {}
-  virtual void request(RobotId, MissionRequest, int) {}
+  // A request addressed to this robot. The default: a set of a behaviour class fails when
+  // its partner answers "busy" (leader.hpp); every other request is ignored.
+  virtual void request(RobotId from, MissionRequest what, int arg);
 
  protected:
   virtual void start() = 0;
@@ -59,6 +72,8 @@ class MissionSet : public BehaviorSet {
   void after_sent(std::function<void()> f);
   void complete();
   void fail();
+  // The controller running this set; only while it is active.
+  const Controller& controller() const { return *c_; }
 
   MissionContext x_;
 

@@ -40,6 +40,11 @@ struct MissionSetParams {
   // started pressed against a wall or a waiting robot would otherwise fail every attempt
   // at its first leg).
   int nav_contact_replans = 2;
+  // The docking leader serves one partner at a time and answers a simultaneous claimant
+  // "busy" (leader.hpp; an extension: the thesis's leader answers "the docking robot" and
+  // names no message for the others). Default off, every claimant is answered: at 30
+  // robots arbitration made fewer docks (docs/behavior.md).
+  bool leader_arbitrates = false;
   // navigate-to-rear's procedure: "estimate" (navigate_to_rear.hpp: steps 1-3 of figure
   // 5.9 by their outcome, the leader estimate) or "sweep" (navigate_sweep.hpp: the four
   // steps driven by the receivers and the encoders). Default "estimate": docs/behavior.md

@@ -35,13 +35,16 @@ class World final : public MissionSensors, public MissionActuators, public Senso
     double amount = 0;
     MissionRequest req = MissionRequest::abort;
     int arg = 0;
+    RobotId to = 0;  // requests: the addressee
   };
   void drive(double d) override { log.push_back({'d', d}); }
   void turn(double a) override { log.push_back({'t', a}); }
   void forward() override { log.push_back({'f'}); }
   void halt() override { log.push_back({'h'}); }
   void set_leds(std::uint8_t q, bool) override { leds = q; }
-  void request(RobotId, MissionRequest r, int arg) override { log.push_back({'r', 0, r, arg}); }
+  void request(RobotId to, MissionRequest r, int arg) override {
+    log.push_back({'r', 0, r, arg, to});
+  }
   void perform_dock(RobotId) override { log.push_back({'p'}); }
   std::vector<Cmd> requests() const {
     std::vector<Cmd> out;
@@ -60,10 +63,13 @@ class World final : public MissionSensors, public MissionActuators, public Senso
   std::vector<Cmd> log;
 };
 
-// Runs one set (id 1) under a real controller; ended() tells how it ended.
+// Runs one set (id 1) under a real controller; ended() tells how it ended. With in_class
+// the set is the only member of a behaviour class.
 struct Harness final : AllianceObserver {
   template <class Set>
-  explicit Harness(Set*) : table(1, {}, {"set"}) {
+  explicit Harness(Set*, bool in_class = false)
+      : table(1, in_class ? std::vector<ClassSpec>{{"docking", {1}}} : std::vector<ClassSpec>{},
+              {"set"}) {
     AllianceParams p;
     p.sets.resize(1);
     p.sets[0].lambda_s = 1e6;

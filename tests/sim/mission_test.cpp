@@ -78,21 +78,32 @@ TEST(Mission, WithTheOptionTheMacRoleFollowsTheDockingLeader) {
   EXPECT_EQ(off["mac_leader_final"], off["mac_leader"]);
 }
 
-TEST(Mission, TenRobotsDockMostOfTheChainWhenEveryRobotSearches) {
+TEST(Mission, TenRobotsFormTheWholeChain) {
   // As experiments/mission.json: the search sets neither yield to nor wait for peers, and
   // the request waits and ALLIANCE times grow with the 2.9 s frame of ten robots. With the
   // searchers yielding to each other (delta_slow 1.28, psi 10 for every set) seeds 1 and 2
-  // made 5 and 7 of the 9 docks in 1800 s; before the frame scaling, 3.
-  std::size_t docks = 0;
-  for (std::uint64_t s = 1; s <= 2; ++s) {
+  // made 5 and 7 of the 9 docks in 1800 s; before the frame scaling, 3. Before the
+  // searches' jam escape, three robots wedged against each other on seed 1 pressed until
+  // they browned out.
+  for (std::uint64_t s = 1; s <= 4; ++s) {
     const Json m = run({"climb=false", "robots=10", "world.prediction.horizon_s=0.5",
                         "alliance.delta_slow_per_s=[1.28,12.8,12.8,1.28,1.28,1.28,1.28,1.28]",
                         "alliance.psi_s=[10,120,120,10,10,10,10,10]"},
                        s)["metrics"];
-    EXPECT_TRUE(named(m)) << "seed " << s;
-    docks += m["docks"].size();
+    EXPECT_EQ(m["result"], "done") << "seed " << s;
+    EXPECT_EQ(m["docks"].size(), 9u) << "seed " << s;
   }
-  EXPECT_GE(docks, 15u);
+}
+
+TEST(Mission, TheLeaderIsPlacedOnTheStairsCentreLine) {
+  // The placement drive curves (the motors differ): at 30 robots the leader drives 2.4 m
+  // and used to stop 0.24 m off the centre line, at the edge of the 0.5 m riser.
+  for (std::uint64_t s = 1; s <= 3; ++s) {
+    const Json m = run({"climb=false", "robots=30", "duration_s=300"}, s)["metrics"];
+    ASSERT_FALSE(m["placement_error_m"].is_null()) << "seed " << s;
+    EXPECT_LE(m["placement_error_m"].get<double>(), 0.005) << "seed " << s;
+    EXPECT_LE(m["placement_heading_error_rad"].get<double>(), 0.002) << "seed " << s;
+  }
 }
 
 TEST(Mission, TheReceiverModulesNoiseReachesTheSets) {
@@ -136,8 +147,9 @@ TEST(Mission, ARobotThatCannotAlignIsOvertakenAndTheChainStillForms) {
   // 2 docks first. Seeds where robot 1 is itself the (MAC and so docking) leader do not
   // exercise the fault and are skipped. Robot 2 is not always first: when robot 1 has
   // retreated next to the leader, robot 2's navigation can run into it (contact fails
-  // navigate-to-rear), and a search can stall at the riser. On one seed in eight robot 2
-  // ends pinned at the arena's edge, failing navigate-to-rear again and again.
+  // navigate-to-rear), and a search can stall at the riser. The chain formed on all eight
+  // seeds when last measured (one is allowed to miss: robot 2 used to end pinned at the
+  // arena's edge on one).
   int applicable = 0, overtaken = 0, formed = 0;
   for (std::uint64_t s = 1; s <= 8; ++s) {
     const Json m =

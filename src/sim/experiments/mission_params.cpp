@@ -35,6 +35,9 @@ Schema<behavior::MissionSetParams> sets_schema() {
             "times at most, then fail (assumption)");
   s.integer("nav_passes", &P::nav_passes, d.nav_passes, 1, 10, "1",
             "navigate-to-rear: planning passes (later ones from the approach point)");
+  s.boolean("leader_arbitrates", &P::leader_arbitrates, d.leader_arbitrates,
+            "the docking leader serves one partner and answers a claimant within its tau of "
+            "the partner's claim \"busy\" (an extension of 5.3.1)");
   s.choice("navigate", &P::navigate, d.navigate, {"estimate", "sweep"},
            "navigate-to-rear: steps 1-3 of figure 5.9 by their outcome (the leader estimate) "
            "or the counted sweep driven by the receivers and encoders");
@@ -147,6 +150,12 @@ Schema<MissionConfig> mission_schema(bool docking_trials) {
            "then turns left and drives this far, off the leader's centre line, so that it "
            "does not block the next approach (assumption; the thesis's failed robot waits "
            "behind the leader)");
+  s.number("wait_lane_m", &C::wait_lane_m, d.wait_lane_m, Bounds::at_least(0), "m",
+           "a robot that found the leader and waits drives out of the lane within this of "
+           "the docking leader's centre line (assumption, an extension of 5.3.1; 0: it waits "
+           "where it saw the leader, as the thesis's robots do)");
+  s.number("wait_behind_m", &C::wait_behind_m, d.wait_behind_m, Bounds::at_least(0), "m",
+           "the lane starts this far behind the approach point (sets.standoff_m)");
   s.number("look_frames", &C::look_frames, d.look_frames, Bounds::at_least(0), "1",
            "determine-relative-position waits max(sets.look_s, look_frames x the request "
            "latency) per quadrant request; the latency is the MAC frame period measured when "
@@ -218,7 +227,8 @@ void check_mission(const MissionConfig& c, const ConfigSource& src) {
   }
   // Placement: the docking leader's goal, riser_gap_m in front of the riser, keeps its
   // footprint inside the arena's boundary margin.
-  const double side = world::arena_side_m(c.world.arena, static_cast<int>(c.robots));
+  const double side =
+      world::arena_side_m(c.world.arena, static_cast<int>(c.robots), c.world.footprint.pitch_m());
   if (c.riser_gap_m + c.world.footprint.length_m + c.world.arena.boundary_margin_m > side) {
     const Json got = c.riser_gap_m;
     src.fail("riser_gap_m",

@@ -146,6 +146,9 @@ class Mission final : public behavior::AllianceObserver {
   // A robot whose docking attempt failed backs off retreat_back_m, turns left and drives
   // retreat_side_m, off the leader's centre line, before it may search again.
   void retreat(int id);
+  // A robot that has found the docking leader and waits outside the docking class keeps
+  // out of the lane (wait_lane_m, wait_behind_m): a scripted move across it.
+  void keep_clear(int id);
   double t() const { return sim_.now().to_seconds(); }
   // A request's latency at most, for scaling timeouts: the mean frame period over the
   // MAC (0.5 s before two frames), ideal.latency_s on the ideal medium.
@@ -209,6 +212,8 @@ class Mission final : public behavior::AllianceObserver {
   int mac_leader_now_ = -1;          // leader of the latest MAC frame
   std::uint64_t mac_handovers_ = 0;  // hand-overs started (mac_follows_docking_leader)
   std::optional<double> election_s_, placement_s_, chain_s_;
+  // The placed docking leader's distance from its goal [m] and heading error [rad].
+  std::optional<double> placement_error_m_, placement_heading_rad_;
   std::vector<DockRecord> docks_;
   DockRecord current_;
   int in_class_ = 0, max_in_class_ = 0;
@@ -405,8 +410,18 @@ void Robot::perform_dock(behavior::RobotId leader) {
     plant->set_auxiliary_current(now, 0);
     bool ok = false;
     world::Alignment a;
+    const auto& f = m_.cfg_.faults;
+    const bool bent = id_ == f.misaligned_robot && now < f.misaligned_until_s;
     if (alive && m_.robots_[static_cast<std::size_t>(l)]->alive && l == m_.docking_leader_) {
-      a = m_.world_.couple(id_, l, now);
+      if (bent) {
+        // The bent plate misses the taper whatever the approach: the plates do not
+        // couple, and the attempt records the offset the plate adds.
+        a = m_.world_.alignment(id_, l, now);
+        a.lateral_offset_m += f.misalignment_m;
+        a.aligned = false;
+      } else {
+        a = m_.world_.couple(id_, l, now);
+      }
       ok = a.aligned;
     }
     ++m_.dock_attempts_;
@@ -591,6 +606,39 @@ void Mission::deliver(int from, int to, MissionRequest what, int arg) {
   if (auto* s = r.active_set()) s->request(static_cast<behavior::RobotId>(from), what, arg);
 }
 
+void Mission::keep_clear(int id) {
+  Robot& r = *robots_[static_cast<std::size_t>(id)];
+  if (cfg_.wait_lane_m <= 0 || !r.alive || r.docked || r.scripted || !r.mem.found ||
+      phase_ != MissionState::docking || docking_leader_ < 0 || docking_leader_ == id)
+    return;
+  if (auto* s = r.active_set(); s && s->id() >= kDetermine) return;
+  const auto est = r.leader_estimate();
+  if (!est) return;
+  // The robot in the leader's frame (x along its heading: the chain lies ahead of it).
+  const double c = std::cos(est->theta), s = std::sin(est->theta);
+  const double rx = -(c * est->x + s * est->y), ry = -(-s * est->x + c * est->y);
+  if (rx < -(cfg_.sets.standoff_m + cfg_.wait_behind_m) || std::abs(ry) >= cfg_.wait_lane_m) return;
+  // Across the lane, away from the centre line: the leader's +y (port) or -y, in the
+  // robot's frame.
+  const double k = ry >= 0 ? 1.0 : -1.0;
+  const double turn = wrap(est->theta + k * std::numbers::pi / 2);
+  const double out = cfg_.wait_lane_m - std::abs(ry);
+  r.scripted = true;
+  auto step = std::make_shared<int>(0);
+  r.script_next = [this, &r, step, turn, out] {
+    switch ((*step)++) {
+      case 0:
+        return r.turn(turn);
+      case 1:
+        return r.drive(out);
+      default:
+        r.scripted = false;
+        sim_.schedule(des::Time{}, [&r] { r.script_next = nullptr; });
+    }
+  };
+  r.script_next();
+}
+
 void Mission::activated(behavior::RobotId r, SetId s, des::Time at, behavior::ActivationCause c) {
   if (atrace_) atrace_->activated(r, s, at, c);
   if (s != kDetermine) return;
@@ -602,6 +650,8 @@ void Mission::activated(behavior::RobotId r, SetId s, des::Time at, behavior::Ac
 
 void Mission::deactivated(behavior::RobotId r, SetId s, des::Time at, behavior::EndCause c) {
   if (atrace_) atrace_->deactivated(r, s, at, c);
+  if ((s == kMethodical || s == kWander) && c == behavior::EndCause::completed)
+    sim_.schedule(des::Time{}, [this, r] { keep_clear(r); });
   if (!in_class(s)) return;
   const bool done = c == behavior::EndCause::completed;
   if (done && s != kPerform) return;
@@ -788,7 +838,7 @@ Json Mission::run(Json* timing) {
                                                    alliance_p(i), medium_.comms(i), r, this);
     medium_.comms(i).on_request([this, i](const behavior::Request& q) {
       // Wire data: a code outside the mission's requests is ignored.
-      if (q.what > static_cast<std::uint8_t>(MissionRequest::abort) || q.from >= n_) return;
+      if (q.what > static_cast<std::uint8_t>(MissionRequest::busy) || q.from >= n_) return;
       deliver(q.from, i, static_cast<MissionRequest>(q.what), q.arg);
     });
     const behavior::MissionContext ctx{sim_, r, r, sets_, r.mem};
@@ -822,6 +872,12 @@ Json Mission::run(Json* timing) {
   // Docking phase: every controller starts; the docking leader runs its set at once.
   auto start_docking = [&] {
     placement_s_ = t();
+    if (docking_leader_ >= 0) {
+      const world::Pose p = world_.pose(docking_leader_, t());
+      placement_error_m_ =
+          std::hypot(p.p.x - (side - cfg_.riser_gap_m - fp.length_m / 2), p.p.y - side / 2);
+      placement_heading_rad_ = std::abs(wrap(p.theta));
+    }
     // Timing scaled with the frame (look_frames, tau_frames, psi_frames): the controllers,
     // not started yet, are made again with the scaled parameters.
     // The latest frame period: the mean over the run so far includes the short frames of
@@ -873,7 +929,9 @@ Json Mission::run(Json* timing) {
 
   // Placement: the docking leader is driven (remote control in the thesis; a script here,
   // on the true pose) to face the riser riser_gap_m in front of it, on the stairs' centre
-  // line.
+  // line. The drive curves (the two motors differ), so the operator corrects: turn and
+  // drive again until within 5 mm, at most kPlacementPasses times, then face the riser
+  // (at most three turns, to 0.002 rad).
   auto start_placement = [&] {
     election_s_ = t();
     phase_ = MissionState::placement;
@@ -893,12 +951,18 @@ Json Mission::run(Json* timing) {
     const world::Vec2 goal{side - cfg_.riser_gap_m - fp.length_m / 2, side / 2};
     auto step = std::make_shared<int>(0);
     l.script_next = [this, &l, goal, step, start_docking]() mutable {
+      constexpr int kPlacementPasses = 6;
       const world::Pose p = world_.pose(l.id_, t());
       const double dx = goal.x - p.p.x, dy = goal.y - p.p.y;
       const int k = (*step)++;
-      if (k == 0 && std::hypot(dx, dy) > 0.005) return l.turn(wrap(std::atan2(dy, dx) - p.theta));
-      if (k <= 1 && std::hypot(dx, dy) > 0.005) return l.drive(std::hypot(dx, dy));
-      if (k <= 2 && std::abs(wrap(-p.theta)) > 0.002) return l.turn(wrap(-p.theta));
+      const bool far = std::hypot(dx, dy) > 0.005;
+      if (k < 2 * kPlacementPasses && far) {
+        if (k % 2 == 0) return l.turn(wrap(std::atan2(dy, dx) - p.theta));
+        return l.drive(std::hypot(dx, dy));
+      }
+      if (k < 2 * kPlacementPasses) *step = 2 * kPlacementPasses + 1;
+      if (*step <= 2 * kPlacementPasses + 3 && std::abs(wrap(-p.theta)) > 0.002)
+        return l.turn(wrap(-p.theta));
       auto next = start_docking;
       l.scripted = false;
       sim_.schedule(des::Time{}, [next] { next(); });
@@ -1153,6 +1217,9 @@ Json Mission::run(Json* timing) {
   m["mac_leader_final"] = mac_leader_now_ >= 0 ? Json(mac_leader_now_) : Json(nullptr);
   m["mac_handovers"] = mac_handovers_;
   m["placement_done_s"] = placement_s_ ? Json(*placement_s_) : Json(nullptr);
+  m["placement_error_m"] = placement_error_m_ ? Json(*placement_error_m_) : Json(nullptr);
+  m["placement_heading_error_rad"] =
+      placement_heading_rad_ ? Json(*placement_heading_rad_) : Json(nullptr);
   Json docks = Json::array();
   int total_failed = 0, total_takeovers = 0, docks_with_takeover = 0;
   for (const auto& d : docks_) {

@@ -54,8 +54,10 @@ struct MissionFaults {
   // (its pack reaches the brown-out voltage while it drives).
   std::int64_t brownout_robot = -1;
   double brownout_dod = 0.995;
-  // Robot `misaligned_robot`'s approach ends this far off the centre line [m] (a bent
-  // plate: its docks fail the taper test until another robot takes over).
+  // Robot `misaligned_robot`'s approach ends this far off the centre line [m] (its leader
+  // estimate is offset), and its plate is bent: until misaligned_until_s every coupling it
+  // tries fails the taper test, however its approach ended (before, an approach that the
+  // fine LED happened to bring back onto the line coupled).
   std::int64_t misaligned_robot = -1;
   double misalignment_m = 0.05;
   double misaligned_until_s = 1e9;  // the plate is straightened then
@@ -89,6 +91,15 @@ struct MissionConfig : AllianceMedium {
   bool mac_follows_docking_leader = false;
   double retreat_back_m = 0.35;
   double retreat_side_m = 0.30;
+  // A robot that found the docking leader and waits (outside the docking class) keeps out
+  // of the lane where the chain grows and the next robot navigates: if its leader
+  // estimate puts it within wait_lane_m of the leader's centre line, anywhere ahead of a
+  // point wait_behind_m behind the approach point (sets.standoff_m), it turns across the
+  // line and drives out of the lane (assumption, an extension of 5.3.1: the thesis's
+  // robots wait where they saw the leader, which at 30 robots and more blocks every
+  // route round the chain; 0 disables).
+  double wait_lane_m = 0;
+  double wait_behind_m = 0.5;
   // determine-relative-position waits at least look_frames request latencies (one MAC
   // frame each) per quadrant request, measured when docking starts (see mission_params.cpp).
   // Default 0 (off): the look already starts when the request is on the air
