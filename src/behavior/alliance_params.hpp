@@ -56,6 +56,11 @@ enum class AcquiesceRule : std::uint8_t {
   // entry is a near-simultaneous start, not a takeover: then only the higher id yields,
   // so two robots that claimed at once do not both give up. Default.
   later_claims,
+  // No peer claim makes the robot yield; only lambda ends the set. For a task whose
+  // arbiter tells claimants to yield (the mission's docking leader with
+  // sets.leader_arbitrates: leader.hpp), so that a robot the arbiter serves does not give
+  // up to one it refused.
+  lambda_only,
 };
 
 struct AllianceParams {

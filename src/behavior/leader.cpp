@@ -1,5 +1,7 @@
 #include "behavior/leader.hpp"
 
+#include <algorithm>
+
 namespace gremlins::behavior {
 
 void Leader::start() {
@@ -30,9 +32,19 @@ bool Leader::admit(RobotId from, MissionRequest what) {
     return true;
   }
   if (what == MissionRequest::abort) return false;
-  const des::Time tie = des::Time::from_seconds(controller().params().tau_s);
+  // A claim can be a takeover only once an observer that heard the partner's claim could
+  // have grown impatient with it: theta / delta_slow of the class's entry set (at least
+  // tau). An earlier claim comes from a robot that had not heard the partner yet.
+  const Controller& c = controller();
+  double window_s = c.params().tau_s;
+  if (c.table().class_count() > 0) {
+    const SetParams& e = c.params().set(c.table().class_spec(0).sets.front());
+    if (e.delta_slow > 0) window_s = std::max(window_s, e.theta / e.delta_slow);
+  }
+  const des::Time tie = des::Time::from_seconds(window_s);
   if (what == MissionRequest::partner_found && now - served_since_ > tie) {
-    // A takeover: the newcomer is served from now on.
+    // A takeover: the newcomer is served from now on, and the old partner told to yield.
+    x_.act.request(partner_, MissionRequest::busy, 0);
     partner_ = from;
     served_since_ = now;
     x_.mem.request_mask = kAllQuadrants;

@@ -40,6 +40,11 @@ struct MissionSetParams {
   // started pressed against a wall or a waiting robot would otherwise fail every attempt
   // at its first leg).
   int nav_contact_replans = 2;
+  // After reversing off a contact, step this far aside (a quarter turn, the step, the
+  // quarter turn back; alternately left and right) before planning again [m] (0: no step;
+  // assumption: the planned route is straight, so without a step the new plan runs into
+  // the same waiting robot).
+  double nav_sidestep_m = 0;
   // The docking leader serves one partner at a time and answers a simultaneous claimant
   // "busy" (leader.hpp; an extension: the thesis's leader answers "the docking robot" and
   // names no message for the others). Default off, every claimant is answered: at 30

@@ -69,7 +69,8 @@ GiveUp acquiescence(const SetParams& s, AcquiesceRule rule, RobotId self, des::T
                     des::Time now) {
   const des::Time in_set = now - activated;
   if (in_set > des::Time::from_seconds(s.lambda_s)) return GiveUp::lambda;
-  if (in_set <= des::Time::from_seconds(s.psi_s)) return GiveUp::no;
+  if (in_set <= des::Time::from_seconds(s.psi_s) || rule == AcquiesceRule::lambda_only)
+    return GiveUp::no;
   for (const auto& c : claims) {
     if (rule == AcquiesceRule::any_claim) return GiveUp::psi;
     if (c.first_heard > task_entered + tie_window) return GiveUp::psi;

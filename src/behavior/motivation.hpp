@@ -53,7 +53,8 @@ Impatience impatience(const AllianceParams& p, const TaskTable& table, SetId ent
 // the task at `task_entered`), gives it up now. After lambda_j always; after psi_j if a
 // peer claim on the task heard within tau (the caller passes only those) counts under
 // the rule: any claim, or (later_claims) one first heard after task_entered + tie_window,
-// or first heard after task_entered, within tie_window, from a lower id.
+// or first heard after task_entered, within tie_window, from a lower id; (lambda_only)
+// none.
 enum class GiveUp : std::uint8_t { no, psi, lambda };
 GiveUp acquiescence(const SetParams& s, AcquiesceRule rule, RobotId self, des::Time activated,
                     des::Time task_entered, des::Time tie_window, std::span<const PeerClaim> claims,

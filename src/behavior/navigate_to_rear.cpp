@@ -1,6 +1,7 @@
 #include "behavior/navigate_to_rear.hpp"
 
 #include <cmath>
+#include <numbers>
 
 namespace gremlins::behavior {
 
@@ -8,6 +9,7 @@ void NavigateToRear::start() {
   pass_ = 0;
   replans_ = 0;
   backing_ = false;
+  aside_ = 0;
   plan();
 }
 
@@ -49,6 +51,19 @@ void NavigateToRear::next() {
 }
 
 void NavigateToRear::motion_done() {
+  if (backing_ && x_.p.nav_sidestep_m > 0 && aside_ == 0) aside_ = 3;
+  if (backing_ && aside_ > 0) {
+    // Step aside: a quarter turn, the step, the quarter turn back.
+    const double q = (replans_ % 2 == 1 ? 1.0 : -1.0) * std::numbers::pi / 2;
+    switch (aside_--) {
+      case 3:
+        return x_.act.turn(q);
+      case 2:
+        return x_.act.drive(x_.p.nav_sidestep_m);
+      default:
+        return x_.act.turn(-q);
+    }
+  }
   if (backing_) {
     backing_ = false;
     pass_ = 0;  // a fresh plan, with all its passes
@@ -60,9 +75,18 @@ void NavigateToRear::motion_done() {
 
 void NavigateToRear::contact() {
   x_.act.halt();
+  if (backing_ && aside_ > 0) {
+    // Touched something while stepping aside: plan from here.
+    aside_ = 0;
+    backing_ = false;
+    pass_ = 0;
+    plan();
+    return;
+  }
   if (!backing_ && replans_ < x_.p.nav_contact_replans) {
     ++replans_;
     backing_ = true;
+    aside_ = 0;
     x_.act.drive(-x_.p.contact_back_m);
     return;
   }

@@ -9,8 +9,10 @@
 // primitives (wheel slip makes the real path differ). At the approach point it estimates
 // again (the sweep through the rear beam happens there) and corrects, nav_passes passes
 // in all, so the error left is that of the last, short legs. Step 4: it asks the leader for
-// the fine LED and completes. A contact on the way: reverse contact_back_m and plan
-// again, at most nav_contact_replans times, then the set fails.
+// the fine LED and completes. A contact on the way: reverse contact_back_m, step aside
+// nav_sidestep_m (a quarter turn, left after odd-numbered contacts, right after even ones,
+// then back to the old heading; 0: no step) and plan again, at most nav_contact_replans
+// times, then the set fails.
 
 #include <vector>
 
@@ -35,6 +37,7 @@ class NavigateToRear final : public MissionSet {
   int pass_ = 0;
   int replans_ = 0;
   bool backing_ = false;  // reversing off a contact, then plan again
+  int aside_ = 0;         // sidestep legs left after backing (turn, drive, turn back)
   std::vector<Leg> legs_;
   std::size_t k_ = 0;
 };

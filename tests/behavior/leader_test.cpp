@@ -74,9 +74,26 @@ TEST(Leader, ALaterClaimIsATakeover) {
   EXPECT_EQ(leader(h).partner(), 7);
   EXPECT_EQ(h.world.leds, kAllQuadrants) << "the newcomer starts from the beacon";
   EXPECT_EQ(sent(h, MissionRequest::busy, 7), 0);
-  leader(h).request(3, MissionRequest::quadrants, kFront);
   EXPECT_EQ(sent(h, MissionRequest::busy, 3), 1) << "the old partner is told to yield";
+  leader(h).request(3, MissionRequest::quadrants, kFront);
+  EXPECT_EQ(sent(h, MissionRequest::busy, 3), 2) << "and again when it asks";
   EXPECT_EQ(h.world.leds, kAllQuadrants);
+}
+
+TEST(Leader, ATakeoverWaitsUntilAnObserverCouldHaveGrownImpatient) {
+  // The class's entry set: theta 128 / delta_slow 6.4 = 20 s, longer than tau (5 s). A
+  // claim before that comes from a robot that had not heard the partner yet.
+  Harness h(static_cast<Leader*>(nullptr), /*in_class=*/true);
+  h.params.leader_arbitrates = true;
+  h.start();
+  leader(h).request(3, MissionRequest::partner_found, 0);
+  h.sim.run_until(des::Time::from_seconds(6));
+  leader(h).request(7, MissionRequest::partner_found, 0);
+  EXPECT_EQ(leader(h).partner(), 3);
+  EXPECT_EQ(sent(h, MissionRequest::busy, 7), 1);
+  h.sim.run_until(des::Time::from_seconds(21));
+  leader(h).request(9, MissionRequest::partner_found, 0);
+  EXPECT_EQ(leader(h).partner(), 9);
 }
 
 TEST(MissionSet, ADockingClassSetYieldsToItsPartnersBusy) {

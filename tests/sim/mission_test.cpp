@@ -53,6 +53,15 @@ TEST(Mission, CrossFieldConstraintsAreCheckedWhenTheDocumentResolves) {
             std::string::npos);
   // ... of the arena as scaled with the team (area_per_robot_m2).
   EXPECT_EQ(resolve_error({"riser_gap_m=2", "robots=20"}), "");
+  // One pack for docking and climbing.
+  EXPECT_NE(resolve_error({"world.drive.battery.capacity_ah=3"})
+                .find("key 'climb_params.body.battery.capacity_ah': expected the capacity of "
+                      "world.drive.battery.capacity_ah (3 Ah)"),
+            std::string::npos);
+  EXPECT_EQ(resolve_error({"world.drive.battery.capacity_ah=3", "climb=false"}), "");
+  EXPECT_EQ(resolve_error(
+                {"world.drive.battery.capacity_ah=3", "climb_params.body.battery.capacity_ah=3"}),
+            "");
 }
 
 TEST(Mission, FirstRobotPoweredIsMacLeader) {
@@ -93,6 +102,21 @@ TEST(Mission, TenRobotsFormTheWholeChain) {
     EXPECT_EQ(m["result"], "done") << "seed " << s;
     EXPECT_EQ(m["docks"].size(), 9u) << "seed " << s;
   }
+}
+
+TEST(Mission, ThirtyRobotsFormTheWholeChainWithFullPacksAndAClearLane) {
+  // As experiments/team-mission-30.json. At initial_dod 0.6 the electronics' 120 mA
+  // empties the packs before the 29th dock; with robots waiting where they saw the
+  // leader, the next robot's route round the chain runs into them (wait_lane_m 0: the
+  // chain formed on 3 of seeds 1-4, and not on seed 1).
+  const Json m = run({"climb=false", "robots=30", "world.prediction.horizon_s=0.5",
+                      "alliance.delta_slow_per_s=[1.28,12.8,12.8,1.28,1.28,1.28,1.28,1.28]",
+                      "alliance.psi_s=[10,120,120,10,10,10,10,10]", "duration_per_robot_s=200",
+                      "initial_dod=0", "wait_lane_m=0.5"},
+                     1)["metrics"];
+  EXPECT_EQ(m["result"], "done");
+  EXPECT_EQ(m["docks"].size(), 29u);
+  EXPECT_TRUE(m["fault_events"].empty());
 }
 
 TEST(Mission, TheLeaderIsPlacedOnTheStairsCentreLine) {

@@ -129,9 +129,10 @@ Schema<AllianceConfig> alliance_schema(const std::vector<std::string>& derived) 
            "rho_i: board broadcast period (ideal medium; the MAC sends once per frame)");
   s.number("update_period_s", &C::update_period_s, d.update_period_s, Bounds::above(0), "s",
            "motivations are updated this often (random phase per robot)");
-  s.choice("acquiesce", &C::acquiesce, d.acquiesce, {"later_claims", "any_claim"},
+  s.choice("acquiesce", &C::acquiesce, d.acquiesce, {"later_claims", "any_claim", "lambda_only"},
            "which claims make an active robot yield after psi: only takeovers (ties within "
-           "tau: the higher id yields) or any claim (the thesis's formula as printed)");
+           "tau: the higher id yields), any claim (the thesis's formula as printed), or none "
+           "(only lambda ends a set; for an arbitrated task)");
   s.boolean("post_levels", &C::post_levels, d.post_levels,
             "post the 8-bit impatience / acquiescence levels on the board (telemetry)");
   return s;
@@ -227,8 +228,9 @@ behavior::AllianceParams alliance_params_for(const AllianceConfig& c, std::size_
   p.tau_s = c.tau_s;
   p.rho_s = c.rho_s;
   p.update_period_s = c.update_period_s;
-  p.acquiesce = c.acquiesce == "any_claim" ? behavior::AcquiesceRule::any_claim
-                                           : behavior::AcquiesceRule::later_claims;
+  p.acquiesce = c.acquiesce == "any_claim"     ? behavior::AcquiesceRule::any_claim
+                : c.acquiesce == "lambda_only" ? behavior::AcquiesceRule::lambda_only
+                                               : behavior::AcquiesceRule::later_claims;
   p.post_levels = c.post_levels;
   return p;
 }

@@ -33,6 +33,9 @@ Schema<behavior::MissionSetParams> sets_schema() {
   s.integer("nav_contact_replans", &P::nav_contact_replans, d.nav_contact_replans, 0, 100, "1",
             "navigate-to-rear: after a contact reverse contact_back_m and plan again this many "
             "times at most, then fail (assumption)");
+  s.number("nav_sidestep_m", &P::nav_sidestep_m, d.nav_sidestep_m, Bounds::at_least(0), "m",
+           "navigate-to-rear: after reversing off a contact step this far aside before "
+           "planning again (0: no step)");
   s.integer("nav_passes", &P::nav_passes, d.nav_passes, 1, 10, "1",
             "navigate-to-rear: planning passes (later ones from the approach point)");
   s.boolean("leader_arbitrates", &P::leader_arbitrates, d.leader_arbitrates,
@@ -207,6 +210,15 @@ void check_mission(const MissionConfig& c, const ConfigSource& src) {
   AllianceMedium as_run = c;
   as_run.mac.request_fields = std::max(as_run.mac.request_fields, 1);
   check_medium(as_run, static_cast<std::size_t>(c.robots), c.limit_s(), src);
+  // The climb starts from the charge docking left: one pack, one capacity.
+  if (c.climb && c.climb_params.body.battery.capacity_ah != c.world.drive.battery.capacity_ah) {
+    const Json got = c.climb_params.body.battery.capacity_ah;
+    src.fail("climb_params.body.battery.capacity_ah",
+             "the capacity of world.drive.battery.capacity_ah (" +
+                 format_number(c.world.drive.battery.capacity_ah) +
+                 " Ah): the climb starts from the charge the docking phase left in that pack",
+             &got);
+  }
   const auto check_id = [&](std::int64_t id, const char* key) {
     if (id >= c.robots) {
       const Json got = id;

@@ -146,9 +146,10 @@ class Mission final : public behavior::AllianceObserver {
   // A robot whose docking attempt failed backs off retreat_back_m, turns left and drives
   // retreat_side_m, off the leader's centre line, before it may search again.
   void retreat(int id);
-  // A robot that has found the docking leader and waits outside the docking class keeps
-  // out of the lane (wait_lane_m, wait_behind_m): a scripted move across it.
-  void keep_clear(int id);
+  // A robot that has found the docking leader and waits outside the docking class, or has
+  // just retreated from a failed attempt, keeps out of the lane (wait_lane_m,
+  // wait_behind_m): a scripted move across it.
+  void keep_clear(int id, bool retreated = false);
   double t() const { return sim_.now().to_seconds(); }
   // A request's latency at most, for scaling timeouts: the mean frame period over the
   // MAC (0.5 s before two frames), ideal.latency_s on the ideal medium.
@@ -606,9 +607,9 @@ void Mission::deliver(int from, int to, MissionRequest what, int arg) {
   if (auto* s = r.active_set()) s->request(static_cast<behavior::RobotId>(from), what, arg);
 }
 
-void Mission::keep_clear(int id) {
+void Mission::keep_clear(int id, bool retreated) {
   Robot& r = *robots_[static_cast<std::size_t>(id)];
-  if (cfg_.wait_lane_m <= 0 || !r.alive || r.docked || r.scripted || !r.mem.found ||
+  if (cfg_.wait_lane_m <= 0 || !r.alive || r.docked || r.scripted || !(r.mem.found || retreated) ||
       phase_ != MissionState::docking || docking_leader_ < 0 || docking_leader_ == id)
     return;
   if (auto* s = r.active_set(); s && s->id() >= kDetermine) return;
@@ -680,7 +681,10 @@ void Mission::retreat(int id) {
         return r.drive(cfg_.retreat_side_m);
       default:
         r.scripted = false;
-        sim_.schedule(des::Time{}, [&r] { r.script_next = nullptr; });
+        sim_.schedule(des::Time{}, [this, &r] {
+          r.script_next = nullptr;
+          keep_clear(r.id_, true);
+        });
     }
   };
   r.script_next();
@@ -886,6 +890,8 @@ Json Mission::run(Json* timing) {
     sets_.look_s = std::max(cfg_.sets.look_s, cfg_.look_frames * latency);
     for (auto& r : robots_) {
       behavior::AllianceParams ap = alliance_p(r->id_);
+      // The docking leader arbitrates: a claimant yields when it answers "busy".
+      if (cfg_.sets.leader_arbitrates) ap.acquiesce = behavior::AcquiesceRule::lambda_only;
       ap.tau_s = std::max(ap.tau_s, cfg_.tau_frames * latency);
       for (auto& sp : ap.sets)
         sp.psi_s = std::min(sp.lambda_s, std::max(sp.psi_s, cfg_.psi_frames * latency));
