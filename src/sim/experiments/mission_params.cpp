@@ -111,10 +111,11 @@ Schema<MissionConfig> mission_schema(bool docking_trials) {
   s.number("duration_per_robot_s", &C::duration_per_robot_s, d.duration_per_robot_s,
            Bounds::at_least(0), "s",
            "the mission may last duration_per_robot_s x robots when that is longer than "
-           "duration_s (docks come one after another: about 60 s each at 10 robots, 130 s "
-           "at 30). Default 0, off: at initial_dod 0.6 searching robots brown out after "
-           "about 2000-3000 s of driving, so at 30 robots (150 s per robot) 16 robots die "
-           "before the chain forms and a longer limit only adds brown-outs");
+           "duration_s (docks come one after another: about 75 s each at 10 robots, "
+           "100-180 s at 30, about 350 s at 100). Default 0, off; the team experiments use "
+           "200 and 400 s with full packs: at initial_dod 0.6 the electronics' 120 mA alone "
+           "empties a 350 mAh pack in about 70 minutes, so a longer limit only adds "
+           "brown-outs");
   s.choice("search", &C::search, d.search, {"methodical", "wander"},
            "find-leader set the robots use (thesis 5.3.1 gives both)");
   s.number("initial_dod", &C::initial_dod, d.initial_dod, Bounds{0, 1, false, true}, "1",
