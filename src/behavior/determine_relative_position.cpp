@@ -12,6 +12,8 @@ void DetermineRelativePosition::start() {
   x_.mem.partner = x_.sense.docking_leader();
   x_.act.request(x_.mem.partner, MissionRequest::partner_found, 0);
   k_ = 0;
+  accepted_ = false;
+  seen_ = false;
   ask();
 }
 
@@ -29,7 +31,7 @@ void DetermineRelativePosition::look() {
       if (x_.sense.receivers() != 0) {
         x_.mem.side = kOrder[static_cast<std::size_t>(k_)];
         x_.act.request(x_.mem.partner, MissionRequest::quadrants, kAllQuadrants);
-        complete();
+        seen();
         return;
       }
       if (++k_ == static_cast<int>(kOrder.size())) {
@@ -40,6 +42,27 @@ void DetermineRelativePosition::look() {
       ask();
     });
   });
+}
+
+void DetermineRelativePosition::seen() {
+  seen_ = true;
+  if (!x_.p.leader_arbitrates || accepted_) {
+    complete();
+    return;
+  }
+  after(x_.p.accept_wait_s, [this] {
+    x_.act.request(x_.mem.partner, MissionRequest::abort, 0);
+    fail();
+  });
+}
+
+void DetermineRelativePosition::request(RobotId from, MissionRequest what, int arg) {
+  if (what == MissionRequest::accept && from == x_.mem.partner) {
+    accepted_ = true;
+    if (seen_) complete();
+    return;
+  }
+  MissionSet::request(from, what, arg);
 }
 
 }  // namespace gremlins::behavior

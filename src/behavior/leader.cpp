@@ -15,16 +15,29 @@ void Leader::stop() {
   x_.act.set_leds(0, false);
 }
 
+void Leader::serve(RobotId r) {
+  serving_ = true;
+  partner_ = r;
+  served_since_ = x_.sim.now();
+  told_busy_.clear();
+  x_.act.request(r, MissionRequest::accept, 0);
+}
+
+void Leader::tell_busy(RobotId r) {
+  // Once per robot and partner: the leader's own requests leave one per data slot, and a
+  // queue of repeated answers would hold back the partner's "accept".
+  if (std::find(told_busy_.begin(), told_busy_.end(), r) != told_busy_.end()) return;
+  told_busy_.push_back(r);
+  x_.act.request(r, MissionRequest::busy, 0);
+}
+
 bool Leader::admit(RobotId from, MissionRequest what) {
-  const des::Time now = x_.sim.now();
-  if (what == MissionRequest::busy) return false;
+  if (what == MissionRequest::busy || what == MissionRequest::accept) return false;
   if (!serving_) {
-    // An "attempt over" from a robot that is not served changes nothing; any other
-    // request makes its sender the partner (its "partner found" may have been lost).
-    if (what == MissionRequest::abort) return false;
-    serving_ = true;
-    partner_ = from;
-    served_since_ = now;
+    // Only "partner found" claims the leader: a quadrant request still on its way from a
+    // robot that was refused must not.
+    if (what != MissionRequest::partner_found) return false;
+    serve(from);
     return true;
   }
   if (from == partner_) {
@@ -41,17 +54,17 @@ bool Leader::admit(RobotId from, MissionRequest what) {
     const SetParams& e = c.params().set(c.table().class_spec(0).sets.front());
     if (e.delta_slow > 0) window_s = std::max(window_s, e.theta / e.delta_slow);
   }
-  const des::Time tie = des::Time::from_seconds(window_s);
-  if (what == MissionRequest::partner_found && now - served_since_ > tie) {
+  if (what == MissionRequest::partner_found &&
+      x_.sim.now() - served_since_ > des::Time::from_seconds(window_s)) {
     // A takeover: the newcomer is served from now on, and the old partner told to yield.
-    x_.act.request(partner_, MissionRequest::busy, 0);
-    partner_ = from;
-    served_since_ = now;
+    const RobotId old = partner_;
+    serve(from);
+    tell_busy(old);
     x_.mem.request_mask = kAllQuadrants;
     x_.act.set_leds(kAllQuadrants, false);
     return false;
   }
-  x_.act.request(from, MissionRequest::busy, 0);
+  tell_busy(from);
   return false;
 }
 
@@ -72,6 +85,7 @@ void Leader::request(RobotId from, MissionRequest what, int arg) {
     case MissionRequest::partner_found:
     case MissionRequest::will_dock:
     case MissionRequest::busy:
+    case MissionRequest::accept:
       break;
   }
 }

@@ -7,16 +7,20 @@
 //
 // With sets.leader_arbitrates (default off) the leader serves one partner at a time
 // (5.3.1: it "answers the queries of the docking robot until it has docked"). The first
-// robot whose request arrives while none is served becomes the partner. A second robot's
+// robot whose request arrives while none is served becomes the partner and is answered
+// "accept" (determine-relative-position waits for it before the robot moves). A second robot's
 // "partner found" that arrives within the leader's ALLIANCE tau of the partner's is a
 // simultaneous claim: the leader answers "busy" and that robot leaves the docking class.
 // One that arrives later is a takeover (the claimant grew impatient with the partner): it
 // becomes the partner, and the old one, whose requests are then answered "busy", yields.
-// Requests of a robot that is not the partner are otherwise ignored; the partner's
-// "attempt over" frees the leader. The thesis names no "busy" message; off, every
+// Requests of a robot that is not the partner are otherwise ignored (and "busy" is said once
+// per robot and partner); only "partner found" claims a free leader; the partner's
+// "attempt over" frees it. The thesis names no "busy" message; off, every
 // claimant is answered and acquiescence alone sorts them out. At 30 robots arbitration
 // made fewer docks, not more (docs/behavior.md: every late claimant is a takeover, so the
 // partner changes too often), which is why it is off.
+
+#include <vector>
 
 #include "behavior/mission_set.hpp"
 
@@ -39,10 +43,13 @@ class Leader final : public MissionSet {
  private:
   // Arbitration: true if the request is to be answered.
   bool admit(RobotId from, MissionRequest what);
+  void serve(RobotId r);
+  void tell_busy(RobotId r);
 
   bool serving_ = false;
   RobotId partner_ = 0;
   des::Time served_since_;
+  std::vector<RobotId> told_busy_;  // answered "busy" since the partner was served
 };
 
 }  // namespace gremlins::behavior

@@ -15,14 +15,16 @@ namespace gremlins::behavior {
 // Addressed requests (thesis 5.3.1): switch the leader's quadrants to the mask `arg`
 // (determine-relative-position), "partner found", "I will dock", light the fine rear LED
 // and darken the quadrants (navigate-to-rear step 4), "attempt over" (relight all), and the
-// leader's answer "busy" (it serves another partner: leader.hpp, sets.leader_arbitrates).
+// leader's answers "busy" (it serves another partner) and "accept" (it serves this robot;
+// both only with sets.leader_arbitrates: leader.hpp).
 enum class MissionRequest : std::uint8_t {
   quadrants,
   partner_found,
   will_dock,
   fine_led,
   abort,
-  busy
+  busy,
+  accept
 };
 const char* request_name(MissionRequest r);
 

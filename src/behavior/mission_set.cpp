@@ -16,6 +16,8 @@ const char* request_name(MissionRequest r) {
       return "abort";
     case MissionRequest::busy:
       return "busy";
+    case MissionRequest::accept:
+      return "accept";
   }
   return "?";
 }
@@ -50,8 +52,10 @@ void MissionSet::after_sent(std::function<void()> f) {
 void MissionSet::request(RobotId from, MissionRequest what, int) {
   // The docking leader serves another partner: a set of the docking class yields.
   if (what == MissionRequest::busy && from == x_.mem.partner && c_ &&
-      c_->table().class_of(id_) >= 0)
+      c_->table().class_of(id_) >= 0) {
+    x_.mem.refused = true;
     fail();
+  }
 }
 
 void MissionSet::complete() {

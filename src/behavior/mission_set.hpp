@@ -23,6 +23,7 @@ struct MissionMemory {
   std::uint8_t side = 0;  // determine-relative-position: the leader quadrant seen
   RobotId partner = 0;    // the docking leader of this attempt
   std::uint8_t request_mask = kAllQuadrants;  // leader set: quadrants as last requested
+  bool refused = false;                       // the last attempt ended on the partner's "busy"
 };
 
 // The searches' way out of a jam (find_leader_methodical.hpp): after the n-th consecutive

@@ -50,6 +50,10 @@ struct MissionSetParams {
   // names no message for the others). Default off, every claimant is answered: at 30
   // robots arbitration made fewer docks (docs/behavior.md).
   bool leader_arbitrates = false;
+  // With leader_arbitrates, determine-relative-position waits at most this long after its
+  // look for the leader's "accept" [s]; the mission raises it to two frame periods when
+  // docking starts (the answer goes out in the leader's next data slot).
+  double accept_wait_s = 2;
   // navigate-to-rear's procedure: "estimate" (navigate_to_rear.hpp: steps 1-3 of figure
   // 5.9 by their outcome, the leader estimate) or "sweep" (navigate_sweep.hpp: the four
   // steps driven by the receivers and the encoders). Default "estimate": docs/behavior.md

@@ -60,5 +60,46 @@ TEST(DetermineRelativePosition, AcquiescesWhenNoQuadrantIsSeen) {
   EXPECT_EQ(h.world.requests().back().req, MissionRequest::abort);
 }
 
+TEST(DetermineRelativePosition, WithArbitrationItCompletesOnlyOnceTheLeaderAccepts) {
+  Harness h(static_cast<DetermineRelativePosition*>(nullptr), /*in_class=*/true);
+  h.params.leader_arbitrates = true;
+  h.start();
+  // The port quadrant is in view: the look ends at the first request.
+  while (!h.end && h.sim.now() < des::Time::from_seconds(1.5) && h.sim.step())
+    h.world.visible = lit(h) == kPort ? kPort : 0;
+  EXPECT_FALSE(h.end) << "seen, but not yet served: the robot must not move";
+  EXPECT_EQ(h.mem.side, kPort);
+  h.set->request(5, MissionRequest::accept, 0);
+  EXPECT_FALSE(h.end) << "an accept from a robot that is not the partner";
+  h.set->request(h.mem.partner, MissionRequest::accept, 0);
+  ASSERT_TRUE(h.end);
+  EXPECT_EQ(*h.end, EndCause::completed);
+}
+
+TEST(DetermineRelativePosition, WithArbitrationNoAcceptMeansTheSetFails) {
+  Harness h(static_cast<DetermineRelativePosition*>(nullptr), /*in_class=*/true);
+  h.params.leader_arbitrates = true;
+  h.start();
+  while (!h.end && h.sim.step()) h.world.visible = lit(h) == kPort ? kPort : 0;
+  ASSERT_TRUE(h.end);
+  EXPECT_EQ(*h.end, EndCause::failed);
+  EXPECT_EQ(h.world.requests().back().req, MissionRequest::abort);
+  // After the look (about 1 s) and accept_wait_s (2 s).
+  EXPECT_GE(h.sim.now().to_seconds(), h.params.accept_wait_s);
+  EXPECT_LT(h.sim.now().to_seconds(), h.params.accept_wait_s + 2);
+}
+
+TEST(DetermineRelativePosition, AnAcceptBeforeTheLookEndsIsKept) {
+  Harness h(static_cast<DetermineRelativePosition*>(nullptr), /*in_class=*/true);
+  h.params.leader_arbitrates = true;
+  h.start();
+  h.set->request(h.mem.partner, MissionRequest::accept, 0);
+  EXPECT_FALSE(h.end);
+  while (!h.end && h.sim.step()) h.world.visible = lit(h) == kFront ? kFront : 0;
+  ASSERT_TRUE(h.end);
+  EXPECT_EQ(*h.end, EndCause::completed);
+  EXPECT_EQ(h.mem.side, kFront);
+}
+
 }  // namespace
 }  // namespace gremlins::behavior

@@ -49,7 +49,7 @@ TEST(Leader, ServesOnePartnerAndAnswersASimultaneousClaimBusy) {
   EXPECT_EQ(sent(h, MissionRequest::busy, 5), 1);
   leader(h).request(5, MissionRequest::quadrants, kRear);
   EXPECT_EQ(h.world.leds, kPort) << "a request of a robot that is not the partner is ignored";
-  EXPECT_EQ(sent(h, MissionRequest::busy, 5), 2);
+  EXPECT_EQ(sent(h, MissionRequest::busy, 5), 1) << "busy is said once per robot and partner";
   leader(h).request(5, MissionRequest::abort, 0);
   EXPECT_EQ(h.world.leds, kPort) << "only the partner's attempt-over frees the leader";
   EXPECT_EQ(sent(h, MissionRequest::busy, 3), 0);
@@ -58,8 +58,12 @@ TEST(Leader, ServesOnePartnerAndAnswersASimultaneousClaimBusy) {
   EXPECT_FALSE(leader(h).serving());
   EXPECT_EQ(h.world.leds, kAllQuadrants);
   leader(h).request(5, MissionRequest::quadrants, kStarboard);
-  EXPECT_EQ(leader(h).partner(), 5) << "a lost partner-found: the first request claims";
-  EXPECT_EQ(h.world.leds, kStarboard);
+  EXPECT_FALSE(leader(h).serving()) << "a late quadrant request of a refused robot";
+  EXPECT_EQ(h.world.leds, kAllQuadrants);
+  leader(h).request(5, MissionRequest::partner_found, 0);
+  EXPECT_EQ(leader(h).partner(), 5);
+  EXPECT_EQ(sent(h, MissionRequest::accept, 5), 1);
+  EXPECT_EQ(sent(h, MissionRequest::accept, 3), 1);
 }
 
 TEST(Leader, ALaterClaimIsATakeover) {
@@ -76,7 +80,8 @@ TEST(Leader, ALaterClaimIsATakeover) {
   EXPECT_EQ(sent(h, MissionRequest::busy, 7), 0);
   EXPECT_EQ(sent(h, MissionRequest::busy, 3), 1) << "the old partner is told to yield";
   leader(h).request(3, MissionRequest::quadrants, kFront);
-  EXPECT_EQ(sent(h, MissionRequest::busy, 3), 2) << "and again when it asks";
+  EXPECT_EQ(sent(h, MissionRequest::busy, 3), 1) << "once";
+  EXPECT_EQ(sent(h, MissionRequest::accept, 7), 1);
   EXPECT_EQ(h.world.leds, kAllQuadrants);
 }
 

@@ -41,6 +41,9 @@ Schema<behavior::MissionSetParams> sets_schema() {
   s.boolean("leader_arbitrates", &P::leader_arbitrates, d.leader_arbitrates,
             "the docking leader serves one partner and answers a claimant within its tau of "
             "the partner's claim \"busy\" (an extension of 5.3.1)");
+  s.number("accept_wait_s", &P::accept_wait_s, d.accept_wait_s, Bounds::above(0), "s",
+           "with leader_arbitrates, determine-relative-position waits at most this long "
+           "after its look for the leader's accept (raised to two frame periods)");
   s.choice("navigate", &P::navigate, d.navigate, {"estimate", "sweep"},
            "navigate-to-rear: steps 1-3 of figure 5.9 by their outcome (the leader estimate) "
            "or the counted sweep driven by the receivers and encoders");

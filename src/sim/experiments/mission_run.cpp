@@ -660,6 +660,13 @@ void Mission::deactivated(behavior::RobotId r, SetId s, des::Time at, behavior::
   Robot& rb = *robots_[r];
   if (!done) {
     ++current_.failed_attempts;
+    if (rb.mem.refused && s == kDetermine) {
+      // Refused by the leader before it moved: it still sees the leader and waits where
+      // it is (the leader knows it is not the partner: no "attempt over").
+      rb.mem.refused = false;
+      return;
+    }
+    rb.mem.refused = false;
     rb.mem.found = false;
     if (rb.alive && docking_leader_ >= 0) rb.request(rb.mem.partner, MissionRequest::abort, 0);
     if (rb.alive) sim_.schedule(des::Time{}, [this, r] { retreat(r); });
@@ -842,7 +849,7 @@ Json Mission::run(Json* timing) {
                                                    alliance_p(i), medium_.comms(i), r, this);
     medium_.comms(i).on_request([this, i](const behavior::Request& q) {
       // Wire data: a code outside the mission's requests is ignored.
-      if (q.what > static_cast<std::uint8_t>(MissionRequest::busy) || q.from >= n_) return;
+      if (q.what > static_cast<std::uint8_t>(MissionRequest::accept) || q.from >= n_) return;
       deliver(q.from, i, static_cast<MissionRequest>(q.what), q.arg);
     });
     const behavior::MissionContext ctx{sim_, r, r, sets_, r.mem};
@@ -888,6 +895,7 @@ Json Mission::run(Json* timing) {
     // the power-up, when fewer robots had slots.
     const double latency = std::max(request_latency_s(), last_frame_s_);
     sets_.look_s = std::max(cfg_.sets.look_s, cfg_.look_frames * latency);
+    sets_.accept_wait_s = std::max(cfg_.sets.accept_wait_s, 2 * latency);
     for (auto& r : robots_) {
       behavior::AllianceParams ap = alliance_p(r->id_);
       // The docking leader arbitrates: a claimant yields when it answers "busy".
