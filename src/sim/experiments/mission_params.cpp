@@ -158,7 +158,8 @@ Schema<MissionConfig> mission_schema(bool docking_trials) {
            "does not block the next approach (assumption; the thesis's failed robot waits "
            "behind the leader)");
   s.number("wait_lane_m", &C::wait_lane_m, d.wait_lane_m, Bounds::at_least(0), "m",
-           "a robot that found the leader and waits drives out of the lane within this of "
+           "a robot that found the leader (or retreated from a failed attempt) and waits "
+           "drives out of the lane within this of "
            "the docking leader's centre line (assumption, an extension of 5.3.1; 0: it waits "
            "where it saw the leader, as the thesis's robots do)");
   s.number("wait_behind_m", &C::wait_behind_m, d.wait_behind_m, Bounds::at_least(0), "m",
