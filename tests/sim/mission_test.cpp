@@ -105,7 +105,8 @@ TEST(Mission, TenRobotsFormTheWholeChain) {
 }
 
 TEST(Mission, ThirtyRobotsFormTheWholeChainWithFullPacksAndAClearLane) {
-  // As experiments/team-mission-30.json. At initial_dod 0.6 the electronics' 120 mA
+  // As experiments/team-mission-30.json, on full 350 mAh packs (the file has 700 mAh
+  // cells for the climb). At initial_dod 0.6 the electronics' 120 mA
   // empties the packs before the 29th dock; with robots waiting where they saw the
   // leader, the next robot's route round the chain runs into them (wait_lane_m 0: the
   // chain formed on 3 of seeds 1-4, and not on seed 1).
