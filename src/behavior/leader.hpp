@@ -7,18 +7,18 @@
 //
 // With sets.leader_arbitrates (default off) the leader serves one partner at a time
 // (5.3.1: it "answers the queries of the docking robot until it has docked"). The first
-// robot whose request arrives while none is served becomes the partner and is answered
-// "accept" (determine-relative-position waits for it before the robot moves). A second robot's
-// "partner found" that arrives within the leader's ALLIANCE tau of the partner's is a
-// simultaneous claim: the leader answers "busy" and that robot leaves the docking class.
-// One that arrives later is a takeover (the claimant grew impatient with the partner): it
-// becomes the partner, and the old one, whose requests are then answered "busy", yields.
-// Requests of a robot that is not the partner are otherwise ignored (and "busy" is said once
-// per robot and partner); only "partner found" claims a free leader; the partner's
-// "attempt over" frees it. The thesis names no "busy" message; off, every
-// claimant is answered and acquiescence alone sorts them out. At 30 robots arbitration
-// made fewer docks, not more (docs/behavior.md: every late claimant is a takeover, so the
-// partner changes too often), which is why it is off.
+// robot whose "partner found" arrives while none is served becomes the partner and is
+// answered "accept" (determine-relative-position waits for it before the robot moves).
+// Another robot's "partner found" that arrives within theta / delta_slow of the class's
+// entry set (at least the ALLIANCE tau) of the partner's is a simultaneous claim: the
+// leader answers "busy" and that robot leaves the docking class. One that arrives later
+// is a takeover (an observer could have grown impatient with the partner): it becomes the
+// partner, and the old one is answered "busy" and yields. Requests of a robot that is not
+// the partner are otherwise ignored, "busy" is said once per robot and partner, only
+// "partner found" claims a free leader, and the partner's "attempt over" frees it. The
+// thesis names neither "busy" nor "accept"; off, every claimant is answered and
+// acquiescence alone sorts them out. It is off because at 30 robots it did not shorten
+// the docking (docs/behavior.md, "Leader arbitration", has the counts).
 
 #include <vector>
 

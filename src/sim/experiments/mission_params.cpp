@@ -39,8 +39,8 @@ Schema<behavior::MissionSetParams> sets_schema() {
   s.integer("nav_passes", &P::nav_passes, d.nav_passes, 1, 10, "1",
             "navigate-to-rear: planning passes (later ones from the approach point)");
   s.boolean("leader_arbitrates", &P::leader_arbitrates, d.leader_arbitrates,
-            "the docking leader serves one partner and answers a claimant within its tau of "
-            "the partner's claim \"busy\" (an extension of 5.3.1)");
+            "the docking leader serves one partner, answers it \"accept\" and other claimants "
+            "\"busy\" (a takeover only after theta / delta_slow; an extension of 5.3.1)");
   s.number("accept_wait_s", &P::accept_wait_s, d.accept_wait_s, Bounds::above(0), "s",
            "with leader_arbitrates, determine-relative-position waits at most this long "
            "after its look for the leader's accept (raised to two frame periods)");
