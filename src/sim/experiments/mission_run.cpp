@@ -4,11 +4,13 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <iostream>
 #include <memory>
 #include <numbers>
 #include <optional>
 #include <random>
+#include <vector>
 
 #include "behavior/controller.hpp"
 #include "behavior/determine_relative_position.hpp"
@@ -150,6 +152,10 @@ class Mission final : public behavior::AllianceObserver {
   // just retreated from a failed attempt, keeps out of the lane (wait_lane_m,
   // wait_behind_m): a scripted move across it.
   void keep_clear(int id, bool retreated = false);
+  // A scripted move of robot r: each of `moves` starts one drive or turn, the next runs
+  // when it ends (motion done or contact); then the robot is released and `done` runs.
+  void run_script(Robot& r, std::vector<std::function<void()>> moves,
+                  std::function<void()> done = {});
   double t() const { return sim_.now().to_seconds(); }
   // A request's latency at most, for scaling timeouts: the mean frame period over the
   // MAC (0.5 s before two frames), ideal.latency_s on the ideal medium.
@@ -624,20 +630,7 @@ void Mission::keep_clear(int id, bool retreated) {
   const double k = ry >= 0 ? 1.0 : -1.0;
   const double turn = wrap(est->theta + k * std::numbers::pi / 2);
   const double out = cfg_.wait_lane_m - std::abs(ry);
-  r.scripted = true;
-  auto step = std::make_shared<int>(0);
-  r.script_next = [this, &r, step, turn, out] {
-    switch ((*step)++) {
-      case 0:
-        return r.turn(turn);
-      case 1:
-        return r.drive(out);
-      default:
-        r.scripted = false;
-        sim_.schedule(des::Time{}, [&r] { r.script_next = nullptr; });
-    }
-  };
-  r.script_next();
+  run_script(r, {[&r, turn] { r.turn(turn); }, [&r, out] { r.drive(out); }});
 }
 
 void Mission::activated(behavior::RobotId r, SetId s, des::Time at, behavior::ActivationCause c) {
@@ -676,23 +669,24 @@ void Mission::deactivated(behavior::RobotId r, SetId s, des::Time at, behavior::
 void Mission::retreat(int id) {
   Robot& r = *robots_[static_cast<std::size_t>(id)];
   if (!r.alive || r.docked || phase_ != MissionState::docking) return;
+  run_script(r,
+             {[this, &r] { r.drive(-cfg_.retreat_back_m); }, [&r] { r.turn(std::numbers::pi / 2); },
+              [this, &r] { r.drive(cfg_.retreat_side_m); }},
+             [this, id] { keep_clear(id, true); });
+}
+
+void Mission::run_script(Robot& r, std::vector<std::function<void()>> moves,
+                         std::function<void()> done) {
   r.scripted = true;
-  auto step = std::make_shared<int>(0);
-  r.script_next = [this, &r, step] {
-    switch ((*step)++) {
-      case 0:
-        return r.drive(-cfg_.retreat_back_m);
-      case 1:
-        return r.turn(std::numbers::pi / 2);
-      case 2:
-        return r.drive(cfg_.retreat_side_m);
-      default:
-        r.scripted = false;
-        sim_.schedule(des::Time{}, [this, &r] {
-          r.script_next = nullptr;
-          keep_clear(r.id_, true);
-        });
-    }
+  auto step = std::make_shared<std::size_t>(0);
+  r.script_next = [this, &r, step, moves = std::move(moves), done = std::move(done)] {
+    if (*step < moves.size()) return moves[(*step)++]();
+    r.scripted = false;
+    // script_next (and this lambda with it) is cleared on the kernel, not from inside.
+    sim_.schedule(des::Time{}, [&r, done] {
+      r.script_next = nullptr;
+      if (done) done();
+    });
   };
   r.script_next();
 }
