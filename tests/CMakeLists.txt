@@ -130,3 +130,10 @@ add_test(NAME replay_browser_test
 set_tests_properties(replay_browser_test PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)
 add_test(NAME plots_test COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli/plots_test.py
                                  $<TARGET_FILE:gremlins> ${PROJECT_SOURCE_DIR})
+
+# The golden-output corpus (tests/golden/README.md): every shipped kind's small case, its
+# whole result document and trace, and `describe` of every kind, against tests/golden/expected.
+add_test(NAME golden_tests
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/golden/golden.py
+                 --bin $<TARGET_FILE:gremlins> --root ${CMAKE_CURRENT_SOURCE_DIR}/golden --jobs 2)
+set_tests_properties(golden_tests PROPERTIES TIMEOUT 900)
