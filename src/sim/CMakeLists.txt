@@ -23,7 +23,7 @@ target_sources(gremlins_sim PRIVATE experiments/robot_params.cpp experiments/mot
                experiments/climb_trials.cpp
                experiments/climb_validation.cpp)
 target_link_libraries(gremlins_sim PUBLIC gremlins_world)
-target_link_libraries(gremlins_sim PUBLIC gremlins_mac gremlins_behavior)
+target_link_libraries(gremlins_sim PUBLIC gremlins_mac gremlins_behavior gremlins_mission)
 target_sources(gremlins_sim PRIVATE experiments/mac_params.cpp experiments/mac_team.cpp
                experiments/mac_predictions.cpp experiments/election.cpp
                experiments/world_params.cpp

@@ -207,32 +207,4 @@ void check_alliance(const AllianceConfig& c, std::size_t robots, std::size_t set
     }
 }
 
-behavior::AllianceParams alliance_params_for(const AllianceConfig& c, std::size_t robot,
-                                             std::size_t sets) {
-  behavior::AllianceParams p;
-  p.sets.resize(sets);
-  for (std::size_t j = 0; j < sets; ++j) {
-    auto& s = p.sets[j];
-    if (!c.theta.is_default()) s.theta = c.theta.at(robot, j);
-    if (!c.delta_fast.is_default()) s.delta_fast = c.delta_fast.at(robot, j);
-    if (!c.delta_slow.is_default()) s.delta_slow = c.delta_slow.at(robot, j);
-    if (!c.phi_s.is_default()) s.phi_s = c.phi_s.at(robot, j);
-    if (!c.psi_s.is_default()) s.psi_s = c.psi_s.at(robot, j);
-    if (!c.lambda_s.is_default()) s.lambda_s = c.lambda_s.at(robot, j);
-  }
-  for (const auto& [peer, rate] : c.delta_slow_by_peer)
-    p.delta_slow_by_peer.push_back({static_cast<behavior::RobotId>(peer), behavior::kIdle, rate});
-  p.class_weights = {c.class_weights.size() == 1
-                         ? std::vector<double>(behavior::kMaxClassSets, c.class_weights[0])
-                         : c.class_weights};
-  p.tau_s = c.tau_s;
-  p.rho_s = c.rho_s;
-  p.update_period_s = c.update_period_s;
-  p.acquiesce = c.acquiesce == "any_claim"     ? behavior::AcquiesceRule::any_claim
-                : c.acquiesce == "lambda_only" ? behavior::AcquiesceRule::lambda_only
-                                               : behavior::AcquiesceRule::later_claims;
-  p.post_levels = c.post_levels;
-  return p;
-}
-
 }  // namespace gremlins::sim

@@ -7,22 +7,13 @@
 
 #include <string>
 
-#include "robot/drive_plant.hpp"
-#include "robot/ir_latch.hpp"
+#include "mission/world_config.hpp"
 #include "sim/schema.hpp"
 #include "world/world_params.hpp"
 
 namespace gremlins::sim {
 
-struct WorldConfig {
-  world::ArenaParams arena{};
-  world::FootprintParams footprint{};
-  world::OpticsParams optics{};
-  world::PredictionParams prediction{};
-  robot::DriveParams drive{};
-  robot::IrNoiseParams ir_noise{};
-  world::WorldParams world() const { return {arena, footprint, optics, prediction}; }
-};
+using mission::WorldConfig;
 
 Schema<world::ArenaParams> arena_schema();
 Schema<world::FootprintParams> footprint_schema();
