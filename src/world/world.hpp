@@ -27,6 +27,9 @@
 // next command. A command that drives into the touching obstacle produces a contact event
 // immediately. Chains are rigid: a coupled robot moves with the root of its chain, and a
 // contact of any member stops the whole chain.
+//
+// The definitions: world.cpp (bodies, segments, LEDs, chains, docking), world_sensors.cpp,
+// world_motion_prediction.cpp, world_optical_prediction.cpp and world_affected.cpp.
 
 #include <cstdint>
 #include <limits>

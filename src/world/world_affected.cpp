@@ -1,0 +1,104 @@
+// World::affected_by (world.hpp): the bodies whose motion or optical predictions are stale
+// after a change of a body's segment, LEDs or coupling.
+#include "world/world.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <iterator>
+#include <vector>
+
+namespace gremlins::world {
+
+void World::affected_by(int id, double t, std::vector<int>& out) {
+  affected_by(id, t, out, aff2_);
+  std::vector<int> merged;
+  merged.reserve(out.size() + aff2_.size());
+  std::set_union(out.begin(), out.end(), aff2_.begin(), aff2_.end(), std::back_inserter(merged));
+  out.swap(merged);
+}
+
+void World::affected_by(int id, double t, std::vector<int>& motion, std::vector<int>& optics) {
+  rebin(t);
+  if (wake_all_) {
+    // The world was at rest or dark: every prediction may have been "none".
+    wake_all_ = false;
+    motion.resize(bodies_.size());
+    for (int k = 0; k < size(); ++k) motion[k] = k;
+    optics = motion;
+    for (Body& b : bodies_) {
+      b.lit_since_affected = false;
+      b.prev_v = b.prev_w = 0;
+    }
+    return;
+  }
+  const double rad = p_.footprint.radius_m();
+  const double rho = p_.optics.ring_radius_m;
+  const double horizon = p_.prediction.horizon_s;
+  const int r = bodies_[id].root;
+  const std::vector<int>& ch = bodies_[r].chain;
+  // Speed bounds of id's chain over its replaced and its new segments: a pending
+  // prediction may hold an event of the old motion, a fresh one one of the new.
+  double ov = std::abs(bodies_[r].seg.v), ow = std::abs(bodies_[r].seg.omega);
+  bool lit = false;
+  for (int m : ch) {
+    Body& b = bodies_[m];
+    ov = std::max(ov, b.prev_v);
+    ow = std::max(ow, b.prev_w);
+    b.prev_v = b.prev_w = 0;
+    lit = lit || b.lit_since_affected || b.leds.any();
+    b.lit_since_affected = false;
+  }
+  auto bound = [&](int m, double radius) { return ov + ow * (norm(bodies_[m].offset.p) + radius); };
+  // Anchors drift from the poses between rebins; widen by that drift on both sides so the
+  // grid's answer holds every body the exact tests below can keep.
+  const double drift = 2 * vcap_ * (t - std::min(last_rebin_, t));
+  const double gap = 2 * rad + p_.footprint.switch_travel_m + p_.prediction.contact_slop_m;
+  neighbours(id, t, gap + drift, near_);
+  motion.clear();
+  for (int k : near_) {
+    bool keep = bodies_[k].root == r;
+    const Vec2 pk = pose(k, t).p;
+    const double sk = speed_bound(k);
+    for (std::size_t i = 0; i < ch.size() && !keep; ++i)
+      keep = norm(pose(ch[i], t).p - pk) - gap <= (bound(ch[i], rad) + sk) * horizon;
+    if (keep) motion.push_back(k);
+  }
+  optics.clear();
+  if (emitters_.empty() && !lit) {
+    optics = ch;
+    std::sort(optics.begin(), optics.end());
+    return;
+  }
+  const double range = optics_.max_range();
+  neighbours(id, t, range + 2 * rad + drift, near_);
+  const bool few = emitters_.size() <= 32;
+  for (int k : near_) {
+    if (bodies_[k].root == r) {
+      optics.push_back(k);
+      continue;
+    }
+    if (bodies_[k].listen == 0) continue;
+    const Vec2 pk = pose(k, t).p;
+    const double rk = ring_speed(k);
+    bool needed = !few;
+    for (std::size_t i = 0; i < ch.size() && !needed; ++i) {
+      const int m = ch[i];
+      const Vec2 pm = pose(m, t).p;
+      // m as an emitter that can come within range of k,
+      if (lit && norm(pm - pk) - 2 * rho - range <= (bound(m, rho) + rk) * horizon) needed = true;
+      // or m as an occluder that can reach a line between k and an emitter in its reach.
+      for (int e : emitters_) {
+        if (needed) break;
+        if (e == k || bodies_[e].root == r) continue;
+        const Vec2 pe = pose(e, t).p;
+        const double re = ring_speed(e);
+        if (norm(pe - pk) - 2 * rho - range > (re + rk) * horizon) continue;
+        needed =
+            point_segment_distance(pm, pe, pk) - rho - rad <= (bound(m, rad) + re + rk) * horizon;
+      }
+    }
+    if (needed) optics.push_back(k);
+  }
+}
+
+}  // namespace gremlins::world
