@@ -193,6 +193,221 @@ const Json* find_path(const Json& doc, const std::string& path) {
   return cur;
 }
 
+// The top level: an object of the known keys.
+void check_keys(const Json& doc, const ConfigSource& src) {
+  if (!doc.is_object()) src.fail("<top level>", "a JSON object", &doc);
+  for (auto it = doc.begin(); it != doc.end(); ++it) {
+    bool known = false;
+    for (const auto& k : kSweepKeys) known = known || k == it.key();
+    if (!known) src.unknown_key(it.key(), it.key(), kSweepKeys);
+  }
+}
+
+// The "base" experiment: a file (relative to base_dir) or an inline object.
+void load_base(const Json& doc, const ConfigSource& src, const std::string& source_name,
+               const std::string& base_dir, SweepSpec& s) {
+  if (!doc.contains("base")) src.fail("base", "an experiment file name or an inline experiment");
+  const Json& base = doc["base"];
+  if (base.is_string()) {
+    std::filesystem::path p = base.get<std::string>();
+    if (p.is_relative()) p = std::filesystem::path(base_dir) / p;
+    s.base_source = p.lexically_normal().string();
+    std::ifstream in(p, std::ios::binary);
+    if (!in) src.fail("base", "a readable experiment file", &base);
+    std::stringstream text;
+    text << in.rdbuf();
+    try {
+      s.base = Json::parse(text.str());
+    } catch (const Json::exception& e) {  // parse_error, or out_of_range for a huge number
+      throw ConfigError(s.base_source + ": malformed JSON: " + e.what());
+    }
+  } else if (base.is_object()) {
+    s.base_source = source_name + " (base)";
+    s.base = base;
+  } else {
+    src.fail("base", "an experiment file name or an inline experiment", &base);
+  }
+  if (!s.base.is_object()) throw ConfigError(s.base_source + ": expected a JSON object");
+}
+
+void parse_grid(const Json& doc, const ConfigSource& src, SweepSpec& s) {
+  if (doc.contains("grid")) {
+    const Json& g = doc["grid"];
+    if (!g.is_object()) src.fail("grid", "an object of dotted keys", &g);
+    for (auto it = g.begin(); it != g.end(); ++it) {
+      const std::string path = "grid." + it.key();
+      GridAxis axis{it.key(), {}};
+      if (it->is_array()) {
+        axis.values.assign(it->begin(), it->end());
+      } else if (it->is_object()) {
+        axis.values = expand_range(*it, src, path);
+      } else {
+        src.fail(path, "a list of values or {\"start\", \"stop\", \"step\"}", &*it);
+      }
+      if (axis.values.empty()) src.fail(path, "at least one value", &*it);
+      (void)parse_override(axis.path + "=0");  // rejects malformed dotted keys
+      s.grid.push_back(std::move(axis));
+    }
+  }
+}
+
+// The replications, the seed (default: the base's) and the run limits.
+void parse_counts(const Json& doc, const ConfigSource& src, SweepSpec& s) {
+  auto read_count = [&](const char* key, std::uint64_t def, std::uint64_t lo) {
+    if (!doc.contains(key)) return def;
+    const Json& v = doc[key];
+    if (!v.is_number_unsigned() || v.get<std::uint64_t>() < lo)
+      src.fail(key, lo ? "an integer >= 1" : "an unsigned integer", &v);
+    return v.get<std::uint64_t>();
+  };
+  s.replications = read_count("replications", 1, 1);
+  const std::uint64_t base_seed = s.base.contains("seed") && s.base["seed"].is_number_unsigned()
+                                      ? s.base["seed"].get<std::uint64_t>()
+                                      : 1;
+  s.seed = read_count("seed", base_seed, 0);
+  s.max_events = read_count("max_events", 0, 1);
+  if (doc.contains("max_wall_s")) {
+    const Json& w = doc["max_wall_s"];
+    if (!w.is_number() || !(w.get<double>() > 0) || !(w.get<double>() <= 1e9))
+      src.fail("max_wall_s", "a number of seconds in (0, 1e9]", &w);
+    s.max_wall_s = w.get<double>();
+  }
+}
+
+// The number of grid points, checked against the bound on the runs.
+std::uint64_t grid_point_count(const SweepSpec& s, const ConfigSource& src) {
+  std::uint64_t grid_points = 1;
+  double grid_size = 1;  // for the message
+  for (const auto& a : s.grid) grid_size *= static_cast<double>(a.values.size());
+  for (const auto& a : s.grid) {
+    const auto n = mul_within(grid_points, a.values.size(), kMaxRuns);
+    const Json got = grid_size;
+    if (!n) src.fail("grid", "at most 1e8 points in all", &got);
+    grid_points = *n;
+  }
+  return grid_points;
+}
+
+void parse_ranges(const Json& doc, const ConfigSource& src, SweepSpec& s) {
+  if (doc.contains("ranges")) {
+    const Json& r = doc["ranges"];
+    if (!r.is_object()) src.fail("ranges", "an object of dotted keys", &r);
+    for (auto it = r.begin(); it != r.end(); ++it) {
+      for (const auto& a : s.grid) {
+        if (a.path == it.key())
+          src.fail("ranges." + it.key(), "a key that is not also in the grid", &*it);
+      }
+      (void)parse_override(it.key() + "=0");  // rejects malformed dotted keys
+      s.ranges.push_back(parse_range(it.key(), *it, src));
+    }
+  }
+}
+
+void parse_analysis(const Json& doc, const ConfigSource& src, SweepSpec& s) {
+  if (doc.contains("analysis")) {
+    const Json& a = doc["analysis"];
+    if (!a.is_object()) src.fail("analysis", "an object {\"sensitivity\": true}", &a);
+    reject_unknown(a, {"sensitivity", "bootstrap"}, src, "analysis");
+    bool sensitivity = false;
+    if (a.contains("sensitivity")) {
+      if (!a["sensitivity"].is_boolean())
+        src.fail("analysis.sensitivity", "true or false", &a["sensitivity"]);
+      sensitivity = a["sensitivity"].get<bool>();
+    }
+    if (sensitivity && !s.design)
+      src.fail("analysis.sensitivity", "a sweep with a \"design\" and \"ranges\"",
+               &a["sensitivity"]);
+    if (sensitivity && s.design->method != DesignMethod::kSobol)
+      src.fail("analysis.sensitivity",
+               "design.method \"sobol\" (the Saltelli scheme needs it), not \"" +
+                   std::string(to_string(s.design->method)) + "\"",
+               &a["sensitivity"]);
+    if (sensitivity && s.design->samples < 2)
+      src.fail("design.samples", "at least 2 samples for a sensitivity analysis",
+               &doc["design"]["samples"]);
+    if (a.contains("bootstrap")) {
+      const Json& b = a["bootstrap"];
+      if (!b.is_number_integer() || b.get<std::int64_t>() < 0 || b.get<std::int64_t>() > 100'000)
+        src.fail("analysis.bootstrap", "an integer in [0, 100000]", &b);
+      if (!s.design) src.fail("analysis.bootstrap", "a sweep with a sensitivity analysis", &b);
+      s.design->bootstrap = b.get<std::uint64_t>();
+    }
+    if (s.design) s.design->sensitivity = sensitivity;
+  }
+}
+
+// Checks the size of the design (its Sobol dimensions, coordinates and points) and draws
+// its unit points.
+void draw_design(const Json& doc, const ConfigSource& src, std::uint64_t grid_points,
+                 SweepSpec& s) {
+  const std::size_t d = s.ranges.size();
+  const std::size_t cols = s.design->sensitivity ? 2 * d : d;
+  if (s.design->method == DesignMethod::kSobol && cols > kMaxSobolDimensions)
+    src.fail("ranges", "at most " + std::to_string(kMaxSobolDimensions) +
+                           " Sobol dimensions (2 per key with a sensitivity analysis)");
+  if (!mul_within(s.design->samples, cols, kMaxDesignCoordinates))
+    src.fail("design.samples",
+             "samples x " + std::to_string(cols) + " columns within " +
+                 std::to_string(kMaxDesignCoordinates) + " coordinates",
+             &doc["design"]["samples"]);
+  const auto rows = mul_within(s.design->samples, s.design->sensitivity ? d + 2 : 1, kMaxRuns);
+  const auto points = rows ? mul_within(*rows, grid_points, kMaxRuns) : std::nullopt;
+  if (!points)
+    src.fail("design.samples", "at most 1e8 points in all (grid points x design rows)",
+             &doc["design"]["samples"]);
+  s.unit = unit_points(s.design->method, s.design->scramble, s.design->samples, cols, s.seed);
+}
+
+// Binds the ranged keys to the base experiment's types: integers are rounded, arrays (one
+// value per set) receive the value for every set. A base that does not resolve is
+// reported by validate_sweep with its own message.
+void bind_ranges(const Json& doc, const ConfigSource& src, const Registry* registry, SweepSpec& s) {
+  const Registry& reg = registry ? *registry : builtin_registry();
+  Json resolved;
+  try {
+    std::vector<Override> overrides;
+    const Json g0 = s.grid_point(0);
+    for (auto it = g0.begin(); it != g0.end(); ++it)
+      overrides.push_back({it.key(), it.value(), "grid"});
+    resolved = resolve_experiment(make_experiment(s.base, s.base_source, overrides), reg);
+  } catch (const ConfigError&) {
+  }
+  for (auto& axis : s.ranges) {
+    const Json* v = find_path(resolved, axis.path);
+    if (!v) continue;
+    const Json* elem = v;
+    if (v->is_array() && !v->empty()) {
+      axis.per_set = v->size();
+      elem = &(*v)[0];
+      axis.base = *v;
+    }
+    if (!axis.sets.empty()) {
+      if (axis.per_set == 0)
+        src.fail("ranges." + axis.path + ".sets",
+                 "a key that holds one value per behaviour set (the base's value there is "
+                 "not a list)",
+                 &doc["ranges"][axis.path]["sets"]);
+      for (const auto k : axis.sets) {
+        if (k > axis.per_set) {
+          const Json got = k;
+          src.fail("ranges." + axis.path + ".sets",
+                   "set numbers from 1 to " + std::to_string(axis.per_set) +
+                       " (the base's list has " + std::to_string(axis.per_set) + " values)",
+                   &got);
+        }
+      }
+    }
+    axis.integer = elem->is_number_integer();
+    if (axis.integer && axis.choices.empty() &&
+        (std::abs(axis.lo) > 9.2e18 || std::abs(axis.hi) > 9.2e18))
+      src.fail("ranges." + axis.path, "an integer range within +-9.2e18",
+               &doc["ranges"][axis.path]);
+    if (axis.integer && axis.choices.empty() && std::ceil(axis.lo) > std::floor(axis.hi))
+      src.fail("ranges." + axis.path, "a range that holds an integer (the key is an integer)",
+               &doc["ranges"][axis.path]);
+  }
+}
+
 }  // namespace
 
 std::size_t SweepSpec::grid_points() const {
@@ -271,12 +486,7 @@ Json SweepSpec::canonical() const {
 SweepSpec parse_sweep(const Json& doc, const std::string& source_name, const std::string& base_dir,
                       const Registry* registry) {
   const ConfigSource src(source_name);
-  if (!doc.is_object()) src.fail("<top level>", "a JSON object", &doc);
-  for (auto it = doc.begin(); it != doc.end(); ++it) {
-    bool known = false;
-    for (const auto& k : kSweepKeys) known = known || k == it.key();
-    if (!known) src.unknown_key(it.key(), it.key(), kSweepKeys);
-  }
+  check_keys(doc, src);
   SweepSpec s;
   s.source = source_name;
   s.name = std::filesystem::path(source_name).stem().string();
@@ -289,195 +499,24 @@ SweepSpec parse_sweep(const Json& doc, const std::string& source_name, const std
     if (!doc["description"].is_string()) src.fail("description", "a string", &doc["description"]);
     s.description = doc["description"].get<std::string>();
   }
-  if (!doc.contains("base")) src.fail("base", "an experiment file name or an inline experiment");
-  const Json& base = doc["base"];
-  if (base.is_string()) {
-    std::filesystem::path p = base.get<std::string>();
-    if (p.is_relative()) p = std::filesystem::path(base_dir) / p;
-    s.base_source = p.lexically_normal().string();
-    std::ifstream in(p, std::ios::binary);
-    if (!in) src.fail("base", "a readable experiment file", &base);
-    std::stringstream text;
-    text << in.rdbuf();
-    try {
-      s.base = Json::parse(text.str());
-    } catch (const Json::exception& e) {  // parse_error, or out_of_range for a huge number
-      throw ConfigError(s.base_source + ": malformed JSON: " + e.what());
-    }
-  } else if (base.is_object()) {
-    s.base_source = source_name + " (base)";
-    s.base = base;
-  } else {
-    src.fail("base", "an experiment file name or an inline experiment", &base);
-  }
-  if (!s.base.is_object()) throw ConfigError(s.base_source + ": expected a JSON object");
-  if (doc.contains("grid")) {
-    const Json& g = doc["grid"];
-    if (!g.is_object()) src.fail("grid", "an object of dotted keys", &g);
-    for (auto it = g.begin(); it != g.end(); ++it) {
-      const std::string path = "grid." + it.key();
-      GridAxis axis{it.key(), {}};
-      if (it->is_array()) {
-        axis.values.assign(it->begin(), it->end());
-      } else if (it->is_object()) {
-        axis.values = expand_range(*it, src, path);
-      } else {
-        src.fail(path, "a list of values or {\"start\", \"stop\", \"step\"}", &*it);
-      }
-      if (axis.values.empty()) src.fail(path, "at least one value", &*it);
-      (void)parse_override(axis.path + "=0");  // rejects malformed dotted keys
-      s.grid.push_back(std::move(axis));
-    }
-  }
-  auto read_count = [&](const char* key, std::uint64_t def, std::uint64_t lo) {
-    if (!doc.contains(key)) return def;
-    const Json& v = doc[key];
-    if (!v.is_number_unsigned() || v.get<std::uint64_t>() < lo)
-      src.fail(key, lo ? "an integer >= 1" : "an unsigned integer", &v);
-    return v.get<std::uint64_t>();
-  };
-  s.replications = read_count("replications", 1, 1);
-  const std::uint64_t base_seed = s.base.contains("seed") && s.base["seed"].is_number_unsigned()
-                                      ? s.base["seed"].get<std::uint64_t>()
-                                      : 1;
-  s.seed = read_count("seed", base_seed, 0);
-  s.max_events = read_count("max_events", 0, 1);
-  if (doc.contains("max_wall_s")) {
-    const Json& w = doc["max_wall_s"];
-    if (!w.is_number() || !(w.get<double>() > 0) || !(w.get<double>() <= 1e9))
-      src.fail("max_wall_s", "a number of seconds in (0, 1e9]", &w);
-    s.max_wall_s = w.get<double>();
-  }
-  std::uint64_t grid_points = 1;
-  double grid_size = 1;  // for the message
-  for (const auto& a : s.grid) grid_size *= static_cast<double>(a.values.size());
-  for (const auto& a : s.grid) {
-    const auto n = mul_within(grid_points, a.values.size(), kMaxRuns);
-    const Json got = grid_size;
-    if (!n) src.fail("grid", "at most 1e8 points in all", &got);
-    grid_points = *n;
-  }
-
-  if (doc.contains("ranges")) {
-    const Json& r = doc["ranges"];
-    if (!r.is_object()) src.fail("ranges", "an object of dotted keys", &r);
-    for (auto it = r.begin(); it != r.end(); ++it) {
-      for (const auto& a : s.grid) {
-        if (a.path == it.key())
-          src.fail("ranges." + it.key(), "a key that is not also in the grid", &*it);
-      }
-      (void)parse_override(it.key() + "=0");  // rejects malformed dotted keys
-      s.ranges.push_back(parse_range(it.key(), *it, src));
-    }
-  }
+  load_base(doc, src, source_name, base_dir, s);
+  parse_grid(doc, src, s);
+  parse_counts(doc, src, s);
+  const std::uint64_t grid_points = grid_point_count(s, src);
+  parse_ranges(doc, src, s);
   if (doc.contains("design")) {
     s.design = parse_design(doc["design"], src);
     if (s.ranges.empty()) src.fail("ranges", "at least one ranged key for the design");
   } else if (!s.ranges.empty()) {
     src.fail("design", "a design {\"method\", \"samples\"} for the ranges");
   }
-  if (doc.contains("analysis")) {
-    const Json& a = doc["analysis"];
-    if (!a.is_object()) src.fail("analysis", "an object {\"sensitivity\": true}", &a);
-    reject_unknown(a, {"sensitivity", "bootstrap"}, src, "analysis");
-    bool sensitivity = false;
-    if (a.contains("sensitivity")) {
-      if (!a["sensitivity"].is_boolean())
-        src.fail("analysis.sensitivity", "true or false", &a["sensitivity"]);
-      sensitivity = a["sensitivity"].get<bool>();
-    }
-    if (sensitivity && !s.design)
-      src.fail("analysis.sensitivity", "a sweep with a \"design\" and \"ranges\"",
-               &a["sensitivity"]);
-    if (sensitivity && s.design->method != DesignMethod::kSobol)
-      src.fail("analysis.sensitivity",
-               "design.method \"sobol\" (the Saltelli scheme needs it), not \"" +
-                   std::string(to_string(s.design->method)) + "\"",
-               &a["sensitivity"]);
-    if (sensitivity && s.design->samples < 2)
-      src.fail("design.samples", "at least 2 samples for a sensitivity analysis",
-               &doc["design"]["samples"]);
-    if (a.contains("bootstrap")) {
-      const Json& b = a["bootstrap"];
-      if (!b.is_number_integer() || b.get<std::int64_t>() < 0 || b.get<std::int64_t>() > 100'000)
-        src.fail("analysis.bootstrap", "an integer in [0, 100000]", &b);
-      if (!s.design) src.fail("analysis.bootstrap", "a sweep with a sensitivity analysis", &b);
-      s.design->bootstrap = b.get<std::uint64_t>();
-    }
-    if (s.design) s.design->sensitivity = sensitivity;
-  }
-  if (s.design) {
-    const std::size_t d = s.ranges.size();
-    const std::size_t cols = s.design->sensitivity ? 2 * d : d;
-    if (s.design->method == DesignMethod::kSobol && cols > kMaxSobolDimensions)
-      src.fail("ranges", "at most " + std::to_string(kMaxSobolDimensions) +
-                             " Sobol dimensions (2 per key with a sensitivity analysis)");
-    if (!mul_within(s.design->samples, cols, kMaxDesignCoordinates))
-      src.fail("design.samples",
-               "samples x " + std::to_string(cols) + " columns within " +
-                   std::to_string(kMaxDesignCoordinates) + " coordinates",
-               &doc["design"]["samples"]);
-    const auto rows = mul_within(s.design->samples, s.design->sensitivity ? d + 2 : 1, kMaxRuns);
-    const auto points = rows ? mul_within(*rows, grid_points, kMaxRuns) : std::nullopt;
-    if (!points)
-      src.fail("design.samples", "at most 1e8 points in all (grid points x design rows)",
-               &doc["design"]["samples"]);
-    s.unit = unit_points(s.design->method, s.design->scramble, s.design->samples, cols, s.seed);
-  }
+  parse_analysis(doc, src, s);
+  if (s.design) draw_design(doc, src, grid_points, s);
   if (!mul_within(s.points(), s.replications, kMaxRuns)) {
     const Json got = static_cast<double>(s.points()) * static_cast<double>(s.replications);
     src.fail("replications", "at most 1e8 runs in all (points x replications)", &got);
   }
-
-  // Bind the ranged keys to the base experiment's types: integers are rounded, arrays (one
-  // value per set) receive the value for every set. A base that does not resolve is
-  // reported by validate_sweep with its own message.
-  if (!s.ranges.empty()) {
-    const Registry& reg = registry ? *registry : builtin_registry();
-    Json resolved;
-    try {
-      std::vector<Override> overrides;
-      const Json g0 = s.grid_point(0);
-      for (auto it = g0.begin(); it != g0.end(); ++it)
-        overrides.push_back({it.key(), it.value(), "grid"});
-      resolved = resolve_experiment(make_experiment(s.base, s.base_source, overrides), reg);
-    } catch (const ConfigError&) {
-    }
-    for (auto& axis : s.ranges) {
-      const Json* v = find_path(resolved, axis.path);
-      if (!v) continue;
-      const Json* elem = v;
-      if (v->is_array() && !v->empty()) {
-        axis.per_set = v->size();
-        elem = &(*v)[0];
-        axis.base = *v;
-      }
-      if (!axis.sets.empty()) {
-        if (axis.per_set == 0)
-          src.fail("ranges." + axis.path + ".sets",
-                   "a key that holds one value per behaviour set (the base's value there is "
-                   "not a list)",
-                   &doc["ranges"][axis.path]["sets"]);
-        for (const auto k : axis.sets) {
-          if (k > axis.per_set) {
-            const Json got = k;
-            src.fail("ranges." + axis.path + ".sets",
-                     "set numbers from 1 to " + std::to_string(axis.per_set) +
-                         " (the base's list has " + std::to_string(axis.per_set) + " values)",
-                     &got);
-          }
-        }
-      }
-      axis.integer = elem->is_number_integer();
-      if (axis.integer && axis.choices.empty() &&
-          (std::abs(axis.lo) > 9.2e18 || std::abs(axis.hi) > 9.2e18))
-        src.fail("ranges." + axis.path, "an integer range within +-9.2e18",
-                 &doc["ranges"][axis.path]);
-      if (axis.integer && axis.choices.empty() && std::ceil(axis.lo) > std::floor(axis.hi))
-        src.fail("ranges." + axis.path, "a range that holds an integer (the key is an integer)",
-                 &doc["ranges"][axis.path]);
-    }
-  }
+  if (!s.ranges.empty()) bind_ranges(doc, src, registry, s);
   return s;
 }
 
