@@ -1,6 +1,12 @@
 add_library(gremlins_mac
   fake_radio.cpp
   mac.cpp
+  mac_ar_tdma.cpp
+  mac_election.cpp
+  mac_follower.cpp
+  mac_leader.cpp
+  mac_sign_boards.cpp
+  mac_sync_assigned.cpp
   messages.cpp
   phy_radio.cpp
   slot_timing.cpp)

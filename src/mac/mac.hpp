@@ -58,6 +58,11 @@
 // messages whose ids or counts lie outside the fleet (MacParams::fleet_size): wire data
 // never sizes memory or a timer. A follower answers polls only inside a frame whose sync
 // it heard from its own leader.
+//
+// Member definitions: mac.cpp (construction, power, sending, receive and dispatch),
+// mac_sign_boards.cpp (board store, requests), mac_election.cpp (listening, claims, role
+// changes), mac_follower.cpp (joining, follower), mac_leader.cpp (leader receive, frame
+// start and end), mac_ar_tdma.cpp and mac_sync_assigned.cpp (the slots of a leader's frame).
 
 #include <cstdint>
 #include <deque>
