@@ -9,6 +9,8 @@ add_library(gremlins_mac
   mac_sync_assigned.cpp
   messages.cpp
   phy_radio.cpp
-  slot_timing.cpp)
+  predictions.cpp
+  slot_timing.cpp
+  team.cpp)
 target_link_libraries(gremlins_mac PUBLIC gremlins_phy gremlins_des)
 gremlins_layer(gremlins_mac mac)

@@ -24,8 +24,8 @@ target_sources(gremlins_sim PRIVATE experiments/robot_params.cpp experiments/mot
                experiments/climb_validation.cpp)
 target_link_libraries(gremlins_sim PUBLIC gremlins_world)
 target_link_libraries(gremlins_sim PUBLIC gremlins_mac gremlins_behavior)
-target_sources(gremlins_sim PRIVATE experiments/mac_params.cpp experiments/mac_team.cpp
-               experiments/mac_predictions.cpp experiments/election.cpp
+target_sources(gremlins_sim PRIVATE experiments/mac_params.cpp experiments/mac_team_params.cpp
+               experiments/election.cpp
                experiments/world_params.cpp
                experiments/failure_detection.cpp experiments/frame.cpp)
 target_sources(gremlins_sim PRIVATE experiments/mission_params.cpp experiments/mission_run.cpp

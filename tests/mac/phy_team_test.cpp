@@ -1,17 +1,17 @@
-// Whole-stack scenarios: the MAC over PhyRadio over the bit-level PHY (sim::Team).
+// Whole-stack scenarios: the MAC over PhyRadio over the bit-level PHY (mac::Team).
 
 #include <gtest/gtest.h>
 
 #include "mac/phy_radio.hpp"
-#include "sim/experiments/mac_predictions.hpp"
-#include "sim/experiments/mac_team.hpp"
+#include "mac/predictions.hpp"
+#include "mac/team.hpp"
 
 namespace gremlins::mac {
 namespace {
 
 using des::Time;
 
-struct Recorder : sim::TeamRecorder {
+struct Recorder : TeamRecorder {
   std::vector<std::pair<RobotId, Time>> leaders;
   void became_leader(RobotId r, Time t) override {
     TeamRecorder::became_leader(r, t);
@@ -29,7 +29,7 @@ TEST(PhyRadio, AirtimeIsTenBitTimesPerFramedByte) {
 
 TEST(PhyTeam, ThreeRobotsFormInTheOrderOfFigure5_18) {
   Recorder rec;
-  sim::Team team({}, {}, 3, 30, des::RandomStreams(1, 0), &rec);
+  Team team({}, {}, 3, 30, des::RandomStreams(1, 0), &rec);
   for (int i = 0; i < 3; ++i)
     team.sim().schedule_at(Time::s(5 * i), [&team, i] { team.mac(i).power_on(); });
   team.sim().run_until(Time::s(16));
@@ -61,14 +61,14 @@ TEST(PhyTeam, KilledFollowerIsDroppedWithinThePredictedNumberOfFrames) {
     MacParams p;
     p.missed_polls = misses;
     Recorder rec;
-    sim::Team team({}, p, 6, 30, des::RandomStreams(2, 0), &rec);
+    Team team({}, p, 6, 30, des::RandomStreams(2, 0), &rec);
     team.warm_start(0);
     const Time kill = Time::from_seconds(5.3);
     team.sim().schedule_at(kill, [&] { team.mac(3).power_off(); });
     team.sim().run_until(Time::s(20));
     ASSERT_EQ(rec.removals.size(), 1u) << misses;
     EXPECT_EQ(rec.removals[0].b, 3);
-    const auto pred = sim::predict_follower_detection(team.timing(), p, 5);
+    const auto pred = predict_follower_detection(team.timing(), p, 5);
     const double latency = (rec.removals[0].t - kill).to_seconds();
     EXPECT_GE(latency, pred.min_s);
     EXPECT_LE(latency, pred.max_s);
@@ -78,7 +78,7 @@ TEST(PhyTeam, KilledFollowerIsDroppedWithinThePredictedNumberOfFrames) {
 
 TEST(PhyTeam, KilledLeaderIsReplacedAndTheTeamReforms) {
   Recorder rec;
-  sim::Team team({}, {}, 6, 30, des::RandomStreams(3, 0), &rec);
+  Team team({}, {}, 6, 30, des::RandomStreams(3, 0), &rec);
   team.warm_start(0);
   const Time kill = Time::from_seconds(4.1);
   team.sim().schedule_at(kill, [&] { team.mac(0).power_off(); });
@@ -87,7 +87,7 @@ TEST(PhyTeam, KilledLeaderIsReplacedAndTheTeamReforms) {
   // slot; every extra leader must then have yielded.
   ASSERT_GE(rec.leaders.size(), 1u);
   EXPECT_EQ(rec.leaders.size() - 1, rec.yields);
-  const auto pred = sim::predict_leader_detection(team.timing(), {}, 5);
+  const auto pred = predict_leader_detection(team.timing(), {}, 5);
   const double latency = (rec.leaders[0].second - kill).to_seconds();
   EXPECT_GE(latency, pred.min_s);
   EXPECT_LE(latency, pred.max_s);
@@ -100,11 +100,11 @@ TEST(PhyTeam, SignBoardCopiesAreNeitherLostNorDuplicated) {
   for (const auto schedule : {Schedule::ar_tdma, Schedule::sync_assigned}) {
     MacParams p;
     p.schedule = schedule;
-    sim::TeamRecorder rec;
-    sim::Team team({}, p, 5, 40, des::RandomStreams(4, 0), &rec);
+    TeamRecorder rec;
+    Team team({}, p, 5, 40, des::RandomStreams(4, 0), &rec);
     std::uint8_t frame = 0;
     int checked = 0;
-    rec.on_frame = [&](const sim::TeamRecorder::Frame&) {
+    rec.on_frame = [&](const TeamRecorder::Frame&) {
       // Every robot holds every peer's board of the previous frame, received once per
       // frame: updates == frames so far.
       if (frame >= 2) {

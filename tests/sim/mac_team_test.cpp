@@ -1,4 +1,4 @@
-#include "sim/experiments/mac_team.hpp"
+#include "sim/experiments/mac_team_params.hpp"
 
 #include <gtest/gtest.h>
 
@@ -44,7 +44,7 @@ TEST(MacTeam, ListenTimeNotAboveTheLongestSilenceIsRejectedAtResolveTime) {
 }
 
 TEST(MacTeam, LongestSilenceCountsJoinSlotsJitterAndIdle) {
-  const phy::PhyParams phy = mac_phy_defaults();
+  const phy::PhyParams phy = mac::mac_phy_defaults();
   mac::MacParams p;
   const auto air = [&](std::size_t n) { return mac::PhyRadio::airtime_for(phy, 0x80, n); };
   const auto ta = des::Time::from_seconds(phy.radio.turnaround_s);

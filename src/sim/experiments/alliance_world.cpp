@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <random>
 
-#include "sim/experiments/mac_team.hpp"
+#include "sim/experiments/mac_team_params.hpp"
 
 namespace gremlins::sim {
 
@@ -43,7 +43,7 @@ void check_medium(const AllianceMedium& m, std::size_t robots, double duration_s
 // boards are indexed by task as they arrive (SignBoardView's receive hook).
 class AllianceWorld::MacComms final : public behavior::Comms {
  public:
-  MacComms(mac::Mac& view, const behavior::TaskTable& table, const TeamRecorder& rec)
+  MacComms(mac::Mac& view, const behavior::TaskTable& table, const mac::TeamRecorder& rec)
       : view_(view), table_(table), rec_(rec), by_task_(table.task_count() + 1u) {
     view_.set_receive_hook(
         [this](mac::RobotId from, const mac::BoardCopy& c) { receive(from, c); });
@@ -125,7 +125,7 @@ class AllianceWorld::MacComms final : public behavior::Comms {
   mac::Mac& view_;
   RequestHandler handler_;
   const behavior::TaskTable& table_;
-  const TeamRecorder& rec_;
+  const mac::TeamRecorder& rec_;
   std::vector<std::vector<behavior::PeerClaim>> by_task_;
 };
 
@@ -136,8 +136,8 @@ AllianceWorld::AllianceWorld(const AllianceMedium& m, const behavior::TaskTable&
   if (m.medium == "mac") {
     mac::MacParams mp = m.mac;
     mp.board_progress = true;
-    rec_ = std::make_unique<TeamRecorder>();
-    team_ = std::make_unique<Team>(m.phy, mp, robots, m.snr_db, streams, rec_.get(), m.layout);
+    rec_ = std::make_unique<mac::TeamRecorder>();
+    team_ = std::make_unique<mac::Team>(m.phy, mp, robots, m.snr_db, streams, rec_.get(), m.layout);
     for (int r = 0; r < robots; ++r) {
       mac_comms_.push_back(std::make_unique<MacComms>(team_->mac(r), table, *rec_));
       endpoints_.push_back(mac_comms_.back().get());

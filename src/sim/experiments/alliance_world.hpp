@@ -2,7 +2,7 @@
 // The medium an ALLIANCE experiment runs over, chosen by the experiment key `medium`:
 //   "ideal"  behavior::IdealMedium: boards every rho_s, `ideal.latency_s` later, each lost
 //            with probability `ideal.loss` (fast; for tests and sweeps);
-//   "mac"    AR-TDMA over the bit-level PHY (sim::Team): robot 0 leads every other robot
+//   "mac"    AR-TDMA over the bit-level PHY (mac::Team): robot 0 leads every other robot
 //            from t = 0 (warm start: the election is not part of these experiments), each
 //            robot posts its board through its MAC, which sends it in its data slot once
 //            per frame, so rho is ignored and the measured frame period is reported.
@@ -23,9 +23,9 @@
 #include "des/random_streams.hpp"
 #include "des/simulator.hpp"
 #include "mac/params.hpp"
+#include "mac/team.hpp"
 #include "phy/params.hpp"
 #include "sim/experiments/mac_params.hpp"
-#include "sim/experiments/mac_team.hpp"
 #include "sim/experiments/phy_params.hpp"
 #include "sim/schema.hpp"
 
@@ -34,7 +34,7 @@ namespace gremlins::sim {
 struct AllianceMedium {
   std::string medium = "ideal";
   behavior::IdealMediumParams ideal;
-  phy::PhyParams phy = mac_phy_defaults();  // as every MAC experiment: CRC and escaping
+  phy::PhyParams phy = mac::mac_phy_defaults();  // as every MAC experiment: CRC and escaping
   mac::MacParams mac;
   double snr_db = 30;
   std::string layout = "equal_snr";
@@ -55,7 +55,7 @@ void add_medium_params(Schema<Cfg>& s) {
   s.group("ideal", static_cast<behavior::IdealMediumParams Cfg::*>(&AllianceMedium::ideal),
           ideal_medium_schema(), "ideal medium parameters");
   s.group("phy", static_cast<phy::PhyParams Cfg::*>(&AllianceMedium::phy),
-          phy_schema(mac_phy_defaults()), "PHY parameters (medium mac)");
+          phy_schema(mac::mac_phy_defaults()), "PHY parameters (medium mac)");
   s.group("mac", static_cast<mac::MacParams Cfg::*>(&AllianceMedium::mac), mac_schema(),
           "MAC parameters (medium mac)");
   s.number("snr_db", static_cast<double Cfg::*>(&AllianceMedium::snr_db), d.snr_db,
@@ -88,8 +88,8 @@ class AllianceWorld {
   // Medium mac: powers robot's radio up (cold start); no-op on the ideal medium.
   void power_on(int robot);
   // The MAC team and its recorder (medium mac), null on the ideal medium.
-  Team* team() { return team_.get(); }
-  TeamRecorder* recorder() { return rec_.get(); }
+  mac::Team* team() { return team_.get(); }
+  mac::TeamRecorder* recorder() { return rec_.get(); }
   // rho (ideal) or the mean frame period measured so far (mac; 0 before two frames).
   double broadcast_period_s() const;
   // Medium-specific metrics: "medium", and for the MAC its frames, boards received and
@@ -103,8 +103,8 @@ class AllianceWorld {
   std::unique_ptr<des::Simulator> own_sim_;
   std::unique_ptr<behavior::IdealMedium> ideal_;
   std::vector<behavior::Comms*> endpoints_;
-  std::unique_ptr<TeamRecorder> rec_;
-  std::unique_ptr<Team> team_;
+  std::unique_ptr<mac::TeamRecorder> rec_;
+  std::unique_ptr<mac::Team> team_;
   std::vector<std::unique_ptr<MacComms>> mac_comms_;
 };
 

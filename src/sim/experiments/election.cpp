@@ -2,7 +2,7 @@
 
 #include <random>
 
-#include "sim/experiments/mac_team.hpp"
+#include "sim/experiments/mac_team_params.hpp"
 #include "sim/run_timer.hpp"
 #include "sim/statistics.hpp"
 
@@ -60,9 +60,9 @@ class ElectionExperiment final : public TypedExperiment<ElectionConfig> {
 
   RunResult run_typed(const ElectionConfig& cfg, const RunContext& ctx) const override {
     const des::RandomStreams streams(ctx.seed, ctx.run);
-    TeamRecorder rec;
-    Team team(cfg.phy, cfg.mac, static_cast<int>(cfg.robots), cfg.snr_db, streams, &rec,
-              cfg.layout);
+    mac::TeamRecorder rec;
+    mac::Team team(cfg.phy, cfg.mac, static_cast<int>(cfg.robots), cfg.snr_db, streams, &rec,
+                   cfg.layout);
     auto& sim = team.sim();
     des::Engine rng = streams.stream("election/power-up");
     std::uniform_real_distribution<double> u(0, cfg.window_s);
@@ -75,7 +75,7 @@ class ElectionExperiment final : public TypedExperiment<ElectionConfig> {
     }
     des::Time formed_at = des::Time::max();
     const auto n = static_cast<std::size_t>(cfg.robots);
-    rec.on_frame = [&](const TeamRecorder::Frame& f) {
+    rec.on_frame = [&](const mac::TeamRecorder::Frame& f) {
       if (f.members + 1 == n && sim.now() >= last_on && team.formed()) {
         formed_at = sim.now();
         sim.stop();

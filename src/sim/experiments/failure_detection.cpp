@@ -2,8 +2,8 @@
 
 #include <random>
 
-#include "sim/experiments/mac_predictions.hpp"
-#include "sim/experiments/mac_team.hpp"
+#include "mac/predictions.hpp"
+#include "sim/experiments/mac_team_params.hpp"
 #include "sim/run_timer.hpp"
 #include "sim/statistics.hpp"
 
@@ -22,7 +22,7 @@ struct FailureConfig {
   std::int64_t trials = 20;
 };
 
-class Trials final : public TeamRecorder {
+class Trials final : public mac::TeamRecorder {
  public:
   Trials(const FailureConfig& cfg, const des::RandomStreams& streams)
       : cfg_(cfg),
@@ -32,7 +32,7 @@ class Trials final : public TeamRecorder {
     frame_ = team_.timing().frame_full(cfg.robots - 1);
   }
 
-  Team& team() { return team_; }
+  mac::Team& team() { return team_; }
   des::Time predicted_frame() const { return frame_; }
   std::vector<double> latencies, reforms;
   std::uint64_t false_removals = 0, false_losses = 0, phantom_removals = 0;
@@ -46,7 +46,7 @@ class Trials final : public TeamRecorder {
   }
 
   void member_removed(mac::RobotId l, mac::RobotId r, des::Time t) override {
-    TeamRecorder::member_removed(l, r, t);
+    mac::TeamRecorder::member_removed(l, r, t);
     if (phase_ == Phase::detecting && !leader_victim() && r == victim_) {
       detected(t);
     } else if (r >= team_.size()) {
@@ -56,15 +56,15 @@ class Trials final : public TeamRecorder {
     }
   }
   void became_leader(mac::RobotId r, des::Time t) override {
-    TeamRecorder::became_leader(r, t);
+    mac::TeamRecorder::became_leader(r, t);
     if (phase_ != Phase::steady && leader_victim()) ++claims_;
   }
   void leader_lost(mac::RobotId r, des::Time t) override {
-    TeamRecorder::leader_lost(r, t);
+    mac::TeamRecorder::leader_lost(r, t);
     if (!(phase_ == Phase::detecting && leader_victim())) ++false_losses;
   }
   void frame_started(mac::RobotId l, des::Time t, std::size_t m) override {
-    TeamRecorder::frame_started(l, t, m);
+    mac::TeamRecorder::frame_started(l, t, m);
     if (phase_ == Phase::detecting && leader_victim() && l != victim_) {
       detected(t);
     } else if (phase_ == Phase::reforming && static_cast<int>(m) + 1 == team_.size() &&
@@ -118,7 +118,7 @@ class Trials final : public TeamRecorder {
 
   const FailureConfig& cfg_;
   des::Engine rng_;
-  Team team_;
+  mac::Team team_;
   des::Time frame_;
   Phase phase_ = Phase::steady;
   mac::RobotId victim_ = 0;
@@ -166,8 +166,8 @@ class FailureDetectionExperiment final : public TypedExperiment<FailureConfig> {
     const Elapsed elapsed = timer.elapsed();
     const auto& t = trials.team().timing();
     const auto n = cfg.robots - 1;
-    const auto pred = cfg.victim == "leader" ? predict_leader_detection(t, cfg.mac, n)
-                                             : predict_follower_detection(t, cfg.mac, n);
+    const auto pred = cfg.victim == "leader" ? mac::predict_leader_detection(t, cfg.mac, n)
+                                             : mac::predict_follower_detection(t, cfg.mac, n);
     RunResult out;
     out.metrics["trials_done"] = trials.latencies.size();
     out.metrics["detection_latency_s"] = distribution_json(trials.latencies);
@@ -198,7 +198,7 @@ class FailureDetectionExperiment final : public TypedExperiment<FailureConfig> {
         trials.elections > 0
             ? Json(static_cast<double>(trials.conflicted) / static_cast<double>(trials.elections))
             : Json(nullptr);
-    out.metrics["predicted_conflict_rate"] = predict_claim_conflict(cfg.mac, n);
+    out.metrics["predicted_conflict_rate"] = mac::predict_claim_conflict(cfg.mac, n);
     out.metrics["yields"] = trials.yields;
     out.metrics["simulated_s"] = simulated;
     out.metrics["kernel_events"] = sim.stats().executed;

@@ -1,6 +1,6 @@
 #include "sim/experiments/frame.hpp"
 
-#include "sim/experiments/mac_team.hpp"
+#include "sim/experiments/mac_team_params.hpp"
 #include "sim/run_timer.hpp"
 #include "sim/statistics.hpp"
 
@@ -42,13 +42,13 @@ class FrameExperiment final : public TypedExperiment<FrameConfig> {
 
   RunResult run_typed(const FrameConfig& cfg, const RunContext& ctx) const override {
     const des::RandomStreams streams(ctx.seed, ctx.run);
-    TeamRecorder rec;
-    Team team(cfg.phy, cfg.mac, static_cast<int>(cfg.robots), cfg.snr_db, streams, &rec,
-              cfg.layout);
+    mac::TeamRecorder rec;
+    mac::Team team(cfg.phy, cfg.mac, static_cast<int>(cfg.robots), cfg.snr_db, streams, &rec,
+                   cfg.layout);
     auto& sim = team.sim();
     std::vector<double> ages;
     std::uint64_t missing = 0;
-    rec.on_frame = [&](const TeamRecorder::Frame&) {
+    rec.on_frame = [&](const mac::TeamRecorder::Frame&) {
       if (!cfg.board_ages || static_cast<std::int64_t>(rec.frames.size()) <= cfg.warmup_frames)
         return;
       const des::Time now = sim.now();

@@ -721,7 +721,7 @@ void Mission::dock_done(int follower, int leader) {
   }
   docking_leader_ = follower;
   if (cfg_.mac_follows_docking_leader && medium_.team()) {
-    Team& team = *medium_.team();
+    mac::Team& team = *medium_.team();
     const int ml = team.leader();
     if (ml >= 0 && ml != follower && team.mac(ml).hand_over(static_cast<mac::RobotId>(follower)))
       ++mac_handovers_;
@@ -998,9 +998,9 @@ Json Mission::run(Json* timing) {
     });
   }
   bool placement_started = false;
-  if (TeamRecorder* rec = medium_.recorder()) {
-    Team* team = medium_.team();
-    rec->on_frame = [&, team, last_on](const TeamRecorder::Frame& f) {
+  if (mac::TeamRecorder* rec = medium_.recorder()) {
+    mac::Team* team = medium_.team();
+    rec->on_frame = [&, team, last_on](const mac::TeamRecorder::Frame& f) {
       if (static_cast<int>(f.leader) != mac_leader_now_) {
         if (trace_) {
           Json j = ev("role");

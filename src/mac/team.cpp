@@ -1,4 +1,4 @@
-#include "sim/experiments/mac_team.hpp"
+#include "mac/team.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -7,9 +7,8 @@
 
 #include "phy/path_loss.hpp"
 #include "phy/transceiver.hpp"
-#include "sim/config_error.hpp"
 
-namespace gremlins::sim {
+namespace gremlins::mac {
 
 phy::PhyParams mac_phy_defaults() {
   phy::PhyParams p;
@@ -17,31 +16,6 @@ phy::PhyParams mac_phy_defaults() {
   p.framing.escaping = true;  // CRC bytes are arbitrary: unescaped, one equal to EOM or SOM
                               // would cut the packet (2.3% of packets)
   return p;
-}
-
-void check_team(std::int64_t robots, const phy::PhyParams& phy, const mac::MacParams& mac,
-                const ConfigSource& src, const std::string& base) {
-  const mac::Layout l{mac.id_bytes, false};
-  if (robots > static_cast<std::int64_t>(l.max_id()) + 1) {
-    const Json v = robots;
-    src.fail(join_path(base, "robots"),
-             "at most " + std::to_string(l.max_id() + 1) + " robots with mac.id_bytes = " +
-                 std::to_string(mac.id_bytes) + " (set mac.id_bytes = 2 for more)",
-             &v);
-  }
-  const auto t = mac::SlotTiming::from(
-      [&phy](std::size_t n) { return mac::PhyRadio::airtime_for(phy, 0x80, n); },
-      des::Time::from_seconds(phy.radio.turnaround_s), mac);
-  const des::Time silence = t.longest_silence();
-  if (des::Time::from_seconds(mac.listen_s) <= silence) {
-    const Json v = mac.listen_s;
-    src.fail(join_path(base, "mac.listen_s"),
-             "more than the longest silence of a running team, " +
-                 format_number(silence.to_seconds()) +
-                 " s (empty join slots + idle jitter + min_frame_period_s idle + gaps; "
-                 "docs/mac.md)",
-             &v);
-  }
 }
 
 namespace {
@@ -52,8 +26,8 @@ phy::PhyParams team_phy(phy::PhyParams p, double snr_db, const std::string& layo
 }
 }  // namespace
 
-Team::Team(const phy::PhyParams& phy, const mac::MacParams& mp, int robots, double snr_db,
-           const des::RandomStreams& streams, mac::MacObserver* observer, const std::string& layout)
+Team::Team(const phy::PhyParams& phy, const MacParams& mp, int robots, double snr_db,
+           const des::RandomStreams& streams, MacObserver* observer, const std::string& layout)
     : phy_(team_phy(phy, snr_db, layout)), channel_(sim_, phy_, streams) {
   diameter_m_ = layout == "equal_snr" ? 0.5 * phy_.radio.reference_distance_m
                                       : phy::distance_for_snr_db(phy_.radio, snr_db);
@@ -61,37 +35,37 @@ Team::Team(const phy::PhyParams& phy, const mac::MacParams& mp, int robots, doub
   for (int i = 0; i < robots; ++i) {
     const double a = 2 * std::numbers::pi * i / std::max(robots, 1);
     auto& t = channel_.add_transceiver({r * std::cos(a), r * std::sin(a)});
-    radios_.push_back(std::make_unique<mac::PhyRadio>(channel_, t));
+    radios_.push_back(std::make_unique<PhyRadio>(channel_, t));
   }
-  mac::MacParams m = mp;
+  MacParams m = mp;
   m.fleet_size = static_cast<std::uint32_t>(robots);
-  if (!radios_.empty()) timing_ = mac::SlotTiming::from(*radios_[0], m);
+  if (!radios_.empty()) timing_ = SlotTiming::from(*radios_[0], m);
   for (int i = 0; i < robots; ++i) {
-    macs_.push_back(std::make_unique<mac::Mac>(
-        sim_, *radios_[static_cast<std::size_t>(i)], static_cast<mac::RobotId>(i), m, timing_,
+    macs_.push_back(std::make_unique<Mac>(
+        sim_, *radios_[static_cast<std::size_t>(i)], static_cast<RobotId>(i), m, timing_,
         streams.stream("mac/robot/" + std::to_string(i)), observer));
   }
 }
 
 void Team::warm_start(int leader) {
-  std::vector<mac::RobotId> members;
+  std::vector<RobotId> members;
   for (int i = 0; i < size(); ++i)
-    if (i != leader) members.push_back(static_cast<mac::RobotId>(i));
+    if (i != leader) members.push_back(static_cast<RobotId>(i));
   const auto n = static_cast<std::uint32_t>(members.size());
   mac(leader).start_as_leader(members);
   for (std::uint32_t k = 0; k < n; ++k)
-    mac(members[k]).start_as_follower(static_cast<mac::RobotId>(leader), n, k + 1);
+    mac(members[k]).start_as_follower(static_cast<RobotId>(leader), n, k + 1);
 }
 
 int Team::leader() const {
   for (int i = 0; i < size(); ++i)
-    if (mac(i).role() == mac::Role::leader) return i;
+    if (mac(i).role() == Role::leader) return i;
   return -1;
 }
 
 int Team::powered() const {
   int k = 0;
-  for (int i = 0; i < size(); ++i) k += mac(i).role() != mac::Role::off;
+  for (int i = 0; i < size(); ++i) k += mac(i).role() != Role::off;
   return k;
 }
 
@@ -100,18 +74,18 @@ bool Team::formed() const {
   int alive = 0;
   for (int i = 0; i < size(); ++i) {
     const auto r = mac(i).role();
-    if (r == mac::Role::off) continue;
+    if (r == Role::off) continue;
     ++alive;
-    if (r == mac::Role::leader) {
+    if (r == Role::leader) {
       if (leader >= 0) return false;
       leader = i;
-    } else if (r != mac::Role::follower) {
+    } else if (r != Role::follower) {
       return false;
     }
   }
   if (leader < 0) return false;
   for (int i = 0; i < size(); ++i)
-    if (mac(i).role() == mac::Role::follower && mac(i).leader() != leader) return false;
+    if (mac(i).role() == Role::follower && mac(i).leader() != leader) return false;
   return static_cast<int>(mac(leader).members().size()) == alive - 1;
 }
 
@@ -147,4 +121,4 @@ std::vector<double> TeamRecorder::frame_periods_s(std::int64_t members) const {
   return out;
 }
 
-}  // namespace gremlins::sim
+}  // namespace gremlins::mac

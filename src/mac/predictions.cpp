@@ -1,23 +1,23 @@
-#include "sim/experiments/mac_predictions.hpp"
+#include "mac/predictions.hpp"
 
 #include <algorithm>
 #include <cmath>
 
-namespace gremlins::sim {
+namespace gremlins::mac {
 
-LatencyPrediction predict_follower_detection(const mac::SlotTiming& t, const mac::MacParams& p,
+LatencyPrediction predict_follower_detection(const SlotTiming& t, const MacParams& p,
                                              std::int64_t members) {
   const double f = t.frame_full(members).to_seconds();
   const double k = p.missed_polls;
   return {(k - 1) * f, (k - 0.5) * f, k * f};
 }
 
-LatencyPrediction predict_leader_detection(const mac::SlotTiming& t, const mac::MacParams& p,
+LatencyPrediction predict_leader_detection(const SlotTiming& t, const MacParams& p,
                                            std::int64_t members) {
   const double f = t.frame_full(members).to_seconds();
   const double fixed =
       p.missed_syncs * t.frame_longest(members).to_seconds() + t.guard.to_seconds() + p.listen_s;
-  if (p.schedule == mac::Schedule::ar_tdma) return {fixed - f, fixed - f / 2, fixed};
+  if (p.schedule == Schedule::ar_tdma) return {fixed - f, fixed - f / 2, fixed};
   const std::int64_t k = std::max<std::int64_t>(
       p.claim_slots_min, static_cast<std::int64_t>(p.claim_slots_per_member) * members);
   // E[min of n draws U{0..K-1}] = sum_{j=1}^{K-1} ((K - j) / K)^n
@@ -29,8 +29,8 @@ LatencyPrediction predict_leader_detection(const mac::SlotTiming& t, const mac::
   return {fixed - f, fixed - f / 2 + e_min * slot, fixed + static_cast<double>(k - 1) * slot};
 }
 
-double predict_claim_conflict(const mac::MacParams& p, std::int64_t members) {
-  if (p.schedule == mac::Schedule::ar_tdma || members < 2) return 0.0;
+double predict_claim_conflict(const MacParams& p, std::int64_t members) {
+  if (p.schedule == Schedule::ar_tdma || members < 2) return 0.0;
   const std::int64_t k = std::max<std::int64_t>(
       p.claim_slots_min, static_cast<std::int64_t>(p.claim_slots_per_member) * members);
   const double n = static_cast<double>(members);
@@ -43,4 +43,4 @@ double predict_claim_conflict(const mac::MacParams& p, std::int64_t members) {
   return pr;
 }
 
-}  // namespace gremlins::sim
+}  // namespace gremlins::mac

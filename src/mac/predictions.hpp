@@ -16,15 +16,15 @@
 #include "mac/params.hpp"
 #include "mac/slot_timing.hpp"
 
-namespace gremlins::sim {
+namespace gremlins::mac {
 
 struct LatencyPrediction {
   double min_s = 0, mean_s = 0, max_s = 0;
 };
 
-LatencyPrediction predict_follower_detection(const mac::SlotTiming& t, const mac::MacParams& p,
+LatencyPrediction predict_follower_detection(const SlotTiming& t, const MacParams& p,
                                              std::int64_t members);
-LatencyPrediction predict_leader_detection(const mac::SlotTiming& t, const mac::MacParams& p,
+LatencyPrediction predict_leader_detection(const SlotTiming& t, const MacParams& p,
                                            std::int64_t members);
 
 // Probability that the election after a leader's death (n surviving members) has two
@@ -33,6 +33,6 @@ LatencyPrediction predict_leader_detection(const mac::SlotTiming& t, const mac::
 // U{0..K-1}: P(the minimum is shared) = sum_s [((K-s)/K)^n - ((K-s-1)/K)^n
 // - n (1/K) ((K-s-1)/K)^(n-1)], about 0.12 for n = 49, K = 196 (not 1 - e^(-1/4), the
 // chance that one given robot shares its slot).
-double predict_claim_conflict(const mac::MacParams& p, std::int64_t members);
+double predict_claim_conflict(const MacParams& p, std::int64_t members);
 
-}  // namespace gremlins::sim
+}  // namespace gremlins::mac

@@ -1,0 +1,107 @@
+#pragma once
+// A robot team for the MAC experiments (election, failure-detection, frame) and the MAC's
+// whole-stack tests: one phy::Channel, one PhyRadio + Mac per robot, robots evenly on
+// a circle whose diameter gives `snr_db` on the longest link (shorter links are better),
+// or (layout "equal_snr") every link at exactly `snr_db`: the robots stand within the
+// PHY's reference distance d0 (where path loss is flat) and the reference loss is set to
+// tx_power - noise_floor - snr_db. equal_snr is an idealisation; both layouts run at
+// about the same speed (the channel shares its error tables among receivers).
+// Every Mac gets fleet_size = robots (ids from the wire beyond the team are ignored).
+// Random streams: the channel's own, and "mac/robot/<i>" per robot.
+//
+// TeamRecorder is the ground-truth observer every MAC experiment shares. The experiment-file
+// parameters of a team (and their checks) are in sim/experiments/mac_team_params.hpp.
+
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "des/random_streams.hpp"
+#include "des/simulator.hpp"
+#include "mac/mac.hpp"
+#include "mac/phy_radio.hpp"
+#include "phy/channel.hpp"
+#include "phy/params.hpp"
+
+namespace gremlins::mac {
+
+// PHY defaults wherever the MAC runs: as phy/params.hpp, but with the CRC (and the
+// escaping that keeps CRC bytes from reading as markers) on. Without the CRC
+// two packets superposed on the air (on-off keying ORs them) can decode as a valid
+// packet that nobody sent, e.g. a sync from leader A|B when A and B claim together.
+phy::PhyParams mac_phy_defaults();
+
+class Team {
+ public:
+  Team(const phy::PhyParams& phy, const MacParams& mac, int robots, double snr_db,
+       const des::RandomStreams& streams, MacObserver* observer,
+       const std::string& layout = "ring");
+
+  des::Simulator& sim() { return sim_; }
+  int size() const { return static_cast<int>(macs_.size()); }
+  Mac& mac(int i) { return *macs_[static_cast<std::size_t>(i)]; }
+  const Mac& mac(int i) const { return *macs_[static_cast<std::size_t>(i)]; }
+  PhyRadio& radio(int i) { return *radios_[static_cast<std::size_t>(i)]; }
+  const SlotTiming& timing() const { return timing_; }
+  double diameter_m() const { return diameter_m_; }
+
+  // Robot `leader` leads all others from t = now (see Mac::start_as_leader).
+  void warm_start(int leader);
+  // Exactly one leader; every other powered robot follows it and is in its member list.
+  bool formed() const;
+  int leader() const;  // the lowest-id leader, or -1
+  int powered() const;
+  // Sum over radios of the on-air time of their packets.
+  des::Time airtime_sent() const;
+
+ private:
+  des::Simulator sim_;
+  phy::PhyParams phy_;
+  phy::Channel channel_;
+  SlotTiming timing_;
+  double diameter_m_ = 0;
+  std::vector<std::unique_ptr<PhyRadio>> radios_;
+  std::vector<std::unique_ptr<Mac>> macs_;
+};
+
+class TeamRecorder : public MacObserver {
+ public:
+  struct Event {
+    RobotId a, b;
+    des::Time t;
+  };
+  std::uint64_t leaders_elected = 0, yields = 0, join_failures = 0, boards = 0;
+  std::vector<des::Time> join_times;
+  std::vector<Event> removals, additions, losses;
+  // Frame starts: leader, time, members.
+  struct Frame {
+    RobotId leader;
+    des::Time t;
+    std::size_t members;
+  };
+  std::vector<Frame> frames;
+  std::function<void(const Frame&)> on_frame;
+
+  void became_leader(RobotId, des::Time) override { ++leaders_elected; }
+  void yielded(RobotId, RobotId, des::Time) override { ++yields; }
+  void frame_started(RobotId l, des::Time t, std::size_t m) override {
+    frames.push_back({l, t, m});
+    if (on_frame) on_frame(frames.back());
+  }
+  void member_added(RobotId l, RobotId r, des::Time t) override { additions.push_back({l, r, t}); }
+  void member_removed(RobotId l, RobotId r, des::Time t) override { removals.push_back({l, r, t}); }
+  void join_sent(RobotId, des::Time t) override { join_times.push_back(t); }
+  void join_failed(RobotId, des::Time) override { ++join_failures; }
+  void leader_lost(RobotId r, des::Time t) override { losses.push_back({r, 0, t}); }
+  void board_received(RobotId, RobotId, des::Time) override { ++boards; }
+
+  // Join slots answered by two or more robots (join replies less than `window` apart).
+  std::uint64_t join_collisions(des::Time window) const;
+  // Intervals between consecutive frames of the same leader whose first frame had
+  // exactly `members` members (any count if members < 0).
+  std::vector<double> frame_periods_s(std::int64_t members) const;
+};
+
+}  // namespace gremlins::mac

@@ -1,0 +1,36 @@
+#include "sim/experiments/mac_team_params.hpp"
+
+#include <string>
+
+#include "mac/phy_radio.hpp"
+#include "mac/slot_timing.hpp"
+#include "sim/config_error.hpp"
+
+namespace gremlins::sim {
+
+void check_team(std::int64_t robots, const phy::PhyParams& phy, const mac::MacParams& mac,
+                const ConfigSource& src, const std::string& base) {
+  const mac::Layout l{mac.id_bytes, false};
+  if (robots > static_cast<std::int64_t>(l.max_id()) + 1) {
+    const Json v = robots;
+    src.fail(join_path(base, "robots"),
+             "at most " + std::to_string(l.max_id() + 1) + " robots with mac.id_bytes = " +
+                 std::to_string(mac.id_bytes) + " (set mac.id_bytes = 2 for more)",
+             &v);
+  }
+  const auto t = mac::SlotTiming::from(
+      [&phy](std::size_t n) { return mac::PhyRadio::airtime_for(phy, 0x80, n); },
+      des::Time::from_seconds(phy.radio.turnaround_s), mac);
+  const des::Time silence = t.longest_silence();
+  if (des::Time::from_seconds(mac.listen_s) <= silence) {
+    const Json v = mac.listen_s;
+    src.fail(join_path(base, "mac.listen_s"),
+             "more than the longest silence of a running team, " +
+                 format_number(silence.to_seconds()) +
+                 " s (empty join slots + idle jitter + min_frame_period_s idle + gaps; "
+                 "docs/mac.md)",
+             &v);
+  }
+}
+
+}  // namespace gremlins::sim
