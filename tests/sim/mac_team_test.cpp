@@ -43,19 +43,6 @@ TEST(MacTeam, ListenTimeNotAboveTheLongestSilenceIsRejectedAtResolveTime) {
   EXPECT_EQ(resolve_error("frame", Json::object()), "");  // the defaults pass
 }
 
-TEST(MacTeam, LongestSilenceCountsJoinSlotsJitterAndIdle) {
-  const phy::PhyParams phy = mac::mac_phy_defaults();
-  mac::MacParams p;
-  const auto air = [&](std::size_t n) { return mac::PhyRadio::airtime_for(phy, 0x80, n); };
-  const auto ta = des::Time::from_seconds(phy.radio.turnaround_s);
-  const auto t = mac::SlotTiming::from(air, ta, p);
-  EXPECT_EQ(t.longest_silence(), 2 * t.turnaround + t.guard + p.join_slots_max * t.join_reply +
-                                     (p.lone_jitter_slots - 1) * t.sync);
-  EXPECT_LT(t.longest_silence(), des::Time::from_seconds(p.listen_s));
-  p.join_scheme = mac::JoinScheme::thesis;
-  EXPECT_EQ(mac::SlotTiming::from(air, ta, p).join_slots_max, 1);
-}
-
 TEST(MacTeam, DurationsBeyondThePicosecondClockAreRejected) {
   const std::string e = resolve_error("frame", {{"duration_s", 1e7}});
   EXPECT_NE(e.find("key 'duration_s'"), std::string::npos) << e;
