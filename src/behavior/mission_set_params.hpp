@@ -8,6 +8,9 @@
 
 namespace gremlins::behavior {
 
+// navigate-to-rear's procedure (MissionSetParams::navigate).
+enum class NavigateMethod { estimate, sweep };
+
 struct MissionSetParams {
   // Receivers are read this often while a set watches them [s] (assumption: the
   // controller polls the CPLD latch at 20 Hz).
@@ -58,7 +61,7 @@ struct MissionSetParams {
   // 5.9 by their outcome, the leader estimate) or "sweep" (navigate_sweep.hpp: the four
   // steps driven by the receivers and the encoders). Default "estimate": docs/behavior.md
   // gives the docking-trials figures of both and why.
-  std::string navigate = "estimate";
+  NavigateMethod navigate = NavigateMethod::estimate;
   // sweep: a watched leg (parallel run, drive-around, sweep) longer than this means the
   // beam was missed and the set fails [m] (assumption: the 5' arena's side, 1.5 m).
   double sweep_max_m = 1.5;

@@ -28,7 +28,8 @@ target_sources(gremlins_sim PRIVATE experiments/mac_params.cpp experiments/mac_t
                experiments/election.cpp
                experiments/world_params.cpp
                experiments/failure_detection.cpp experiments/frame.cpp)
-target_sources(gremlins_sim PRIVATE experiments/mission_params.cpp experiments/mission_run.cpp
+target_sources(gremlins_sim PRIVATE experiments/mission_params.cpp experiments/mission_json.cpp
+               experiments/mission_trace.cpp
                experiments/mission.cpp)
 target_sources(gremlins_sim PRIVATE trace.cpp alliance_trace.cpp experiments/alliance_params.cpp
                experiments/alliance_world.cpp experiments/alliance_takeover.cpp
@@ -41,3 +42,7 @@ file(READ ${CMAKE_CURRENT_SOURCE_DIR}/replay_page.html GREMLINS_REPLAY_PAGE_TEXT
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/replay_page.html)
 configure_file(replay_page.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/sim/replay_page_template.hpp @ONLY)
 target_sources(gremlins_sim PRIVATE replay_pack.cpp replay_page.cpp)
+# The mission layer's sources, built here until the climbing trial moves below sim.
+foreach(f table sensor_models robot_io world_driver scripts docking faults climbing mission medium)
+  target_sources(gremlins_sim PRIVATE ${PROJECT_SOURCE_DIR}/src/mission/${f}.cpp)
+endforeach()

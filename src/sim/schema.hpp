@@ -152,6 +152,40 @@ class Schema {
     return *this;
   }
 
+  // An enum parameter named by strings: the document and the emitted config carry the
+  // option's name, the model gets the enum value.
+  template <class E>
+  requires std::is_enum_v<E> Schema& choice(std::string key, E Cfg::*member, E def,
+                                            std::vector<std::pair<std::string, E>> options,
+                                            std::string meaning) {
+    std::vector<std::string> names;
+    std::string def_name;
+    for (const auto& [n, e] : options) {
+      names.push_back(n);
+      if (e == def) def_name = n;
+    }
+    std::string list;
+    for (std::size_t i = 0; i < names.size(); ++i) list += (i ? ", \"" : "\"") + names[i] + "\"";
+    std::string expected = "one of " + list;
+    add(
+        {key, "string", "", Json(def_name), expected, std::move(meaning)},
+        [=](const Json* v, Cfg& c, const ConfigSource& src, const std::string& path) {
+          if (!v) return void(c.*member = def);
+          if (!v->is_string()) src.fail(path, expected, v);
+          const auto s = v->get<std::string>();
+          for (const auto& [n, e] : options)
+            if (n == s) return void(c.*member = e);
+          const std::string near = nearest_key(s, names);
+          src.fail(path, expected + (near.empty() ? "" : " (did you mean \"" + near + "\"?)"), v);
+        },
+        [=](const Cfg& c) {
+          for (const auto& [n, e] : options)
+            if (e == c.*member) return Json(n);
+          return Json(nullptr);
+        });
+    return *this;
+  }
+
   // Any other type: `parse` turns the JSON value into a T (calling src.fail on bad input),
   // `emit` turns a T back into JSON.
   template <class T, class Parse, class Emit>

@@ -13,7 +13,7 @@ using des::Time;
 // request field per data slot.
 TEST(AllianceWorld, RequestsOverTheMacReachTheirAddresseeWithinAFrameOrTwo) {
   AllianceMedium m;
-  m.medium = "mac";
+  m.medium = mission::MediumKind::mac;
   m.mac.request_fields = 1;
   const behavior::TaskTable table(3, {{"c", {1, 2}}});
   const des::RandomStreams streams(11, 0);
@@ -32,7 +32,7 @@ TEST(AllianceWorld, RequestsOverTheMacReachTheirAddresseeWithinAFrameOrTwo) {
   EXPECT_LE(got[0].received.to_seconds() - 20.0, 2 * period + 0.5);
   // Without request fields the MAC cannot carry them, and says so.
   AllianceMedium plain;
-  plain.medium = "mac";
+  plain.medium = mission::MediumKind::mac;
   AllianceWorld w2(plain, table, 2, 1.0, 10.0, streams);
   EXPECT_FALSE(w2.comms(1).send_request(0, 1, 1));
 }

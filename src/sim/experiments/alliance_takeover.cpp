@@ -196,7 +196,7 @@ class AllianceTakeoverExperiment final : public TypedExperiment<TakeoverConfig> 
     if (ctx.trace) {
       Json meta = alliance_trace_meta(table);
       meta["robots"] = robots;
-      meta["medium"] = cfg.medium;
+      meta["medium"] = mission::medium_name(cfg.medium);
       ctx.trace->header(name(), meta);
       tracer.emplace(*ctx.trace);
       tee.add(&*tracer);
@@ -254,7 +254,7 @@ class AllianceTakeoverExperiment final : public TypedExperiment<TakeoverConfig> 
     m["acquiescences"] = rec.acquiescences;
     m["boards_heard"] = rec.boards_heard;
     m["broadcast_period_s"] = world.broadcast_period_s();
-    world.add_metrics(m);
+    add_medium_metrics(world.stats(), m);
     m["kernel_events"] = sim.stats().executed;
     m["simulated_s"] = sim.now().to_seconds();
     report_clock(out.timing, elapsed, sim.now().to_seconds());

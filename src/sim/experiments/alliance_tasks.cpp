@@ -332,7 +332,7 @@ class AllianceTasksExperiment final : public TypedExperiment<TasksConfig> {
     if (ctx.trace) {
       Json meta = alliance_trace_meta(table);
       meta["robots"] = robots;
-      meta["medium"] = cfg.medium;
+      meta["medium"] = mission::medium_name(cfg.medium);
       ctx.trace->header(name(), meta);
       tracer.emplace(*ctx.trace);
       tee.add(&*tracer);
@@ -390,7 +390,7 @@ class AllianceTasksExperiment final : public TypedExperiment<TasksConfig> {
     m["optimal_makespan_s"] = opt ? Json(*opt) : Json(nullptr);
     m["ratio_to_optimal"] =
         opt && rec.makespan ? Json(rec.makespan->to_seconds() / *opt) : Json(nullptr);
-    world.add_metrics(m);
+    add_medium_metrics(world.stats(), m);
     m["kernel_events"] = sim.stats().executed;
     m["simulated_s"] = sim.now().to_seconds();
     report_clock(out.timing, elapsed, sim.now().to_seconds());

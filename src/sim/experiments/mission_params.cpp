@@ -44,7 +44,9 @@ Schema<behavior::MissionSetParams> sets_schema() {
   s.number("accept_wait_s", &P::accept_wait_s, d.accept_wait_s, Bounds::above(0), "s",
            "with leader_arbitrates, determine-relative-position waits at most this long "
            "after its look for the leader's accept (raised to two frame periods)");
-  s.choice("navigate", &P::navigate, d.navigate, {"estimate", "sweep"},
+  s.choice("navigate", &P::navigate, d.navigate,
+           {{"estimate", behavior::NavigateMethod::estimate},
+            {"sweep", behavior::NavigateMethod::sweep}},
            "navigate-to-rear: steps 1-3 of figure 5.9 by their outcome (the leader estimate) "
            "or the counted sweep driven by the receivers and encoders");
   s.number("sweep_max_m", &P::sweep_max_m, d.sweep_max_m, Bounds::above(0), "m",
@@ -76,7 +78,10 @@ Schema<MissionFaults> faults_schema() {
   s.integer("kill_robot", &F::kill_robot, d.kill_robot, std::int64_t{-1}, std::int64_t{65534}, "1",
             "robot that dies at kill_at_s (-1: none)");
   s.choice("kill_role", &F::kill_role, d.kill_role,
-           {"none", "docking_leader", "mac_leader", "docking"},
+           {{"none", mission::KillRole::none},
+            {"docking_leader", mission::KillRole::docking_leader},
+            {"mac_leader", mission::KillRole::mac_leader},
+            {"docking", mission::KillRole::docking}},
            "pick the robot that dies by its role at kill_at_s instead of by id");
   s.number("kill_at_s", &F::kill_at_s, d.kill_at_s, Bounds::at_least(0), "s", "time of death");
   s.integer("deaf_robot", &F::deaf_robot, d.deaf_robot, std::int64_t{-1}, std::int64_t{65534}, "1",
@@ -119,8 +124,10 @@ Schema<MissionConfig> mission_schema(bool docking_trials) {
            "200 and 400 s with full packs: at initial_dod 0.6 the electronics' 120 mA alone "
            "empties a 350 mAh pack in about 70 minutes, so a longer limit only adds "
            "brown-outs");
-  s.choice("search", &C::search, d.search, {"methodical", "wander"},
-           "find-leader set the robots use (thesis 5.3.1 gives both)");
+  s.choice(
+      "search", &C::search, d.search,
+      {{"methodical", mission::SearchMode::methodical}, {"wander", mission::SearchMode::wander}},
+      "find-leader set the robots use (thesis 5.3.1 gives both)");
   s.number("initial_dod", &C::initial_dod, d.initial_dod, Bounds{0, 1, false, true}, "1",
            "depth of discharge of every pack at power-up (assumption: so that the climb starts "
            "inside the calibrated 0.65-0.93 range after docking)");
@@ -254,7 +261,7 @@ void check_mission(const MissionConfig& c, const ConfigSource& src) {
                  format_number(side) + " m)",
              &got);
   }
-  if (c.sets.look_s <= c.ideal.latency_s && c.medium == "ideal") {
+  if (c.sets.look_s <= c.ideal.latency_s && c.medium == mission::MediumKind::ideal) {
     const Json got = c.sets.look_s;
     src.fail("sets.look_s", "longer than ideal.latency_s (a request must arrive first)", &got);
   }

@@ -1,0 +1,110 @@
+#pragma once
+// A robot's behavior::Comms over its MAC (medium "mac"): its board goes out through
+// mac::Mac::post (sent in its data slot once per frame); received boards are indexed by
+// task as they arrive (the MAC's receive hook), so claims() answers from the latest
+// board of each peer about the task; addressed requests ride in the data slots
+// (mac.request_fields). Classes numbered 8 or more have no inhibition bit on the
+// sign-board (it carries 8): such a board inhibits nothing.
+
+#include <algorithm>
+#include <cstdint>
+#include <vector>
+
+#include "behavior/comms.hpp"
+#include "behavior/task_table.hpp"
+#include "mac/mac.hpp"
+#include "mac/team.hpp"
+
+namespace gremlins::mission {
+
+// A robot's Comms over its MAC: boards go out through SignBoardView::post; received
+// boards are indexed by task as they arrive (SignBoardView's receive hook).
+class MacComms final : public behavior::Comms {
+ public:
+  MacComms(mac::Mac& view, const behavior::TaskTable& table, const mac::TeamRecorder& rec)
+      : view_(view), table_(table), rec_(rec), by_task_(table.task_count() + 1u) {
+    view_.set_receive_hook(
+        [this](mac::RobotId from, const mac::BoardCopy& c) { receive(from, c); });
+    view_.set_request_hook([this](mac::RobotId from, const mac::MacRequest& q, des::Time at) {
+      if (!handler_) return;
+      behavior::Request r;
+      r.from = from;
+      r.to = q.to;
+      r.what = q.what;
+      r.arg = q.arg;
+      r.received = at;
+      handler_(r);
+    });
+  }
+  void post(const behavior::Board& b) override {
+    mac::SignBoard s;
+    s.active_set = b.active_set;
+    const behavior::TaskId t = table_.task_of(b.active_set);
+    const int cls = t ? table_.class_of_task(t) : -1;
+    s.inhibited_classes = cls >= 0 && cls < 8 ? static_cast<std::uint8_t>(1u << cls) : 0;
+    s.impatience = b.impatience;
+    s.acquiescence = b.acquiescence;
+    s.completed = b.completed;
+    s.instance = b.instance;
+    view_.post(s);
+  }
+  void claims(behavior::TaskId task, des::Time now, des::Time since,
+              std::vector<behavior::PeerClaim>& out) override {
+    auto& list = by_task_[task];
+    std::erase_if(list, [since](const behavior::PeerClaim& c) { return c.received <= since; });
+    for (const auto& c : list)
+      if (c.received <= now) out.push_back(c);
+  }
+  double broadcast_period_s() const override { return rec_mean_period(); }
+  // Requests ride in the data slots (mac.request_fields, at least 1 where requests are
+  // used): their latency is the frame's.
+  bool send_request(behavior::RobotId to, std::uint8_t what, std::uint8_t arg) override {
+    mac::MacRequest q;
+    q.to = to;
+    q.what = what;
+    q.arg = arg;
+    return view_.request(q);
+  }
+  void on_request(RequestHandler h) override { handler_ = std::move(h); }
+  std::size_t requests_pending() const override { return view_.requests_pending(); }
+
+ private:
+  double rec_mean_period() const {
+    const auto& f = rec_.frames;
+    if (f.size() < 2) return 0;
+    return (f.back().t - f.front().t).to_seconds() / static_cast<double>(f.size() - 1);
+  }
+  void receive(mac::RobotId from, const mac::BoardCopy& copy) {
+    const auto& b = copy.board;
+    const behavior::TaskId t =
+        b.active_set <= table_.set_count() ? table_.task_of(b.active_set) : behavior::TaskId{0};
+    for (std::size_t k = 1; k < by_task_.size(); ++k) {
+      if (k == t) continue;
+      std::erase_if(by_task_[k], [from](const behavior::PeerClaim& c) { return c.peer == from; });
+    }
+    if (t == 0) return;
+    auto& list = by_task_[t];
+    auto it =
+        std::lower_bound(list.begin(), list.end(), from,
+                         [](const behavior::PeerClaim& c, mac::RobotId id) { return c.peer < id; });
+    if (it == list.end() || it->peer != from) {
+      behavior::PeerClaim c;
+      c.peer = from;
+      it = list.insert(it, c);
+      it->set = behavior::kIdle;
+    }
+    if (it->set != b.active_set || it->instance != b.instance) it->first_heard = copy.received;
+    it->set = b.active_set;
+    it->instance = b.instance;
+    it->completed = b.completed;
+    it->received = copy.received;
+  }
+
+  mac::Mac& view_;
+  RequestHandler handler_;
+  const behavior::TaskTable& table_;
+  const mac::TeamRecorder& rec_;
+  std::vector<std::vector<behavior::PeerClaim>> by_task_;
+};
+
+}  // namespace gremlins::mission

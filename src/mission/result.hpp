@@ -1,0 +1,55 @@
+#pragma once
+// The outcome of one mission (mission.hpp), as typed values; sim/experiments/mission_json.cpp
+// writes it as the result document's metrics (docs/behavior.md, "Mission", lists them).
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "mission/medium.hpp"
+
+namespace gremlins::mission {
+
+// One dock: from the first determine-relative-position activation after the previous
+// dock to the coupling.
+struct DockRecord {
+  double start_s = -1, end_s = -1;
+  int failed_attempts = 0, takeovers = 0;
+  int follower = -1, leader = -1;
+};
+
+struct ClimbSummary {
+  std::string outcome;    // ClimbResult::outcome, or "time_limit"
+  std::string mechanism;  // ClimbResult::mechanism, or "time-limit"
+  double time_s = 0;
+  int stair_reached = 0;
+};
+
+// Charge drawn by one robot in each phase [Ah]; climbing is the climb's own battery model.
+struct PhaseCharge {
+  double election = 0, placement = 0, docking = 0, climbing = 0;
+};
+
+struct MissionResult {
+  int robots = 0;
+  std::string result;  // "done", "time_limit" or "failed: <why>"
+  std::optional<double> election_time_s;
+  std::optional<int> mac_leader, mac_leader_final;
+  std::uint64_t mac_handovers = 0;
+  std::optional<double> placement_done_s, placement_error_m, placement_heading_error_rad;
+  std::vector<DockRecord> docks;
+  int failed_attempts = 0, takeovers = 0, docks_with_takeover = 0;
+  std::optional<double> chain_time_s, docking_time_s;
+  std::uint64_t dock_attempts = 0, dock_failures = 0, requests_unsent = 0;
+  int max_in_docking_class = 0;
+  double max_docking_overlap_s = 0;
+  std::optional<ClimbSummary> climb;  // none: the climb did not start
+  std::vector<PhaseCharge> charge_used_ah;
+  std::vector<std::string> fault_events;
+  MediumStats medium;
+  std::uint64_t kernel_events = 0;
+  double simulated_s = 0;
+};
+
+}  // namespace gremlins::mission

@@ -1,0 +1,106 @@
+#include <unistd.h>
+
+#include <iostream>
+
+#include "mission/mission.hpp"
+#include "sim/experiments/alliance_world.hpp"
+#include "sim/experiments/mission_run.hpp"
+#include "sim/experiments/mission_trace.hpp"
+#include "sim/run_timer.hpp"
+
+namespace gremlins::sim {
+
+namespace {
+
+template <class T>
+Json or_null(const std::optional<T>& v) {
+  return v ? Json(*v) : Json(nullptr);
+}
+
+}  // namespace
+
+Json mission_metrics(const mission::MissionResult& r) {
+  Json m;
+  m["robots"] = r.robots;
+  m["result"] = r.result;
+  m["election_time_s"] = or_null(r.election_time_s);
+  m["mac_leader"] = or_null(r.mac_leader);
+  m["mac_leader_final"] = or_null(r.mac_leader_final);
+  m["mac_handovers"] = r.mac_handovers;
+  m["placement_done_s"] = or_null(r.placement_done_s);
+  m["placement_error_m"] = or_null(r.placement_error_m);
+  m["placement_heading_error_rad"] = or_null(r.placement_heading_error_rad);
+  Json docks = Json::array();
+  for (const auto& d : r.docks) {
+    docks.push_back({{"start_s", d.start_s},
+                     {"duration_s", d.end_s - d.start_s},
+                     {"failed_attempts", d.failed_attempts},
+                     {"takeovers", d.takeovers},
+                     {"follower", d.follower},
+                     {"leader", d.leader}});
+  }
+  m["docks"] = docks;
+  m["failed_attempts"] = r.failed_attempts;
+  m["takeovers"] = r.takeovers;
+  m["docks_with_takeover"] = r.docks_with_takeover;
+  m["chain_time_s"] = or_null(r.chain_time_s);
+  m["docking_time_s"] = or_null(r.docking_time_s);
+  m["dock_attempts"] = r.dock_attempts;
+  m["dock_failures"] = r.dock_failures;
+  m["requests_unsent"] = r.requests_unsent;
+  m["max_in_docking_class"] = r.max_in_docking_class;
+  m["max_docking_overlap_s"] = r.max_docking_overlap_s;
+  if (r.climb) {
+    m["climb"] = {{"outcome", r.climb->outcome},
+                  {"mechanism", r.climb->mechanism},
+                  {"time_s", r.climb->time_s},
+                  {"stair_reached", r.climb->stair_reached}};
+  } else {
+    m["climb"] = {{"outcome", "not_started"}, {"time_s", nullptr}};
+  }
+  Json charge = Json::array();
+  for (const auto& q : r.charge_used_ah) {
+    Json c;
+    c["election"] = q.election;
+    c["placement"] = q.placement;
+    c["docking"] = q.docking;
+    c["climbing"] = q.climbing;
+    charge.push_back(c);
+  }
+  m["charge_used_ah"] = charge;
+  Json fault_events = Json::array();
+  for (const auto& e : r.fault_events) fault_events.push_back(e);
+  m["fault_events"] = fault_events;
+  add_medium_metrics(r.medium, m);
+  m["kernel_events"] = r.kernel_events;
+  m["simulated_s"] = r.simulated_s;
+  return m;
+}
+
+Json run_mission(const MissionConfig& cfg, std::uint64_t seed, std::uint64_t run,
+                 TraceWriter* trace, Json* timing, bool progress) {
+  std::optional<MissionTrace> observer;
+  if (trace) observer.emplace(*trace);
+  // A line on stderr every 2 s of wall time while the team docks, only on a terminal.
+  const bool tty = progress && ::isatty(STDERR_FILENO) == 1;
+  const RunTimer wall;
+  double shown = 0;
+  mission::ProgressFn show;
+  if (tty) {
+    show = [&](double t, std::size_t docks) {
+      if (wall.elapsed().wall_s <= shown + 2) return;
+      shown = wall.elapsed().wall_s;
+      std::cerr << "\rmission: " << static_cast<long>(t) << " s of " << cfg.limit_s()
+                << " s simulated, " << docks << " docks" << std::flush;
+    };
+  }
+  const RunTimer timer;
+  const mission::MissionResult r =
+      mission::run_mission(cfg, seed, run, observer ? &*observer : nullptr, show);
+  const Elapsed elapsed = timer.elapsed();
+  if (tty && shown > 0) std::cerr << "\n";
+  if (timing) report_clock(*timing, elapsed, r.simulated_s);
+  return mission_metrics(r);
+}
+
+}  // namespace gremlins::sim
