@@ -1,4 +1,4 @@
-add_library(gremlins_robot ode_solver.cpp dc_motor.cpp nimh_battery.cpp scissor_lift.cpp
+add_library(gremlins_robot ode_solver.cpp dc_motor.cpp nimh_battery.cpp scissor_lift.cpp body.cpp
             distribution.cpp chain_plant.cpp drive_plant.cpp ir_latch.cpp)
 gremlins_layer(gremlins_robot robot)
 # robot -> world: the climbing chain's contacts are with the staircase geometry (plain

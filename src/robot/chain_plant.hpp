@@ -8,26 +8,11 @@
 #include <span>
 #include <vector>
 
-#include "robot/dc_motor.hpp"
-#include "robot/nimh_battery.hpp"
+#include "robot/body.hpp"
 #include "robot/ode_system.hpp"
-#include "robot/scissor_lift.hpp"
 #include "world/staircase.hpp"
 
 namespace gremlins::robot {
-
-// One robot's physical constants after per-robot variation.
-struct RobotBody {
-  MotorParams lift_motor;
-  MotorParams drive_motor;
-  ScissorLift lift;
-  NimhBattery battery;
-  double base_mass_kg;
-  double top_mass_kg;
-  double electronics_current_a;
-  double hbridge_drop_v;
-  double brownout_v;
-};
 
 class ChainPlant final : public OdeSystem {
  public:

@@ -53,12 +53,12 @@ namespace gremlins::robot {
 struct DriveParams {
   MotorParams motor{};                  // both drive motors (dc_motor.hpp defaults)
   BatteryParams battery{};              // the robot's pack (nimh_battery.hpp defaults)
-  double wheel_radius_m = 0.015;        // as sim::BodyParams (climb model)
+  double wheel_radius_m = 0.015;        // as robot::BodyParams (climb model)
   double track_m = 0.09;                // wheel separation (assumption: 10 cm wide base)
-  double mass_kg = 0.60;                // base + top tiers of sim::BodyParams
-  double rolling_coefficient = 0.05;    // as sim::BodyParams
-  double electronics_current_a = 0.12;  // as sim::BodyParams (logic, LEDs, radio)
-  double hbridge_drop_v = 1.5;          // as sim::BodyParams (L293-class bridge)
+  double mass_kg = 0.60;                // base + top tiers of robot::BodyParams
+  double rolling_coefficient = 0.05;    // as robot::BodyParams
+  double electronics_current_a = 0.12;  // as robot::BodyParams (logic, LEDs, radio)
+  double hbridge_drop_v = 1.5;          // as robot::BodyParams (L293-class bridge)
   double counts_per_rev = 16;           // encoder slots per wheel turn (assumption)
   double slip_sd = 0.02;                // sd of a wheel's slip per segment (assumption)
   double slip_limit = 0.2;              // truncation of the slip factor (assumption)

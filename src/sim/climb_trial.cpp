@@ -17,33 +17,6 @@ namespace {
 
 using Mode = ChainPlant::Mode;
 
-std::vector<RobotBody> make_bodies(const ClimbParams& p, const des::RandomStreams& streams,
-                                   const std::string& prefix, std::vector<double>& dod) {
-  std::vector<RobotBody> out;
-  for (int k = 0; k < p.robots; ++k) {
-    auto rng = streams.stream(prefix + "robot/" + std::to_string(k + 1) + "/variation");
-    const auto& v = p.variation;
-    auto draw = [&](const Distribution& d) { return p.randomize ? d.sample(rng) : d.mean(); };
-    dod.push_back(draw(v.initial_dod));
-    if (static_cast<std::size_t>(k) < p.start_dod.size()) dod.back() = p.start_dod[k];
-    MotorParams lm = p.body.lift_motor, dm = p.body.drive_motor;
-    lm.resistance_ohm *= draw(v.resistance_factor);
-    lm.torque_constant *= draw(v.torque_constant_factor);
-    dm.resistance_ohm *= draw(v.resistance_factor);
-    dm.torque_constant *= draw(v.torque_constant_factor);
-    // Drawn last, so that the earlier draws are those of a chain without this spread. A
-    // winding variant: K / f and R / f scale the no-load speed by f at the same stall
-    // torque (K V / R).
-    const double f = draw(v.lift_speed_factor);
-    lm.torque_constant /= f;
-    lm.resistance_ohm /= f;
-    out.push_back(RobotBody{lm, dm, ScissorLift(p.body.lift), NimhBattery(p.body.battery),
-                            p.body.base_mass_kg, p.body.top_mass_kg, p.body.electronics_current_a,
-                            p.body.hbridge_drop_v, p.body.brownout_v});
-  }
-  return out;
-}
-
 }  // namespace
 
 class ClimbTrial::Impl final : private GaitPlant {
@@ -53,10 +26,11 @@ class ClimbTrial::Impl final : private GaitPlant {
       : p_(p),
         log_(log_events),
         sim_(sim),
-        plant_(make_bodies(p, streams, prefix, result_.initial_dod), world::Staircase(p.stairs),
-               p.pitch_m, p.body.wheel_radius_m, p.body.rolling_coefficient,
-               p.opposed_motion_load_n, p.body.speed_epsilon, p.coupling_stiffness_n_per_m,
-               p.coupling_slip_force_n),
+        plant_(make_bodies(p.robots, p.body, p.variation, p.randomize, p.start_dod, streams, prefix,
+                           result_.initial_dod),
+               world::Staircase(p.stairs), p.pitch_m, p.body.wheel_radius_m,
+               p.body.rolling_coefficient, p.opposed_motion_load_n, p.body.speed_epsilon,
+               p.coupling_stiffness_n_per_m, p.coupling_slip_force_n),
         chain_rng_(streams.stream(prefix + "chain/faults")),
         executor_(
             sim, p.gait, p.executor, *this, [this](GaitExecutor::Stop why) { on_stop(why); },

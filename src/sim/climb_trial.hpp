@@ -60,6 +60,7 @@
 #include "behavior/gait_executor.hpp"
 #include "behavior/gait_table.hpp"
 #include "des/random_streams.hpp"
+#include "robot/body.hpp"
 #include "robot/chain_plant.hpp"
 #include "robot/dc_motor.hpp"
 #include "robot/distribution.hpp"
@@ -70,30 +71,9 @@
 
 namespace gremlins::sim {
 
-struct BodyParams {
-  robot::MotorParams lift_motor{};
-  robot::MotorParams drive_motor{};
-  robot::LiftParams lift{};
-  robot::BatteryParams battery{};
-  double base_mass_kg = 0.25;  // base tier: battery, drive motors, PCB
-  double top_mass_kg = 0.35;   // lift, support and top tiers
-  double wheel_radius_m = 0.015;
-  double rolling_coefficient = 0.05;    // rolling resistance / weight
-  double electronics_current_a = 0.12;  // ATmega8515 + ATtiny2313 + XC9532 + LEDs + radio
-  double hbridge_drop_v = 1.5;          // L293-class bridge, two transistor drops
-  double brownout_v = 5.5;              // bus voltage at which the logic supply drops out
-  double speed_epsilon = 1.0;           // [rad/s, rotor] smoothing of friction direction
-};
-
-struct VariationParams {
-  robot::Distribution initial_dod = robot::Distribution::uniform(0.65, 0.93);  // q0 / Q per robot
-  robot::Distribution resistance_factor = robot::Distribution::normal(1, 0.05, 0.8, 1.2);
-  robot::Distribution torque_constant_factor = robot::Distribution::normal(1, 0.03, 0.9, 1.1);
-  // Per-robot factor f on the lift motor's no-load speed at the same stall torque (K / f,
-  // R / f: a winding variant), so the lifts run at different speeds (thesis 7.3).
-  // 1 = every lift alike.
-  robot::Distribution lift_speed_factor = robot::Distribution::fixed(1);
-};
+// The robot body, now in the robot layer; named here for the schemas and experiments.
+using robot::BodyParams;
+using robot::VariationParams;
 
 struct FaultParams {
   double bumper_snag_per_contact = 0.0;
