@@ -12,6 +12,11 @@ std::array<double, 2> motor_derivatives(const MotorParams& m, double v, double t
           (m.torque_constant * i - m.viscous_friction * w - tau_rotor) / m.rotor_inertia};
 }
 
+double steady_speed(const MotorParams& m, double v, double tau_rotor) {
+  return (m.torque_constant * v - m.resistance_ohm * tau_rotor) /
+         (m.resistance_ohm * m.viscous_friction + m.torque_constant * m.torque_constant);
+}
+
 MotorStepResponse::MotorStepResponse(const MotorParams& m, double v, double tau_out, double i0,
                                      double w0) {
   const double L = m.inductance_h, R = m.resistance_ohm, K = m.torque_constant;

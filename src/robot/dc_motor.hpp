@@ -34,6 +34,10 @@ struct MotorParams {
 std::array<double, 2> motor_derivatives(const MotorParams& m, double v, double tau_out, double i,
                                         double w);
 
+// Steady-state rotor speed [rad/s] at terminal voltage v and load torque tau_rotor on the
+// rotor (the output torque reflected through the gearbox): R i + K w = v, K i - b w = tau.
+double steady_speed(const MotorParams& m, double v, double tau_rotor);
+
 // Closed-form response of the linear motor to a voltage step v (with constant output load
 // torque tau_out) from the state {i0, w0} at t = 0: y(t) = y_ss + exp(A t) (y0 - y_ss),
 // with exp(A t) for the 2x2 system matrix in closed form (distinct real, complex or

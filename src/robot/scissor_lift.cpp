@@ -49,6 +49,12 @@ double ScissorLift::load_torque(double u, double w_n, double w_rod, double w_eps
   return tg + tg * (1.0 / p_.screw_efficiency - 1.0) * std::tanh(w_rod / w_eps);
 }
 
+double ScissorLift::static_torque(double u, double w_n, int direction) const {
+  const double tau_g = gravity_torque(u, w_n);
+  const double eta = p_.screw_efficiency;
+  return direction > 0 ? tau_g / eta : tau_g * (1.0 / eta - 2.0);
+}
+
 double ScissorLift::nut_speed(double w_rod) const {
   return p_.lead_m / (2 * std::numbers::pi) * w_rod;
 }

@@ -41,6 +41,11 @@ class ScissorLift {
   double gravity_torque(double u, double w_n) const;
   // Rod load torque at rod speed w_rod [rad/s] (positive = extending), smoothed.
   double load_torque(double u, double w_n, double w_rod, double w_eps) const;
+  // Static rod torque [N m] a drive must deliver, in the direction of motion, to move the
+  // nut at u in `direction` (> 0 extending, else retracting) with the weight w_n [N] on
+  // the lift: tau_g / eta_s raising, tau_g (1/eta_s - 2) lowering (load_torque() once the
+  // smoothing has saturated, signed along the motion; <= 0: gravity alone suffices).
+  double static_torque(double u, double w_n, int direction) const;
   // u' = lead / (2 pi) * w_rod.
   double nut_speed(double w_rod) const;
 

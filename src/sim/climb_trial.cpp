@@ -419,10 +419,8 @@ class ClimbTrial::Impl final : private GaitPlant {
   double lift_torque_needed(std::size_t k) const {
     const auto& b = plant_.body(k);
     const auto& lm = b.lift_motor;
-    const double tau_g = b.lift.gravity_torque(y_[ChainPlant::at(k, 2)], plant_.lift_load_n(y_, k));
-    const double eta = b.lift.params().screw_efficiency;
-    const double rod =
-        plant_.mode().robots[k].lift_cmd > 0 ? tau_g / eta : tau_g * (1.0 / eta - 2.0);
+    const double rod = b.lift.static_torque(y_[ChainPlant::at(k, 2)], plant_.lift_load_n(y_, k),
+                                            plant_.mode().robots[k].lift_cmd);
     return rod / (lm.gear_ratio * lm.gear_efficiency);
   }
 
@@ -483,18 +481,13 @@ class ClimbTrial::Impl final : private GaitPlant {
     const auto& lm = b.lift_motor;
     const double travel = b.lift.travel();
     const double w_load = plant_.lift_load_n(y_, k);
-    const double eta = b.lift.params().screw_efficiency;
     constexpr int kSteps = 64;
     double t = 0;
     for (int i = 0; i < kSteps; ++i) {
       const double u = travel * (i + 0.5) / kSteps;
-      const double tau_g = b.lift.gravity_torque(u, w_load);
-      const double rod = rm(k).lift_cmd > 0 ? tau_g / eta : tau_g * (1.0 / eta - 2.0);
+      const double rod = b.lift.static_torque(u, w_load, rm(k).lift_cmd);
       const double tau = rod / (lm.gear_ratio * lm.gear_efficiency);
-      // Steady state: R i + K w = v, K i - b w = tau.
-      const double w =
-          (lm.torque_constant * v - lm.resistance_ohm * tau) /
-          (lm.resistance_ohm * lm.viscous_friction + lm.torque_constant * lm.torque_constant);
+      const double w = steady_speed(lm, v, tau);
       if (w <= 0) return std::numeric_limits<double>::infinity();
       t += travel / kSteps / b.lift.nut_speed(w / lm.gear_ratio);
     }

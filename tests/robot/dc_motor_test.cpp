@@ -53,6 +53,18 @@ TEST(DcMotor, StepResponseMatchesClosedFormWithLoad) {
   EXPECT_GT(ss[0], 0.040);                                             // and draws current
 }
 
+TEST(DcMotor, SteadySpeedIsTheStepResponsesEndPoint) {
+  const MotorParams m;
+  for (double tau : {0.0, 0.01, 0.03}) {
+    const double tau_rotor = tau / (m.gear_ratio * m.gear_efficiency);
+    EXPECT_NEAR(steady_speed(m, 6.0, tau_rotor), MotorStepResponse(m, 6.0, tau).steady_state()[1],
+                1e-9)
+        << tau;
+  }
+  // At the stall torque K v / R (without friction) the rotor stops.
+  EXPECT_NEAR(steady_speed(m, 6.0, m.torque_constant * 6.0 / m.resistance_ohm), 0.0, 1e-9);
+}
+
 TEST(DcMotor, ClosedFormHandlesComplexEigenvalues) {
   MotorParams m;
   m.inductance_h = 1.0;  // slow electrical mode: underdamped

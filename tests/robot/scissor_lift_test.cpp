@@ -44,5 +44,13 @@ TEST(ScissorLift, SelfLockingScrewOpposesLoweringToo) {
   EXPECT_LT(l.load_torque(u, w, -10.0, eps), 0.0);  // the motor must drive it down
 }
 
+TEST(ScissorLift, StaticTorqueIsTheSaturatedLoadTorqueAlongTheMotion) {
+  const ScissorLift l;
+  const double u = 0.4 * l.travel(), w = 5.0, eps = 1e-3, fast = 1e3;
+  EXPECT_NEAR(l.static_torque(u, w, 1), l.load_torque(u, w, fast, eps), 1e-12);
+  EXPECT_NEAR(l.static_torque(u, w, -1), -l.load_torque(u, w, -fast, eps), 1e-12);
+  EXPECT_GT(l.static_torque(u, w, -1), 0.0);  // self-locking: lowering needs the motor too
+}
+
 }  // namespace
 }  // namespace gremlins::robot
