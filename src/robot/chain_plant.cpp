@@ -37,21 +37,26 @@ ChainPlant::ChainPlant(std::vector<RobotBody> bodies, const world::Staircase& st
   };
   pattern_.col_start.push_back(0);
   for (std::size_t k = 0; k < n; ++k) {
-    auto a = [&](std::size_t f) { return static_cast<std::int64_t>(at(k, f)); };
-    col({a(0), a(1), a(3), a(4)});  // lift current: back-EMF, torque, bus sag, charge
-    col({a(0), a(1), a(2)});        // lift speed: back-EMF, friction, nut speed
+    auto a = [&](Field f) { return static_cast<std::int64_t>(at(k, f)); };
+    col({a(Field::lift_current), a(Field::lift_speed), a(Field::drive_current),
+         a(Field::charge_drawn)});  // lift current: back-EMF, torque, bus sag, charge
+    col({a(Field::lift_current), a(Field::lift_speed),
+         a(Field::nut_travel)});  // lift speed: back-EMF, friction, nut speed
     // nut travel: own and neighbours' load torque (coupling fight), and the diagonal
     std::vector<std::int64_t> u_rows;
-    if (k > 0) u_rows.push_back(static_cast<std::int64_t>(at(k - 1, 1)));
-    u_rows.push_back(a(1));
-    u_rows.push_back(a(2));
-    if (k + 1 < n) u_rows.push_back(static_cast<std::int64_t>(at(k + 1, 1)));
+    if (k > 0) u_rows.push_back(static_cast<std::int64_t>(at(k - 1, Field::lift_speed)));
+    u_rows.push_back(a(Field::lift_speed));
+    u_rows.push_back(a(Field::nut_travel));
+    if (k + 1 < n) u_rows.push_back(static_cast<std::int64_t>(at(k + 1, Field::lift_speed)));
     col(u_rows);
-    col({a(0), a(3), a(4), wd});  // drive current: bus sag, charge, drive torque
-    col({a(0), a(3), a(4)});      // charge drawn: open-circuit voltage
+    col({a(Field::lift_current), a(Field::drive_current), a(Field::charge_drawn),
+         wd});  // drive current: bus sag, charge, drive torque
+    col({a(Field::lift_current), a(Field::drive_current),
+         a(Field::charge_drawn)});  // charge drawn: open-circuit voltage
   }
   std::vector<std::int64_t> wd_rows;
-  for (std::size_t k = 0; k < n; ++k) wd_rows.push_back(static_cast<std::int64_t>(at(k, 3)));
+  for (std::size_t k = 0; k < n; ++k)
+    wd_rows.push_back(static_cast<std::int64_t>(at(k, Field::drive_current)));
   wd_rows.push_back(wd);
   wd_rows.push_back(xi);
   col(wd_rows);  // drive speed: every back-EMF, friction, odometry
@@ -79,17 +84,18 @@ void ChainPlant::sparse_jacobian(double t, std::span<const double> y, std::span<
   };
   std::vector<double> h(n);
   for (std::size_t f = 0; f < kPerRobot; ++f) {
+    const auto field = static_cast<Field>(f);
     // The nut travel reaches the neighbours' rows: robots k, k + 3, ... at once.
-    const std::size_t stride = f == 2 ? 3 : 1;
+    const std::size_t stride = field == Field::nut_travel ? 3 : 1;
     for (std::size_t first = 0; first < stride && first < n; ++first) {
       for (std::size_t k = first; k < n; k += stride) {
-        const std::size_t j = at(k, f);
+        const std::size_t j = at(k, field);
         h[k] = h_rel * std::max(std::abs(y[j]), scale[f]);
         y_work_[j] = y[j] + h[k];
       }
       derivatives(t, y_work_, f_work_);
       for (std::size_t k = first; k < n; k += stride) {
-        const std::size_t j = at(k, f);
+        const std::size_t j = at(k, field);
         column_values(j, h[k]);
         y_work_[j] = y[j];
       }
@@ -102,7 +108,7 @@ void ChainPlant::sparse_jacobian(double t, std::span<const double> y, std::span<
   double j_total = chain_mass_ * wheel_radius_ * wheel_radius_ / (dm0.gear_ratio * dm0.gear_ratio);
   for (const auto& b : bodies_) j_total += b.drive_motor.rotor_inertia;
   for (std::size_t k = 0; k < n; ++k) {
-    const std::size_t c = at(k, 3);
+    const std::size_t c = at(k, Field::drive_current);
     const auto last = static_cast<std::size_t>(pattern_.col_start[c + 1] - 1);
     values[last] =
         (blocked || !mode_.forward) ? 0.0 : bodies_[k].drive_motor.torque_constant / j_total;
@@ -124,20 +130,20 @@ double ChainPlant::front_x(std::span<const double> y, std::size_t k) const {
 
 double ChainPlant::base_z(std::span<const double> y, std::size_t k) const {
   const auto& m = mode_.robots[k];
-  const double e = bodies_[k].lift.extension(y[at(k, 2)]);
+  const double e = bodies_[k].lift.extension(y[at(k, Field::nut_travel)]);
   return stairs_.level_z(m.level) + std::max(0.0, e - m.offset);
 }
 
 double ChainPlant::battery_current(std::span<const double> y, std::size_t k) const {
   const auto& m = mode_.robots[k];
   double i = bodies_[k].electronics_current_a;
-  if (m.lift_cmd != 0) i += m.lift_cmd * y[at(k, 0)];
-  if (mode_.forward) i += y[at(k, 3)];
+  if (m.lift_cmd != 0) i += m.lift_cmd * y[at(k, Field::lift_current)];
+  if (mode_.forward) i += y[at(k, Field::drive_current)];
   return i;
 }
 
 double ChainPlant::bus_v(std::span<const double> y, std::size_t k) const {
-  return bodies_[k].battery.terminal_v(y[at(k, 4)], battery_current(y, k));
+  return bodies_[k].battery.terminal_v(y[at(k, Field::charge_drawn)], battery_current(y, k));
 }
 
 void ChainPlant::refresh(std::span<const double> y) {
@@ -157,8 +163,8 @@ void ChainPlant::refresh(std::span<const double> y) {
     auto& fight = mode_.fights[c];
     if (opposed && !fight.active) {
       fight.active = true;
-      fight.e0_front = bodies_[c].lift.extension(y[at(c, 2)]);
-      fight.e0_back = bodies_[c + 1].lift.extension(y[at(c + 1, 2)]);
+      fight.e0_front = bodies_[c].lift.extension(y[at(c, Field::nut_travel)]);
+      fight.e0_back = bodies_[c + 1].lift.extension(y[at(c + 1, Field::nut_travel)]);
     } else if (!opposed) {
       fight.active = false;
     }
@@ -179,10 +185,11 @@ double ChainPlant::lift_load_n(std::span<const double> y, std::size_t k) const {
     const auto& fight = mode_.fights[c];
     if (!fight.active) continue;
     w += opposed_load_;
-    const double pf =
-        mode_.robots[c].lift_cmd * (bodies_[c].lift.extension(y[at(c, 2)]) - fight.e0_front);
-    const double pb = mode_.robots[c + 1].lift_cmd *
-                      (bodies_[c + 1].lift.extension(y[at(c + 1, 2)]) - fight.e0_back);
+    const double pf = mode_.robots[c].lift_cmd *
+                      (bodies_[c].lift.extension(y[at(c, Field::nut_travel)]) - fight.e0_front);
+    const double pb =
+        mode_.robots[c + 1].lift_cmd *
+        (bodies_[c + 1].lift.extension(y[at(c + 1, Field::nut_travel)]) - fight.e0_back);
     const double ahead = c == k ? pf - pb : pb - pf;  // how far robot k is ahead
     // The spring force grows with the difference until the coupling slips.
     if (ahead > 0) w += std::min(coupling_stiffness_ * ahead, coupling_slip_);
@@ -200,34 +207,37 @@ void ChainPlant::derivatives(double, std::span<const double> y, std::span<double
     const auto& b = bodies_[k];
     const auto& m = mode_.robots[k];
     const double v_motor = std::max(0.0, bus_v(y, k) - b.hbridge_drop_v);
-    const double il = y[at(k, 0)], wl = y[at(k, 1)], u = y[at(k, 2)];
+    const double il = y[at(k, Field::lift_current)], wl = y[at(k, Field::lift_speed)],
+                 u = y[at(k, Field::nut_travel)];
     if (m.lift_cmd == 0) {
-      dydt[at(k, 0)] = dydt[at(k, 1)] = dydt[at(k, 2)] = 0;
+      dydt[at(k, Field::lift_current)] = dydt[at(k, Field::lift_speed)] =
+          dydt[at(k, Field::nut_travel)] = 0;
     } else {
       const auto& lm = b.lift_motor;
       const double w_rod = wl / lm.gear_ratio;
       const double tau = b.lift.load_torque(u, lift_load_n(y, k), w_rod, eps_ / lm.gear_ratio);
       const auto d = motor_derivatives(lm, m.lift_cmd * v_motor, tau, il, wl);
-      dydt[at(k, 0)] = d[0];
+      dydt[at(k, Field::lift_current)] = d[0];
       if (m.lift_frozen) {
-        dydt[at(k, 1)] = 0;
-        dydt[at(k, 2)] = 0;
+        dydt[at(k, Field::lift_speed)] = 0;
+        dydt[at(k, Field::nut_travel)] = 0;
       } else {
-        dydt[at(k, 1)] = d[1];
-        dydt[at(k, 2)] = b.lift.nut_speed(w_rod);
+        dydt[at(k, Field::lift_speed)] = d[1];
+        dydt[at(k, Field::nut_travel)] = b.lift.nut_speed(w_rod);
       }
     }
     const auto& dm = b.drive_motor;
     if (mode_.forward) {
-      dydt[at(k, 3)] =
-          (v_motor - dm.resistance_ohm * y[at(k, 3)] - dm.torque_constant * wd) / dm.inductance_h;
-      drive_torque += dm.torque_constant * y[at(k, 3)];
+      dydt[at(k, Field::drive_current)] =
+          (v_motor - dm.resistance_ohm * y[at(k, Field::drive_current)] - dm.torque_constant * wd) /
+          dm.inductance_h;
+      drive_torque += dm.torque_constant * y[at(k, Field::drive_current)];
     } else {
-      dydt[at(k, 3)] = 0;
+      dydt[at(k, Field::drive_current)] = 0;
     }
     drive_inertia += dm.rotor_inertia;
     drive_friction += dm.viscous_friction;
-    dydt[at(k, 4)] = battery_current(y, k) / 3600.0;
+    dydt[at(k, Field::charge_drawn)] = battery_current(y, k) / 3600.0;
   }
   const auto& dm0 = bodies_[0].drive_motor;
   const double ratio = dm0.gear_ratio;
@@ -250,7 +260,7 @@ void ChainPlant::roots(double, std::span<const double> y, std::span<double> g) {
     const auto& b = bodies_[k];
     const auto& m = mode_.robots[k];
     double* r = &g[kRootsPerRobot * k];
-    const double u = y[at(k, 2)];
+    const double u = y[at(k, Field::nut_travel)];
     const double e = b.lift.extension(u);
     r[limit] = m.lift_cmd > 0 ? u - b.lift.travel() : (m.lift_cmd < 0 ? u : 1.0);
     r[touchdown] = (m.lift_cmd < 0 && !m.grounded)

@@ -16,9 +16,16 @@ namespace gremlins::robot {
 
 class ChainPlant final : public OdeSystem {
  public:
-  // State layout: per robot k at 5k: lift current, lift rotor speed, nut travel u, drive
-  // current, charge drawn q; then the common drive rotor speed and the chain position x.
-  static constexpr std::size_t kPerRobot = 5;
+  // State layout: per robot k the kPerRobot fields below at at(k, field), from
+  // kPerRobot k on; then the common drive rotor speed and the chain position x.
+  enum class Field : std::size_t {
+    lift_current,   // lift motor armature current [A]
+    lift_speed,     // lift motor rotor speed [rad/s]
+    nut_travel,     // u, the lift nut's travel from the retracted end [m]
+    drive_current,  // drive motor armature current [A]
+    charge_drawn,   // q, charge drawn from the pack [Ah]
+  };
+  static constexpr std::size_t kPerRobot = static_cast<std::size_t>(Field::charge_drawn) + 1;
   enum Root : std::size_t { limit, touchdown, clearance, face, brownout, jam, kRootsPerRobot };
 
   struct RobotMode {
@@ -95,7 +102,9 @@ class ChainPlant final : public OdeSystem {
   double pitch() const { return pitch_; }
 
   // Algebraic outputs.
-  static std::size_t at(std::size_t k, std::size_t field) { return kPerRobot * k + field; }
+  static std::size_t at(std::size_t k, Field f) {
+    return kPerRobot * k + static_cast<std::size_t>(f);
+  }
   std::size_t drive_speed_index() const { return kPerRobot * bodies_.size(); }
   std::size_t x_index() const { return kPerRobot * bodies_.size() + 1; }
   double front_x(std::span<const double> y, std::size_t k) const;

@@ -16,6 +16,7 @@ using namespace behavior;
 namespace {
 
 using Mode = ChainPlant::Mode;
+using Field = ChainPlant::Field;
 
 }  // namespace
 
@@ -40,7 +41,7 @@ class ClimbTrial::Impl final : private GaitPlant {
       robot_rng_.push_back(streams.stream(prefix + "robot/" + std::to_string(k + 1) + "/faults"));
     y_.assign(plant_.size(), 0.0);
     for (std::size_t k = 0; k < n; ++k)
-      y_[ChainPlant::at(k, 4)] =
+      y_[ChainPlant::at(k, Field::charge_drawn)] =
           result_.initial_dod[k] * plant_.body(k).battery.params().capacity_ah;
     lift_at_.assign(n, -1);
     jammed_.assign(n, 0);
@@ -86,7 +87,7 @@ class ClimbTrial::Impl final : private GaitPlant {
     result_.solver.reinitializations = c.reinitializations;
     for (std::size_t k = 0; k < n(); ++k) result_.bodies.push_back(plant_.body(k));
     for (std::size_t k = 0; k < n(); ++k)
-      result_.charge_used_ah.push_back(y_[ChainPlant::at(k, 4)] -
+      result_.charge_used_ah.push_back(y_[ChainPlant::at(k, Field::charge_drawn)] -
                                        result_.initial_dod[k] *
                                            plant_.body(k).battery.params().capacity_ah);
   }
@@ -105,9 +106,9 @@ class ClimbTrial::Impl final : private GaitPlant {
     s.x = y_[plant_.x_index()];
     for (std::size_t k = 0; k < n(); ++k) {
       s.base_z.push_back(plant_.base_z(y_, k));
-      s.lift_ext.push_back(plant_.body(k).lift.extension(y_[ChainPlant::at(k, 2)]));
-      s.lift_current.push_back(rm(k).lift_cmd * y_[ChainPlant::at(k, 0)]);
-      s.drive_current.push_back(mode().forward ? y_[ChainPlant::at(k, 3)] : 0.0);
+      s.lift_ext.push_back(plant_.body(k).lift.extension(y_[ChainPlant::at(k, Field::nut_travel)]));
+      s.lift_current.push_back(rm(k).lift_cmd * y_[ChainPlant::at(k, Field::lift_current)]);
+      s.drive_current.push_back(mode().forward ? y_[ChainPlant::at(k, Field::drive_current)] : 0.0);
       s.bus_v.push_back(plant_.bus_v(y_, k));
     }
     result_.trace.push_back(std::move(s));
@@ -231,7 +232,7 @@ class ClimbTrial::Impl final : private GaitPlant {
   void on_jam(std::size_t k) {
     rm(k).lift_frozen = true;
     rm(k).jam_u = -1;
-    y_[ChainPlant::at(k, 1)] = 0;
+    y_[ChainPlant::at(k, Field::lift_speed)] = 0;
     log(jammed_[k] == 1 ? "lift jammed" : "shaft coupling failed", static_cast<int>(k + 1));
   }
 
@@ -244,15 +245,15 @@ class ClimbTrial::Impl final : private GaitPlant {
       // The opto does not trigger: the lift runs into its end stop and stalls there.
       opto_missed_[k] = dir;
       m.lift_frozen = true;
-      y_[ChainPlant::at(k, 1)] = 0;
-      y_[ChainPlant::at(k, 2)] = limit_u;
+      y_[ChainPlant::at(k, Field::lift_speed)] = 0;
+      y_[ChainPlant::at(k, Field::nut_travel)] = limit_u;
       log(dir > 0 ? "extended opto missed" : "retracted opto missed", static_cast<int>(k + 1));
       return;
     }
     m.lift_cmd = 0;
     m.jam_u = -1;
-    y_[ChainPlant::at(k, 0)] = y_[ChainPlant::at(k, 1)] = 0;
-    y_[ChainPlant::at(k, 2)] = limit_u;
+    y_[ChainPlant::at(k, Field::lift_current)] = y_[ChainPlant::at(k, Field::lift_speed)] = 0;
+    y_[ChainPlant::at(k, Field::nut_travel)] = limit_u;
     lift_at_[k] = dir;
     if (dir < 0) {
       m.grounded = true;
@@ -266,7 +267,7 @@ class ClimbTrial::Impl final : private GaitPlant {
     const bool f = sensor_f(k), s = sensor_s(k);
     if (m.front_level > m.level) {
       m.level = m.front_level;
-      m.offset = plant_.body(k).lift.extension(y_[ChainPlant::at(k, 2)]);
+      m.offset = plant_.body(k).lift.extension(y_[ChainPlant::at(k, Field::nut_travel)]);
       log("landed on level " + std::to_string(m.level), static_cast<int>(k + 1));
     } else {
       log("touchdown", static_cast<int>(k + 1));
@@ -334,9 +335,10 @@ class ClimbTrial::Impl final : private GaitPlant {
     auto& m = rm(k);
     if (m.lift_cmd == target || (m.lift_cmd == 0 && lift_at_[k] == target)) return;
     // A new lift move.
-    const double u = y_[ChainPlant::at(k, 2)];
+    const double u = y_[ChainPlant::at(k, Field::nut_travel)];
     const double travel = plant_.body(k).lift.travel();
-    if (m.lift_cmd != 0 && !m.lift_frozen) y_[ChainPlant::at(k, 1)] = 0;  // reversal
+    if (m.lift_cmd != 0 && !m.lift_frozen)
+      y_[ChainPlant::at(k, Field::lift_speed)] = 0;  // reversal
     m.lift_cmd = target;
     lift_at_[k] = 0;
     if (target > 0 && m.grounded) {
@@ -372,7 +374,7 @@ class ClimbTrial::Impl final : private GaitPlant {
       }
     }
     if (!forward && mode().forward) {
-      for (std::size_t k = 0; k < n(); ++k) y_[ChainPlant::at(k, 3)] = 0;
+      for (std::size_t k = 0; k < n(); ++k) y_[ChainPlant::at(k, Field::drive_current)] = 0;
     }
     mode().forward = forward;
     // The executor commands the drive last on entering a state, after every lift.
@@ -419,8 +421,9 @@ class ClimbTrial::Impl final : private GaitPlant {
   double lift_torque_needed(std::size_t k) const {
     const auto& b = plant_.body(k);
     const auto& lm = b.lift_motor;
-    const double rod = b.lift.static_torque(y_[ChainPlant::at(k, 2)], plant_.lift_load_n(y_, k),
-                                            plant_.mode().robots[k].lift_cmd);
+    const double rod =
+        b.lift.static_torque(y_[ChainPlant::at(k, Field::nut_travel)], plant_.lift_load_n(y_, k),
+                             plant_.mode().robots[k].lift_cmd);
     return rod / (lm.gear_ratio * lm.gear_efficiency);
   }
 

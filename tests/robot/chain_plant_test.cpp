@@ -9,6 +9,8 @@
 namespace gremlins::robot {
 namespace {
 
+using Field = ChainPlant::Field;
+
 ChainPlant make_plant(int n) {
   std::vector<RobotBody> bodies;
   for (int k = 0; k < n; ++k)
@@ -33,17 +35,18 @@ TEST(ChainPlant, SparseJacobianMatchesDenseDifferencesWithFightsAndDrive) {
   for (std::size_t k = 0; k < 4; ++k) {
     p.mode().robots[k].lift_cmd = cmd[k];
     p.mode().robots[k].grounded = cmd[k] < 0;
-    y[ChainPlant::at(k, 0)] = 0.1 + 0.02 * static_cast<double>(k);
-    y[ChainPlant::at(k, 1)] = 1500.0 * cmd[k];
-    y[ChainPlant::at(k, 2)] = 0.03 + 0.01 * static_cast<double>(k);
-    y[ChainPlant::at(k, 3)] = 0.15;
-    y[ChainPlant::at(k, 4)] = 0.1;
+    y[ChainPlant::at(k, Field::lift_current)] = 0.1 + 0.02 * static_cast<double>(k);
+    y[ChainPlant::at(k, Field::lift_speed)] = 1500.0 * cmd[k];
+    y[ChainPlant::at(k, Field::nut_travel)] = 0.03 + 0.01 * static_cast<double>(k);
+    y[ChainPlant::at(k, Field::drive_current)] = 0.15;
+    y[ChainPlant::at(k, Field::charge_drawn)] = 0.1;
   }
   y[p.drive_speed_index()] = 800.0;
   p.mode().forward = true;
   p.refresh(y);
   // Make the fights bite: move the nuts on from where the oppositions began.
-  for (std::size_t k = 0; k < 4; ++k) y[ChainPlant::at(k, 2)] += 0.004 * (k % 2 ? 1 : 2);
+  for (std::size_t k = 0; k < 4; ++k)
+    y[ChainPlant::at(k, Field::nut_travel)] += 0.004 * (k % 2 ? 1 : 2);
   const auto pat = p.sparse_pattern();
   ASSERT_EQ(pat.col_start.size(), p.size() + 1);
   std::vector<double> fy(p.size()), values(pat.rows.size());
@@ -76,8 +79,8 @@ TEST(ChainPlant, IdleChainOnlyDrawsTheElectronicsCurrent) {
   std::vector<double> y(p.size(), 0.0), d(p.size(), 1.0);
   p.derivatives(0, y, d);
   for (std::size_t k = 0; k < 3; ++k) {
-    EXPECT_EQ(d[ChainPlant::at(k, 2)], 0.0);
-    EXPECT_NEAR(d[ChainPlant::at(k, 4)], 0.12 / 3600, 1e-15);
+    EXPECT_EQ(d[ChainPlant::at(k, Field::nut_travel)], 0.0);
+    EXPECT_NEAR(d[ChainPlant::at(k, Field::charge_drawn)], 0.12 / 3600, 1e-15);
   }
   EXPECT_EQ(d[p.x_index()], 0.0);
 }
@@ -87,11 +90,11 @@ TEST(ChainPlant, ExtendingLiftDrawsCurrentAndRaisesTheBase) {
   p.mode().robots[0].lift_cmd = 1;
   p.mode().robots[0].grounded = false;
   std::vector<double> y(p.size(), 0.0), d(p.size(), 0.0);
-  y[ChainPlant::at(0, 0)] = 0.2;     // amps
-  y[ChainPlant::at(0, 1)] = 2000.0;  // rad/s
-  y[ChainPlant::at(0, 2)] = 0.02;    // m of nut travel
+  y[ChainPlant::at(0, Field::lift_current)] = 0.2;   // amps
+  y[ChainPlant::at(0, Field::lift_speed)] = 2000.0;  // rad/s
+  y[ChainPlant::at(0, Field::nut_travel)] = 0.02;    // m of nut travel
   p.derivatives(0, y, d);
-  EXPECT_GT(d[ChainPlant::at(0, 2)], 0.0);
+  EXPECT_GT(d[ChainPlant::at(0, Field::nut_travel)], 0.0);
   EXPECT_GT(p.battery_current(y, 0), 0.3);
   EXPECT_LT(p.bus_v(y, 0), p.bus_v(y, 1));  // its bus sags, the neighbour's does not
   EXPECT_GT(p.base_z(y, 0), 0.05);
@@ -102,7 +105,7 @@ TEST(ChainPlant, BlockedChainDoesNotMove) {
   auto p = make_plant(3);
   p.mode().forward = true;
   std::vector<double> y(p.size(), 0.0), d(p.size(), 0.0);
-  y[ChainPlant::at(0, 3)] = 0.3;
+  y[ChainPlant::at(0, Field::drive_current)] = 0.3;
   p.derivatives(0, y, d);
   EXPECT_GT(d[p.drive_speed_index()], 0.0);
   p.mode().robots[1].contact = true;
