@@ -3,7 +3,7 @@ add_executable(des_bench des_bench.cpp)
 target_link_libraries(des_bench PRIVATE gremlins_des benchmark::benchmark)
 # CVODE vs Boost.Odeint on the nominal climb: build/bench/odeint_compare.
 add_executable(odeint_compare odeint_compare.cpp)
-target_link_libraries(odeint_compare PRIVATE gremlins_sim Boost::headers)
+target_link_libraries(odeint_compare PRIVATE gremlins_mission Boost::headers)
 # The behaviour layer at scale (1000 robots x 8 sets at 10 Hz): build/bench/alliance_bench.
 add_executable(alliance_bench alliance_bench.cpp)
 target_link_libraries(alliance_bench PRIVATE gremlins_behavior)

@@ -22,7 +22,7 @@
 #include <vector>
 
 #include "des/simulator.hpp"
-#include "sim/climb_trial.hpp"
+#include "mission/climb/climb_trial.hpp"
 
 using namespace gremlins;
 using State = std::vector<double>;
@@ -38,8 +38,8 @@ struct Row {
   bool failed = false;
 };
 
-sim::ClimbResult reference() {
-  sim::ClimbParams p;
+mission::ClimbResult reference() {
+  mission::ClimbParams p;
   p.gait = behavior::table_5_1();
   p.robots = 3;
   p.randomize = false;
@@ -47,12 +47,12 @@ sim::ClimbResult reference() {
   p.solver.relative_tolerance = 1e-11;
   p.solver.absolute_tolerance = 1e-13;
   des::Simulator sim;
-  return sim::run_climb_trial(sim, p, des::RandomStreams(1, 0));
+  return mission::run_climb_trial(sim, p, des::RandomStreams(1, 0));
 }
 
 using Stepper = std::function<long(robot::ChainPlant&, State&, double, double)>;
 
-Row replay(const sim::ClimbResult& ref, const std::vector<double>& scale, const std::string& m,
+Row replay(const mission::ClimbResult& ref, const std::vector<double>& scale, const std::string& m,
            const std::string& setting, const Stepper& step) {
   robot::ChainPlant plant(ref.bodies, world::Staircase{}, 0.10, 0.015, 0.05, 2.0, 1.0);
   Row row{m, setting};

@@ -32,7 +32,6 @@ gremlins_test(sim_tests
   sim/config_error_test.cpp
   sim/fuzz_regressions_test.cpp
   sim/mission_test.cpp
-  sim/climb_trial_test.cpp
   sim/registry_test.cpp
   sim/replay_pack_test.cpp
   sim/replay_page_test.cpp)
@@ -48,6 +47,9 @@ gremlins_test(robot_tests
   robot/robot_params_test.cpp
   robot/climb_validation_test.cpp
   robot/climb_validation_scenario_test.cpp)
+
+gremlins_test(mission_tests
+  mission/climb_trial_test.cpp)
 
 gremlins_test(world_tests
   world/staircase_test.cpp
@@ -107,7 +109,8 @@ gremlins_test(behavior_tests
 
 # The layer graph is enforced: a header of a layer not on the link line is not found.
 foreach(probe phy_includes_mac:gremlins_phy behavior_includes_mac:gremlins_behavior
-              robot_includes_behavior:gremlins_robot behavior_includes_robot:gremlins_behavior)
+              robot_includes_behavior:gremlins_robot behavior_includes_robot:gremlins_behavior
+              mission_includes_sim:gremlins_mission)
   string(REPLACE ":" ";" parts ${probe})
   list(GET parts 0 file)
   list(GET parts 1 lib)

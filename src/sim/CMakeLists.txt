@@ -23,7 +23,7 @@ target_sources(gremlins_sim PRIVATE experiments/robot_params.cpp experiments/mot
                experiments/climb_trials.cpp
                experiments/climb_validation.cpp)
 target_link_libraries(gremlins_sim PUBLIC gremlins_world)
-target_link_libraries(gremlins_sim PUBLIC gremlins_mac gremlins_behavior)
+target_link_libraries(gremlins_sim PUBLIC gremlins_mac gremlins_behavior gremlins_mission)
 target_sources(gremlins_sim PRIVATE experiments/mac_params.cpp experiments/mac_team.cpp
                experiments/mac_predictions.cpp experiments/election.cpp
                experiments/world_params.cpp
@@ -34,8 +34,6 @@ target_sources(gremlins_sim PRIVATE trace.cpp alliance_trace.cpp experiments/all
                experiments/alliance_world.cpp experiments/alliance_takeover.cpp
                experiments/alliance_tasks.cpp)
 target_sources(gremlins_sim PRIVATE design.cpp sensitivity.cpp experiments/ishigami.cpp)
-# The climbing trial wires the chain plant (robot) to the gait executor (behavior).
-target_sources(gremlins_sim PRIVATE climb_trial.cpp)
 # The HTML replay: the page template is compiled in (replay_page.hpp).
 file(READ ${CMAKE_CURRENT_SOURCE_DIR}/replay_page.html GREMLINS_REPLAY_PAGE_TEXT)
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/replay_page.html)

@@ -27,9 +27,9 @@
 #include <string>
 
 #include "behavior/mission_set_params.hpp"
-#include "sim/climb_trial.hpp"
 #include "sim/experiments/alliance_params.hpp"
 #include "sim/experiments/alliance_world.hpp"
+#include "sim/experiments/climb_types.hpp"
 #include "sim/experiments/world_params.hpp"
 #include "sim/schema.hpp"
 

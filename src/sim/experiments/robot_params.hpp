@@ -7,7 +7,7 @@
 
 #include <cstdint>
 
-#include "sim/climb_trial.hpp"
+#include "sim/experiments/climb_types.hpp"
 #include "sim/schema.hpp"
 
 namespace gremlins::sim {

@@ -1,4 +1,4 @@
-#include "sim/climb_trial.hpp"
+#include "mission/climb/climb_trial.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -8,7 +8,7 @@
 
 #include "robot/chain_plant.hpp"
 
-namespace gremlins::sim {
+namespace gremlins::mission {
 
 using namespace robot;
 using namespace behavior;
@@ -574,4 +574,4 @@ ClimbResult run_climb_trial(des::Simulator& sim, const ClimbParams& p,
   return trial.result();
 }
 
-}  // namespace gremlins::sim
+}  // namespace gremlins::mission

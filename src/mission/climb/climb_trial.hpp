@@ -42,8 +42,8 @@
 // - "stalled": none of these causes is present and the gait cannot proceed ("lift-slow",
 //   "no-progress", "done-below-top", "time-limit", "gait-loop", "solver-failure").
 //
-// Layering: the trial lives in sim because it wires a robot-layer plant to a behavior-layer
-// executor (neither of those layers depends on the other).
+// Layering: the trial lives in mission because it wires a robot-layer plant to a
+// behavior-layer executor (neither of those layers depends on the other).
 //
 // Kernel: a trial runs on a des::Simulator passed in by reference, from the time it is
 // started; it schedules only its own events and cancels the pending ones when it ends, so
@@ -69,11 +69,7 @@
 #include "robot/scissor_lift.hpp"
 #include "world/staircase.hpp"
 
-namespace gremlins::sim {
-
-// The robot body, now in the robot layer; named here for the schemas and experiments.
-using robot::BodyParams;
-using robot::VariationParams;
+namespace gremlins::mission {
 
 struct FaultParams {
   double bumper_snag_per_contact = 0.0;
@@ -93,8 +89,8 @@ struct ClimbParams {
   // (robot::ChainPlant::Fight) [N/m]; 0 = no fight beyond opposed_motion_load_n.
   double coupling_stiffness_n_per_m = 0;
   double coupling_slip_force_n = 0;  // the fight's force saturates here (the coupling slips)
-  BodyParams body{};
-  VariationParams variation{};
+  robot::BodyParams body{};
+  robot::VariationParams variation{};
   FaultParams faults{};
   behavior::ExecutorParams executor{};
   robot::SolverOptions solver{1e-4, 1e-6, 100'000, 0.0, 0, 0};
@@ -188,4 +184,4 @@ ClimbResult run_climb_trial(des::Simulator& sim, const ClimbParams& p,
                             const des::RandomStreams& streams, const std::string& prefix = "",
                             bool log_events = false);
 
-}  // namespace gremlins::sim
+}  // namespace gremlins::mission

@@ -1,4 +1,4 @@
-#include "sim/climb_trial.hpp"
+#include "mission/climb/climb_trial.hpp"
 
 #include <gtest/gtest.h>
 
@@ -6,7 +6,7 @@
 #include <functional>
 #include <string>
 
-namespace gremlins::sim {
+namespace gremlins::mission {
 using namespace robot;
 using namespace behavior;
 
@@ -289,4 +289,4 @@ TEST(ClimbTrial, SameSeedAndRunGiveIdenticalTrials) {
 }
 
 }  // namespace
-}  // namespace gremlins::sim
+}  // namespace gremlins::mission
