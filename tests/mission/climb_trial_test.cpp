@@ -190,6 +190,10 @@ TEST(ClimbTrial, BrownOutIsDetectedWhenAPackStartsBelowTheThreshold) {
   EXPECT_EQ(r.mechanism, "brown-out");
   EXPECT_EQ(r.time_s, 0.0);
   EXPECT_NE(r.cause.find("at the start"), std::string::npos) << r.cause;
+  // Nothing was integrated: the lowest bus voltage is the initial state's, below the
+  // threshold (not a placeholder).
+  ASSERT_EQ(r.min_bus_v.size(), 3u);
+  for (const double v : r.min_bus_v) EXPECT_LT(v, p.body.brownout_v);
 }
 
 TEST(ClimbTrial, LiftStallWithoutFaultIsClassifiedByItsCause) {

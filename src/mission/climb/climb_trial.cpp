@@ -1,11 +1,9 @@
 #include "mission/climb/climb_trial.hpp"
 
 #include <algorithm>
-#include <cmath>
-#include <cstdio>
-#include <limits>
 #include <memory>
 
+#include "mission/climb/climb_outcome.hpp"
 #include "robot/chain_plant.hpp"
 
 namespace gremlins::mission {
@@ -17,6 +15,12 @@ namespace {
 
 using Mode = ChainPlant::Mode;
 using Field = ChainPlant::Field;
+using climb_detail::fixed2;
+
+// How far ahead [s] the plant is integrated when no trace is sampled (trace_dt_s = 0).
+// A root (a plant event) ends the interval earlier; without one the trial re-plans from
+// the horizon, so this bounds only how long an uneventful interval is.
+constexpr double kUntracedHorizonS = 120.0;
 
 }  // namespace
 
@@ -32,16 +36,14 @@ class ClimbTrial::Impl final : private GaitPlant {
                world::Staircase(p.stairs), p.pitch_m, p.body.wheel_radius_m,
                p.body.rolling_coefficient, p.opposed_motion_load_n, p.body.speed_epsilon,
                p.coupling_stiffness_n_per_m, p.coupling_slip_force_n),
-        chain_rng_(streams.stream(prefix + "chain/faults")),
+        faults_(p.faults, p.randomize, plant_.robots(), streams, prefix),
         executor_(
             sim, p.gait, p.executor, *this, [this](GaitExecutor::Stop why) { on_stop(why); },
             [this](const std::string& what) { this->log(what, 0); }) {
     const std::size_t n = plant_.robots();
-    for (std::size_t k = 0; k < n; ++k)
-      robot_rng_.push_back(streams.stream(prefix + "robot/" + std::to_string(k + 1) + "/faults"));
     y_.assign(plant_.size(), 0.0);
     for (std::size_t k = 0; k < n; ++k)
-      y_[ChainPlant::at(k, Field::charge_drawn)] =
+      field(k, Field::charge_drawn) =
           result_.initial_dod[k] * plant_.body(k).battery.params().capacity_ah;
     lift_at_.assign(n, -1);
     jammed_.assign(n, 0);
@@ -49,7 +51,9 @@ class ClimbTrial::Impl final : private GaitPlant {
     stuck_.assign(n, 0);
     stuck_f_.assign(n, 0);
     stuck_s_.assign(n, 0);
-    result_.min_bus_v.assign(n, 1e9);
+    // The initial state is the first one seen (a trial can end before its first plant
+    // event: a brown-out at the start).
+    for (std::size_t k = 0; k < n; ++k) result_.min_bus_v.push_back(plant_.bus_v(y_, k));
     solver_ = std::make_unique<OdeSolver>(plant_, 0.0, y_, p.solver);
   }
 
@@ -74,6 +78,8 @@ class ClimbTrial::Impl final : private GaitPlant {
   ChainPlant::RobotMode& rm(std::size_t k) { return plant_.mode().robots[k]; }
   const ChainPlant::RobotMode& rm(std::size_t k) const { return plant_.mode().robots[k]; }
   std::size_t n() const { return plant_.robots(); }
+  double& field(std::size_t k, Field f) { return y_[ChainPlant::at(k, f)]; }
+  double field(std::size_t k, Field f) const { return y_[ChainPlant::at(k, f)]; }
   const world::Staircase& stairs() const { return plant_.stairs(); }
   double now_s() const { return (sim_.now() - start_).to_seconds(); }
 
@@ -87,7 +93,7 @@ class ClimbTrial::Impl final : private GaitPlant {
     result_.solver.reinitializations = c.reinitializations;
     for (std::size_t k = 0; k < n(); ++k) result_.bodies.push_back(plant_.body(k));
     for (std::size_t k = 0; k < n(); ++k)
-      result_.charge_used_ah.push_back(y_[ChainPlant::at(k, Field::charge_drawn)] -
+      result_.charge_used_ah.push_back(field(k, Field::charge_drawn) -
                                        result_.initial_dod[k] *
                                            plant_.body(k).battery.params().capacity_ah);
   }
@@ -106,9 +112,9 @@ class ClimbTrial::Impl final : private GaitPlant {
     s.x = y_[plant_.x_index()];
     for (std::size_t k = 0; k < n(); ++k) {
       s.base_z.push_back(plant_.base_z(y_, k));
-      s.lift_ext.push_back(plant_.body(k).lift.extension(y_[ChainPlant::at(k, Field::nut_travel)]));
-      s.lift_current.push_back(rm(k).lift_cmd * y_[ChainPlant::at(k, Field::lift_current)]);
-      s.drive_current.push_back(mode().forward ? y_[ChainPlant::at(k, Field::drive_current)] : 0.0);
+      s.lift_ext.push_back(plant_.body(k).lift.extension(field(k, Field::nut_travel)));
+      s.lift_current.push_back(rm(k).lift_cmd * field(k, Field::lift_current));
+      s.drive_current.push_back(mode().forward ? field(k, Field::drive_current) : 0.0);
       s.bus_v.push_back(plant_.bus_v(y_, k));
     }
     result_.trace.push_back(std::move(s));
@@ -135,7 +141,7 @@ class ClimbTrial::Impl final : private GaitPlant {
       result_.solver.root_evaluations += c.root_evaluations;
       solver_->reinitialize(t_, y_);
     }
-    const double horizon = p_.trace_dt_s > 0 ? p_.trace_dt_s : 120.0;
+    const double horizon = p_.trace_dt_s > 0 ? p_.trace_dt_s : kUntracedHorizonS;
     AdvanceResult r;
     try {
       r = solver_->advance_to(t_ + horizon);
@@ -204,10 +210,6 @@ class ClimbTrial::Impl final : private GaitPlant {
     plan(true);
   }
 
-  bool draw(std::mt19937_64& rng, double p) {
-    return p > 0 && std::uniform_real_distribution<double>(0, 1)(rng) < p;
-  }
-
   bool sensor_f(std::size_t k) const { return plant_.mode().robots[k].contact; }
   bool sensor_s(std::size_t k) const {
     const auto& m = plant_.mode().robots[k];
@@ -216,8 +218,8 @@ class ClimbTrial::Impl final : private GaitPlant {
   // A sensor change of robot k: with the stuck-switch hazard the executor keeps seeing the
   // values from before the change.
   void sensor_change(std::size_t k, bool old_f, bool old_s) {
-    if (!p_.randomize || stuck_[k]) return;
-    if (draw(robot_rng_[k], p_.faults.stair_switch_stuck_per_event)) {
+    if (stuck_[k]) return;
+    if (faults_.switch_sticks(k)) {
       stuck_[k] = 1;
       stuck_f_[k] = old_f;
       stuck_s_[k] = old_s;
@@ -232,7 +234,7 @@ class ClimbTrial::Impl final : private GaitPlant {
   void on_jam(std::size_t k) {
     rm(k).lift_frozen = true;
     rm(k).jam_u = -1;
-    y_[ChainPlant::at(k, Field::lift_speed)] = 0;
+    field(k, Field::lift_speed) = 0;
     log(jammed_[k] == 1 ? "lift jammed" : "shaft coupling failed", static_cast<int>(k + 1));
   }
 
@@ -241,19 +243,19 @@ class ClimbTrial::Impl final : private GaitPlant {
     const int dir = m.lift_cmd;
     if (dir == 0) return;
     const double limit_u = dir > 0 ? plant_.body(k).lift.travel() : 0.0;
-    if (p_.randomize && draw(robot_rng_[k], p_.faults.opto_miss_per_limit)) {
+    if (faults_.opto_misses(k)) {
       // The opto does not trigger: the lift runs into its end stop and stalls there.
       opto_missed_[k] = dir;
       m.lift_frozen = true;
-      y_[ChainPlant::at(k, Field::lift_speed)] = 0;
-      y_[ChainPlant::at(k, Field::nut_travel)] = limit_u;
+      field(k, Field::lift_speed) = 0;
+      field(k, Field::nut_travel) = limit_u;
       log(dir > 0 ? "extended opto missed" : "retracted opto missed", static_cast<int>(k + 1));
       return;
     }
     m.lift_cmd = 0;
     m.jam_u = -1;
-    y_[ChainPlant::at(k, Field::lift_current)] = y_[ChainPlant::at(k, Field::lift_speed)] = 0;
-    y_[ChainPlant::at(k, Field::nut_travel)] = limit_u;
+    field(k, Field::lift_current) = field(k, Field::lift_speed) = 0;
+    field(k, Field::nut_travel) = limit_u;
     lift_at_[k] = dir;
     if (dir < 0) {
       m.grounded = true;
@@ -267,7 +269,7 @@ class ClimbTrial::Impl final : private GaitPlant {
     const bool f = sensor_f(k), s = sensor_s(k);
     if (m.front_level > m.level) {
       m.level = m.front_level;
-      m.offset = plant_.body(k).lift.extension(y_[ChainPlant::at(k, Field::nut_travel)]);
+      m.offset = plant_.body(k).lift.extension(field(k, Field::nut_travel));
       log("landed on level " + std::to_string(m.level), static_cast<int>(k + 1));
     } else {
       log("touchdown", static_cast<int>(k + 1));
@@ -298,7 +300,7 @@ class ClimbTrial::Impl final : private GaitPlant {
       m.contact = true;
       y_[plant_.x_index()] = stairs().face_x(next) + static_cast<double>(k) * plant_.pitch();
       y_[plant_.drive_speed_index()] = 0;
-      if (p_.randomize && draw(robot_rng_[k], p_.faults.bumper_snag_per_contact)) {
+      if (faults_.bumper_snags(k)) {
         m.snagged = true;
         log("bumper caught on riser", static_cast<int>(k + 1));
       }
@@ -335,46 +337,28 @@ class ClimbTrial::Impl final : private GaitPlant {
     auto& m = rm(k);
     if (m.lift_cmd == target || (m.lift_cmd == 0 && lift_at_[k] == target)) return;
     // A new lift move.
-    const double u = y_[ChainPlant::at(k, Field::nut_travel)];
+    const double u = field(k, Field::nut_travel);
     const double travel = plant_.body(k).lift.travel();
-    if (m.lift_cmd != 0 && !m.lift_frozen)
-      y_[ChainPlant::at(k, Field::lift_speed)] = 0;  // reversal
+    if (m.lift_cmd != 0 && !m.lift_frozen) field(k, Field::lift_speed) = 0;  // reversal
     m.lift_cmd = target;
     lift_at_[k] = 0;
     if (target > 0 && m.grounded) {
       m.grounded = false;
       m.offset = plant_.body(k).lift.extension(u);
     }
-    if (p_.randomize && !m.lift_frozen && m.jam_u < 0) {
-      const bool jam = draw(robot_rng_[k], p_.faults.lift_jam_per_move);
-      const bool shaft = draw(robot_rng_[k], p_.faults.shaft_coupling_per_move);
-      if (jam || shaft) {
-        const double f = std::uniform_real_distribution<double>(0.05, 0.95)(robot_rng_[k]);
+    if (!m.lift_frozen && m.jam_u < 0) {
+      if (const auto fault = faults_.lift_move(k)) {
+        const double f = fault->fraction;
         m.jam_u = target > 0 ? u + f * (travel - u) : u * (1 - f);
-        jammed_[k] = jam ? 1 : 2;
+        jammed_[k] = fault->jam ? 1 : 2;
       }
     }
   }
 
   void command_drive(bool forward) override {
-    if (forward && !mode().forward && p_.randomize &&
-        draw(chain_rng_, p_.faults.coupling_disengage_per_drive)) {
-      const double dt =
-          std::uniform_real_distribution<double>(0, p_.faults.coupling_window_s)(chain_rng_);
-      // The earliest pending disengagement is the one that matters.
-      const des::Time at = sim_.now() + des::Time::from_seconds(dt);
-      if (!coupling_armed_ || at < coupling_at_) {
-        if (coupling_armed_) sim_.cancel(coupling_);
-        coupling_armed_ = true;
-        coupling_at_ = at;
-        coupling_ = sim_.schedule_at(at, [this] {
-          coupling_armed_ = false;
-          finish("sensor", "coupling-disengaged", "coupling disengaged");
-        });
-      }
-    }
+    if (forward && !mode().forward) drive_started();
     if (!forward && mode().forward) {
-      for (std::size_t k = 0; k < n(); ++k) y_[ChainPlant::at(k, Field::drive_current)] = 0;
+      for (std::size_t k = 0; k < n(); ++k) field(k, Field::drive_current) = 0;
     }
     mode().forward = forward;
     // The executor commands the drive last on entering a state, after every lift.
@@ -385,122 +369,28 @@ class ClimbTrial::Impl final : private GaitPlant {
     }
   }
 
+  // The coupling hazard: it may disengage some time after the drive starts.
+  void drive_started() {
+    const auto dt = faults_.coupling_disengages_after_s();
+    if (!dt) return;
+    // The earliest pending disengagement is the one that matters.
+    const des::Time at = sim_.now() + des::Time::from_seconds(*dt);
+    if (!coupling_armed_ || at < coupling_at_) {
+      if (coupling_armed_) sim_.cancel(coupling_);
+      coupling_armed_ = true;
+      coupling_at_ = at;
+      coupling_ = sim_.schedule_at(at, [this] {
+        coupling_armed_ = false;
+        finish("sensor", "coupling-disengaged", "coupling disengaged");
+      });
+    }
+  }
+
   // The executor stopped: classify by what is present in the model.
   void on_stop(GaitExecutor::Stop why) {
-    using Stop = GaitExecutor::Stop;
-    switch (why) {
-      case Stop::done: {
-        bool top = true;
-        for (std::size_t k = 0; k < n(); ++k) top = top && rm(k).level == stairs().count();
-        if (top) return finish("success", "success", "successful ascension");
-        if (const auto k = std::find(stuck_.begin(), stuck_.end(), 1); k != stuck_.end())
-          return finish(
-              "sensor", "switch-stuck",
-              "robot " + std::to_string(k - stuck_.begin() + 1) + " stair sensor disengaged");
-        return finish("stalled", "done-below-top", "done state reached below the top");
-      }
-      case Stop::lift_timeout:
-        return classify_lift_timeout();
-      case Stop::state_timeout:
-        for (std::size_t k = 0; k < n(); ++k) {
-          const std::string r = "robot " + std::to_string(k + 1) + " ";
-          if (rm(k).snagged)
-            return finish("mechanical", "bumper-snag", r + "bumper caught on stair");
-          if (stuck_[k]) return finish("sensor", "switch-stuck", r + "stair sensor disengaged");
-        }
-        return finish("stalled", "no-progress", "no gait progress");
-      case Stop::time_limit:
-        return finish("stalled", "time-limit", "time limit reached");
-      case Stop::loop:
-        return finish("stalled", "gait-loop", "gait table loops without time passing");
-    }
-  }
-
-  // Static torque [N m, rotor side] the lift motor of robot k must deliver to move its
-  // lift in the commanded direction at the present load (<= 0: gravity alone suffices).
-  double lift_torque_needed(std::size_t k) const {
-    const auto& b = plant_.body(k);
-    const auto& lm = b.lift_motor;
-    const double rod =
-        b.lift.static_torque(y_[ChainPlant::at(k, Field::nut_travel)], plant_.lift_load_n(y_, k),
-                             plant_.mode().robots[k].lift_cmd);
-    return rod / (lm.gear_ratio * lm.gear_efficiency);
-  }
-
-  // A state's lifts did not settle in time. An injected fault on a moving lift is the
-  // cause if there is one; otherwise the physics is asked whether the lift's motor can
-  // move its load at the present bus voltage.
-  void classify_lift_timeout() {
-    for (std::size_t k = 0; k < n(); ++k) {
-      if (rm(k).lift_cmd == 0) continue;
-      const std::string r = "robot " + std::to_string(k + 1) + " ";
-      if (jammed_[k] && rm(k).lift_frozen)
-        return jammed_[k] == 1
-                   ? finish("mechanical", "lift-jam", r + "lifting mechanism jammed")
-                   : finish("mechanical", "shaft-coupling", r + "shaft coupling failed");
-      if (opto_missed_[k])
-        return finish(
-            "sensor", "opto-miss",
-            r + (opto_missed_[k] > 0 ? "extended" : "retracted") + " opto did not trigger");
-    }
-    for (std::size_t k = 0; k < n(); ++k) {
-      if (rm(k).lift_cmd == 0) continue;
-      const auto& b = plant_.body(k);
-      const auto& lm = b.lift_motor;
-      const double v_motor = std::max(0.0, plant_.bus_v(y_, k) - b.hbridge_drop_v);
-      const double available = lm.torque_constant * v_motor / lm.resistance_ohm;
-      const double needed = lift_torque_needed(k);
-      if (available < needed) {
-        const double v_needed = needed * lm.resistance_ohm / lm.torque_constant;
-        return finish("power", "low-voltage-lift",
-                      "robot " + std::to_string(k + 1) + " insufficient power for lifting (" +
-                          fixed2(v_motor) + " V at the motor, " + fixed2(v_needed) + " V needed)");
-      }
-      // Moving, but too slowly: the voltage is the cause if a full pack would have made
-      // the whole move within the watchdog's time and the present voltage does not.
-      const double v_full = std::max(
-          0.0, b.battery.terminal_v(0.0, plant_.battery_current(y_, k)) - b.hbridge_drop_v);
-      const double t_now = move_time_s(k, v_motor), t_full = move_time_s(k, v_full);
-      if (t_full <= p_.executor.lift_timeout_s && t_now > p_.executor.lift_timeout_s)
-        return finish("power", "low-voltage-lift",
-                      "robot " + std::to_string(k + 1) + " insufficient power for lifting (" +
-                          fixed2(v_motor) + " V at the motor: the move takes " + fixed2(t_now) +
-                          " s, " + fixed2(t_full) + " s with a full pack)");
-    }
-    for (std::size_t k = 0; k < n(); ++k)
-      if (rm(k).lift_cmd != 0)
-        return finish("stalled", "lift-slow",
-                      "robot " + std::to_string(k + 1) +
-                          " lift did not reach its limit in time (no fault; too slow even with "
-                          "a full pack)");
-    finish("stalled", "lift-slow", "lift watchdog");
-  }
-
-  // Time [s] a whole move of robot k's lift in its commanded direction takes at motor
-  // voltage v, at the motor's steady speed under the present load at each point of the
-  // travel (the electrical and mechanical transients, about 50 ms, are neglected).
-  double move_time_s(std::size_t k, double v) const {
-    const auto& b = plant_.body(k);
-    const auto& lm = b.lift_motor;
-    const double travel = b.lift.travel();
-    const double w_load = plant_.lift_load_n(y_, k);
-    constexpr int kSteps = 64;
-    double t = 0;
-    for (int i = 0; i < kSteps; ++i) {
-      const double u = travel * (i + 0.5) / kSteps;
-      const double rod = b.lift.static_torque(u, w_load, rm(k).lift_cmd);
-      const double tau = rod / (lm.gear_ratio * lm.gear_efficiency);
-      const double w = steady_speed(lm, v, tau);
-      if (w <= 0) return std::numeric_limits<double>::infinity();
-      t += travel / kSteps / b.lift.nut_speed(w / lm.gear_ratio);
-    }
-    return t;
-  }
-
-  static std::string fixed2(double v) {
-    char buf[32];
-    std::snprintf(buf, sizeof buf, "%.2f", v);
-    return buf;
+    const auto o = climb_detail::classify_stop(
+        why, {plant_, y_, jammed_, opto_missed_, stuck_, p_.executor.lift_timeout_s});
+    finish(o.outcome, o.mechanism, o.cause);
   }
 
   void brown_out(std::size_t k, const std::string& when) {
@@ -524,6 +414,8 @@ class ClimbTrial::Impl final : private GaitPlant {
     result_.final_state = executor_.state();
     result_.transitions = executor_.transitions();
     const int count = stairs().count();
+    // The outcome is still a string in the result (its emitted values are those of the
+    // list in climb_trial.hpp): compared as one here.
     result_.stair_reached = outcome == "success" ? count : std::min(count, rm(n() - 1).level + 1);
     log("finish: " + outcome, 0);
     finalize();
@@ -535,14 +427,13 @@ class ClimbTrial::Impl final : private GaitPlant {
   ClimbResult result_;
   ChainPlant plant_;
   std::unique_ptr<OdeSolver> solver_;
-  std::mt19937_64 chain_rng_;
+  ClimbFaults faults_;
   GaitExecutor executor_;
   des::Time start_{};
   std::uint64_t events_before_ = 0;
   des::EventId pending_{}, coupling_{};
   des::Time coupling_at_{};
   bool pending_armed_ = false, coupling_armed_ = false;
-  std::vector<std::mt19937_64> robot_rng_;
   std::vector<double> y_;
   double t_ = 0;
   std::vector<int> crossed_;

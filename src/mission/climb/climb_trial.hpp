@@ -4,10 +4,11 @@
 // the chain's motion, integrated by CVODE) coupled to the event kernel, a gait-control-table
 // executor on top, and fault hazards.
 //
-// Plant state per robot k: lift motor current and rotor speed, lift nut travel u, drive
-// motor current, charge drawn q; for the chain: the common drive rotor speed (the robots'
-// wheels are rigidly coupled through the chain) and the chain position x (front of the
-// leading robot's base). Robot k's front is at x_k = x - (k - 1) pitch.
+// Plant state per robot k (robot::ChainPlant::Field): lift motor current and rotor speed,
+// lift nut travel u, drive motor current, charge drawn q; for the chain: the common drive
+// rotor speed (the robots' wheels are rigidly coupled through the chain) and the chain
+// position x (front of the leading robot's base). Robot k's front is at
+// x_k = x - (k - 1) pitch.
 //
 // Chain kinematics (a side-view abstraction; docs/robot.md "Chain model"):
 // - A robot whose lift extends is carried by its coupled neighbours and its base rises by
@@ -22,6 +23,9 @@
 // Sensors: F_k (front kicking-plate bumper) = the base front is pressed against a riser;
 // S_k (base-tier stair switch) = the base front is over a tread higher than the level the
 // robot stands on (set when it clears a riser edge, reset when it lands).
+//
+// Faults: mission/climb/climb_faults.hpp (the hazards and their draws); outcomes of a
+// stopped gait: mission/climb/climb_outcome.hpp.
 //
 // Plant events are CVODE root functions (limit switches, landing, riser contact and
 // clearance, brown-out, jam point, the else-branch distance); each found root becomes a
@@ -60,6 +64,7 @@
 #include "behavior/gait_executor.hpp"
 #include "behavior/gait_table.hpp"
 #include "des/random_streams.hpp"
+#include "mission/climb/climb_faults.hpp"
 #include "robot/body.hpp"
 #include "robot/chain_plant.hpp"
 #include "robot/dc_motor.hpp"
@@ -70,16 +75,6 @@
 #include "world/staircase.hpp"
 
 namespace gremlins::mission {
-
-struct FaultParams {
-  double bumper_snag_per_contact = 0.0;
-  double lift_jam_per_move = 0.0;
-  double shaft_coupling_per_move = 0.0;
-  double opto_miss_per_limit = 0.0;
-  double stair_switch_stuck_per_event = 0.0;
-  double coupling_disengage_per_drive = 0.0;
-  double coupling_window_s = 10.0;  // a disengaging coupling lets go within this time
-};
 
 struct ClimbParams {
   int robots = 3;
@@ -93,7 +88,9 @@ struct ClimbParams {
   robot::VariationParams variation{};
   FaultParams faults{};
   behavior::ExecutorParams executor{};
-  robot::SolverOptions solver{1e-4, 1e-6, 100'000, 0.0, 0, 0};
+  // The trial's tolerances, looser than SolverOptions' defaults; every other option as
+  // SolverOptions has it.
+  robot::SolverOptions solver{.relative_tolerance = 1e-4, .absolute_tolerance = 1e-6};
   world::StairsParams stairs{};
   behavior::GaitTable gait = behavior::table_5_1();
   double trace_dt_s = 0;  // > 0: record a trace sample at least this often
@@ -138,6 +135,9 @@ struct PlantSegment {
 };
 
 struct ClimbResult {
+  // The outcome class ("success", "power", "mechanical", "sensor" or "stalled", see the
+  // list above). A string, as emitted, and compared as one by its users (the trial's
+  // stair_reached, the experiments' tallies, the mission).
   std::string outcome;
   std::string cause;      // human-readable, with the robot and the numbers
   std::string mechanism;  // the cause as a fixed name (see the list above)
@@ -145,7 +145,10 @@ struct ClimbResult {
   double time_s = 0;
   int final_state = 0;
   int transitions = 0;
-  std::vector<double> initial_dod, charge_used_ah, min_bus_v;
+  std::vector<double> initial_dod, charge_used_ah;
+  // Per robot: the lowest bus voltage [V] of the initial state and of every state the
+  // trial synchronised to (a plant event or the integration horizon).
+  std::vector<double> min_bus_v;
   robot::SolverCounters solver{};
   std::uint64_t kernel_events = 0;
   std::vector<PlantEvent> events;

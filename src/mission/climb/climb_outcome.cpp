@@ -1,0 +1,137 @@
+#include "mission/climb/climb_outcome.hpp"
+
+#include <algorithm>
+#include <cstdio>
+#include <limits>
+
+namespace gremlins::mission::climb_detail {
+
+namespace {
+
+using robot::ChainPlant;
+using Field = ChainPlant::Field;
+using Stop = behavior::GaitExecutor::Stop;
+
+const ChainPlant::RobotMode& rm(const StoppedChain& c, std::size_t k) {
+  return c.plant.mode().robots[k];
+}
+
+// Static torque [N m, rotor side] the lift motor of robot k must deliver to move its
+// lift in the commanded direction at the present load (<= 0: gravity alone suffices).
+double lift_torque_needed(const StoppedChain& c, std::size_t k) {
+  const auto& b = c.plant.body(k);
+  const auto& lm = b.lift_motor;
+  const double rod = b.lift.static_torque(c.y[ChainPlant::at(k, Field::nut_travel)],
+                                          c.plant.lift_load_n(c.y, k), rm(c, k).lift_cmd);
+  return rod / (lm.gear_ratio * lm.gear_efficiency);
+}
+
+// Time [s] a whole move of robot k's lift in its commanded direction takes at motor
+// voltage v, at the motor's steady speed under the present load at each point of the
+// travel (the electrical and mechanical transients, about 50 ms, are neglected).
+double move_time_s(const StoppedChain& c, std::size_t k, double v) {
+  const auto& b = c.plant.body(k);
+  const auto& lm = b.lift_motor;
+  const double travel = b.lift.travel();
+  const double w_load = c.plant.lift_load_n(c.y, k);
+  constexpr int kSteps = 64;
+  double t = 0;
+  for (int i = 0; i < kSteps; ++i) {
+    const double u = travel * (i + 0.5) / kSteps;
+    const double rod = b.lift.static_torque(u, w_load, rm(c, k).lift_cmd);
+    const double tau = rod / (lm.gear_ratio * lm.gear_efficiency);
+    const double w = robot::steady_speed(lm, v, tau);
+    if (w <= 0) return std::numeric_limits<double>::infinity();
+    t += travel / kSteps / b.lift.nut_speed(w / lm.gear_ratio);
+  }
+  return t;
+}
+
+// A state's lifts did not settle in time. An injected fault on a moving lift is the
+// cause if there is one; otherwise the physics is asked whether the lift's motor can
+// move its load at the present bus voltage.
+Outcome classify_lift_timeout(const StoppedChain& c) {
+  const std::size_t n = c.plant.robots();
+  for (std::size_t k = 0; k < n; ++k) {
+    if (rm(c, k).lift_cmd == 0) continue;
+    const std::string r = "robot " + std::to_string(k + 1) + " ";
+    if (c.jammed[k] && rm(c, k).lift_frozen)
+      return c.jammed[k] == 1
+                 ? Outcome{"mechanical", "lift-jam", r + "lifting mechanism jammed"}
+                 : Outcome{"mechanical", "shaft-coupling", r + "shaft coupling failed"};
+    if (c.opto_missed[k])
+      return {"sensor", "opto-miss",
+              r + (c.opto_missed[k] > 0 ? "extended" : "retracted") + " opto did not trigger"};
+  }
+  for (std::size_t k = 0; k < n; ++k) {
+    if (rm(c, k).lift_cmd == 0) continue;
+    const auto& b = c.plant.body(k);
+    const auto& lm = b.lift_motor;
+    const double v_motor = std::max(0.0, c.plant.bus_v(c.y, k) - b.hbridge_drop_v);
+    const double available = lm.torque_constant * v_motor / lm.resistance_ohm;
+    const double needed = lift_torque_needed(c, k);
+    if (available < needed) {
+      const double v_needed = needed * lm.resistance_ohm / lm.torque_constant;
+      return {"power", "low-voltage-lift",
+              "robot " + std::to_string(k + 1) + " insufficient power for lifting (" +
+                  fixed2(v_motor) + " V at the motor, " + fixed2(v_needed) + " V needed)"};
+    }
+    // Moving, but too slowly: the voltage is the cause if a full pack would have made
+    // the whole move within the watchdog's time and the present voltage does not.
+    const double v_full = std::max(
+        0.0, b.battery.terminal_v(0.0, c.plant.battery_current(c.y, k)) - b.hbridge_drop_v);
+    const double t_now = move_time_s(c, k, v_motor), t_full = move_time_s(c, k, v_full);
+    if (t_full <= c.lift_timeout_s && t_now > c.lift_timeout_s)
+      return {"power", "low-voltage-lift",
+              "robot " + std::to_string(k + 1) + " insufficient power for lifting (" +
+                  fixed2(v_motor) + " V at the motor: the move takes " + fixed2(t_now) + " s, " +
+                  fixed2(t_full) + " s with a full pack)"};
+  }
+  for (std::size_t k = 0; k < n; ++k)
+    if (rm(c, k).lift_cmd != 0)
+      return {"stalled", "lift-slow",
+              "robot " + std::to_string(k + 1) +
+                  " lift did not reach its limit in time (no fault; too slow even with "
+                  "a full pack)"};
+  return {"stalled", "lift-slow", "lift watchdog"};
+}
+
+}  // namespace
+
+Outcome classify_stop(Stop why, const StoppedChain& c) {
+  const std::size_t n = c.plant.robots();
+  const int count = c.plant.stairs().count();
+  switch (why) {
+    case Stop::done: {
+      bool top = true;
+      for (std::size_t k = 0; k < n; ++k) top = top && rm(c, k).level == count;
+      if (top) return {"success", "success", "successful ascension"};
+      if (const auto k = std::find(c.stuck.begin(), c.stuck.end(), 1); k != c.stuck.end())
+        return {"sensor", "switch-stuck",
+                "robot " + std::to_string(k - c.stuck.begin() + 1) + " stair sensor disengaged"};
+      return {"stalled", "done-below-top", "done state reached below the top"};
+    }
+    case Stop::lift_timeout:
+      return classify_lift_timeout(c);
+    case Stop::state_timeout:
+      for (std::size_t k = 0; k < n; ++k) {
+        const std::string r = "robot " + std::to_string(k + 1) + " ";
+        if (rm(c, k).snagged) return {"mechanical", "bumper-snag", r + "bumper caught on stair"};
+        if (c.stuck[k]) return {"sensor", "switch-stuck", r + "stair sensor disengaged"};
+      }
+      return {"stalled", "no-progress", "no gait progress"};
+    case Stop::time_limit:
+      return {"stalled", "time-limit", "time limit reached"};
+    case Stop::loop:
+      break;
+  }
+  return {"stalled", "gait-loop", "gait table loops without time passing"};
+}
+
+std::string fixed2(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.2f", v);
+  return buf;
+}
+
+}  // namespace gremlins::mission::climb_detail
