@@ -5,8 +5,8 @@
 // bumper F and stair switch S as its controller reads them, and its lift's opto limit
 // switches), lift and drive commands out, plus the wheel odometry the else-branch needs. It
 // holds no plant model, no random numbers and no fault logic, so it can run any plant
-// that offers these signals (the simulated chain of sim/climb_trial.hpp, or another robot
-// model) on any des::Simulator, including one shared with other activities.
+// that offers these signals (the simulated chain of mission/climb/climb_trial.hpp, or
+// another robot model) on any des::Simulator, including one shared with other activities.
 //
 // Semantics: on entering a state every robot's lift is commanded towards its target
 // (extended or retracted; it stops at its opto limit switch) and the drive is switched on

@@ -1,8 +1,8 @@
 #pragma once
-// The continuous part of a climbing chain as an OdeSystem (see sim/climb_trial.hpp for the
-// model). The discrete mode (commands, levels, contacts) is held in `Mode` and changes
-// only between integrations, at kernel events; within a mode the right-hand side and the
-// root functions are smooth.
+// The continuous part of a climbing chain as an OdeSystem (see
+// mission/climb/climb_trial.hpp for the model). The discrete mode (commands, levels,
+// contacts) is held in `Mode` and changes only between integrations, at kernel events;
+// within a mode the right-hand side and the root functions are smooth.
 
 #include <cstddef>
 #include <span>

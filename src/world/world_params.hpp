@@ -34,7 +34,7 @@ struct ArenaParams {
 
 // The footprint and docking plates of one Gremlin (thesis 6.2, figures 6.2, 6.7, 6.8). The
 // thesis prints no dimensions; the numbers are assumptions consistent with the climbing
-// model's 10 cm front-to-front pitch of coupled robots (robot::ClimbParams::pitch_m).
+// model's 10 cm front-to-front pitch of coupled robots (mission::ClimbParams::pitch_m).
 // Body frame: x forward, y to port; the origin is the midpoint of the drive axle, taken to
 // be the centre of the rectangle.
 struct FootprintParams {

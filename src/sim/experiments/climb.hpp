@@ -1,6 +1,7 @@
 #pragma once
-// Kind "climb": one stair-climbing trial (sim/climb_trial.hpp) with a trace of the lift
-// heights, currents, bus voltages and gait state, and the list of plant and gait events.
+// Kind "climb": one stair-climbing trial (mission/climb/climb_trial.hpp) with a trace of
+// the lift heights, currents, bus voltages and gait state, and the list of plant and gait
+// events.
 // With randomize = false (the default) every robot has the distributions' mean constants
 // and no hazard fires: the nominal climb. With randomize = true the trial is drawn from
 // (seed, run) exactly like trial 0 of "climb-trials".
