@@ -8,7 +8,7 @@
 
 #include "behavior/alliance_team.hpp"
 #include "behavior/mission_set_params.hpp"
-#include "mission/climb_shim.hpp"
+#include "mission/climb/climb_trial.hpp"
 #include "mission/medium.hpp"
 #include "mission/world_config.hpp"
 

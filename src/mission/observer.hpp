@@ -18,7 +18,7 @@
 #include "behavior/observer.hpp"
 #include "behavior/task_table.hpp"
 #include "mac/sign_board.hpp"
-#include "mission/climb_shim.hpp"
+#include "mission/climb/climb_trial.hpp"
 #include "world/world.hpp"
 
 namespace gremlins::mission {

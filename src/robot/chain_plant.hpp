@@ -1,39 +1,31 @@
 #pragma once
-// The continuous part of a climbing chain as an OdeSystem (see sim/climb_trial.hpp for the
-// model). The discrete mode (commands, levels, contacts) is held in `Mode` and changes
-// only between integrations, at kernel events; within a mode the right-hand side and the
-// root functions are smooth.
+// The continuous part of a climbing chain as an OdeSystem (see
+// mission/climb/climb_trial.hpp for the model). The discrete mode (commands, levels,
+// contacts) is held in `Mode` and changes only between integrations, at kernel events;
+// within a mode the right-hand side and the root functions are smooth.
 
 #include <cstddef>
 #include <span>
 #include <vector>
 
-#include "robot/dc_motor.hpp"
-#include "robot/nimh_battery.hpp"
+#include "robot/body.hpp"
 #include "robot/ode_system.hpp"
-#include "robot/scissor_lift.hpp"
 #include "world/staircase.hpp"
 
 namespace gremlins::robot {
 
-// One robot's physical constants after per-robot variation.
-struct RobotBody {
-  MotorParams lift_motor;
-  MotorParams drive_motor;
-  ScissorLift lift;
-  NimhBattery battery;
-  double base_mass_kg;
-  double top_mass_kg;
-  double electronics_current_a;
-  double hbridge_drop_v;
-  double brownout_v;
-};
-
 class ChainPlant final : public OdeSystem {
  public:
-  // State layout: per robot k at 5k: lift current, lift rotor speed, nut travel u, drive
-  // current, charge drawn q; then the common drive rotor speed and the chain position x.
-  static constexpr std::size_t kPerRobot = 5;
+  // State layout: per robot k the kPerRobot fields below at at(k, field), from
+  // kPerRobot k on; then the common drive rotor speed and the chain position x.
+  enum class Field : std::size_t {
+    lift_current,   // lift motor armature current [A]
+    lift_speed,     // lift motor rotor speed [rad/s]
+    nut_travel,     // u, the lift nut's travel from the retracted end [m]
+    drive_current,  // drive motor armature current [A]
+    charge_drawn,   // q, charge drawn from the pack [Ah]
+  };
+  static constexpr std::size_t kPerRobot = static_cast<std::size_t>(Field::charge_drawn) + 1;
   enum Root : std::size_t { limit, touchdown, clearance, face, brownout, jam, kRootsPerRobot };
 
   struct RobotMode {
@@ -110,7 +102,9 @@ class ChainPlant final : public OdeSystem {
   double pitch() const { return pitch_; }
 
   // Algebraic outputs.
-  static std::size_t at(std::size_t k, std::size_t field) { return kPerRobot * k + field; }
+  static std::size_t at(std::size_t k, Field f) {
+    return kPerRobot * k + static_cast<std::size_t>(f);
+  }
   std::size_t drive_speed_index() const { return kPerRobot * bodies_.size(); }
   std::size_t x_index() const { return kPerRobot * bodies_.size() + 1; }
   double front_x(std::span<const double> y, std::size_t k) const;

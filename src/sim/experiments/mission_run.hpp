@@ -11,6 +11,7 @@
 #include "mission/mission.hpp"
 #include "sim/experiments/alliance_params.hpp"
 #include "sim/experiments/alliance_world.hpp"
+#include "sim/experiments/climb_types.hpp"
 #include "sim/experiments/world_params.hpp"
 #include "sim/schema.hpp"
 

@@ -4,10 +4,11 @@
 // the chain's motion, integrated by CVODE) coupled to the event kernel, a gait-control-table
 // executor on top, and fault hazards.
 //
-// Plant state per robot k: lift motor current and rotor speed, lift nut travel u, drive
-// motor current, charge drawn q; for the chain: the common drive rotor speed (the robots'
-// wheels are rigidly coupled through the chain) and the chain position x (front of the
-// leading robot's base). Robot k's front is at x_k = x - (k - 1) pitch.
+// Plant state per robot k (robot::ChainPlant::Field): lift motor current and rotor speed,
+// lift nut travel u, drive motor current, charge drawn q; for the chain: the common drive
+// rotor speed (the robots' wheels are rigidly coupled through the chain) and the chain
+// position x (front of the leading robot's base). Robot k's front is at
+// x_k = x - (k - 1) pitch.
 //
 // Chain kinematics (a side-view abstraction; docs/robot.md "Chain model"):
 // - A robot whose lift extends is carried by its coupled neighbours and its base rises by
@@ -22,6 +23,9 @@
 // Sensors: F_k (front kicking-plate bumper) = the base front is pressed against a riser;
 // S_k (base-tier stair switch) = the base front is over a tread higher than the level the
 // robot stands on (set when it clears a riser edge, reset when it lands).
+//
+// Faults: mission/climb/climb_faults.hpp (the hazards and their draws); outcomes of a
+// stopped gait: mission/climb/climb_outcome.hpp.
 //
 // Plant events are CVODE root functions (limit switches, landing, riser contact and
 // clearance, brown-out, jam point, the else-branch distance); each found root becomes a
@@ -42,8 +46,8 @@
 // - "stalled": none of these causes is present and the gait cannot proceed ("lift-slow",
 //   "no-progress", "done-below-top", "time-limit", "gait-loop", "solver-failure").
 //
-// Layering: the trial lives in sim because it wires a robot-layer plant to a behavior-layer
-// executor (neither of those layers depends on the other).
+// Layering: the trial lives in mission because it wires a robot-layer plant to a
+// behavior-layer executor (neither of those layers depends on the other).
 //
 // Kernel: a trial runs on a des::Simulator passed in by reference, from the time it is
 // started; it schedules only its own events and cancels the pending ones when it ends, so
@@ -60,6 +64,8 @@
 #include "behavior/gait_executor.hpp"
 #include "behavior/gait_table.hpp"
 #include "des/random_streams.hpp"
+#include "mission/climb/climb_faults.hpp"
+#include "robot/body.hpp"
 #include "robot/chain_plant.hpp"
 #include "robot/dc_motor.hpp"
 #include "robot/distribution.hpp"
@@ -68,42 +74,7 @@
 #include "robot/scissor_lift.hpp"
 #include "world/staircase.hpp"
 
-namespace gremlins::sim {
-
-struct BodyParams {
-  robot::MotorParams lift_motor{};
-  robot::MotorParams drive_motor{};
-  robot::LiftParams lift{};
-  robot::BatteryParams battery{};
-  double base_mass_kg = 0.25;  // base tier: battery, drive motors, PCB
-  double top_mass_kg = 0.35;   // lift, support and top tiers
-  double wheel_radius_m = 0.015;
-  double rolling_coefficient = 0.05;    // rolling resistance / weight
-  double electronics_current_a = 0.12;  // ATmega8515 + ATtiny2313 + XC9532 + LEDs + radio
-  double hbridge_drop_v = 1.5;          // L293-class bridge, two transistor drops
-  double brownout_v = 5.5;              // bus voltage at which the logic supply drops out
-  double speed_epsilon = 1.0;           // [rad/s, rotor] smoothing of friction direction
-};
-
-struct VariationParams {
-  robot::Distribution initial_dod = robot::Distribution::uniform(0.65, 0.93);  // q0 / Q per robot
-  robot::Distribution resistance_factor = robot::Distribution::normal(1, 0.05, 0.8, 1.2);
-  robot::Distribution torque_constant_factor = robot::Distribution::normal(1, 0.03, 0.9, 1.1);
-  // Per-robot factor f on the lift motor's no-load speed at the same stall torque (K / f,
-  // R / f: a winding variant), so the lifts run at different speeds (thesis 7.3).
-  // 1 = every lift alike.
-  robot::Distribution lift_speed_factor = robot::Distribution::fixed(1);
-};
-
-struct FaultParams {
-  double bumper_snag_per_contact = 0.0;
-  double lift_jam_per_move = 0.0;
-  double shaft_coupling_per_move = 0.0;
-  double opto_miss_per_limit = 0.0;
-  double stair_switch_stuck_per_event = 0.0;
-  double coupling_disengage_per_drive = 0.0;
-  double coupling_window_s = 10.0;  // a disengaging coupling lets go within this time
-};
+namespace gremlins::mission {
 
 struct ClimbParams {
   int robots = 3;
@@ -113,11 +84,13 @@ struct ClimbParams {
   // (robot::ChainPlant::Fight) [N/m]; 0 = no fight beyond opposed_motion_load_n.
   double coupling_stiffness_n_per_m = 0;
   double coupling_slip_force_n = 0;  // the fight's force saturates here (the coupling slips)
-  BodyParams body{};
-  VariationParams variation{};
+  robot::BodyParams body{};
+  robot::VariationParams variation{};
   FaultParams faults{};
   behavior::ExecutorParams executor{};
-  robot::SolverOptions solver{1e-4, 1e-6, 100'000, 0.0, 0, 0};
+  // The trial's tolerances, looser than SolverOptions' defaults; every other option as
+  // SolverOptions has it.
+  robot::SolverOptions solver{.relative_tolerance = 1e-4, .absolute_tolerance = 1e-6};
   world::StairsParams stairs{};
   behavior::GaitTable gait = behavior::table_5_1();
   double trace_dt_s = 0;  // > 0: record a trace sample at least this often
@@ -162,6 +135,9 @@ struct PlantSegment {
 };
 
 struct ClimbResult {
+  // The outcome class ("success", "power", "mechanical", "sensor" or "stalled", see the
+  // list above). A string, as emitted, and compared as one by its users (the trial's
+  // stair_reached, the experiments' tallies, the mission).
   std::string outcome;
   std::string cause;      // human-readable, with the robot and the numbers
   std::string mechanism;  // the cause as a fixed name (see the list above)
@@ -169,7 +145,10 @@ struct ClimbResult {
   double time_s = 0;
   int final_state = 0;
   int transitions = 0;
-  std::vector<double> initial_dod, charge_used_ah, min_bus_v;
+  std::vector<double> initial_dod, charge_used_ah;
+  // Per robot: the lowest bus voltage [V] of the initial state and of every state the
+  // trial synchronised to (a plant event or the integration horizon).
+  std::vector<double> min_bus_v;
   robot::SolverCounters solver{};
   std::uint64_t kernel_events = 0;
   std::vector<PlantEvent> events;
@@ -208,4 +187,4 @@ ClimbResult run_climb_trial(des::Simulator& sim, const ClimbParams& p,
                             const des::RandomStreams& streams, const std::string& prefix = "",
                             bool log_events = false);
 
-}  // namespace gremlins::sim
+}  // namespace gremlins::mission
