@@ -8,9 +8,13 @@ namespace gremlins::mission::detail {
 
 using behavior::MissionState;
 
-// Climb and decoupling: the docked chain climbs (ClimbTrial on this kernel, from the
-// charge each robot has left) and, on success, decouples at the top, rear robot first,
-// decouple_s each.
+// Climb and decoupling: the docked chain (the docking leader's, every living robot in it)
+// climbs (ClimbTrial on this kernel, from the charge each robot has left) and, on
+// success, decouples at the top, rear robot first, decouple_s each.
+// A dead robot cannot move its lift or its wheels: a chain with a dead member does not
+// climb (outcome "dead_robot", mechanism "dead-robot-in-chain"), and a member that dies
+// during the climb stops it the same way. (A dead robot at the rear has left the chain
+// already: the robot in front of it decoupled and became the docking leader.)
 void Mission::climb() {
   mark_phase(PhaseMark::climbing);
   for (auto& r : robots_) {
@@ -23,23 +27,37 @@ void Mission::climb() {
     return;
   }
   const des::Time limit = des::Time::from_seconds(cfg_.limit_s());
+  const std::vector<int> chain = world_.chain(world_.root(docking_leader_));
+  const int members = static_cast<int>(chain.size());
+  const auto dead_member = [&]() -> int {
+    for (const int id : chain)
+      if (!robot(id).alive) return id;
+    return -1;
+  };
+  if (const int d = dead_member(); d >= 0) {
+    climb_ = ClimbSummary{"dead_robot", "dead-robot-in-chain", 0, 0, chain};
+    if (obs_) obs_->climb_end(t(), climb_->outcome, climb_->mechanism);
+    for (auto& r : robots_) r->enter(MissionState::failed);
+    end_reason_ = "failed: climb dead_robot (robot " + std::to_string(d) + " in the chain is dead)";
+    return;
+  }
   ClimbParams cp = cfg_.climb_params;
-  if (cp.gait.robots != n_) cp.gait = behavior::generate_single_leg_gait(n_);
+  if (cp.gait.robots != members) cp.gait = behavior::generate_single_leg_gait(members);
   cp.robots = cp.gait.robots;  // the robot count follows the gait table
-  const auto& chain = world_.chain(world_.root(0));
   cp.start_dod.clear();
   for (const int id : chain)
     cp.start_dod.push_back(robot(id).plant->charge_drawn_ah(t()) /
                            cfg_.world.drive.battery.capacity_ah);
   const double climb_start = t();
-  // With an observer the climb samples at the pose rate (its integration then stops at
-  // every sample: the climb's figures can move within the solver tolerance).
   if (obs_) cp.trace_dt_s = 1 / cfg_.trace_pose_rate_hz;
   std::vector<double> start_q;
   for (const int id : chain) start_q.push_back(robot(id).plant->charge_drawn_ah(t()));
   ClimbTrial trial(sim_, cp, streams_, "climb/");
   trial.start();
   while (!trial.finished() && sim_.now() < limit && sim_.step()) {
+    if (const int d = dead_member(); d >= 0 && !trial.finished())
+      trial.fail("dead_robot", "dead-robot-in-chain",
+                 "robot " + std::to_string(d) + " of the chain died during the climb");
     if (obs_) obs_->climb_progress(trial.result(), climb_start, t(), cp.gait, chain);
   }
   const ClimbResult& res = trial.result();
@@ -58,7 +76,7 @@ void Mission::climb() {
   }
   climb_ =
       ClimbSummary{finished ? res.outcome : "time_limit", finished ? res.mechanism : "time-limit",
-                   finished ? res.time_s : t() - climb_start, res.stair_reached};
+                   finished ? res.time_s : t() - climb_start, res.stair_reached, chain};
   if (finished) {
     for (std::size_t k = 0; k < chain.size(); ++k)
       robot(chain[k]).climb_q = k < res.charge_used_ah.size() ? res.charge_used_ah[k] : 0;
@@ -70,16 +88,15 @@ void Mission::climb() {
     return;
   }
   for (auto& r : robots_) r->enter(MissionState::decoupling);
-  std::vector<int> order(chain.begin(), chain.end());
-  for (std::size_t k = order.size(); k-- > 1;) {
-    sim_.schedule(des::Time::from_seconds(cfg_.decouple_s * static_cast<double>(order.size() - k)),
-                  [this, id = order[k]] {
+  for (std::size_t k = chain.size(); k-- > 1;) {
+    sim_.schedule(des::Time::from_seconds(cfg_.decouple_s * static_cast<double>(chain.size() - k)),
+                  [this, id = chain[k]] {
                     world_.decouple(id, t());
                     if (obs_) obs_->decouple(t(), id);
                   });
   }
   const des::Time end =
-      sim_.now() + des::Time::from_seconds(cfg_.decouple_s * static_cast<double>(order.size() - 1));
+      sim_.now() + des::Time::from_seconds(cfg_.decouple_s * static_cast<double>(chain.size() - 1));
   sim_.run_until(std::min(end, limit));
   for (auto& r : robots_) r->enter(MissionState::done);
   end_reason_ = "done";

@@ -106,13 +106,7 @@ void Mission::dock_done(int follower, int leader) {
       ++mac_handovers_;
   }
   new_docking_instance();
-  const int root = world_.root(follower);
-  if (static_cast<int>(world_.chain(root).size()) == n_) {
-    chain_s_ = t();
-    phase_ = MissionState::climbing;
-    sim_.stop();
-    return;
-  }
+  if (chain_complete()) return chain_formed();
   f.ctl->activate_now(kLeaderSet);
 }
 

@@ -93,27 +93,34 @@ void Mission::mark_phase(PhaseMark k) {
 
 // Robots and their poses: robot 0 (powered first) mid-arena, the rest scattered over the
 // arena's -x part (rejection sampling keeps footprints apart).
-void Mission::make_robots() {
+bool Mission::make_robots() {
   const double side = side_;
   des::Engine place = streams_.stream("mission/placement");
   std::uniform_real_distribution<double> ux(kPlacementMarginM, kPlacementXShare * side),
       uy(kPlacementMarginM, side - kPlacementMarginM), uth(-std::numbers::pi, std::numbers::pi);
   std::vector<world::Pose> poses;
   const double clearance = 2 * cfg_.world.footprint.radius_m() + kPlacementClearanceM;
+  bool placed = true;
   for (int i = 0; i < n_; ++i) {
     robots_.push_back(std::make_unique<RobotIo>(*this, i));
     world::Pose p{{side / 2, side / 2}, uth(place)};
     if (i > 0) {
-      for (int tries = 0; tries < kPlacementTries; ++tries) {
+      bool ok = false;
+      for (int tries = 0; tries < kPlacementTries && !ok; ++tries) {
         p = world::Pose{{ux(place), uy(place)}, uth(place)};
-        bool ok = std::hypot(p.p.x - side / 2, p.p.y - side / 2) > clearance;
+        ok = std::hypot(p.p.x - side / 2, p.p.y - side / 2) > clearance;
         for (const auto& q : poses) ok = ok && std::hypot(p.p.x - q.p.x, p.p.y - q.p.y) > clearance;
-        if (ok) break;
+      }
+      if (!ok && placed) {
+        placed = false;
+        end_reason_ = "failed: placement (robot " + std::to_string(i) + " found no free spot in " +
+                      std::to_string(kPlacementTries) + " tries)";
       }
     }
     poses.push_back(p);
     world_.place(i, p, 0);
   }
+  return placed;
 }
 
 void Mission::make_controllers() {
@@ -186,7 +193,8 @@ void Mission::on_frame(const mac::TeamRecorder::Frame& f, des::Time last_on) {
   last_frame_t_ = f.t;
   if (obs_)
     obs_->mac_frame(t(), f.leader, team->mac(f.leader).members(), medium_.broadcast_period_s());
-  if (!placement_started_ && sim_.now() >= last_on && team->formed() && team->powered() == n_) {
+  if (!placement_started_ && sim_.now() >= last_on && team->formed() &&
+      team->powered() == living()) {
     placement_started_ = true;
     mac_leader_ = team->leader();
     sim_.schedule(des::Time{}, [this] { start_placement(); });
@@ -212,8 +220,15 @@ MissionResult Mission::run() {
   side_ = world_.arena().side();
   deaf_until_.assign(static_cast<std::size_t>(n_), 0);
   if (obs_) obs_->started(cfg_, table_, side_);
-  make_robots();
+  // Random placement that cannot keep the robots apart ends the mission at once: the
+  // team would start interpenetrating.
+  placement_failed_ = !make_robots();
   make_controllers();
+  if (placement_failed_) {
+    for (auto& r : robots_) r->enter(MissionState::failed);
+    if (obs_) obs_->ended(t(), end_reason_);
+    return result();
+  }
   power_up();
   schedule_faults();
   if (obs_)
@@ -234,6 +249,7 @@ MissionResult Mission::result() const {
   MissionResult m;
   m.robots = n_;
   m.result = end_reason_;
+  m.dead = dead_;
   m.election_time_s = election_s_;
   if (mac_leader_ >= 0) m.mac_leader = mac_leader_;
   if (mac_leader_now_ >= 0) m.mac_leader_final = mac_leader_now_;

@@ -96,7 +96,8 @@ class Mission final : public behavior::AllianceObserver {
   MissionResult run();
 
   // mission.cpp
-  void make_robots();
+  // False if a robot found no free spot (the mission then ends at once).
+  bool make_robots();
   void make_controllers();
   void power_up();
   void on_frame(const mac::TeamRecorder::Frame& f, des::Time last_on);
@@ -108,6 +109,11 @@ class Mission final : public behavior::AllianceObserver {
   // MAC (0.5 s before two frames), ideal.latency_s on the ideal medium.
   double request_latency_s() const;
   double t() const { return sim_.now().to_seconds(); }
+  int living() const {
+    int n = 0;
+    for (const auto& r : robots_) n += r->alive;
+    return n;
+  }
   RobotIo& robot(int id) { return *robots_[static_cast<std::size_t>(id)]; }
   // Reports the pose of robot id to the observer.
   void pose_changed(int id);
@@ -154,8 +160,19 @@ class Mission final : public behavior::AllianceObserver {
 
   // faults.cpp
   void schedule_faults();
+  void apply_kill_fault();
   void monitor();
-  void kill(int id, const std::string& why);
+  // Robot id dies (cause: died or brown_out): it stops where it is, its radio falls
+  // silent, and the plan goes on without it (faults.cpp says how).
+  void kill(int id, FaultEventKind cause, const std::string& detail);
+  void record(std::optional<int> robot, FaultEventKind event, std::string detail);
+  // Every living robot is in the chain of the docking leader: the docking phase is over.
+  bool chain_complete() const;
+  // Ends the docking phase with the chain as it is (the climb follows).
+  void chain_formed();
+  // A dead robot not in the chain stands in the slot behind the docking leader where the
+  // next robot would couple (its centre inside that footprint): returns it, or -1.
+  int blocking_rear() const;
 
   // climbing.cpp
   void climb();
@@ -192,7 +209,9 @@ class Mission final : public behavior::AllianceObserver {
   double overlap_since_ = 0, max_overlap_s_ = 0;
   std::uint16_t instance_ = 0;
   std::string end_reason_ = "time_limit";
-  std::vector<std::string> events_;  // named fault outcomes
+  std::vector<FaultEvent> events_;
+  std::vector<int> dead_;  // in the order they died
+  bool placement_failed_ = false;
   std::optional<ClimbSummary> climb_;
   std::uint64_t dock_attempts_ = 0, dock_failures_ = 0;
   std::uint64_t requests_unsent_ = 0;  // requests the medium could not queue

@@ -19,6 +19,7 @@
 #include "behavior/task_table.hpp"
 #include "mac/sign_board.hpp"
 #include "mission/climb/climb_trial.hpp"
+#include "mission/result.hpp"
 #include "world/world.hpp"
 
 namespace gremlins::mission {
@@ -63,6 +64,8 @@ class MissionObserver : public behavior::AllianceObserver {
   virtual void climb_end(double /*t*/, const std::string& /*outcome*/,
                          const std::string& /*mechanism*/) {}
   virtual void decouple(double /*t*/, int /*robot*/) {}
+  // A fault's outcome (MissionResult::fault_events), as it happens.
+  virtual void fault(const FaultEvent&) {}
   // The mission ended with `reason` (MissionResult::result).
   virtual void ended(double /*t*/, const std::string& /*reason*/) {}
 };

@@ -20,10 +20,41 @@ struct DockRecord {
 };
 
 struct ClimbSummary {
-  std::string outcome;    // ClimbResult::outcome, or "time_limit"
-  std::string mechanism;  // ClimbResult::mechanism, or "time-limit"
+  // ClimbResult::outcome, "time_limit", or "dead_robot" (a member of the chain is dead:
+  // the chain does not climb, ClimbSummary::mechanism "dead-robot-in-chain").
+  std::string outcome;
+  std::string mechanism;  // ClimbResult::mechanism, "time-limit" or "dead-robot-in-chain"
   double time_s = 0;
   int stair_reached = 0;
+  std::vector<int> robots;  // the chain that climbed (or would have), front to rear
+};
+
+// What a fault did (MissionResult::fault_events), one record per outcome:
+//   died                a robot died of a kill fault (kill_robot, kill_role); dead from now on
+//   brown-out           a robot died: its bus fell below the brown-out voltage
+//   deaf / hearing      a robot's radio stopped / started hearing again (deaf_robot)
+//   not_applied         a fault that found nobody (a role nobody holds, a robot already
+//                       dead); `robot` is the one asked for, if any
+//   new_docking_leader  the docking leader died and the robot coupled in front of it
+//                       calls for partners from now on
+//   rear_blocked        a dead robot stands where the next robot would couple: the chain
+//                       cannot grow, the mission ends
+enum class FaultEventKind {
+  died,
+  brown_out,
+  deaf,
+  hearing,
+  not_applied,
+  new_docking_leader,
+  rear_blocked
+};
+const char* fault_event_name(FaultEventKind k);
+
+struct FaultEvent {
+  double time_s = 0;
+  std::optional<int> robot;
+  FaultEventKind event = FaultEventKind::died;
+  std::string detail;
 };
 
 // Charge drawn by one robot in each phase [Ah]; climbing is the climb's own battery model.
@@ -33,7 +64,8 @@ struct PhaseCharge {
 
 struct MissionResult {
   int robots = 0;
-  std::string result;  // "done", "time_limit" or "failed: <why>"
+  std::string result;     // "done", "time_limit" or "failed: <why>"
+  std::vector<int> dead;  // robots dead at the end, in the order they died
   std::optional<double> election_time_s;
   std::optional<int> mac_leader, mac_leader_final;
   std::uint64_t mac_handovers = 0;
@@ -46,7 +78,7 @@ struct MissionResult {
   double max_docking_overlap_s = 0;
   std::optional<ClimbSummary> climb;  // none: the climb did not start
   std::vector<PhaseCharge> charge_used_ah;
-  std::vector<std::string> fault_events;
+  std::vector<FaultEvent> fault_events;
   MediumStats medium;
   std::uint64_t kernel_events = 0;
   double simulated_s = 0;

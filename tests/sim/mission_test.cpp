@@ -228,6 +228,63 @@ TEST(Mission, ADeafRadioOrABrownOutEndsWithANamedResult) {
   EXPECT_TRUE(named(b));
 }
 
+// Fault outcomes are records a program can read: {time_s, robot, event, detail}; robot
+// "any" matches every robot.
+bool has_event(const Json& m, const std::string& event, const Json& robot) {
+  for (const auto& e : m["fault_events"]) {
+    EXPECT_TRUE(e.is_object());
+    if (!e.is_object()) return false;
+    EXPECT_TRUE(e.contains("time_s") && e.contains("robot") && e.contains("detail"));
+    if (e["event"] == event && (robot == "any" || e["robot"] == robot)) return true;
+  }
+  return false;
+}
+
+TEST(Mission, ARobotThatDiedInsideTheChainDoesNotClimb) {
+  // Robot 0 (the MAC leader, at the front of the chain) dies at 80 s, after the first
+  // dock: the chain holding it must not climb as if it were alive.
+  const Json m = run({"faults.kill_role=mac_leader", "faults.kill_at_s=80"})["metrics"];
+  EXPECT_TRUE(has_event(m, "died", 0));
+  EXPECT_NE(m["climb"]["outcome"], "success");
+  EXPECT_EQ(m["result"].get<std::string>().rfind("failed: robot 0 died inside the chain", 0), 0u)
+      << m["result"];
+  EXPECT_EQ(m["dead_robots"], Json::array({0}));
+}
+
+TEST(Mission, ARoleFaultThatFindsNobodyIsRecordedAsNotApplied) {
+  // At 20 s nobody is in the docking class yet.
+  const Json m = run({"climb=false", "faults.kill_role=docking", "faults.kill_at_s=20"})["metrics"];
+  EXPECT_TRUE(has_event(m, "not_applied", nullptr));
+  EXPECT_TRUE(m["dead_robots"].empty());
+}
+
+TEST(Mission, TheSurvivorsFinishTheChainWithoutADeadDockingRobot) {
+  // Robot 1 dies while it docks (45 s): robot 2 docks to robot 0 and the two-robot chain
+  // climbs with the gait for two, instead of waiting out the time limit.
+  const Json m = run({"faults.kill_role=docking", "faults.kill_at_s=45"})["metrics"];
+  EXPECT_TRUE(has_event(m, "died", 1));
+  EXPECT_EQ(m["result"], "done");
+  EXPECT_EQ(m["climb"]["robots"], Json::array({0, 2}));
+  EXPECT_EQ(m["climb"]["outcome"], "success");
+  EXPECT_LT(m["simulated_s"].get<double>(), 1800);
+}
+
+TEST(Mission, ADeadDockingLeaderHandsOverOrEndsTheMissionByName) {
+  const Json m =
+      run({"climb=false", "faults.kill_role=docking_leader", "faults.kill_at_s=75"})["metrics"];
+  const std::string r = m["result"].get<std::string>();
+  EXPECT_TRUE(has_event(m, "new_docking_leader", "any") ||
+              r.rfind("failed: docking leader", 0) == 0)
+      << r;
+}
+
+TEST(Mission, RandomPlacementThatCannotKeepRobotsApartEndsByName) {
+  const Json m = run({"robots=40", "world.arena.area_per_robot_m2=0",
+                      "world.arena.chain_margin_m=-1", "climb=false"})["metrics"];
+  EXPECT_EQ(m["result"].get<std::string>().rfind("failed: placement", 0), 0u) << m["result"];
+  EXPECT_EQ(m["simulated_s"].get<double>(), 0);
+}
+
 TEST(Mission, SameSeedGivesByteIdenticalMetrics) {
   const Json a = run({}, 3)["metrics"];
   const Json b = run({}, 3)["metrics"];

@@ -73,6 +73,10 @@ class ClimbTrial::Impl final : private GaitPlant {
   bool finished() const { return finished_; }
   const ClimbResult& result() const { return result_; }
 
+  void fail(const std::string& outcome, const std::string& mechanism, const std::string& cause) {
+    finish(outcome, mechanism, cause);
+  }
+
  private:
   Mode& mode() { return plant_.mode(); }
   ChainPlant::RobotMode& rm(std::size_t k) { return plant_.mode().robots[k]; }
@@ -445,6 +449,11 @@ ClimbTrial::ClimbTrial(des::Simulator& sim, const ClimbParams& p, const des::Ran
                        const std::string& prefix, bool log_events)
     : impl_(std::make_unique<Impl>(sim, p, streams, prefix, log_events)) {}
 ClimbTrial::~ClimbTrial() = default;
+
+void ClimbTrial::fail(const std::string& outcome, const std::string& mechanism,
+                      const std::string& cause) {
+  impl_->fail(outcome, mechanism, cause);
+}
 void ClimbTrial::start() {
   impl_->start();
 }

@@ -173,6 +173,9 @@ class ClimbTrial {
   // Schedules the trial's first events at sim.now(). Call once.
   void start();
   bool finished() const;
+  // Ends a running trial from outside (e.g. a robot of the chain died): the result gets
+  // this outcome, mechanism and cause, and the trial's pending events are cancelled.
+  void fail(const std::string& outcome, const std::string& mechanism, const std::string& cause);
   // The result; complete once finished().
   const ClimbResult& result() const;
 

@@ -19,6 +19,13 @@ Json or_null(const std::optional<T>& v) {
 
 }  // namespace
 
+Json fault_event_json(const mission::FaultEvent& e) {
+  return {{"time_s", e.time_s},
+          {"robot", or_null(e.robot)},
+          {"event", mission::fault_event_name(e.event)},
+          {"detail", e.detail}};
+}
+
 Json mission_metrics(const mission::MissionResult& r) {
   Json m;
   m["robots"] = r.robots;
@@ -54,7 +61,8 @@ Json mission_metrics(const mission::MissionResult& r) {
     m["climb"] = {{"outcome", r.climb->outcome},
                   {"mechanism", r.climb->mechanism},
                   {"time_s", r.climb->time_s},
-                  {"stair_reached", r.climb->stair_reached}};
+                  {"stair_reached", r.climb->stair_reached},
+                  {"robots", r.climb->robots}};
   } else {
     m["climb"] = {{"outcome", "not_started"}, {"time_s", nullptr}};
   }
@@ -69,8 +77,9 @@ Json mission_metrics(const mission::MissionResult& r) {
   }
   m["charge_used_ah"] = charge;
   Json fault_events = Json::array();
-  for (const auto& e : r.fault_events) fault_events.push_back(e);
+  for (const auto& e : r.fault_events) fault_events.push_back(fault_event_json(e));
   m["fault_events"] = fault_events;
+  m["dead_robots"] = r.dead;
   add_medium_metrics(r.medium, m);
   m["kernel_events"] = r.kernel_events;
   m["simulated_s"] = r.simulated_s;

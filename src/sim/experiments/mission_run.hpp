@@ -29,6 +29,9 @@ using mission::SearchMode;
 Schema<MissionConfig> mission_schema(bool docking_trials);
 void check_mission(const MissionConfig& c, const ConfigSource& src);
 
+// A fault's outcome as {time_s, robot, event, detail} (robot null when none).
+Json fault_event_json(const mission::FaultEvent& e);
+
 // The result as metrics, in the documented key order.
 Json mission_metrics(const mission::MissionResult& r);
 

@@ -208,6 +208,14 @@ void MissionTrace::decouple(double t, int robot) {
   write(j);
 }
 
+void MissionTrace::fault(const mission::FaultEvent& e) {
+  Json j = ev(e.time_s, "fault");
+  j["robot"] = e.robot ? Json(*e.robot) : Json(nullptr);
+  j["event"] = mission::fault_event_name(e.event);
+  j["detail"] = e.detail;
+  write(j);
+}
+
 void MissionTrace::ended(double t, const std::string& reason) {
   Json j = ev(t, "end");
   j["reason"] = reason;

@@ -36,6 +36,7 @@ class MissionTrace final : public mission::MissionObserver {
                       const behavior::GaitTable& gait, const std::vector<int>& chain) override;
   void climb_end(double t, const std::string& outcome, const std::string& mechanism) override;
   void decouple(double t, int robot) override;
+  void fault(const mission::FaultEvent& e) override;
   void ended(double t, const std::string& reason) override;
 
   void activated(behavior::RobotId r, behavior::SetId s, des::Time t,
