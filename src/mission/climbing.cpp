@@ -15,6 +15,8 @@ using behavior::MissionState;
 // climb (outcome "dead_robot", mechanism "dead-robot-in-chain"), and a member that dies
 // during the climb stops it the same way. (A dead robot at the rear has left the chain
 // already: the robot in front of it decoupled and became the docking leader.)
+// The climb's trial samples its state every 1 / trace_pose_rate_hz whether or not an
+// observer listens, so that observing changes no result.
 void Mission::climb() {
   mark_phase(PhaseMark::climbing);
   for (auto& r : robots_) {
@@ -49,7 +51,7 @@ void Mission::climb() {
     cp.start_dod.push_back(robot(id).plant->charge_drawn_ah(t()) /
                            cfg_.world.drive.battery.capacity_ah);
   const double climb_start = t();
-  if (obs_) cp.trace_dt_s = 1 / cfg_.trace_pose_rate_hz;
+  cp.trace_dt_s = 1 / cfg_.trace_pose_rate_hz;
   std::vector<double> start_q;
   for (const int id : chain) start_q.push_back(robot(id).plant->charge_drawn_ah(t()));
   ClimbTrial trial(sim_, cp, streams_, "climb/");

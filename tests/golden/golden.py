@@ -130,13 +130,20 @@ def run_case(case, binary):
                 else:
                     files[rel] = text
             return {f"{case.name}.sweep.json": dump(files)}
-        cmd = [binary, "run", str(case.doc)] + case.args
-        if case.trace:
-            cmd += ["--trace", str(tmp / "run.trace")]
-        p = subprocess.run(cmd, capture_output=True, text=True, env=env)
-        if p.returncode != 0:
-            raise RuntimeError(f"{' '.join(cmd)} exited {p.returncode}: {p.stderr.strip()}")
-        out = {f"{case.name}.json": dump(strip(load_json(p.stdout, case.name)))}
+        # Every case runs with and without --trace: a trace must change no result.
+        docs = []
+        for traced in (False, True):
+            cmd = [binary, "run", str(case.doc)] + case.args
+            if traced:
+                cmd += ["--trace", str(tmp / "run.trace")]
+            p = subprocess.run(cmd, capture_output=True, text=True, env=env)
+            if p.returncode != 0:
+                raise RuntimeError(f"{' '.join(cmd)} exited {p.returncode}: {p.stderr.strip()}")
+            docs.append(strip(load_json(p.stdout, case.name)))
+        d = first_difference(docs[0], docs[1])
+        if d:
+            raise RuntimeError(f"--trace changes the result: {d}")
+        out = {f"{case.name}.json": dump(docs[0])}
         if case.trace:
             out[f"{case.name}.trace"] = (tmp / "run.trace").read_text()
         return out

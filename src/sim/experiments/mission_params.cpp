@@ -194,9 +194,10 @@ Schema<MissionConfig> mission_schema(bool docking_trials) {
            "otherwise at 30 robots (8 s frames) every dock outlasts the takeover time");
   s.number("trace_pose_rate_hz", &C::trace_pose_rate_hz, d.trace_pose_rate_hz,
            Bounds::between(0.01, 1000), "1/s",
-           "--trace only: moving robots' poses and every robot's battery are written this "
-           "often (and the climb's samples); the results do not depend on it except the "
-           "climb's, within the solver tolerance (docs/trace.md)");
+           "with --trace, moving robots' poses and every robot's battery are written this "
+           "often; the climb samples its state (and its solver stops) this often, traced or "
+           "not, so a trace changes no result; the climb's figures move with the rate within "
+           "the solver tolerance (docs/trace.md)");
   s.group("world", &C::world, world_schema(), "docking world and drive plant (docs/world.md)");
   s.group("sets", &C::sets, sets_schema(), "behaviour set parameters (docs/behavior.md)");
   s.group("alliance", &C::alliance, alliance_schema(), "ALLIANCE parameters");
