@@ -162,7 +162,8 @@ int cmd_sweep(const std::vector<std::string>& args) {
 }
 
 // True if the file is a sweep (it has a "base" and no "kind"); unreadable or malformed
-// files are reported by the experiment loader.
+// files are reported by the experiment loader, a key given twice by whichever loader
+// reads the file (it does not change which keys are present).
 bool is_sweep_file(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   try {

@@ -6,6 +6,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <cstdlib>
+#include <optional>
 #include <string>
 
 #include "behavior/gait_table.hpp"
@@ -14,15 +15,18 @@
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   using namespace gremlins;
   const std::string text(reinterpret_cast<const char*>(data), size);
-  sim::Json gait;
+  std::optional<sim::Json> gait;
   try {
     // nlohmann-json throws out_of_range for a number beyond double's range even when
-    // asked not to throw; the loaders of the program catch it (tested elsewhere).
-    gait = sim::Json::parse(text, nullptr, /*allow_exceptions=*/false);
+    // asked not to throw; the loaders of the program catch it (tested elsewhere). A key
+    // given twice is a ConfigError, as in an experiment file.
+    gait = sim::parse_json_if_valid(text, {"fuzz-gait.json", "gait"});
   } catch (const sim::Json::exception&) {
     return 0;
+  } catch (const sim::ConfigError&) {
+    return 0;
   }
-  if (gait.is_discarded()) {
+  if (!gait) {
     behavior::GaitCondition c;
     if (!behavior::parse_condition(text, c)) return 0;
     behavior::GaitCondition again;
@@ -32,7 +36,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     return 0;
   }
   try {
-    const sim::Json doc{{"kind", "climb"}, {"gait", std::move(gait)}};
+    const sim::Json doc{{"kind", "climb"}, {"gait", std::move(*gait)}};
     const sim::ExperimentSpec spec = sim::make_experiment(doc, "fuzz-gait.json");
     (void)sim::resolve_experiment(spec, sim::builtin_registry()).dump();
   } catch (const sim::ConfigError& e) {

@@ -6,6 +6,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <optional>
 #include <string>
 
 #include "fuzz_support.hpp"
@@ -20,15 +21,19 @@ constexpr std::size_t kMaxPoints = 200;
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   using namespace gremlins;
   const std::string text(reinterpret_cast<const char*>(data), size);
-  sim::Json doc;
+  std::optional<sim::Json> parsed;
   try {
     // nlohmann-json throws out_of_range for a number beyond double's range even when
-    // asked not to throw; the loaders of the program catch it (tested elsewhere).
-    doc = sim::Json::parse(text, nullptr, /*allow_exceptions=*/false);
+    // asked not to throw; the loaders of the program catch it (tested elsewhere). A key
+    // given twice is a ConfigError, as from load_sweep.
+    parsed = sim::parse_json_if_valid(text, {"fuzz-sweep.json"});
   } catch (const sim::Json::exception&) {
     return 0;
+  } catch (const sim::ConfigError&) {
+    return 0;
   }
-  if (doc.is_discarded()) return 0;
+  if (!parsed) return 0;
+  const sim::Json& doc = *parsed;
   try {
     const sim::SweepSpec spec = sim::parse_sweep(doc, "fuzz-sweep.json", GREMLINS_EXPERIMENTS_DIR);
     std::size_t values = 1;

@@ -1,7 +1,11 @@
 #include "sim/config_error.hpp"
 
 #include <algorithm>
+#include <cstddef>
+#include <functional>
+#include <iterator>
 #include <numeric>
+#include <utility>
 
 namespace gremlins::sim {
 
@@ -78,6 +82,168 @@ void ConfigSource::unknown_key(std::string_view path, std::string_view key,
     msg += ")";
   }
   throw ConfigError(msg);
+}
+
+namespace {
+
+// The text's characters for the parser, recording in *read how far it has read, so the
+// parser's callback knows where in the text a key ends.
+class TrackedChars {
+ public:
+  using iterator_category = std::input_iterator_tag;
+  using value_type = char;
+  using difference_type = std::ptrdiff_t;
+  using pointer = const char*;
+  using reference = const char&;
+
+  TrackedChars(const char* p, const char** read) : p_(p), read_(read) {}
+  reference operator*() const { return *p_; }
+  TrackedChars& operator++() {
+    *read_ = ++p_;
+    return *this;
+  }
+  TrackedChars operator++(int) {
+    TrackedChars before = *this;
+    ++*this;
+    return before;
+  }
+  bool operator==(const TrackedChars& o) const { return p_ == o.p_; }
+  bool operator!=(const TrackedChars& o) const { return p_ != o.p_; }
+
+ private:
+  const char* p_;
+  const char** read_;
+};
+
+// The parser callback: for every open object the keys seen so far and where they start,
+// for every open array the number of elements done, so a key given twice is reported
+// with its key path and both places.
+class DuplicateKeyCheck {
+ public:
+  DuplicateKeyCheck(std::string_view text, const JsonOrigin& where, const char** read)
+      : text_(text), where_(where), read_(read) {}
+
+  bool operator()(int /*depth*/, Json::parse_event_t event, Json& parsed) {
+    switch (event) {
+      case Json::parse_event_t::object_start:
+      case Json::parse_event_t::array_start:
+        open(event == Json::parse_event_t::object_start);
+        break;
+      case Json::parse_event_t::key:
+        key(parsed.get_ref<const std::string&>());
+        break;
+      case Json::parse_event_t::object_end:
+      case Json::parse_event_t::array_end:
+        --depth_;
+        element_done();
+        break;
+      case Json::parse_event_t::value:
+        element_done();
+        break;
+    }
+    return true;
+  }
+
+ private:
+  struct Frame {
+    bool object = false;
+    std::size_t elements = 0;                               // arrays: elements done
+    std::vector<std::pair<std::string, std::size_t>> keys;  // objects: key, offset of its '"'
+  };
+
+  void open(bool object) {
+    if (depth_ == frames_.size()) frames_.emplace_back();
+    Frame& f = frames_[depth_++];
+    f.object = object;
+    f.elements = 0;
+    f.keys.clear();
+  }
+
+  void element_done() {
+    if (depth_ > 0 && !frames_[depth_ - 1].object) ++frames_[depth_ - 1].elements;
+  }
+
+  void key(const std::string& k) {
+    // The parser has just read the key's closing quote; its opening one is the first
+    // quote before it that no backslash escapes.
+    const std::size_t close = static_cast<std::size_t>(*read_ - text_.data()) - 1;
+    std::size_t start = close;
+    while (start > 0) {
+      --start;
+      if (text_[start] != '"') continue;
+      std::size_t slashes = 0;
+      while (slashes < start && text_[start - 1 - slashes] == '\\') ++slashes;
+      if (slashes % 2 == 0) break;
+    }
+    auto& keys = frames_[depth_ - 1].keys;
+    for (const auto& [seen, at] : keys) {
+      if (seen == k) duplicate(k, at, start);
+    }
+    keys.emplace_back(k, start);
+  }
+
+  // "line L, column C" of a byte offset into the text.
+  std::string place(std::size_t offset) const {
+    const std::string_view before = text_.substr(0, offset);
+    const std::size_t lines =
+        static_cast<std::size_t>(std::count(before.begin(), before.end(), '\n'));
+    const std::size_t nl = before.rfind('\n');
+    const std::size_t column = nl == std::string_view::npos ? offset + 1 : offset - nl;
+    return "line " + std::to_string(where_.first_line + lines) + ", column " +
+           std::to_string(column);
+  }
+
+  [[noreturn]] void duplicate(const std::string& k, std::size_t first, std::size_t again) const {
+    // Appended in place: the path is as long as the nesting is deep.
+    std::string path = where_.path;
+    const auto add_key = [&path](const std::string& key) {
+      if (!path.empty()) path += '.';
+      path += key;
+    };
+    for (std::size_t i = 0; i + 1 < depth_; ++i) {
+      const Frame& f = frames_[i];
+      if (f.object) {
+        add_key(f.keys.back().first);
+      } else {
+        path += '[';
+        path += std::to_string(f.elements);
+        path += ']';
+      }
+    }
+    add_key(k);
+    throw ConfigError(where_.source + ": duplicate key '" + path + "' at " + place(again) +
+                      " (first at " + place(first) + ")");
+  }
+
+  std::string_view text_;
+  const JsonOrigin& where_;
+  const char** read_;
+  std::vector<Frame> frames_;  // frames_[0, depth_) are the open objects and arrays
+  std::size_t depth_ = 0;
+};
+
+Json parse_checked(std::string_view text, const JsonOrigin& where, bool allow_exceptions) {
+  const char* read = text.data();
+  DuplicateKeyCheck check(text, where, &read);
+  return Json::parse(TrackedChars(text.data(), &read),
+                     TrackedChars(text.data() + text.size(), &read), std::ref(check),
+                     allow_exceptions);
+}
+
+}  // namespace
+
+Json parse_json(std::string_view text, const JsonOrigin& where) {
+  try {
+    return parse_checked(text, where, /*allow_exceptions=*/true);
+  } catch (const Json::exception& e) {  // parse_error, or out_of_range for a huge number
+    throw ConfigError(where.source + ": malformed JSON: " + e.what());
+  }
+}
+
+std::optional<Json> parse_json_if_valid(std::string_view text, const JsonOrigin& where) {
+  Json j = parse_checked(text, where, /*allow_exceptions=*/false);
+  if (j.is_discarded()) return std::nullopt;
+  return j;
 }
 
 namespace {

@@ -5,10 +5,13 @@
 //   experiments/phold.json: key 'lps': expected an integer >= 1, got -3
 //   experiments/phold.json (--set lps): key 'lps': expected an integer >= 1, got "x"
 
+#include <cstddef>
 #include <map>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <string_view>
+#include <utility>
 #include <vector>
 
 #include "sim/json.hpp"
@@ -41,6 +44,30 @@ class ConfigSource {
   std::string file_;
   std::map<std::string, std::string> overridden_;
 };
+
+// Where a piece of JSON text came from, for parse_json's messages.
+struct JsonOrigin {
+  JsonOrigin(std::string source, std::string path = "", std::size_t first_line = 1)
+      : source(std::move(source)), path(std::move(path)), first_line(first_line) {}
+
+  std::string source;      // "FILE", or "--set KEY" for a --set value
+  std::string path;        // key path of the text's value in its document ("" = the root)
+  std::size_t first_line;  // number of the text's first line in the source
+};
+
+// Parses JSON text read from user input. Unlike Json::parse, which keeps the last of
+// two values given for one key in one object, a key given twice is an error:
+//   exp.json: duplicate key 'alliance.tau_s' at line 9, column 5 (first at line 4, column 5)
+// (the key path joined to `where.path`; array elements as "states[1]"; columns count
+// bytes from 1). Malformed text: "SOURCE: malformed JSON: " and the library's message.
+// Both are ConfigError.
+Json parse_json(std::string_view text, const JsonOrigin& where);
+
+// The same for text that may also be no JSON at all (a --set value that is plain text):
+// std::nullopt if it does not parse. A key given twice is still a ConfigError, and a
+// number beyond double's range still throws the library's out_of_range, as Json::parse
+// does.
+std::optional<Json> parse_json_if_valid(std::string_view text, const JsonOrigin& where);
 
 // Longest text describe_value gives a scalar (bytes, before "...").
 inline constexpr std::size_t kMaxValueText = 120;

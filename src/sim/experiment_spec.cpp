@@ -3,6 +3,7 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <optional>
 #include <sstream>
 
 namespace gremlins::sim {
@@ -90,14 +91,17 @@ Override parse_override(std::string_view text) {
   if (!is_utf8(o.path)) {
     throw ConfigError("--set " + describe_value(Json(o.path)) + ": expected UTF-8 text");
   }
+  std::optional<Json> json;
   try {
-    o.value = Json::parse(value, nullptr, /*allow_exceptions=*/false);
+    json = parse_json_if_valid(value, {"--set " + o.path, o.path});
   } catch (const Json::exception& e) {  // a number beyond double's range still throws
     throw ConfigError("--set " + o.path + ": expected a JSON value or plain text, got " +
                       describe_value(Json(is_utf8(value) ? value : std::string("?"))) + " (" +
                       e.what() + ")");
   }
-  if (o.value.is_discarded()) {
+  if (json) {
+    o.value = std::move(*json);
+  } else {
     if (!is_utf8(value)) {
       throw ConfigError("--set " + o.path + ": expected UTF-8 text, got " +
                         describe_value(Json(value)));
@@ -126,13 +130,7 @@ void apply_override(Json& doc, const Override& o, const std::string& source_name
 
 ExperimentSpec parse_experiment(std::string_view text, const std::string& source_name,
                                 const std::vector<Override>& overrides) {
-  Json doc;
-  try {
-    doc = Json::parse(text);
-  } catch (const Json::exception& e) {  // parse_error, or out_of_range for a huge number
-    throw ConfigError(source_name + ": malformed JSON: " + e.what());
-  }
-  return make_experiment(std::move(doc), source_name, overrides);
+  return make_experiment(parse_json(text, {source_name}), source_name, overrides);
 }
 
 ExperimentSpec make_experiment(Json doc, const std::string& source_name,

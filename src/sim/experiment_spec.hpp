@@ -8,7 +8,8 @@
 // Command-line overrides (--set dotted.key=value) are applied to the document before it
 // is split, so they can reach any key, reserved or not. A value is read as JSON when it
 // parses as JSON (numbers, true/false, null, arrays, objects, "quoted strings") and as a
-// plain string otherwise.
+// plain string otherwise. In a document and in a --set value alike, an object that gives
+// one key twice is an error (parse_json in config_error.hpp), never "the last one wins".
 
 #include <cstdint>
 #include <optional>

@@ -8,6 +8,7 @@
 #include <unordered_map>
 #include <vector>
 
+#include "sim/config_error.hpp"
 #include "sim/json.hpp"
 
 namespace gremlins::sim {
@@ -173,7 +174,9 @@ std::string pack_trace(std::istream& in, const std::string& name, const ReplayOp
                        ReplayStats* stats) {
   std::string line;
   if (!std::getline(in, line)) throw std::runtime_error(name + ": empty file, expected a trace");
-  Json header = Json::parse(line, nullptr, false);
+  // A key given twice in a line is an error (ConfigError) like in any input.
+  JsonOrigin where{name};
+  Json header = parse_json_if_valid(line, where).value_or(Json::value_t::discarded);
   if (header.is_discarded() || !header.is_object())
     throw std::runtime_error(name + ": line 1: expected the trace header (a JSON object)");
   if (header.value("format", std::string()) != "gremlins-trace")
@@ -190,7 +193,8 @@ std::string pack_trace(std::istream& in, const std::string& name, const ReplayOp
   while (std::getline(in, line)) {
     ++n;
     if (line.find_first_not_of(" \t\r") == std::string::npos) continue;
-    Json e = Json::parse(line, nullptr, false);
+    where.first_line = n;
+    Json e = parse_json_if_valid(line, where).value_or(Json::value_t::discarded);
     const auto t = e.is_object() ? e.find("t") : e.end();
     const auto ev = e.is_object() ? e.find("ev") : e.end();
     if (e.is_discarded() || !e.is_object() || t == e.end() || !t->is_number() || ev == e.end() ||

@@ -58,7 +58,8 @@ struct ReplayStats {
 
 // Reads a trace from `in` (`name` is the file name for messages) and returns the packed
 // document's JSON text. Throws std::runtime_error with "NAME: line N: ..." on a file that
-// is not a trace of version 1 or 2 or has a malformed line.
+// is not a trace of version 1 or 2 or has a malformed line, and ConfigError (a
+// std::runtime_error too) naming the line on a line that gives a key twice.
 std::string pack_trace(std::istream& in, const std::string& name, const ReplayOptions& opt = {},
                        ReplayStats* stats = nullptr);
 

@@ -299,11 +299,7 @@ SweepSpec parse_sweep(const Json& doc, const std::string& source_name, const std
     if (!in) src.fail("base", "a readable experiment file", &base);
     std::stringstream text;
     text << in.rdbuf();
-    try {
-      s.base = Json::parse(text.str());
-    } catch (const Json::exception& e) {  // parse_error, or out_of_range for a huge number
-      throw ConfigError(s.base_source + ": malformed JSON: " + e.what());
-    }
+    s.base = parse_json(text.str(), {s.base_source});
   } else if (base.is_object()) {
     s.base_source = source_name + " (base)";
     s.base = base;
@@ -486,12 +482,7 @@ SweepSpec load_sweep(const std::string& path, const Registry* registry) {
   if (!in) throw ConfigError(path + ": cannot read file");
   std::stringstream text;
   text << in.rdbuf();
-  Json doc;
-  try {
-    doc = Json::parse(text.str());
-  } catch (const Json::exception& e) {  // parse_error, or out_of_range for a huge number
-    throw ConfigError(path + ": malformed JSON: " + e.what());
-  }
+  const Json doc = parse_json(text.str(), {path});
   const auto dir = std::filesystem::path(path).parent_path().string();
   return parse_sweep(doc, path, dir.empty() ? "." : dir, registry);
 }

@@ -92,7 +92,8 @@ class SweepSpec {
   Json canonical() const;
 };
 
-// Throws ConfigError naming the file and key on bad input. `registry` (default: the
+// Throws ConfigError naming the file and key on bad input (load_sweep: also on a key
+// given twice in the sweep file or its base file, with the line). `registry` (default: the
 // built-in one) resolves the base experiment to learn which ranged keys are integers or
 // hold one value per set.
 SweepSpec parse_sweep(const Json& doc, const std::string& source_name, const std::string& base_dir,

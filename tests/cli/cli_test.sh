@@ -78,6 +78,16 @@ printf '{"kind": "phold", "lookahead_s": -1}' >"$work/range.json"
 expect_fail "out of range" "range.json: key 'lookahead_s': expected a number in [0, 1000000], got -1" validate "$work/range.json"
 printf '{"kind": "phold", ' >"$work/broken.json"
 expect_fail "malformed" "broken.json: malformed JSON" run "$work/broken.json"
+# a key given twice in one object: an error naming the key and both places, not "last wins"
+printf '{"kind": "phold",\n "lps": 10,\n "lps": 20}' >"$work/dup.json"
+expect_fail "duplicate key" "dup.json: duplicate key 'lps' at line 3, column 2 (first at line 2, column 2)" \
+  run "$work/dup.json" --out "$work/never.json"
+[ ! -e "$work/never.json" ] && ok || bad "output file created for a duplicate key"
+expect_fail "duplicate key in --set" "--set alliance: duplicate key 'alliance.theta' at line 1, column 14" \
+  run "$src/experiments/alliance-takeover.json" --set 'alliance={"theta": 1, "theta": 2}'
+printf '{"base": {"kind": "phold"}, "grid": {"lps": [1, 2], "lps": [3]}}' >"$work/dupsweep.json"
+expect_fail "duplicate key in a sweep" "dupsweep.json: duplicate key 'grid.lps' at line 1" \
+  validate "$work/dupsweep.json"
 expect_fail "unreadable" "$work/absent.json: cannot read file" run "$work/absent.json"
 expect_fail "override" "(--set lps): key 'lps'" run "$src/experiments/phold.json" --set lps=0
 expect_fail "bad --set" "expected dotted.key=value" run --set lps

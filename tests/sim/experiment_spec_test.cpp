@@ -73,6 +73,25 @@ TEST(ExperimentSpec, BadDocumentsNameFileAndKey) {
   EXPECT_THAT(error_of(R"({"kind": "phold", "run": 1.5})"), HasSubstr("key 'run'"));
 }
 
+TEST(ExperimentSpec, KeyGivenTwiceInOneObjectIsAnErrorNamingFileKeyAndLine) {
+  // JSON leaves duplicate keys open and the library keeps the last one: a second "lps"
+  // further down a file would silently replace the first.
+  EXPECT_EQ(error_of("{\"kind\": \"phold\",\n  \"lps\": 10,\n  \"lps\": 20}"),
+            "dir/exp.json: duplicate key 'lps' at line 3, column 3 (first at line 2, column 3)");
+  // Nested objects, also inside arrays (a gait table's states), give the key path.
+  EXPECT_THAT(error_of(R"({"kind": "climb", "gait": {"states": [{"lifts": [1]}, )"
+                       R"({"lifts": [0], "next": [], "lifts": [1]}]}})"),
+              HasSubstr("dir/exp.json: duplicate key 'gait.states[1].lifts' at line 1, column 82 "
+                        "(first at line 1, column 56)"));
+  // Escapes are decoded before keys are compared.
+  EXPECT_THAT(error_of(R"({"kind": "phold", "lps": 1, "l\u0070s": 2})"),
+              HasSubstr("duplicate key 'lps' at line 1, column 29 (first at line 1, column 19)"));
+  // The same key in different objects is no duplicate.
+  EXPECT_EQ(
+      error_of(R"({"kind": "phold", "a": {"x": 1}, "b": {"x": 2}, "c": [{"x": 1}, {"x": 2}]})"),
+      "");
+}
+
 TEST(ExperimentSpec, UnreadableFileIsAnError) {
   try {
     load_experiment("/nonexistent/exp.json");
@@ -104,6 +123,14 @@ TEST(ExperimentSpec, SetValueThatIsNotUtf8IsRejectedNamingTheKey) {
   EXPECT_THAT(override_error("a=\xF4\x90\x80\x80"), HasSubstr("expected UTF-8 text"));
   // A quoted JSON string with such bytes is no JSON, so it is checked as a plain one.
   EXPECT_THAT(override_error("a=\"\xff\""), HasSubstr("expected UTF-8 text"));
+}
+
+TEST(ExperimentSpec, SetValueGivingAKeyTwiceIsAnErrorNotAPlainString) {
+  EXPECT_EQ(override_error(R"(alliance={"tau_s": 1, "tau_s": 2})"),
+            "--set alliance: duplicate key 'alliance.tau_s' at line 1, column 14 (first at line "
+            "1, column 2)");
+  EXPECT_EQ(parse_override(R"(a={"x": {"y": 1}, "y": 2})").value,
+            Json::parse(R"({"x": {"y": 1}, "y": 2})"));
 }
 
 TEST(ExperimentSpec, SetValueInUtf8IsAccepted) {

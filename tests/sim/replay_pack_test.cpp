@@ -60,6 +60,14 @@ TEST(ReplayPack, RefusesUnknownVersionsAndNonTraces) {
             "run.trace: line 3: expected an event object with a number 't' and a string 'ev'");
 }
 
+TEST(ReplayPack, RefusesAKeyGivenTwiceNamingTheLine) {
+  EXPECT_EQ(error_of(R"({"format":"gremlins-trace","version":2,"version":1})"),
+            "run.trace: duplicate key 'version' at line 1, column 40 (first at line 1, column 28)");
+  EXPECT_EQ(error_of(std::string(kHeader) +
+                     "\n{\"t\":0,\"ev\":\"end\"}\n{\"t\":1,\"ev\":\"a\",\"t\":2}\n"),
+            "run.trace: duplicate key 't' at line 3, column 17 (first at line 3, column 2)");
+}
+
 TEST(ReplayPack, AcceptsVersionOneAndAHeaderOnlyTrace) {
   std::istringstream in(R"({"format":"gremlins-trace","version":1,"kind":"phold"})");
   const Json d = Json::parse(pack_trace(in, "x"));

@@ -121,6 +121,31 @@ TEST(SweepSpec, GridKeysAreValidatedAgainstTheKindBeforeRunning) {
   }
 }
 
+TEST_F(Sweep, AKeyGivenTwiceInTheSweepFileOrItsBaseFileIsAnError) {
+  fs::create_directories(dir_);
+  const auto error = [](const fs::path& p) {
+    try {
+      load_sweep(p.string());
+    } catch (const ConfigError& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  const auto write = [](const fs::path& p, const char* text) { std::ofstream(p) << text; };
+  write(dir_ / "s.json",
+        "{\"base\": {\"kind\": \"phold\"},\n \"replications\": 2,\n \"replications\": 3}");
+  EXPECT_EQ(error(dir_ / "s.json"), (dir_ / "s.json").string() +
+                                        ": duplicate key 'replications' at line 3, column 2 "
+                                        "(first at line 2, column 2)");
+  write(dir_ / "b.json", R"({"kind": "phold", "lps": 3, "lps": 4})");
+  write(dir_ / "t.json", R"({"base": "b.json", "grid": {"lps": [1, 2]}})");
+  EXPECT_THAT(
+      error(dir_ / "t.json"),
+      HasSubstr("b.json: duplicate key 'lps' at line 1, column 29 (first at line 1, column 19)"));
+  write(dir_ / "g.json", R"({"base": {"kind": "phold"}, "grid": {"lps": [1], "lps": [2]}})");
+  EXPECT_THAT(error(dir_ / "g.json"), HasSubstr("g.json: duplicate key 'grid.lps'"));
+}
+
 TEST_F(Sweep, WritesOneLinePerRunInIndexOrderAndASummary) {
   const SweepSpec s = small_sweep();
   const SweepReport r = run(s, dir_, 2);
