@@ -1,46 +1,13 @@
 #include "sim/trace.hpp"
 
-#include <sys/stat.h>
-#include <unistd.h>
-
-#include <cerrno>
 #include <charconv>
 #include <cmath>
-#include <cstring>
-#include <filesystem>
-#include <stdexcept>
-#include <vector>
+#include <utility>
 
 namespace gremlins::sim {
 
-TraceWriter::TraceWriter(std::string path) : path_(std::move(path)) {
-  const std::filesystem::path target(path_);
-  const std::filesystem::path dir =
-      target.has_parent_path() ? target.parent_path() : std::filesystem::path(".");
-  std::string leaf(".");
-  leaf += target.filename().string();
-  leaf += ".tmp-XXXXXX";
-  const std::string tmpl = (dir / leaf).string();
-  std::vector<char> name(tmpl.begin(), tmpl.end());
-  name.push_back('\0');
-  const int fd = ::mkstemp(name.data());
-  if (fd < 0)
-    throw std::runtime_error(path_ + ": cannot create the trace file: " + std::strerror(errno));
-  tmp_ = name.data();
-  ::fchmod(fd, 0644);  // mkstemp creates 0600; a trace is an ordinary output file
-  f_ = ::fdopen(fd, "w");
-  if (!f_) {
-    ::close(fd);
-    ::unlink(tmp_.c_str());
-    throw std::runtime_error(path_ + ": cannot open the trace file");
-  }
-  std::setvbuf(f_, nullptr, _IONBF, 0);  // lines are gathered in buf_
+TraceWriter::TraceWriter(std::string path) : file_(std::move(path)) {
   buf_.reserve(kBufferBytes + 4096);
-}
-
-TraceWriter::~TraceWriter() {
-  if (f_) std::fclose(f_);
-  if (!committed_ && !tmp_.empty()) ::unlink(tmp_.c_str());
 }
 
 void TraceWriter::header(const std::string& kind, const Json& meta) {
@@ -59,27 +26,13 @@ void TraceWriter::line(std::string_view json) {
 }
 
 void TraceWriter::flush_buffer() {
-  if (!buf_.empty() && std::fwrite(buf_.data(), 1, buf_.size(), f_) != buf_.size())
-    write_failed_ = true;
+  file_.write(buf_);
   buf_.clear();
 }
 
 void TraceWriter::commit() {
-  if (committed_) return;
   flush_buffer();
-  const bool ok = !write_failed_ && std::fflush(f_) == 0 && ::fsync(::fileno(f_)) == 0;
-  const bool closed = std::fclose(f_) == 0;
-  f_ = nullptr;
-  if (!ok || !closed) {
-    ::unlink(tmp_.c_str());
-    throw std::runtime_error(path_ + ": writing the trace failed");
-  }
-  if (std::rename(tmp_.c_str(), path_.c_str()) != 0) {
-    const int err = errno;
-    ::unlink(tmp_.c_str());
-    throw std::runtime_error(path_ + ": rename failed: " + std::strerror(err));
-  }
-  committed_ = true;
+  file_.commit();
 }
 
 std::string trace_number(double v) {

@@ -4,15 +4,16 @@
 // the run: {"format": "gremlins-trace", "version": 2, "kind": ..., ...}; every further
 // line is one event {"t": seconds, "ev": name, ...}, in simulated-time order.
 //
-// Lines go to a temporary file beside PATH, renamed onto PATH by commit(): a run that
-// fails leaves no trace (and no half-written one) behind. A kind that has nothing to
-// trace writes only the header. Costs nothing when no trace is asked for: models test a
-// null TraceWriter pointer before formatting anything.
+// Lines go to a temporary file beside PATH (a TempFile, sim/atomic_file.hpp), renamed
+// onto PATH by commit(): a run that fails leaves no trace (and no half-written one)
+// behind. A kind that has nothing to trace writes only the header. Costs nothing when no
+// trace is asked for: models test a null TraceWriter pointer before formatting anything.
 
-#include <cstdio>
+#include <cstddef>
 #include <string>
 #include <string_view>
 
+#include "sim/atomic_file.hpp"
 #include "sim/json.hpp"
 
 namespace gremlins::sim {
@@ -21,9 +22,9 @@ inline constexpr int kTraceVersion = 2;
 
 class TraceWriter {
  public:
-  // Throws std::runtime_error naming `path` if the temporary cannot be created.
+  // Throws std::runtime_error naming `path` if the temporary cannot be created (or its
+  // mode set).
   explicit TraceWriter(std::string path);
-  ~TraceWriter();
   TraceWriter(const TraceWriter&) = delete;
   TraceWriter& operator=(const TraceWriter&) = delete;
 
@@ -32,22 +33,21 @@ class TraceWriter {
   bool has_header() const { return header_; }
   // One event line (a complete JSON object without the newline). Lines are gathered in
   // memory and written kBufferBytes at a time (one write(2) each); a failed write is
-  // reported by commit().
+  // reported by commit(), never by the run.
   void line(std::string_view json);
-  // Flushes and renames the temporary onto the path.
+  // Flushes and renames the temporary onto the path; throws std::runtime_error naming
+  // the path (and removes the temporary) if a write, the flush or the rename failed.
   void commit();
-  const std::string& path() const { return path_; }
+  const std::string& path() const { return file_.path(); }
   std::size_t lines() const { return lines_; }
 
  private:
   static constexpr std::size_t kBufferBytes = 1 << 18;
   void flush_buffer();
 
-  std::string path_, tmp_, buf_;
-  std::FILE* f_ = nullptr;
-  bool write_failed_ = false;
+  TempFile file_;
+  std::string buf_;
   bool header_ = false;
-  bool committed_ = false;
   std::size_t lines_ = 0;
 };
 
