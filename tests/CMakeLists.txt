@@ -49,7 +49,9 @@ gremlins_test(robot_tests
   robot/climb_validation_scenario_test.cpp)
 
 gremlins_test(mission_tests
-  mission/climb_trial_test.cpp)
+  mission/climb_trial_test.cpp
+  mission/sensor_models_test.cpp
+  mission/table_test.cpp)
 
 gremlins_test(world_tests
   world/staircase_test.cpp

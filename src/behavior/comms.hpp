@@ -2,7 +2,7 @@
 // The behaviour layer's only view of the radio (DESIGN "mission stack"): post this
 // robot's board, and ask which peers were last heard performing a task. Two media
 // implement it: behavior::IdealMedium (fixed latency, independent loss, for tests and
-// fast sweeps) and the AR-TDMA MAC over the bit-level PHY (sim/mac_comms.hpp).
+// fast sweeps) and the AR-TDMA MAC over the bit-level PHY (mission/mac_comms.hpp).
 //
 // A task is what the boards' active sets are grouped by (task_table.hpp): a behaviour
 // class is one task, a set outside any class is its own task. A medium keeps, per task,

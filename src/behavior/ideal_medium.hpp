@@ -3,7 +3,7 @@
 // board every rho_i seconds (from a phase it is given), each broadcast reaches every
 // other robot `latency_s` later unless lost, independently per (broadcast, receiver)
 // with probability `loss`. For unit tests and fast sweeps; the AR-TDMA MAC over the
-// bit-level PHY is the realistic medium (sim/mac_comms.hpp).
+// bit-level PHY is the realistic medium (mission/mac_comms.hpp).
 //
 // Delivery is lazy: nothing is scheduled per broadcast. A reader asking at time t sees,
 // for each peer, the latest broadcast n with s_n + latency <= t that it did not lose,

@@ -219,7 +219,7 @@ Schema<MissionConfig> mission_schema(bool docking_trials) {
 void check_mission(const MissionConfig& c, const ConfigSource& src) {
   check_world_config(c.world, src, "world");
   check_alliance(c.alliance, static_cast<std::size_t>(c.robots), 8, src, "alliance");
-  // As run: at least one request field in the data message (mission_run.cpp).
+  // As run: at least one request field in the data message (mission/mission.cpp).
   AllianceMedium as_run = c;
   as_run.mac.request_fields = std::max(as_run.mac.request_fields, 1);
   check_medium(as_run, static_cast<std::size_t>(c.robots), c.limit_s(), src);
