@@ -1,8 +1,13 @@
 include(GoogleTest)
-function(gremlins_test name)
+# A test binary that links `lib` (a layer) and GoogleTest only, so it sees the headers of
+# that layer and the layers below it, as the layer's own code does.
+function(gremlins_layer_test name lib)
   add_executable(${name} ${ARGN})
-  target_link_libraries(${name} PRIVATE gremlins_sim GTest::gtest_main GTest::gmock)
+  target_link_libraries(${name} PRIVATE ${lib} GTest::gtest_main GTest::gmock)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
+endfunction()
+function(gremlins_test name)
+  gremlins_layer_test(${name} gremlins_sim ${ARGN})
 endfunction()
 
 gremlins_test(des_tests
@@ -48,8 +53,10 @@ gremlins_test(robot_tests
   robot/climb_validation_test.cpp
   robot/climb_validation_scenario_test.cpp)
 
-gremlins_test(mission_tests
-  mission/climb_trial_test.cpp)
+# The mission layer without sim: no JSON, no experiment framework.
+gremlins_layer_test(mission_tests gremlins_mission
+  mission/climb_trial_test.cpp
+  mission/class_occupancy_test.cpp)
 
 gremlins_test(world_tests
   world/staircase_test.cpp
