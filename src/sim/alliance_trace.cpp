@@ -70,4 +70,10 @@ Json alliance_trace_meta(const behavior::TaskTable& table) {
   return {{"sets", sets}, {"classes", classes}};
 }
 
+void ScenarioTrace::started(const behavior::TaskTable& table) {
+  Json meta = alliance_trace_meta(table);
+  for (const auto& [k, v] : extra_.items()) meta[k] = v;
+  w_.header(kind_, meta);
+}
+
 }  // namespace gremlins::sim

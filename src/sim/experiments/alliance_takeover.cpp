@@ -1,11 +1,9 @@
 #include "sim/experiments/alliance_takeover.hpp"
 
-#include <algorithm>
 #include <optional>
-#include <random>
+#include <utility>
 
-#include "behavior/controller.hpp"
-#include "behavior/ideal_medium.hpp"
+#include "mission/alliance/alliance_takeover.hpp"
 #include "sim/alliance_trace.hpp"
 #include "sim/experiments/alliance_params.hpp"
 #include "sim/experiments/alliance_world.hpp"
@@ -16,107 +14,7 @@ namespace gremlins::sim {
 
 namespace {
 
-using behavior::SetId;
-
-const std::vector<double> kDefaultStageDurations = {18, 20, 22, 24, 26};
-
-struct TakeoverConfig : AllianceMedium {
-  std::int64_t observers = 1;
-  std::int64_t stages = 5;
-  std::vector<double> stage_durations_s = kDefaultStageDurations;
-  std::int64_t stall_stage = 5;
-  double duration_s = 600;
-  AllianceConfig alliance;
-};
-
-// A stage of the class: completes after its duration, unless it is the performer's stall.
-class TimedStage final : public behavior::BehaviorSet {
- public:
-  TimedStage(des::Simulator& sim, SetId set, des::Time d, bool stall)
-      : sim_(sim), set_(set), d_(d), stall_(stall) {}
-  void activate(behavior::Controller& c) override {
-    if (stall_) return;
-    ev_ = sim_.schedule(d_, [this, &c] { c.complete(set_); });
-  }
-  void deactivate() override { sim_.cancel(ev_); }
-
- private:
-  des::Simulator& sim_;
-  SetId set_;
-  des::Time d_;
-  bool stall_;
-  des::EventId ev_;
-};
-
-class TaskDone final : public behavior::Sensors {
- public:
-  bool applicable(behavior::TaskId, SetId) const override { return !done; }
-  bool done = false;
-};
-
-// Ground truth for the metrics.
-class Recorder final : public behavior::AllianceObserver {
- public:
-  Recorder(des::Simulator& sim, const behavior::TaskTable& t, TaskDone& done)
-      : sim_(sim), table_(t), done_(done) {}
-  void activated(behavior::RobotId r, SetId s, des::Time t, behavior::ActivationCause c) override {
-    if (table_.position(s) == 0) {
-      enter(t);
-      if (c != behavior::ActivationCause::forced) {
-        ++class_activations;
-        if (r != 0 && !takeover) {
-          takeover = t;
-          taker = r;
-        }
-      }
-    }
-  }
-  void deactivated(behavior::RobotId r, SetId s, des::Time t, behavior::EndCause c) override {
-    using behavior::EndCause;
-    const bool last = table_.next_in_class(s) == behavior::kIdle;
-    if (c == EndCause::acquiesced_psi || c == EndCause::acquiesced_lambda) ++acquiescences;
-    if (r == 0 && !performer_end) {
-      if (c != EndCause::completed || last) {
-        performer_end = c;
-        performer_end_t = t;
-      }
-    }
-    if (c != EndCause::completed || last) leave(t);
-    if (c == EndCause::completed && last && !done_.done) {
-      done_.done = true;
-      done_at = t;
-      completed_by = r;
-      sim_.stop();
-    }
-  }
-  void claim_heard(behavior::RobotId, behavior::RobotId, SetId, des::Time) override {
-    ++boards_heard;
-  }
-  void finish(des::Time t) {
-    if (in_class_ >= 2) overlap += t - overlap_since_;
-  }
-
-  std::uint64_t class_activations = 0, acquiescences = 0, boards_heard = 0;
-  std::optional<des::Time> takeover, done_at, performer_end_t;
-  std::optional<behavior::EndCause> performer_end;
-  behavior::RobotId taker = 0, completed_by = 0;
-  int max_in_class = 0;
-  des::Time overlap;
-
- private:
-  void enter(des::Time t) {
-    if (++in_class_ == 2) overlap_since_ = t;
-    max_in_class = std::max(max_in_class, in_class_);
-  }
-  void leave(des::Time t) {
-    if (in_class_-- == 2) overlap += t - overlap_since_;
-  }
-  des::Simulator& sim_;
-  const behavior::TaskTable& table_;
-  TaskDone& done_;
-  int in_class_ = 0;
-  des::Time overlap_since_;
-};
+using TakeoverConfig = mission::TakeoverConfig;
 
 class AllianceTakeoverExperiment final : public TypedExperiment<TakeoverConfig> {
  public:
@@ -135,7 +33,7 @@ class AllianceTakeoverExperiment final : public TypedExperiment<TakeoverConfig> 
       s.integer("stages", &C::stages, std::int64_t{5}, std::int64_t{1},
                 std::int64_t{behavior::kMaxClassSets}, "1", "behaviour sets in the class");
       s.custom(
-          "stage_durations_s", &C::stage_durations_s, kDefaultStageDurations, "[number]", "s",
+          "stage_durations_s", &C::stage_durations_s, C{}.stage_durations_s, "[number]", "s",
           "> 0, one per stage",
           [](const Json& v, const ConfigSource& src, const std::string& path) {
             return parse_numbers(v, src, path, time_bounds(Bounds::above(0)));
@@ -175,89 +73,39 @@ class AllianceTakeoverExperiment final : public TypedExperiment<TakeoverConfig> 
   }
 
   RunResult run_typed(const TakeoverConfig& cfg, const RunContext& ctx) const override {
-    const auto n_sets = static_cast<int>(cfg.stages);
-    std::vector<SetId> ids;
-    std::vector<std::string> names;
-    for (int k = 1; k <= n_sets; ++k) {
-      ids.push_back(static_cast<SetId>(k));
-      names.push_back("stage " + std::to_string(k));
-    }
-    const behavior::TaskTable table(n_sets, {{"class", ids}}, names);
-    const des::RandomStreams streams(ctx.seed, ctx.run);
-    const int robots = static_cast<int>(cfg.observers) + 1;
-    AllianceWorld world(cfg, table, robots, cfg.alliance.rho_s, cfg.alliance.tau_s, streams);
-    des::Simulator& sim = world.sim();
-
-    TaskDone done;
-    Recorder rec(sim, table, done);
-    std::optional<AllianceTrace> tracer;
-    AllianceTee tee;
-    tee.add(&rec);
+    std::optional<ScenarioTrace> tracer;
     if (ctx.trace) {
-      Json meta = alliance_trace_meta(table);
-      meta["robots"] = robots;
-      meta["medium"] = mission::medium_name(cfg.medium);
-      ctx.trace->header(name(), meta);
-      tracer.emplace(*ctx.trace);
-      tee.add(&*tracer);
+      Json extra;
+      extra["robots"] = static_cast<int>(cfg.observers) + 1;
+      extra["medium"] = mission::medium_name(cfg.medium);
+      tracer.emplace(*ctx.trace, name(), std::move(extra));
     }
-
-    std::vector<std::unique_ptr<behavior::Controller>> ctl;
-    std::vector<std::unique_ptr<TimedStage>> stages;
-    des::Engine phases = streams.stream("alliance/update-phase");
-    for (int r = 0; r < robots; ++r) {
-      auto p = alliance_params_for(cfg.alliance, static_cast<std::size_t>(r),
-                                   static_cast<std::size_t>(n_sets));
-      ctl.push_back(std::make_unique<behavior::Controller>(
-          sim, static_cast<behavior::RobotId>(r), table, std::move(p), world.comms(r), done, &tee));
-      for (int k = 1; k <= n_sets; ++k) {
-        const bool stall = r == 0 && k == cfg.stall_stage;
-        stages.push_back(std::make_unique<TimedStage>(
-            sim, static_cast<SetId>(k),
-            des::Time::from_seconds(cfg.stage_durations_s[static_cast<std::size_t>(k - 1)]),
-            stall));
-        ctl.back()->set_action(static_cast<SetId>(k), stages.back().get());
-      }
-    }
-    std::uniform_real_distribution<double> u(0, cfg.alliance.update_period_s);
-    for (int r = 0; r < robots; ++r)
-      ctl[static_cast<std::size_t>(r)]->start(
-          des::Time::from_seconds(u(phases)) %
-          des::Time::from_seconds(cfg.alliance.update_period_s));
-    ctl[0]->activate_now(1);
-
     const RunTimer timer;
-    sim.run_until(des::Time::from_seconds(cfg.duration_s));
+    const mission::TakeoverResult r =
+        mission::run_alliance_takeover(cfg, ctx.seed, ctx.run, tracer ? &*tracer : nullptr);
     const Elapsed elapsed = timer.elapsed();
-    rec.finish(sim.now());
 
-    using behavior::cause_name;
-    auto opt_s = [](const std::optional<des::Time>& t) {
-      return t ? Json(t->to_seconds()) : Json(nullptr);
-    };
+    auto opt = [](const auto& v) { return v ? Json(*v) : Json(nullptr); };
     RunResult out;
     auto& m = out.metrics;
-    m["takeover_time_s"] = opt_s(rec.takeover);
-    m["taker"] = rec.takeover ? Json(rec.taker) : Json(nullptr);
-    m["performer_acquiesce_time_s"] =
-        rec.performer_end && (*rec.performer_end == behavior::EndCause::acquiesced_psi ||
-                              *rec.performer_end == behavior::EndCause::acquiesced_lambda)
-            ? opt_s(rec.performer_end_t)
-            : Json(nullptr);
-    m["performer_end"] = rec.performer_end ? Json(cause_name(*rec.performer_end)) : Json(nullptr);
-    m["class_activations"] = rec.class_activations;
-    m["max_in_class"] = rec.max_in_class;
-    m["overlap_s"] = rec.overlap.to_seconds();
-    m["task_done"] = done.done;
-    m["task_done_s"] = opt_s(rec.done_at);
-    m["completed_by"] = rec.done_at ? Json(rec.completed_by) : Json(nullptr);
-    m["acquiescences"] = rec.acquiescences;
-    m["boards_heard"] = rec.boards_heard;
-    m["broadcast_period_s"] = world.broadcast_period_s();
-    add_medium_metrics(world.stats(), m);
-    m["kernel_events"] = sim.stats().executed;
-    m["simulated_s"] = sim.now().to_seconds();
-    report_clock(out.timing, elapsed, sim.now().to_seconds());
+    m["takeover_time_s"] = opt(r.takeover_time_s);
+    m["taker"] = opt(r.taker);
+    m["performer_acquiesce_time_s"] = opt(r.performer_acquiesce_time_s);
+    m["performer_end"] =
+        r.performer_end ? Json(behavior::cause_name(*r.performer_end)) : Json(nullptr);
+    m["class_activations"] = r.class_activations;
+    m["max_in_class"] = r.max_in_class;
+    m["overlap_s"] = r.overlap_s;
+    m["task_done"] = r.task_done;
+    m["task_done_s"] = opt(r.task_done_s);
+    m["completed_by"] = opt(r.completed_by);
+    m["acquiescences"] = r.acquiescences;
+    m["boards_heard"] = r.boards_heard;
+    m["broadcast_period_s"] = r.broadcast_period_s;
+    add_medium_metrics(r.medium, m);
+    m["kernel_events"] = r.kernel_events;
+    m["simulated_s"] = r.simulated_s;
+    report_clock(out.timing, elapsed, r.simulated_s);
     return out;
   }
 };
