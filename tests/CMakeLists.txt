@@ -57,7 +57,8 @@ gremlins_test(robot_tests
 gremlins_layer_test(mission_tests gremlins_mission
   mission/climb_trial_test.cpp
   mission/class_occupancy_test.cpp
-  mission/alliance_takeover_test.cpp)
+  mission/alliance_takeover_test.cpp
+  mission/alliance_tasks_test.cpp)
 
 gremlins_test(world_tests
   world/staircase_test.cpp

@@ -2,12 +2,13 @@
 # over the world and the drive plant, the ALLIANCE media and the MAC adapter, the faults,
 # the scripted moves, the docking log, the climbing trial (the chain plant of robot wired
 # to the gait executor of behavior), the mission itself and the ALLIANCE scenarios of
-# the experiment kinds (the takeover). Below sim: no JSON, no experiment framework.
+# the experiment kinds (takeover, task allocation). Below sim: no JSON, no experiment framework.
 add_library(gremlins_mission
   climb/climb_trial.cpp
   climb/climb_faults.cpp
   climb/climb_outcome.cpp
   alliance/alliance_takeover.cpp
+  alliance/alliance_tasks.cpp
   table.cpp sensor_models.cpp medium.cpp robot_io.cpp world_driver.cpp scripts.cpp
   docking.cpp faults.cpp climbing.cpp mission.cpp)
 gremlins_layer(gremlins_mission mission)

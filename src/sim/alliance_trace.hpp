@@ -6,11 +6,9 @@
 //   {"t", "ev": "board",      "robot" (receiver), "from", "set"}   first time heard in a set
 // and alliance_trace_meta(), the header's description of the behaviour sets; and the
 // trace of the mission layer's ALLIANCE scenarios (ScenarioTrace).
-// Also a fan-out so that an experiment's own metrics observer and the trace both listen.
 
 #include <string>
 #include <utility>
-#include <vector>
 
 #include "behavior/observer.hpp"
 #include "behavior/task_table.hpp"
@@ -69,32 +67,6 @@ class ScenarioTrace final : public mission::ScenarioObserver {
   std::string kind_;
   Json extra_;
   AllianceTrace trace_;
-};
-
-class AllianceTee final : public behavior::AllianceObserver {
- public:
-  void add(behavior::AllianceObserver* o) {
-    if (o) list_.push_back(o);
-  }
-  void activated(behavior::RobotId r, behavior::SetId s, des::Time t,
-                 behavior::ActivationCause c) override {
-    for (auto* o : list_) o->activated(r, s, t, c);
-  }
-  void deactivated(behavior::RobotId r, behavior::SetId s, des::Time t,
-                   behavior::EndCause c) override {
-    for (auto* o : list_) o->deactivated(r, s, t, c);
-  }
-  void motivation(behavior::RobotId r, behavior::SetId s, des::Time t, double m, double rate,
-                  double theta, behavior::RateReason reason) override {
-    for (auto* o : list_) o->motivation(r, s, t, m, rate, theta, reason);
-  }
-  void claim_heard(behavior::RobotId a, behavior::RobotId b, behavior::SetId s,
-                   des::Time t) override {
-    for (auto* o : list_) o->claim_heard(a, b, s, t);
-  }
-
- private:
-  std::vector<behavior::AllianceObserver*> list_;
 };
 
 }  // namespace gremlins::sim

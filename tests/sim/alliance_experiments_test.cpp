@@ -8,7 +8,6 @@
 #include <map>
 #include <string>
 
-#include "sim/experiments/alliance_tasks.hpp"
 #include "sim/runner.hpp"
 #include "sim/trace.hpp"
 
@@ -135,15 +134,6 @@ TEST(AllianceTasks, FailedRobotsTasksAreReallocated) {
                        r)["metrics"];
     EXPECT_TRUE(m["all_done"].get<bool>()) << "run " << r;
   }
-}
-
-TEST(OptimalMakespan, ExhaustiveOnSmallInstances) {
-  using M = std::vector<std::vector<std::optional<double>>>;
-  EXPECT_DOUBLE_EQ(*optimal_makespan(M{{3.0, 3.0, 2.0}}), 8);
-  EXPECT_DOUBLE_EQ(*optimal_makespan(M{{3.0, 3.0}, {3.0, 3.0}}), 3);
-  EXPECT_DOUBLE_EQ(*optimal_makespan(M{{1.0, std::nullopt}, {5.0, 2.0}}), 2);
-  EXPECT_FALSE(optimal_makespan(M{{std::nullopt}}).has_value());
-  EXPECT_FALSE(optimal_makespan(M(5, std::vector<std::optional<double>>(1, 1.0))).has_value());
 }
 
 TEST(AllianceValidation, ContradictoryParametersAreRejectedWithTheKeyPath) {

@@ -1,5 +1,5 @@
 #pragma once
-// What an ALLIANCE scenario (alliance_takeover.hpp) reports while it
+// What an ALLIANCE scenario (alliance_takeover.hpp, alliance_tasks.hpp) reports while it
 // runs: started() once with the scenario's task table, before any event, then every
 // ALLIANCE event (activations, motivations, boards heard) as it happens, in
 // simulated-time order. A listener must not call back into the scenario or the kernel.
