@@ -50,12 +50,12 @@ gremlins_test(robot_tests
   robot/climb_trials_scenario_test.cpp
   robot/distribution_test.cpp
   robot/robot_params_test.cpp
-  robot/climb_validation_test.cpp
   robot/climb_validation_scenario_test.cpp)
 
 # The mission layer without sim: no JSON, no experiment framework.
 gremlins_layer_test(mission_tests gremlins_mission
   mission/climb_trial_test.cpp
+  mission/climb_validation_test.cpp
   mission/class_occupancy_test.cpp
   mission/alliance_takeover_test.cpp
   mission/alliance_tasks_test.cpp)

@@ -20,8 +20,7 @@ target_include_directories(gremlins_sim PUBLIC ${CMAKE_CURRENT_BINARY_DIR}/gener
 target_link_libraries(gremlins_sim PUBLIC gremlins_des gremlins_phy gremlins_robot nlohmann_json::nlohmann_json)
 target_sources(gremlins_sim PRIVATE experiments/robot_params.cpp experiments/motor_step.cpp
                experiments/battery_discharge.cpp experiments/climb.cpp
-               experiments/climb_trials.cpp
-               experiments/climb_validation.cpp)
+               experiments/climb_trials.cpp)
 target_link_libraries(gremlins_sim PUBLIC gremlins_world)
 target_link_libraries(gremlins_sim PUBLIC gremlins_mac gremlins_behavior gremlins_mission)
 target_sources(gremlins_sim PRIVATE experiments/mac_params.cpp experiments/mac_team_params.cpp

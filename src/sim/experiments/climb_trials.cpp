@@ -6,9 +6,9 @@
 
 #include "des/random_streams.hpp"
 #include "des/simulator.hpp"
-#include "sim/experiments/climb_validation.hpp"
+#include "mission/climb/table_c1.hpp"
+#include "mission/climb/table_c1_validation.hpp"
 #include "sim/experiments/robot_params.hpp"
-#include "sim/experiments/table_c1.hpp"
 #include "sim/parallel_for.hpp"
 #include "sim/run_timer.hpp"
 
@@ -18,12 +18,7 @@ namespace {
 
 const char* const kClasses[] = {"success", "power", "mechanical", "sensor", "stalled"};
 
-struct TrialSummary {
-  std::string outcome, mechanism, cause;
-  int stair_reached = 0;
-  double time_s = 0;
-  long steps = 0;
-};
+using mission::TrialSummary;
 
 // Runs trials [0, n) on `threads` threads. Trial t always draws from the streams
 // "trial/<t>/..." and lands in slot t, so the result does not depend on the thread count.
@@ -41,7 +36,7 @@ std::vector<TrialSummary> run_trials(const ClimbParams& p, const des::RandomStre
 Json table_c1_reference() {
   Json trials = Json::array();
   std::map<std::string, std::int64_t> counts;
-  for (const auto& t : kTableC1) {
+  for (const auto& t : mission::kTableC1) {
     trials.push_back(Json{{"trial", t.trial},
                           {"outcome", std::string(t.outcome)},
                           {"stair_reached", t.stair_reached},
@@ -52,7 +47,7 @@ Json table_c1_reference() {
   Json shares = Json::object(), outcomes = Json::object();
   for (const auto& [k, v] : counts) {
     outcomes[k] = v;
-    shares[k] = static_cast<double>(v) / static_cast<double>(kTableC1.size());
+    shares[k] = static_cast<double>(v) / static_cast<double>(mission::kTableC1.size());
   }
   return Json{{"source", "thesis appendix C, table C.1 (34 trials, times to 15 s)"},
               {"outcomes", outcomes},
@@ -60,71 +55,27 @@ Json table_c1_reference() {
               {"trials", trials}};
 }
 
-// The model's predictions against table C.1 (docs/robot.md, "Validation"): what was not
-// calibrated, each with its own test, and a Holm adjustment across them.
-Json validate_against_table_c1(const std::vector<TrialSummary>& model,
-                               const des::RandomStreams& streams, int draws) {
-  std::mt19937_64 rng = streams.stream("validation/bootstrap");
-  auto times = [](auto&& range, const std::string& cls) {
-    std::vector<double> v;
-    for (const auto& t : range)
-      if (t.outcome == cls) v.push_back(static_cast<double>(t.time_s));
-    return v;
-  };
-  // Stair reached among failed trials (3 cells).
-  std::vector<std::int64_t> thesis_stairs(3, 0), model_stairs(3, 0);
-  for (const auto& t : kTableC1)
-    if (t.outcome != "success") ++thesis_stairs[static_cast<std::size_t>(t.stair_reached - 1)];
-  for (const auto& t : model)
-    if (t.outcome != "success" && t.outcome != "stalled" && t.stair_reached >= 1 &&
-        t.stair_reached <= 3)
-      ++model_stairs[static_cast<std::size_t>(t.stair_reached - 1)];
-  const double failed = static_cast<double>(model_stairs[0] + model_stairs[1] + model_stairs[2]);
-  std::vector<double> probs;
-  for (auto c : model_stairs) probs.push_back(failed > 0 ? static_cast<double>(c) / failed : 0);
-  struct Test {
-    std::string name, method;
-    double p;
-    Json detail;
-  };
-  std::vector<Test> tests;
-  tests.push_back({"failed_stair_reached", "exact multinomial",
-                   failed > 0 ? exact_multinomial_p(thesis_stairs, probs) : 0.0,
-                   Json{{"thesis_counts", thesis_stairs}, {"model_shares", probs}}});
-  for (const char* cls : {"mechanical", "sensor", "success"}) {
-    const auto obs = times(kTableC1, cls);
-    const auto mod = times(model, cls);
-    const double p = mod.empty() ? 0.0 : ks_bootstrap_p(obs, mod, kTableC1TimeStep_s, draws, rng);
-    std::vector<double> grid;
-    for (double t : mod) grid.push_back(to_grid(t, kTableC1TimeStep_s));
-    std::sort(grid.begin(), grid.end());
-    tests.push_back({std::string(cls) + "_times", "Kolmogorov-Smirnov, bootstrap", p,
-                     Json{{"thesis_n", obs.size()},
-                          {"model_n", mod.size()},
-                          {"statistic", ks_statistic(obs, grid)}}});
-  }
-  std::vector<double> ps;
-  for (const auto& t : tests) ps.push_back(t.p);
-  const auto holm = holm_adjust(ps);
+// The model's predictions against table C.1 (mission/climb/table_c1_validation.hpp) as the
+// metrics' "validation" block.
+Json validation_json(const mission::TableC1Validation& v) {
   Json out = Json::object();
-  bool any = false;
-  for (std::size_t i = 0; i < tests.size(); ++i) {
-    Json d = tests[i].detail;
-    d["method"] = tests[i].method;
-    d["p"] = tests[i].p;
-    d["p_holm"] = holm[i];
-    d["rejected_at_5pct"] = holm[i] < 0.05;
-    any = any || holm[i] < 0.05;
-    out[tests[i].name] = d;
+  for (const auto& t : v.tests) {
+    Json d =
+        t.method == mission::FitMethod::exact_multinomial
+            ? Json{{"thesis_counts", t.thesis_counts}, {"model_shares", t.model_shares}}
+            : Json{{"thesis_n", t.thesis_n}, {"model_n", t.model_n}, {"statistic", t.statistic}};
+    d["method"] = mission::method_name(t.method);
+    d["p"] = t.p;
+    d["p_holm"] = t.p_holm;
+    d["rejected_at_5pct"] = t.rejected_at_5pct;
+    out[t.name] = d;
   }
-  // Calibrated, so reported but outside the family: the power failures' times (the
-  // charge bounds were set from them).
-  const double p_power = ks_bootstrap_p(times(kTableC1, "power"), times(model, "power"),
-                                        kTableC1TimeStep_s, draws, rng);
   out["calibrated_power_times"] =
-      Json{{"method", "Kolmogorov-Smirnov, bootstrap"}, {"p", p_power}, {"in_family", false}};
-  out["any_rejected_at_5pct_family_wise"] = any;
-  out["bootstrap_draws"] = draws;
+      Json{{"method", mission::method_name(mission::FitMethod::ks_bootstrap)},
+           {"p", v.calibrated_power_p},
+           {"in_family", false}};
+  out["any_rejected_at_5pct_family_wise"] = v.any_rejected_at_5pct;
+  out["bootstrap_draws"] = v.draws;
   return out;
 }
 
@@ -228,8 +179,8 @@ class ClimbTrialsExperiment final : public TypedExperiment<ClimbTrialsConfig> {
     // Table C.1 is the thesis's three robots on three stairs; other chains have no reference.
     const bool thesis_setup = p.robots == 3 && p.stairs.count == 3;
     if (thesis_setup && c.validation_draws > 0)
-      res.metrics["validation"] =
-          validate_against_table_c1(all, streams, static_cast<int>(c.validation_draws));
+      res.metrics["validation"] = validation_json(
+          mission::validate_against_table_c1(all, streams, static_cast<int>(c.validation_draws)));
     res.metrics["trials"] = trials;
     if (thesis_setup) res.reference["table_c1"] = table_c1_reference();
     const Elapsed elapsed = timer.elapsed();

@@ -1,11 +1,11 @@
-#include "sim/experiments/climb_validation.hpp"
+#include "mission/climb/climb_validation.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <numeric>
 #include <stdexcept>
 
-namespace gremlins::sim {
+namespace gremlins::mission {
 
 namespace {
 
@@ -117,4 +117,4 @@ std::vector<double> holm_adjust(std::span<const double> p) {
   return out;
 }
 
-}  // namespace gremlins::sim
+}  // namespace gremlins::mission

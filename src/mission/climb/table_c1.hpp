@@ -2,13 +2,13 @@
 // Table C.1 of the thesis (appendix C, "Results of Stair Climbing Trials"): the 34
 // climbing trials of the three-robot chain on the three-stair staircase of section 7.2,
 // as printed (times are given to the quarter minute). Reference data only: the
-// climb-trials experiment writes it to the output's "reference" block and compares the
-// model's predictions with it.
+// climb-trials experiment writes it to the output's "reference" block, and
+// table_c1_validation.hpp compares the model's predictions with it.
 
 #include <array>
 #include <string_view>
 
-namespace gremlins::sim {
+namespace gremlins::mission {
 
 struct TableC1Trial {
   int trial;
@@ -58,4 +58,4 @@ inline constexpr std::array<TableC1Trial, 34> kTableC1{{
 // The resolution of the printed times [s].
 inline constexpr int kTableC1TimeStep_s = 15;
 
-}  // namespace gremlins::sim
+}  // namespace gremlins::mission

@@ -15,7 +15,7 @@
 #include <span>
 #include <vector>
 
-namespace gremlins::sim {
+namespace gremlins::mission {
 
 // Exact multinomial test. `observed` counts per cell, `probabilities` the model's cell
 // probabilities (summing to 1). Requires at most 4 cells and sum(observed) <= 200 (at
@@ -39,4 +39,4 @@ double ks_bootstrap_p(std::span<const double> observed, std::span<const double> 
 // Holm-adjusted p-values, in the input order.
 std::vector<double> holm_adjust(std::span<const double> p);
 
-}  // namespace gremlins::sim
+}  // namespace gremlins::mission

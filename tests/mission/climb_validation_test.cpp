@@ -1,13 +1,13 @@
 // The goodness-of-fit tests used to compare the climbing model with table C.1.
 
-#include "sim/experiments/climb_validation.hpp"
+#include "mission/climb/climb_validation.hpp"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <vector>
 
-namespace gremlins::sim {
+namespace gremlins::mission {
 namespace {
 
 TEST(ClimbValidation, ExactMultinomialMatchesHandComputedCases) {
@@ -78,4 +78,4 @@ TEST(ClimbValidation, HolmAdjustment) {
 }
 
 }  // namespace
-}  // namespace gremlins::sim
+}  // namespace gremlins::mission
