@@ -173,6 +173,11 @@ add_test(NAME layering_no_json_below_sim
                  -DLAYERS=des,phy,mac,robot,world,behavior,mission
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/layering/no_json_below_sim.cmake)
 
+# The code-shape limits of src/ (scripts/house_shape.py: file and function lengths, the
+# share of src/sim).
+add_test(NAME house_shape
+         COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/scripts/house_shape.py ${PROJECT_SOURCE_DIR})
+
 add_test(NAME sensitivity_openturns_test
          COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli/sensitivity_openturns_test.py
                  $<TARGET_FILE:gremlins>)
