@@ -4,13 +4,15 @@
 //   {"t", "ev": "deactivate", "robot", "set", "cause"}
 //   {"t", "ev": "motivation", "robot", "set", "m", "rate", "theta", "reason"}
 //   {"t", "ev": "board",      "robot" (receiver), "from", "set"}   first time heard in a set
-// and alliance_trace_meta(), the header's description of the behaviour sets.
-// Also a fan-out so that an experiment's own metrics observer and the trace both listen.
+// and alliance_trace_meta(), the header's description of the behaviour sets; and the
+// trace of the mission layer's ALLIANCE scenarios (ScenarioTrace).
 
-#include <vector>
+#include <string>
+#include <utility>
 
 #include "behavior/observer.hpp"
 #include "behavior/task_table.hpp"
+#include "mission/alliance/scenario_observer.hpp"
 #include "sim/trace.hpp"
 
 namespace gremlins::sim {
@@ -35,30 +37,36 @@ class AllianceTrace final : public behavior::AllianceObserver {
 // {"sets": [{"id", "name", "class", "task"}...], "classes": [{"name", "sets"}...]}
 Json alliance_trace_meta(const behavior::TaskTable& table);
 
-class AllianceTee final : public behavior::AllianceObserver {
+// The trace of an ALLIANCE scenario (mission/alliance/): the header when the scenario
+// starts (kind, alliance_trace_meta of its table, then the members of `extra`), then
+// every event as AllianceTrace writes it.
+class ScenarioTrace final : public mission::ScenarioObserver {
  public:
-  void add(behavior::AllianceObserver* o) {
-    if (o) list_.push_back(o);
-  }
+  ScenarioTrace(TraceWriter& w, std::string kind, Json extra)
+      : w_(w), kind_(std::move(kind)), extra_(std::move(extra)), trace_(w) {}
+  void started(const behavior::TaskTable& table) override;
   void activated(behavior::RobotId r, behavior::SetId s, des::Time t,
                  behavior::ActivationCause c) override {
-    for (auto* o : list_) o->activated(r, s, t, c);
+    trace_.activated(r, s, t, c);
   }
   void deactivated(behavior::RobotId r, behavior::SetId s, des::Time t,
                    behavior::EndCause c) override {
-    for (auto* o : list_) o->deactivated(r, s, t, c);
+    trace_.deactivated(r, s, t, c);
   }
   void motivation(behavior::RobotId r, behavior::SetId s, des::Time t, double m, double rate,
                   double theta, behavior::RateReason reason) override {
-    for (auto* o : list_) o->motivation(r, s, t, m, rate, theta, reason);
+    trace_.motivation(r, s, t, m, rate, theta, reason);
   }
   void claim_heard(behavior::RobotId a, behavior::RobotId b, behavior::SetId s,
                    des::Time t) override {
-    for (auto* o : list_) o->claim_heard(a, b, s, t);
+    trace_.claim_heard(a, b, s, t);
   }
 
  private:
-  std::vector<behavior::AllianceObserver*> list_;
+  TraceWriter& w_;
+  std::string kind_;
+  Json extra_;
+  AllianceTrace trace_;
 };
 
 }  // namespace gremlins::sim
