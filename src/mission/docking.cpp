@@ -114,9 +114,8 @@ void Mission::activated(behavior::RobotId r, SetId s, des::Time at, behavior::Ac
   if (obs_) obs_->activated(r, s, at, c);
   if (s != kDetermine) return;
   if (current_.start_s < 0) current_.start_s = at.to_seconds();
-  if (in_class_ > 0) ++current_.takeovers;
-  if (++in_class_ == 2) overlap_since_ = at.to_seconds();
-  max_in_class_ = std::max(max_in_class_, in_class_);
+  if (occupancy_.in_class() > 0) ++current_.takeovers;
+  occupancy_.enter(at);
 }
 
 void Mission::deactivated(behavior::RobotId r, SetId s, des::Time at, behavior::EndCause c) {
@@ -126,7 +125,7 @@ void Mission::deactivated(behavior::RobotId r, SetId s, des::Time at, behavior::
   if (!in_docking_class(s)) return;
   const bool done = c == behavior::EndCause::completed;
   if (done && s != kPerform) return;
-  if (in_class_-- == 2) max_overlap_s_ = std::max(max_overlap_s_, at.to_seconds() - overlap_since_);
+  occupancy_.leave(at);
   RobotIo& rb = robot(r);
   if (!done) {
     ++current_.failed_attempts;

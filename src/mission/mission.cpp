@@ -235,7 +235,7 @@ MissionResult Mission::run() {
     sim_.schedule(des::Time::from_seconds(1 / cfg_.trace_pose_rate_hz), [this] { sample(); });
 
   sim_.run_until(des::Time::from_seconds(cfg_.limit_s()));
-  if (in_class_ >= 2) max_overlap_s_ = std::max(max_overlap_s_, t() - overlap_since_);
+  occupancy_.finish(sim_.now());
   if (chain_s_) {
     climb();
   } else if (end_reason_ == "time_limit") {
@@ -271,8 +271,8 @@ MissionResult Mission::result() const {
   m.dock_attempts = dock_attempts_;
   m.dock_failures = dock_failures_;
   m.requests_unsent = requests_unsent_;
-  m.max_in_docking_class = max_in_class_;
-  m.max_docking_overlap_s = max_overlap_s_;
+  m.max_in_docking_class = occupancy_.max_in_class();
+  m.max_docking_overlap_s = occupancy_.max_overlap_s();
   m.climb = climb_;
   const double now = t();
   for (const auto& r : robots_) {

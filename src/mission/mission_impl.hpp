@@ -26,6 +26,7 @@
 #include "behavior/mission_set.hpp"
 #include "des/random_streams.hpp"
 #include "des/simulator.hpp"
+#include "mission/class_occupancy.hpp"
 #include "mission/mission.hpp"
 #include "mission/table.hpp"
 #include "robot/drive_plant.hpp"
@@ -205,8 +206,7 @@ class Mission final : public behavior::AllianceObserver {
   std::optional<double> placement_error_m_, placement_heading_rad_;
   std::vector<DockRecord> docks_;
   DockRecord current_;
-  int in_class_ = 0, max_in_class_ = 0;
-  double overlap_since_ = 0, max_overlap_s_ = 0;
+  ClassOccupancy occupancy_;  // of the docking class
   std::uint16_t instance_ = 0;
   std::string end_reason_ = "time_limit";
   std::vector<FaultEvent> events_;
