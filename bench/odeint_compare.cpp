@@ -80,7 +80,7 @@ int main(int argc, char** argv) {
   std::printf(
       "reference: CVODE BDF rtol 1e-11 atol 1e-13: outcome %s, climb %.3f s, %zu "
       "constant-mode intervals, %ld steps\n",
-      ref.outcome.c_str(), ref.time_s, ref.segments.size(), ref.solver.steps);
+      mission::outcome_name(ref.outcome), ref.time_s, ref.segments.size(), ref.solver.steps);
   const std::size_t n = ref.segments.front().y0.size();
   std::vector<double> scale(n, 1e-300);
   for (const auto& s : ref.segments)

@@ -58,7 +58,7 @@ void Mission::climb() {
   trial.start();
   while (!trial.finished() && sim_.now() < limit && sim_.step()) {
     if (const int d = dead_member(); d >= 0 && !trial.finished())
-      trial.fail("dead_robot", "dead-robot-in-chain",
+      trial.fail(ClimbOutcome::dead_robot, "dead-robot-in-chain",
                  "robot " + std::to_string(d) + " of the chain died during the climb");
     if (obs_) obs_->climb_progress(trial.result(), climb_start, t(), cp.gait, chain);
   }
@@ -76,15 +76,15 @@ void Mission::climb() {
       obs_->battery(t(), chain[k], start_q[k] + used, v);
     }
   }
-  climb_ =
-      ClimbSummary{finished ? res.outcome : "time_limit", finished ? res.mechanism : "time-limit",
-                   finished ? res.time_s : t() - climb_start, res.stair_reached, chain};
+  climb_ = ClimbSummary{finished ? outcome_name(res.outcome) : "time_limit",
+                        finished ? res.mechanism : "time-limit",
+                        finished ? res.time_s : t() - climb_start, res.stair_reached, chain};
   if (finished) {
     for (std::size_t k = 0; k < chain.size(); ++k)
       robot(chain[k]).climb_q = k < res.charge_used_ah.size() ? res.charge_used_ah[k] : 0;
   }
   if (obs_) obs_->climb_end(t(), climb_->outcome, climb_->mechanism);
-  if (!(finished && res.outcome == "success")) {
+  if (!(finished && res.outcome == ClimbOutcome::success)) {
     for (auto& r : robots_) r->enter(MissionState::failed);
     end_reason_ = "failed: climb " + climb_->outcome;
     return;

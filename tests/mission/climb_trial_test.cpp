@@ -62,7 +62,7 @@ TEST(ClimbTrial, LimitSwitchRootArrivesAsKernelEventAtItsTime) {
   EXPECT_GT(e->plant_t, 12.0);
   EXPECT_LT(e->plant_t, 30.0);
   // The lift done, the done state is settled and the (unclimbed) trial ends there.
-  EXPECT_EQ(r.outcome, "stalled");
+  EXPECT_EQ(r.outcome, ClimbOutcome::stalled);
   EXPECT_DOUBLE_EQ(r.time_s, e->kernel_ns * 1e-9);
 }
 
@@ -94,7 +94,7 @@ TEST(ClimbTrial, ExecutorRunsAHandMadeTable) {
   auto p = nominal(t);
   p.stairs.count = 1;
   const auto r = run_trial(p, kStreams, "", true);
-  EXPECT_EQ(r.outcome, "success") << r.cause;
+  EXPECT_EQ(r.outcome, ClimbOutcome::success) << r.cause;
   std::vector<std::string> states;
   for (const auto& e : r.events)
     if (e.what.rfind("state ", 0) == 0) states.push_back(e.what);
@@ -105,7 +105,7 @@ TEST(ClimbTrial, ExecutorRunsAHandMadeTable) {
 
 TEST(ClimbTrial, Table51WithoutFaultsClimbsThreeStairs) {
   const auto r = run_trial(nominal(table_5_1()), kStreams, "", true);
-  EXPECT_EQ(r.outcome, "success") << r.cause;
+  EXPECT_EQ(r.outcome, ClimbOutcome::success) << r.cause;
   EXPECT_EQ(r.stair_reached, 3);
   EXPECT_GT(r.time_s, 180.0);  // the thesis: 4:31 on average
   EXPECT_LT(r.time_s, 330.0);
@@ -117,7 +117,7 @@ TEST(ClimbTrial, GeneratedGaitClimbsWithLongerChains) {
   for (int n : {2, 5}) {
     auto p = nominal(generate_single_leg_gait(n));
     const auto r = run_trial(p, kStreams, "", false);
-    EXPECT_EQ(r.outcome, "success") << n << ": " << r.cause;
+    EXPECT_EQ(r.outcome, ClimbOutcome::success) << n << ": " << r.cause;
   }
 }
 
@@ -125,20 +125,20 @@ TEST(ClimbTrial, TravellingWaveClimbsWithAnyChainOfTwoOrMore) {
   for (int n : {2, 3, 5, 6}) {
     auto p = nominal(generate_travelling_wave_gait(n));
     const auto r = run_trial(p, kStreams, "", true);
-    EXPECT_EQ(r.outcome, "success") << n << ": " << r.cause;
+    EXPECT_EQ(r.outcome, ClimbOutcome::success) << n << ": " << r.cause;
     for (int k = 1; k <= n; ++k)
       EXPECT_NE(find(r, "landed on level 3", k - 1), nullptr) << n << ", robot " << k;
   }
   // One robot has no neighbours to carry it over a riser.
   const auto one = run_trial(nominal(generate_travelling_wave_gait(1)), kStreams, "", false);
-  EXPECT_NE(one.outcome, "success");
+  EXPECT_NE(one.outcome, ClimbOutcome::success);
 }
 
 TEST(ClimbTrial, TravellingWaveClimbsALongerStaircase) {
   auto p = nominal(generate_travelling_wave_gait(4));
   p.stairs.count = 6;
   const auto r = run_trial(p, kStreams, "", false);
-  EXPECT_EQ(r.outcome, "success") << r.cause;
+  EXPECT_EQ(r.outcome, ClimbOutcome::success) << r.cause;
   EXPECT_EQ(r.stair_reached, 6);
 }
 
@@ -152,32 +152,32 @@ TEST(ClimbTrial, ForcedFaultsGiveTheirOutcomeClass) {
   auto p = faulty();
   p.faults.lift_jam_per_move = 1.0;
   auto r = run_trial(p, kStreams);
-  EXPECT_EQ(r.outcome, "mechanical");
+  EXPECT_EQ(r.outcome, ClimbOutcome::mechanical);
   EXPECT_NE(r.cause.find("jammed"), std::string::npos) << r.cause;
 
   p = faulty();
   p.faults.bumper_snag_per_contact = 1.0;
   r = run_trial(p, kStreams);
-  EXPECT_EQ(r.outcome, "mechanical");
+  EXPECT_EQ(r.outcome, ClimbOutcome::mechanical);
   EXPECT_NE(r.cause.find("bumper"), std::string::npos) << r.cause;
   EXPECT_EQ(r.stair_reached, 1);
 
   p = faulty();
   p.faults.opto_miss_per_limit = 1.0;
   r = run_trial(p, kStreams);
-  EXPECT_EQ(r.outcome, "sensor");
+  EXPECT_EQ(r.outcome, ClimbOutcome::sensor);
   EXPECT_NE(r.cause.find("opto"), std::string::npos) << r.cause;
 
   p = faulty();
   p.faults.coupling_disengage_per_drive = 1.0;
   r = run_trial(p, kStreams);
-  EXPECT_EQ(r.outcome, "sensor");
+  EXPECT_EQ(r.outcome, ClimbOutcome::sensor);
   EXPECT_LT(r.time_s, p.faults.coupling_window_s);
 
   p = faulty();
   p.variation.initial_dod = Distribution::fixed(0.91);  // a nearly drained pack
   r = run_trial(p, kStreams);
-  EXPECT_EQ(r.outcome, "power") << r.cause;
+  EXPECT_EQ(r.outcome, ClimbOutcome::power) << r.cause;
   EXPECT_GT(r.time_s, 60.0);  // it runs a while before the bus collapses
 }
 
@@ -186,7 +186,7 @@ TEST(ClimbTrial, BrownOutIsDetectedWhenAPackStartsBelowTheThreshold) {
   auto p = faulty();
   p.variation.initial_dod = Distribution::fixed(0.98);
   const auto r = run_trial(p, kStreams, "", true);
-  EXPECT_EQ(r.outcome, "power");
+  EXPECT_EQ(r.outcome, ClimbOutcome::power);
   EXPECT_EQ(r.mechanism, "brown-out");
   EXPECT_EQ(r.time_s, 0.0);
   EXPECT_NE(r.cause.find("at the start"), std::string::npos) << r.cause;
@@ -202,14 +202,14 @@ TEST(ClimbTrial, LiftStallWithoutFaultIsClassifiedByItsCause) {
   auto p = nominal(table_5_1());
   p.body.lift.lead_m = 0.02;
   auto r = run_trial(p, kStreams);
-  EXPECT_EQ(r.outcome, "power") << r.cause;
+  EXPECT_EQ(r.outcome, ClimbOutcome::power) << r.cause;
   EXPECT_EQ(r.mechanism, "low-voltage-lift") << r.cause;
   // Enough voltage, a lift that is merely slower than an impatient watchdog: no fault is
   // present, so it is not a power failure.
   p = nominal(table_5_1());
   p.executor.lift_timeout_s = 5;
   r = run_trial(p, kStreams);
-  EXPECT_EQ(r.outcome, "stalled") << r.cause;
+  EXPECT_EQ(r.outcome, ClimbOutcome::stalled) << r.cause;
   EXPECT_EQ(r.mechanism, "lift-slow");
 }
 
@@ -217,7 +217,7 @@ TEST(ClimbTrial, PrintedTable51WaitsAtTheStartOnOurSensors) {
   // As printed, state 0 does not drive, so 1F(1) never becomes true: the chain stays at
   // the start until the state watchdog ends the trial. The adapted table climbs.
   const auto r = run_trial(nominal(table_5_1_printed()), kStreams, "", true);
-  EXPECT_EQ(r.outcome, "stalled");
+  EXPECT_EQ(r.outcome, ClimbOutcome::stalled);
   EXPECT_EQ(r.mechanism, "no-progress");
   EXPECT_EQ(r.final_state, 0);
   EXPECT_EQ(r.transitions, 1);
@@ -229,9 +229,9 @@ TEST(ClimbTrial, PrintedTable51WaitsAtTheStartOnOurSensors) {
   auto t = table_5_1_printed();
   t.states[0].forward = true;
   const auto r5 = run_trial(nominal(t), kStreams, "", true);
-  EXPECT_NE(r5.outcome, "success");
+  EXPECT_NE(r5.outcome, ClimbOutcome::success);
   EXPECT_EQ(r5.final_state, 5) << r5.cause;
-  EXPECT_EQ(run_trial(nominal(table_5_1_adapted()), kStreams).outcome, "success");
+  EXPECT_EQ(run_trial(nominal(table_5_1_adapted()), kStreams).outcome, ClimbOutcome::success);
 }
 
 TEST(ClimbTrial, RunsOnASharedKernelAlongsideOtherActivities) {

@@ -57,10 +57,10 @@ Outcome classify_lift_timeout(const StoppedChain& c) {
     const std::string r = "robot " + std::to_string(k + 1) + " ";
     if (c.jammed[k] && rm(c, k).lift_frozen)
       return c.jammed[k] == 1
-                 ? Outcome{"mechanical", "lift-jam", r + "lifting mechanism jammed"}
-                 : Outcome{"mechanical", "shaft-coupling", r + "shaft coupling failed"};
+                 ? Outcome{ClimbOutcome::mechanical, "lift-jam", r + "lifting mechanism jammed"}
+                 : Outcome{ClimbOutcome::mechanical, "shaft-coupling", r + "shaft coupling failed"};
     if (c.opto_missed[k])
-      return {"sensor", "opto-miss",
+      return {ClimbOutcome::sensor, "opto-miss",
               r + (c.opto_missed[k] > 0 ? "extended" : "retracted") + " opto did not trigger"};
   }
   for (std::size_t k = 0; k < n; ++k) {
@@ -72,7 +72,7 @@ Outcome classify_lift_timeout(const StoppedChain& c) {
     const double needed = lift_torque_needed(c, k);
     if (available < needed) {
       const double v_needed = needed * lm.resistance_ohm / lm.torque_constant;
-      return {"power", "low-voltage-lift",
+      return {ClimbOutcome::power, "low-voltage-lift",
               "robot " + std::to_string(k + 1) + " insufficient power for lifting (" +
                   fixed2(v_motor) + " V at the motor, " + fixed2(v_needed) + " V needed)"};
     }
@@ -82,18 +82,18 @@ Outcome classify_lift_timeout(const StoppedChain& c) {
         0.0, b.battery.terminal_v(0.0, c.plant.battery_current(c.y, k)) - b.hbridge_drop_v);
     const double t_now = move_time_s(c, k, v_motor), t_full = move_time_s(c, k, v_full);
     if (t_full <= c.lift_timeout_s && t_now > c.lift_timeout_s)
-      return {"power", "low-voltage-lift",
+      return {ClimbOutcome::power, "low-voltage-lift",
               "robot " + std::to_string(k + 1) + " insufficient power for lifting (" +
                   fixed2(v_motor) + " V at the motor: the move takes " + fixed2(t_now) + " s, " +
                   fixed2(t_full) + " s with a full pack)"};
   }
   for (std::size_t k = 0; k < n; ++k)
     if (rm(c, k).lift_cmd != 0)
-      return {"stalled", "lift-slow",
+      return {ClimbOutcome::stalled, "lift-slow",
               "robot " + std::to_string(k + 1) +
                   " lift did not reach its limit in time (no fault; too slow even with "
                   "a full pack)"};
-  return {"stalled", "lift-slow", "lift watchdog"};
+  return {ClimbOutcome::stalled, "lift-slow", "lift watchdog"};
 }
 
 }  // namespace
@@ -105,27 +105,29 @@ Outcome classify_stop(Stop why, const StoppedChain& c) {
     case Stop::done: {
       bool top = true;
       for (std::size_t k = 0; k < n; ++k) top = top && rm(c, k).level == count;
-      if (top) return {"success", "success", "successful ascension"};
+      if (top) return {ClimbOutcome::success, "success", "successful ascension"};
       if (const auto k = std::find(c.stuck.begin(), c.stuck.end(), 1); k != c.stuck.end())
-        return {"sensor", "switch-stuck",
+        return {ClimbOutcome::sensor, "switch-stuck",
                 "robot " + std::to_string(k - c.stuck.begin() + 1) + " stair sensor disengaged"};
-      return {"stalled", "done-below-top", "done state reached below the top"};
+      return {ClimbOutcome::stalled, "done-below-top", "done state reached below the top"};
     }
     case Stop::lift_timeout:
       return classify_lift_timeout(c);
     case Stop::state_timeout:
       for (std::size_t k = 0; k < n; ++k) {
         const std::string r = "robot " + std::to_string(k + 1) + " ";
-        if (rm(c, k).snagged) return {"mechanical", "bumper-snag", r + "bumper caught on stair"};
-        if (c.stuck[k]) return {"sensor", "switch-stuck", r + "stair sensor disengaged"};
+        if (rm(c, k).snagged)
+          return {ClimbOutcome::mechanical, "bumper-snag", r + "bumper caught on stair"};
+        if (c.stuck[k])
+          return {ClimbOutcome::sensor, "switch-stuck", r + "stair sensor disengaged"};
       }
-      return {"stalled", "no-progress", "no gait progress"};
+      return {ClimbOutcome::stalled, "no-progress", "no gait progress"};
     case Stop::time_limit:
-      return {"stalled", "time-limit", "time limit reached"};
+      return {ClimbOutcome::stalled, "time-limit", "time limit reached"};
     case Stop::loop:
       break;
   }
-  return {"stalled", "gait-loop", "gait table loops without time passing"};
+  return {ClimbOutcome::stalled, "gait-loop", "gait table loops without time passing"};
 }
 
 std::string fixed2(double v) {

@@ -8,13 +8,14 @@
 #include <vector>
 
 #include "behavior/gait_executor.hpp"
+#include "mission/climb/climb_trial.hpp"
 #include "robot/chain_plant.hpp"
 
 namespace gremlins::mission::climb_detail {
 
 // As ClimbResult's fields of the same names.
 struct Outcome {
-  std::string outcome;
+  ClimbOutcome outcome;
   std::string mechanism;
   std::string cause;
 };

@@ -73,7 +73,7 @@ class ClimbTrial::Impl final : private GaitPlant {
   bool finished() const { return finished_; }
   const ClimbResult& result() const { return result_; }
 
-  void fail(const std::string& outcome, const std::string& mechanism, const std::string& cause) {
+  void fail(ClimbOutcome outcome, const std::string& mechanism, const std::string& cause) {
     finish(outcome, mechanism, cause);
   }
 
@@ -150,7 +150,7 @@ class ClimbTrial::Impl final : private GaitPlant {
     try {
       r = solver_->advance_to(t_ + horizon);
     } catch (const SolverError& e) {
-      finish("stalled", "solver-failure", std::string("solver failure: ") + e.what());
+      finish(ClimbOutcome::stalled, "solver-failure", std::string("solver failure: ") + e.what());
       return;
     }
     const auto when = std::max(sim_.now(), start_ + des::Time::from_seconds(r.t));
@@ -385,7 +385,7 @@ class ClimbTrial::Impl final : private GaitPlant {
       coupling_at_ = at;
       coupling_ = sim_.schedule_at(at, [this] {
         coupling_armed_ = false;
-        finish("sensor", "coupling-disengaged", "coupling disengaged");
+        finish(ClimbOutcome::sensor, "coupling-disengaged", "coupling disengaged");
       });
     }
   }
@@ -399,12 +399,12 @@ class ClimbTrial::Impl final : private GaitPlant {
 
   void brown_out(std::size_t k, const std::string& when) {
     log("brown-out", static_cast<int>(k + 1));
-    finish("power", "brown-out",
+    finish(ClimbOutcome::power, "brown-out",
            "robot " + std::to_string(k + 1) + " battery drained (brown-out at " +
                fixed2(plant_.bus_v(y_, k)) + " V" + (when.empty() ? "" : ", " + when) + ")");
   }
 
-  void finish(const std::string& outcome, const std::string& mechanism, const std::string& cause) {
+  void finish(ClimbOutcome outcome, const std::string& mechanism, const std::string& cause) {
     if (finished_) return;
     finished_ = true;
     executor_.halt();
@@ -418,10 +418,9 @@ class ClimbTrial::Impl final : private GaitPlant {
     result_.final_state = executor_.state();
     result_.transitions = executor_.transitions();
     const int count = stairs().count();
-    // The outcome is still a string in the result (its emitted values are those of the
-    // list in climb_trial.hpp): compared as one here.
-    result_.stair_reached = outcome == "success" ? count : std::min(count, rm(n() - 1).level + 1);
-    log("finish: " + outcome, 0);
+    result_.stair_reached =
+        outcome == ClimbOutcome::success ? count : std::min(count, rm(n() - 1).level + 1);
+    log(std::string("finish: ") + outcome_name(outcome), 0);
     finalize();
   }
 
@@ -450,7 +449,25 @@ ClimbTrial::ClimbTrial(des::Simulator& sim, const ClimbParams& p, const des::Ran
     : impl_(std::make_unique<Impl>(sim, p, streams, prefix, log_events)) {}
 ClimbTrial::~ClimbTrial() = default;
 
-void ClimbTrial::fail(const std::string& outcome, const std::string& mechanism,
+const char* outcome_name(ClimbOutcome o) {
+  switch (o) {
+    case ClimbOutcome::success:
+      return "success";
+    case ClimbOutcome::power:
+      return "power";
+    case ClimbOutcome::mechanical:
+      return "mechanical";
+    case ClimbOutcome::sensor:
+      return "sensor";
+    case ClimbOutcome::stalled:
+      return "stalled";
+    case ClimbOutcome::dead_robot:
+      return "dead_robot";
+  }
+  return "?";
+}
+
+void ClimbTrial::fail(ClimbOutcome outcome, const std::string& mechanism,
                       const std::string& cause) {
   impl_->fail(outcome, mechanism, cause);
 }

@@ -134,11 +134,14 @@ struct PlantSegment {
   robot::ChainPlant::Mode mode;
 };
 
+// The outcome classes of the list above; dead_robot: a robot of the chain died and its
+// owner stopped the trial (ClimbTrial::fail, the mission). outcome_name gives the emitted
+// string ("success", "power", "mechanical", "sensor", "stalled", "dead_robot").
+enum class ClimbOutcome { success, power, mechanical, sensor, stalled, dead_robot };
+const char* outcome_name(ClimbOutcome o);
+
 struct ClimbResult {
-  // The outcome class ("success", "power", "mechanical", "sensor" or "stalled", see the
-  // list above). A string, as emitted, and compared as one by its users (the trial's
-  // stair_reached, the experiments' tallies, the mission).
-  std::string outcome;
+  ClimbOutcome outcome = ClimbOutcome::stalled;
   std::string cause;      // human-readable, with the robot and the numbers
   std::string mechanism;  // the cause as a fixed name (see the list above)
   int stair_reached = 0;
@@ -175,7 +178,7 @@ class ClimbTrial {
   bool finished() const;
   // Ends a running trial from outside (e.g. a robot of the chain died): the result gets
   // this outcome, mechanism and cause, and the trial's pending events are cancelled.
-  void fail(const std::string& outcome, const std::string& mechanism, const std::string& cause);
+  void fail(ClimbOutcome outcome, const std::string& mechanism, const std::string& cause);
   // The result; complete once finished().
   const ClimbResult& result() const;
 

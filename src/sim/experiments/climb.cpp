@@ -61,10 +61,12 @@ void write_trace(TraceWriter& w, const ClimbParams& p, const ClimbResult& r) {
     w.line(b);
   }
   const double t_end = r.trace.empty() ? r.time_s : std::max(r.time_s, r.trace.back().t);
-  const Json end = {
-      {"t", t_end}, {"ev", "climb_end"}, {"outcome", r.outcome}, {"mechanism", r.mechanism}};
+  const Json end = {{"t", t_end},
+                    {"ev", "climb_end"},
+                    {"outcome", mission::outcome_name(r.outcome)},
+                    {"mechanism", r.mechanism}};
   w.line(end.dump());
-  w.line(Json{{"t", t_end}, {"ev", "end"}, {"reason", r.outcome}}.dump());
+  w.line(Json{{"t", t_end}, {"ev", "end"}, {"reason", mission::outcome_name(r.outcome)}}.dump());
 }
 
 class ClimbExperiment final : public TypedExperiment<ClimbConfig> {
@@ -105,7 +107,7 @@ class ClimbExperiment final : public TypedExperiment<ClimbConfig> {
     const auto r = run_climb_trial(sim, p, streams, "trial/" + std::to_string(c.trial) + "/", true);
     const Elapsed elapsed = timer.elapsed();
     RunResult res;
-    res.metrics["outcome"] = r.outcome;
+    res.metrics["outcome"] = mission::outcome_name(r.outcome);
     res.metrics["cause"] = r.cause;
     res.metrics["mechanism"] = r.mechanism;
     res.metrics["stair_reached"] = r.stair_reached;

@@ -28,7 +28,12 @@ std::vector<TrialSummary> run_trials(const ClimbParams& p, const des::RandomStre
   parallel_for(out.size(), threads, [&](std::size_t t) {
     des::Simulator sim;
     const auto r = run_climb_trial(sim, p, streams, "trial/" + std::to_string(t) + "/", false);
-    out[t] = {r.outcome, r.mechanism, r.cause, r.stair_reached, r.time_s, r.solver.steps};
+    out[t] = {mission::outcome_name(r.outcome),
+              r.mechanism,
+              r.cause,
+              r.stair_reached,
+              r.time_s,
+              r.solver.steps};
   });
   return out;
 }
