@@ -32,6 +32,28 @@ def interval(row):
     return 0.0, 0.0
 
 
+def weighted_fit(rows):
+    """(slope, mean x, mean y) of the least-squares line through the rows' means weighted
+    by n (the same slope as a fit through every run), or None with fewer than two x."""
+    w = [r["n"] for r in rows]
+    xs = [r["failed_attempts"] for r in rows]
+    ms = [r["mean"] for r in rows]
+    sw = sum(w)
+    if len(xs) < 2 or sw <= 0:
+        return None
+    mx = sum(wi * x for wi, x in zip(w, xs)) / sw
+    my = sum(wi * y for wi, y in zip(w, ms)) / sw
+    sxx = sum(wi * (x - mx) ** 2 for wi, x in zip(w, xs))
+    if sxx <= 0:
+        return None
+    return sum(wi * (x - mx) * (y - my) for wi, x, y in zip(w, xs, ms)) / sxx, mx, my
+
+
+def weighted_slope(rows):
+    fit = weighted_fit(rows)
+    return fit[0] if fit else float("nan")
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("result")
@@ -77,16 +99,11 @@ def main():
     if cut:
         ax.text(0.99, 0.01, "arrows: interval beyond the axis", transform=ax.transAxes, ha="right",
                 va="bottom", fontsize=7, color="C0")
-    w = [r["n"] for r in rows]
-    if len(xs) >= 2:
-        sw = sum(w)
-        mx = sum(wi * x for wi, x in zip(w, xs)) / sw
-        my = sum(wi * y for wi, y in zip(w, ms)) / sw
-        sxx = sum(wi * (x - mx) ** 2 for wi, x in zip(w, xs))
-        if sxx > 0:
-            b = sum(wi * (x - mx) * (y - my) for wi, x, y in zip(w, xs, ms)) / sxx
-            ax.plot([xs[0], xs[-1]], [my + b * (xs[0] - mx), my + b * (xs[-1] - mx)], "C0--", lw=1,
-                    label=f"fit: {b:+.1f} s per failed attempt")
+    fit = weighted_fit(rows)
+    if fit is not None:
+        b, mx, my = fit
+        ax.plot([xs[0], xs[-1]], [my + b * (xs[0] - mx), my + b * (xs[-1] - mx)], "C0--", lw=1,
+                label=f"fit: {b:+.1f} s per failed attempt")
     ax.plot([xs[0], xs[-1]], [ms[0], ms[0] + 30 * (xs[-1] - xs[0])], "k:", lw=1,
             label="thesis: about +30 s per failed attempt")
     ax.set_xticks(xs)
