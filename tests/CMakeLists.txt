@@ -134,6 +134,9 @@ add_test(NAME replay_browser_test
 set_tests_properties(replay_browser_test PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)
 add_test(NAME plots_test COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli/plots_test.py
                                  $<TARGET_FILE:gremlins> ${PROJECT_SOURCE_DIR})
+# docs/figures against the documents: every block of numbers equals the table
+# scripts/figures.sh wrote beside its figure, and every file there is one it writes (no runs).
+add_test(NAME figures_check COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/figures.sh --check)
 
 # The golden-output corpus (tests/golden/README.md): every shipped kind's small case, its
 # whole result document and trace, and `describe` of every kind, against tests/golden/expected.
