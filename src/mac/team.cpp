@@ -108,16 +108,36 @@ std::uint64_t TeamRecorder::join_collisions(des::Time window) const {
   return n;
 }
 
+TeamRecorder::Latest& TeamRecorder::latest(RobotId r) {
+  if (r >= latest_.size()) latest_.resize(static_cast<std::size_t>(r) + 1);
+  return latest_[r];
+}
+
+void TeamRecorder::became_leader(RobotId r, des::Time) {
+  ++leaders_elected;
+  latest(r).leading = false;  // a new leadership: its first frame opens it
+}
+
+void TeamRecorder::yielded(RobotId r, RobotId, des::Time) {
+  ++yields;
+  latest(r).leading = false;
+}
+
+void TeamRecorder::frame_started(RobotId l, des::Time t, std::size_t m) {
+  Latest& last = latest(l);
+  if (last.leading) {
+    periods_.push_back({t - last.t, last.members});
+  }
+  last = {true, t, m};
+  frames.push_back({l, t, m});
+  if (on_frame) on_frame(frames.back());
+}
+
 std::vector<double> TeamRecorder::frame_periods_s(std::int64_t members) const {
   std::vector<double> out;
-  for (std::size_t i = 0; i + 1 < frames.size(); ++i) {
-    if (members >= 0 && frames[i].members != static_cast<std::size_t>(members)) continue;
-    for (std::size_t j = i + 1; j < frames.size(); ++j) {
-      if (frames[j].leader != frames[i].leader) continue;
-      out.push_back((frames[j].t - frames[i].t).to_seconds());
-      break;
-    }
-  }
+  for (const auto& p : periods_)
+    if (members < 0 || p.members == static_cast<std::size_t>(members))
+      out.push_back(p.length.to_seconds());
   return out;
 }
 

@@ -66,6 +66,8 @@ class Team {
   std::vector<std::unique_ptr<Mac>> macs_;
 };
 
+// Subclasses that override became_leader, yielded or frame_started call the base: the
+// frame periods follow them.
 class TeamRecorder : public MacObserver {
  public:
   struct Event {
@@ -84,12 +86,9 @@ class TeamRecorder : public MacObserver {
   std::vector<Frame> frames;
   std::function<void(const Frame&)> on_frame;
 
-  void became_leader(RobotId, des::Time) override { ++leaders_elected; }
-  void yielded(RobotId, RobotId, des::Time) override { ++yields; }
-  void frame_started(RobotId l, des::Time t, std::size_t m) override {
-    frames.push_back({l, t, m});
-    if (on_frame) on_frame(frames.back());
-  }
+  void became_leader(RobotId r, des::Time) override;
+  void yielded(RobotId r, RobotId, des::Time) override;
+  void frame_started(RobotId l, des::Time t, std::size_t m) override;
   void member_added(RobotId l, RobotId r, des::Time t) override { additions.push_back({l, r, t}); }
   void member_removed(RobotId l, RobotId r, des::Time t) override { removals.push_back({l, r, t}); }
   void join_sent(RobotId, des::Time t) override { join_times.push_back(t); }
@@ -99,9 +98,33 @@ class TeamRecorder : public MacObserver {
 
   // Join slots answered by two or more robots (join replies less than `window` apart).
   std::uint64_t join_collisions(des::Time window) const;
-  // Intervals between consecutive frames of the same leader whose first frame had
-  // exactly `members` members (any count if members < 0).
+
+  // Frame periods: the interval between two consecutive frames of one leadership. A
+  // leadership begins when its robot becomes leader (became_leader; a warm-started
+  // leader's at its first frame: Mac::start_as_leader, which only warm starts use, emits
+  // no became_leader) and ends at the robot's yield or its next became_leader, so the gap
+  // of an election (a dead leader's last frame to the first frame it leads after it was
+  // revived and re-elected) is no period, nor are the frames other leaders sent
+  // meanwhile. Two leaders at once (a conflict) each keep their own periods. Recorded as
+  // each frame starts.
+  //
+  // The periods so far, in the order their second frame started, of those whose first
+  // frame had exactly `members` members (every period if members < 0).
   std::vector<double> frame_periods_s(std::int64_t members) const;
+
+ private:
+  struct Period {
+    des::Time length;
+    std::size_t members;  // of its first frame
+  };
+  struct Latest {  // a robot's latest frame in its current leadership
+    bool leading = false;
+    des::Time t;
+    std::size_t members = 0;
+  };
+  std::vector<Latest> latest_;  // by robot id
+  std::vector<Period> periods_;
+  Latest& latest(RobotId r);
 };
 
 }  // namespace gremlins::mac

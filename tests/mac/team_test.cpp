@@ -21,5 +21,45 @@ TEST(MacTeam, LongestSilenceCountsJoinSlotsJitterAndIdle) {
   EXPECT_EQ(SlotTiming::from(air, ta, p).join_slots_max, 1);
 }
 
+// Frame periods pair consecutive frames of one leadership: a leader that leads again
+// after another robot led (its own re-election) starts afresh, so the gap of the
+// re-election is no frame period.
+TEST(TeamRecorder, FramePeriodsStayWithinOneLeadership) {
+  using des::Time;
+  TeamRecorder rec;
+  rec.frame_started(0, Time::s(0), 2);  // warm start: no became_leader
+  rec.frame_started(0, Time::s(1), 2);
+  rec.frame_started(0, Time::s(2), 2);
+  rec.became_leader(1, Time::s(5));  // robot 0 died; 1 leads robot 2
+  rec.frame_started(1, Time::s(5), 1);
+  rec.frame_started(1, Time::ms(5500), 1);
+  rec.became_leader(0, Time::s(20));  // 1 died, 0 (revived) leads again
+  rec.frame_started(0, Time::s(20), 1);
+  rec.frame_started(0, Time::ms(22500), 1);
+  EXPECT_EQ(rec.frame_periods_s(-1), (std::vector<double>{1, 1, 0.5, 2.5}));
+  EXPECT_EQ(rec.frame_periods_s(2), (std::vector<double>{1, 1}));
+  EXPECT_EQ(rec.frame_periods_s(1), (std::vector<double>{0.5, 2.5}));
+  EXPECT_EQ(rec.frame_periods_s(0), std::vector<double>{});
+}
+
+// Two leaders at once (a conflict, before one yields): each one's frames pair with its
+// own, whatever the other sends in between; a yield ends a leadership.
+TEST(TeamRecorder, InterleavedLeadersEachKeepTheirOwnPeriods) {
+  using des::Time;
+  TeamRecorder rec;
+  rec.became_leader(3, Time::s(0));
+  rec.frame_started(3, Time::s(0), 0);
+  rec.became_leader(4, Time::ms(500));
+  rec.frame_started(4, Time::ms(500), 0);
+  rec.frame_started(3, Time::s(1), 0);
+  rec.frame_started(4, Time::ms(1750), 0);
+  rec.yielded(4, 3, Time::ms(1800));
+  rec.frame_started(3, Time::s(2), 0);
+  rec.became_leader(4, Time::s(9));  // its frame at 1.75 s and this one: two leaderships
+  rec.frame_started(4, Time::s(9), 0);
+  rec.frame_started(4, Time::s(10), 0);
+  EXPECT_EQ(rec.frame_periods_s(-1), (std::vector<double>{1, 1.25, 1, 1}));
+}
+
 }  // namespace
 }  // namespace gremlins::mac

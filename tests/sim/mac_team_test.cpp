@@ -55,5 +55,26 @@ TEST(MacTeam, MacExperimentsRunTheCrcWithEscaping) {
   EXPECT_EQ(r["phy"]["framing"]["escaping"], true);
 }
 
+// A dead leader's successor leads, the revived victim rejoins, and a later trial may
+// make the first leader lead again: its frames before and after are two leaderships,
+// and the gap between them (elections, other leaders' frames) is no frame period.
+TEST(MacTeam, LeaderVictimsFramePeriodIsMeasuredWithinOneLeadership) {
+  const auto* k = builtin_registry().find("failure-detection");
+  ASSERT_NE(k, nullptr);
+  for (const int robots : {3, 10}) {
+    const Json cfg =
+        k->resolve({{"robots", robots}, {"victim", "leader"}, {"trials", 10}}, ConfigSource("t"));
+    const Json m = k->run(cfg, RunContext{}).metrics;
+    ASSERT_EQ(m["trials_done"], 10) << robots;
+    const double predicted = m["predicted_frame_period_s"].get<double>();
+    const Json& f = m["frame_period_s"];
+    ASSERT_GT(f["n"].get<int>(), 10) << robots;
+    // Longer than predicted only by the adaptive join slots and a new leader's jitter.
+    EXPECT_GE(f["p50"].get<double>(), predicted) << robots;
+    EXPECT_LT(f["max"].get<double>(), 2 * predicted) << robots;
+    EXPECT_LT(f["mean"].get<double>(), 1.25 * predicted) << robots;
+  }
+}
+
 }  // namespace
 }  // namespace gremlins::sim
