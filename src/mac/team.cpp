@@ -127,6 +127,7 @@ void TeamRecorder::frame_started(RobotId l, des::Time t, std::size_t m) {
   Latest& last = latest(l);
   if (last.leading) {
     periods_.push_back({t - last.t, last.members});
+    period_sum_ += t - last.t;
   }
   last = {true, t, m};
   frames.push_back({l, t, m});
@@ -139,6 +140,11 @@ std::vector<double> TeamRecorder::frame_periods_s(std::int64_t members) const {
     if (members < 0 || p.members == static_cast<std::size_t>(members))
       out.push_back(p.length.to_seconds());
   return out;
+}
+
+std::optional<double> TeamRecorder::mean_frame_period_s() const {
+  if (periods_.empty()) return std::nullopt;
+  return period_sum_.to_seconds() / static_cast<double>(periods_.size());
 }
 
 }  // namespace gremlins::mac

@@ -15,6 +15,7 @@
 #include <cstdint>
 #include <functional>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -99,18 +100,25 @@ class TeamRecorder : public MacObserver {
   // Join slots answered by two or more robots (join replies less than `window` apart).
   std::uint64_t join_collisions(des::Time window) const;
 
-  // Frame periods: the interval between two consecutive frames of one leadership. A
-  // leadership begins when its robot becomes leader (became_leader; a warm-started
-  // leader's at its first frame: Mac::start_as_leader, which only warm starts use, emits
-  // no became_leader) and ends at the robot's yield or its next became_leader, so the gap
-  // of an election (a dead leader's last frame to the first frame it leads after it was
+  // The frame period, the one definition every user of the MAC shares (the MAC
+  // experiments' frame_period_s; over mission::Medium the broadcast period that scales
+  // the mission's ALLIANCE times, its trace's mac_frame period_s and its frame_period_s
+  // metric): the interval between two consecutive frames of one leadership. A leadership
+  // begins when its robot becomes leader (became_leader; a warm-started leader's at its
+  // first frame: Mac::start_as_leader, which only warm starts use, emits no
+  // became_leader) and ends at the robot's yield or its next became_leader, so the gap of
+  // an election (a dead leader's last frame to the first frame it leads after it was
   // revived and re-elected) is no period, nor are the frames other leaders sent
   // meanwhile. Two leaders at once (a conflict) each keep their own periods. Recorded as
-  // each frame starts.
+  // each frame starts; the running mean needs no pass over `frames`.
   //
   // The periods so far, in the order their second frame started, of those whose first
   // frame had exactly `members` members (every period if members < 0).
   std::vector<double> frame_periods_s(std::int64_t members) const;
+  // The mean of every period so far (whatever the members; the sum is exact in ns), none
+  // before the first: O(1).
+  std::optional<double> mean_frame_period_s() const;
+  std::size_t frame_period_count() const { return periods_.size(); }
 
  private:
   struct Period {
@@ -124,6 +132,7 @@ class TeamRecorder : public MacObserver {
   };
   std::vector<Latest> latest_;  // by robot id
   std::vector<Period> periods_;
+  des::Time period_sum_;  // of periods_
   Latest& latest(RobotId r);
 };
 

@@ -55,7 +55,9 @@ class MacComms final : public behavior::Comms {
     for (const auto& c : list)
       if (c.received <= now) out.push_back(c);
   }
-  double broadcast_period_s() const override { return rec_mean_period(); }
+  // The MAC's frame period (mac::TeamRecorder::mean_frame_period_s, the mean over
+  // consecutive frames of one leadership so far), 0 before the first period.
+  double broadcast_period_s() const override { return rec_.mean_frame_period_s().value_or(0); }
   // Requests ride in the data slots (mac.request_fields, at least 1 where requests are
   // used): their latency is the frame's.
   bool send_request(behavior::RobotId to, std::uint8_t what, std::uint8_t arg) override {
@@ -69,11 +71,6 @@ class MacComms final : public behavior::Comms {
   std::size_t requests_pending() const override { return view_.requests_pending(); }
 
  private:
-  double rec_mean_period() const {
-    const auto& f = rec_.frames;
-    if (f.size() < 2) return 0;
-    return (f.back().t - f.front().t).to_seconds() / static_cast<double>(f.size() - 1);
-  }
   void receive(mac::RobotId from, const mac::BoardCopy& copy) {
     const auto& b = copy.board;
     const behavior::TaskId t =

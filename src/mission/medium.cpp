@@ -61,7 +61,7 @@ void Medium::power_on(int robot) {
 
 double Medium::broadcast_period_s() const {
   if (!team_) return rho_s_;
-  return mac_comms_.empty() ? 0 : mac_comms_.front()->broadcast_period_s();
+  return rec_->mean_frame_period_s().value_or(0);
 }
 
 MediumStats Medium::stats() const {
@@ -73,10 +73,7 @@ MediumStats Medium::stats() const {
   }
   s.frames = rec_->frames.size();
   s.boards_received = rec_->boards;
-  const auto periods = rec_->frame_periods_s(-1);
-  double mean = 0;
-  for (const double p : periods) mean += p;
-  if (!periods.empty()) s.frame_period_s = mean / static_cast<double>(periods.size());
+  s.frame_period_s = rec_->mean_frame_period_s();
   return s;
 }
 

@@ -51,7 +51,8 @@ struct MediumStats {
   std::uint64_t board_changes = 0;  // ideal: boards posted that differed from the last
   std::uint64_t frames = 0;         // mac: frames started
   std::uint64_t boards_received = 0;
-  // mac: the mean period between consecutive frames of one leader (none before two).
+  // mac: the frame period over the run, mac::TeamRecorder::mean_frame_period_s (the mean
+  // over consecutive frames of one leadership; none before the first period).
   std::optional<double> frame_period_s;
 };
 
@@ -76,7 +77,9 @@ class Medium {
   // The MAC team and its recorder (medium mac), null on the ideal medium.
   mac::Team* team() { return team_.get(); }
   mac::TeamRecorder* recorder() { return rec_.get(); }
-  // rho (ideal) or the mean frame period measured so far (mac; 0 before two frames).
+  // rho (ideal) or the frame period measured so far (mac:
+  // mac::TeamRecorder::mean_frame_period_s, 0 before the first period). The mission's
+  // request latency and the period_s of its trace's mac_frame records are this.
   double broadcast_period_s() const;
   MediumStats stats() const;
 

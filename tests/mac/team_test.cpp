@@ -40,6 +40,9 @@ TEST(TeamRecorder, FramePeriodsStayWithinOneLeadership) {
   EXPECT_EQ(rec.frame_periods_s(2), (std::vector<double>{1, 1}));
   EXPECT_EQ(rec.frame_periods_s(1), (std::vector<double>{0.5, 2.5}));
   EXPECT_EQ(rec.frame_periods_s(0), std::vector<double>{});
+  EXPECT_EQ(rec.frame_period_count(), 4u);
+  EXPECT_DOUBLE_EQ(rec.mean_frame_period_s().value(), 5.0 / 4);
+  EXPECT_FALSE(TeamRecorder{}.mean_frame_period_s().has_value());
 }
 
 // Two leaders at once (a conflict, before one yields): each one's frames pair with its
