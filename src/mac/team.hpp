@@ -119,6 +119,11 @@ class TeamRecorder : public MacObserver {
   // before the first: O(1).
   std::optional<double> mean_frame_period_s() const;
   std::size_t frame_period_count() const { return periods_.size(); }
+  // The latest period recorded (the one the latest frame closed, if it closed one).
+  std::optional<double> latest_frame_period_s() const {
+    if (periods_.empty()) return std::nullopt;
+    return periods_.back().length.to_seconds();
+  }
 
  private:
   struct Period {

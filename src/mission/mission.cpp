@@ -187,10 +187,8 @@ void Mission::on_frame(const mac::TeamRecorder::Frame& f, des::Time last_on) {
     }
     mac_leader_now_ = static_cast<int>(f.leader);
   }
-  if (f.leader == last_frame_leader_ && f.t > last_frame_t_)
-    last_frame_s_ = (f.t - last_frame_t_).to_seconds();
-  last_frame_leader_ = f.leader;
-  last_frame_t_ = f.t;
+  // The recorder has recorded this frame (and the period it closed) before calling us.
+  if (const auto p = medium_.recorder()->latest_frame_period_s()) last_frame_s_ = *p;
   if (obs_)
     obs_->mac_frame(t(), f.leader, team->mac(f.leader).members(), medium_.broadcast_period_s());
   if (!placement_started_ && sim_.now() >= last_on && team->formed() &&

@@ -107,7 +107,7 @@ class Mission final : public behavior::AllianceObserver {
   MissionResult result() const;
   behavior::AllianceParams alliance_params(int r) const;
   // A request's latency at most, for scaling timeouts: the mean frame period over the
-  // MAC (0.5 s before two frames), ideal.latency_s on the ideal medium.
+  // MAC (0.5 s before the first period), ideal.latency_s on the ideal medium.
   double request_latency_s() const;
   double t() const { return sim_.now().to_seconds(); }
   int living() const {
@@ -187,10 +187,8 @@ class Mission final : public behavior::AllianceObserver {
   world::World world_;
   MissionObserver* obs_;
   ProgressFn progress_;
-  double side_ = 0;  // the arena's side [m]
-  des::Time last_frame_t_;
-  int last_frame_leader_ = -1;
-  double last_frame_s_ = 0;          // period of the latest MAC frame [s]
+  double side_ = 0;                  // the arena's side [m]
+  double last_frame_s_ = 0;          // the latest frame period (TeamRecorder's definition) [s]
   behavior::MissionSetParams sets_;  // cfg_.sets, look_s scaled with the frame (look_frames)
   std::uint64_t trace_ticks_ = 0;    // kernel events of the observer's sampling (not counted)
   std::vector<std::unique_ptr<RobotIo>> robots_;
