@@ -3,8 +3,8 @@
 // mac::Mac::post (sent in its data slot once per frame); received boards are indexed by
 // task as they arrive (the MAC's receive hook), so claims() answers from the latest
 // board of each peer about the task; addressed requests ride in the data slots
-// (mac.request_fields). Classes numbered 8 or more have no inhibition bit on the
-// sign-board (it carries 8): such a board inhibits nothing.
+// (mac.request_fields). The board carries one inhibition bit per class; Medium refuses a
+// table with more classes than that (kMaxBoardClasses).
 
 #include <algorithm>
 #include <cstdint>

@@ -1,6 +1,8 @@
 #include "mission/medium.hpp"
 
 #include <random>
+#include <stdexcept>
+#include <string>
 
 #include "mission/mac_comms.hpp"
 
@@ -14,6 +16,14 @@ Medium::Medium(const MediumConfig& m, const behavior::TaskTable& table, int robo
                double retention_s, const des::RandomStreams& streams, bool warm_start)
     : kind_(m.medium), rho_s_(rho_s) {
   if (m.medium == MediumKind::mac) {
+    if (table.class_count() > kMaxBoardClasses) {
+      std::string msg = "medium mac: the sign-board has ";
+      msg += std::to_string(kMaxBoardClasses);
+      msg += " class bits, the task table ";
+      msg += std::to_string(table.class_count());
+      msg += " classes";
+      throw std::invalid_argument(msg);
+    }
     mac::MacParams mp = m.mac;
     mp.board_progress = true;
     rec_ = std::make_unique<mac::TeamRecorder>();

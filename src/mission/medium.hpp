@@ -58,10 +58,15 @@ struct MediumStats {
 
 class MacComms;
 
+// The classes a sign-board can inhibit (mac::SignBoard::inhibited_classes is 8 bits).
+constexpr int kMaxBoardClasses = 8;
+
 class Medium {
  public:
   // warm_start false (medium mac): every radio stays off until power_on(r), and the team
-  // elects its leader itself (the mission's power-up sequence).
+  // elects its leader itself (the mission's power-up sequence). Medium mac: throws
+  // std::invalid_argument if the table has more than kMaxBoardClasses classes (a class
+  // without a bit on the board would inhibit nobody).
   Medium(const MediumConfig& m, const behavior::TaskTable& table, int robots, double rho_s,
          double retention_s, const des::RandomStreams& streams, bool warm_start = true);
   ~Medium();
