@@ -130,10 +130,7 @@ class Schema {
   // String parameter restricted to a list of options.
   Schema& choice(std::string key, std::string Cfg::*member, std::string def,
                  std::vector<std::string> options, std::string meaning) {
-    std::string list;
-    for (std::size_t i = 0; i < options.size(); ++i)
-      list += (i ? ", \"" : "\"") + options[i] + "\"";
-    std::string expected = "one of " + list;
+    const std::string expected = one_of(options);
     add(
         {key, "string", "", Json(def), expected, std::move(meaning)},
         [=](const Json* v, Cfg& c, const ConfigSource& src, const std::string& path) {
@@ -164,9 +161,7 @@ class Schema {
       names.push_back(n);
       if (e == def) def_name = n;
     }
-    std::string list;
-    for (std::size_t i = 0; i < names.size(); ++i) list += (i ? ", \"" : "\"") + names[i] + "\"";
-    std::string expected = "one of " + list;
+    const std::string expected = one_of(names);
     add(
         {key, "string", "", Json(def_name), expected, std::move(meaning)},
         [=](const Json* v, Cfg& c, const ConfigSource& src, const std::string& path) {
@@ -292,6 +287,14 @@ class Schema {
   }
 
  private:
+  // `one of "a", "b", "c"`: what a choice expects.
+  static std::string one_of(const std::vector<std::string>& options) {
+    std::string list;
+    for (std::size_t i = 0; i < options.size(); ++i)
+      list += (i ? ", \"" : "\"") + options[i] + "\"";
+    return "one of " + list;
+  }
+
   using Read = std::function<void(const Json*, Cfg&, const ConfigSource&, const std::string&)>;
   using Write = std::function<Json(const Cfg&)>;
   struct Field {

@@ -85,20 +85,19 @@ class AllianceTakeoverExperiment final : public TypedExperiment<TakeoverConfig> 
         mission::run_alliance_takeover(cfg, ctx.seed, ctx.run, tracer ? &*tracer : nullptr);
     const Elapsed elapsed = timer.elapsed();
 
-    auto opt = [](const auto& v) { return v ? Json(*v) : Json(nullptr); };
     RunResult out;
     auto& m = out.metrics;
-    m["takeover_time_s"] = opt(r.takeover_time_s);
-    m["taker"] = opt(r.taker);
-    m["performer_acquiesce_time_s"] = opt(r.performer_acquiesce_time_s);
+    m["takeover_time_s"] = or_null(r.takeover_time_s);
+    m["taker"] = or_null(r.taker);
+    m["performer_acquiesce_time_s"] = or_null(r.performer_acquiesce_time_s);
     m["performer_end"] =
         r.performer_end ? Json(behavior::cause_name(*r.performer_end)) : Json(nullptr);
     m["class_activations"] = r.class_activations;
     m["max_in_class"] = r.max_in_class;
     m["overlap_s"] = r.overlap_s;
     m["task_done"] = r.task_done;
-    m["task_done_s"] = opt(r.task_done_s);
-    m["completed_by"] = opt(r.completed_by);
+    m["task_done_s"] = or_null(r.task_done_s);
+    m["completed_by"] = or_null(r.completed_by);
     m["acquiescences"] = r.acquiescences;
     m["boards_heard"] = r.boards_heard;
     m["broadcast_period_s"] = r.broadcast_period_s;

@@ -161,10 +161,9 @@ class AllianceTasksExperiment final : public TypedExperiment<TasksConfig> {
         mission::run_alliance_tasks(cfg, ctx.seed, ctx.run, tracer ? &*tracer : nullptr);
     const Elapsed elapsed = timer.elapsed();
 
-    auto opt = [](const std::optional<double>& v) { return v ? Json(*v) : Json(nullptr); };
     RunResult out;
     auto& m = out.metrics;
-    m["makespan_s"] = opt(r.makespan_s);
+    m["makespan_s"] = or_null(r.makespan_s);
     m["tasks_done"] = r.tasks_done;
     m["all_done"] = r.makespan_s.has_value();
     m["idle_s"] = r.idle_s;
@@ -172,8 +171,8 @@ class AllianceTasksExperiment final : public TypedExperiment<TasksConfig> {
     m["reallocations"] = r.reallocations;
     m["activations"] = r.activations;
     m["acquiescences"] = r.acquiescences;
-    m["optimal_makespan_s"] = opt(r.optimal_makespan_s);
-    m["ratio_to_optimal"] = opt(r.ratio_to_optimal);
+    m["optimal_makespan_s"] = or_null(r.optimal_makespan_s);
+    m["ratio_to_optimal"] = or_null(r.ratio_to_optimal);
     add_medium_metrics(r.medium, m);
     m["kernel_events"] = r.kernel_events;
     m["simulated_s"] = r.simulated_s;

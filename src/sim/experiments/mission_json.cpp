@@ -10,15 +10,6 @@
 
 namespace gremlins::sim {
 
-namespace {
-
-template <class T>
-Json or_null(const std::optional<T>& v) {
-  return v ? Json(*v) : Json(nullptr);
-}
-
-}  // namespace
-
 Json fault_event_json(const mission::FaultEvent& e) {
   return {{"time_s", e.time_s},
           {"robot", or_null(e.robot)},
