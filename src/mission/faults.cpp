@@ -221,6 +221,13 @@ void Mission::kill(int id, FaultEventKind cause, const std::string& detail) {
     return;
   }
   if (chain_complete()) return chain_formed();
+  if (living() == 1) {
+    end_reason_ = "failed: no robot left to dock with docking leader " +
+                  std::to_string(docking_leader_);
+    phase_ = MissionState::failed;
+    sim_.stop();
+    return;
+  }
   if (const int b = blocking_rear(); b >= 0) {
     record(b, FaultEventKind::rear_blocked,
            "robot " + std::to_string(b) + " (dead) stands where the next robot would couple to " +

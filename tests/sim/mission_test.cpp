@@ -278,6 +278,14 @@ TEST(Mission, ADeadDockingLeaderHandsOverOrEndsTheMissionByName) {
       << r;
 }
 
+TEST(Mission, WhenNobodyIsLeftToDockTheMissionEndsByName) {
+  const Json m =
+      run({"robots=2", "climb=false", "faults.kill_robot=1", "faults.kill_at_s=30"})["metrics"];
+  EXPECT_EQ(m["result"].get<std::string>().rfind("failed: no robot left to dock", 0), 0u)
+      << m["result"];
+  EXPECT_LT(m["simulated_s"].get<double>(), 31);
+}
+
 TEST(Mission, RandomPlacementThatCannotKeepRobotsApartEndsByName) {
   const Json m = run({"robots=40", "world.arena.area_per_robot_m2=0",
                       "world.arena.chain_margin_m=-1", "climb=false"})["metrics"];
