@@ -70,13 +70,13 @@ class DockingTrialsExperiment final : public TypedExperiment<MissionConfig> {
     const unsigned threads = static_cast<unsigned>(
         std::min<std::size_t>(cfg.threads > 0 ? static_cast<std::size_t>(cfg.threads) : hw, n));
     const std::uint64_t seed = des::RandomStreams(ctx.seed, ctx.run).key("docking-trials");
-    std::vector<Json> results(n);
+    std::vector<mission::MissionResult> results(n);
     std::atomic<std::size_t> done{0};
     std::mutex mu;
     const bool tty = ::isatty(STDERR_FILENO) == 1;
     const RunTimer timer;
     parallel_for(n, threads, [&](std::size_t t) {
-      results[t] = run_mission(cfg, seed, t, nullptr, nullptr);
+      results[t] = mission::run_mission(cfg, seed, t);
       const std::size_t k = ++done;
       if (tty && (k % 10 == 0 || k == n)) {
         const std::lock_guard lock(mu);
@@ -91,19 +91,19 @@ class DockingTrialsExperiment final : public TypedExperiment<MissionConfig> {
     double simulated = 0, sx = 0, sy = 0, sxx = 0, sxy = 0;
     std::size_t m = 0;
     for (const auto& r : results) {
-      simulated += r["simulated_s"].get<double>();
-      for (const auto& d : r["docks"]) {
+      simulated += r.simulated_s;
+      for (const auto& d : r.docks) {
         ++docks;
-        const int k = d["takeovers"].get<int>();
+        const int k = d.takeovers;
         takeovers += static_cast<std::size_t>(k);
         with_takeover += k > 0;
       }
-      if (r["docking_time_s"].is_null()) {
+      if (!r.docking_time_s) {
         ++not_formed;
         continue;
       }
-      const int f = r["failed_attempts"].get<int>();
-      const double y = r["docking_time_s"].get<double>();
+      const int f = r.failed_attempts;
+      const double y = *r.docking_time_s;
       by_failures[f].push_back(y);
       sx += f;
       sy += y;
