@@ -122,7 +122,15 @@ TEST(ParseJson, IfValidGivesNothingForTextThatIsNoJsonButStillRefusesDuplicates)
 TEST(ParseJson, DeepNestingNeedsNoDeepStack) {
   const int depth = 100000;
   const std::string text = std::string(depth, '[') + std::string(depth, ']');
-  EXPECT_EQ(parse_json(text, {"f.json"}), Json::parse(text));
+  // Walked without recursion (nlohmann's == and dump recurse, and overflow the stack at
+  // this depth in the sanitizer build).
+  const Json doc = parse_json(text, {"f.json"});
+  int levels = 0;
+  for (const Json* p = &doc; p->is_array(); p = &p->front()) {
+    ++levels;
+    if (p->empty()) break;
+  }
+  EXPECT_EQ(levels, depth);
   std::string objects;
   for (int i = 0; i < depth; ++i) objects += R"({"a": )";
   objects += R"({"b": 1, "b": 2})" + std::string(depth, '}');
