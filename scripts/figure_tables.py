@@ -99,6 +99,15 @@ def need(doc, path, key):
     return cur
 
 
+def load_one(path):
+    """The one result document in `path`, or a clear exit."""
+    try:
+        (doc,) = load_results([path])
+    except ValueError as e:
+        die(f"figure_tables.py: {e}")
+    return doc
+
+
 def table(header, rows, align=None):
     align = align or ["---"] + ["--:"] * (len(header) - 1)
     out = ["| " + " | ".join(header) + " |", "| " + " | ".join(align) + " |"]
@@ -110,10 +119,7 @@ def table(header, rows, align=None):
 
 def alliance(a):
     path = a.inputs[0]
-    try:
-        (doc,) = load_results([path])
-    except ValueError as e:
-        die(f"figure_tables.py: {e}")
+    doc = load_one(path)
     m, cfg = doc["metrics"], doc.get("config", {})
     for k in ("takeover_time_s", "taker", "performer_acquiesce_time_s", "performer_end", "overlap_s"):
         if k not in m:
@@ -420,10 +426,7 @@ def mission_sobol(a):
 
 def docking(a):
     path = a.inputs[0]
-    try:
-        (doc,) = load_results([path])
-    except ValueError as e:
-        die(f"figure_tables.py: {e}")
+    doc = load_one(path)
     m = doc["metrics"]
     rows = m.get("docking_time_by_failures")
     if not isinstance(rows, list) or not rows:
