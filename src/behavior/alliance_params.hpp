@@ -63,6 +63,13 @@ enum class AcquiesceRule : std::uint8_t {
   lambda_only,
 };
 
+// The rule's name as the experiment files spell it ("any_claim", ...).
+constexpr const char* acquiesce_name(AcquiesceRule r) {
+  return r == AcquiesceRule::any_claim     ? "any_claim"
+         : r == AcquiesceRule::lambda_only ? "lambda_only"
+                                           : "later_claims";
+}
+
 struct AllianceParams {
   std::vector<SetParams> sets;  // index = set id - 1
   std::vector<PeerRate> delta_slow_by_peer;

@@ -28,26 +28,40 @@ void Mission::start_docking() {
   const double latency = std::max(request_latency_s(), last_frame_s_);
   sets_.look_s = std::max(cfg_.sets.look_s, cfg_.look_frames * latency);
   sets_.accept_wait_s = std::max(cfg_.sets.accept_wait_s, 2 * latency);
+  const bool scaled = cfg_.frame_scaled_alliance;
+  const double slow = scaled ? std::max(1.0, latency / cfg_.reference_frame_s) : 1.0;
+  AllianceAsRun as_run;
+  as_run.frame_scaled = scaled;
+  as_run.latency_s = latency;
+  as_run.slow_factor = slow;
+  as_run.look_s = sets_.look_s;
+  as_run.accept_wait_s = sets_.accept_wait_s;
   for (auto& r : robots_) {
     behavior::AllianceParams ap = alliance_params(r->id());
     // The docking leader arbitrates: a claimant yields when it answers "busy".
     if (cfg_.sets.leader_arbitrates) ap.acquiesce = behavior::AcquiesceRule::lambda_only;
-    ap.tau_s = std::max(ap.tau_s, cfg_.tau_frames * latency);
-    for (auto& sp : ap.sets)
-      sp.psi_s = std::min(sp.lambda_s, std::max(sp.psi_s, cfg_.psi_frames * latency));
-    const double slow = std::max(1.0, latency / cfg_.reference_frame_s);
-    for (SetId s = kDetermine; s <= kPerform; ++s) {
-      auto& sp = ap.sets[static_cast<std::size_t>(s) - 1];
-      sp.delta_slow /= slow;
-      sp.phi_s *= slow;
-      sp.lambda_s *= slow;
+    if (scaled) {
+      ap.tau_s = std::max(ap.tau_s, cfg_.tau_frames * latency);
+      for (auto& sp : ap.sets)
+        sp.psi_s = std::min(sp.lambda_s, std::max(sp.psi_s, cfg_.psi_frames * latency));
+      for (SetId s = kDetermine; s <= kPerform; ++s) {
+        auto& sp = ap.sets[static_cast<std::size_t>(s) - 1];
+        sp.delta_slow /= slow;
+        sp.phi_s *= slow;
+        sp.lambda_s *= slow;
+      }
     }
+    as_run.acquiesce = behavior::acquiesce_name(ap.acquiesce);
+    as_run.tau_s.push_back(ap.tau_s);
+    as_run.sets.push_back(ap.sets);
     r->ctl = std::make_unique<behavior::Controller>(sim_, static_cast<behavior::RobotId>(r->id()),
                                                     table_, ap, medium_.comms(r->id()), *r, this);
     for (int s = 1; s <= kSets; ++s)
       r->ctl->set_action(static_cast<SetId>(s), r->sets[static_cast<std::size_t>(s) - 1].get());
     if (instance_ > 0) r->ctl->set_instance(kDockingTask, instance_);  // a leader died in placement
   }
+  alliance_as_run_ = std::move(as_run);
+  if (obs_) obs_->alliance_as_run(t(), *alliance_as_run_);
   phase_ = MissionState::docking;
   mark_phase(PhaseMark::docking);
   des::Engine phases = streams_.stream("alliance/update-phase");

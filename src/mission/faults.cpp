@@ -222,8 +222,8 @@ void Mission::kill(int id, FaultEventKind cause, const std::string& detail) {
   }
   if (chain_complete()) return chain_formed();
   if (living() == 1) {
-    end_reason_ = "failed: no robot left to dock with docking leader " +
-                  std::to_string(docking_leader_);
+    end_reason_ =
+        "failed: no robot left to dock with docking leader " + std::to_string(docking_leader_);
     phase_ = MissionState::failed;
     sim_.stop();
     return;

@@ -272,6 +272,7 @@ MissionResult Mission::result() const {
   m.max_in_docking_class = occupancy_.max_in_class();
   m.max_docking_overlap_s = occupancy_.max_overlap_s();
   m.climb = climb_;
+  m.alliance_as_run = alliance_as_run_;
   const double now = t();
   for (const auto& r : robots_) {
     // Drawn since power-up at the start of each phase; a phase that never started ends

@@ -98,6 +98,10 @@ struct MissionConfig : MediumConfig {
   // The docking class's delta_slow is divided, and its phi and lambda multiplied, by
   // max(1, frame period / reference_frame_s).
   double reference_frame_s = 1;
+  // The rescaling of the three lines above (tau_frames, psi_frames, reference_frame_s)
+  // as one switch: false runs the alliance group's values as given. Either way the
+  // result's alliance_as_run reports what ran.
+  bool frame_scaled_alliance = true;
   bool climb = true;
   double trace_pose_rate_hz = 2;  // with an observer: pose and battery samples per second
   WorldConfig world;

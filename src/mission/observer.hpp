@@ -64,6 +64,8 @@ class MissionObserver : public behavior::AllianceObserver {
   virtual void climb_end(double /*t*/, const std::string& /*outcome*/,
                          const std::string& /*mechanism*/) {}
   virtual void decouple(double /*t*/, int /*robot*/) {}
+  // Docking starts with these ALLIANCE parameters (MissionResult::alliance_as_run).
+  virtual void alliance_as_run(double /*t*/, const AllianceAsRun&) {}
   // A fault's outcome (MissionResult::fault_events), as it happens.
   virtual void fault(const FaultEvent&) {}
   // The mission ended with `reason` (MissionResult::result).

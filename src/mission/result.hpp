@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "behavior/alliance_params.hpp"
 #include "mission/medium.hpp"
 
 namespace gremlins::mission {
@@ -62,6 +63,19 @@ struct PhaseCharge {
   double election = 0, placement = 0, docking = 0, climbing = 0;
 };
 
+// The ALLIANCE parameters the docking phase ran with (MissionConfig::frame_scaled_alliance
+// may have rescaled them from the configured ones), measured when docking started.
+struct AllianceAsRun {
+  bool frame_scaled = false;
+  double latency_s = 0;    // the request latency the rescaling used [s]
+  double slow_factor = 1;  // the docking class's delta_slow divisor, phi and lambda factor
+  double look_s = 0, accept_wait_s = 0;
+  std::string acquiesce;
+  // Per robot, then per set (index = set id - 1); robot r's tau_s in tau_s[r].
+  std::vector<double> tau_s;
+  std::vector<std::vector<behavior::SetParams>> sets;
+};
+
 struct MissionResult {
   int robots = 0;
   std::string result;     // "done", "time_limit" or "failed: <why>"
@@ -76,7 +90,8 @@ struct MissionResult {
   std::uint64_t dock_attempts = 0, dock_failures = 0, requests_unsent = 0;
   int max_in_docking_class = 0;
   double max_docking_overlap_s = 0;
-  std::optional<ClimbSummary> climb;  // none: the climb did not start
+  std::optional<ClimbSummary> climb;             // none: the climb did not start
+  std::optional<AllianceAsRun> alliance_as_run;  // none: docking did not start
   std::vector<PhaseCharge> charge_used_ah;
   std::vector<FaultEvent> fault_events;
   MediumStats medium;

@@ -293,6 +293,23 @@ TEST(Mission, RandomPlacementThatCannotKeepRobotsApartEndsByName) {
   EXPECT_EQ(m["simulated_s"].get<double>(), 0);
 }
 
+TEST(Mission, TheResultSaysWhichAllianceValuesRanAndTheRescalingCanBeSwitchedOff) {
+  // At 10 robots the frame (about 3 s) is longer than reference_frame_s: the docking
+  // class's delta_slow (1.28/s in kMission) runs slower, and the result says so.
+  const Json scaled =
+      run({"robots=10", "climb=false", "duration_s=120"})["metrics"]["alliance_as_run"];
+  ASSERT_TRUE(scaled.is_object());
+  EXPECT_TRUE(scaled["frame_scaled"].get<bool>());
+  EXPECT_GT(scaled["slow_factor"].get<double>(), 1.5);
+  const double ds = scaled["sets"][3]["delta_slow_per_s"].get<double>();  // determine-rel.-pos.
+  EXPECT_NEAR(ds * scaled["slow_factor"].get<double>(), 1.28, 1e-9);
+  const Json plain = run({"robots=10", "climb=false", "duration_s=120",
+                          "frame_scaled_alliance=false"})["metrics"]["alliance_as_run"];
+  EXPECT_FALSE(plain["frame_scaled"].get<bool>());
+  EXPECT_EQ(plain["sets"][3]["delta_slow_per_s"].get<double>(), 1.28);
+  EXPECT_EQ(plain["tau_s"].get<double>(), 5);
+}
+
 TEST(Mission, SameSeedGivesByteIdenticalMetrics) {
   const Json a = run({}, 3)["metrics"];
   const Json b = run({}, 3)["metrics"];

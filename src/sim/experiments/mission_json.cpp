@@ -17,6 +17,44 @@ Json fault_event_json(const mission::FaultEvent& e) {
           {"detail", e.detail}};
 }
 
+// What ran: the first robot's sets, and `per_robot` too where a robot's values differ
+// from the first's (per-robot rows in the alliance group).
+Json alliance_as_run_json(const mission::AllianceAsRun& a) {
+  const auto sets_json = [](const std::vector<behavior::SetParams>& sets) {
+    Json out = Json::array();
+    for (const auto& p : sets)
+      out.push_back({{"theta", p.theta},
+                     {"delta_fast_per_s", p.delta_fast},
+                     {"delta_slow_per_s", p.delta_slow},
+                     {"phi_s", p.phi_s},
+                     {"psi_s", p.psi_s},
+                     {"lambda_s", p.lambda_s}});
+    return out;
+  };
+  Json j = {{"frame_scaled", a.frame_scaled},   {"latency_s", a.latency_s},
+            {"slow_factor", a.slow_factor},     {"look_s", a.look_s},
+            {"accept_wait_s", a.accept_wait_s}, {"acquiesce", a.acquiesce}};
+  if (a.sets.empty()) return j;
+  j["tau_s"] = a.tau_s.front();
+  j["sets"] = sets_json(a.sets.front());
+  bool same = true;
+  for (std::size_t r = 1; r < a.sets.size() && same; ++r) {
+    same = a.tau_s[r] == a.tau_s.front();
+    for (std::size_t k = 0; k < a.sets[r].size() && same; ++k) {
+      const auto &x = a.sets[r][k], &y = a.sets.front()[k];
+      same = x.theta == y.theta && x.delta_fast == y.delta_fast && x.delta_slow == y.delta_slow &&
+             x.phi_s == y.phi_s && x.psi_s == y.psi_s && x.lambda_s == y.lambda_s;
+    }
+  }
+  if (!same) {
+    Json per = Json::array();
+    for (std::size_t r = 0; r < a.sets.size(); ++r)
+      per.push_back({{"tau_s", a.tau_s[r]}, {"sets", sets_json(a.sets[r])}});
+    j["per_robot"] = per;
+  }
+  return j;
+}
+
 Json mission_metrics(const mission::MissionResult& r) {
   Json m;
   m["robots"] = r.robots;
@@ -57,6 +95,8 @@ Json mission_metrics(const mission::MissionResult& r) {
   } else {
     m["climb"] = {{"outcome", "not_started"}, {"time_s", nullptr}};
   }
+  m["alliance_as_run"] =
+      r.alliance_as_run ? alliance_as_run_json(*r.alliance_as_run) : Json(nullptr);
   Json charge = Json::array();
   for (const auto& q : r.charge_used_ah) {
     Json c;

@@ -192,6 +192,11 @@ Schema<MissionConfig> mission_schema(bool docking_trials) {
            "class's delta_slow is divided and its phi and lambda are multiplied by "
            "P / reference_frame_s, because a dock is a chain of requests one frame each: "
            "otherwise at 30 robots (8 s frames) every dock outlasts the takeover time");
+  s.boolean("frame_scaled_alliance", &C::frame_scaled_alliance, d.frame_scaled_alliance,
+            "the docking class's ALLIANCE times follow the request latency measured when "
+            "docking starts (tau_frames, psi_frames, reference_frame_s); false: the alliance "
+            "group's values run as given. The result's alliance_as_run reports what ran "
+            "either way");
   s.number("trace_pose_rate_hz", &C::trace_pose_rate_hz, d.trace_pose_rate_hz,
            Bounds::between(0.01, 1000), "1/s",
            "with --trace, moving robots' poses and every robot's battery are written this "

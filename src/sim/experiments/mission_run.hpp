@@ -32,6 +32,9 @@ void check_mission(const MissionConfig& c, const ConfigSource& src);
 // A fault's outcome as {time_s, robot, event, detail} (robot null when none).
 Json fault_event_json(const mission::FaultEvent& e);
 
+// The ALLIANCE parameters docking ran with (the result's and the trace's alliance_as_run).
+Json alliance_as_run_json(const mission::AllianceAsRun& a);
+
 // The result as metrics, in the documented key order.
 Json mission_metrics(const mission::MissionResult& r);
 

@@ -4,6 +4,7 @@
 #include <numbers>
 
 #include "mission/mission_config.hpp"
+#include "sim/experiments/mission_run.hpp"
 
 namespace gremlins::sim {
 
@@ -213,6 +214,13 @@ void MissionTrace::fault(const mission::FaultEvent& e) {
   j["robot"] = e.robot ? Json(*e.robot) : Json(nullptr);
   j["event"] = mission::fault_event_name(e.event);
   j["detail"] = e.detail;
+  write(j);
+}
+
+void MissionTrace::alliance_as_run(double t, const mission::AllianceAsRun& a) {
+  Json j = ev(t, "alliance_as_run");
+  const Json values = alliance_as_run_json(a);
+  for (auto it = values.begin(); it != values.end(); ++it) j[it.key()] = *it;
   write(j);
 }
 

@@ -37,6 +37,7 @@ class MissionTrace final : public mission::MissionObserver {
   void climb_end(double t, const std::string& outcome, const std::string& mechanism) override;
   void decouple(double t, int robot) override;
   void fault(const mission::FaultEvent& e) override;
+  void alliance_as_run(double t, const mission::AllianceAsRun& a) override;
   void ended(double t, const std::string& reason) override;
 
   void activated(behavior::RobotId r, behavior::SetId s, des::Time t,
