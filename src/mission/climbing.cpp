@@ -44,7 +44,8 @@ void Mission::climb() {
     return;
   }
   ClimbParams cp = cfg_.climb_params;
-  if (cp.gait.robots != members) cp.gait = behavior::generate_single_leg_gait(members);
+  const bool generated = cp.gait.robots != members;
+  if (generated) cp.gait = behavior::generate_single_leg_gait(members);
   cp.robots = cp.gait.robots;  // the robot count follows the gait table
   cp.start_dod.clear();
   for (const int id : chain)
@@ -78,7 +79,10 @@ void Mission::climb() {
   }
   climb_ = ClimbSummary{finished ? outcome_name(res.outcome) : "time_limit",
                         finished ? res.mechanism : "time-limit",
-                        finished ? res.time_s : t() - climb_start, res.stair_reached, chain};
+                        finished ? res.time_s : t() - climb_start,
+                        res.stair_reached,
+                        chain,
+                        generated};
   if (finished) {
     for (std::size_t k = 0; k < chain.size(); ++k)
       robot(chain[k]).climb_q = k < res.charge_used_ah.size() ? res.charge_used_ah[k] : 0;

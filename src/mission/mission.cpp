@@ -220,9 +220,9 @@ MissionResult Mission::run() {
   if (obs_) obs_->started(cfg_, table_, side_);
   // Random placement that cannot keep the robots apart ends the mission at once: the
   // team would start interpenetrating.
-  placement_failed_ = !make_robots();
+  const bool placed = make_robots();
   make_controllers();
-  if (placement_failed_) {
+  if (!placed) {
     for (auto& r : robots_) r->enter(MissionState::failed);
     if (obs_) obs_->ended(t(), end_reason_);
     return result();

@@ -209,7 +209,6 @@ class Mission final : public behavior::AllianceObserver {
   std::string end_reason_ = "time_limit";
   std::vector<FaultEvent> events_;
   std::vector<int> dead_;  // in the order they died
-  bool placement_failed_ = false;
   std::optional<ClimbSummary> climb_;
   std::optional<AllianceAsRun> alliance_as_run_;
   std::uint64_t dock_attempts_ = 0, dock_failures_ = 0;

@@ -28,6 +28,10 @@ struct ClimbSummary {
   double time_s = 0;
   int stair_reached = 0;
   std::vector<int> robots;  // the chain that climbed (or would have), front to rear
+  // The configured gait table was for another number of robots than the chain has (a
+  // robot died, or the team size differs), so the generated single-leg gait for the
+  // chain's size ran instead.
+  bool gait_generated = false;
 };
 
 // What a fault did (MissionResult::fault_events), one record per outcome:

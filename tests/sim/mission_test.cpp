@@ -265,6 +265,7 @@ TEST(Mission, TheSurvivorsFinishTheChainWithoutADeadDockingRobot) {
   EXPECT_TRUE(has_event(m, "died", 1));
   EXPECT_EQ(m["result"], "done");
   EXPECT_EQ(m["climb"]["robots"], Json::array({0, 2}));
+  EXPECT_EQ(m["climb"]["gait"], "generated");  // the configured table is for three
   EXPECT_EQ(m["climb"]["outcome"], "success");
   EXPECT_LT(m["simulated_s"].get<double>(), 1800);
 }

@@ -91,7 +91,8 @@ Json mission_metrics(const mission::MissionResult& r) {
                   {"mechanism", r.climb->mechanism},
                   {"time_s", r.climb->time_s},
                   {"stair_reached", r.climb->stair_reached},
-                  {"robots", r.climb->robots}};
+                  {"robots", r.climb->robots},
+                  {"gait", r.climb->gait_generated ? "generated" : "configured"}};
   } else {
     m["climb"] = {{"outcome", "not_started"}, {"time_s", nullptr}};
   }
