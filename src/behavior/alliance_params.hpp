@@ -23,6 +23,9 @@
 //               random (seeded) phase in [0, update_period) so identical robots do not
 //               move in lockstep.
 //   class_weights[c][n]  k_n of set n of class c in gamma = sum k_n h(a_n) (5.3.2).
+//   phi_from, reset, divisor, claims  how four formulas of 3.2.2 / 5.3.2 are read (the
+//               enums below); the defaults are the "refined" reading, and
+//               Readings::thesis() is the formulas as printed.
 
 #include <cstdint>
 #include <vector>
@@ -70,6 +73,59 @@ constexpr const char* acquiesce_name(AcquiesceRule r) {
                                            : "later_claims";
 }
 
+// Where phi_ij counts from (3.2.2: comm_received(i,k,j,0,t-phi) = 0).
+enum class PhiFrom : std::uint8_t {
+  // From the first board heard from peer k about the task (any set of the class) in the
+  // current task instance: the thesis as printed. k slows us down for phi in all.
+  task,
+  // From the first board heard showing k in its current set: every set k enters slows
+  // us down for another phi (the refined reading).
+  set,
+};
+
+// When impatience_reset sets m_j to 0 (3.2.2: "only valid once for each robot r_k").
+enum class ResetRule : std::uint8_t {
+  once_per_peer,  // once per (peer, task instance): the thesis as printed
+  per_set,        // once per (peer, set, task instance): each new stage of k reassures us
+};
+
+// The divisor of delta_slow in progression (5.3.2: delta_slow / gamma_kc,
+// gamma = sum of k_n over k's completed sets, 0 before the first completion).
+enum class ProgressDivisor : std::uint8_t {
+  max_one_gamma,   // max(1, gamma): gamma as printed, 1 before the first completion
+  one_plus_gamma,  // 1 + gamma: the first completion already counts
+};
+
+// Which of a peer's boards make it a claimant (comm_received(i,k,j,t-tau,t) = 1).
+enum class ClaimRule : std::uint8_t {
+  // A board from k about the task arrived within tau: the thesis as printed. A peer that
+  // left the task still counts until tau after its last board about it.
+  window,
+  // As window, and k's latest board heard still shows the task: a peer that left the
+  // task stops counting as soon as its next board arrives.
+  latest_board,
+};
+
+const char* phi_from_name(PhiFrom v);
+const char* reset_name(ResetRule v);
+const char* divisor_name(ProgressDivisor v);
+const char* claims_name(ClaimRule v);
+
+// The four readings together.
+struct Readings {
+  PhiFrom phi_from = PhiFrom::set;
+  ResetRule reset = ResetRule::per_set;
+  ProgressDivisor divisor = ProgressDivisor::one_plus_gamma;
+  ClaimRule claims = ClaimRule::latest_board;
+  // The formulas as printed in 3.2.2 and 5.3.2.
+  static constexpr Readings thesis() {
+    return {PhiFrom::task, ResetRule::once_per_peer, ProgressDivisor::max_one_gamma,
+            ClaimRule::window};
+  }
+  // The reading fitted to figure 7.8 (the defaults).
+  static constexpr Readings refined() { return {}; }
+};
+
 struct AllianceParams {
   std::vector<SetParams> sets;  // index = set id - 1
   std::vector<PeerRate> delta_slow_by_peer;
@@ -78,6 +134,7 @@ struct AllianceParams {
   double rho_s = 1;
   double update_period_s = 0.1;
   AcquiesceRule acquiesce = AcquiesceRule::later_claims;
+  Readings readings;
   // Post the 8-bit impatience/acquiescence levels on the board (telemetry).
   bool post_levels = true;
 

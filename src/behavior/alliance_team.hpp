@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "behavior/alliance_params.hpp"
+#include "des/random_streams.hpp"
 
 namespace gremlins::behavior {
 
@@ -43,10 +44,33 @@ struct AllianceConfig {
   double update_period_s = 0.1;
   std::string acquiesce = "later_claims";
   bool post_levels = true;
+  // The preset the four readings, acquiesce and class_weights were taken from where the
+  // file did not set them: "refined" (the defaults above) or "thesis" (3.2.2 / 5.3.2 as
+  // printed: Readings::thesis(), acquiesce any_claim, class weights 1).
+  std::string variant = "refined";
+  PhiFrom phi_from = Readings::refined().phi_from;
+  ResetRule reset = Readings::refined().reset;
+  ProgressDivisor progress_divisor = Readings::refined().divisor;
+  ClaimRule claims = Readings::refined().claims;
+  // Per-robot motivational rates (thesis 7.2: "Robot 2 was programmed with the fastest
+  // motivational rate"): robot r's delta_fast and delta_slow (every set, and
+  // delta_slow_by_peer) are multiplied by rate_factor(rate_spread, u_r) with u_r ~ U(0, 1)
+  // from the random stream "alliance/rate-spread/<r>". 0: every robot at the configured
+  // rates.
+  double rate_spread = 0;
 };
 
+// (1 + spread)^(2u - 1): log-uniform between 1 / (1 + spread) and 1 + spread, median 1.
+double rate_factor(double spread, double u);
+
+// Robot `robot`'s factor for c.rate_spread, drawn from its own stream of `streams`
+// (1 without streams or with rate_spread 0).
+double rate_factor_of(const AllianceConfig& c, std::size_t robot,
+                      const des::RandomStreams* streams);
+
 // The parameters of robot `robot` for a table of `sets` sets (class weights apply to the
-// table's first class).
-AllianceParams alliance_params_for(const AllianceConfig& c, std::size_t robot, std::size_t sets);
+// table's first class); rate_spread needs the run's streams (without them it is ignored).
+AllianceParams alliance_params_for(const AllianceConfig& c, std::size_t robot, std::size_t sets,
+                                   const des::RandomStreams* streams = nullptr);
 
 }  // namespace gremlins::behavior

@@ -30,6 +30,14 @@ struct PeerClaim {
   des::Time received;     // receive time of the latest board showing this claim
   des::Time first_heard;  // receive time of the first board showing the peer in `set`
                           // (this activation of it): when the set was first heard
+  // The peer's latest board heard still shows this task. false: `received` is the last
+  // board about the task within the window, and the peer has since been heard in
+  // another task (ClaimRule::window counts such a claim, latest_board does not).
+  bool current = true;
+  // Filled by the reader (Controller), not the medium: the receive time of the first
+  // board from this peer about the task in the current task instance, as the reader's
+  // reads saw it (PhiFrom::task).
+  des::Time task_first_heard;
 };
 
 // An addressed request from one robot to another (thesis 5.3.1: "turn on your port
@@ -49,8 +57,9 @@ class Comms {
   // Posts this robot's board; the medium sends it at its next opportunity.
   virtual void post(const Board& b) = 0;
   // Appends to `out` the claims on `task` of every peer whose latest board received at
-  // or before `now` shows a set of `task` and arrived after `since` (the caller passes
-  // now - tau: older boards mean the peer is taken as gone). In ascending peer order.
+  // or before `now` that showed a set of `task` arrived after `since` (the caller passes
+  // now - tau: older boards mean the peer is taken as gone), with current = false where
+  // a later board of the peer showed another task. In ascending peer order.
   virtual void claims(TaskId task, des::Time now, des::Time since, std::vector<PeerClaim>& out) = 0;
   // The period at which this robot's board reaches its peers, s: rho for the ideal
   // medium, the measured frame period over the MAC (0 while unknown).

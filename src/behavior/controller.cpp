@@ -95,7 +95,18 @@ void Controller::read_claims(TaskId t, des::Time now) {
   claims_.clear();
   comms_.claims(t, now, now - tau_, claims_);
   const std::uint16_t inst = tasks_[t].instance;
-  std::erase_if(claims_, [inst](const PeerClaim& c) { return c.instance != inst; });
+  const bool latest = p_.readings.claims == ClaimRule::latest_board;
+  std::erase_if(claims_, [inst, latest](const PeerClaim& c) {
+    return c.instance != inst || (latest && !c.current);
+  });
+  auto& first = tasks_[t].first_heard;
+  for (auto& c : claims_)
+    c.task_first_heard = first.try_emplace(c.peer, c.first_heard).first->second;
+}
+
+std::uint64_t Controller::reset_key(const PeerClaim& c) const {
+  const std::uint64_t set = p_.readings.reset == ResetRule::per_set ? c.set : 0;
+  return (std::uint64_t{c.peer} << 32) | (set << 16) | c.instance;
 }
 
 void Controller::update_idle(des::Time now) {
@@ -112,9 +123,7 @@ void Controller::update_idle(des::Time now) {
     bool reset = false;
     auto& heard = tasks_[t].heard;
     for (const auto& c : claims_) {
-      const std::uint64_t key =
-          (std::uint64_t{c.peer} << 32) | (std::uint64_t{c.set} << 16) | c.instance;
-      if (heard.insert(key).second) {
+      if (heard.insert(reset_key(c)).second) {
         reset = true;
         if (obs_) obs_->claim_heard(id_, c.peer, c.set, now);
       }
@@ -141,11 +150,8 @@ void Controller::update_active(des::Time now) {
   }
   read_claims(t, now);
   auto& heard = tasks_[t].heard;
-  for (const auto& c : claims_) {
-    const std::uint64_t key =
-        (std::uint64_t{c.peer} << 32) | (std::uint64_t{c.set} << 16) | c.instance;
-    if (heard.insert(key).second && obs_) obs_->claim_heard(id_, c.peer, c.set, now);
-  }
+  for (const auto& c : claims_)
+    if (heard.insert(reset_key(c)).second && obs_) obs_->claim_heard(id_, c.peer, c.set, now);
   const GiveUp g = acquiescence(p_.set(active_), p_.acquiesce, id_, activated_at_, task_entered_,
                                 tau_, claims_, now);
   if (g == GiveUp::lambda) end_active(EndCause::acquiesced_lambda);
@@ -226,6 +232,7 @@ void Controller::set_instance(TaskId task, std::uint16_t instance) {
   if (ts.instance == instance) return;
   ts.instance = instance;
   ts.heard.clear();
+  ts.first_heard.clear();
   if (active_ != kIdle && table_.task_of(active_) == task) end_active(EndCause::inapplicable);
 }
 

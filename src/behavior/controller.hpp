@@ -7,9 +7,11 @@
 //   heard within tau, see AcquiesceRule) and sensory feedback (the task no longer
 //   applicable ends a); every other motivation stays 0 (activity suppression);
 // - if idle: for every task T with entry set e, if e is not applicable m_e = 0; else it
-//   reads the claims on T heard within tau (same task instance only), applies
+//   reads the claims on T heard within tau (same task instance only; under
+//   ClaimRule::latest_board only those the peer's latest board still shows), applies
 //   impatience_reset (m_e = 0 the first time a peer is heard in a set of T, once per
-//   (peer, set, instance)) or adds impatience * dt, and then activates the set whose m
+//   (peer, set, instance), or under ResetRule::once_per_peer once per (peer, instance))
+//   or adds impatience * dt, and then activates the set whose m
 //   reached theta (highest m / theta; ties to the lower set id). One set at a time.
 // Between updates, the active set's action (BehaviorSet) reports completion or failure:
 // completing set n of a class marks it in the completed mask and raises m of set n+1 to
@@ -23,6 +25,7 @@
 // broadcast), so the random phases decide who crosses first.
 
 #include <cstdint>
+#include <unordered_map>
 #include <unordered_set>
 #include <vector>
 
@@ -58,8 +61,8 @@ class Controller {
   void complete(SetId s);
   void fail(SetId s);
   // A new occurrence of `task` (the mission: a new docking leader). Peers are counted
-  // for impatience_reset once per (peer, set, instance); claims of other instances are
-  // not this task. Ends the active set if it belongs to the task's old instance.
+  // for impatience_reset once per (peer, set, instance) or (peer, instance); claims of other
+  // instances are not this task. Ends the active set if it belongs to the task's old instance.
   void set_instance(TaskId task, std::uint16_t instance);
 
   RobotId id() const { return id_; }
@@ -78,6 +81,8 @@ class Controller {
   void update_idle(des::Time now);
   void update_active(des::Time now);
   void read_claims(TaskId t, des::Time now);
+  // What impatience_reset counts once: (peer, set, instance) or (peer, instance).
+  std::uint64_t reset_key(const PeerClaim& c) const;
   void activate(SetId s, ActivationCause cause);
   void end_active(EndCause cause);
   void note(SetId s, double rate, RateReason reason, bool always = false);
@@ -101,7 +106,9 @@ class Controller {
   std::vector<Traced> traced_;  // index = set id
   struct TaskState {
     std::uint16_t instance = 0;
-    std::unordered_set<std::uint64_t> heard;  // (peer, set, instance) already counted
+    std::unordered_set<std::uint64_t> heard;  // reset_key()s already counted
+    // Per peer: its first board about the task in this instance (PhiFrom::task).
+    std::unordered_map<RobotId, des::Time> first_heard;
   };
   std::vector<TaskState> tasks_;  // index = task id
   std::vector<PeerClaim> claims_;

@@ -144,12 +144,30 @@ void IdealMedium::claims(RobotId reader, TaskId task, des::Time now, des::Time s
       --n;
     }
     if (n < 0 || lost(k, reader, n)) continue;
-    const des::Time sent = r.first + r.rho * n;
-    if (sent + latency_ <= since) continue;
+    if (r.first + r.rho * n + latency_ <= since) continue;
     view(r, n);
     if (r.view_entry < 0) continue;
+    bool current = true;
+    if (table_.task_of(r.history[static_cast<std::size_t>(r.view_entry)].board.active_set) !=
+        task) {
+      // The latest board shows another task: the last board about this task that the
+      // reader heard within the window, if any, is a claim that is no longer current.
+      current = false;
+      bool found = false;
+      while (--n >= 0 && r.first + r.rho * n + latency_ > since) {
+        if (lost(k, reader, n)) continue;
+        view(r, n);
+        if (r.view_entry < 0) break;
+        if (table_.task_of(r.history[static_cast<std::size_t>(r.view_entry)].board.active_set) ==
+            task) {
+          found = true;
+          break;
+        }
+      }
+      if (!found) continue;
+    }
+    const des::Time sent = r.first + r.rho * n;
     const Entry& en = r.history[static_cast<std::size_t>(r.view_entry)];
-    if (table_.task_of(en.board.active_set) != task) continue;
     // First broadcast of this activation that the reader did not lose.
     std::int64_t n0 = r.view_n0;
     while (n0 < n && lost(k, reader, n0)) ++n0;
@@ -160,6 +178,7 @@ void IdealMedium::claims(RobotId reader, TaskId task, des::Time now, des::Time s
     c.instance = en.board.instance;
     c.received = sent + latency_;
     c.first_heard = r.first + r.rho * n0 + latency_;
+    c.current = current;
     out.push_back(c);
   }
   list.resize(keep);

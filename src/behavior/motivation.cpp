@@ -1,5 +1,6 @@
 #include "behavior/motivation.hpp"
 
+#include <algorithm>
 #include <limits>
 
 namespace gremlins::behavior {
@@ -26,6 +27,19 @@ const char* reason_name(RateReason r) {
   return "?";
 }
 
+const char* phi_from_name(PhiFrom v) {
+  return v == PhiFrom::task ? "task" : "set";
+}
+const char* reset_name(ResetRule v) {
+  return v == ResetRule::once_per_peer ? "once_per_peer" : "per_set";
+}
+const char* divisor_name(ProgressDivisor v) {
+  return v == ProgressDivisor::max_one_gamma ? "max_one_gamma" : "one_plus_gamma";
+}
+const char* claims_name(ClaimRule v) {
+  return v == ClaimRule::window ? "window" : "latest_board";
+}
+
 double AllianceParams::weight(int cls, int position) const {
   if (cls < 0 || static_cast<std::size_t>(cls) >= class_weights.size()) return 1.0;
   const auto& w = class_weights[static_cast<std::size_t>(cls)];
@@ -40,10 +54,12 @@ double AllianceParams::delta_slow_for(SetId s, RobotId peer) const {
 }
 
 double gamma_eff(const AllianceParams& p, int cls, std::uint8_t completed) {
-  double g = 1.0;
+  // one_plus_gamma sums from 1 (the order the sum has always been taken in).
+  const bool plus = p.readings.divisor == ProgressDivisor::one_plus_gamma;
+  double g = plus ? 1.0 : 0.0;
   for (int n = 0; completed != 0; ++n, completed >>= 1)
     if (completed & 1u) g += p.weight(cls, n);
-  return g;
+  return plus ? g : std::max(1.0, g);
 }
 
 Impatience impatience(const AllianceParams& p, const TaskTable& table, SetId entry,
@@ -54,7 +70,9 @@ Impatience impatience(const AllianceParams& p, const TaskTable& table, SetId ent
   Impatience out{sp.delta_fast, RateReason::fast, 0};
   double best = std::numeric_limits<double>::infinity();
   for (const auto& c : claims) {
-    if (c.first_heard <= patient_since) continue;
+    const des::Time since =
+        p.readings.phi_from == PhiFrom::task ? c.task_first_heard : c.first_heard;
+    if (since <= patient_since) continue;
     const double r = p.delta_slow_for(entry, c.peer) / gamma_eff(p, cls, c.completed);
     if (r < best) {
       best = r;

@@ -32,9 +32,11 @@ enum class RateReason : std::uint8_t {
 const char* reason_name(RateReason r);
 
 // Progression (5.3.2): gamma = sum of this robot's weights k_n over the sets whose bits
-// are set in `completed`; gamma_eff = 1 + gamma. The thesis divides by gamma, which is 0
-// before the first completion; adding 1 makes a peer in its first set slow us down by
-// delta_slow exactly and each completed set add k_n to the divisor.
+// are set in `completed`. The thesis divides by gamma, which is 0 before the first
+// completion: gamma_eff = 1 + gamma (ProgressDivisor::one_plus_gamma, a peer in its first
+// set slows us down by delta_slow exactly and each completed set adds k_n) or
+// max(1, gamma) (max_one_gamma: gamma as printed once a set is done; with unit weights
+// 3 in the fourth stage, "three previous behavior set stages").
 double gamma_eff(const AllianceParams& p, int cls, std::uint8_t completed);
 
 struct Impatience {
@@ -44,8 +46,9 @@ struct Impatience {
 };
 
 // impatience_j(t): min over peers k of delta_slow(k) / gamma_eff(k) over the claims heard
-// within tau (the caller passes only those) whose current set was first heard after
-// now - phi_j; delta_fast_j if there is none.
+// within tau (the caller passes only those) first heard after now - phi_j: k's current
+// set (PhiFrom::set, PeerClaim::first_heard) or k's first board about the task in this
+// instance (PhiFrom::task, PeerClaim::task_first_heard); delta_fast_j if there is none.
 Impatience impatience(const AllianceParams& p, const TaskTable& table, SetId entry,
                       std::span<const PeerClaim> claims, des::Time now);
 

@@ -128,7 +128,7 @@ void Mission::activated(behavior::RobotId r, SetId s, des::Time at, behavior::Ac
   if (obs_) obs_->activated(r, s, at, c);
   if (s != kDetermine) return;
   if (current_.start_s < 0) current_.start_s = at.to_seconds();
-  if (occupancy_.in_class() > 0) ++current_.takeovers;
+  if (occupancy_.in_class() > 0) ++current_.redundant_activations;
   occupancy_.enter(at);
 }
 
@@ -142,7 +142,8 @@ void Mission::deactivated(behavior::RobotId r, SetId s, des::Time at, behavior::
   occupancy_.leave(at);
   RobotIo& rb = robot(r);
   if (!done) {
-    ++current_.failed_attempts;
+    ++current_.failed_class_activations;
+    if (c == behavior::EndCause::acquiesced_psi) ++current_.takeovers;
     if (rb.mem.refused && s == kDetermine) {
       // Refused by the leader before it moved: it still sees the leader and waits where
       // it is (the leader knows it is not the partner: no "attempt over").

@@ -2,7 +2,8 @@
 // A robot's behavior::Comms over its MAC (medium "mac"): its board goes out through
 // mac::Mac::post (sent in its data slot once per frame); received boards are indexed by
 // task as they arrive (the MAC's receive hook), so claims() answers from the latest
-// board of each peer about the task; addressed requests ride in the data slots
+// board of each peer about the task (marked not current once the peer's boards show
+// another task, and dropped tau after it arrived); addressed requests ride in the data slots
 // (mac.request_fields). The board carries one inhibition bit per class; Medium refuses a
 // table with more classes than that (kMaxBoardClasses).
 
@@ -75,9 +76,15 @@ class MacComms final : public behavior::Comms {
     const auto& b = copy.board;
     const behavior::TaskId t =
         b.active_set <= table_.set_count() ? table_.task_of(b.active_set) : behavior::TaskId{0};
+    // The peer's claims on other tasks stay until tau after their last board (the
+    // window reading) but are no longer current.
     for (std::size_t k = 1; k < by_task_.size(); ++k) {
       if (k == t) continue;
-      std::erase_if(by_task_[k], [from](const behavior::PeerClaim& c) { return c.peer == from; });
+      auto& other = by_task_[k];
+      auto o = std::lower_bound(
+          other.begin(), other.end(), from,
+          [](const behavior::PeerClaim& c, mac::RobotId id) { return c.peer < id; });
+      if (o != other.end() && o->peer == from) o->current = false;
     }
     if (t == 0) return;
     auto& list = by_task_[t];
@@ -90,7 +97,9 @@ class MacComms final : public behavior::Comms {
       it = list.insert(it, c);
       it->set = behavior::kIdle;
     }
-    if (it->set != b.active_set || it->instance != b.instance) it->first_heard = copy.received;
+    if (!it->current || it->set != b.active_set || it->instance != b.instance)
+      it->first_heard = copy.received;
+    it->current = true;
     it->set = b.active_set;
     it->instance = b.instance;
     it->completed = b.completed;

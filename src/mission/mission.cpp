@@ -65,7 +65,7 @@ Mission::Mission(const MissionConfig& cfg, std::uint64_t seed, std::uint64_t run
 
 behavior::AllianceParams Mission::alliance_params(int r) const {
   return behavior::alliance_params_for(cfg_.alliance, static_cast<std::size_t>(r),
-                                       static_cast<std::size_t>(kSets));
+                                       static_cast<std::size_t>(kSets), &streams_);
 }
 
 double Mission::request_latency_s() const {
@@ -256,21 +256,23 @@ MissionResult Mission::result() const {
   m.placement_error_m = placement_error_m_;
   m.placement_heading_error_rad = placement_heading_rad_;
   m.docks = docks_;
-  int total_failed = 0, total_takeovers = 0;
+  m.failed_class_activations = current_.failed_class_activations;
+  m.redundant_activations = current_.redundant_activations;
+  m.takeovers = current_.takeovers;
   for (const auto& d : docks_) {
-    total_failed += d.failed_attempts;
-    total_takeovers += d.takeovers;
+    m.failed_class_activations += d.failed_class_activations;
+    m.redundant_activations += d.redundant_activations;
+    m.takeovers += d.takeovers;
     m.docks_with_takeover += d.takeovers > 0;
   }
-  m.failed_attempts = total_failed + current_.failed_attempts;
-  m.takeovers = total_takeovers + current_.takeovers;
   m.chain_time_s = chain_s_;
   if (chain_s_ && !docks_.empty()) m.docking_time_s = *chain_s_ - docks_.front().start_s;
-  m.dock_attempts = dock_attempts_;
-  m.dock_failures = dock_failures_;
+  m.couplings_tried = couplings_tried_;
+  m.couplings_missed = couplings_missed_;
   m.requests_unsent = requests_unsent_;
   m.max_in_docking_class = occupancy_.max_in_class();
   m.max_docking_overlap_s = occupancy_.max_overlap_s();
+  m.docking_overlap_s = occupancy_.overlap().to_seconds();
   m.climb = climb_;
   m.alliance_as_run = alliance_as_run_;
   const double now = t();

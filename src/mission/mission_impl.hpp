@@ -211,7 +211,7 @@ class Mission final : public behavior::AllianceObserver {
   std::vector<int> dead_;  // in the order they died
   std::optional<ClimbSummary> climb_;
   std::optional<AllianceAsRun> alliance_as_run_;
-  std::uint64_t dock_attempts_ = 0, dock_failures_ = 0;
+  std::uint64_t couplings_tried_ = 0, couplings_missed_ = 0;
   std::uint64_t requests_unsent_ = 0;  // requests the medium could not queue
   std::vector<double> deaf_until_;
 };

@@ -14,9 +14,16 @@ namespace gremlins::mission {
 
 // One dock: from the first determine-relative-position activation after the previous
 // dock to the coupling.
+//   failed_class_activations  activations of the docking class that ended without this
+//                             robot coupling (a set failed, lambda or psi ran out, the
+//                             leader refused it): figure 7.9's unsuccessful attempts
+//   redundant_activations     activations of the docking class while another robot was
+//                             in it
+//   takeovers                 robots that left the docking class by acquiescence to a
+//                             peer's claim (psi): the task changed hands
 struct DockRecord {
   double start_s = -1, end_s = -1;
-  int failed_attempts = 0, takeovers = 0;
+  int failed_class_activations = 0, redundant_activations = 0, takeovers = 0;
   int follower = -1, leader = -1;
 };
 
@@ -89,11 +96,15 @@ struct MissionResult {
   std::uint64_t mac_handovers = 0;
   std::optional<double> placement_done_s, placement_error_m, placement_heading_error_rad;
   std::vector<DockRecord> docks;
-  int failed_attempts = 0, takeovers = 0, docks_with_takeover = 0;
+  // Over the docking phase (DockRecord's counts, with those of the dock still open).
+  int failed_class_activations = 0, redundant_activations = 0, takeovers = 0;
+  int docks_with_takeover = 0;
   std::optional<double> chain_time_s, docking_time_s;
-  std::uint64_t dock_attempts = 0, dock_failures = 0, requests_unsent = 0;
+  // perform-dock's couplings: plates pushed together, and those that did not couple.
+  std::uint64_t couplings_tried = 0, couplings_missed = 0, requests_unsent = 0;
   int max_in_docking_class = 0;
   double max_docking_overlap_s = 0;
+  double docking_overlap_s = 0;                  // total time with two or more robots in the class
   std::optional<ClimbSummary> climb;             // none: the climb did not start
   std::optional<AllianceAsRun> alliance_as_run;  // none: docking did not start
   std::vector<PhaseCharge> charge_used_ah;

@@ -176,8 +176,8 @@ void RobotIo::perform_dock(behavior::RobotId leader) {
       }
       ok = a.aligned;
     }
-    ++m_.dock_attempts_;
-    if (!ok) ++m_.dock_failures_;
+    ++m_.couplings_tried_;
+    if (!ok) ++m_.couplings_missed_;
     if (m_.obs_) m_.obs_->dock_attempt(now, id_, l, ok, a);
     if (auto* s = active_set(); s && s->id() == kPerform) s->dock_result(ok);
     if (ok) m_.dock_done(id_, l);

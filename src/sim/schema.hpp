@@ -197,6 +197,22 @@ class Schema {
     return *this;
   }
 
+  // As custom, but an absent key takes def(cfg) from the fields declared before it (a
+  // preset such as alliance.variant); `default_doc` is what describe lists as its default.
+  template <class T, class Parse, class Emit>
+  Schema& custom_derived(std::string key, T Cfg::*member, std::function<T(const Cfg&)> def,
+                         Json default_doc, std::string type, std::string unit,
+                         std::string constraint, Parse parse, Emit emit, std::string meaning) {
+    add(
+        {key, std::move(type), std::move(unit), std::move(default_doc), std::move(constraint),
+         std::move(meaning)},
+        [=](const Json* v, Cfg& c, const ConfigSource& src, const std::string& path) {
+          c.*member = v ? parse(*v, src, path) : def(c);
+        },
+        [=](const Cfg& c) { return Json(emit(c.*member)); });
+    return *this;
+  }
+
   // A nested object parsed by its own schema; absent means all of its defaults.
   template <class Sub>
   Schema& group(std::string key, Sub Cfg::*member, Schema<Sub> sub, std::string meaning) {

@@ -141,6 +141,130 @@ TEST(Controller, SlowWhileAPeerPerformsAndResetOncePerPeerAndSet) {
   EXPECT_EQ(resets, 2);
 }
 
+TEST(Controller, ThesisReadingsResetOncePerPeerAndCountPhiFromTheTask) {
+  // The scenario above under the thesis's readings, phi 12 s: the peer's second set does
+  // not reset m, its rate stays delta_slow / max(1, 1) = 4, and phi runs out 12 s after
+  // the peer's first board about the class (at 0), not after its second set.
+  des::Simulator sim;
+  const TaskTable t(2, {{"c", {1, 2}}});
+  AllianceParams p = params(2);
+  p.sets[0].theta = 100;
+  p.sets[0].delta_fast = 50;
+  p.sets[0].delta_slow = 4;
+  p.sets[0].phi_s = 12;
+  p.readings = Readings::thesis();
+  FakeComms comms;
+  FakeSensors sensors;
+  Log log;
+  Controller c(sim, 0, t, p, comms, sensors, &log);
+  PeerClaim k;
+  k.peer = 7;
+  k.set = 1;
+  comms.by_task[1] = {k};
+  c.start(Time::zero());
+  for (int s = 1; s <= 30; ++s)
+    sim.schedule_at(Time::s(s) - Time::ms(1),
+                    [&comms, s] { comms.by_task[1][0].received = Time::s(s) - Time::ms(1); });
+  sim.schedule_at(Time::ms(10'700), [&comms] {
+    comms.by_task[1][0].set = 2;
+    comms.by_task[1][0].completed = 0b1;
+    comms.by_task[1][0].first_heard = Time::ms(10'700);
+  });
+  sim.run_until(Time::ms(10'500));
+  EXPECT_DOUBLE_EQ(c.motivation(1), 40);  // reset at 0, then +4 at 1..10 s
+  sim.run_until(Time::ms(11'500));
+  EXPECT_DOUBLE_EQ(c.motivation(1), 44);  // no reset for the peer's second set
+  sim.run_until(Time::ms(12'500));
+  EXPECT_DOUBLE_EQ(c.motivation(1), 94);  // at 12 s phi has run out: delta_fast
+  sim.run_until(Time::ms(13'500));
+  ASSERT_EQ(log.acts.size(), 1u);
+  EXPECT_EQ(log.acts[0].t, Time::s(13));
+  int resets = 0;
+  for (const auto& pt : log.points) resets += pt.reason == RateReason::reset;
+  EXPECT_EQ(resets, 1);
+}
+
+TEST(Controller, WindowClaimsCountAPeerThatLeftUntilTauLatestBoardDropsItAtOnce) {
+  // The peer claims the task until 5 s (its last board about it arrives at 4.999 s), then
+  // its boards show another task. latest_board: fast from the update at 6 s; window:
+  // slow until tau (5 s) after that last board, fast from the update at 10 s.
+  for (const ClaimRule rule : {ClaimRule::latest_board, ClaimRule::window}) {
+    des::Simulator sim;
+    const TaskTable t(1, {});
+    AllianceParams p = params(1);
+    p.sets[0].theta = 1000;
+    p.sets[0].delta_fast = 10;
+    p.sets[0].delta_slow = 1;
+    p.readings.claims = rule;
+    FakeComms comms;
+    FakeSensors sensors;
+    Controller c(sim, 0, t, p, comms, sensors);
+    PeerClaim k;
+    k.peer = 3;
+    k.set = 1;
+    comms.by_task[1] = {k};
+    c.start(Time::zero());
+    for (int s = 1; s <= 5; ++s)
+      sim.schedule_at(Time::s(s) - Time::ms(1),
+                      [&comms, s] { comms.by_task[1][0].received = Time::s(s) - Time::ms(1); });
+    sim.schedule_at(Time::ms(5'500), [&comms] { comms.by_task[1][0].current = false; });
+    sim.run_until(Time::ms(9'500));
+    const bool window = rule == ClaimRule::window;
+    EXPECT_DOUBLE_EQ(c.motivation(1), window ? 9 : 5 + 4 * 10) << claims_name(rule);
+    sim.run_until(Time::ms(10'500));
+    EXPECT_DOUBLE_EQ(c.motivation(1), window ? 19 : 5 + 5 * 10) << claims_name(rule);
+  }
+}
+
+TEST(Controller, ThesisVariantFollowsAHandComputedFiveStageTrajectory) {
+  // A peer runs a five-stage class and stalls in the fourth (docking-align): stages
+  // first heard at 0, 9.5, 19.5 and 29.5 s. Thesis readings, unit weights, delta_slow 6,
+  // phi 100 s, theta 200, updates every 1 s from 0: one reset (at 0), then
+  //   1..9 s:   6 / max(1, 0) = 6 per update        m(9)  = 54
+  //   10..19 s: 6 / max(1, 1) = 6                   m(19) = 114
+  //   20..29 s: 6 / max(1, 2) = 3                   m(29) = 144
+  //   30.. s:   6 / max(1, 3) = 2                   m reaches 200 at 30 + 27 = 57 s.
+  des::Simulator sim;
+  const TaskTable t(5, {{"docking", {1, 2, 3, 4, 5}}});
+  AllianceParams p = params(5);
+  for (auto& s : p.sets) {
+    s.theta = 200;
+    s.delta_fast = 50;
+    s.delta_slow = 6;
+    s.phi_s = 100;
+  }
+  p.class_weights = {{1, 1, 1, 1, 1}};
+  p.readings = Readings::thesis();
+  FakeComms comms;
+  FakeSensors sensors;
+  Log log;
+  Controller c(sim, 0, t, p, comms, sensors, &log);
+  PeerClaim k;
+  k.peer = 2;
+  k.set = 1;
+  comms.by_task[1] = {k};
+  c.start(Time::zero());
+  for (int s = 1; s <= 80; ++s)
+    sim.schedule_at(Time::s(s) - Time::ms(1),
+                    [&comms, s] { comms.by_task[1][0].received = Time::s(s) - Time::ms(1); });
+  for (int stage = 2; stage <= 4; ++stage)
+    sim.schedule_at(Time::ms(10'000 * (stage - 1) - 500), [&comms, stage] {
+      auto& cl = comms.by_task[1][0];
+      cl.set = static_cast<SetId>(stage);
+      cl.completed = static_cast<std::uint8_t>((1u << (stage - 1)) - 1);
+      cl.first_heard = Time::ms(10'000 * (stage - 1) - 500);
+    });
+  const double expected[][2] = {{9.5, 54}, {19.5, 114}, {29.5, 144}, {40.5, 166}};
+  for (const auto& [at, m] : expected) {
+    sim.run_until(Time::from_seconds(at));
+    EXPECT_DOUBLE_EQ(c.motivation(1), m) << "t = " << at;
+  }
+  sim.run_until(Time::s(60));
+  ASSERT_EQ(log.acts.size(), 1u);
+  EXPECT_EQ(log.acts[0].s, 1);
+  EXPECT_EQ(log.acts[0].t, Time::s(57));
+}
+
 TEST(Controller, SilentPeerIsGoneAfterTau) {
   des::Simulator sim;
   const TaskTable t(1, {});

@@ -62,10 +62,24 @@ TEST(IdealMedium, ProgressAndNewSetsAreSeenAtTheNextBroadcast) {
   EXPECT_EQ(c[0].set, 2);
   EXPECT_EQ(c[0].completed, 0b1);
   EXPECT_EQ(c[0].first_heard, Time::s(3));
-  // Idle: no longer a claim; silence older than `since` is filtered by the reader.
+  // Idle: no longer a current claim. The last board about the task (the 3 s broadcast)
+  // is still a claim within the window, marked not current; silence older than `since`
+  // is filtered by the reader.
   f.sim.run_until(Time::ms(3500));
   a.post({0, 0, 0, 0, 0});
-  EXPECT_TRUE(claims(b, 1, Time::s(4)).empty());
+  c = claims(b, 1, Time::s(4));
+  ASSERT_EQ(c.size(), 1u);
+  EXPECT_FALSE(c[0].current);
+  EXPECT_EQ(c[0].received, Time::s(3));
+  EXPECT_EQ(c[0].set, 2);
+  EXPECT_EQ(c[0].first_heard, Time::s(3));
+  EXPECT_TRUE(claims(b, 1, Time::s(4), Time::s(3)).empty());
+  // A board showing the task again is a new activation: current, first heard anew.
+  a.post({1, 0, 0, 0, 0});
+  c = claims(b, 1, Time::s(5));
+  ASSERT_EQ(c.size(), 1u);
+  EXPECT_TRUE(c[0].current);
+  EXPECT_EQ(c[0].first_heard, Time::s(4));
 }
 
 TEST(IdealMedium, DeadRobotStopsBroadcasting) {

@@ -2,7 +2,10 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <vector>
+
+#include "behavior/alliance_team.hpp"
 
 namespace gremlins::behavior {
 namespace {
@@ -35,6 +38,35 @@ TEST(GammaEff, IsOnePlusTheWeightsOfCompletedSets) {
   EXPECT_DOUBLE_EQ(gamma_eff(p, 0, 0b1111), 16.0);
   // Missing weights (and sets outside a class) count 1, the thesis's docking choice.
   EXPECT_DOUBLE_EQ(gamma_eff(p, 3, 0b11), 3.0);
+}
+
+TEST(GammaEff, MaxOneGammaIsGammaAsPrintedOnceASetIsDone) {
+  AllianceParams p = params(4);
+  p.class_weights = {{1, 1, 1, 1}};
+  p.readings.divisor = ProgressDivisor::max_one_gamma;
+  EXPECT_DOUBLE_EQ(gamma_eff(p, 0, 0b0000), 1.0);  // gamma 0: the normal rate
+  EXPECT_DOUBLE_EQ(gamma_eff(p, 0, 0b0001), 1.0);
+  EXPECT_DOUBLE_EQ(gamma_eff(p, 0, 0b0111), 3.0);  // docking-align: three stages done
+  p.readings.divisor = ProgressDivisor::one_plus_gamma;
+  EXPECT_DOUBLE_EQ(gamma_eff(p, 0, 0b0111), 4.0);
+  p.class_weights = {{0.1, 0.1, 0.1, 0.1}};
+  p.readings.divisor = ProgressDivisor::max_one_gamma;
+  EXPECT_DOUBLE_EQ(gamma_eff(p, 0, 0b0111), 1.0);  // 0.3 < 1
+}
+
+TEST(Impatience, PhiFromTaskCountsFromThePeersFirstBoardAboutTheTask) {
+  AllianceParams p = params(3);
+  p.sets[0].phi_s = 10;
+  p.sets[0].delta_slow = 2;
+  const TaskTable t(3, {{"c", {1, 2, 3}}});
+  // The peer entered set 2 at 8 s; its first board about the class was at 1 s.
+  PeerClaim c = claim(4, 2, 0b1, 8, 11.5);
+  c.task_first_heard = Time::s(1);
+  p.readings.phi_from = PhiFrom::set;
+  EXPECT_EQ(impatience(p, t, 1, {&c, 1}, Time::s(12)).reason, RateReason::slow);
+  p.readings.phi_from = PhiFrom::task;
+  EXPECT_EQ(impatience(p, t, 1, {&c, 1}, Time::from_seconds(10.9)).reason, RateReason::slow);
+  EXPECT_EQ(impatience(p, t, 1, {&c, 1}, Time::s(11)).reason, RateReason::fast);
 }
 
 TEST(Impatience, FastWithoutClaims) {
@@ -142,4 +174,38 @@ TEST(ChooseActivation, HighestRatioThenLowestId) {
 }
 
 }  // namespace
+TEST(RateSpread, FactorIsLogUniformAndDrawnPerRobotFromItsOwnStream) {
+  EXPECT_DOUBLE_EQ(rate_factor(0.5, 0.5), 1.0);
+  EXPECT_DOUBLE_EQ(rate_factor(0.5, 1.0), 1.5);
+  EXPECT_DOUBLE_EQ(rate_factor(0.5, 0.0), 1.0 / 1.5);
+  AllianceConfig c;
+  const des::RandomStreams streams(3, 0);
+  EXPECT_DOUBLE_EQ(rate_factor_of(c, 0, &streams), 1.0);  // rate_spread 0: off
+  c.rate_spread = 1.0;
+  EXPECT_DOUBLE_EQ(rate_factor_of(c, 0, nullptr), 1.0);  // no streams: off
+  std::vector<double> f;
+  for (std::size_t r = 0; r < 50; ++r) {
+    f.push_back(rate_factor_of(c, r, &streams));
+    EXPECT_GE(f.back(), 0.5);
+    EXPECT_LE(f.back(), 2.0);
+  }
+  // Distinct robots, distinct factors; about half above 1.
+  const auto above = std::count_if(f.begin(), f.end(), [](double x) { return x > 1; });
+  EXPECT_GT(above, 15);
+  EXPECT_LT(above, 35);
+  EXPECT_NE(f[0], f[1]);
+  // The factor scales both rates of every set, and the per-peer rates.
+  c.delta_slow_by_peer = {{4, 2.0}};
+  const AllianceParams p = alliance_params_for(c, 7, 3, &streams);
+  ASSERT_EQ(p.sets.size(), 3u);
+  for (const auto& s : p.sets) {
+    EXPECT_DOUBLE_EQ(s.delta_fast, 12.8 * f[7]);
+    EXPECT_DOUBLE_EQ(s.delta_slow, 6.4 * f[7]);
+  }
+  EXPECT_DOUBLE_EQ(p.delta_slow_by_peer[0].delta_slow, 2.0 * f[7]);
+  // Another run draws other factors.
+  const des::RandomStreams other(3, 1);
+  EXPECT_NE(rate_factor_of(c, 7, &other), f[7]);
+}
+
 }  // namespace gremlins::behavior

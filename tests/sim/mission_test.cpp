@@ -183,7 +183,7 @@ TEST(Mission, ARobotThatCannotAlignIsOvertakenAndTheChainStillForms) {
     if (m["mac_leader"] == 1) continue;
     ++applicable;
     formed += !m["chain_time_s"].is_null();
-    EXPECT_GE(m["failed_attempts"].get<int>(), 1) << "seed " << s;
+    EXPECT_GE(m["failed_class_activations"].get<int>(), 1) << "seed " << s;
     ASSERT_FALSE(m["docks"].empty()) << "seed " << s;
     overtaken += m["docks"][0]["follower"] != 1;
   }

@@ -144,7 +144,7 @@ TakeoverResult run_alliance_takeover(const TakeoverConfig& cfg, std::uint64_t se
   des::Engine phases = streams.stream("alliance/update-phase");
   for (int r = 0; r < robots; ++r) {
     auto p = behavior::alliance_params_for(cfg.alliance, static_cast<std::size_t>(r),
-                                           static_cast<std::size_t>(n_sets));
+                                           static_cast<std::size_t>(n_sets), &streams);
     ctl.push_back(std::make_unique<behavior::Controller>(
         sim, static_cast<behavior::RobotId>(r), table, std::move(p), world.comms(r), done, &tee));
     for (int k = 1; k <= n_sets; ++k) {

@@ -128,7 +128,7 @@ class Recorder final : public behavior::AllianceObserver {
 }  // namespace
 
 void derive_task_defaults(const TasksConfig& c, std::size_t robot, std::size_t tasks,
-                          behavior::AllianceParams& p) {
+                          behavior::AllianceParams& p, double rate_factor) {
   for (std::size_t j = 0; j < tasks; ++j) {
     double dmin = std::numeric_limits<double>::infinity(), dmax = 0;
     for (const auto& row : c.durations_s)
@@ -138,9 +138,10 @@ void derive_task_defaults(const TasksConfig& c, std::size_t robot, std::size_t t
       }
     const double dij = c.durations_s[robot][j].value_or(dmax);
     auto& s = p.sets[j];
-    if (c.alliance.delta_fast.is_default()) s.delta_fast = s.theta / (c.fast_wait_s * dij / dmin);
+    if (c.alliance.delta_fast.is_default())
+      s.delta_fast = rate_factor * s.theta / (c.fast_wait_s * dij / dmin);
     if (c.alliance.phi_s.is_default()) s.phi_s = c.slow_factor * dmax;
-    if (c.alliance.delta_slow.is_default()) s.delta_slow = s.theta / s.phi_s;
+    if (c.alliance.delta_slow.is_default()) s.delta_slow = rate_factor * s.theta / s.phi_s;
     if (c.alliance.psi_s.is_default()) s.psi_s = dij;
     if (c.alliance.lambda_s.is_default()) s.lambda_s = c.lambda_factor * dij;
   }
@@ -177,8 +178,8 @@ TasksResult run_alliance_tasks(const TasksConfig& cfg, std::uint64_t seed, std::
   std::vector<std::unique_ptr<behavior::Controller>> ctl;
   std::vector<std::unique_ptr<Work>> work;
   for (std::size_t i = 0; i < robots; ++i) {
-    auto p = behavior::alliance_params_for(cfg.alliance, i, tasks);
-    derive_task_defaults(cfg, i, tasks, p);
+    auto p = behavior::alliance_params_for(cfg.alliance, i, tasks, &streams);
+    derive_task_defaults(cfg, i, tasks, p, behavior::rate_factor_of(cfg.alliance, i, &streams));
     sensors.push_back(std::make_unique<RobotSensors>(w, i));
     ctl.push_back(std::make_unique<behavior::Controller>(
         sim, static_cast<behavior::RobotId>(i), table, std::move(p),

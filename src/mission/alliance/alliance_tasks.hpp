@@ -83,9 +83,10 @@ TasksResult run_alliance_tasks(const TasksConfig& cfg, std::uint64_t seed, std::
 //                   as it should take;
 //   lambda_ij     = lambda_factor x d_ij                        give up at twice that.
 // (dmin_j, dmax_j: fastest and slowest capable robot on task j.) Robots that cannot do
-// a task get the same values (they never use them).
+// a task get the same values (they never use them). The derived rates are multiplied by
+// `rate_factor` (the robot's alliance.rate_spread factor, behavior::rate_factor_of).
 void derive_task_defaults(const TasksConfig& c, std::size_t robot, std::size_t tasks,
-                          behavior::AllianceParams& p);
+                          behavior::AllianceParams& p, double rate_factor = 1.0);
 
 // The exact minimum makespan of assigning every task to one robot that can do it (each
 // robot works its tasks one after another), by exhaustive search; nullopt if some task

@@ -66,12 +66,105 @@ void per_set(Schema<AllianceConfig>& s, const std::string& key, PerSetValue Alli
       emit_per_set, meaning);
 }
 
+// Fails through src: `v` is not one of `names` (with the nearest name, if any).
+void fail_choice(const ConfigSource& src, const std::string& path, const std::string& expected,
+                 const std::vector<std::string>& names, const Json& v) {
+  std::string why = expected;
+  if (v.is_string()) {
+    const std::string near = nearest_key(v.get<std::string>(), names);
+    if (!near.empty()) {
+      why += " (did you mean \"";
+      why += near;
+      why += "\"?)";
+    }
+  }
+  src.fail(path, why, &v);
+}
+
+// An enum choice whose default is the variant's (refined or thesis), declared after
+// "variant".
+template <class E>
+void by_variant(Schema<AllianceConfig>& s, const std::string& key, E AllianceConfig::*member,
+                E refined, E thesis, std::vector<std::pair<std::string, E>> options,
+                const std::string& meaning) {
+  using C = AllianceConfig;
+  const auto name = [options](E e) {
+    for (const auto& [n, v] : options)
+      if (v == e) return n;
+    return std::string("?");
+  };
+  std::string doc = "the variant's: ";
+  doc += name(refined);
+  doc += " (refined), ";
+  doc += name(thesis);
+  doc += " (thesis)";
+  std::vector<std::string> names;
+  std::string expected = "one of";
+  for (std::size_t k = 0; k < options.size(); ++k) {
+    names.push_back(options[k].first);
+    expected += k ? ", \"" : " \"";
+    expected += options[k].first;
+    expected += '"';
+  }
+  s.custom_derived<E>(
+      key, member,
+      [refined, thesis](const C& c) { return c.variant == "thesis" ? thesis : refined; }, Json(doc),
+      "string", "", expected,
+      [options, expected, names](const Json& v, const ConfigSource& src, const std::string& path) {
+        if (v.is_string())
+          for (const auto& [n, e] : options)
+            if (n == v.get<std::string>()) return e;
+        fail_choice(src, path, expected, names, v);
+        return E{};
+      },
+      [name](E e) { return Json(name(e)); }, meaning);
+}
+
 }  // namespace
 
 Schema<AllianceConfig> alliance_schema(const std::vector<std::string>& derived) {
   using C = AllianceConfig;
+  using behavior::Readings;
   const C d;
   Schema<C> s;
+  s.choice("variant", &C::variant, d.variant, {"refined", "thesis"},
+           "preset for the readings below, acquiesce and class_weights where the file does not "
+           "set them: \"thesis\" is 3.2.2 / 5.3.2 as printed (phi_from task, reset "
+           "once_per_peer, progress_divisor max_one_gamma, claims window, acquiesce any_claim, "
+           "class_weights 1: 5.3.2 \"all of the coefficients ... are set to unity\"); "
+           "\"refined\" is the reading fitted to figure 7.8 (docs/behavior.md, \"Readings\")");
+  by_variant<behavior::PhiFrom>(
+      s, "phi_from", &C::phi_from, Readings::refined().phi_from, Readings::thesis().phi_from,
+      {{"task", behavior::PhiFrom::task}, {"set", behavior::PhiFrom::set}},
+      "where phi counts from: \"task\" (3.2.2: comm_received(i,k,j,0,t-phi) from the peer's "
+      "first board about the class in this task instance) or \"set\" (from the first board "
+      "showing the peer in its current set: each stage slows us for another phi)");
+  by_variant<behavior::ResetRule>(
+      s, "reset", &C::reset, Readings::refined().reset, Readings::thesis().reset,
+      {{"once_per_peer", behavior::ResetRule::once_per_peer},
+       {"per_set", behavior::ResetRule::per_set}},
+      "impatience_reset: \"once_per_peer\" (3.2.2: \"only valid once for each robot r_k\", "
+      "once per peer and task instance) or \"per_set\" (once per peer, set and instance: each "
+      "new stage of the peer reassures us)");
+  by_variant<behavior::ProgressDivisor>(
+      s, "progress_divisor", &C::progress_divisor, Readings::refined().divisor,
+      Readings::thesis().divisor,
+      {{"max_one_gamma", behavior::ProgressDivisor::max_one_gamma},
+       {"one_plus_gamma", behavior::ProgressDivisor::one_plus_gamma}},
+      "delta_slow is divided by max(1, gamma) (5.3.2: gamma as printed, 1 before the first "
+      "completion) or by 1 + gamma");
+  by_variant<behavior::ClaimRule>(
+      s, "claims", &C::claims, Readings::refined().claims, Readings::thesis().claims,
+      {{"window", behavior::ClaimRule::window},
+       {"latest_board", behavior::ClaimRule::latest_board}},
+      "a peer claims the task while a board of it about the task arrived within tau "
+      "(\"window\", 3.2.2's comm_received as printed) or, in addition, its latest board "
+      "still shows the task (\"latest_board\")");
+  s.number("rate_spread", &C::rate_spread, d.rate_spread, Bounds::between(0, 10), "1",
+           "per-robot rates (7.2: \"Robot 2 was programmed with the fastest motivational "
+           "rate\"): robot r's delta_fast and delta_slow are multiplied by (1 + rate_spread)^"
+           "(2u - 1), u ~ U(0, 1) from the stream alliance/rate-spread/<r> (log-uniform between "
+           "1 / (1 + rate_spread) and 1 + rate_spread); 0: identical rates");
   per_set(s, "theta", &C::theta, derived, "1", "threshold of activation theta_ij");
   per_set(s, "delta_fast_per_s", &C::delta_fast, derived, "1/s",
           "impatience rate delta_fast_ij while nobody performs the task");
@@ -83,8 +176,12 @@ Schema<AllianceConfig> alliance_schema(const std::vector<std::string>& derived) 
           "psi_ij: time in a set after which the robot yields it to a peer claiming the task");
   per_set(s, "lambda_s", &C::lambda_s, derived, "s",
           "lambda_ij: time in a set after which the robot gives it up regardless");
-  s.custom(
-      "class_weights", &C::class_weights, d.class_weights, "number | [number per class set]", "1",
+  s.custom_derived<std::vector<double>>(
+      "class_weights", &C::class_weights,
+      [](const C& c) {
+        return c.variant == "thesis" ? std::vector<double>{1.0} : C{}.class_weights;
+      },
+      Json("the variant's: 0.1 (refined), 1 (thesis)"), "number | [number per class set]", "1",
       ">= 0",
       [](const Json& v, const ConfigSource& src, const std::string& path) {
         const PerSetValue p = parse_per_set(v, src, path);
@@ -129,10 +226,23 @@ Schema<AllianceConfig> alliance_schema(const std::vector<std::string>& derived) 
            "rho_i: board broadcast period (ideal medium; the MAC sends once per frame)");
   s.number("update_period_s", &C::update_period_s, d.update_period_s, Bounds::above(0), "s",
            "motivations are updated this often (random phase per robot)");
-  s.choice("acquiesce", &C::acquiesce, d.acquiesce, {"later_claims", "any_claim", "lambda_only"},
-           "which claims make an active robot yield after psi: only takeovers (ties within "
-           "tau: the higher id yields), any claim (the thesis's formula as printed), or none "
-           "(only lambda ends a set; for an arbitrated task)");
+  s.custom_derived<std::string>(
+      "acquiesce", &C::acquiesce,
+      [](const C& c) { return c.variant == "thesis" ? std::string("any_claim") : C{}.acquiesce; },
+      Json("the variant's: later_claims (refined), any_claim (thesis)"), "string", "",
+      "one of \"later_claims\", \"any_claim\", \"lambda_only\"",
+      [](const Json& v, const ConfigSource& src, const std::string& path) {
+        const std::vector<std::string> names{"later_claims", "any_claim", "lambda_only"};
+        if (v.is_string())
+          for (const auto& n : names)
+            if (n == v.get<std::string>()) return n;
+        fail_choice(src, path, "one of \"later_claims\", \"any_claim\", \"lambda_only\"", names, v);
+        return std::string();
+      },
+      [](const std::string& a) { return Json(a); },
+      "which claims make an active robot yield after psi: only takeovers (ties within "
+      "tau: the higher id yields), any claim (the thesis's formula as printed), or none "
+      "(only lambda ends a set; for an arbitrated task)");
   s.boolean("post_levels", &C::post_levels, d.post_levels,
             "post the 8-bit impatience / acquiescence levels on the board (telemetry)");
   return s;

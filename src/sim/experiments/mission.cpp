@@ -88,21 +88,23 @@ class DockingTrialsExperiment final : public TypedExperiment<MissionConfig> {
 
     std::map<int, std::vector<double>> by_failures;
     std::size_t not_formed = 0, docks = 0, with_takeover = 0, takeovers = 0;
+    std::size_t with_redundant = 0, redundant = 0;
     double simulated = 0, sx = 0, sy = 0, sxx = 0, sxy = 0;
     std::size_t m = 0;
     for (const auto& r : results) {
       simulated += r.simulated_s;
       for (const auto& d : r.docks) {
         ++docks;
-        const int k = d.takeovers;
-        takeovers += static_cast<std::size_t>(k);
-        with_takeover += k > 0;
+        takeovers += static_cast<std::size_t>(d.takeovers);
+        with_takeover += d.takeovers > 0;
+        redundant += static_cast<std::size_t>(d.redundant_activations);
+        with_redundant += d.redundant_activations > 0;
       }
       if (!r.docking_time_s) {
         ++not_formed;
         continue;
       }
-      const int f = r.failed_attempts;
+      const int f = r.failed_class_activations;
       const double y = *r.docking_time_s;
       by_failures[f].push_back(y);
       sx += f;
@@ -128,8 +130,13 @@ class DockingTrialsExperiment final : public TypedExperiment<MissionConfig> {
     mt["docking_time_by_failures"] = rows;
     mt["chains_not_formed"] = not_formed;
     mt["docks"] = docks;
-    mt["takeovers_per_dock"] = docks ? static_cast<double>(takeovers) / docks : 0.0;
-    mt["share_of_docks_with_takeover"] = docks ? static_cast<double>(with_takeover) / docks : 0.0;
+    const auto share = [docks](std::size_t k) {
+      return docks ? static_cast<double>(k) / static_cast<double>(docks) : 0.0;
+    };
+    mt["redundant_activations_per_dock"] = share(redundant);
+    mt["share_of_docks_with_redundant_activation"] = share(with_redundant);
+    mt["takeovers_per_dock"] = share(takeovers);
+    mt["share_of_docks_with_takeover"] = share(with_takeover);
     const double md = static_cast<double>(m);
     const double den = md * sxx - sx * sx;
     mt["seconds_per_failed_attempt"] =

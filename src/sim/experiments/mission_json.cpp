@@ -55,6 +55,21 @@ Json alliance_as_run_json(const mission::AllianceAsRun& a) {
   return j;
 }
 
+// The docking phase's totals divided by the docks made (null without a dock): what the
+// impatience study compares across team sizes.
+Json per_dock_json(const mission::MissionResult& r) {
+  const auto docks = static_cast<double>(r.docks.size());
+  const auto per = [docks](double x) { return docks > 0 ? Json(x / docks) : Json(nullptr); };
+  double charge = 0;
+  for (const auto& q : r.charge_used_ah) charge += q.docking;
+  return {{"docks", r.docks.size()},
+          {"failed_class_activations", per(r.failed_class_activations)},
+          {"redundant_activations", per(r.redundant_activations)},
+          {"takeovers", per(r.takeovers)},
+          {"docking_overlap_s", per(r.docking_overlap_s)},
+          {"charge_ah", per(charge)}};
+}
+
 Json mission_metrics(const mission::MissionResult& r) {
   Json m;
   m["robots"] = r.robots;
@@ -70,22 +85,27 @@ Json mission_metrics(const mission::MissionResult& r) {
   for (const auto& d : r.docks) {
     docks.push_back({{"start_s", d.start_s},
                      {"duration_s", d.end_s - d.start_s},
-                     {"failed_attempts", d.failed_attempts},
+                     {"failed_class_activations", d.failed_class_activations},
+                     {"redundant_activations", d.redundant_activations},
                      {"takeovers", d.takeovers},
                      {"follower", d.follower},
                      {"leader", d.leader}});
   }
   m["docks"] = docks;
-  m["failed_attempts"] = r.failed_attempts;
+  m["failed_class_activations"] = r.failed_class_activations;
+  m["redundant_activations"] = r.redundant_activations;
   m["takeovers"] = r.takeovers;
   m["docks_with_takeover"] = r.docks_with_takeover;
+  m["chain_formed"] = r.chain_time_s ? 1 : 0;
   m["chain_time_s"] = or_null(r.chain_time_s);
   m["docking_time_s"] = or_null(r.docking_time_s);
-  m["dock_attempts"] = r.dock_attempts;
-  m["dock_failures"] = r.dock_failures;
+  m["couplings_tried"] = r.couplings_tried;
+  m["couplings_missed"] = r.couplings_missed;
   m["requests_unsent"] = r.requests_unsent;
   m["max_in_docking_class"] = r.max_in_docking_class;
   m["max_docking_overlap_s"] = r.max_docking_overlap_s;
+  m["docking_overlap_s"] = r.docking_overlap_s;
+  m["per_dock"] = per_dock_json(r);
   if (r.climb) {
     m["climb"] = {{"outcome", r.climb->outcome},
                   {"mechanism", r.climb->mechanism},
