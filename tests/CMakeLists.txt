@@ -61,7 +61,8 @@ gremlins_layer_test(mission_tests gremlins_mission
   mission/alliance_tasks_test.cpp
   mission/sensor_models_test.cpp
   mission/table_test.cpp
-  mission/medium_test.cpp)
+  mission/medium_test.cpp
+  mission/search_policy_test.cpp)
 
 gremlins_test(world_tests
   world/staircase_test.cpp

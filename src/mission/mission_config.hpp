@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cstdint>
+#include <vector>
 
 #include "behavior/alliance_team.hpp"
 #include "behavior/mission_set_params.hpp"
@@ -14,8 +15,20 @@
 
 namespace gremlins::mission {
 
-// The find-leader set every robot uses (thesis 5.3.1 gives both).
+// The find-leader set a robot uses (thesis 5.3.1 gives both; 7.2's robots 2 and 3 chose
+// differently).
 enum class SearchMode { methodical, wander };
+
+// Whether robots search while a peer docks:
+//   concurrent  every robot that has not found the leader searches (5.3.1 step 4: "all of
+//               the remaining robots ... select either" search);
+//   sequential  a robot's search is inhibited (not applicable, so an active search ends)
+//               while it hears a peer in the docking class within tau (7.2: Robot 2
+//               "began inhibiting the activation of docking-related behavior sets in
+//               Robot 3"; 5.4.1: the idle robot searches only after the other's dock).
+//               Heard, not known: a search may run for up to a frame (the board's
+//               latency) after a peer entered the class.
+enum class SearchPolicy { concurrent, sequential };
 
 // Which robot a role fault kills at kill_at_s:
 //   docking_leader  the robot at the rear of the chain that the next robot docks with
@@ -59,7 +72,12 @@ struct MissionConfig : MediumConfig {
   double limit_s() const {
     return std::max(duration_s, duration_per_robot_s * static_cast<double>(robots));
   }
-  SearchMode search = SearchMode::methodical;
+  // One mode for every robot, or one per robot.
+  std::vector<SearchMode> search = {SearchMode::methodical};
+  SearchMode search_of(std::int64_t robot) const {
+    return search.size() == 1 ? search[0] : search[static_cast<std::size_t>(robot)];
+  }
+  SearchPolicy search_policy = SearchPolicy::concurrent;
   double initial_dod = 0.6;
   double drive_duty = 0.6;
   double turn_duty = 0.4;

@@ -61,6 +61,9 @@ class RobotIo final : public behavior::MissionSensors,
   void request(behavior::RobotId to, behavior::MissionRequest what, int arg) override;
   void perform_dock(behavior::RobotId leader) override;
   bool applicable(behavior::TaskId task, behavior::SetId entry) const override;
+  // A peer's current board in this instance of the docking task, heard within tau
+  // (search_policy sequential).
+  bool hears_peer_docking() const;
 
   behavior::MissionSet* active_set() const;
   void command(double dl, double dr, double distance_revs);
@@ -86,8 +89,9 @@ class RobotIo final : public behavior::MissionSensors,
   std::uint8_t last_ir = 0;
   behavior::BumperState last_bumpers{};
   double q0_ah = 0;
-  std::array<double, 3> phase_q{};  // drawn since start at each PhaseMark [Ah]
-  double climb_q = 0;               // the climb's own charge [Ah]
+  std::array<double, 3> phase_q{};                  // drawn since start at each PhaseMark [Ah]
+  double climb_q = 0;                               // the climb's own charge [Ah]
+  mutable std::vector<behavior::PeerClaim> heard_;  // scratch of hears_peer_docking
 };
 
 class Mission final : public behavior::AllianceObserver {

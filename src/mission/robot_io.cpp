@@ -192,14 +192,26 @@ bool RobotIo::applicable(behavior::TaskId, SetId entry) const {
     case kLeaderSet:
       return leader;
     case kMethodical:
-      return !leader && !in_chain && !mem.found && m_.cfg_.search == SearchMode::methodical;
-    case kWander:
-      return !leader && !in_chain && !mem.found && m_.cfg_.search == SearchMode::wander;
+    case kWander: {
+      const SearchMode mode = entry == kMethodical ? SearchMode::methodical : SearchMode::wander;
+      if (leader || in_chain || mem.found || m_.cfg_.search_of(id_) != mode) return false;
+      return m_.cfg_.search_policy == SearchPolicy::concurrent || !hears_peer_docking();
+    }
     case kDetermine:
       return !leader && !in_chain && mem.found && m_.docking_leader_ >= 0;
     default:
       return false;
   }
+}
+
+bool RobotIo::hears_peer_docking() const {
+  const des::Time now = m_.sim_.now();
+  heard_.clear();
+  m_.medium_.comms(id_).claims(kDockingTask, now,
+                               now - des::Time::from_seconds(ctl->params().tau_s), heard_);
+  for (const auto& c : heard_)
+    if (c.current && c.instance == m_.instance_) return true;
+  return false;
 }
 
 void RobotIo::enter(MissionState s) {

@@ -124,10 +124,48 @@ Schema<MissionConfig> mission_schema(bool docking_trials) {
            "200 and 400 s with full packs: at initial_dod 0.6 the electronics' 120 mA alone "
            "empties a 350 mAh pack in about 70 minutes, so a longer limit only adds "
            "brown-outs");
-  s.choice(
-      "search", &C::search, d.search,
-      {{"methodical", mission::SearchMode::methodical}, {"wander", mission::SearchMode::wander}},
-      "find-leader set the robots use (thesis 5.3.1 gives both)");
+  s.custom(
+      "search", &C::search, d.search, "string | [string per robot]", "",
+      "\"methodical\" or \"wander\", or a list of one per robot",
+      [](const Json& v, const ConfigSource& src, const std::string& path) {
+        const auto one = [&](const Json& x, const std::string& p) {
+          if (x.is_string() && x.get<std::string>() == "methodical")
+            return mission::SearchMode::methodical;
+          if (x.is_string() && x.get<std::string>() == "wander") return mission::SearchMode::wander;
+          src.fail(p, "one of \"methodical\", \"wander\"", &x);
+          return mission::SearchMode::methodical;
+        };
+        if (!v.is_array()) return std::vector<mission::SearchMode>{one(v, path)};
+        if (v.empty()) src.fail(path, "a search mode or a non-empty list of them", &v);
+        std::vector<mission::SearchMode> out;
+        for (std::size_t k = 0; k < v.size(); ++k) {
+          std::string p = path;
+          p += '[';
+          p += std::to_string(k);
+          p += ']';
+          out.push_back(one(v[k], p));
+        }
+        return out;
+      },
+      [](const std::vector<mission::SearchMode>& m) {
+        const auto name = [](mission::SearchMode x) {
+          return x == mission::SearchMode::wander ? "wander" : "methodical";
+        };
+        if (m.size() == 1) return Json(name(m[0]));
+        Json a = Json::array();
+        for (const auto x : m) a.push_back(name(x));
+        return a;
+      },
+      "find-leader set each robot uses (thesis 5.3.1 gives both; 7.2's robot 2 searched "
+      "methodically, robot 3 wandered): one for every robot, or a list of one per robot");
+  s.choice("search_policy", &C::search_policy, d.search_policy,
+           {{"concurrent", mission::SearchPolicy::concurrent},
+            {"sequential", mission::SearchPolicy::sequential}},
+           "\"concurrent\": every robot that has not found the leader searches (5.3.1 step 4: "
+           "\"all of the remaining robots ... select either\" search); \"sequential\": a "
+           "robot's search is inhibited while it hears a peer in the docking class (7.2: robot 2 "
+           "\"began inhibiting the activation of docking-related behavior sets in Robot 3\"; "
+           "5.4.1). The thesis says both (docs/behavior.md, \"Search policy\")");
   s.number("initial_dod", &C::initial_dod, d.initial_dod, Bounds{0, 1, false, true}, "1",
            "depth of discharge of every pack at power-up (assumption: so that the climb starts "
            "inside the calibrated 0.65-0.93 range after docking)");
@@ -243,6 +281,11 @@ void check_mission(const MissionConfig& c, const ConfigSource& src) {
       src.fail(std::string("faults.") + key, "-1 or a robot id below robots", &got);
     }
   };
+  if (c.search.size() != 1 && c.search.size() != static_cast<std::size_t>(c.robots)) {
+    const Json got = c.search.size();
+    src.fail("search", "one mode, or a list of one per robot (" + std::to_string(c.robots) + ")",
+             &got);
+  }
   check_id(c.faults.kill_robot, "kill_robot");
   check_id(c.faults.deaf_robot, "deaf_robot");
   check_id(c.faults.brownout_robot, "brownout_robot");
