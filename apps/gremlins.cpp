@@ -182,7 +182,10 @@ int cmd_validate(const std::vector<std::string>& args) {
     if (vm.count("set")) throw UsageError("--set does not apply to sweep files");
     const sim::SweepSpec spec = sim::load_sweep(file);
     sim::validate_sweep(spec, sim::builtin_registry());
-    std::cout << file << ": ok (sweep of " << spec.runs() << " runs)\n";
+    std::cout << file << ": ok (sweep of " << spec.runs() << " runs";
+    if (!spec.arms.empty())
+      std::cout << ": " << spec.points() << " points in " << spec.arms.size() << " arms";
+    std::cout << ")\n";
     return kOk;
   }
   const sim::ExperimentSpec spec = load(vm);

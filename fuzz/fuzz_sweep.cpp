@@ -38,12 +38,15 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     const sim::SweepSpec spec = sim::parse_sweep(doc, "fuzz-sweep.json", GREMLINS_EXPERIMENTS_DIR);
     std::size_t values = 1;
     for (const auto& axis : spec.grid) values += axis.values.size();
+    for (const auto& arm : spec.arms) {
+      for (const auto& axis : arm.grid) values += axis.values.size();
+    }
     if (values > kMaxPoints || spec.points() > kMaxPoints) return 0;
     sim::validate_sweep(spec, sim::builtin_registry());
     (void)spec.canonical().dump();
     for (std::size_t p = 0; p < spec.points() && p < 4; ++p) {
       (void)spec.point(p).dump();
-      (void)spec.run_spec(p * spec.replications);
+      (void)spec.run_spec(spec.run_of_point(p));
     }
   } catch (const sim::ConfigError& e) {
     (void)std::string(e.what());

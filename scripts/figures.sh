@@ -73,7 +73,7 @@ mkdir -p "$F" "$O"
 small() { if [ $QUICK = 1 ]; then echo "$2"; else echo "$1"; fi; }
 
 # sweep EXPERIMENT.json OUT_DIR: the sweep into OUT_DIR (fresh); in quick mode a copy with at
-# most 2 replications and 32 Sobol' samples, its base file resolved.
+# most 2 replications (also per arm) and 32 Sobol' samples, its base file resolved.
 sweep() {
   local file=$1 out=$2
   if [ $QUICK = 1 ]; then
@@ -86,6 +86,9 @@ d = json.load(open(src))
 if isinstance(d.get("base"), str):
     d["base"] = os.path.abspath(os.path.join(os.path.dirname(src), d["base"]))
 d["replications"] = min(d.get("replications", 1), 2)
+for arm in d.get("arms", []):
+    if "replications" in arm:
+        arm["replications"] = min(arm["replications"], 2)
 if "design" in d:
     d["design"]["samples"] = min(d["design"].get("samples", 32), 32)
 json.dump(d, open(dst, "w"), indent=1)

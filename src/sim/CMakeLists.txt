@@ -10,6 +10,7 @@ add_library(gremlins_sim
   statistics.cpp
   sweep.cpp
   sweep_spec.cpp
+  sweep_arms.cpp
   experiments/phold.cpp
   experiments/phy_params.cpp
   experiments/uart_sync.cpp

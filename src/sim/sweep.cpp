@@ -4,6 +4,7 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <atomic>
 #include <cerrno>
 #include <chrono>
@@ -75,17 +76,18 @@ std::string csv_field(const Json& v) {
 
 void validate_sweep(const SweepSpec& spec, const Registry& registry) {
   for (std::size_t p = 0; p < spec.points(); ++p) {
-    resolve_experiment(spec.run_spec(p * spec.replications), registry);
+    resolve_experiment(spec.run_spec(spec.run_of_point(p)), registry);
   }
 }
 
 RunLine execute_run(const SweepSpec& spec, std::size_t index, const Registry& registry) {
-  const std::size_t point = index / spec.replications;
+  const std::size_t point = spec.point_of_run(index);
   Json line = Json::object();
   line["index"] = index;
   line["point_index"] = point;
+  if (const SweepArm* arm = spec.arm_of_point(point)) line["arm"] = arm->name;
   line["point"] = spec.point(point);
-  line["replication"] = index % spec.replications;
+  line["replication"] = spec.replication_of_run(index);
   const ExperimentSpec run = spec.run_spec(index);
   bool failed = false;
   try {
@@ -308,6 +310,7 @@ Json summarize_sweep(const SweepSpec& spec, const std::string& results_path) {
   out["replications"] = spec.replications;
   out["seed"] = spec.seed;
   out["grid"] = grid;
+  if (!spec.arms.empty()) out["arms"] = spec.arms_json();
   if (spec.design) {
     const Json c = spec.canonical();
     out["design"] = c["design"];
@@ -331,11 +334,14 @@ Json summarize_sweep(const SweepSpec& spec, const std::string& results_path) {
       m["missing"] = missing;
       metrics[k] = std::move(m);
     }
-    list.push_back({{"point_index", i},
-                    {"point", spec.point(i)},
-                    {"runs", points[i].runs},
-                    {"failed", points[i].failed},
-                    {"metrics", metrics}});
+    Json entry = Json::object();
+    entry["point_index"] = i;
+    if (const SweepArm* arm = spec.arm_of_point(i)) entry["arm"] = arm->name;
+    entry["point"] = spec.point(i);
+    entry["runs"] = points[i].runs;
+    entry["failed"] = points[i].failed;
+    entry["metrics"] = std::move(metrics);
+    list.push_back(std::move(entry));
   }
   out["points"] = std::move(list);
 
@@ -355,7 +361,7 @@ Json summarize_sweep(const SweepSpec& spec, const std::string& results_path) {
           const PointData& p = points[g * rows + r];
           const auto it = p.values.find(k);
           const std::size_t have = it == p.values.end() ? 0 : it->second.size();
-          missing += spec.replications - have;
+          missing += spec.replications_of_point(g * rows + r) - have;
           if (have == 0) continue;
           double sum = 0;
           for (const double v : it->second) sum += v;
@@ -399,17 +405,26 @@ std::string summary_csv(const Json& summary) {
     out += ',';
     out += csv_field(v);
   };
-  for (auto it = summary["grid"].begin(); it != summary["grid"].end(); ++it) field(it.key());
-  if (summary.contains("ranges")) {
-    for (auto it = summary["ranges"].begin(); it != summary["ranges"].end(); ++it) field(it.key());
+  // The point columns: every key of any point, in first-seen order (the grid keys, then
+  // the ranged keys; with arms, each arm's keys after those of the arms before it). A
+  // point without a key has an empty field there.
+  const bool arms = summary.contains("arms");
+  std::vector<std::string> keys;
+  for (const auto& p : summary["points"]) {
+    for (auto it = p["point"].begin(); it != p["point"].end(); ++it) {
+      if (std::find(keys.begin(), keys.end(), it.key()) == keys.end()) keys.push_back(it.key());
+    }
   }
+  if (arms) out += ",arm";
+  for (const auto& k : keys) field(k);
   out += ",metric";
   for (const char* s : kStats) field(s);
   out += '\n';
   for (const auto& p : summary["points"]) {
     for (auto m = p["metrics"].begin(); m != p["metrics"].end(); ++m) {
       out += p["point_index"].dump();
-      for (const auto& g : p["point"]) field(g);
+      if (arms) field(p["arm"]);
+      for (const auto& k : keys) field(p["point"].contains(k) ? p["point"][k] : Json());
       field(m.key());
       for (const char* s : kStats) field(m.value()[s]);
       out += '\n';

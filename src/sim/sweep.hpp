@@ -3,25 +3,29 @@
 // (src/cluster), into an output folder that survives crashes.
 //
 // Output folder
-//   sweep.json     the canonical sweep (base, grid, replications, seed); a resumed sweep
-//                  must match it
+//   sweep.json     the canonical sweep (base, grid, arms, replications, seed); a resumed
+//                  sweep must match it
 //   results.jsonl  one line per run, in run-index order whatever the number of jobs:
-//                  {"index", "point_index", "point", "replication", "status": "ok",
+//                  {"index", "point_index", ["arm"], "point", "replication", "status": "ok",
 //                   ...the full result document of `gremlins run`}
-//                  or {"index", "point_index", "point", "replication", "status": "failed",
-//                   "error", ["stopped": "max_events" | "max_wall_s"], "experiment", "kind",
-//                   "seed", "run"}. A run stopped by the sweep's max_events or max_wall_s
-//                   is a failed run with "stopped" naming the bound.
+//                  or {"index", "point_index", ["arm"], "point", "replication",
+//                   "status": "failed", "error", ["stopped": "max_events" | "max_wall_s"],
+//                   "experiment", "kind", "seed", "run"}. "arm" (the arm's name) only in a
+//                  sweep with arms. A run stopped by the sweep's max_events or max_wall_s
+//                  is a failed run with "stopped" naming the bound.
 //                  Each line goes out in one write(2) on an O_APPEND descriptor; on resume
 //                  a torn last line is cut off, so a crash never leaves a torn line behind.
-//   summary.json   per point and numeric metric: n, mean, sd, 95% CI, quantiles and
+//   summary.json   the sweep (with arms: "arms", each {"name", "set", "grid",
+//                  "replications"}), then per point ("point_index", ["arm"], "point") and
+//                  numeric metric: n, mean, sd, 95% CI, quantiles and
 //                  "missing" (runs where the metric was null, absent or the run failed);
 //                  booleans count as 0/1, so their mean is a rate. With a sensitivity
 //                  analysis also "sensitivity" (no grid, or a grid of one point) and
 //                  "sensitivity_by_point" (with a grid): per metric and ranged key
 //                  {"first", "total", "first_ci95", "total_ci95"}, or {"nulls": count}
 //                  for a metric with missing values (sim/sensitivity.hpp).
-//   summary.csv    the same, one row per (grid point, metric)
+//   summary.csv    the same, one row per (point, metric): point_index, [arm], a column
+//                  per key of any point (empty where a point lacks the key), metric, stats
 //
 // Determinism: lines depend only on the spec (and the binary), except their "timing"
 // objects; resuming after a crash gives the same lines as an uninterrupted sweep because

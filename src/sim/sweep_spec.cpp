@@ -11,31 +11,28 @@
 
 #include "sim/registry.hpp"
 #include "sim/runner.hpp"
+#include "sim/sweep_parse.hpp"
 
 namespace gremlins::sim {
 
-namespace {
-
-const std::vector<std::string> kSweepKeys{"sweep",  "description", "base",      "grid",
-                                          "design", "ranges",      "analysis",  "replications",
-                                          "seed",   "max_events",  "max_wall_s"};
-
-constexpr std::uint64_t kMaxRuns = 100'000'000;
-
-// a * b, or nullopt if it exceeds `limit`.
-std::optional<std::uint64_t> mul_within(std::uint64_t a, std::uint64_t b, std::uint64_t limit) {
-  if (a != 0 && b > limit / a) return std::nullopt;
-  return a * b;
-}
-
-void reject_unknown(const Json& obj, const std::vector<std::string>& keys, const ConfigSource& src,
-                    const std::string& path) {
+void sweep_parse::reject_unknown(const Json& obj, const std::vector<std::string>& keys,
+                                 const ConfigSource& src, const std::string& path) {
   for (auto it = obj.begin(); it != obj.end(); ++it) {
     bool known = false;
     for (const auto& k : keys) known = known || k == it.key();
     if (!known) src.unknown_key(join_path(path, it.key()), it.key(), keys);
   }
 }
+
+namespace {
+
+using sweep_parse::kMaxRuns;
+using sweep_parse::mul_within;
+using sweep_parse::reject_unknown;
+
+const std::vector<std::string> kSweepKeys{"sweep",  "description", "base",       "grid",
+                                          "design", "ranges",      "analysis",   "replications",
+                                          "seed",   "max_events",  "max_wall_s", "arms"};
 
 std::vector<Json> expand_range(const Json& r, const ConfigSource& src, const std::string& path) {
   const char* expected = "a list of values or {\"start\", \"stop\", \"step\"} with step > 0";
@@ -227,24 +224,7 @@ void load_base(const Json& doc, const ConfigSource& src, const std::string& sour
 }
 
 void parse_grid(const Json& doc, const ConfigSource& src, SweepSpec& s) {
-  if (doc.contains("grid")) {
-    const Json& g = doc["grid"];
-    if (!g.is_object()) src.fail("grid", "an object of dotted keys", &g);
-    for (auto it = g.begin(); it != g.end(); ++it) {
-      const std::string path = "grid." + it.key();
-      GridAxis axis{it.key(), {}};
-      if (it->is_array()) {
-        axis.values.assign(it->begin(), it->end());
-      } else if (it->is_object()) {
-        axis.values = expand_range(*it, src, path);
-      } else {
-        src.fail(path, "a list of values or {\"start\", \"stop\", \"step\"}", &*it);
-      }
-      if (axis.values.empty()) src.fail(path, "at least one value", &*it);
-      (void)parse_override(axis.path + "=0");  // rejects malformed dotted keys
-      s.grid.push_back(std::move(axis));
-    }
-  }
+  if (doc.contains("grid")) s.grid = sweep_parse::parse_grid_axes(doc["grid"], src, "grid");
 }
 
 // The replications, the seed (default: the base's) and the run limits.
@@ -406,6 +386,36 @@ void bind_ranges(const Json& doc, const ConfigSource& src, const Registry* regis
 
 }  // namespace
 
+std::vector<GridAxis> sweep_parse::parse_grid_axes(const Json& g, const ConfigSource& src,
+                                                   const std::string& path) {
+  if (!g.is_object()) src.fail(path, "an object of dotted keys", &g);
+  std::vector<GridAxis> axes;
+  for (auto it = g.begin(); it != g.end(); ++it) {
+    const std::string key_path = join_path(path, it.key());
+    GridAxis axis{it.key(), {}};
+    if (it->is_array()) {
+      axis.values.assign(it->begin(), it->end());
+    } else if (it->is_object()) {
+      axis.values = expand_range(*it, src, key_path);
+    } else {
+      src.fail(key_path, "a list of values or {\"start\", \"stop\", \"step\"}", &*it);
+    }
+    if (axis.values.empty()) src.fail(key_path, "at least one value", &*it);
+    (void)parse_override(axis.path + "=0");  // rejects malformed dotted keys
+    axes.push_back(std::move(axis));
+  }
+  return axes;
+}
+
+void sweep_parse::put_grid_point(const std::vector<GridAxis>& axes, std::size_t g, Json& out) {
+  std::vector<std::size_t> digits(axes.size());
+  for (std::size_t i = axes.size(); i-- > 0;) {
+    digits[i] = g % axes[i].values.size();
+    g /= axes[i].values.size();
+  }
+  for (std::size_t i = 0; i < axes.size(); ++i) out[axes[i].path] = axes[i].values[digits[i]];
+}
+
 std::size_t SweepSpec::grid_points() const {
   std::size_t n = 1;
   for (const auto& a : grid) n *= a.values.size();
@@ -419,16 +429,12 @@ std::size_t SweepSpec::design_rows() const {
 
 Json SweepSpec::grid_point(std::size_t g) const {
   Json out = Json::object();
-  std::vector<std::size_t> digits(grid.size());
-  for (std::size_t i = grid.size(); i-- > 0;) {
-    digits[i] = g % grid[i].values.size();
-    g /= grid[i].values.size();
-  }
-  for (std::size_t i = 0; i < grid.size(); ++i) out[grid[i].path] = grid[i].values[digits[i]];
+  sweep_parse::put_grid_point(grid, g, out);
   return out;
 }
 
 Json SweepSpec::point(std::size_t p) const {
+  if (!arms.empty()) return arm_point(p);
   const std::size_t rows = design_rows();
   Json out = grid_point(p / rows);
   if (!design) return out;
@@ -445,26 +451,42 @@ Json SweepSpec::point(std::size_t p) const {
 
 ExperimentSpec SweepSpec::run_spec(std::size_t index) const {
   std::vector<Override> overrides;
-  const Json pt = point(index / replications);
+  const std::size_t p = point_of_run(index);
+  const Json pt = point(p);
+  // What set each key, for messages: "grid", "ranges", "arms[i].grid" or "arms[i].set".
+  std::string arm_label;
+  const SweepArm* arm = arm_of_point(p);
+  if (arm) {
+    arm_label = "arms[";
+    arm_label += std::to_string(static_cast<std::size_t>(arm - arms.data()));
+    arm_label += "].";
+  }
   for (auto it = pt.begin(); it != pt.end(); ++it) {
-    bool ranged = false;
-    for (const auto& r : ranges) ranged = ranged || r.path == it.key();
-    overrides.push_back({it.key(), it.value(), ranged ? "ranges" : "grid"});
+    std::string origin = "grid";
+    for (const auto& r : ranges) {
+      if (r.path == it.key()) origin = "ranges";
+    }
+    if (arm && arm->set.contains(it.key())) origin = arm_label + "set";
+    if (arm) {
+      for (const auto& a : arm->grid) {
+        if (a.path == it.key()) origin = arm_label + "grid";
+      }
+    }
+    overrides.push_back({it.key(), it.value(), origin});
   }
   ExperimentSpec spec = make_experiment(base, base_source, overrides);
   spec.seed = seed;
-  spec.run = index % replications;
+  spec.run = replication_of_run(index);
   return spec;
 }
 
 Json SweepSpec::canonical() const {
   Json grid_json = Json::object();
   for (const auto& a : grid) grid_json[a.path] = a.values;
-  Json out{{"sweep", name},
-           {"base", base},
-           {"grid", grid_json},
-           {"replications", replications},
-           {"seed", seed}};
+  Json out{{"sweep", name}, {"base", base}, {"grid", grid_json}};
+  if (!arms.empty()) out["arms"] = arms_json();
+  out["replications"] = replications;
+  out["seed"] = seed;
   if (design) {
     out["design"] = {{"method", to_string(design->method)},
                      {"samples", design->samples},
@@ -499,6 +521,7 @@ SweepSpec parse_sweep(const Json& doc, const std::string& source_name, const std
   parse_grid(doc, src, s);
   parse_counts(doc, src, s);
   const std::uint64_t grid_points = grid_point_count(s, src);
+  sweep_parse::parse_arms(doc, src, grid_points, s);
   parse_ranges(doc, src, s);
   if (doc.contains("design")) {
     s.design = parse_design(doc["design"], src);
@@ -508,7 +531,7 @@ SweepSpec parse_sweep(const Json& doc, const std::string& source_name, const std
   }
   parse_analysis(doc, src, s);
   if (s.design) draw_design(doc, src, grid_points, s);
-  if (!mul_within(s.points(), s.replications, kMaxRuns)) {
+  if (s.arms.empty() && !mul_within(s.points(), s.replications, kMaxRuns)) {
     const Json got = static_cast<double>(s.points()) * static_cast<double>(s.replications);
     src.fail("replications", "at most 1e8 runs in all (points x replications)", &got);
   }

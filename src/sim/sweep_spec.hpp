@@ -16,6 +16,12 @@
 //       "mac.psi": {"lo": 0.1, "hi": 10, "log": true},
 //       "layout": ["ring", "line"]     a list of choices, picked by index
 //     },
+//     "arms": [                        sub-grids, each crossed with the grid (not with a
+//       {"name": "spread",             design): a unique non-empty name,
+//        "set": {"start_spread_s": 0}, dotted keys fixed at every point of the arm,
+//        "grid": {"robots": [3, 10]},  the arm's own grid (the grid's syntax),
+//        "replications": 5}            and its runs per point (default: the sweep's)
+//     ],
 //     "analysis": {"sensitivity": true, "bootstrap": 1000},
 //     "max_events": 10000000,          per run: events over all its kernels (optional)
 //     "max_wall_s": 600,               per run: wall-clock safety net (optional)
@@ -33,6 +39,19 @@
 // Replication r of every grid point uses run index r, so grid points share their random
 // numbers wherever their models draw them from the same named streams (common random
 // numbers).
+//
+// Arms: with "arms" the points are, arm after arm in the file's order, the grid's points
+// crossed with the arm's grid points (grid point major: the top-level keys are the
+// slowest). A point's object holds the top-level grid keys, then the arm's grid keys,
+// then the arm's "set" keys: a plain {dotted key: value} map applied to the base, every
+// value that differs between points; the arm's name is beside it ("arm" in results.jsonl
+// and summary.json), not in it. Each arm is a contiguous block of run indices, its points
+// times its replications; within the block local run j is the arm's local point
+// j / replications, replication j % replications. Replication r still uses run index r
+// at every point of every arm (common random numbers). A key may appear only once among
+// the grid, an arm's grid and the arm's set (nor as a parent or child of another of
+// them, which would overwrite it); "arms" beside "design" or "ranges" is not supported.
+// A sweep without "arms" numbers its points and runs exactly as before arms existed.
 
 #include <cstdint>
 #include <optional>
@@ -52,6 +71,15 @@ struct GridAxis {
   std::vector<Json> values;
 };
 
+// One arm of a sweep with "arms".
+struct SweepArm {
+  std::string name;
+  Json set = Json::object();       // dotted key -> value, the same at every point of the arm
+  std::vector<GridAxis> grid;      // crossed with the sweep's grid
+  std::uint64_t replications = 1;  // resolved: the arm's own or the sweep's
+  std::size_t grid_points() const;
+};
+
 struct DesignSpec {
   DesignMethod method = DesignMethod::kSobol;
   std::uint64_t samples = 0;
@@ -68,7 +96,8 @@ class SweepSpec {
   std::string base_source;  // the base experiment's file, or "<sweep file> (base)"
   Json base = Json::object();
   std::vector<GridAxis> grid;
-  std::uint64_t replications = 1;
+  std::vector<SweepArm> arms;      // empty: one block of grid x design points
+  std::uint64_t replications = 1;  // without arms: of every point; with arms: the default
   std::uint64_t seed = 1;
   std::optional<DesignSpec> design;  // with `ranges`, or neither
   std::vector<RangeAxis> ranges;
@@ -79,17 +108,36 @@ class SweepSpec {
   std::size_t grid_points() const;
   // Rows of the design per grid point (1 without a design).
   std::size_t design_rows() const;
-  std::size_t points() const { return grid_points() * design_rows(); }
-  std::size_t runs() const { return points() * replications; }
+  // Points and runs in all (over every arm).
+  std::size_t points() const;
+  std::size_t runs() const;
+  // The arm of point p, or nullptr for a sweep without arms.
+  const SweepArm* arm_of_point(std::size_t p) const;
+  std::size_t replications_of_point(std::size_t p) const;
+  // The run index of replication r of point p, and the inverse.
+  std::size_t run_of_point(std::size_t p, std::size_t r = 0) const;
+  std::size_t point_of_run(std::size_t index) const;
+  std::size_t replication_of_run(std::size_t index) const;
   // {"key": value, ...} of grid point g: grid keys only.
   Json grid_point(std::size_t g) const;
-  // {"key": value, ...} of point p: grid keys in grid order, then ranged keys.
+  // {"key": value, ...} of point p: grid keys in grid order, then ranged keys (with arms:
+  // the grid keys, the arm's grid keys, the arm's set keys).
   Json point(std::size_t p) const;
   // The experiment of run `index`: the base with the point's values set, the sweep's seed
-  // and run = replication.
+  // and run = replication_of_run(index).
   ExperimentSpec run_spec(std::size_t index) const;
   // Everything that determines the results, for the resume manifest.
   Json canonical() const;
+  // The arms as in canonical(): [{"name", "set", "grid", "replications"}, ...].
+  Json arms_json() const;
+
+ private:
+  // The arm holding point (or, with of_run, run) i: its index, first point and first run.
+  struct ArmBlock {
+    std::size_t arm, first_point, first_run;
+  };
+  ArmBlock arm_block(std::size_t i, bool of_run) const;
+  Json arm_point(std::size_t p) const;
 };
 
 // Throws ConfigError naming the file and key on bad input (load_sweep: also on a key

@@ -7,6 +7,7 @@
 #include <fstream>
 #include <set>
 #include <sstream>
+#include <stdexcept>
 
 #include "sim/registry.hpp"
 
@@ -506,6 +507,226 @@ TEST_F(Sweep, BooleansAreRatesAndNullsAreMissing) {
   // One key explains everything: both indices near 1 (16 samples).
   EXPECT_NEAR(summary["sensitivity"]["sum"]["rate"]["first"].get<double>(), 1.0, 0.3);
   EXPECT_NEAR(summary["sensitivity"]["sum"]["rate"]["total"].get<double>(), 1.0, 0.3);
+}
+
+// --- arms ---------------------------------------------------------------------------
+
+// Three arms under a grid of two lookaheads: a (2 x 2 points, 3 replications), b (2 x 1
+// points, the sweep's 2 replications), c (2 x 3 points, 1 replication).
+const char* const kArmsSweep = R"({
+  "sweep": "arms",
+  "base": {"kind": "phold", "lps": 5, "end_time_s": 2},
+  "grid": {"lookahead_s": [0.1, 0.5]},
+  "replications": 2,
+  "arms": [
+    {"name": "a", "set": {"quantum_s": 0}, "grid": {"lps": [3, 7]}, "replications": 3},
+    {"name": "b", "set": {"lps": 3}},
+    {"name": "c", "grid": {"lps": {"start": 1, "stop": 3, "step": 1}}, "replications": 1}
+  ]})";
+
+TEST(SweepArms, RunsAreNumberedArmByArmWithEachArmsReplications) {
+  const SweepSpec s = parse_sweep(Json::parse(kArmsSweep), "arms.json", ".");
+  ASSERT_EQ(s.arms.size(), 3u);
+  EXPECT_EQ(s.points(), 4u + 2u + 6u);
+  EXPECT_EQ(s.runs(), 4u * 3 + 2u * 2 + 6u * 1);
+  // Arm a: runs 0-11, points 0-3; arm b: runs 12-15, points 4-5; arm c: runs 16-21.
+  const std::vector<std::size_t> point_of_run{0, 0, 0, 1, 1, 1, 2, 2, 2, 3,  3,
+                                              3, 4, 4, 5, 5, 6, 7, 8, 9, 10, 11};
+  const std::vector<std::size_t> rep_of_run{0, 1, 2, 0, 1, 2, 0, 1, 2, 0, 1,
+                                            2, 0, 1, 0, 1, 0, 0, 0, 0, 0, 0};
+  for (std::size_t i = 0; i < s.runs(); ++i) {
+    EXPECT_EQ(s.point_of_run(i), point_of_run[i]) << i;
+    EXPECT_EQ(s.replication_of_run(i), rep_of_run[i]) << i;
+    EXPECT_EQ(s.run_of_point(s.point_of_run(i), s.replication_of_run(i)), i) << i;
+    EXPECT_EQ(s.run_spec(i).run, rep_of_run[i]) << i;  // common random numbers
+  }
+  const std::vector<std::string> arm_of{"a", "a", "a", "a", "b", "b", "c", "c", "c", "c", "c", "c"};
+  for (std::size_t p = 0; p < s.points(); ++p) {
+    ASSERT_NE(s.arm_of_point(p), nullptr);
+    EXPECT_EQ(s.arm_of_point(p)->name, arm_of[p]) << p;
+    EXPECT_EQ(s.replications_of_point(p), p < 4 ? 3u : p < 6 ? 2u : 1u) << p;
+  }
+  EXPECT_THROW((void)s.point_of_run(s.runs()), std::out_of_range);
+  EXPECT_THROW((void)s.point(s.points()), std::out_of_range);
+  EXPECT_EQ(s.run_of_point(6), 16u);
+  EXPECT_EQ(s.run_of_point(5, 1), 15u);
+  // Validation resolves one run of every point.
+  validate_sweep(s, builtin_registry());
+}
+
+TEST(SweepArms, PointsHoldTheGridKeysThenTheArmsGridThenItsSet) {
+  const SweepSpec s = parse_sweep(Json::parse(kArmsSweep), "arms.json", ".");
+  EXPECT_EQ(s.point(0).dump(), R"({"lookahead_s":0.1,"lps":3,"quantum_s":0})");
+  EXPECT_EQ(s.point(1).dump(), R"({"lookahead_s":0.1,"lps":7,"quantum_s":0})");
+  EXPECT_EQ(s.point(2).dump(), R"({"lookahead_s":0.5,"lps":3,"quantum_s":0})");
+  EXPECT_EQ(s.point(4).dump(), R"({"lookahead_s":0.1,"lps":3})");
+  EXPECT_EQ(s.point(5).dump(), R"({"lookahead_s":0.5,"lps":3})");
+  EXPECT_EQ(s.point(8).dump(), R"({"lookahead_s":0.1,"lps":3})");
+  EXPECT_EQ(s.point(9).dump(), R"({"lookahead_s":0.5,"lps":1})");
+  const ExperimentSpec r = s.run_spec(13);  // arm b, point 4, replication 1
+  EXPECT_EQ(r.params["lps"], 3);
+  EXPECT_EQ(r.params["lookahead_s"], 0.1);
+  EXPECT_EQ(r.run, 1u);
+  // The manifest holds the arms, with their replications resolved.
+  const Json c = s.canonical();
+  ASSERT_TRUE(c.contains("arms"));
+  EXPECT_EQ(c["arms"][1].dump(), R"({"name":"b","set":{"lps":3},"grid":{},"replications":2})");
+  EXPECT_EQ(c["arms"][2]["grid"].dump(), R"({"lps":[1,2,3]})");
+  // Without arms the manifest has no "arms" key.
+  EXPECT_FALSE(small_sweep().canonical().contains("arms"));
+  // No top-level grid: the points are the arms' keys alone.
+  const SweepSpec t = parse_sweep(Json::parse(R"({"base": {"kind": "phold"},
+    "arms": [{"name": "x", "set": {"lps": 2}}, {"name": "y", "grid": {"lps": [4, 8]}}]})"),
+                                  "t.json", ".");
+  EXPECT_EQ(t.points(), 3u);
+  EXPECT_EQ(t.runs(), 3u);
+  EXPECT_EQ(t.point(0).dump(), R"({"lps":2})");
+  EXPECT_EQ(t.point(2).dump(), R"({"lps":8})");
+}
+
+TEST(SweepArms, BadArmsNameTheKeyPath) {
+  const auto with_arms = [](const std::string& arms, const std::string& extra = "") {
+    std::string text = R"({"base": {"kind": "phold"}, "grid": {"lookahead_s": [0.1]}, )";
+    text += extra;
+    text += R"("arms": )";
+    text += arms;
+    text += "}";
+    return sweep_error(text.c_str());
+  };
+  EXPECT_THAT(with_arms(R"([{"name": "a"}, {"name": "b", "set": {"lps": 3},
+    "grid": {"lps": [1, 2]}}])"),
+              HasSubstr("bad.json: key 'arms[1].set.lps': expected a key that is not also in "
+                        "the arm's grid, got 3"));
+  EXPECT_THAT(with_arms(R"([{"name": "a", "set": {"lookahead_s": 0.2}}])"),
+              HasSubstr("key 'arms[0].set.lookahead_s': expected a key that is not also in "
+                        "the top-level grid"));
+  EXPECT_THAT(with_arms(R"([{"name": "a", "grid": {"lookahead_s": [0.2]}}])"),
+              HasSubstr("key 'arms[0].grid.lookahead_s': expected a key that is not also in "
+                        "the top-level grid"));
+  EXPECT_THAT(with_arms(R"([{"name": "a", "grid": {"mac.psi": [1]}, "set": {"mac": {}}}])"),
+              HasSubstr("key 'arms[0].set.mac': expected a key that neither holds nor is "
+                        "inside 'arms[0].grid.mac.psi'"));
+  EXPECT_THAT(with_arms(R"([{"set": {"lps": 3}}])"),
+              HasSubstr("key 'arms[0].name': expected a non-empty string, but it is missing"));
+  EXPECT_THAT(with_arms(R"([{"name": ""}])"),
+              HasSubstr("key 'arms[0].name': expected a non-empty string, got \"\""));
+  EXPECT_THAT(with_arms(R"([{"name": "a"}, {"name": "a"}])"),
+              HasSubstr("key 'arms[1].name': expected a name no other arm has (arms[0] has "
+                        "it too)"));
+  EXPECT_THAT(with_arms(R"([{"name": "a", "replicatons": 2}])"),
+              HasSubstr("unknown key 'arms[0].replicatons': did you mean 'replications'?"));
+  EXPECT_THAT(with_arms(R"([{"name": "a", "replications": 0}])"),
+              HasSubstr("key 'arms[0].replications': expected an integer >= 1"));
+  EXPECT_THAT(with_arms(R"([{"name": "a", "grid": {"lps": []}}])"),
+              HasSubstr("key 'arms[0].grid.lps': expected at least one value"));
+  EXPECT_THAT(with_arms(R"([{"name": "a", "set": [1]}])"),
+              HasSubstr("key 'arms[0].set': expected an object"));
+  EXPECT_THAT(with_arms("[]"), HasSubstr("key 'arms': expected a non-empty list of arms"));
+  EXPECT_THAT(with_arms("[3]"), HasSubstr("key 'arms[0]': expected an object"));
+  EXPECT_THAT(with_arms(R"([{"name": "a"}])",
+                        R"("design": {"method": "lhs", "samples": 4},
+                           "ranges": {"lps": {"lo": 1, "hi": 9}}, )"),
+              HasSubstr("key 'design': expected no \"design\" in a sweep with \"arms\" (arms "
+                        "crossed with a design are not supported)"));
+  EXPECT_THAT(with_arms(R"([{"name": "a", "grid": {"lps": {"start": 1, "stop": 100000,
+    "step": 1}}, "replications": 600}, {"name": "b", "grid": {"lps": {"start": 1,
+    "stop": 100000, "step": 1}}, "replications": 600}])"),
+              HasSubstr("key 'arms[1]': expected at most 1e8 runs in all"));
+  // A bad key of an arm is found before running, named after the arm.
+  const SweepSpec s = parse_sweep(Json::parse(R"({"base": {"kind": "phold"}, "arms": [{"name": "a"},
+        {"name": "b", "set": {"lsp": 2}}]})"),
+                                  "g.json", ".");
+  try {
+    validate_sweep(s, builtin_registry());
+    FAIL();
+  } catch (const ConfigError& e) {
+    EXPECT_THAT(e.what(), HasSubstr("(arms[1].set lsp): unknown key 'lsp'"));
+  }
+}
+
+std::vector<Json> read_lines(const fs::path& p) {
+  std::ifstream in(p);
+  std::vector<Json> lines;
+  for (std::string l; std::getline(in, l);) lines.push_back(Json::parse(l));
+  return lines;
+}
+
+TEST_F(Sweep, ArmsRunEndToEndWithTheArmBesideEachPoint) {
+  const SweepSpec s = parse_sweep(Json::parse(kArmsSweep), "arms.json", ".");
+  const SweepReport r = run(s, dir_, 2);
+  EXPECT_EQ(r.runs, 22u);
+  EXPECT_EQ(r.failed, 0u);
+  const std::vector<Json> lines = read_lines(dir_ / "results.jsonl");
+  ASSERT_EQ(lines.size(), 22u);
+  for (std::size_t i = 0; i < lines.size(); ++i) {
+    const Json& j = lines[i];
+    EXPECT_EQ(j["index"], i);
+    EXPECT_EQ(j["status"], "ok");
+    EXPECT_EQ(j["point_index"], s.point_of_run(i));
+    EXPECT_EQ(j["arm"], s.arm_of_point(s.point_of_run(i))->name);
+    EXPECT_EQ(j["point"], s.point(s.point_of_run(i)));
+    EXPECT_EQ(j["replication"], s.replication_of_run(i));
+    EXPECT_EQ(j["run"], s.replication_of_run(i));
+    EXPECT_EQ(j["config"]["lps"], j["point"]["lps"]);
+  }
+  // The same values and replication in two arms: the same random numbers, the same run.
+  // Run 0 (arm a, lookahead 0.1, lps 3, quantum 0 = the base's) and run 12 (arm b).
+  EXPECT_EQ(lines[0]["point"]["lps"], lines[12]["point"]["lps"]);
+  EXPECT_EQ(lines[0]["metrics"]["fingerprint"], lines[12]["metrics"]["fingerprint"]);
+  EXPECT_EQ(lines[1]["metrics"]["fingerprint"], lines[13]["metrics"]["fingerprint"]);
+
+  const Json summary = Json::parse(slurp(dir_ / "summary.json"));
+  EXPECT_EQ(summary["runs"], 22);
+  EXPECT_EQ(summary["replications"], 2);
+  EXPECT_EQ(summary["arms"], s.arms_json());
+  ASSERT_EQ(summary["points"].size(), 12u);
+  const Json& p4 = summary["points"][4];
+  EXPECT_EQ(p4["point_index"], 4);
+  EXPECT_EQ(p4["arm"], "b");
+  EXPECT_EQ(p4["point"], Json::parse(R"({"lookahead_s": 0.1, "lps": 3})"));
+  EXPECT_EQ(p4["runs"], 2);
+  EXPECT_EQ(p4["metrics"]["events"]["n"], 2);
+  EXPECT_EQ(summary["points"][0]["runs"], 3);
+  EXPECT_EQ(summary["points"][11]["runs"], 1);
+  EXPECT_EQ(summary["points"][11]["arm"], "c");
+
+  // summary.csv: an arm column, the union of the points' keys, empty where one is absent.
+  const std::string csv = slurp(dir_ / "summary.csv");
+  EXPECT_THAT(csv, HasSubstr("point_index,arm,lookahead_s,lps,quantum_s,metric,n,mean"));
+  EXPECT_THAT(csv, HasSubstr("\n0,a,0.1,3,0,events,3,"));
+  EXPECT_THAT(csv, HasSubstr("\n4,b,0.1,3,,events,2,"));
+  EXPECT_THAT(csv, HasSubstr("\n11,c,0.5,3,,events,1,"));
+}
+
+TEST_F(Sweep, AnArmsSweepResumesToTheUninterruptedResults) {
+  const SweepSpec s = parse_sweep(Json::parse(kArmsSweep), "arms.json", ".");
+  run(s, dir_ / "full", 2);
+  const std::string full = without_timing_lines(dir_ / "full" / "results.jsonl");
+
+  // Keep 14 complete lines (into arm b) and half of the 15th.
+  run(s, dir_ / "crash", 1);
+  const std::string text = slurp(dir_ / "crash" / "results.jsonl");
+  std::size_t cut = 0;
+  for (int k = 0; k < 14; ++k) cut = text.find('\n', cut) + 1;
+  const std::size_t torn = cut + (text.find('\n', cut) - cut) / 2;
+  fs::resize_file(dir_ / "crash" / "results.jsonl", torn);
+  fs::remove(dir_ / "crash" / "summary.json");
+
+  const SweepReport r = run(s, dir_ / "crash", 2, /*resume=*/true);
+  EXPECT_EQ(r.resumed, 14u);
+  EXPECT_EQ(without_timing_lines(dir_ / "crash" / "results.jsonl"), full);
+  EXPECT_EQ(slurp(dir_ / "crash" / "summary.json"), slurp(dir_ / "full" / "summary.json"));
+  EXPECT_EQ(slurp(dir_ / "crash" / "summary.csv"), slurp(dir_ / "full" / "summary.csv"));
+
+  // An arm's replications changed: a different sweep.
+  SweepSpec other = s;
+  other.arms[1].replications = 3;
+  try {
+    SweepOutput(other, (dir_ / "full").string(), true);
+    FAIL();
+  } catch (const ConfigError& e) {
+    EXPECT_THAT(e.what(), HasSubstr("different sweep"));
+  }
 }
 
 }  // namespace
