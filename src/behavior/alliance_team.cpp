@@ -47,9 +47,7 @@ AllianceParams alliance_params_for(const AllianceConfig& c, std::size_t robot, s
   p.tau_s = c.tau_s;
   p.rho_s = c.rho_s;
   p.update_period_s = c.update_period_s;
-  p.acquiesce = c.acquiesce == "any_claim"     ? AcquiesceRule::any_claim
-                : c.acquiesce == "lambda_only" ? AcquiesceRule::lambda_only
-                                               : AcquiesceRule::later_claims;
+  p.acquiesce = c.acquiesce;
   p.post_levels = c.post_levels;
   p.readings = {c.phi_from, c.reset, c.progress_divisor, c.claims};
   return p;

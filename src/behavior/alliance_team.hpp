@@ -42,7 +42,7 @@ struct AllianceConfig {
   double tau_s = 5;
   double rho_s = 1;
   double update_period_s = 0.1;
-  std::string acquiesce = "later_claims";
+  AcquiesceRule acquiesce = AcquiesceRule::later_claims;
   bool post_levels = true;
   // The preset the four readings, acquiesce and class_weights were taken from where the
   // file did not set them: "refined" (the defaults above) or "thesis" (3.2.2 / 5.3.2 as

@@ -5,6 +5,7 @@
 # itself and the ALLIANCE scenarios (takeover, task allocation). Below sim: no JSON, no
 # experiment framework.
 add_library(gremlins_mission
+  team_rules.cpp
   climb/climb_trial.cpp
   climb/climb_faults.cpp
   climb/climb_outcome.cpp

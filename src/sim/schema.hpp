@@ -290,6 +290,14 @@ class Schema {
     return out;
   }
 
+  // `one of "a", "b", "c"`: what a choice expects.
+  static std::string one_of(const std::vector<std::string>& options) {
+    std::string list;
+    for (std::size_t i = 0; i < options.size(); ++i)
+      list += (i ? ", \"" : "\"") + options[i] + "\"";
+    return "one of " + list;
+  }
+
   // Every leaf parameter, nested ones with dotted paths, in declaration order.
   std::vector<ParamInfo> params() const {
     std::vector<ParamInfo> out;
@@ -303,14 +311,6 @@ class Schema {
   }
 
  private:
-  // `one of "a", "b", "c"`: what a choice expects.
-  static std::string one_of(const std::vector<std::string>& options) {
-    std::string list;
-    for (std::size_t i = 0; i < options.size(); ++i)
-      list += (i ? ", \"" : "\"") + options[i] + "\"";
-    return "one of " + list;
-  }
-
   using Read = std::function<void(const Json*, Cfg&, const ConfigSource&, const std::string&)>;
   using Write = std::function<Json(const Cfg&)>;
   struct Field {

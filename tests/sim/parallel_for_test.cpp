@@ -1,4 +1,4 @@
-#include "sim/parallel_for.hpp"
+#include "des/parallel_for.hpp"
 
 #include <gtest/gtest.h>
 
@@ -11,14 +11,14 @@ namespace {
 TEST(ParallelFor, EveryIndexRunsOnceWhateverTheThreadCount) {
   for (const unsigned threads : {1u, 2u, 5u}) {
     std::vector<int> hits(1000, 0);
-    parallel_for(hits.size(), threads, [&](std::size_t i) { hits[i] += static_cast<int>(i) + 1; });
+    des::parallel_for(hits.size(), threads, [&](std::size_t i) { hits[i] += static_cast<int>(i) + 1; });
     for (std::size_t i = 0; i < hits.size(); ++i) ASSERT_EQ(hits[i], static_cast<int>(i) + 1);
   }
 }
 
 TEST(ParallelFor, TheFirstExceptionIsRethrownAfterEveryThreadHasFinished) {
   std::vector<int> hits(200, 0);
-  EXPECT_THROW(parallel_for(hits.size(), 3,
+  EXPECT_THROW(des::parallel_for(hits.size(), 3,
                             [&](std::size_t i) {
                               if (i == 17) throw std::runtime_error("trial 17");
                               hits[i] = 1;

@@ -66,21 +66,6 @@ void per_set(Schema<AllianceConfig>& s, const std::string& key, PerSetValue Alli
       emit_per_set, meaning);
 }
 
-// Fails through src: `v` is not one of `names` (with the nearest name, if any).
-void fail_choice(const ConfigSource& src, const std::string& path, const std::string& expected,
-                 const std::vector<std::string>& names, const Json& v) {
-  std::string why = expected;
-  if (v.is_string()) {
-    const std::string near = nearest_key(v.get<std::string>(), names);
-    if (!near.empty()) {
-      why += " (did you mean \"";
-      why += near;
-      why += "\"?)";
-    }
-  }
-  src.fail(path, why, &v);
-}
-
 // An enum choice whose default is the variant's (refined or thesis), declared after
 // "variant".
 template <class E>
@@ -93,19 +78,11 @@ void by_variant(Schema<AllianceConfig>& s, const std::string& key, E AllianceCon
       if (v == e) return n;
     return std::string("?");
   };
-  std::string doc = "the variant's: ";
-  doc += name(refined);
-  doc += " (refined), ";
-  doc += name(thesis);
-  doc += " (thesis)";
+  const std::string doc =
+      std::string("the variant's: ") + name(refined) + " (refined), " + name(thesis) + " (thesis)";
   std::vector<std::string> names;
-  std::string expected = "one of";
-  for (std::size_t k = 0; k < options.size(); ++k) {
-    names.push_back(options[k].first);
-    expected += k ? ", \"" : " \"";
-    expected += options[k].first;
-    expected += '"';
-  }
+  for (const auto& o : options) names.push_back(o.first);
+  const std::string expected = Schema<C>::one_of(names);
   s.custom_derived<E>(
       key, member,
       [refined, thesis](const C& c) { return c.variant == "thesis" ? thesis : refined; }, Json(doc),
@@ -114,7 +91,9 @@ void by_variant(Schema<AllianceConfig>& s, const std::string& key, E AllianceCon
         if (v.is_string())
           for (const auto& [n, e] : options)
             if (n == v.get<std::string>()) return e;
-        fail_choice(src, path, expected, names, v);
+        const std::string near = v.is_string() ? nearest_key(v.get<std::string>(), names) : "";
+        src.fail(path, near.empty() ? expected : expected + " (did you mean \"" + near + "\"?)",
+                 &v);
         return E{};
       },
       [name](E e) { return Json(name(e)); }, meaning);
@@ -226,20 +205,12 @@ Schema<AllianceConfig> alliance_schema(const std::vector<std::string>& derived) 
            "rho_i: board broadcast period (ideal medium; the MAC sends once per frame)");
   s.number("update_period_s", &C::update_period_s, d.update_period_s, Bounds::above(0), "s",
            "motivations are updated this often (random phase per robot)");
-  s.custom_derived<std::string>(
-      "acquiesce", &C::acquiesce,
-      [](const C& c) { return c.variant == "thesis" ? std::string("any_claim") : C{}.acquiesce; },
-      Json("the variant's: later_claims (refined), any_claim (thesis)"), "string", "",
-      "one of \"later_claims\", \"any_claim\", \"lambda_only\"",
-      [](const Json& v, const ConfigSource& src, const std::string& path) {
-        const std::vector<std::string> names{"later_claims", "any_claim", "lambda_only"};
-        if (v.is_string())
-          for (const auto& n : names)
-            if (n == v.get<std::string>()) return n;
-        fail_choice(src, path, "one of \"later_claims\", \"any_claim\", \"lambda_only\"", names, v);
-        return std::string();
-      },
-      [](const std::string& a) { return Json(a); },
+  by_variant<behavior::AcquiesceRule>(
+      s, "acquiesce", &C::acquiesce, behavior::AcquiesceRule::later_claims,
+      behavior::AcquiesceRule::any_claim,
+      {{"later_claims", behavior::AcquiesceRule::later_claims},
+       {"any_claim", behavior::AcquiesceRule::any_claim},
+       {"lambda_only", behavior::AcquiesceRule::lambda_only}},
       "which claims make an active robot yield after psi: only takeovers (ties within "
       "tau: the higher id yields), any claim (the thesis's formula as printed), or none "
       "(only lambda ends a set; for an arbitrated task)");

@@ -4,12 +4,12 @@
 #include <map>
 #include <thread>
 
+#include "des/parallel_for.hpp"
 #include "des/random_streams.hpp"
 #include "des/simulator.hpp"
 #include "mission/climb/table_c1.hpp"
 #include "mission/climb/table_c1_validation.hpp"
 #include "sim/experiments/robot_params.hpp"
-#include "sim/parallel_for.hpp"
 #include "sim/run_timer.hpp"
 
 namespace gremlins::sim {
@@ -25,7 +25,7 @@ using mission::TrialSummary;
 std::vector<TrialSummary> run_trials(const ClimbParams& p, const des::RandomStreams& streams,
                                      std::int64_t n, unsigned threads) {
   std::vector<TrialSummary> out(static_cast<std::size_t>(n));
-  parallel_for(out.size(), threads, [&](std::size_t t) {
+  des::parallel_for(out.size(), threads, [&](std::size_t t) {
     des::Simulator sim;
     const auto r = run_climb_trial(sim, p, streams, "trial/" + std::to_string(t) + "/", false);
     out[t] = {mission::outcome_name(r.outcome),

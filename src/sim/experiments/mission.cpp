@@ -9,8 +9,8 @@
 #include <mutex>
 #include <thread>
 
+#include "des/parallel_for.hpp"
 #include "sim/experiments/mission_run.hpp"
-#include "sim/parallel_for.hpp"
 #include "sim/run_timer.hpp"
 #include "sim/statistics.hpp"
 
@@ -21,6 +21,9 @@ namespace {
 class MissionExperiment final : public TypedExperiment<MissionConfig> {
  public:
   std::string name() const override { return "mission"; }
+  Json resolve(const Json& params, const ConfigSource& src) const override {
+    return TypedExperiment<MissionConfig>::resolve(apply_team_rules(params, src), src);
+  }
   std::string summary() const override {
     return "the Gremlin mission: power-up, election, placement, docking under ALLIANCE, climb, "
            "decoupling";
@@ -75,7 +78,7 @@ class DockingTrialsExperiment final : public TypedExperiment<MissionConfig> {
     std::mutex mu;
     const bool tty = ::isatty(STDERR_FILENO) == 1;
     const RunTimer timer;
-    parallel_for(n, threads, [&](std::size_t t) {
+    des::parallel_for(n, threads, [&](std::size_t t) {
       results[t] = mission::run_mission(cfg, seed, t);
       const std::size_t k = ++done;
       if (tty && (k % 10 == 0 || k == n)) {

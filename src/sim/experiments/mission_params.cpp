@@ -1,5 +1,6 @@
 #include <algorithm>
 
+#include "mission/team_rules.hpp"
 #include "sim/experiments/mission_run.hpp"
 #include "sim/experiments/robot_params.hpp"
 #include "world/arena.hpp"
@@ -103,7 +104,83 @@ Schema<MissionFaults> faults_schema() {
   return s;
 }
 
+// Sets the dotted `path` of `doc` to `v` unless the document already has it (or has a
+// non-object on the way, which the schema then reports).
+void set_if_absent(Json& doc, std::string path, const Json& v) {
+  std::replace(path.begin(), path.end(), '.', '/');
+  const Json::json_pointer at("/" + path);
+  try {
+    if (!doc.contains(at)) doc[at] = v;
+  } catch (const Json::exception&) {
+  }
+}
+
+// search (one mode or one per robot) and search_policy.
+void add_search_params(Schema<MissionConfig>& s) {
+  using C = MissionConfig;
+  const C d;
+  s.custom(
+      "search", &C::search, d.search, "string | [string per robot]", "",
+      "\"methodical\" or \"wander\", or a list of one per robot",
+      [](const Json& v, const ConfigSource& src, const std::string& path) {
+        const Json list = v.is_array() ? v : Json::array({v});
+        if (list.empty()) src.fail(path, "a search mode or a non-empty list of them", &v);
+        std::vector<mission::SearchMode> out;
+        for (std::size_t k = 0; k < list.size(); ++k) {
+          std::string p = path;
+          if (v.is_array()) (p += '[') += std::to_string(k) += ']';
+          if (list[k] != "methodical" && list[k] != "wander")
+            src.fail(p, "one of \"methodical\", \"wander\"", &list[k]);
+          out.push_back(list[k] == "wander" ? mission::SearchMode::wander
+                                            : mission::SearchMode::methodical);
+        }
+        return out;
+      },
+      [](const std::vector<mission::SearchMode>& m) {
+        Json a = Json::array();
+        for (const auto x : m)
+          a.push_back(x == mission::SearchMode::wander ? "wander" : "methodical");
+        return m.size() == 1 ? a[0] : a;
+      },
+      "find-leader set each robot uses (thesis 5.3.1 gives both; 7.2's robot 2 searched "
+      "methodically, robot 3 wandered): one for every robot, or a list of one per robot");
+  s.choice("search_policy", &C::search_policy, d.search_policy,
+           {{"concurrent", mission::SearchPolicy::concurrent},
+            {"sequential", mission::SearchPolicy::sequential}},
+           "\"concurrent\": every robot that has not found the leader searches (5.3.1 step 4: "
+           "\"all of the remaining robots ... select either\" search); \"sequential\": a "
+           "robot's search is inhibited while it hears a peer in the docking class (7.2: robot 2 "
+           "\"began inhibiting the activation of docking-related behavior sets in Robot 3\"; "
+           "5.4.1). The thesis says both (docs/behavior.md, \"Search policy\")");
+}
+
 }  // namespace
+
+Json apply_team_rules(const Json& params, const ConfigSource& src) {
+  const auto it = params.find("team_rules");
+  if (it == params.end() || *it != Json(true)) return params;
+  std::int64_t n = 3;
+  if (const auto r = params.find("robots"); r != params.end()) {
+    if (!r->is_number_integer() || r->get<std::int64_t>() < 2 || r->get<std::int64_t>() > 1000)
+      src.fail("robots", "an integer in [2, 1000] (team_rules derive the settings from it)", &*r);
+    n = r->get<std::int64_t>();
+  }
+  const mission::TeamSettings t = mission::team_settings(n);
+  Json p = params;
+  set_if_absent(p, "duration_per_robot_s", t.duration_per_robot_s);
+  if (t.initial_dod) set_if_absent(p, "initial_dod", *t.initial_dod);
+  for (const std::string b : {"world.drive.battery.", "climb_params.body.battery."}) {
+    set_if_absent(p, b + "capacity_ah", t.capacity_ah);
+    set_if_absent(p, b + "exp_rate_per_ah", t.exp_rate_per_ah);
+    set_if_absent(p, b + "resistance_ohm", t.resistance_ohm);
+  }
+  if (t.wait_lane_m) set_if_absent(p, "wait_lane_m", *t.wait_lane_m);
+  if (t.gait) set_if_absent(p, "climb_params.gait", *t.gait);
+  if (t.climb_max_time_s) set_if_absent(p, "climb_params.executor.max_time_s", *t.climb_max_time_s);
+  if (t.prediction_horizon_s)
+    set_if_absent(p, "world.prediction.horizon_s", *t.prediction_horizon_s);
+  return p;
+}
 
 Schema<MissionConfig> mission_schema(bool docking_trials) {
   using C = MissionConfig;
@@ -124,48 +201,7 @@ Schema<MissionConfig> mission_schema(bool docking_trials) {
            "200 and 400 s with full packs: at initial_dod 0.6 the electronics' 120 mA alone "
            "empties a 350 mAh pack in about 70 minutes, so a longer limit only adds "
            "brown-outs");
-  s.custom(
-      "search", &C::search, d.search, "string | [string per robot]", "",
-      "\"methodical\" or \"wander\", or a list of one per robot",
-      [](const Json& v, const ConfigSource& src, const std::string& path) {
-        const auto one = [&](const Json& x, const std::string& p) {
-          if (x.is_string() && x.get<std::string>() == "methodical")
-            return mission::SearchMode::methodical;
-          if (x.is_string() && x.get<std::string>() == "wander") return mission::SearchMode::wander;
-          src.fail(p, "one of \"methodical\", \"wander\"", &x);
-          return mission::SearchMode::methodical;
-        };
-        if (!v.is_array()) return std::vector<mission::SearchMode>{one(v, path)};
-        if (v.empty()) src.fail(path, "a search mode or a non-empty list of them", &v);
-        std::vector<mission::SearchMode> out;
-        for (std::size_t k = 0; k < v.size(); ++k) {
-          std::string p = path;
-          p += '[';
-          p += std::to_string(k);
-          p += ']';
-          out.push_back(one(v[k], p));
-        }
-        return out;
-      },
-      [](const std::vector<mission::SearchMode>& m) {
-        const auto name = [](mission::SearchMode x) {
-          return x == mission::SearchMode::wander ? "wander" : "methodical";
-        };
-        if (m.size() == 1) return Json(name(m[0]));
-        Json a = Json::array();
-        for (const auto x : m) a.push_back(name(x));
-        return a;
-      },
-      "find-leader set each robot uses (thesis 5.3.1 gives both; 7.2's robot 2 searched "
-      "methodically, robot 3 wandered): one for every robot, or a list of one per robot");
-  s.choice("search_policy", &C::search_policy, d.search_policy,
-           {{"concurrent", mission::SearchPolicy::concurrent},
-            {"sequential", mission::SearchPolicy::sequential}},
-           "\"concurrent\": every robot that has not found the leader searches (5.3.1 step 4: "
-           "\"all of the remaining robots ... select either\" search); \"sequential\": a "
-           "robot's search is inhibited while it hears a peer in the docking class (7.2: robot 2 "
-           "\"began inhibiting the activation of docking-related behavior sets in Robot 3\"; "
-           "5.4.1). The thesis says both (docs/behavior.md, \"Search policy\")");
+  add_search_params(s);
   s.number("initial_dod", &C::initial_dod, d.initial_dod, Bounds{0, 1, false, true}, "1",
            "depth of discharge of every pack at power-up (assumption: so that the climb starts "
            "inside the calibrated 0.65-0.93 range after docking)");
@@ -253,6 +289,13 @@ Schema<MissionConfig> mission_schema(bool docking_trials) {
               "worker threads (0 = every hardware thread); results do not depend on it");
   } else {
     s.boolean("climb", &C::climb, d.climb, "climb once the chain has formed");
+    s.boolean("team_rules", &C::team_rules, d.team_rules,
+              "fill in what a team of `robots` needs and the file does not set, by documented "
+              "rules: duration_per_robot_s 150 + 3 N, full packs of enough cells in parallel "
+              "for twice the electronics' draw over the time limit, wait_lane_m 0.5 from 10 "
+              "robots, the generated wave gait above 5, a long climb limit, a shorter "
+              "prediction horizon from 30 (sim/experiments/team_rules.hpp, docs/behavior.md "
+              "\"One team experiment for every size\"); the config shows every value that ran");
     s.group("climb_params", &C::climb_params, climb_schema<ClimbParams>(),
             "climbing model (ClimbTrial; robots and start charge come from the mission)");
   }

@@ -27,6 +27,9 @@ using mission::SearchMode;
 // The schema (keys, defaults, reasons) of a mission experiment; docking_trials adds
 // `trials` and `threads` and drops the climb's keys.
 Schema<MissionConfig> mission_schema(bool docking_trials);
+// `params` (a mission document less its reserved keys) with mission::team_settings for
+// its `robots` set wherever the document does not set the key, if team_rules is true.
+Json apply_team_rules(const Json& params, const ConfigSource& src);
 void check_mission(const MissionConfig& c, const ConfigSource& src);
 
 // A fault's outcome as {time_s, robot, event, detail} (robot null when none).

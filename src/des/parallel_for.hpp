@@ -12,7 +12,7 @@
 #include <thread>
 #include <vector>
 
-namespace gremlins::sim {
+namespace gremlins::des {
 
 template <class Fn>
 void parallel_for(std::size_t n, unsigned threads, Fn&& fn) {
@@ -35,4 +35,4 @@ void parallel_for(std::size_t n, unsigned threads, Fn&& fn) {
   if (error) std::rethrow_exception(error);
 }
 
-}  // namespace gremlins::sim
+}  // namespace gremlins::des
