@@ -1,6 +1,7 @@
 #!/usr/bin/python3
 """The plotting scripts on small real and synthetic inputs: each writes its PNG (a real
-image, not empty), and bad input exits 2 with a message naming the file and the key.
+image, not empty), and bad input exits 2 with a message naming the file and the key;
+takeover_shape.py reads figure 7.8's shape from the two takeover experiments.
 
     /usr/bin/python3 tests/cli/plots_test.py GREMLINS SOURCE_DIR
 """
@@ -41,6 +42,17 @@ def expect_bad(label, args, needle):
     r = run([py] + args)
     if r.returncode != 2 or needle not in r.stderr:
         failures.append(f"{label}: expected exit 2 and {needle!r}, got {r.returncode}: {r.stderr.strip()}")
+
+
+def expect_shape(label, args, want):
+    r = run([py, os.path.join(scripts, "takeover_shape.py")] + args + ["--json"])
+    if r.returncode != 0:
+        failures.append(f"{label}: exit {r.returncode}: {r.stderr.strip()[-300:]}")
+        return
+    got = json.loads(r.stdout)
+    for k, v in want.items():
+        if got.get(k) is None or abs(got[k] - v) > 1e-3 * max(1.0, abs(v)):
+            failures.append(f"{label}: {k}: expected {v}, got {got.get(k)}")
 
 
 ex = os.path.join(src, "experiments")
@@ -88,11 +100,21 @@ expect_png("plot_sweep_map multiples", [os.path.join(scripts, "plot_sweep_map.py
                                         "--y", "alliance.psi_s", "--where", "alliance.phi_s=60", "--metric", "task_done",
                                         "--style", "multiples", "--out", work, "--name", "mult"], ["mult.png"])
 
+# Refined: reset at the stage-5 report (84 s), then delta_slow / 1.4. Thesis readings: no
+# reset after the first board, 91.8 % of theta at the stage-4 report (90 s), delta_slow / 3.
+expect_shape("takeover_shape refined", ["--trace", at],
+             {"last_report_s": 84, "stall_set": 5, "m_report": 0, "tail_rate": 6.4 / 1.4, "activations": 1})
+expect_shape("takeover_shape thesis", [os.path.join(ex, "alliance-takeover-thesis.json"), "--bin", gremlins],
+             {"last_report_s": 90, "stall_set": 4, "m_report": 0.9179, "tail_rate": 1.6 / 3, "slope": 1.6 / 3,
+              "activations": 1})
+
 v3 = os.path.join(work, "v3.trace")
 with open(v3, "w") as f:
     f.write('{"format":"gremlins-trace","version":3,"kind":"mission"}\n')
 expect_bad("unknown trace version", [os.path.join(scripts, "plot_alliance.py"), v3, "--out", work],
            "key 'version': expected one of [1, 2], got 3")
+expect_bad("takeover_shape on another kind", [os.path.join(scripts, "takeover_shape.py"), "--trace", syn],
+           "expected an alliance-takeover trace")
 expect_bad("lifts without climb records", [os.path.join(scripts, "plot_climb.py"), "lifts", at, "--out", work],
            "no `climb` records")
 expect_bad("docking without rows", [os.path.join(scripts, "plot_docking.py"), fr, "--out", work],
