@@ -191,6 +191,8 @@ int cmd_validate(const std::vector<std::string>& args) {
   const sim::ExperimentSpec spec = load(vm);
   sim::resolve_experiment(spec, sim::builtin_registry());
   std::cout << spec.source.file() << ": ok (kind \"" << spec.kind << "\")\n";
+  for (const auto& w : sim::builtin_registry().find(spec.kind)->overridden(spec.params))
+    std::cerr << spec.source.file() << ": warning: " << w << "\n";
   return kOk;
 }
 

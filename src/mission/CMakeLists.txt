@@ -6,6 +6,7 @@
 # experiment framework.
 add_library(gremlins_mission
   team_rules.cpp
+  overrides.cpp
   climb/climb_trial.cpp
   climb/climb_faults.cpp
   climb/climb_outcome.cpp

@@ -121,7 +121,7 @@ struct MissionConfig : MediumConfig {
   // result's alliance_as_run reports what ran.
   bool frame_scaled_alliance = true;
   bool climb = true;
-  // The document's team rules were applied (sim/experiments/team_rules.hpp): read only by
+  // The document's team rules were applied (mission/team_rules.hpp): read only by
   // the schema layer, kept so the resolved config says so.
   bool team_rules = false;
   double trace_pose_rate_hz = 2;  // with an observer: pose and battery samples per second

@@ -16,7 +16,7 @@ TeamSettings team_settings(std::int64_t robots) {
   const double n = static_cast<double>(robots);
   TeamSettings t;
   t.duration_per_robot_s = 150.0 + 3.0 * n;
-  const double q = 2 * kElectronicsA * n * t.duration_per_robot_s / 3600.0;
+  const double q = 4 * kElectronicsA * n * t.duration_per_robot_s / 3600.0;
   t.pack_multiple = std::max(1, static_cast<int>(std::ceil(q / kPackQAh)));
   t.capacity_ah = kPackQAh * t.pack_multiple;
   t.exp_rate_per_ah = kPackB / t.pack_multiple;

@@ -14,8 +14,10 @@
 //                                        for the 3-robot climb)
 //   the pack (world.drive.battery and climb_params.body.battery): m of the default
 //                          350 mAh packs in parallel, m = max(1, ceil(q / 0.377 Ah)),
-//                          q = 2 x 0.12 A x N (150 + 3 N) s / 3600 s/h: twice what the
-//                          electronics' 120 mA alone draw over the time limit; Q x m,
+//                          q = 4 x 0.12 A x N (150 + 3 N) s / 3600 s/h: four times what
+//                          the electronics' 120 mA alone draw over the time limit (a robot
+//                          that drives all the time, as in a crowd that keeps claiming the
+//                          docking class, draws about as much again); Q x m,
 //                          B / m, R / m (as climb-chain-100 scales the cells), so that
 //                          energy does not end a run before its time limit
 //   wait_lane_m            0.5 for N >= 10  waiting robots keep out of the lane where the

@@ -47,6 +47,9 @@ class ExperimentKind {
   virtual Json resolve(const Json& params, const ConfigSource& src) const = 0;
   // Runs from a configuration returned by resolve().
   virtual RunResult run(const Json& resolved, const RunContext& ctx) const = 0;
+  // Keys `params` sets whose value the model replaces at run time: "key: what runs
+  // instead" (`gremlins validate` prints them as warnings).
+  virtual std::vector<std::string> overridden(const Json& /*params*/) const { return {}; }
 };
 
 // The usual shape of a kind: a typed config struct with a schema and a run function.

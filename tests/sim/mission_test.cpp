@@ -311,6 +311,86 @@ TEST(Mission, TheResultSaysWhichAllianceValuesRanAndTheRescalingCanBeSwitchedOff
   EXPECT_EQ(plain["tau_s"].get<double>(), 5);
 }
 
+// The resolved config of kMission with team_rules on and `sets`.
+Json team_config(std::vector<std::string> sets) {
+  sets.push_back("team_rules=true");
+  std::vector<Override> o;
+  for (const auto& s : sets) o.push_back(parse_override(s));
+  return resolve_experiment(parse_experiment(kMission, "mission_test.json", o), builtin_registry());
+}
+
+TEST(Mission, TeamRulesFillInWhatTheFileLeavesOutAndNothingElse) {
+  const Json c = team_config({"robots=50"});
+  EXPECT_EQ(c["duration_per_robot_s"].get<double>(), 300);
+  EXPECT_EQ(c["initial_dod"].get<double>(), 0);
+  EXPECT_EQ(c["wait_lane_m"].get<double>(), 0.5);
+  EXPECT_EQ(c["climb_params"]["gait"].get<std::string>(), "wave-50");
+  // 4 x 0.12 A x 50 x 300 s = 2 Ah: six 0.377 Ah packs in parallel, in both batteries.
+  EXPECT_NEAR(c["world"]["drive"]["battery"]["capacity_ah"].get<double>(), 6 * 0.377, 1e-12);
+  EXPECT_NEAR(c["climb_params"]["body"]["battery"]["resistance_ohm"].get<double>(), 0.0854 / 6,
+              1e-12);
+  EXPECT_EQ(c["world"]["prediction"]["horizon_s"].get<double>(), 0.5);
+  // What the file or --set gives wins.
+  const Json d = team_config({"robots=50", "duration_per_robot_s=10", "wait_lane_m=0"});
+  EXPECT_EQ(d["duration_per_robot_s"].get<double>(), 10);
+  EXPECT_EQ(d["wait_lane_m"].get<double>(), 0);
+  // A small team keeps the thesis's defaults where the rules say so.
+  const Json e = team_config({"robots=3"});
+  EXPECT_EQ(e["initial_dod"].get<double>(), 0.6);
+  EXPECT_EQ(e["wait_lane_m"].get<double>(), 0);
+  EXPECT_NE(resolve_error({"team_rules=true", "robots=2.5"}).find("key 'robots'"),
+            std::string::npos);
+}
+
+TEST(Mission, ValidateNamesTheKeysTheMissionRescales) {
+  const ExperimentKind* k = builtin_registry().find("mission");
+  ASSERT_NE(k, nullptr);
+  const Json set = Json::parse(R"({"alliance": {"psi_s": 4, "theta": 100}})");
+  const auto w = k->overridden(set);
+  ASSERT_EQ(w.size(), 1u);
+  EXPECT_EQ(w[0].rfind("alliance.psi_s: raised to psi_frames", 0), 0u) << w[0];
+  Json off = set;
+  off["frame_scaled_alliance"] = false;
+  EXPECT_TRUE(k->overridden(off).empty());
+  const Json gait = Json::parse(R"({"robots": 4, "climb_params": {"gait": "wave-6"}})");
+  ASSERT_EQ(k->overridden(gait).size(), 1u);
+  EXPECT_NE(k->overridden(gait)[0].find("generated single-leg gait"), std::string::npos);
+}
+
+TEST(Alliance, TheThesisVariantSelectsThePrintedReadingsAndExplicitKeysWin) {
+  const auto alliance = [](const char* doc) {
+    return resolve_experiment(parse_experiment(doc, "t.json", {}), builtin_registry())["alliance"];
+  };
+  const Json r = alliance(R"({"kind": "alliance-takeover"})");
+  EXPECT_EQ(r["variant"], "refined");
+  EXPECT_EQ(r["phi_from"], "set");
+  EXPECT_EQ(r["reset"], "per_set");
+  EXPECT_EQ(r["progress_divisor"], "one_plus_gamma");
+  EXPECT_EQ(r["claims"], "latest_board");
+  EXPECT_EQ(r["acquiesce"], "later_claims");
+  EXPECT_EQ(r["class_weights"].get<double>(), 0.1);
+  const Json t = alliance(R"({"kind": "alliance-takeover", "alliance": {"variant": "thesis"}})");
+  EXPECT_EQ(t["phi_from"], "task");
+  EXPECT_EQ(t["reset"], "once_per_peer");
+  EXPECT_EQ(t["progress_divisor"], "max_one_gamma");
+  EXPECT_EQ(t["claims"], "window");
+  EXPECT_EQ(t["acquiesce"], "any_claim");
+  EXPECT_EQ(t["class_weights"].get<double>(), 1);
+  const Json o = alliance(
+      R"({"kind": "mission", "alliance": {"variant": "thesis", "reset": "per_set",
+          "class_weights": 0.5}})");
+  EXPECT_EQ(o["reset"], "per_set");
+  EXPECT_EQ(o["class_weights"].get<double>(), 0.5);
+  EXPECT_EQ(o["phi_from"], "task");
+  try {
+    (void)alliance(R"({"kind": "mission", "alliance": {"claims": "windw"}})");
+    ADD_FAILURE() << "a misspelt reading resolved";
+  } catch (const ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("key 'alliance.claims'"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("did you mean \"window\""), std::string::npos) << e.what();
+  }
+}
+
 TEST(Mission, SameSeedGivesByteIdenticalMetrics) {
   const Json a = run({}, 3)["metrics"];
   const Json b = run({}, 3)["metrics"];

@@ -2,6 +2,7 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <atomic>
 #include <cmath>
 #include <iostream>
@@ -10,6 +11,7 @@
 #include <thread>
 
 #include "des/parallel_for.hpp"
+#include "mission/overrides.hpp"
 #include "sim/experiments/mission_run.hpp"
 #include "sim/run_timer.hpp"
 #include "sim/statistics.hpp"
@@ -23,6 +25,19 @@ class MissionExperiment final : public TypedExperiment<MissionConfig> {
   std::string name() const override { return "mission"; }
   Json resolve(const Json& params, const ConfigSource& src) const override {
     return TypedExperiment<MissionConfig>::resolve(apply_team_rules(params, src), src);
+  }
+  std::vector<std::string> overridden(const Json& params) const override {
+    const ConfigSource src("<params>");
+    const Json p = apply_team_rules(params, src);
+    std::vector<std::string> out;
+    for (const auto& o :
+         mission::overridden_keys(schema().parse(p, src), [&](const std::string& k) {
+           std::string ptr = "/" + k;
+           std::replace(ptr.begin(), ptr.end(), '.', '/');
+           return p.contains(Json::json_pointer(ptr));
+         }))
+      out.push_back(o.key + ": " + o.why);
+    return out;
   }
   std::string summary() const override {
     return "the Gremlin mission: power-up, election, placement, docking under ALLIANCE, climb, "

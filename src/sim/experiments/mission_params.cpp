@@ -292,9 +292,9 @@ Schema<MissionConfig> mission_schema(bool docking_trials) {
     s.boolean("team_rules", &C::team_rules, d.team_rules,
               "fill in what a team of `robots` needs and the file does not set, by documented "
               "rules: duration_per_robot_s 150 + 3 N, full packs of enough cells in parallel "
-              "for twice the electronics' draw over the time limit, wait_lane_m 0.5 from 10 "
+              "for four times the electronics' draw over the time limit, wait_lane_m 0.5 from 10 "
               "robots, the generated wave gait above 5, a long climb limit, a shorter "
-              "prediction horizon from 30 (sim/experiments/team_rules.hpp, docs/behavior.md "
+              "prediction horizon from 30 (mission/team_rules.hpp, docs/behavior.md "
               "\"One team experiment for every size\"); the config shows every value that ran");
     s.group("climb_params", &C::climb_params, climb_schema<ClimbParams>(),
             "climbing model (ClimbTrial; robots and start charge come from the mission)");
