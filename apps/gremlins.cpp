@@ -225,6 +225,9 @@ int cmd_describe(const std::vector<std::string>& args) {
     if (!p.constraint.empty()) std::cout << ", " << p.constraint;
     std::cout << ")\n      " << p.meaning << "\n";
   }
+  const auto metrics = kind->metric_docs();
+  if (!metrics.empty()) std::cout << "metrics:\n";
+  for (const auto& [m, meaning] : metrics) std::cout << "  " << m << "\n      " << meaning << "\n";
   return kOk;
 }
 

@@ -50,6 +50,8 @@ class ExperimentKind {
   // Keys `params` sets whose value the model replaces at run time: "key: what runs
   // instead" (`gremlins validate` prints them as warnings).
   virtual std::vector<std::string> overridden(const Json& /*params*/) const { return {}; }
+  // The metrics run() reports, {name, meaning}, for describe (none: not listed).
+  virtual std::vector<std::pair<std::string, std::string>> metric_docs() const { return {}; }
 };
 
 // The usual shape of a kind: a typed config struct with a schema and a run function.

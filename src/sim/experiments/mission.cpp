@@ -11,6 +11,7 @@
 #include <thread>
 
 #include "des/parallel_for.hpp"
+#include "mission/metric_docs.hpp"
 #include "mission/overrides.hpp"
 #include "sim/experiments/mission_run.hpp"
 #include "sim/run_timer.hpp"
@@ -25,6 +26,9 @@ class MissionExperiment final : public TypedExperiment<MissionConfig> {
   std::string name() const override { return "mission"; }
   Json resolve(const Json& params, const ConfigSource& src) const override {
     return TypedExperiment<MissionConfig>::resolve(apply_team_rules(params, src), src);
+  }
+  std::vector<std::pair<std::string, std::string>> metric_docs() const override {
+    return {std::begin(mission::kMissionMetricDocs), std::end(mission::kMissionMetricDocs)};
   }
   std::vector<std::string> overridden(const Json& params) const override {
     const ConfigSource src("<params>");
