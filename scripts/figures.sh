@@ -3,9 +3,10 @@
 # numbers printed beside a picture in README.md and docs/*.md, comes from one run of the
 # current tree's binary (build/apps/gremlins, or $GREMLINS_BIN) made here.
 #
-#   bash scripts/figures.sh [NAME...]          run and plot into docs/figures (no NAME: all,
-#                                              6 to 8 minutes on 2 cores, the two Sobol'
-#                                              studies most of it), then --sync
+#   bash scripts/figures.sh [NAME...]          run and plot into docs/figures (no NAME: all;
+#                                              about 55 minutes on 2 cores, 45 of them the
+#                                              impatience study, which resumes where it
+#                                              stopped), then --sync
 #   bash scripts/figures.sh --quick [NAME...]  the same runs made small (fewer trials,
 #                                              replications and Sobol' samples) into
 #                                              out/figures-quick; docs untouched (a smoke test)
@@ -36,7 +37,7 @@ JOBS=${GREMLINS_JOBS:-2}
 
 # NAME -> the files it writes in docs/figures (the order is the run order of no NAME).
 NAMES=(alliance observers tau-mac impatience tasks phold ishigami takeover-sobol mission-sobol
-       climb-times climb-lifts mac docking mission replay)
+       climb-times climb-lifts mac docking mission replay impatience-scale)
 declare -A OUTPUTS=(
   [alliance]="alliance-takeover-active.png alliance-takeover-motivation.png alliance-takeover.md"
   [observers]="sweep-alliance-observers_class_activations.png sweep-alliance-observers.md"
@@ -53,6 +54,7 @@ declare -A OUTPUTS=(
   [docking]="docking-fig79.png docking-fig79.md"
   [mission]="mission-active.png mission-motivation.png replay-mission.png"
   [replay]="replay-synthetic.png replay-climb.png"
+  [impatience-scale]="impatience-scale-chain-formed.png impatience-scale-chain-time-s.png impatience-scale-failed-class-activations.png impatience-scale-takeovers.png impatience-scale-redundant-activations.png impatience-scale-docking-overlap-s.png impatience-scale-charge-ah.png impatience-scale.md"
 )
 
 all_outputs() { for n in "${NAMES[@]}"; do echo ${OUTPUTS[$n]}; done; }
@@ -180,6 +182,18 @@ fig_mission() {
   $PY scripts/plot_alliance.py "$O/mission.trace" --out "$F"
   "$G" replay "$O/mission.trace" -o "$O/mission.html"
   $PY scripts/replay_shot.py "$O/mission.html" "$F/replay-mission.png"
+}
+# The impatience study: the full sweep (about 45 minutes on 2 cores, most of it the
+# 100-robot missions) resumes where an earlier run of it stopped; --quick runs the quick
+# file (robots up to 30) with 2 replications.
+fig_impatience_scale() {
+  local o="$O/study-impatience-scale"
+  if [ $QUICK = 1 ]; then
+    sweep experiments/study-impatience-scale-quick.json "$o"
+  else
+    "$G" sweep experiments/study-impatience-scale.json --jobs "$JOBS" --out "$o" --resume --quiet
+  fi
+  $PY scripts/study_impatience.py "$o" --figures "$F" --name impatience-scale >"$F/impatience-scale.md"
 }
 fig_replay() {
   $PY tests/replay/make_trace.py "$O/synthetic.trace" --robots 4 --duration 600

@@ -196,9 +196,14 @@ def figures(runs, folder, prefix):
                         ys.append(m)
                         es.append(h or 0)
                 style = "-" if c.startswith("refined") else "--"
-                ax.errorbar(xs, ys, yerr=es, linestyle=style, marker="o", capsize=3,
+                # Every metric is >= 0: the interval's lower arm stops at 0.
+                low = [min(e, y) for e, y in zip(es, ys)]
+                ax.errorbar(xs, ys, yerr=[low, es], linestyle=style, marker="o", capsize=3,
                             label=c.rsplit(",", 1)[0])
             ax.set_xscale("log")
+            if key.startswith("per_dock.") and key != "per_dock.charge_ah":
+                ax.set_yscale("symlog", linthresh=1)  # a stalled crowd makes hundreds
+                ax.set_ylim(bottom=0)
             ax.set_xticks(sizes)
             ax.set_xticklabels([str(n) for n in sizes])
             ax.set_xlabel("robots")
