@@ -4,9 +4,9 @@
 # current tree's binary (build/apps/gremlins, or $GREMLINS_BIN) made here.
 #
 #   bash scripts/figures.sh [NAME...]          run and plot into docs/figures (no NAME: all;
-#                                              about 55 minutes on 2 cores, 45 of them the
-#                                              impatience study, which resumes where it
-#                                              stopped), then --sync
+#                                              about 10 minutes on 2 cores, the two Sobol'
+#                                              studies and the impatience study most of it),
+#                                              then --sync
 #   bash scripts/figures.sh --quick [NAME...]  the same runs made small (fewer trials,
 #                                              replications and Sobol' samples) into
 #                                              out/figures-quick; docs untouched (a smoke test)
@@ -183,16 +183,12 @@ fig_mission() {
   "$G" replay "$O/mission.trace" -o "$O/mission.html"
   $PY scripts/replay_shot.py "$O/mission.html" "$F/replay-mission.png"
 }
-# The impatience study: the full sweep (about 45 minutes on 2 cores, most of it the
-# 100-robot missions) resumes where an earlier run of it stopped; --quick runs the quick
-# file (robots up to 30) with 2 replications.
+# The impatience study, its quick file (robots up to 30, 5 replications: about 2 minutes on
+# 2 cores; --quick: 2 replications). The full file (50 and 100 robots, the frame and MAC-role
+# arms; docs/behavior.md gives its cost) is a separate run: see "Impatience at scale".
 fig_impatience_scale() {
-  local o="$O/study-impatience-scale"
-  if [ $QUICK = 1 ]; then
-    sweep experiments/study-impatience-scale-quick.json "$o"
-  else
-    "$G" sweep experiments/study-impatience-scale.json --jobs "$JOBS" --out "$o" --resume --quiet
-  fi
+  local o="$O/study-impatience-scale-quick"
+  sweep experiments/study-impatience-scale-quick.json "$o"
   $PY scripts/study_impatience.py "$o" --figures "$F" --name impatience-scale >"$F/impatience-scale.md"
 }
 fig_replay() {

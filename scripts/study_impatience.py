@@ -81,11 +81,40 @@ def load(d):
             "search_policy": p["search_policy"],
             "remedy": "rate_spread" if arm.startswith("rate_spread") else "start_spread",
             "rep": r["replication"],
+            "mac_role": bool(p.get("mac_follows_docking_leader", False)),
             "dead": len(m.get("dead_robots") or []),
             "period": m.get("frame_period_s"),
             "m": {k: get(m, k) for k, _ in METRICS},
         })
     return runs
+
+
+def mac_role(runs):
+    """The MAC-role arm against the same points without it (start spread), paired."""
+    ok = [r for r in runs if not r["failed"] and r["frame"] == 0 and r["remedy"] == "start_spread"]
+    if not any(r["mac_role"] for r in ok):
+        return ""
+    sizes = sorted({r["robots"] for r in ok if r["mac_role"]})
+    index = {(r["variant"], r["frame_scaled"], r["search_policy"], r["robots"], r["rep"],
+              r["mac_role"]): r for r in ok}
+    out = ["| configuration | metric | " + " | ".join(f"N = {n}: with, difference" for n in sizes)
+           + " |", "| --- | --- |" + " --- |" * len(sizes)]
+    for c in sorted({config_name(r).rsplit(",", 1)[0] for r in ok}):
+        v, f, sp = [x.strip() for x in c.split(",")]
+        for key, label in METRICS[:3]:
+            cells = []
+            for n in sizes:
+                withs, diffs = [], []
+                for rep in range(10):
+                    a = index.get((v, f, sp, n, rep, True))
+                    b = index.get((v, f, sp, n, rep, False))
+                    if a and a["m"][key] is not None:
+                        withs.append(a["m"][key])
+                        if b and b["m"][key] is not None:
+                            diffs.append(a["m"][key] - b["m"][key])
+                cells.append(fmt(*ci(withs)) + ", " + fmt(*ci(diffs)))
+            out.append(f"| {c} | {label} | " + " | ".join(cells) + " |")
+    return "\n".join(out)
 
 
 def config_name(r):
@@ -229,16 +258,22 @@ def main():
     if not p.exists():
         sys.exit(f"study_impatience.py: {p}: no such file (run the sweep with --out {a.sweep_dir})")
     runs = load(a.sweep_dir)
+    role = mac_role(runs)
+    runs_main = [r for r in runs if r.get("failed") or not r["mac_role"]]
     print("## Per team size and configuration (mean ± 95 % interval (n))\n")
-    print(tables(runs))
+    print(tables(runs_main))
     print("## Paired differences on common random numbers (mean ± 95 % interval (pairs))\n")
-    print(paired(runs))
-    fa = frame_arms(runs)
+    print(paired(runs_main))
+    fa = frame_arms(runs_main)
     if fa:
         print("\n## Team size against frame period: failed activations per dock\n")
         print(fa)
+    if role:
+        print("\n## The MAC role follows the docking leader (start spread; mean with it, and the "
+              "paired difference with - without)\n")
+        print(role)
     if a.figures:
-        for w in figures(runs, a.figures, a.name):
+        for w in figures(runs_main, a.figures, a.name):
             print(f"wrote {w}", file=sys.stderr)
 
 
