@@ -99,6 +99,8 @@ void Controller::read_claims(TaskId t, des::Time now) {
   std::erase_if(claims_, [inst, latest](const PeerClaim& c) {
     return c.instance != inst || (latest && !c.current);
   });
+  // Only PhiFrom::task reads it: no map work per claim and update otherwise.
+  if (p_.readings.phi_from != PhiFrom::task) return;
   auto& first = tasks_[t].first_heard;
   for (auto& c : claims_)
     c.task_first_heard = first.try_emplace(c.peer, c.first_heard).first->second;

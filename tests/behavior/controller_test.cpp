@@ -70,6 +70,14 @@ struct Timed : BehaviorSet {
   int activations = 0;
 };
 
+// Keeps task 1's first claim fresh (received within tau) as a medium would: received
+// just before every whole second up to `until_s`.
+void keep_fresh(des::Simulator& sim, FakeComms& comms, int until_s) {
+  for (int s = 1; s <= until_s; ++s)
+    sim.schedule_at(Time::s(s) - Time::ms(1),
+                    [&comms, s] { comms.by_task[1][0].received = Time::s(s) - Time::ms(1); });
+}
+
 AllianceParams params(int sets) {
   AllianceParams p;
   p.sets.assign(static_cast<std::size_t>(sets), SetParams{});
@@ -119,9 +127,7 @@ TEST(Controller, SlowWhileAPeerPerformsAndResetOncePerPeerAndSet) {
   comms.by_task[1] = {k};
   c.start(Time::zero());
   // Keep the claim fresh (received within tau) by updating it as a medium would.
-  for (int s = 1; s <= 30; ++s)
-    sim.schedule_at(Time::s(s) - Time::ms(1),
-                    [&comms, s] { comms.by_task[1][0].received = Time::s(s) - Time::ms(1); });
+  keep_fresh(sim, comms, 30);
   sim.run_until(Time::ms(10'500));
   // Update at 0: first heard -> reset to 0; then +4 at 1..10 s.
   EXPECT_DOUBLE_EQ(c.motivation(1), 40);
@@ -162,9 +168,7 @@ TEST(Controller, ThesisReadingsResetOncePerPeerAndCountPhiFromTheTask) {
   k.set = 1;
   comms.by_task[1] = {k};
   c.start(Time::zero());
-  for (int s = 1; s <= 30; ++s)
-    sim.schedule_at(Time::s(s) - Time::ms(1),
-                    [&comms, s] { comms.by_task[1][0].received = Time::s(s) - Time::ms(1); });
+  keep_fresh(sim, comms, 30);
   sim.schedule_at(Time::ms(10'700), [&comms] {
     comms.by_task[1][0].set = 2;
     comms.by_task[1][0].completed = 0b1;
@@ -204,9 +208,7 @@ TEST(Controller, WindowClaimsCountAPeerThatLeftUntilTauLatestBoardDropsItAtOnce)
     k.set = 1;
     comms.by_task[1] = {k};
     c.start(Time::zero());
-    for (int s = 1; s <= 5; ++s)
-      sim.schedule_at(Time::s(s) - Time::ms(1),
-                      [&comms, s] { comms.by_task[1][0].received = Time::s(s) - Time::ms(1); });
+    keep_fresh(sim, comms, 5);
     sim.schedule_at(Time::ms(5'500), [&comms] { comms.by_task[1][0].current = false; });
     sim.run_until(Time::ms(9'500));
     const bool window = rule == ClaimRule::window;
@@ -244,9 +246,7 @@ TEST(Controller, ThesisVariantFollowsAHandComputedFiveStageTrajectory) {
   k.set = 1;
   comms.by_task[1] = {k};
   c.start(Time::zero());
-  for (int s = 1; s <= 80; ++s)
-    sim.schedule_at(Time::s(s) - Time::ms(1),
-                    [&comms, s] { comms.by_task[1][0].received = Time::s(s) - Time::ms(1); });
+  keep_fresh(sim, comms, 80);
   for (int stage = 2; stage <= 4; ++stage)
     sim.schedule_at(Time::ms(10'000 * (stage - 1) - 500), [&comms, stage] {
       auto& cl = comms.by_task[1][0];
