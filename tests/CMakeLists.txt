@@ -137,6 +137,7 @@ set(layering_header_robot robot/chain_plant.hpp)
 set(layering_header_world world/world.hpp)
 set(layering_header_behavior behavior/gait_executor.hpp)
 set(layering_header_mission mission/mission.hpp)
+set(layering_header_analysis analysis/statistics.hpp)
 set(layering_header_sim sim/json.hpp)
 set(layering_forbidden
     des:phy des:mac des:robot des:world des:behavior des:mission des:sim
@@ -145,7 +146,8 @@ set(layering_forbidden
     world:robot world:mission world:sim
     robot:behavior robot:mission robot:sim
     behavior:mac behavior:robot behavior:mission behavior:sim
-    mission:sim)
+    mission:sim mission:analysis
+    analysis:sim)
 foreach(pair IN LISTS layering_forbidden)
   string(REPLACE ":" ";" parts ${pair})
   list(GET parts 0 layer)
@@ -174,7 +176,7 @@ endforeach()
 # No source below sim names nlohmann (see above).
 add_test(NAME layering_no_json_below_sim
          COMMAND ${CMAKE_COMMAND} -DROOT=${PROJECT_SOURCE_DIR}/src
-                 -DLAYERS=des,phy,mac,robot,world,behavior,mission
+                 -DLAYERS=des,phy,mac,robot,world,behavior,mission,analysis
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/layering/no_json_below_sim.cmake)
 
 # The code-shape limits of src/ (scripts/house_shape.py: file and function lengths, the

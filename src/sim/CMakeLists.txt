@@ -18,7 +18,7 @@ add_library(gremlins_sim
   experiments/phy_throughput.cpp)
 gremlins_layer(gremlins_sim sim)
 target_include_directories(gremlins_sim PUBLIC ${CMAKE_CURRENT_BINARY_DIR}/generated)
-target_link_libraries(gremlins_sim PUBLIC gremlins_des gremlins_phy gremlins_robot nlohmann_json::nlohmann_json)
+target_link_libraries(gremlins_sim PUBLIC gremlins_des gremlins_analysis gremlins_phy gremlins_robot nlohmann_json::nlohmann_json)
 target_sources(gremlins_sim PRIVATE experiments/robot_params.cpp experiments/motor_step.cpp
                experiments/battery_discharge.cpp experiments/climb.cpp
                experiments/climb_trials.cpp)

@@ -1,25 +1,6 @@
 #pragma once
-// Space-filling designs of a sweep: points of the unit cube [0, 1)^d and their mapping to
-// parameter values ("ranges").
-//
-// Methods (all reproducible from the sweep's seed; the random ones draw from the
-// des::RandomStreams stream "sweep/design" of (seed, run 0)):
-//   sobol   Sobol' points from Boost.Random's sobol engine (Joe and Kuo 2008 direction
-//           numbers, Gray-code order; Boost skips the all-zero first point). Optional
-//           randomisation `scramble`:
-//             "none"           the plain sequence (default; the seed does not matter)
-//             "digital_shift"  every coordinate's 64-bit integer XOR-ed with a random word
-//                              per dimension (keeps the net's stratification)
-//             "random_shift"   Cranley-Patterson rotation: u + s (mod 1), s per dimension
-//           Balance properties hold for sample counts that are powers of two.
-//   lhs     Latin hypercube: per dimension a random permutation of the N strata and a
-//           uniform position inside each stratum.
-//   random  independent uniform points.
-//
-// Saltelli scheme (sensitivity analysis, Saltelli et al. 2010): a 2d-dimensional design of
-// N points is split into matrices A (its first d columns) and B (its last d); the runs are
-// A, B and, for each key i, A_B^i (A with column i taken from B): N x (d + 2) rows,
-// laid out sample-major: row k * (d + 2) + 0 is A_k, + 1 is B_k, + 2 + i is (A_B^i)_k.
+// A sweep's ranges: mapping design coordinates to parameter values (the designs
+// themselves: analysis/design.hpp).
 //
 // Mapping a coordinate u in [0, 1) to a value (RangeAxis::value):
 //   {"lo", "hi"}                 lo + u (hi - lo)
@@ -32,19 +13,21 @@
 //   "sets": [k, ...] (1-based set numbers) only those elements take the value and the
 //   others keep the base experiment's (e.g. every set's lambda but the leader's).
 
-#include <cstdint>
 #include <string>
 #include <vector>
 
+#include "analysis/design.hpp"
 #include "sim/json.hpp"
 
 namespace gremlins::sim {
 
-enum class DesignMethod { kSobol, kLhs, kRandom };
-enum class Scramble { kNone, kDigitalShift, kRandomShift };
-
-const char* to_string(DesignMethod m);
-const char* to_string(Scramble s);
+using analysis::DesignMethod;
+using analysis::kMaxDesignCoordinates;
+using analysis::kMaxSobolDimensions;
+using analysis::saltelli_row;
+using analysis::Scramble;
+using analysis::to_string;
+using analysis::unit_points;
 
 struct RangeAxis {
   std::string path;  // dotted key of the base experiment
@@ -64,19 +47,5 @@ struct RangeAxis {
   // {"lo", "hi", "log"} or the list of choices, for the manifest and the summary.
   Json to_json() const;
 };
-
-// Largest number of unit-cube coordinates a design may hold (samples x columns): 2^25,
-// 256 MB of doubles.
-inline constexpr std::uint64_t kMaxDesignCoordinates = std::uint64_t{1} << 25;
-// Boost's default Sobol table covers this many dimensions.
-inline constexpr std::size_t kMaxSobolDimensions = 3667;
-
-// n points of [0, 1)^dims, row-major (point k's coordinate j at k * dims + j).
-// Preconditions: dims <= kMaxSobolDimensions for sobol, n * dims <= kMaxDesignCoordinates.
-std::vector<double> unit_points(DesignMethod method, Scramble scramble, std::size_t n,
-                                std::size_t dims, std::uint64_t seed);
-
-// The unit-cube row r (d coordinates) of a Saltelli scheme built on `points` (n x 2d).
-void saltelli_row(const std::vector<double>& points, std::size_t d, std::size_t r, double* out);
 
 }  // namespace gremlins::sim
