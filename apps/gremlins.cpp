@@ -39,6 +39,7 @@ const char* const kUsage =
     "                    [--trace PATH]\n"
     "       gremlins sweep FILE [--jobs N] [--out DIR] [--resume] [--quiet]\n"
     "       gremlins validate FILE [--set dotted.key=value]...   (an experiment or a sweep)\n"
+    "       gremlins resolve FILE [--set dotted.key=value]... [--seed N] [--run R]\n"
     "       gremlins describe [KIND]\n"
     "       gremlins replay TRACE -o PAGE.html [--budget-mb MB] [--pose-tolerance-m M]\n"
     "       gremlins --version\n";
@@ -196,6 +197,24 @@ int cmd_validate(const std::vector<std::string>& args) {
   return kOk;
 }
 
+// The experiment as `run` would run it, without running it: one JSON object on stdout.
+int cmd_resolve(const std::vector<std::string>& args) {
+  const auto vm = parse(args, experiment_options(true), "file", 1);
+  if (!vm.count("file")) throw UsageError("resolve needs a FILE");
+  if (vm.count("out") || vm.count("trace")) throw UsageError("resolve takes no --out or --trace");
+  const sim::ExperimentSpec spec = load(vm);
+  sim::Json doc = sim::Json::object();
+  doc["experiment"] = spec.name;
+  doc["kind"] = spec.kind;
+  doc["seed"] = spec.seed;
+  doc["run"] = spec.run;
+  doc["config"] = sim::resolve_experiment(spec, sim::builtin_registry());
+  for (const auto& w : sim::builtin_registry().find(spec.kind)->overridden(spec.params))
+    std::cerr << spec.source.file() << ": warning: " << w << "\n";
+  std::cout << doc.dump(2) << "\n";
+  return kOk;
+}
+
 int cmd_describe(const std::vector<std::string>& args) {
   po::options_description opts("options");
   opts.add_options()("kind", po::value<std::string>(), "experiment kind");
@@ -287,6 +306,7 @@ int main(int argc, char** argv) {
     if (command == "run") return cmd_run(args);
     if (command == "sweep") return cmd_sweep(args);
     if (command == "validate") return cmd_validate(args);
+    if (command == "resolve") return cmd_resolve(args);
     if (command == "describe") return cmd_describe(args);
     if (command == "replay") return cmd_replay(args);
     throw UsageError("unknown command \"" + command + "\"");
