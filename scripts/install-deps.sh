@@ -8,7 +8,7 @@ packages=(
   libsundials-dev libsuitesparse-dev
   nlohmann-json3-dev
   libgtest-dev libgmock-dev libbenchmark-dev
-  libboost-mpi-dev openmpi-bin python3-matplotlib python3-pil
+  libboost-mpi-dev openmpi-bin python3-matplotlib python3-pil python3-pandas
   chromium
   python3-openturns
   clang libclang-rt-14-dev

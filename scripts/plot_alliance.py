@@ -21,8 +21,9 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "python"))
 from plot_stats import die  # noqa: E402
-from trace import TraceError, active_intervals, end_time, motivation_curves, read_trace  # noqa: E402
+from gremlins.trace import TraceError, active_intervals, end_time, motivation_curves, read_trace  # noqa: E402
 
 
 def fsm_intervals(events, t_end):

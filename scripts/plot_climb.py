@@ -23,8 +23,9 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "python"))
 from plot_stats import die, load_results, mean_ci  # noqa: E402
-from trace import TraceError, end_time, read_trace  # noqa: E402
+from gremlins.trace import TraceError, end_time, read_trace  # noqa: E402
 
 MOVE = {1: ("extend", "#2ca02c"), -1: ("retract", "#ff7f0e"), 0: ("hold", "#c7c7c7")}
 

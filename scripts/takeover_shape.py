@@ -31,8 +31,9 @@ import sys
 import tempfile
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "python"))
 from plot_stats import die  # noqa: E402
-from trace import TraceError, read_trace  # noqa: E402
+from gremlins.trace import TraceError, read_trace  # noqa: E402
 
 
 def shape(header, events):

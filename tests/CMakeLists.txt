@@ -193,6 +193,11 @@ add_test(NAME replay_browser_test
          COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/replay/browser_test.py
                  $<TARGET_FILE:gremlins> ${PROJECT_SOURCE_DIR} --out ${CMAKE_BINARY_DIR}/replay-test)
 set_tests_properties(replay_browser_test PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)
+# The Python package python/gremlins (docs/python.md); skipped when pandas is missing.
+add_test(NAME python_package_test
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/python/package_test.py
+                 $<TARGET_FILE:gremlins> ${PROJECT_SOURCE_DIR})
+set_tests_properties(python_package_test PROPERTIES SKIP_RETURN_CODE 77)
 add_test(NAME plots_test COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli/plots_test.py
                                  $<TARGET_FILE:gremlins> ${PROJECT_SOURCE_DIR})
 # docs/figures against the documents: every block of numbers equals the table

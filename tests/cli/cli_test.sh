@@ -108,9 +108,9 @@ assert {"activate", "deactivate", "motivation", "board"} <= {e["ev"] for e in ev
 ' "$work/t.trace" && ok || bad "--trace events"
 # the climb's trace: gait states, samples and the outcome; none in the metrics
 "$bin" run "$src/experiments/climb.json" --trace "$work/c.trace" --out "$work/c.json" \
-  && PYTHONPATH="$src/scripts" python3 -c '
+  && PYTHONPATH="$src/python" python3 -c '
 import json, sys
-from trace import read_trace
+from gremlins.trace import read_trace
 h, evs = read_trace(sys.argv[1])
 assert h["kind"] == "climb" and h["robots"] == 3 and h["staircase"]["steps"] == 3
 assert [e["t"] for e in evs] == sorted(e["t"] for e in evs)
@@ -128,9 +128,9 @@ assert "trace" not in m and m["outcome"] == "success"
 # at the pose rate; the metrics outside the climb are those of the untraced run
 "$bin" run "$src/experiments/mission.json" --trace "$work/m.trace" --out "$work/m.json" \
   && "$bin" run "$src/experiments/mission.json" --out "$work/m0.json" \
-  && PYTHONPATH="$src/scripts" python3 -c '
+  && PYTHONPATH="$src/python" python3 -c '
 import json, sys
-from trace import read_trace
+from gremlins.trace import read_trace
 h, evs = read_trace(sys.argv[1])
 assert h["kind"] == "mission" and h["pose_rate_hz"] == 2 and h["staircase"]["pitch_m"] > 0
 assert [e["t"] for e in evs] == sorted(e["t"] for e in evs)

@@ -1,8 +1,9 @@
 """Reader of gremlins traces (docs/trace.md), shared by the plotting scripts and the replay
 tests. It reads versions 1 and 2 and refuses any other version with a message naming the
-file and the version.
+file and the version. Standard library only (no pandas): `gremlins.load_trace` gives the
+same records as a DataFrame.
 
-    from trace import read_trace, motivation_curves, active_intervals, poses, pose_at
+    from gremlins.trace import read_trace, motivation_curves, active_intervals, poses, pose_at
     header, events = read_trace("run.trace")
 
 Reader rules (docs/trace.md): unknown fields and unknown events are ignored; events are
