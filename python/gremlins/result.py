@@ -21,7 +21,8 @@ class Result:
                (nested objects flattened with dots; lists left out: they are in
                `documents`), `error` (None, or the failed run's message) and, when a sweep
                bound stopped a run, `stopped`. A metric named like one of the other
-               columns is `metrics.NAME`. Categorical metrics (ids, outcomes, names) keep
+               columns is `metrics.NAME`, a point key named like one of index ... run,
+               error, stopped (e.g. a grid over `seed`) `point.NAME`. Categorical metrics (ids, outcomes, names) keep
                their raw values in object columns. `.attrs["units"]`: {column: unit} where
                known (point keys, from `gremlins describe KIND --json` when the binary has
                it).
@@ -81,17 +82,17 @@ def build_result(records, categorical=(), point_units=None, **extra):
     ({key: value}), "replication", "seed", "run", "metrics" or, for a failed run, "error"
     (see Result). `categorical`: metric paths kept as raw values."""
     categorical = set(categorical)
-    points, metrics = {}, {}
-    for r in records:
-        points.update(dict.fromkeys(r.get("point") or {}))
-        metrics.update(dict.fromkeys(flatten(r.get("metrics") or {})))
+    flat = [flatten(r.get("metrics") or {}) for r in records]
+    point = [r.get("point") or {} for r in records]
+    points = list(dict.fromkeys(k for p in point for k in p))
+    metrics = list(dict.fromkeys(k for f in flat for k in f))
     meta = [c for c in _META if any(c in r for r in records)]
     get = lambda key: [r.get(key) for r in records]  # noqa: E731
     cols = {c: _column(get(c)) for c in meta if c in ("index", "point_index", "arm")}
-    cols.update({k: _column([(r.get("point") or {}).get(k) for r in records]) for k in points})
+    reserved = set(_META) | set(_TAIL)
+    cols.update({f"point.{k}" if k in reserved else k: _column([p.get(k) for p in point]) for k in points})
     cols.update({c: _column(get(c)) for c in meta if c not in cols})
-    taken = set(cols) | set(_TAIL)
-    flat = [flatten(r.get("metrics") or {}) for r in records]
+    taken = set(cols) | reserved
     for m in metrics:
         cols[f"metrics.{m}" if m in taken else m] = _column([f.get(m) for f in flat], m in categorical)
     cols["error"] = _column(get("error"), raw=True)

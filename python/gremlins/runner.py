@@ -1,6 +1,7 @@
 """`gremlins.run`: experiments run by the binary, one process per run, results cached."""
 import hashlib
 import json
+import numbers
 import os
 import sys
 import tempfile
@@ -129,7 +130,7 @@ def run(experiment, overrides=None, *, seed=1, run=0, trace=None, binary=None, c
     """
     exe = _binary.find_binary(binary)
     version = _binary.version_line(exe)
-    indices = [run] if isinstance(run, int) else [int(r) for r in run]
+    indices = [int(run)] if isinstance(run, numbers.Integral) else [int(r) for r in run]
     if trace is not None and len(indices) != 1:
         raise GremlinsError(f"trace= writes one run's trace; got {len(indices)} runs")
     cache = _Cache(cache_dir or default_cache_dir(), version, _binary.binary_sha256(exe))

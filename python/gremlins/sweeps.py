@@ -187,8 +187,8 @@ def sobol_indices(result_or_dir):
     """
     summary, where = _summary_of(result_or_dir)
     frame = _index_frame(summary, where, "sensitivity", ("first", "total"), "first")
-    order = [c for c in frame.columns if c not in ("first", "first_lo", "first_hi", "total", "total_lo", "total_hi")]
-    return frame[order + [c for c in ("first", "first_lo", "first_hi", "total", "total_lo", "total_hi") if c in frame]]
+    last = [c for c in ("first", "first_lo", "first_hi", "total", "total_lo", "total_hi") if c in frame]
+    return frame[[c for c in frame.columns if c not in last] + last]
 
 
 def morris_indices(result_or_dir):
@@ -210,5 +210,6 @@ def morris_indices(result_or_dir):
     name = "morris" if (summary.get("morris") or summary.get("morris_by_point")) else "sensitivity"
     frame = _index_frame(summary, where, name, ("mu", "mu_star", "sigma"), "mu_star")
     if frame.empty and name == "sensitivity":
-        raise GremlinsError(f"{where}: no \"morris\" block in the summary (a Sobol' block: see sobol_indices)")
+        raise GremlinsError(f"{where}: no \"morris\" block in the summary "
+                            "(it holds Sobol' indices: see sobol_indices)")
     return frame

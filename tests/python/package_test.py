@@ -16,7 +16,7 @@ import sys
 import tempfile
 
 try:
-    import pandas as pd
+    import pandas  # noqa: F401
 except ImportError:
     print("SKIP: pandas is not installed (apt-get install python3-pandas; scripts/install-deps.sh does)")
     sys.exit(77)
