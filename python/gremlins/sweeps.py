@@ -4,6 +4,7 @@ import json
 import math
 import os
 import shutil
+import sys
 from pathlib import Path
 
 import pandas as pd
@@ -13,9 +14,10 @@ from ._binary import GremlinsError
 from .result import Result, build_result
 
 
-def _sweep_argv(binary, sweep_file, out, overrides=None, jobs=None, resume=True, mpi_ranks=None):
+def _sweep_argv(binary, sweep_file, out, overrides=None, jobs=None, resume=True, mpi_ranks=None,
+                quiet=True):
     """The command `sweep` runs (a list of arguments)."""
-    argv = [binary, "sweep", os.fspath(sweep_file), "--out", os.fspath(out), "--quiet"]
+    argv = [binary, "sweep", os.fspath(sweep_file), "--out", os.fspath(out)] + (["--quiet"] if quiet else [])
     if resume:
         argv.append("--resume")
     if jobs is not None:
@@ -51,7 +53,10 @@ def sweep(sweep_file, out, *, overrides=None, jobs=None, resume=True, mpi_ranks=
     raises GremlinsError with the binary's message.
     """
     exe = _binary.find_binary(binary)
-    argv = _sweep_argv(exe, sweep_file, out, overrides, jobs, resume, mpi_ranks)
+    # Progress: without --quiet the binary (its stderr a pipe) prints a line every few
+    # seconds, which call() forwards; wanted only when our stderr is a terminal.
+    argv = _sweep_argv(exe, sweep_file, out, overrides, jobs, resume, mpi_ranks,
+                       quiet=not sys.stderr.isatty())
     rc, _, err = _binary.call(argv, forward_stderr=True)
     if rc not in (0, 1) or not (Path(out) / "results.jsonl").exists():
         raise GremlinsError(err.strip() or f"{' '.join(argv)}: exited with status {rc}")
