@@ -31,7 +31,9 @@ class Result:
                `index` joins it to `runs`. `.attrs["units"]`: {series name: unit}.
     build      dict: the documents' "build" record (version, git_describe, build_type), and
                `binary`, `version_line` when a binary was run or consulted.
-    documents  the result documents (a sweep: its results.jsonl lines), in row order.
+    documents  the result documents in row order: a sweep's results.jsonl lines; for `run`
+               each document with "index", "point" and "replication" added as in those
+               lines (a failed run: experiment, kind, seed, run and error).
     summary    a sweep's summary.json as a dict (None for `run`, or before a sweep finished).
     manifest   a sweep's sweep.json as a dict (None for `run`).
     directory  a sweep's output folder (None for `run`).
