@@ -32,6 +32,8 @@ gremlins_test(sim_tests
   sim/alliance_world_test.cpp
   sim/design_test.cpp
   sim/sensitivity_test.cpp
+  sim/morris_test.cpp
+  sim/sweep_screening_test.cpp
   sim/phy_params_test.cpp
   sim/mac_team_test.cpp
   sim/config_error_test.cpp

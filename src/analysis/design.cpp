@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <boost/random/sobol.hpp>
 #include <cmath>
+#include <stdexcept>
 
 #include "des/random_streams.hpp"
 
@@ -32,6 +33,8 @@ const char* to_string(DesignMethod m) {
       return "lhs";
     case DesignMethod::kRandom:
       return "random";
+    case DesignMethod::kMorris:
+      return "morris";
   }
   return "?";
 }
@@ -94,6 +97,8 @@ std::vector<double> unit_points(DesignMethod method, Scramble scramble, std::siz
     case DesignMethod::kRandom:
       for (auto& u : out) u = unit_from_bits(rng());
       break;
+    case DesignMethod::kMorris:
+      throw std::invalid_argument("unit_points: Morris trajectories come from morris_trajectories");
   }
   return out;
 }

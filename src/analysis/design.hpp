@@ -15,6 +15,8 @@
 //   lhs     Latin hypercube: per dimension a random permutation of the N strata and a
 //           uniform position inside each stratum.
 //   random  independent uniform points.
+//   morris  Morris one-at-a-time trajectories on a p-level grid: drawn by
+//           morris_trajectories (analysis/morris.hpp), not by unit_points.
 //
 // Saltelli scheme (sensitivity analysis, Saltelli et al. 2010): a 2d-dimensional design of
 // N points is split into matrices A (its first d columns) and B (its last d); the runs are
@@ -27,7 +29,7 @@
 
 namespace gremlins::analysis {
 
-enum class DesignMethod { kSobol, kLhs, kRandom };
+enum class DesignMethod { kSobol, kLhs, kRandom, kMorris };
 enum class Scramble { kNone, kDigitalShift, kRandomShift };
 
 const char* to_string(DesignMethod m);
@@ -39,7 +41,8 @@ inline constexpr std::uint64_t kMaxDesignCoordinates = std::uint64_t{1} << 25;
 inline constexpr std::size_t kMaxSobolDimensions = 3667;
 
 // n points of [0, 1)^dims, row-major (point k's coordinate j at k * dims + j).
-// Preconditions: dims <= kMaxSobolDimensions for sobol, n * dims <= kMaxDesignCoordinates.
+// Preconditions: dims <= kMaxSobolDimensions for sobol, n * dims <= kMaxDesignCoordinates;
+// method is not morris (std::invalid_argument).
 std::vector<double> unit_points(DesignMethod method, Scramble scramble, std::size_t n,
                                 std::size_t dims, std::uint64_t seed);
 

@@ -50,13 +50,6 @@ SobolEstimate estimate(std::span<const double> y, std::size_t d,
   return e;
 }
 
-std::array<double, 2> percentile_ci(std::vector<double>& v) {
-  std::erase_if(v, [](double x) { return std::isnan(x); });
-  if (v.empty()) return {kNaN, kNaN};
-  std::sort(v.begin(), v.end());
-  return {quantile_sorted(v, 0.025), quantile_sorted(v, 0.975)};
-}
-
 }  // namespace
 
 SobolEstimate sobol_indices(std::span<const double> y, std::size_t d) {
@@ -87,8 +80,8 @@ SobolAnalysis analyse_sobol(std::span<const double> y, std::size_t d, std::size_
     }
   }
   for (std::size_t i = 0; i < d; ++i) {
-    a.first_ci95[i] = percentile_ci(first[i]);
-    a.total_ci95[i] = percentile_ci(total[i]);
+    a.first_ci95[i] = percentile_ci95(first[i]);
+    a.total_ci95[i] = percentile_ci95(total[i]);
   }
   return a;
 }

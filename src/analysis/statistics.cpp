@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <boost/math/distributions/students_t.hpp>
 #include <cmath>
+#include <limits>
 
 namespace gremlins::analysis {
 
@@ -12,6 +13,44 @@ double quantile_sorted(std::span<const double> sorted, double q) {
   const auto lo = static_cast<std::size_t>(std::floor(h));
   const std::size_t hi = std::min(lo + 1, sorted.size() - 1);
   return sorted[lo] + (h - static_cast<double>(lo)) * (sorted[hi] - sorted[lo]);
+}
+
+std::array<double, 2> percentile_ci95(std::vector<double>& v) {
+  std::erase_if(v, [](double x) { return std::isnan(x); });
+  if (v.empty()) {
+    return {std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::quiet_NaN()};
+  }
+  std::sort(v.begin(), v.end());
+  return {quantile_sorted(v, 0.025), quantile_sorted(v, 0.975)};
+}
+
+ReplicationNoise replication_noise(std::span<const double> values, std::size_t rows,
+                                   std::size_t reps) {
+  constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+  ReplicationNoise n;
+  const double count = static_cast<double>(rows * reps);
+  double sum = 0;
+  for (const double v : values) sum += v;
+  const double grand = sum / count;
+  double ss_within = 0, ss_total = 0, ss_means = 0;
+  for (std::size_t k = 0; k < rows; ++k) {
+    const auto row = values.subspan(k * reps, reps);
+    double s = 0;
+    for (const double v : row) s += v;
+    const double mean = s / static_cast<double>(reps);
+    for (const double v : row) {
+      ss_within += (v - mean) * (v - mean);
+      ss_total += (v - grand) * (v - grand);
+    }
+    ss_means += (mean - grand) * (mean - grand);
+  }
+  n.within_variance = ss_within / (static_cast<double>(rows) * static_cast<double>(reps - 1));
+  n.total_variance = count > 1 ? ss_total / (count - 1) : kNaN;
+  const double var_means = rows > 1 ? ss_means / static_cast<double>(rows - 1) : kNaN;
+  n.share = n.total_variance > 0 ? n.within_variance / n.total_variance : kNaN;
+  n.share_of_means =
+      var_means > 0 ? n.within_variance / static_cast<double>(reps) / var_means : kNaN;
+  return n;
 }
 
 Summary summarize(std::span<double> values) {

@@ -5,8 +5,10 @@
 //   quantiles p05, p25, p50, p75, p95 (linear interpolation between order statistics,
 //   "type 7", the default of R and numpy).
 
+#include <array>
 #include <cstddef>
 #include <span>
+#include <vector>
 
 namespace gremlins::analysis {
 
@@ -22,5 +24,26 @@ Summary summarize(std::span<double> values);
 
 // Quantile q in [0, 1] of sorted values (type 7).
 double quantile_sorted(std::span<const double> sorted, double q);
+
+// The 2.5 % and 97.5 % quantiles (type 7) of the non-NaN values of `v` (a percentile
+// bootstrap interval); NaN, NaN if none. `v` is filtered and sorted in place.
+std::array<double, 2> percentile_ci95(std::vector<double>& v);
+
+// How much of a metric's spread is run-to-run noise, from `rows` design rows of `reps`
+// replications each (values row-major: row k's replication j at k * reps + j; reps >= 2):
+//   within_variance  the pooled within-row variance, sum_k sum_j (y_kj - ybar_k)^2 /
+//                    (rows (reps - 1)): the noise variance of a single run
+//   total_variance   the sample variance of all rows x reps values
+//   share            within_variance / total_variance: the noise's share of the variance
+//                    of single runs
+//   share_of_means   (within_variance / reps) / (sample variance of the row means): the
+//                    noise's share of the variance of the row means, on which indices are
+//                    computed (its expectation for additive noise independent between rows)
+// A ratio with a zero denominator is NaN.
+struct ReplicationNoise {
+  double within_variance = 0, total_variance = 0, share = 0, share_of_means = 0;
+};
+ReplicationNoise replication_noise(std::span<const double> values, std::size_t rows,
+                                   std::size_t reps);
 
 }  // namespace gremlins::analysis

@@ -35,6 +35,7 @@ target_sources(gremlins_sim PRIVATE trace.cpp alliance_trace.cpp experiments/all
                experiments/alliance_world.cpp experiments/alliance_takeover.cpp
                experiments/alliance_tasks.cpp)
 target_sources(gremlins_sim PRIVATE design.cpp sensitivity.cpp experiments/ishigami.cpp)
+target_sources(gremlins_sim PRIVATE sweep_morris.cpp sweep_analysis.cpp)
 # The HTML replay: the page template is compiled in (replay_page.hpp).
 file(READ ${CMAKE_CURRENT_SOURCE_DIR}/replay_page.html GREMLINS_REPLAY_PAGE_TEXT)
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/replay_page.html)

@@ -24,4 +24,27 @@ Json to_json(const SobolAnalysis& a, const std::vector<std::string>& keys) {
   return out;
 }
 
+Json to_json(const analysis::MorrisAnalysis& a, const std::vector<std::string>& keys) {
+  const auto ci = [](const std::array<double, 2>& c) {
+    return Json{number_or_null(c[0]), number_or_null(c[1])};
+  };
+  Json out = Json::object();
+  for (std::size_t i = 0; i < keys.size(); ++i) {
+    out[keys[i]] = {{"mu", number_or_null(a.estimate.mu[i])},
+                    {"mu_star", number_or_null(a.estimate.mu_star[i])},
+                    {"sigma", number_or_null(a.estimate.sigma[i])},
+                    {"mu_ci95", ci(a.mu_ci95[i])},
+                    {"mu_star_ci95", ci(a.mu_star_ci95[i])},
+                    {"sigma_ci95", ci(a.sigma_ci95[i])}};
+  }
+  return out;
+}
+
+Json to_json(const analysis::ReplicationNoise& n) {
+  return {{"within_variance", number_or_null(n.within_variance)},
+          {"total_variance", number_or_null(n.total_variance)},
+          {"share", number_or_null(n.share)},
+          {"share_of_means", number_or_null(n.share_of_means)}};
+}
+
 }  // namespace gremlins::sim

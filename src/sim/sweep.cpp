@@ -21,8 +21,8 @@
 #include "des/run_budget.hpp"
 #include "sim/atomic_file.hpp"
 #include "sim/runner.hpp"
-#include "sim/sensitivity.hpp"
 #include "sim/statistics.hpp"
+#include "sim/sweep_analysis.hpp"
 
 namespace gremlins::sim {
 
@@ -345,54 +345,13 @@ Json summarize_sweep(const SweepSpec& spec, const std::string& results_path) {
   }
   out["points"] = std::move(list);
 
-  if (spec.design && spec.design->sensitivity) {
-    // Indices per grid point on the replication means of each design row; a metric with
-    // any missing value in the grid point gets only the count of missing values.
-    const std::size_t rows = spec.design_rows(), d = spec.ranges.size();
-    std::vector<std::string> keys;
-    for (const auto& r : spec.ranges) keys.push_back(r.path);
-    Json by_point = Json::array();
-    for (std::size_t g = 0; g < spec.grid_points(); ++g) {
-      Json block = Json::object();
-      for (const auto& k : order) {
-        std::vector<double> y(rows);
-        std::size_t missing = 0;
-        for (std::size_t r = 0; r < rows; ++r) {
-          const PointData& p = points[g * rows + r];
-          const auto it = p.values.find(k);
-          const std::size_t have = it == p.values.end() ? 0 : it->second.size();
-          missing += spec.replications_of_point(g * rows + r) - have;
-          if (have == 0) continue;
-          double sum = 0;
-          for (const double v : it->second) sum += v;
-          y[r] = sum / static_cast<double>(have);
-        }
-        if (missing > 0) {
-          block[k] = {{"nulls", missing}};
-          continue;
-        }
-        block[k] = to_json(analyse_sobol(y, d, spec.design->bootstrap, spec.seed), keys);
-      }
-      if (spec.grid.empty()) {
-        out["sensitivity"] = block;
-      } else {
-        by_point.push_back(
-            {{"grid_point", g}, {"point", spec.grid_point(g)}, {"sensitivity", block}});
-      }
-    }
-    if (!spec.grid.empty()) {
-      if (spec.grid_points() == 1) out["sensitivity"] = by_point[0]["sensitivity"];
-      out["sensitivity_by_point"] = std::move(by_point);
-    }
-    out["sensitivity_method"] = {
-        {"scheme", "Saltelli et al. 2010: A, B and A_B^i, samples x (keys + 2) runs"},
-        {"first", "Saltelli et al. 2010 (Sobol' 2007, Mauntz-Kucherenko)"},
-        {"total", "Jansen 1999"},
-        {"replications", "indices on each design row's mean over its replications"},
-        {"ci95", "percentile bootstrap over the samples (approximate over quasi-random rows)"},
-        {"bootstrap", spec.design->bootstrap},
-        {"samples", spec.design->samples}};
-  }
+  add_design_analysis(
+      spec, order,
+      [&points](std::size_t p, const std::string& k) {
+        const auto it = points[p].values.find(k);
+        return it == points[p].values.end() ? nullptr : &it->second;
+      },
+      out);
   return out;
 }
 

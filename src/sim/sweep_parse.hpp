@@ -36,6 +36,19 @@ std::optional<std::uint64_t> grid_size_within(const std::vector<GridAxis>& axes,
 // Sets `out[axis.path]` for the axes' point g (first axis slowest).
 void put_grid_point(const std::vector<GridAxis>& axes, std::size_t g, Json& out);
 
+// The Morris keys of `design` (sweep_morris.cpp): for method morris reads "trajectories"
+// and "levels" into `spec` and returns true; otherwise rejects them and returns false.
+bool parse_morris_design(const Json& d, const ConfigSource& src, DesignSpec& spec);
+
+// "analysis.screening" (a Morris design only), after the design.
+void parse_screening(const Json& analysis, const ConfigSource& src, SweepSpec& s);
+
+// Checks the size of a Morris design and draws its trajectories into s.unit.
+void draw_morris(const Json& doc, const ConfigSource& src, std::uint64_t grid_points, SweepSpec& s);
+
+// The "design" object of canonical() for a Morris design.
+Json morris_design_json(const DesignSpec& d);
+
 // The "arms" of the sweep document, if any (after the grid and the replications).
 void parse_arms(const Json& doc, const ConfigSource& src, std::uint64_t grid_points, SweepSpec& s);
 

@@ -128,12 +128,12 @@ RangeAxis parse_range(const std::string& key, const Json& r, const ConfigSource&
 
 DesignSpec parse_design(const Json& d, const ConfigSource& src) {
   if (!d.is_object()) src.fail("design", "an object {\"method\", \"samples\"}", &d);
-  reject_unknown(d, {"method", "samples", "scramble"}, src, "design");
+  reject_unknown(d, {"method", "samples", "scramble", "trajectories", "levels"}, src, "design");
   DesignSpec spec;
-  const std::vector<std::string> methods{"sobol", "lhs", "random"};
+  const std::vector<std::string> methods{"sobol", "lhs", "random", "morris"};
+  const char* one_of = "one of \"sobol\", \"lhs\", \"random\", \"morris\"";
   if (!d.contains("method") || !d["method"].is_string())
-    src.fail("design.method", "one of \"sobol\", \"lhs\", \"random\"",
-             d.contains("method") ? &d["method"] : nullptr);
+    src.fail("design.method", one_of, d.contains("method") ? &d["method"] : nullptr);
   const std::string m = d["method"].get<std::string>();
   if (m == "sobol") {
     spec.method = DesignMethod::kSobol;
@@ -141,13 +141,16 @@ DesignSpec parse_design(const Json& d, const ConfigSource& src) {
     spec.method = DesignMethod::kLhs;
   } else if (m == "random") {
     spec.method = DesignMethod::kRandom;
+  } else if (m == "morris") {
+    spec.method = DesignMethod::kMorris;
   } else {
     const std::string near = nearest_key(m, methods);
-    src.fail("design.method",
-             "one of \"sobol\", \"lhs\", \"random\"" +
-                 (near.empty() ? std::string() : " (did you mean \"" + near + "\"?)"),
-             &d["method"]);
+    src.fail(
+        "design.method",
+        std::string(one_of) + (near.empty() ? std::string() : " (did you mean \"" + near + "\"?)"),
+        &d["method"]);
   }
+  if (sweep_parse::parse_morris_design(d, src, spec)) return spec;
   if (!d.contains("samples") || !d["samples"].is_number_unsigned() ||
       d["samples"].get<std::uint64_t>() < 1)
     src.fail("design.samples", "an integer >= 1", d.contains("samples") ? &d["samples"] : nullptr);
@@ -283,7 +286,7 @@ void parse_analysis(const Json& doc, const ConfigSource& src, SweepSpec& s) {
   if (doc.contains("analysis")) {
     const Json& a = doc["analysis"];
     if (!a.is_object()) src.fail("analysis", "an object {\"sensitivity\": true}", &a);
-    reject_unknown(a, {"sensitivity", "bootstrap"}, src, "analysis");
+    reject_unknown(a, {"sensitivity", "screening", "bootstrap"}, src, "analysis");
     bool sensitivity = false;
     if (a.contains("sensitivity")) {
       if (!a["sensitivity"].is_boolean())
@@ -305,10 +308,12 @@ void parse_analysis(const Json& doc, const ConfigSource& src, SweepSpec& s) {
       const Json& b = a["bootstrap"];
       if (!b.is_number_integer() || b.get<std::int64_t>() < 0 || b.get<std::int64_t>() > 100'000)
         src.fail("analysis.bootstrap", "an integer in [0, 100000]", &b);
-      if (!s.design) src.fail("analysis.bootstrap", "a sweep with a sensitivity analysis", &b);
+      if (!s.design)
+        src.fail("analysis.bootstrap", "a sweep with a sensitivity or screening analysis", &b);
       s.design->bootstrap = b.get<std::uint64_t>();
     }
     if (s.design) s.design->sensitivity = sensitivity;
+    sweep_parse::parse_screening(a, src, s);
   }
 }
 
@@ -316,6 +321,8 @@ void parse_analysis(const Json& doc, const ConfigSource& src, SweepSpec& s) {
 // its unit points.
 void draw_design(const Json& doc, const ConfigSource& src, std::uint64_t grid_points,
                  SweepSpec& s) {
+  if (s.design->method == DesignMethod::kMorris)
+    return sweep_parse::draw_morris(doc, src, grid_points, s);
   const std::size_t d = s.ranges.size();
   const std::size_t cols = s.design->sensitivity ? 2 * d : d;
   if (s.design->method == DesignMethod::kSobol && cols > kMaxSobolDimensions)
@@ -424,6 +431,7 @@ std::size_t SweepSpec::grid_points() const {
 
 std::size_t SweepSpec::design_rows() const {
   if (!design) return 1;
+  if (design->method == DesignMethod::kMorris) return design->trajectories * (ranges.size() + 1);
   return design->sensitivity ? design->samples * (ranges.size() + 2) : design->samples;
 }
 
@@ -488,13 +496,17 @@ Json SweepSpec::canonical() const {
   out["replications"] = replications;
   out["seed"] = seed;
   if (design) {
-    out["design"] = {{"method", to_string(design->method)},
-                     {"samples", design->samples},
-                     {"scramble", to_string(design->scramble)}};
+    const bool morris = design->method == DesignMethod::kMorris;
+    out["design"] = morris ? sweep_parse::morris_design_json(*design)
+                           : Json{{"method", to_string(design->method)},
+                                  {"samples", design->samples},
+                                  {"scramble", to_string(design->scramble)}};
     Json r = Json::object();
     for (const auto& a : ranges) r[a.path] = a.to_json();
     out["ranges"] = std::move(r);
-    out["analysis"] = {{"sensitivity", design->sensitivity}, {"bootstrap", design->bootstrap}};
+    out["analysis"] = {
+        {morris ? "screening" : "sensitivity", morris ? design->screening : design->sensitivity},
+        {"bootstrap", design->bootstrap}};
   }
   if (max_events) out["max_events"] = max_events;
   if (max_wall_s > 0) out["max_wall_s"] = max_wall_s;

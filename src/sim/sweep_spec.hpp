@@ -12,6 +12,7 @@
 //     },
 //     "design": {"method": "sobol" | "lhs" | "random", "samples": 512,
 //                "scramble": "none" | "digital_shift" | "random_shift"},   (sobol only)
+//            or {"method": "morris", "trajectories": 20, "levels": 4}  (analysis/morris.hpp)
 //     "ranges": {                      the design's keys (dotted, not also in the grid)
 //       "mac.psi": {"lo": 0.1, "hi": 10, "log": true},
 //       "layout": ["ring", "line"]     a list of choices, picked by index
@@ -22,7 +23,7 @@
 //        "grid": {"robots": [3, 10]},  the arm's own grid (the grid's syntax),
 //        "replications": 5}            and its runs per point (default: the sweep's)
 //     ],
-//     "analysis": {"sensitivity": true, "bootstrap": 1000},
+//     "analysis": {"sensitivity": true, "bootstrap": 1000},   (sobol; "screening": morris)
 //     "max_events": 10000000,          per run: events over all its kernels (optional)
 //     "max_wall_s": 600,               per run: wall-clock safety net (optional)
 //     "replications": 10,              runs per point, default 1
@@ -31,7 +32,8 @@
 //
 // Points are the grid's points (the cartesian product, first key slowest) times the
 // design's rows (sim/design.hpp: its samples, or with "analysis": {"sensitivity": true}
-// the Saltelli scheme of samples x (d + 2) rows for d ranged keys), grid point major:
+// the Saltelli scheme of samples x (d + 2) rows for d ranged keys; for morris the
+// trajectories x (d + 1) rows), grid point major:
 // point p is grid point p / rows with design row p % rows. Runs are the points times the
 // replications; run index i is point i / replications, replication i % replications.
 // The design depends only on the sweep's seed (and, for sobol without scrambling, on
@@ -82,10 +84,12 @@ struct SweepArm {
 
 struct DesignSpec {
   DesignMethod method = DesignMethod::kSobol;
-  std::uint64_t samples = 0;
+  std::uint64_t samples = 0;  // sobol, lhs, random
   Scramble scramble = Scramble::kNone;
-  bool sensitivity = false;        // Saltelli scheme and Sobol indices in the summary
-  std::uint64_t bootstrap = 1000;  // resamples for the indices' intervals
+  std::uint64_t trajectories = 0, levels = 4;  // morris
+  bool sensitivity = false;                    // Saltelli scheme and Sobol indices in the summary
+  bool screening = false;                      // Morris elementary effects in the summary
+  std::uint64_t bootstrap = 1000;              // resamples for the indices' intervals
 };
 
 class SweepSpec {
