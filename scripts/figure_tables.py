@@ -11,6 +11,7 @@ same run that draws the figure:
     figure_tables.py impatience SUMMARY.json           --out docs/figures/sweep-alliance-impatience.md
     figure_tables.py tasks SUMMARY.json                --out docs/figures/sweep-alliance-tasks.md
     figure_tables.py ishigami SUMMARY.json RESULTS.jsonl --out docs/figures/ishigami-sobol.md
+    figure_tables.py ishigami-morris SUMMARY.json      --out docs/figures/ishigami-morris.md
     figure_tables.py takeover-sobol SUMMARY.json RESULTS.jsonl --out docs/figures/alliance-takeover-sobol.md
     figure_tables.py mission-sobol SUMMARY.json RESULTS.jsonl --out docs/figures/mission-sobol.md
     figure_tables.py docking RESULT.json               --out docs/figures/docking-fig79.md
@@ -341,6 +342,39 @@ def ishigami(a):
     return out
 
 
+def ishigami_morris(a):
+    """mu, mu*, sigma of the Ishigami inputs with their intervals, beside their exact values
+    under the Morris design with p = 4 levels (a = 7, b = 0.1; tests/sim/morris_test.cpp)."""
+    path = a.inputs[0]
+    s = load_json(path, "a sweep's summary.json")
+    if "screening" not in s:
+        die(f"{path}: key 'screening': expected a Morris screening block")
+    b = metric_block(path, s["screening"], "y")
+    d = s.get("design", {})
+    exact = {}
+    if d.get("levels") == 4:
+        sn, pi4 = math.sin(math.pi / 3), math.pi ** 4
+        hi, lo = 1.5 * sn * (1 + 0.1 * pi4), 1.5 * sn * (1 + 0.1 * pi4 / 81)
+        e3 = 1.5 * 0.1 * (pi4 - pi4 / 81) * sn
+        exact = {"x1": ((hi + lo) / 2, (hi + lo) / 2, (hi - lo) / 2), "x2": (0.0, 7.875, 7.875),
+                 "x3": (0.0, e3 / 2, e3 / math.sqrt(2))}
+
+    def cell(v, name, i):
+        known = f" ({dec(exact[k][i], 2)})" if k in exact else ""
+        ci = v[f"{name}_ci95"]
+        return f"{dec(v[name], 2)}{known} [{dec(ci[0], 2)}, {dec(ci[1], 2)}]"
+
+    rows = []
+    for k, v in b.items():
+        rows.append([k] + [cell(v, n, i) for i, n in enumerate(("mu", "mu_star", "sigma"))])
+    out = table(["key", "mu (exact) [95 %]", "mu* (exact) [95 %]", "sigma (exact) [95 %]"], rows, ["---"] * 4)
+    m = s.get("screening_method", {})
+    out += ["", f"r = {d.get('trajectories')} trajectories, p = {d.get('levels')} levels (Delta = "
+                f"{dec(m.get('delta'), 3)}), {s.get('runs')} runs, {s.get('failed')} failed, "
+                f"{m.get('bootstrap')} bootstrap resamples over the trajectories; effects on the unit scale."]
+    return out
+
+
 def takeover_sobol(a):
     path = a.inputs[0]
     s = load_json(path, "a sweep's summary.json")
@@ -562,7 +596,7 @@ def check(a):
 
 
 TABLES = {"alliance": alliance, "observers": observers, "tau-mac": tau_mac, "impatience": impatience, "tasks": tasks,
-          "ishigami": ishigami, "takeover-sobol": takeover_sobol, "mission-sobol": mission_sobol,
+          "ishigami": ishigami, "ishigami-morris": ishigami_morris, "takeover-sobol": takeover_sobol, "mission-sobol": mission_sobol,
           "docking": docking}
 
 

@@ -36,7 +36,7 @@ PY=/usr/bin/python3
 JOBS=${GREMLINS_JOBS:-2}
 
 # NAME -> the files it writes in docs/figures (the order is the run order of no NAME).
-NAMES=(alliance observers tau-mac impatience tasks phold ishigami takeover-sobol mission-sobol
+NAMES=(alliance observers tau-mac impatience tasks phold ishigami ishigami-morris takeover-sobol mission-sobol
        climb-times climb-lifts mac docking mission replay impatience-scale)
 declare -A OUTPUTS=(
   [alliance]="alliance-takeover-active.png alliance-takeover-motivation.png alliance-takeover.md"
@@ -46,6 +46,7 @@ declare -A OUTPUTS=(
   [tasks]="sweep-alliance-tasks_ratio_to_optimal.png sweep-alliance-tasks.md"
   [phold]="sweep-phold_events_per_simulated_s.png"
   [ishigami]="ishigami-sobol_sobol_y.png ishigami-sobol.md"
+  [ishigami-morris]="ishigami-morris_morris_y.png ishigami-morris.md"
   [takeover-sobol]="alliance-takeover-sobol_sobol_takeover_time_s_g1.png alliance-takeover-sobol_sobol_overlap_s_g1.png alliance-takeover-sobol.md"
   [mission-sobol]="mission-sobol_sobol_chain_time_s.png mission-sobol.md"
   [climb-times]="climb-times.png"
@@ -75,7 +76,8 @@ mkdir -p "$F" "$O"
 small() { if [ $QUICK = 1 ]; then echo "$2"; else echo "$1"; fi; }
 
 # sweep EXPERIMENT.json OUT_DIR: the sweep into OUT_DIR (fresh); in quick mode a copy with at
-# most 2 replications (also per arm) and 32 Sobol' samples, its base file resolved.
+# most 2 replications (also per arm), 32 Sobol' samples and 10 Morris trajectories, its base
+# file resolved.
 sweep() {
   local file=$1 out=$2
   if [ $QUICK = 1 ]; then
@@ -91,8 +93,10 @@ d["replications"] = min(d.get("replications", 1), 2)
 for arm in d.get("arms", []):
     if "replications" in arm:
         arm["replications"] = min(arm["replications"], 2)
-if "design" in d:
-    d["design"]["samples"] = min(d["design"].get("samples", 32), 32)
+if "samples" in d.get("design", {}):
+    d["design"]["samples"] = min(d["design"]["samples"], 32)
+if "trajectories" in d.get("design", {}):
+    d["design"]["trajectories"] = min(d["design"]["trajectories"], 10)
 json.dump(d, open(dst, "w"), indent=1)
 PY
     file=$q
@@ -143,6 +147,11 @@ fig_ishigami() {
   sweep experiments/sweep-ishigami.json "$O/ishigami-sobol"
   $PY scripts/plot_sensitivity.py "$O/ishigami-sobol/summary.json" --out "$F"
   tables ishigami "$O/ishigami-sobol/summary.json" "$O/ishigami-sobol/results.jsonl" --out "$F/ishigami-sobol.md"
+}
+fig_ishigami_morris() {
+  sweep experiments/sweep-ishigami-morris.json "$O/ishigami-morris"
+  $PY scripts/plot_sensitivity.py "$O/ishigami-morris/summary.json" --out "$F"
+  tables ishigami-morris "$O/ishigami-morris/summary.json" --out "$F/ishigami-morris.md"
 }
 fig_takeover_sobol() {
   local o="$O/alliance-takeover-sobol"

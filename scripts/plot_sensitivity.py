@@ -1,10 +1,14 @@
 #!/usr/bin/python3
 """Plot the Sobol' indices of a sensitivity sweep (summary.json with "sensitivity" or
 "sensitivity_by_point"): one PNG per metric (and grid point), first-order and total
-indices of every ranged key as bars with their bootstrap 95 % intervals.
+indices of every ranged key as bars with their bootstrap 95 % intervals. For a Morris
+screening sweep ("screening" or "screening_by_point") one mu*-sigma scatter per metric
+(and grid point): each key a dot with its bootstrap 95 % intervals on both axes, and the
+line sigma = mu* (keys above it act mostly through interactions or non-linearity).
 
   /usr/bin/python3 scripts/plot_sensitivity.py out/ishigami-sobol/summary.json --metric y \
       --out docs/figures
+  /usr/bin/python3 scripts/plot_sensitivity.py out/ishigami-morris/summary.json --out docs/figures
 """
 import argparse
 import json
@@ -49,23 +53,51 @@ def plot_block(name, title, block, out):
     print(out)
 
 
+def plot_morris(title, block, out):
+    keys = [k for k in block if block[k]["mu_star"] is not None]
+    fig, ax = plt.subplots(figsize=(4.8, 4.0))
+    top = 0.0
+    for k in keys:
+        m, sd = block[k]["mu_star"], block[k]["sigma"] or 0.0
+        mlo, mhi = (v if v is not None else m for v in block[k]["mu_star_ci95"])
+        slo, shi = (v if v is not None else sd for v in block[k]["sigma_ci95"])
+        ax.errorbar([m], [sd], xerr=[[max(0.0, m - mlo)], [max(0.0, mhi - m)]],
+                    yerr=[[max(0.0, sd - slo)], [max(0.0, shi - sd)]], fmt="o", capsize=3)
+        ax.annotate(k, (m, sd), textcoords="offset points", xytext=(5, 5), fontsize=8)
+        top = max(top, mhi, shi)
+    top = top * 1.1 if top > 0 else 1.0
+    ax.plot([0, top], [0, top], color="grey", linewidth=0.8, linestyle="--", label="sigma = mu*")
+    ax.set_xlim(0, top)
+    ax.set_ylim(0, top)
+    ax.set_xlabel("mu* (mean |elementary effect|, unit scale)")
+    ax.set_ylabel("sigma (sd of the elementary effects)")
+    ax.set_title(title, fontsize=9)
+    ax.legend(fontsize=8, loc="upper left")
+    fig.tight_layout()
+    fig.savefig(out, dpi=120)
+    plt.close(fig)
+    print(out)
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    ap.add_argument("summary", help="summary.json of a sweep with \"analysis\": {\"sensitivity\": true}")
+    ap.add_argument("summary", help="summary.json of a sweep with \"analysis\": {\"sensitivity\": true} "
+                    "or {\"screening\": true}")
     ap.add_argument("--metric", action="append", help="metric to plot (repeatable; default: all)")
     ap.add_argument("--out", default=".", help="folder for the PNG files")
     args = ap.parse_args()
     with open(args.summary) as f:
         s = json.load(f)
     blocks = []
-    if "sensitivity_by_point" in s:
-        for b in s["sensitivity_by_point"]:
-            blocks.append((f"_g{b['grid_point']}", label_of(b["point"]), b["sensitivity"]))
-    elif "sensitivity" in s:
-        blocks.append(("", "", s["sensitivity"]))
+    kind = "screening" if ("screening" in s or "screening_by_point" in s) else "sensitivity"
+    if f"{kind}_by_point" in s:
+        for b in s[f"{kind}_by_point"]:
+            blocks.append((f"_g{b['grid_point']}", label_of(b["point"]), b[kind]))
+    elif kind in s:
+        blocks.append(("", "", s[kind]))
     else:
-        sys.exit(f"plot_sensitivity: {args.summary}: no \"sensitivity\" block (was the sweep run "
-                 "with \"analysis\": {\"sensitivity\": true}?)")
+        sys.exit(f"plot_sensitivity: {args.summary}: no \"sensitivity\" or \"screening\" block (was "
+                 "the sweep run with \"analysis\": {\"sensitivity\": true} or {\"screening\": true}?)")
     os.makedirs(args.out, exist_ok=True)
     made = 0
     for suffix, where, block in blocks:
@@ -77,9 +109,14 @@ def main():
                       file=sys.stderr)
                 continue
             safe = re.sub(r"[^A-Za-z0-9_.-]", "_", metric)
-            title = f"{s.get('sweep', '')}: {metric}" + (f" ({where})" if where else "") + \
-                f", N = {s.get('design', {}).get('samples', '?')}"
-            plot_block(metric, title, per_key, os.path.join(args.out, f"{s.get('sweep', 'sweep')}_sobol_{safe}{suffix}.png"))
+            design = s.get("design", {})
+            size = f"N = {design.get('samples', '?')}" if kind == "sensitivity" else \
+                f"r = {design.get('trajectories', '?')}, p = {design.get('levels', '?')}"
+            title = f"{s.get('sweep', '')}: {metric}" + (f" ({where})" if where else "") + f", {size}"
+            if kind == "screening":
+                plot_morris(title, per_key, os.path.join(args.out, f"{s.get('sweep', 'sweep')}_morris_{safe}{suffix}.png"))
+            else:
+                plot_block(metric, title, per_key, os.path.join(args.out, f"{s.get('sweep', 'sweep')}_sobol_{safe}{suffix}.png"))
             made += 1
     if made == 0:
         sys.exit("plot_sensitivity: nothing to plot (check --metric)")

@@ -125,6 +125,18 @@ expect_bad("sweep key not fixed", [os.path.join(scripts, "plot_sweep_map.py"), r
 expect_bad("sweep unknown key", [os.path.join(scripts, "plot_sweep_map.py"), res, "--x", "nope", "--y", "alliance.phi_s",
                                  "--metric", "takeover_time_s", "--out", work], "'nope' is not a swept key")
 
+# plot_sensitivity on a small Morris screening sweep of the Ishigami function: a mu*-sigma scatter.
+mo = os.path.join(work, "morris.json")
+with open(mo, "w") as f:
+    rng = {"lo": -3.141592653589793, "hi": 3.141592653589793}
+    json.dump({"sweep": "tiny-morris", "base": {"kind": "ishigami"}, "seed": 2,
+               "design": {"method": "morris", "trajectories": 6},
+               "ranges": {"x1": rng, "x2": rng, "x3": rng}, "analysis": {"screening": True, "bootstrap": 20}}, f)
+run([gremlins, "sweep", mo, "--out", os.path.join(work, "mo"), "--quiet", "--jobs", "1"], check=True)
+expect_png("plot_sensitivity morris", [os.path.join(scripts, "plot_sensitivity.py"),
+                                       os.path.join(work, "mo", "summary.json"), "--out", work],
+           ["tiny-morris_morris_y.png"])
+
 for f in failures:
     print("FAIL", f)
 print(f"plots: {len(failures)} failures")
