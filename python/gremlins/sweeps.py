@@ -138,7 +138,7 @@ def _summary_of(result_or_dir):
 
 def _blocks(summary, name):
     """[(grid point index or None, point dict or None, {metric: {key: entry}})] of the block
-    `name` ("sensitivity", "morris"): the by-point list when the sweep has a grid."""
+    `name` ("sensitivity", "screening"): the by-point list when the sweep has a grid."""
     by_point = summary.get(f"{name}_by_point")
     if by_point:
         return [(b.get("grid_point"), b.get("point") or {}, b.get(name) or {}) for b in by_point]
@@ -203,18 +203,16 @@ def morris_indices(result_or_dir):
     field of an entry, with `grid_point` and the point's keys first when the sweep has a
     grid.
 
-    The layout read (the sensitivity block's, with Morris fields) is summary.json
-    ["morris"] = {metric: {key: {"mu", "mu_star", "sigma", "mu_star_ci95": [lo, hi], ...}}},
-    or with a grid ["morris_by_point"] = [{"grid_point", "point", "morris": {...}}]; a
-    "sensitivity" block whose entries hold "mu_star" is read too. Metrics given as
+    The layout read (docs/sweeps.md, "Morris screening") is summary.json
+    ["screening"] = {metric: {key: {"mu", "mu_star", "sigma", "mu_ci95": [lo, hi],
+    "mu_star_ci95": [lo, hi], "sigma_ci95": [lo, hi]}}}, or with a grid
+    ["screening_by_point"] = [{"grid_point", "point", "screening": {...}}]. Metrics given as
     {"nulls": count} are in `.attrs["nulls"]`, as for sobol_indices.
 
     result_or_dir: a Result of `sweep`/`load_sweep`, a sweep folder or a summary.json path.
     """
     summary, where = _summary_of(result_or_dir)
-    name = "morris" if (summary.get("morris") or summary.get("morris_by_point")) else "sensitivity"
-    frame = _index_frame(summary, where, name, ("mu", "mu_star", "sigma"), "mu_star")
-    if frame.empty and name == "sensitivity":
-        raise GremlinsError(f"{where}: no \"morris\" block in the summary "
-                            "(it holds Sobol' indices: see sobol_indices)")
-    return frame
+    if not (summary.get("screening") or summary.get("screening_by_point")):
+        extra = " (it holds Sobol' indices: see sobol_indices)" if "sensitivity" in summary else ""
+        raise GremlinsError(f"{where}: no \"screening\" block in the summary{extra}")
+    return _index_frame(summary, where, "screening", ("mu", "mu_star", "sigma"), "mu_star")

@@ -257,22 +257,25 @@ for name, extra in (("sob", {}), ("sobg", {"grid": {"a": [7, 3]}})):
         check(si["grid_point"].tolist() == [0, 0, 0, 1, 1, 1] and si["a"].tolist() == [7, 7, 7, 3, 3, 3],
               "sobol_indices with a grid: grid_point and the point's keys")
 
-# --- Morris measures from a synthetic summary (the layout morris_indices documents)
-mo = os.path.join(work, "morris")
-os.makedirs(mo)
-with open(os.path.join(mo, "summary.json"), "w") as f:
-    json.dump({"morris": {"y": {"x1": {"mu": 0.5, "mu_star": 1.5, "sigma": 2.0, "mu_star_ci95": [1.0, 2.0]},
-                                "x2": {"mu": -0.1, "mu_star": 0.2, "sigma": None, "mu_star_ci95": [0.1, 0.3]}},
-                          "z": {"nulls": 3}}}, f)
-mi = gremlins.morris_indices(mo)
-check(list(mi.columns) == ["metric", "key", "mu", "mu_star", "sigma", "mu_star_lo", "mu_star_hi"]
-      and mi["mu_star"].tolist() == [1.5, 0.2] and math.isnan(mi["sigma"][1])
-      and mi["mu_star_hi"].tolist() == [2.0, 0.3] and mi.attrs["nulls"] == {"z": 3}, "morris_indices")
+# --- Morris measures of a tiny Ishigami screening sweep (the binary's summary layout)
+f = os.path.join(work, "mor.json")
+with open(f, "w") as fh:
+    json.dump({"sweep": "mor", "base": {"kind": "ishigami"}, "seed": 4,
+               "design": {"method": "morris", "trajectories": 8}, "ranges": rng,
+               "analysis": {"screening": True, "bootstrap": 20}}, fh)
+res = gremlins.sweep(f, os.path.join(work, "mor"), jobs=1, binary=wrapper)
+mi = gremlins.morris_indices(res)
+block = res.summary["screening"]["y"]
+check(mi["key"].tolist() == ["x1", "x2", "x3"]
+      and list(mi.columns[:5]) == ["metric", "key", "mu", "mu_star", "sigma"]
+      and mi["mu_star"].tolist() == [block[k]["mu_star"] for k in ("x1", "x2", "x3")]
+      and mi["mu_star_lo"].tolist() == [block[k]["mu_star_ci95"][0] for k in ("x1", "x2", "x3")],
+      "morris_indices: the summary's measures and intervals, one row per metric and key")
 try:
     gremlins.morris_indices(os.path.join(work, "sob"))
     check(False, "morris_indices of a Sobol' sweep is refused")
-except gremlins.GremlinsError:
-    check(True, "morris_indices of a Sobol' sweep is refused")
+except gremlins.GremlinsError as e:
+    check("sobol_indices" in str(e), "morris_indices of a Sobol' sweep is refused")
 
 if not failures:
     subprocess.run(["rm", "-rf", work])
