@@ -42,6 +42,9 @@ class ExperimentKind {
   virtual std::string name() const = 0;
   virtual std::string summary() const = 0;
   virtual std::vector<ParamInfo> params() const = 0;
+  // The shared parameter groups that params() names in ParamInfo::group, with what each
+  // holds, for describe's headings (none: the headings give the path alone).
+  virtual std::vector<ParamGroup> param_groups() const { return {}; }
   // Validates `params` (the experiment document less its reserved keys) and returns the
   // fully resolved configuration. Throws ConfigError.
   virtual Json resolve(const Json& params, const ConfigSource& src) const = 0;
@@ -59,6 +62,7 @@ template <class Cfg>
 class TypedExperiment : public ExperimentKind {
  public:
   std::vector<ParamInfo> params() const override { return schema().params(); }
+  std::vector<ParamGroup> param_groups() const override { return schema().param_groups(); }
   Json resolve(const Json& params, const ConfigSource& src) const override {
     return schema().emit(schema().parse(params, src));
   }

@@ -1,5 +1,6 @@
 #include "sim/schema.hpp"
 
+#include <algorithm>
 #include <cstdio>
 
 namespace gremlins::sim {
@@ -16,6 +17,22 @@ Bounds time_bounds(Bounds b) {
   if (b.lo < -kMaxTimeS) b = {-kMaxTimeS, b.hi, false, b.hi_open};
   if (b.hi > kMaxTimeS) b = {b.lo, kMaxTimeS, b.lo_open, false};
   return b;
+}
+
+std::vector<ParamInfo> own_keys_first(std::vector<ParamInfo> params) {
+  std::vector<std::string> groups;  // in order of first appearance
+  for (const auto& p : params)
+    if (!p.group.empty() && std::find(groups.begin(), groups.end(), p.group) == groups.end())
+      groups.push_back(p.group);
+  const auto rank = [&groups](const ParamInfo& p) {
+    if (p.group.empty()) return std::size_t{0};
+    return static_cast<std::size_t>(std::find(groups.begin(), groups.end(), p.group) -
+                                    groups.begin()) +
+           1;
+  };
+  std::stable_sort(params.begin(), params.end(),
+                   [&rank](const ParamInfo& a, const ParamInfo& b) { return rank(a) < rank(b); });
+  return params;
 }
 
 std::string Bounds::describe() const {

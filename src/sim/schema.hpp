@@ -29,6 +29,15 @@ struct ParamInfo {
   Json default_value;      // null when the parameter has no default (optional group)
   std::string constraint;  // human-readable admissible set, e.g. ">= 1"
   std::string meaning;
+  // "" for a kind's own keys; otherwise the dotted path of the shared parameter group
+  // (a schema marked Schema::shared(), such as the PHY's) that the key belongs to.
+  std::string group;
+};
+
+// A shared parameter group as a kind embeds it: its dotted path and what it holds.
+struct ParamGroup {
+  std::string path;
+  std::string meaning;
 };
 
 // Closed or open bounds on a real parameter.
@@ -50,6 +59,10 @@ struct Bounds {
 };
 
 std::string format_number(double v);
+
+// `params` in the order describe lists them: the kind's own keys first, then each shared
+// group's keys, groups in the order they first appear; declaration order within each.
+std::vector<ParamInfo> own_keys_first(std::vector<ParamInfo> params);
 
 // Every time parameter (unit "s") becomes a des::Time, int64 nanoseconds (+-292 years),
 // and is added to the clock and to other times. kMaxTimeS (about 31.7 years) keeps any
@@ -74,7 +87,7 @@ class Schema {
     std::string constraint = range_text(static_cast<double>(lo), static_cast<double>(hi));
     std::string expected = "an integer" + (constraint.empty() ? "" : " " + constraint);
     add(
-        {key, "integer", std::move(unit), Json(def), constraint, std::move(meaning)},
+        {key, "integer", std::move(unit), Json(def), constraint, std::move(meaning), ""},
         [=](const Json* v, Cfg& c, const ConfigSource& src, const std::string& path) {
           if (!v) return void(c.*member = def);
           double x = 0;
@@ -105,7 +118,7 @@ class Schema {
     std::string constraint = b.describe();
     std::string expected = "a number" + (constraint.empty() ? "" : " " + constraint);
     add(
-        {key, "number", std::move(unit), Json(def), constraint, std::move(meaning)},
+        {key, "number", std::move(unit), Json(def), constraint, std::move(meaning), ""},
         [=](const Json* v, Cfg& c, const ConfigSource& src, const std::string& path) {
           if (!v) return void(c.*member = def);
           if (!v->is_number() || !b.contains(v->get<double>())) src.fail(path, expected, v);
@@ -117,7 +130,7 @@ class Schema {
 
   Schema& boolean(std::string key, bool Cfg::*member, bool def, std::string meaning) {
     add(
-        {key, "boolean", "", Json(def), "true or false", std::move(meaning)},
+        {key, "boolean", "", Json(def), "true or false", std::move(meaning), ""},
         [=](const Json* v, Cfg& c, const ConfigSource& src, const std::string& path) {
           if (!v) return void(c.*member = def);
           if (!v->is_boolean()) src.fail(path, "true or false", v);
@@ -132,7 +145,7 @@ class Schema {
                  std::vector<std::string> options, std::string meaning) {
     const std::string expected = one_of(options);
     add(
-        {key, "string", "", Json(def), expected, std::move(meaning)},
+        {key, "string", "", Json(def), expected, std::move(meaning), ""},
         [=](const Json* v, Cfg& c, const ConfigSource& src, const std::string& path) {
           if (!v) return void(c.*member = def);
           if (!v->is_string()) src.fail(path, expected, v);
@@ -163,7 +176,7 @@ class Schema {
     }
     const std::string expected = one_of(names);
     add(
-        {key, "string", "", Json(def_name), expected, std::move(meaning)},
+        {key, "string", "", Json(def_name), expected, std::move(meaning), ""},
         [=](const Json* v, Cfg& c, const ConfigSource& src, const std::string& path) {
           if (!v) return void(c.*member = def);
           if (!v->is_string()) src.fail(path, expected, v);
@@ -188,8 +201,8 @@ class Schema {
                  std::string constraint, Parse parse, Emit emit, std::string meaning) {
     Json def_json = emit(def);
     add(
-        {key, std::move(type), std::move(unit), def_json, std::move(constraint),
-         std::move(meaning)},
+        {key, std::move(type), std::move(unit), def_json, std::move(constraint), std::move(meaning),
+         ""},
         [=](const Json* v, Cfg& c, const ConfigSource& src, const std::string& path) {
           c.*member = v ? parse(*v, src, path) : def;
         },
@@ -205,7 +218,7 @@ class Schema {
                          std::string constraint, Parse parse, Emit emit, std::string meaning) {
     add(
         {key, std::move(type), std::move(unit), std::move(default_doc), std::move(constraint),
-         std::move(meaning)},
+         std::move(meaning), ""},
         [=](const Json* v, Cfg& c, const ConfigSource& src, const std::string& path) {
           c.*member = v ? parse(*v, src, path) : def(c);
         },
@@ -216,12 +229,9 @@ class Schema {
   // A nested object parsed by its own schema; absent means all of its defaults.
   template <class Sub>
   Schema& group(std::string key, Sub Cfg::*member, Schema<Sub> sub, std::string meaning) {
-    for (auto p : sub.params()) {
-      p.path = join_path(key, p.path);
-      nested_.push_back(std::move(p));
-    }
+    embed(key, sub, meaning, "");
     add(
-        {key, "object", "", Json(), "", std::move(meaning)},
+        {key, "object", "", Json(), "", meaning, ""},
         [=](const Json* v, Cfg& c, const ConfigSource& src, const std::string& path) {
           c.*member = sub.parse(v ? *v : Json::object(), src, path);
         },
@@ -233,13 +243,9 @@ class Schema {
   template <class Sub>
   Schema& optional_group(std::string key, std::optional<Sub> Cfg::*member, Schema<Sub> sub,
                          std::string meaning) {
-    for (auto p : sub.params()) {
-      p.path = join_path(key, p.path);
-      p.meaning += " (only if '" + key + "' is given)";
-      nested_.push_back(std::move(p));
-    }
+    embed(key, sub, meaning, " (only if '" + key + "' is given)");
     add(
-        {key, "object", "", Json(), "optional", std::move(meaning)},
+        {key, "object", "", Json(), "optional", meaning, ""},
         [=](const Json* v, Cfg& c, const ConfigSource& src, const std::string& path) {
           if (v && !v->is_null()) {
             c.*member = sub.parse(*v, src, path);
@@ -298,6 +304,20 @@ class Schema {
     return "one of " + list;
   }
 
+  // Marks this schema as a shared parameter group: a layer's parameters (the PHY's, the
+  // MAC's, the world's, ...) that several kinds embed with group(). Its keys, and those of
+  // any group inside it, then carry the path it is embedded at as ParamInfo::group, so
+  // that `gremlins describe` can list a kind's own keys first and each shared group under
+  // a heading of its own. Parsing is unaffected.
+  Schema& shared() {
+    shared_ = true;
+    return *this;
+  }
+  bool is_shared() const { return shared_; }
+
+  // The shared groups embedded in this schema, with dotted paths, in declaration order.
+  const std::vector<ParamGroup>& param_groups() const { return groups_; }
+
   // Every leaf parameter, nested ones with dotted paths, in declaration order.
   std::vector<ParamInfo> params() const {
     std::vector<ParamInfo> out;
@@ -322,6 +342,25 @@ class Schema {
 
   static std::string range_text(double lo, double hi) { return Bounds{lo, hi}.describe(); }
 
+  // Lists `sub`'s parameters under `key`: in the group `key` if `sub` is shared (an
+  // outer shared group wins over an inner one), else keeping their own groups, prefixed.
+  template <class Sub>
+  void embed(const std::string& key, const Schema<Sub>& sub, const std::string& meaning,
+             const std::string& note) {
+    for (auto p : sub.params()) {
+      p.path = join_path(key, p.path);
+      p.meaning += note;
+      if (sub.is_shared()) {
+        p.group = key;
+      } else if (!p.group.empty()) {
+        p.group = join_path(key, p.group);
+      }
+      nested_.push_back(std::move(p));
+    }
+    if (sub.is_shared()) return void(groups_.push_back({key, meaning}));
+    for (auto g : sub.param_groups()) groups_.push_back({join_path(key, g.path), g.meaning});
+  }
+
   void add(ParamInfo info, Read read, Write write, bool listed = true) {
     fields_.push_back({std::move(info), std::move(read), std::move(write), listed});
   }
@@ -329,6 +368,8 @@ class Schema {
   std::vector<Field> fields_;
   std::vector<ParamInfo> nested_;
   std::vector<Check> checks_;
+  std::vector<ParamGroup> groups_;
+  bool shared_ = false;
 };
 
 }  // namespace gremlins::sim

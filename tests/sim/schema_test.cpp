@@ -147,6 +147,83 @@ TEST(Schema, ParamsListNestedPathsInDeclarationOrder) {
   EXPECT_EQ(params[0].constraint, "in [1, 100]");
 }
 
+// Shared groups: a shared schema's keys carry the path it is embedded at; an outer shared
+// group wins over an inner one; an own group keeps its shared groups, prefixed.
+struct Layer {
+  Inner inner;
+  double gain = 0;
+};
+struct Own {
+  Inner inner;
+  Layer layer;
+};
+struct Top {
+  double x = 0;
+  Layer layer;
+  Own own;
+  bool late = false;
+};
+
+Schema<Inner> shared_inner() {
+  Schema<Inner> s = inner_schema();
+  s.shared();
+  return s;
+}
+
+Schema<Layer> layer_schema() {
+  Schema<Layer> s;
+  s.shared();
+  s.group("inner", &Layer::inner, shared_inner(), "inner layer");
+  s.number("gain", &Layer::gain, 1, Bounds::at_least(0), "1", "gain");
+  return s;
+}
+
+Schema<Top> top_schema() {
+  Schema<Own> own;
+  own.group("inner", &Own::inner, inner_schema(), "own inner");
+  own.group("layer", &Own::layer, layer_schema(), "a layer inside an own group");
+  Schema<Top> s;
+  s.number("x", &Top::x, 0, Bounds{}, "1", "x");
+  s.group("layer", &Top::layer, layer_schema(), "the layer");
+  s.group("own", &Top::own, own, "own group");
+  s.boolean("late", &Top::late, false, "declared after the groups");
+  return s;
+}
+
+TEST(Schema, SharedGroupsNameTheirKeys) {
+  const auto params = top_schema().params();
+  std::vector<std::pair<std::string, std::string>> got;
+  for (const auto& p : params) got.emplace_back(p.path, p.group);
+  EXPECT_EQ(got, (std::vector<std::pair<std::string, std::string>>{
+                     {"x", ""},
+                     {"layer.inner.rate_hz", "layer"},
+                     {"layer.inner.enabled", "layer"},
+                     {"layer.gain", "layer"},
+                     {"own.inner.rate_hz", ""},
+                     {"own.inner.enabled", ""},
+                     {"own.layer.inner.rate_hz", "own.layer"},
+                     {"own.layer.inner.enabled", "own.layer"},
+                     {"own.layer.gain", "own.layer"},
+                     {"late", ""}}));
+  std::vector<std::string> groups;
+  const Schema<Top> top = top_schema();
+  for (const auto& g : top.param_groups()) groups.push_back(g.path + ": " + g.meaning);
+  EXPECT_EQ(groups, (std::vector<std::string>{"layer: the layer",
+                                              "own.layer: a layer inside an own group"}));
+  // Marking a schema shared changes no parse.
+  const Top t = top_schema().parse(Json::parse(R"({"layer": {"gain": 2}})"), ConfigSource("f"));
+  EXPECT_EQ(t.layer.gain, 2);
+}
+
+TEST(Schema, OwnKeysFirstKeepsDeclarationOrderWithinGroups) {
+  std::vector<std::string> paths;
+  for (const auto& p : own_keys_first(top_schema().params())) paths.push_back(p.path);
+  EXPECT_EQ(paths, (std::vector<std::string>{"x", "own.inner.rate_hz", "own.inner.enabled", "late",
+                                             "layer.inner.rate_hz", "layer.inner.enabled",
+                                             "layer.gain", "own.layer.inner.rate_hz",
+                                             "own.layer.inner.enabled", "own.layer.gain"}));
+}
+
 TEST(ConfigSource, OverriddenKeysAreNamedInMessages) {
   const ConfigSource src("f.json", {{"inner.rate_hz", "--set inner.rate_hz"}});
   EXPECT_EQ(src.origin("inner.rate_hz"), "f.json (--set inner.rate_hz)");

@@ -106,6 +106,7 @@ Schema<AllianceConfig> alliance_schema(const std::vector<std::string>& derived) 
   using behavior::Readings;
   const C d;
   Schema<C> s;
+  s.shared();
   s.choice("variant", &C::variant, d.variant, {"refined", "thesis"},
            "preset for the readings below, acquiesce and class_weights where the file does not "
            "set them: \"thesis\" is 3.2.2 / 5.3.2 as printed (phi_from task, reset "

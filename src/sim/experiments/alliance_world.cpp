@@ -11,6 +11,7 @@ Schema<behavior::IdealMediumParams> ideal_medium_schema() {
   using P = behavior::IdealMediumParams;
   const P d;
   Schema<P> s;
+  s.shared();
   s.number("latency_s", &P::latency_s, d.latency_s, Bounds::between(0, 3600), "s",
            "from a broadcast to its reception (assumption: 10 ms, one short radio packet)");
   s.number("loss", &P::loss, d.loss, Bounds{0, 1, false, true}, "1",

@@ -10,6 +10,7 @@ Schema<mac::MacParams> mac_schema() {
   using P = mac::MacParams;
   const P d;
   Schema<P> s;
+  s.shared();
   s.custom(
       "schedule", &P::schedule, d.schedule, "string", "", "\"ar_tdma\" or \"sync_assigned\"",
       [](const Json& v, const ConfigSource& src, const std::string& path) {

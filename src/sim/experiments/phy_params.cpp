@@ -189,6 +189,7 @@ Schema<phy::FramingParams> framing_schema(const phy::FramingParams& d) {
 
 Schema<phy::PhyParams> phy_schema(const phy::PhyParams& defaults) {
   Schema<phy::PhyParams> s;
+  s.shared();
   s.group("radio", &phy::PhyParams::radio, radio_schema(), "radio link and transceiver timing");
   s.group("slicer", &phy::PhyParams::slicer, slicer_schema(defaults.slicer), "ASK data slicer");
   s.group("uart", &phy::PhyParams::uart, uart_schema(), "receiving UART");

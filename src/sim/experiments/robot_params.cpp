@@ -20,6 +20,7 @@ constexpr double kCalibratedLead = 0.0020;
 
 Schema<MotorParams> motor_schema() {
   Schema<MotorParams> s;
+  s.shared();
   const MotorParams d;
   s.number("resistance_ohm", &MotorParams::resistance_ohm, d.resistance_ohm, Bounds::above(0),
            "ohm", "armature resistance R (6 V / 0.36 A stall current)");
@@ -40,6 +41,7 @@ Schema<MotorParams> motor_schema() {
 
 Schema<BatteryParams> battery_schema() {
   Schema<BatteryParams> s;
+  s.shared();
   const BatteryParams d;
   s.number("cells", &BatteryParams::cells, d.cells, Bounds::at_least(1), "1",
            "NiMH cells in series (7.2 V pack)");
@@ -76,6 +78,7 @@ Schema<LiftParams> lift_schema() {
 
 Schema<SolverOptions> solver_schema(double rtol, double atol, bool sparse_option) {
   Schema<SolverOptions> s;
+  s.shared();
   s.number("relative_tolerance", &SolverOptions::relative_tolerance, rtol, Bounds{0, 1, true}, "1",
            "CVODE relative tolerance");
   s.number("absolute_tolerance", &SolverOptions::absolute_tolerance, atol, Bounds::above(0), "1",
@@ -468,6 +471,7 @@ Schema<world::StairsParams> stairs_schema() {
 template <class Cfg>
 Schema<Cfg> climb_schema() {
   Schema<Cfg> s;
+  s.shared();
   const ClimbParams d;
   s.template custom<GaitTable>("gait", &ClimbParams::gait, table_5_1(), "gait table", "",
                                "\"table-5.1\" | \"single-leg-N\" | \"wave-N\" | table object",

@@ -130,6 +130,7 @@ Schema<robot::IrNoiseParams> ir_noise_schema() {
 
 Schema<WorldConfig> world_schema() {
   Schema<WorldConfig> s;
+  s.shared();
   s.group("arena", &WorldConfig::arena, arena_schema(), "mission area (thesis 7.1)");
   s.group("footprint", &WorldConfig::footprint, footprint_schema(),
           "footprint and docking plates (thesis 6.2)");
