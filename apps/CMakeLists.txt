@@ -4,7 +4,7 @@ file(READ ${GREMLINS_DEFAULT_EXPERIMENT} GREMLINS_DEFAULT_EXPERIMENT_TEXT)
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${GREMLINS_DEFAULT_EXPERIMENT})
 configure_file(default_experiment.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/default_experiment.hpp @ONLY)
 
-add_executable(gremlins gremlins.cpp)
+add_executable(gremlins gremlins.cpp describe.cpp help.cpp)
 target_include_directories(gremlins PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_link_libraries(gremlins PRIVATE gremlins_sim Boost::program_options)
 if(TARGET gremlins_cluster)

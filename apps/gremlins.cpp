@@ -10,6 +10,8 @@
 #include <vector>
 
 #include "default_experiment.hpp"
+#include "describe.hpp"
+#include "help.hpp"
 #include "sim/atomic_file.hpp"
 #include "sim/build_info.hpp"
 #include "sim/experiment_spec.hpp"
@@ -33,15 +35,6 @@ namespace {
 constexpr int kOk = 0;
 constexpr int kRunFailed = 1;
 constexpr int kBadInput = 2;
-
-const char* const kUsage =
-    "usage: gremlins run [FILE] [--set dotted.key=value]... [--seed N] [--run R] [--out PATH]\n"
-    "                    [--trace PATH]\n"
-    "       gremlins sweep FILE [--jobs N] [--out DIR] [--resume] [--quiet]\n"
-    "       gremlins validate FILE [--set dotted.key=value]...   (an experiment or a sweep)\n"
-    "       gremlins describe [KIND]\n"
-    "       gremlins replay TRACE -o PAGE.html [--budget-mb MB] [--pose-tolerance-m M]\n"
-    "       gremlins --version\n";
 
 struct UsageError : std::runtime_error {
   using std::runtime_error::runtime_error;
@@ -198,13 +191,13 @@ int cmd_validate(const std::vector<std::string>& args) {
 
 int cmd_describe(const std::vector<std::string>& args) {
   po::options_description opts("options");
-  opts.add_options()("kind", po::value<std::string>(), "experiment kind");
+  opts.add_options()("kind", po::value<std::string>(), "experiment kind")(
+      "json", "print JSON (docs/cli.md)");
   const auto vm = parse(args, opts, "kind", 1);
   const auto& reg = sim::builtin_registry();
+  const bool json = vm.count("json") > 0;
   if (!vm.count("kind")) {
-    std::cout << "experiment kinds:\n";
-    for (const auto& n : reg.names())
-      std::cout << "  " << n << "  " << reg.find(n)->summary() << "\n";
+    app::describe_kinds(reg, json, std::cout);
     return kOk;
   }
   const std::string name = vm["kind"].as<std::string>();
@@ -215,19 +208,19 @@ int cmd_describe(const std::vector<std::string>& args) {
     if (!near.empty()) msg += ": did you mean \"" + near + "\"?";
     throw UsageError(msg);
   }
-  std::cout << "kind \"" << name << "\": " << kind->summary() << "\n"
-            << "reserved keys: kind, experiment, description, seed (default 1), run (default 0)\n"
-            << "parameters:\n";
-  for (const auto& p : kind->params()) {
-    std::cout << "  " << p.path << "  (" << p.type;
-    if (!p.unit.empty()) std::cout << ", unit " << p.unit;
-    if (!p.default_value.is_null()) std::cout << ", default " << p.default_value.dump();
-    if (!p.constraint.empty()) std::cout << ", " << p.constraint;
-    std::cout << ")\n      " << p.meaning << "\n";
+  app::describe_kind(*kind, json, std::cout);
+  return kOk;
+}
+
+// `gremlins help [COMMAND]`: the overview, or one command's help.
+int cmd_help(const std::vector<std::string>& args) {
+  if (args.empty()) {
+    app::print_overview(std::cout);
+    return kOk;
   }
-  const auto metrics = kind->metric_docs();
-  if (!metrics.empty()) std::cout << "metrics:\n";
-  for (const auto& [m, meaning] : metrics) std::cout << "  " << m << "\n      " << meaning << "\n";
+  const std::string command = app::asks_for_help(args) ? "help" : args[0];
+  if (args.size() > 1 && command != "help") throw UsageError("help takes at most one COMMAND");
+  if (!app::print_help(command, std::cout)) throw UsageError("unknown command \"" + command + "\"");
   return kOk;
 }
 
@@ -272,9 +265,13 @@ int cmd_replay(const std::vector<std::string>& args) {
 
 int main(int argc, char** argv) {
   std::vector<std::string> args(argv + 1, argv + argc);
-  if (args.empty() || args[0] == "--help" || args[0] == "-h" || args[0] == "help") {
-    std::cout << kUsage;
-    return args.empty() ? kBadInput : kOk;
+  if (args.empty()) {
+    std::cout << app::usage();
+    return kBadInput;
+  }
+  if (args[0] == "--help" || args[0] == "-h") {
+    app::print_overview(std::cout);
+    return kOk;
   }
   if (args[0] == "--version") {
     std::cout << "gremlins " << sim::build_info::version << " (" << sim::build_info::git_describe
@@ -283,7 +280,11 @@ int main(int argc, char** argv) {
   }
   const std::string command = args[0];
   args.erase(args.begin());
+  // COMMAND --help (or -h) anywhere among its arguments: its help, whatever else is there.
+  if (command != "help" && app::asks_for_help(args) && app::print_help(command, std::cout))
+    return kOk;
   try {
+    if (command == "help") return cmd_help(args);
     if (command == "run") return cmd_run(args);
     if (command == "sweep") return cmd_sweep(args);
     if (command == "validate") return cmd_validate(args);
@@ -291,7 +292,7 @@ int main(int argc, char** argv) {
     if (command == "replay") return cmd_replay(args);
     throw UsageError("unknown command \"" + command + "\"");
   } catch (const UsageError& e) {
-    std::cerr << "gremlins: " << e.what() << "\n" << kUsage;
+    std::cerr << "gremlins: " << e.what() << "\n" << app::usage();
   } catch (const sim::ConfigError& e) {
     std::cerr << "gremlins: " << e.what() << "\n";
   } catch (const std::exception& e) {

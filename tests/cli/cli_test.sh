@@ -68,6 +68,71 @@ done
   && ok || bad "describe phold"
 "$bin" describe | grep -q "phold" && ok || bad "describe lists kinds"
 
+# help: the overview and every command's help on stdout, exit 0, nothing on stderr
+for a in --help -h help; do
+  "$bin" $a >"$work/h" 2>"$work/he" && [ ! -s "$work/he" ] && grep -q "gremlins sweep FILE" "$work/h" \
+    && grep -q "gremlins help COMMAND" "$work/h" && ok || bad "gremlins $a"
+done
+declare -A opts=([run]="--set --seed --run --out --trace" [sweep]="--set --jobs --out --resume --quiet"
+  [validate]="--set" [resolve]="--set --seed --run" [describe]="--json"
+  [replay]="--out --budget-mb --pose-tolerance-m")
+for c in run sweep validate resolve describe replay; do
+  "$bin" $c --help >"$work/h1" 2>"$work/he" && "$bin" help $c >"$work/h2" && "$bin" $c -h >"$work/h3" \
+    && [ ! -s "$work/he" ] && cmp -s "$work/h1" "$work/h2" && cmp -s "$work/h1" "$work/h3" \
+    && grep -q "^usage: gremlins $c" "$work/h1" && grep -q "^examples\?:" "$work/h1" \
+    && grep -q "^  gremlins $c " "$work/h1" && ok || bad "$c --help"
+  for o in ${opts[$c]}; do grep -qE "^  (-., )?$o( |$)" "$work/h1" && ok || bad "$c --help lacks $o"; done
+  grep -qF "gremlins $c" <("$bin" --help) && ok || bad "--help lacks $c"
+done
+"$bin" run experiments/none.json --seed x --help >"$work/h1" 2>&1 && grep -q "^usage: gremlins run" "$work/h1" \
+  && ok || bad "--help beside other arguments"
+expect_fail "unknown option" "unrecognised option '--frobnicate'" run --frobnicate
+expect_fail "unknown option of describe" "unrecognised option '--jsn'" describe mission --jsn
+expect_fail "help for an unknown command" "unknown command \"frobnicate\"" help frobnicate
+expect_fail "--help of an unknown command" "unknown command \"frobnicate\"" frobnicate --help
+
+# describe --json: parses, every kind; own keys first; the text lists the same keys in the
+# same order, under one heading per group
+"$bin" describe --json >"$work/kinds.json" && "$bin" describe >"$work/kinds.txt" && python3 -c '
+import json, sys
+d = json.load(open(sys.argv[1]))
+text = [l.split()[0] for l in open(sys.argv[2]).read().splitlines()[1:]]
+assert [k["kind"] for k in d["kinds"]] == text and all(k["summary"] for k in d["kinds"]), text
+' "$work/kinds.json" "$work/kinds.txt" && ok || bad "describe --json (kinds)"
+for k in $(python3 -c 'import json,sys; print(" ".join(k["kind"] for k in json.load(open(sys.argv[1]))["kinds"]))' "$work/kinds.json"); do
+  "$bin" describe "$k" --json >"$work/k.json" && "$bin" describe "$k" >"$work/k.txt" && python3 -c '
+import json, re, sys
+d = json.load(open(sys.argv[1]))
+lines = open(sys.argv[2]).read().splitlines()
+assert d["kind"] == sys.argv[3] and d["summary"], d["kind"]
+ps = d["params"]
+assert ps, "no params"
+for p in ps:
+    assert set(p) == {"key", "type", "unit", "default", "range", "doc", "own", "group"}, p
+    assert p["own"] == (p["group"] is None), p
+own = [p["own"] for p in ps]
+assert own == sorted(own, reverse=True), "an own key after a shared one"
+groups = [p["group"] for p in ps if not p["own"]]
+assert [g["path"] for g in d["groups"]] == list(dict.fromkeys(groups)), (d["groups"], groups)
+end = lines.index("metrics:") if "metrics:" in lines else len(lines)
+keys = [m.group(1) for m in (re.match(r"  (\S+)  \(", l) for l in lines[:end]) if m]
+assert keys == [p["key"] for p in ps], "text and JSON list different keys"
+heads = [l for l in lines[2:end] if not l.startswith(" ")]
+shared = heads[1:] if any(own) else heads
+assert not any(own) or heads[0] == "own parameters:", heads
+assert shared == ["shared parameters, %s.*: %s" % (g["path"], g["doc"]) for g in d["groups"]], heads
+mtext = [l.strip() for l in lines[end + 1:] if l.startswith("  ") and not l.startswith("   ")]
+assert mtext == [m["name"] for m in d["metrics"]], "text and JSON list different metrics"
+assert all({"name", "doc"} <= set(m) <= {"name", "doc", "categorical"} for m in d["metrics"])
+' "$work/k.json" "$work/k.txt" "$k" && ok || bad "describe $k --json"
+done
+"$bin" describe election --json | python3 -c '
+import json, sys
+ps = json.load(sys.stdin)["params"]
+assert [p["key"] for p in ps[:7]] == ["robots", "snr_db", "duration_s", "layout", "power_up", "interval_s", "window_s"]
+assert all(p["own"] for p in ps[:7]) and {p["group"] for p in ps[7:]} == {"phy", "mac"}
+' && ok || bad "describe election --json: its own keys first"
+
 # bad input: exit 2, one message naming file and key, no output file
 printf '{"kind": "phold", "lsp": 10}' >"$work/typo.json"
 expect_fail "unknown key" "typo.json: unknown key 'lsp': did you mean 'lps'?" run "$work/typo.json" --out "$work/never.json"
