@@ -182,8 +182,9 @@ bool asks_for_help(const std::vector<std::string>& args) {
 }
 
 void print_overview(std::ostream& out) {
-  out << "gremlins: a discrete-event simulator of a team of self-assembling robots (bit-level\n"
-         "radio, AR-TDMA MAC, ALLIANCE behaviours, docking and stair climbing).\n\n"
+  out << "gremlins: a discrete-event simulator of small robots that elect a leader over an\n"
+         "ASK radio (AR-TDMA MAC), coordinate with ALLIANCE, dock into a chain and climb\n"
+         "stairs. One experiment file per run, sweep files for parameter studies.\n\n"
       << kUsage << "\ncommands:\n";
   for (const auto& c : kCommands) {
     std::string name = c.name;
