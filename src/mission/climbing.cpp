@@ -61,12 +61,12 @@ void Mission::climb() {
     if (const int d = dead_member(); d >= 0 && !trial.finished())
       trial.fail(ClimbOutcome::dead_robot, "dead-robot-in-chain",
                  "robot " + std::to_string(d) + " of the chain died during the climb");
-    if (obs_) obs_->climb_progress(trial.result(), climb_start, t(), cp.gait, chain);
+    if (obs_) obs_->climb_progress(trial.result(), climb_start, t(), cp.gait, chain, start_q);
   }
   const ClimbResult& res = trial.result();
   const bool finished = trial.finished();
   if (obs_) {
-    obs_->climb_progress(res, climb_start, t(), cp.gait, chain);
+    obs_->climb_progress(res, climb_start, t(), cp.gait, chain, start_q);
     // The climb's charge (its own battery model) on top of the charge at its start;
     // the bus voltage of the last sample.
     for (std::size_t k = 0; k < chain.size(); ++k) {

@@ -59,8 +59,10 @@ class MissionObserver : public behavior::AllianceObserver {
                          double /*period_s*/) {}
   // The climb's samples so far (r.trace), on the mission's clock (sample time t0 + s.t,
   // never past now); called after every kernel step of the climb and once at its end.
+  // start_charge_ah: each chain robot's charge drawn when the climb started.
   virtual void climb_progress(const ClimbResult& /*r*/, double /*t0*/, double /*now*/,
-                              const behavior::GaitTable&, const std::vector<int>& /*chain*/) {}
+                              const behavior::GaitTable&, const std::vector<int>& /*chain*/,
+                              const std::vector<double>& /*start_charge_ah*/) {}
   virtual void climb_end(double /*t*/, const std::string& /*outcome*/,
                          const std::string& /*mechanism*/) {}
   virtual void decouple(double /*t*/, int /*robot*/) {}

@@ -120,6 +120,8 @@ class ClimbTrial::Impl final : private GaitPlant {
       s.lift_current.push_back(rm(k).lift_cmd * field(k, Field::lift_current));
       s.drive_current.push_back(mode().forward ? field(k, Field::drive_current) : 0.0);
       s.bus_v.push_back(plant_.bus_v(y_, k));
+      s.charge_ah.push_back(field(k, Field::charge_drawn) -
+                            result_.initial_dod[k] * plant_.body(k).battery.params().capacity_ah);
     }
     result_.trace.push_back(std::move(s));
   }

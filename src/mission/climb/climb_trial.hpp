@@ -107,6 +107,7 @@ struct TraceSample {
   int state = 0;
   double x = 0;
   std::vector<double> base_z, lift_ext, lift_current, drive_current, bus_v;
+  std::vector<double> charge_ah;  // [Ah] drawn since start(), per robot
 };
 
 // One gait state entered (recorded with log_events): the lifts' motion just after the

@@ -147,7 +147,8 @@ void MissionTrace::mac_frame(double t, int leader, const std::vector<mac::RobotI
 }
 
 void MissionTrace::climb_progress(const mission::ClimbResult& r, double t0, double now,
-                                  const behavior::GaitTable& gait, const std::vector<int>& chain) {
+                                  const behavior::GaitTable& gait, const std::vector<int>& chain,
+                                  const std::vector<double>& start_charge_ah) {
   const std::size_t n = chain.size();
   if (climb_targets_.size() != n) climb_targets_.assign(n, 0);
   std::string b;
@@ -193,6 +194,12 @@ void MissionTrace::climb_progress(const mission::ClimbResult& r, double t0, doub
     numbers("bus_v", s.bus_v);
     b += '}';
     w_.line(b);
+    // every chain robot's battery at each sample (the docking phase's samples stop when
+    // the chain has formed): charge drawn since the mission's start, the bus voltage
+    const double ts = std::min(t0 + s.t, now);
+    for (std::size_t k = 0; k < n && k < s.charge_ah.size() && k < s.bus_v.size(); ++k)
+      battery(ts, chain[k], (k < start_charge_ah.size() ? start_charge_ah[k] : 0) + s.charge_ah[k],
+              s.bus_v[k]);
   }
 }
 

@@ -33,7 +33,8 @@ class MissionTrace final : public mission::MissionObserver {
   void mac_frame(double t, int leader, const std::vector<mac::RobotId>& slots,
                  double period_s) override;
   void climb_progress(const mission::ClimbResult& r, double t0, double now,
-                      const behavior::GaitTable& gait, const std::vector<int>& chain) override;
+                      const behavior::GaitTable& gait, const std::vector<int>& chain,
+                      const std::vector<double>& start_charge_ah) override;
   void climb_end(double t, const std::string& outcome, const std::string& mechanism) override;
   void decouple(double t, int robot) override;
   void fault(const mission::FaultEvent& e) override;
