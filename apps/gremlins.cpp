@@ -261,10 +261,11 @@ int cmd_replay(const std::vector<std::string>& args) {
   const std::string page = sim::replay_html(sim::pack_trace(in, path, ro, &st));
   sim::write_file_atomically(vm["out"].as<std::string>(), page);
   std::fprintf(stderr,
-               "replay: %zu events read, %zu packed (%zu poses dropped, thinning %g s), "
-               "%.2f MB -> %s\n",
-               st.events_read, st.events_packed, st.poses_dropped, st.min_interval_s,
-               static_cast<double>(page.size()) / 1e6, vm["out"].as<std::string>().c_str());
+               "replay: %zu events read, %zu packed (%zu poses dropped, poses thinned to %g m, "
+               "battery and climb samples to %g s), %.2f MB -> %s\n",
+               st.events_read, st.events_packed, st.poses_dropped, st.pose_thin_m,
+               st.min_interval_s, static_cast<double>(page.size()) / 1e6,
+               vm["out"].as<std::string>().c_str());
   return kOk;
 }
 

@@ -68,6 +68,7 @@ gremlins_test(world_tests
   world/staircase_test.cpp
   world/geometry_test.cpp
   world/motion_segment_test.cpp
+  world/pose_thinning_test.cpp
   world/footprint_test.cpp
   world/arena_test.cpp
   world/spatial_grid_test.cpp

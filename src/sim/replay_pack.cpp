@@ -10,6 +10,7 @@
 
 #include "sim/config_error.hpp"
 #include "sim/json.hpp"
+#include "world/pose_thinning.hpp"
 
 namespace gremlins::sim {
 
@@ -20,8 +21,11 @@ struct Stream {
   std::vector<Json> records;
 };
 
-double quantum(const std::string& column) {
+// The quantum of a number column: 1 uAh for charge, 1 um/s and 1 urad/s for a pose's speeds
+// (the page extrapolates them over whole stops and straight runs), 1e-3 otherwise.
+double quantum(const std::string& stream, const std::string& column) {
   if (column == "charge_ah") return 1e6;
+  if (stream == "pose" && (column == "v" || column == "omega")) return 1e6;
   return 1e3;
 }
 
@@ -29,7 +33,8 @@ bool integral(double v) {
   return std::abs(v) < 9e15 && std::floor(v) == v;
 }
 
-Json encode_column(const std::vector<const Json*>& recs, const std::string& col) {
+Json encode_column(const std::string& stream, const std::vector<const Json*>& recs,
+                   const std::string& col) {
   bool all_num = true, all_bool = true, all_str = true, all_int = true;
   double max_abs = 0;
   for (const Json* r : recs) {
@@ -48,10 +53,11 @@ Json encode_column(const std::vector<const Json*>& recs, const std::string& col)
     }
   }
   // integers of the quantum must stay exact in JavaScript (2^53) and in int64
-  if (all_num && max_abs * (all_int && col != "t" ? 1.0 : quantum(col)) > 9e15) all_num = false;
+  if (all_num && max_abs * (all_int && col != "t" ? 1.0 : quantum(stream, col)) > 9e15)
+    all_num = false;
   Json out = Json::object();
   if (all_num) {
-    const double q = all_int && col != "t" ? 1.0 : quantum(col);
+    const double q = all_int && col != "t" ? 1.0 : quantum(stream, col);
     const bool delta = col == "t";
     Json v = Json::array();
     std::int64_t prev = 0;
@@ -91,14 +97,14 @@ Json encode_column(const std::vector<const Json*>& recs, const std::string& col)
   return out;
 }
 
-Json encode_stream(const std::vector<const Json*>& recs) {
+Json encode_stream(const std::string& stream, const std::vector<const Json*>& recs) {
   std::vector<std::string> cols;
   for (const Json* r : recs)
     for (auto it = r->begin(); it != r->end(); ++it)
       if (it.key() != "ev" && std::find(cols.begin(), cols.end(), it.key()) == cols.end())
         cols.push_back(it.key());
   Json c = Json::object();
-  for (const auto& col : cols) c[col] = encode_column(recs, col);
+  for (const auto& col : cols) c[col] = encode_column(stream, recs, col);
   return Json{{"n", recs.size()}, {"cols", std::move(c)}};
 }
 
@@ -107,26 +113,79 @@ double num(const Json& r, const char* key, double dflt = 0) {
   return it != r.end() && it->is_number() ? it->get<double>() : dflt;
 }
 
-// Arc from (x, y, theta) after dt at (v, omega); docs/trace.md.
-void arc(double& x, double& y, double& th, double v, double om, double dt) {
-  if (std::abs(om) < 1e-12) {
-    x += v * dt * std::cos(th);
-    y += v * dt * std::sin(th);
-    return;
-  }
-  const double t2 = th + om * dt;
-  x += v / om * (std::sin(t2) - std::sin(th));
-  y -= v / om * (std::cos(t2) - std::cos(th));
-  th = t2;
+world::PoseRecord pose_record(const Json& r) {
+  return {num(r, "t"), num(r, "x"), num(r, "y"), num(r, "theta"), num(r, "v"), num(r, "omega")};
 }
 
-// Indices of the records of `s` to keep; `min_dt` > 0 thins per robot.
-std::vector<const Json*> select(const Stream& s, const ReplayOptions& opt, double min_dt,
-                                std::size_t* dropped) {
-  const double tol = opt.pose_tolerance_m;
-  const bool pose = s.name == "pose", battery = s.name == "battery";
-  const bool thin = min_dt > 0 && (pose || battery || s.name == "climb_sample");
-  if (!pose && !battery && !thin) {
+// A pose record as the page decodes it (the columns' quanta; times to the millisecond).
+world::PoseRecord decoded(const world::PoseRecord& p) {
+  const auto q = [](double v, double k) { return static_cast<double>(std::llround(v * k)) / k; };
+  return {q(p.t, quantum("pose", "t")), q(p.x, quantum("pose", "x")),
+          q(p.y, quantum("pose", "y")), q(p.theta, quantum("pose", "theta")),
+          q(p.v, quantum("pose", "v")), q(p.omega, quantum("pose", "omega"))};
+}
+
+// The pose records to keep: those the arc of the robot's last kept record (as decoded)
+// does not predict within pose_tolerance_m at the same (v, omega); then, with
+// `thin_m` > 0, those of world::thin_poses at that tolerance.
+std::vector<const Json*> select_poses(const Stream& s, const ReplayOptions& opt, double thin_m,
+                                      std::size_t* dropped) {
+  std::unordered_map<std::int64_t, std::size_t> last;
+  for (std::size_t i = 0; i < s.records.size(); ++i)
+    last[static_cast<std::int64_t>(num(s.records[i], "robot", -1))] = i;
+  std::unordered_map<std::int64_t, world::PoseRecord> kept;
+  std::vector<std::int64_t> order;  // robots in order of their first record
+  std::unordered_map<std::int64_t, std::vector<std::size_t>> exact;
+  for (std::size_t i = 0; i < s.records.size(); ++i) {
+    const Json& r = s.records[i];
+    const auto robot = static_cast<std::int64_t>(num(r, "robot", -1));
+    const world::PoseRecord now = pose_record(r), dec = decoded(now);
+    const auto k = kept.find(robot);
+    bool keep = k == kept.end() || last[robot] == i;
+    if (!keep) {
+      const world::PoseRecord& p = k->second;
+      keep = true;
+      if (dec.v == p.v && dec.omega == p.omega) {
+        const world::PoseRecord a = world::arc_pose(p, now.t - p.t);
+        keep = std::hypot(a.x - now.x, a.y - now.y) > opt.pose_tolerance_m ||
+               std::abs(std::remainder(a.theta - now.theta, 2 * M_PI)) > 1e-3;
+      }
+    }
+    if (!keep) {
+      ++*dropped;
+      continue;
+    }
+    if (k == kept.end()) order.push_back(robot);
+    kept[robot] = dec;
+    exact[robot].push_back(i);
+  }
+  std::vector<std::size_t> idx;
+  for (const auto robot : order) {
+    const auto& list = exact[robot];
+    if (thin_m <= 0) {
+      idx.insert(idx.end(), list.begin(), list.end());
+      continue;
+    }
+    std::vector<world::PoseRecord> recs;
+    recs.reserve(list.size());
+    for (const auto i : list) recs.push_back(pose_record(s.records[i]));
+    const auto keep = world::thin_poses(recs, thin_m, decoded);
+    *dropped += list.size() - keep.size();
+    for (const auto k : keep) idx.push_back(list[k]);
+  }
+  std::sort(idx.begin(), idx.end());
+  std::vector<const Json*> out;
+  out.reserve(idx.size());
+  for (const auto i : idx) out.push_back(&s.records[i]);
+  return out;
+}
+
+// The records of `s` to keep; `min_dt` > 0 thins battery and climb_sample records per
+// robot (climb samples: all of them as one).
+std::vector<const Json*> select(const Stream& s, const ReplayOptions& opt, double min_dt) {
+  const bool battery = s.name == "battery";
+  const bool thin = min_dt > 0 && (battery || s.name == "climb_sample");
+  if (!battery && !thin) {
     std::vector<const Json*> all;
     all.reserve(s.records.size());
     for (const auto& r : s.records) all.push_back(&r);
@@ -146,23 +205,14 @@ std::vector<const Json*> select(const Stream& s, const ReplayOptions& opt, doubl
     if (!keep) {
       const Json& p = *k->second;
       const double dt = num(r, "t") - num(p, "t");
-      bool predicted = false;
-      if (pose && num(r, "v") == num(p, "v") && num(r, "omega") == num(p, "omega")) {
-        double x = num(p, "x"), y = num(p, "y"), th = num(p, "theta");
-        arc(x, y, th, num(p, "v"), num(p, "omega"), dt);
-        predicted = std::hypot(x - num(r, "x"), y - num(r, "y")) <= tol &&
-                    std::abs(std::remainder(th - num(r, "theta"), 2 * M_PI)) <= 1e-3;
-      }
-      if (battery)
-        predicted = std::abs(num(r, "v") - num(p, "v")) <= opt.battery_tolerance_v &&
-                    std::abs(num(r, "charge_ah") - num(p, "charge_ah")) <= opt.battery_tolerance_ah;
+      const bool predicted =
+          battery && std::abs(num(r, "v") - num(p, "v")) <= opt.battery_tolerance_v &&
+          std::abs(num(r, "charge_ah") - num(p, "charge_ah")) <= opt.battery_tolerance_ah;
       keep = !predicted && (!thin || dt >= min_dt);
     }
     if (keep) {
       out.push_back(&r);
       kept[robot] = &r;
-    } else if (pose) {
-      ++*dropped;
     }
   }
   return out;
@@ -220,22 +270,28 @@ std::string pack_trace(std::istream& in, const std::string& name, const ReplayOp
   std::size_t fixed_records = 0;
   for (std::size_t i = 0; i < streams.size(); ++i) {
     if (thinnable(streams[i].name)) continue;
-    std::size_t none = 0;
-    const auto recs = select(streams[i], opt, 0, &none);
+    const auto recs = select(streams[i], opt, 0);
     fixed_records += recs.size();
-    encoded[i] = encode_stream(recs).dump();
+    encoded[i] = encode_stream(streams[i].name, recs).dump();
   }
-  double min_dt = 0;
+  // Level 0 keeps every record that carries information; level k >= 1 thins poses to
+  // thin_tolerance_m * 2^(k-1) and battery records and climb samples to 0.5 s * 2^(k-1).
+  double min_dt = 0, thin_m = 0;
   std::string text;
-  std::size_t dropped = 0, packed = 0;
-  for (;;) {
+  std::size_t dropped = 0, packed = 0, packed_before = 0;
+  for (int level = 0;; ++level) {
+    if (level > 0) {
+      thin_m = opt.thin_tolerance_m * std::ldexp(1.0, level - 1);
+      min_dt = 0.5 * std::ldexp(1.0, level - 1);
+    }
     dropped = 0;
     packed = fixed_records;
     for (std::size_t i = 0; i < streams.size(); ++i) {
       if (!thinnable(streams[i].name)) continue;
-      const auto recs = select(streams[i], opt, min_dt, &dropped);
+      const auto recs = streams[i].name == "pose" ? select_poses(streams[i], opt, thin_m, &dropped)
+                                                  : select(streams[i], opt, min_dt);
       packed += recs.size();
-      encoded[i] = encode_stream(recs).dump();
+      encoded[i] = encode_stream(streams[i].name, recs).dump();
     }
     const Json meta = {{"header", header},
                        {"t0", events ? t_first : 0.0},
@@ -245,6 +301,7 @@ std::string pack_trace(std::istream& in, const std::string& name, const ReplayOp
                          {"events_packed", packed},
                          {"poses_dropped", dropped},
                          {"pose_tolerance_m", opt.pose_tolerance_m},
+                         {"pose_thin_tolerance_m", thin_m},
                          {"battery_tolerance_v", opt.battery_tolerance_v},
                          {"battery_tolerance_ah", opt.battery_tolerance_ah},
                          {"min_interval_s", min_dt}}}};
@@ -258,10 +315,13 @@ std::string pack_trace(std::istream& in, const std::string& name, const ReplayOp
       text += encoded[i];
     }
     text += "}}";
-    if (static_cast<double>(text.size()) <= opt.budget_bytes || min_dt > 1e6) break;
-    min_dt = min_dt == 0 ? 0.5 : 2 * min_dt;
+    if (static_cast<double>(text.size()) <= opt.budget_bytes) break;
+    // nothing left to thin (every robot down to its first and last records): the page
+    // is as small as it gets
+    if (level > 1 && packed == packed_before) break;
+    packed_before = packed;
   }
-  if (stats) *stats = ReplayStats{events, packed, dropped, min_dt, text.size()};
+  if (stats) *stats = ReplayStats{events, packed, dropped, min_dt, thin_m, text.size()};
   return text;
 }
 

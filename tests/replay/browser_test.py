@@ -28,7 +28,9 @@ import time
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, os.path.join(HERE, "..", "..", "scripts"))
+sys.path.insert(0, HERE)
 from cdp import Browser  # noqa: E402
+import pose_check  # noqa: E402
 
 
 def screenshot_ok(png_path):
@@ -83,6 +85,27 @@ def expected(trace_mod, header, events, t):
         elif e["ev"] == "decouple":
             links = {k for k in links if e["robot"] not in k}
     return out, links
+
+
+def check_stairs(header, st, climb, samples, label):
+    """In the climb the top view puts chain robot i on the stairs' centre line at the chain
+    front x_m - (i + 1/2) pitch (docs/trace.md "Replay"): the side view's position."""
+    if not climb or climb[-1].get("chain") is None:
+        return []
+    arena, sc = header["arena"], header["staircase"]
+    pitch = sc.get("pitch_m", header.get("footprint", {}).get("length_m", 0.17))  # the page's defaults
+    x_m = samples[-1]["x_m"] if samples else climb[-1]["x_m"]
+    out = []
+    for r in st["robots"]:
+        if r["id"] not in climb[-1]["chain"]:
+            continue
+        i = climb[-1]["chain"].index(r["id"])
+        want = (arena["side_m"] - sc.get("first_face_m", 0) + x_m - (i + 0.5) * pitch,
+                arena["stairs_y0_m"] + arena["stairs_width_m"] / 2)
+        got = r.get("stair")
+        if not got or abs(got["x"] - want[0]) > 0.002 or abs(got["y"] - want[1]) > 0.002:
+            out.append(f"{label} t={st['t']}: chain robot {r['id']} drawn on the stairs at {got}, side view says {want}")
+    return out
 
 
 def check_page(browser, page, trace_path, trace_mod, shot, label):
@@ -148,6 +171,7 @@ def check_page(browser, page, trace_path, trace_mod, shot, label):
                     or max(abs(a - b) for a, b in zip(smp["base_z_m"], want["base_z_m"])) > 0.0011:
                 failures.append(f"{label} t={t}: climb sample drawn {smp}, trace says x_m {want['x_m']} "
                                 f"base_z_m {want['base_z_m']}")
+        failures += check_stairs(header, st, climb, samples, label)
         if {tuple(k) for k in st["links"]} != exp_links:
             failures.append(f"{label} t={t}: links {st['links']}, trace says {sorted(exp_links)}")
     # play for a second at speed 4: time advances, at most 30 drawings per second
@@ -173,6 +197,90 @@ def check_page(browser, page, trace_path, trace_mod, shot, label):
     print(f"{label}: {len(times)} times, {checked} robot states checked, played to t={played['t']:.2f} "
           f"at {played['fps']} fps; screenshot {shot} ({why})")
     return failures
+
+
+def check_poses(browser, page, trace_path, label, n=60):
+    """Every robot's drawn (x, y) against the trace's pose records (the arc from the last
+    record) at n times. Tolerance: 3 mm unthinned (1 mm pose tolerance, 1 mm and 1 ms
+    quanta of the kept record), plus the page's pose_thin_tolerance_m when the poses were
+    thinned: world::thin_poses bounds the blended reconstruction by it, and the heading by
+    it / 0.1 m, at most 0.35 rad."""
+    poses = pose_check.read_poses(trace_path)
+    header = json.loads(open(trace_path).readline())
+    browser.events.clear()
+    browser.call("Page.navigate", {"url": "file://" + os.path.abspath(page)})
+    browser.wait_event("Page.loadEventFired")
+    info = browser.eval("({range: gremlinsReplay.range, pack: gremlinsReplay.pack})")
+    t0, t1 = info["range"]
+    thin = info["pack"].get("pose_thin_tolerance_m", 0)
+    tol = 0.003 + thin
+    failures, worst, checked = [], (0, None, None), 0
+    for k in range(n):
+        t = t0 + (t1 - t0) * (k + 0.5) / n
+        robots = browser.eval(pose_check.PAGE_POSES % t)
+        if len(robots) != header.get("robots", len(robots)):
+            failures.append(f"{label} t={t:.2f}: {len(robots)} robots drawn, the trace has {header['robots']}")
+        for d, dth, r, got, want in pose_check.offsets(poses, t, robots):
+            checked += 1
+            if d > worst[0]:
+                worst = (d, r, t)
+            if d > tol or dth > min(0.35, tol / 0.1) + 0.003:
+                failures.append(f"{label} t={t:.2f}: robot {r} drawn at {got}, trace says {want} "
+                                f"({d:.4f} m off, heading {dth:.4f} rad; tolerance {tol} m)")
+    failures += [f"{label}: {m}" for m in browser.console_errors()]
+    print(f"{label}: {n} times, {checked} robot poses checked (thinned to {thin} m, tolerance {tol:.3f} m), "
+          f"worst {worst[0]:.4f} m (robot {worst[1]} at t={worst[2]})")
+    return failures[:10] + ([f"{label}: ... {len(failures) - 10} more"] if len(failures) > 10 else [])
+
+
+def check_hash(browser, exe, page, t, work, label):
+    """PAGE.html#t=T opens at T: in the page, and in a plain `chromium --screenshot`, whose
+    picture must differ from the one at the start."""
+    failures = []
+    url = "file://" + os.path.abspath(page)
+    browser.call("Page.navigate", {"url": "about:blank"})  # (a new hash alone loads nothing)
+    browser.wait_event("Page.loadEventFired")
+    browser.call("Page.navigate", {"url": url + "#t=%r" % t})
+    browser.wait_event("Page.loadEventFired")
+    got = browser.eval("({t: gremlinsReplay.time(), drawn: gremlinsReplay.drawn().t,"
+                       " slider: parseFloat(document.getElementById('slider').value)})")
+    if any(abs(v - t) > 1e-6 for v in got.values()):
+        failures.append(f"{label}: {url}#t={t} opened at {got}")
+    browser.eval("window.location.hash = 't=%r'; 0" % (t / 2))
+    time.sleep(0.2)
+    if abs(browser.eval("gremlinsReplay.time()") - t / 2) > 1e-6:
+        failures.append(f"{label}: changing the address to #t={t / 2} did not move the page")
+    shots = []
+    for suffix in ("", "#t=%r" % t):
+        png = os.path.join(work, f"hash{len(shots)}.png")
+        subprocess.run([exe, "--headless", "--no-sandbox", "--disable-gpu", "--hide-scrollbars",
+                        "--window-size=1400,900", "--virtual-time-budget=3000", f"--user-data-dir={work}/plain",
+                        f"--screenshot={png}", url + suffix], stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL,
+                       timeout=120)
+        if not os.path.exists(png):
+            failures.append(f"{label}: chromium --screenshot {url + suffix} made no picture")
+            return failures
+        shots.append(open(png, "rb").read())
+    if shots[0] == shots[1]:
+        failures.append(f"{label}: chromium --screenshot of {url}#t={t} shows the same picture as at the start")
+    print(f"{label}: #t={t} opens at {got['t']}; a plain chromium --screenshot shows it")
+    return failures
+
+
+def climb_battery(events, rate_hz):
+    """Every chain robot has battery records through the climb, one per sample period."""
+    climbs = [e for e in events if e["ev"] == "climb"]
+    ends = [e["t"] for e in events if e["ev"] == "climb_end"]
+    if not climbs or not ends or climbs[0].get("chain") is None:
+        return []
+    a, b, out = climbs[0]["t"], ends[0], []
+    for r in climbs[0]["chain"]:
+        ts = [e["t"] for e in events if e["ev"] == "battery" and e["robot"] == r and a <= e["t"] <= b]
+        gaps = [y - x for x, y in zip([a] + ts, ts + [b])]
+        if max(gaps) > 1 / rate_hz + 1e-6:
+            out.append(f"mission: robot {r} has no battery record for {max(gaps):.2f} s of the climb "
+                       f"({a:.2f} to {b:.2f} s)")
+    return out
 
 
 def main():
@@ -203,6 +311,7 @@ def main():
     subprocess.run([a.gremlins, "run", os.path.join(a.source, "experiments", "climb.json"), "--trace", cl],
                    check=True, stdout=subprocess.DEVNULL)
     cases.append(("climb", cl))
+    climb_failures = []
     mission = [os.path.join(a.source, "experiments", f) for f in sorted(os.listdir(os.path.join(a.source, "experiments")))
                if f.endswith(".json") and '"mission"' in open(os.path.join(a.source, "experiments", f)).read()[:4000]]
     for m in mission[:1]:
@@ -220,13 +329,33 @@ def main():
                     any(e["ev"] == "climb" for e in evs) and any(e["ev"] == "climb_sample" for e in evs)):
                 print("FAIL mission: the trace of", m, "has no climb / climb_sample records")
                 return 1
-    failures = []
+            hdr = trace_mod.read_trace(mt)[0]
+            climb_failures = climb_battery(evs, hdr.get("pose_rate_hz", 2))
+    # a real team of 30 (15 min of docking): every robot's pose, packed whole and thinned
+    big = os.path.join(work, "team30.trace")
+    subprocess.run([a.gremlins, "run", os.path.join(a.source, "experiments", "team-mission.json"),
+                    "--set", "robots=30", "--set", "duration_s=900", "--set", "duration_per_robot_s=0",
+                    "--trace", big],
+                   check=True, stdout=subprocess.DEVNULL)
+    failures = list(climb_failures)
     browser = Browser(exe, os.path.join(work, "profile"))
     try:
         for label, tr in cases:
             page = os.path.join(work, label.replace(" ", "-") + ".html")
             subprocess.run([a.gremlins, "replay", tr, "-o", page], check=True, stderr=subprocess.DEVNULL)
             failures += check_page(browser, page, tr, trace_mod, os.path.join(out, label.replace(" ", "-") + ".png"), label)
+            if label == "mission":
+                failures += check_hash(browser, exe, page, 150.25, work, label)
+        # the 30-robot page under the default budget, then under a budget of 0.6 MB that
+        # thins its poses
+        for budget in (None, "0.6"):
+            page = os.path.join(work, "team30-%s.html" % (budget or "full"))
+            subprocess.run([a.gremlins, "replay", big, "-o", page] + (["--budget-mb", budget] if budget else []),
+                           check=True, stderr=subprocess.DEVNULL)
+            label = "team of 30" + (f", {budget} MB budget" if budget else "")
+            failures += check_poses(browser, page, big, label)
+            if budget and not browser.eval("gremlinsReplay.pack.pose_thin_tolerance_m > 0"):
+                failures.append(f"{label}: the poses were not thinned, the test checks nothing new")
     finally:
         browser.close()
     for f in failures:
