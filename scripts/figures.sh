@@ -37,7 +37,7 @@ JOBS=${GREMLINS_JOBS:-2}
 
 # NAME -> the files it writes in docs/figures (the order is the run order of no NAME).
 NAMES=(alliance observers tau-mac impatience tasks phold ishigami takeover-sobol mission-sobol
-       climb-times climb-lifts mac docking mission replay impatience-scale)
+       climb-times climb-lifts mac docking mission replay impatience-scale replay-scale)
 declare -A OUTPUTS=(
   [alliance]="alliance-takeover-active.png alliance-takeover-motivation.png alliance-takeover.md"
   [observers]="sweep-alliance-observers_class_activations.png sweep-alliance-observers.md"
@@ -54,6 +54,7 @@ declare -A OUTPUTS=(
   [docking]="docking-fig79.png docking-fig79.md"
   [mission]="mission-active.png mission-motivation.png replay-mission.png"
   [replay]="replay-synthetic.png replay-climb.png"
+  [replay-scale]="replay-robots-3.png replay-robots-30.png replay-robots-100.png"
   [impatience-scale]="impatience-scale-chain-formed.png impatience-scale-chain-time-s.png impatience-scale-failed-class-activations.png impatience-scale-takeovers.png impatience-scale-redundant-activations.png impatience-scale-docking-overlap-s.png impatience-scale-charge-ah.png impatience-scale.md"
 )
 
@@ -199,6 +200,8 @@ fig_replay() {
   "$G" replay "$O/climb.trace" -o "$O/climb.html"
   $PY scripts/replay_shot.py "$O/climb.html" "$F/replay-climb.png" --t 120
 }
+# The replay at 3, 30 and 100 robots (the 100-robot mission: one to two minutes of CPU).
+fig_replay_scale() { $PY scripts/replay_figures.py "$F" --runs "$O/replay-scale"; }
 
 names=("$@")
 [ ${#names[@]} -gt 0 ] || names=("${NAMES[@]}")

@@ -14,7 +14,13 @@ battery voltages, chain links, and in the climb the side view's gait state, lift
 and climb sample (four more times inside the climb). It plays for a second and checks that time advanced at no
 more than 30 frames per second, fails on any console error or uncaught exception, and
 saves a screenshot per trace in DIR (default: a temporary folder), which must not be
-blank. Exits 77 (CTest SKIP) when chromium is not installed.
+blank. In the mission's climb the chain's robots must stand on the stairs where the side
+view puts them, and every chain robot must have a battery record per climb sample; the
+mission page must open at the time in its address (#t=), also in a plain
+`chromium --screenshot`. A 30-robot team-mission trace (15 min of docking) is packed
+under the default budget and under 0.6 MB (poses thinned), and every robot's drawn pose
+is compared with the trace's at 60 times (tolerances in check_poses).
+Exits 77 (CTest SKIP) when chromium is not installed.
 """
 import argparse
 import base64

@@ -158,6 +158,8 @@ TEST(ReplayPack, ThinsPosesUntilTheDocumentFitsTheBudget) {
   EXPECT_LE(static_cast<double>(thin.bytes), o.budget_bytes);
   EXPECT_GE(thin.min_interval_s, 0.5);
   EXPECT_EQ(d.at("pack").at("min_interval_s"), thin.min_interval_s);
+  EXPECT_GT(thin.pose_thin_m, 0);
+  EXPECT_EQ(d.at("pack").at("pose_thin_tolerance_m"), thin.pose_thin_m);
   const auto t = numbers(d.at("streams").at("pose").at("cols").at("t"));
   EXPECT_DOUBLE_EQ(t.back(), 199.9);  // the last record is kept
 }
