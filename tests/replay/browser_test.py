@@ -256,20 +256,35 @@ def check_hash(browser, exe, page, t, work, label):
     time.sleep(0.2)
     if abs(browser.eval("gremlinsReplay.time()") - t / 2) > 1e-6:
         failures.append(f"{label}: changing the address to #t={t / 2} did not move the page")
-    shots = []
-    for suffix in ("", "#t=%r" % t):
-        png = os.path.join(work, f"hash{len(shots)}.png")
-        subprocess.run([exe, "--headless", "--no-sandbox", "--disable-gpu", "--hide-scrollbars",
-                        "--window-size=1400,900", "--virtual-time-budget=3000", f"--user-data-dir={work}/plain",
-                        f"--screenshot={png}", url + suffix], stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL,
-                       timeout=120)
-        if not os.path.exists(png):
-            failures.append(f"{label}: chromium --screenshot {url + suffix} made no picture")
-            return failures
-        shots.append(open(png, "rb").read())
-    if shots[0] == shots[1]:
-        failures.append(f"{label}: chromium --screenshot of {url}#t={t} shows the same picture as at the start")
-    print(f"{label}: #t={t} opens at {got['t']}; a plain chromium --screenshot shows it")
+    # one plain screenshot at #t=T: nearer to this browser's picture at T than at the start
+    pics = {}
+    for when in (t, browser.eval("gremlinsReplay.range")[0]):
+        browser.eval("gremlinsReplay.seek(%r); 0" % when)
+        pics[when] = base64.b64decode(browser.call("Page.captureScreenshot", {"format": "png"})["data"])
+    png = os.path.join(work, "hash.png")
+    subprocess.run([exe, "--headless", "--no-sandbox", "--disable-gpu", "--hide-scrollbars",
+                    "--window-size=1400,900", "--virtual-time-budget=3000", f"--user-data-dir={work}/plain",
+                    f"--screenshot={png}", url + "#t=%r" % t], stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL,
+                   timeout=120)
+    if not os.path.exists(png):
+        return failures + [f"{label}: chromium --screenshot {url}#t={t} made no picture"]
+    try:
+        import io
+        from PIL import Image, ImageChops
+    except ImportError:
+        return failures
+    plain = Image.open(png).convert("L")
+    diff = {}
+    for when, data in pics.items():
+        im = Image.open(io.BytesIO(data)).convert("L").resize(plain.size)
+        h = ImageChops.difference(plain, im).histogram()
+        diff[when] = sum(i * n for i, n in enumerate(h)) / (plain.size[0] * plain.size[1])
+    far = [w for w in diff if w != t]
+    if far and not diff[t] < diff[far[0]]:
+        failures.append(f"{label}: chromium --screenshot of {url}#t={t} looks no more like t={t} than the start "
+                        f"(mean grey difference {diff[t]:.2f} against {diff[far[0]]:.2f})")
+    print(f"{label}: #t={t} opens at {got['t']}; a plain chromium --screenshot shows it (mean grey "
+          f"difference {diff[t]:.2f} to the page at t={t}, {diff[far[0]]:.2f} to the start)")
     return failures
 
 
@@ -349,9 +364,13 @@ def main():
         for label, tr in cases:
             page = os.path.join(work, label.replace(" ", "-") + ".html")
             subprocess.run([a.gremlins, "replay", tr, "-o", page], check=True, stderr=subprocess.DEVNULL)
+            t_case = time.monotonic()
             failures += check_page(browser, page, tr, trace_mod, os.path.join(out, label.replace(" ", "-") + ".png"), label)
             if label == "mission":
+                t_hash = time.monotonic()
                 failures += check_hash(browser, exe, page, 150.25, work, label)
+                print(f"   (#t= check {time.monotonic() - t_hash:.1f} s)")
+            print(f"   ({label}: {time.monotonic() - t_case:.1f} s)")
         # the 30-robot page under the default budget, then under a budget of 0.6 MB that
         # thins its poses
         for budget in (None, "0.6"):
@@ -359,7 +378,9 @@ def main():
             subprocess.run([a.gremlins, "replay", big, "-o", page] + (["--budget-mb", budget] if budget else []),
                            check=True, stderr=subprocess.DEVNULL)
             label = "team of 30" + (f", {budget} MB budget" if budget else "")
+            t_case = time.monotonic()
             failures += check_poses(browser, page, big, label)
+            print(f"   ({label}: {time.monotonic() - t_case:.1f} s)")
             if budget and not browser.eval("gremlinsReplay.pack.pose_thin_tolerance_m > 0"):
                 failures.append(f"{label}: the poses were not thinned, the test checks nothing new")
     finally:
