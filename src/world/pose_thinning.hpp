@@ -11,11 +11,10 @@
 // kMaxRun records on) such that the blended reconstruction stays within `tolerance_m` of
 // the full records' arcs (and the heading within tolerance_m / kHeadingLeverM, at most
 // kMaxHeadingToleranceRad) at every dropped record and at check points inside every arc
-// (kArcChecks, more where the arcs turn far). The check uses the kept records as the reader decodes them (`quantize`), so the
-// bound holds for what is drawn. What it ignores: between check points the error is not
-// evaluated (it is smooth there; the check points are dense enough that it exceeds the
-// tolerance by a small fraction of it at most), and the first and last records are
-// always kept.
+// (kArcChecks, more where the arcs turn far). The check uses the kept records as the reader decodes
+// them (`quantize`), so the bound holds for what is drawn. What it ignores: between check points
+// the error is not evaluated (it is smooth there; the check points are dense enough that it exceeds
+// the tolerance by a small fraction of it at most), and the first and last records are always kept.
 
 #include <cstddef>
 #include <functional>
