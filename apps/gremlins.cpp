@@ -65,13 +65,18 @@ po::variables_map parse(const std::vector<std::string>& args, const po::options_
   return vm;
 }
 
-sim::ExperimentSpec load(const po::variables_map& vm) {
+std::vector<sim::Override> set_overrides(const po::variables_map& vm) {
   std::vector<sim::Override> overrides;
   if (vm.count("set")) {
     for (const auto& s : vm["set"].as<std::vector<std::string>>()) {
       overrides.push_back(sim::parse_override(s));
     }
   }
+  return overrides;
+}
+
+sim::ExperimentSpec load(const po::variables_map& vm) {
+  const std::vector<sim::Override> overrides = set_overrides(vm);
   sim::ExperimentSpec spec = vm.count("file")
                                  ? sim::load_experiment(vm["file"].as<std::string>(), overrides)
                                  : sim::parse_experiment(app::default_experiment_text,
@@ -126,13 +131,16 @@ int cmd_run(const std::vector<std::string>& args) {
 int cmd_sweep(const std::vector<std::string>& args) {
   po::options_description opts("options");
   opts.add_options()("file", po::value<std::string>(), "sweep file")(
+      "set", po::value<std::vector<std::string>>()->composing(),
+      "override a key of the base experiment: dotted.key=value (repeatable)")(
       "jobs", po::value<unsigned>(), "worker threads (default: all cores)")(
       "out", po::value<std::string>(), "output folder (default: out/SWEEP_NAME)")(
       "resume", "finish an interrupted sweep in the output folder")("quiet",
                                                                     "no progress on stderr");
   const auto vm = parse(args, opts, "file", 1);
   if (!vm.count("file")) throw UsageError("sweep needs a FILE");
-  const sim::SweepSpec spec = sim::load_sweep(vm["file"].as<std::string>());
+  const sim::SweepSpec spec =
+      sim::load_sweep(vm["file"].as<std::string>(), nullptr, set_overrides(vm));
   sim::validate_sweep(spec, sim::builtin_registry());
   const std::string dir = vm.count("out") ? vm["out"].as<std::string>() : "out/" + spec.name;
   const unsigned jobs = vm.count("jobs") ? vm["jobs"].as<unsigned>()
@@ -179,13 +187,19 @@ int cmd_validate(const std::vector<std::string>& args) {
   if (!vm.count("file")) throw UsageError("validate needs a FILE");
   const std::string file = vm["file"].as<std::string>();
   if (is_sweep_file(file)) {
-    if (vm.count("set")) throw UsageError("--set does not apply to sweep files");
-    const sim::SweepSpec spec = sim::load_sweep(file);
+    const sim::SweepSpec spec = sim::load_sweep(file, nullptr, set_overrides(vm));
     sim::validate_sweep(spec, sim::builtin_registry());
     std::cout << file << ": ok (sweep of " << spec.runs() << " runs";
     if (!spec.arms.empty())
       std::cout << ": " << spec.points() << " points in " << spec.arms.size() << " arms";
     std::cout << ")\n";
+    const sim::Json broadcasts = spec.canonical().value("broadcasts", sim::Json::object());
+    for (const auto& [key, sets] : broadcasts.items()) {
+      std::cerr << file << ": warning: " << key
+                << ": a scalar on a key with one value per behaviour set (" << sets.dump()
+                << " sets): every set takes each value (give {\"values\", \"sets\"} to set "
+                   "some only)\n";
+    }
     return kOk;
   }
   const sim::ExperimentSpec spec = load(vm);

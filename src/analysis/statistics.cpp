@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <boost/math/distributions/students_t.hpp>
+#include <charconv>
 #include <cmath>
 
 namespace gremlins::analysis {
@@ -43,6 +44,23 @@ Summary summarize(std::span<double> values) {
   s.p75 = quantile_sorted(values, 0.75);
   s.p95 = quantile_sorted(values, 0.95);
   return s;
+}
+
+bool CategoryLess::operator()(const std::string& a, const std::string& b) const {
+  double x = 0, y = 0;
+  const auto ra = std::from_chars(a.data(), a.data() + a.size(), x);
+  const auto rb = std::from_chars(b.data(), b.data() + b.size(), y);
+  const bool na = ra.ec == std::errc() && ra.ptr == a.data() + a.size();
+  const bool nb = rb.ec == std::errc() && rb.ptr == b.data() + b.size();
+  if (na != nb) return na;
+  if (na && x != y) return x < y;
+  return a < b;
+}
+
+std::string number_text(double v) {
+  char buf[32];
+  const auto r = std::to_chars(buf, buf + sizeof buf, v);
+  return std::string(buf, r.ptr);
 }
 
 }  // namespace gremlins::analysis

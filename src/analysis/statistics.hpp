@@ -6,7 +6,9 @@
 //   "type 7", the default of R and numpy).
 
 #include <cstddef>
+#include <map>
 #include <span>
+#include <string>
 
 namespace gremlins::analysis {
 
@@ -22,5 +24,15 @@ Summary summarize(std::span<double> values);
 
 // Quantile q in [0, 1] of sorted values (type 7).
 double quantile_sorted(std::span<const double> sorted, double q);
+
+// Counts per value of a categorical metric (ids, outcomes, names), the values as text:
+// numbers first, by value ("2" before "10"), then other text in byte order.
+struct CategoryLess {
+  bool operator()(const std::string& a, const std::string& b) const;
+};
+using Tally = std::map<std::string, std::size_t, CategoryLess>;
+
+// A number as the shortest text that reads back to it ("2" for 2.0, "0.1").
+std::string number_text(double v);
 
 }  // namespace gremlins::analysis

@@ -11,6 +11,7 @@ add_library(gremlins_sim
   sweep.cpp
   sweep_spec.cpp
   sweep_arms.cpp
+  sweep_links.cpp
   experiments/phold.cpp
   experiments/phy_params.cpp
   experiments/uart_sync.cpp

@@ -19,14 +19,17 @@ Json RangeAxis::scalar(double u) const {
   return Json(std::clamp(x, lo, hi));
 }
 
-Json RangeAxis::value(double u) const {
-  Json v = scalar(u);
+Json PerSetTarget::apply(const Json& v) const {
   if (per_set == 0) return v;
   if (sets.empty() || !base.is_array() || base.size() != per_set)
     return Json(std::vector<Json>(per_set, v));
   Json out = base;
   for (const auto k : sets) out[k - 1] = v;
   return out;
+}
+
+Json RangeAxis::value(double u) const {
+  return apply(scalar(u));
 }
 
 Json RangeAxis::to_json() const {

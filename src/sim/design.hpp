@@ -29,16 +29,25 @@ using analysis::Scramble;
 using analysis::to_string;
 using analysis::unit_points;
 
-struct RangeAxis {
+// A swept key that may hold one value per behaviour set (ranges, and grid axes with
+// "sets"): where the value of a point goes in the base experiment's list.
+struct PerSetTarget {
+  std::size_t per_set = 0;        // > 0: the key holds this many values (bound from the base)
+  std::vector<std::size_t> sets;  // non-empty: only these elements (1-based) take the value
+  Json base;                      // the base experiment's list at the key (per_set > 0)
+
+  // `v` placed in the list: repeated for every element, or in `sets` only (the others
+  // keep the base's); `v` itself where the key is not per set.
+  Json apply(const Json& v) const;
+};
+
+struct RangeAxis : PerSetTarget {
   std::string path;  // dotted key of the base experiment
   double lo = 0, hi = 1;
   bool log = false;
   std::vector<Json> choices;  // non-empty: a list of choices, lo/hi unused
-  // Bound from the resolved base experiment (see the rules above).
+  // Bound from the resolved base experiment (see the rules above; per set: PerSetTarget).
   bool integer = false;
-  std::size_t per_set = 0;        // > 0: the key holds this many values; the value is repeated
-  std::vector<std::size_t> sets;  // non-empty: only these elements (1-based) take the value
-  Json base;                      // the base experiment's list at the key (per_set > 0)
 
   // The value of coordinate u in [0, 1).
   Json value(double u) const;

@@ -52,6 +52,9 @@ class ExperimentKind {
   virtual std::vector<std::string> overridden(const Json& /*params*/) const { return {}; }
   // The metrics run() reports, {name, meaning}, for describe (none: not listed).
   virtual std::vector<std::pair<std::string, std::string>> metric_docs() const { return {}; }
+  // Dotted metric paths that hold ids, outcomes or names: sweep summaries count their
+  // values instead of averaging them (metrics with string values are categorical anyway).
+  virtual std::vector<std::string> categorical_metrics() const { return {}; }
 };
 
 // The usual shape of a kind: a typed config struct with a schema and a run function.

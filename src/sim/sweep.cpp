@@ -13,6 +13,7 @@
 #include <filesystem>
 #include <fstream>
 #include <limits>
+#include <set>
 #include <sstream>
 #include <stdexcept>
 #include <thread>
@@ -45,22 +46,23 @@ std::string read_all(const fs::path& p) {
   return s.str();
 }
 
-// Numeric leaves of a metrics object with dotted paths: numbers as they are, booleans as
-// 0/1 (their mean is a rate), nulls as NaN (missing, counted apart). Strings and arrays
-// are not summarised.
-void flatten_numbers(const Json& j, const std::string& prefix,
-                     std::vector<std::pair<std::string, double>>& out) {
-  if (j.is_number()) {
-    out.emplace_back(prefix, j.get<double>());
-  } else if (j.is_boolean()) {
-    out.emplace_back(prefix, j.get<bool>() ? 1.0 : 0.0);
-  } else if (j.is_null()) {
-    if (!prefix.empty()) out.emplace_back(prefix, std::numeric_limits<double>::quiet_NaN());
-  } else if (j.is_object()) {
+// The scalar leaves of a metrics object with dotted paths (arrays are not summarised).
+void flatten_leaves(const Json& j, const std::string& prefix,
+                    std::vector<std::pair<std::string, const Json*>>& out) {
+  if (j.is_object()) {
     for (auto it = j.begin(); it != j.end(); ++it) {
-      flatten_numbers(it.value(), join_path(prefix, it.key()), out);
+      flatten_leaves(it.value(), join_path(prefix, it.key()), out);
     }
+  } else if (!j.is_array() && !prefix.empty()) {
+    out.emplace_back(prefix, &j);
   }
+}
+
+// A categorical value as text: strings as they are, numbers in their shortest form.
+std::string category(const Json& v) {
+  if (v.is_string()) return v.get<std::string>();
+  if (v.is_boolean()) return v.get<bool>() ? "true" : "false";
+  return analysis::number_text(v.get<double>());
 }
 
 std::string csv_field(const Json& v) {
@@ -271,13 +273,53 @@ SweepReport run_sweep_local(const SweepSpec& spec, const Registry& registry, uns
 
 // ---------------------------------------------------------------------------------------
 
-Json summarize_sweep(const SweepSpec& spec, const std::string& results_path) {
-  // Per point and metric: the numeric values of the runs that have one; a run whose metric
-  // is null or absent (or that failed) counts as missing.
-  struct PointData {
-    std::size_t runs = 0, failed = 0;
-    std::map<std::string, std::vector<double>> values;
-  };
+namespace {
+
+// Per point and metric: the numeric values (or, for a categorical metric, the counts per
+// value) of the runs that have one; a run whose metric is null or absent (or that failed)
+// counts as missing. Booleans count as 0/1.
+struct PointData {
+  std::size_t runs = 0, failed = 0;
+  std::map<std::string, std::vector<double>> values;
+  std::map<std::string, analysis::Tally> counts;
+};
+
+// The summary of each metric of `order` at point `p`.
+Json point_metrics(PointData& p, const std::vector<std::string>& order,
+                   const std::set<std::string>& categorical) {
+  Json metrics = Json::object();
+  for (const auto& k : order) {
+    if (p.runs == p.failed) break;  // nothing reported here
+    if (categorical.count(k)) {
+      Json counts = Json::object();
+      std::size_t n = 0;
+      for (const auto& [value, count] : p.counts[k]) {
+        counts[value] = count;
+        n += count;
+      }
+      metrics[k] = {{"n", n}, {"counts", std::move(counts)}, {"missing", p.runs - n}};
+      continue;
+    }
+    std::vector<double>& v = p.values[k];
+    Json m = to_json(summarize(v));
+    if (v.empty()) {
+      for (auto& [name, value] : m.items()) {
+        if (name != "n") value = nullptr;
+      }
+    }
+    m["missing"] = p.runs - v.size();
+    metrics[k] = std::move(m);
+  }
+  return metrics;
+}
+
+}  // namespace
+
+Json summarize_sweep(const SweepSpec& spec, const std::string& results_path,
+                     const Registry* registry) {
+  const Registry& reg = registry ? *registry : builtin_registry();
+  std::map<std::string, std::vector<std::string>> declared;  // per kind
+  std::set<std::string> categorical;
   std::vector<PointData> points(spec.points());
   std::vector<std::string> order;  // metric names in first-seen order
   std::map<std::string, bool> seen;
@@ -294,23 +336,42 @@ Json summarize_sweep(const SweepSpec& spec, const std::string& results_path) {
       ++failed;
       continue;
     }
-    std::vector<std::pair<std::string, double>> flat;
-    flatten_numbers(line.at("metrics"), "", flat);
+    const std::string kind = line.value("kind", "");
+    if (!declared.count(kind) && reg.find(kind))
+      declared[kind] = reg.find(kind)->categorical_metrics();
+    const auto& cat = declared[kind];
+    std::vector<std::pair<std::string, const Json*>> flat;
+    flatten_leaves(line.at("metrics"), "", flat);
     for (auto& [k, v] : flat) {
       if (seen.emplace(k, true).second) order.push_back(k);
-      if (!std::isnan(v)) p.values[k].push_back(v);
+      if (v->is_string() || std::find(cat.begin(), cat.end(), k) != cat.end())
+        categorical.insert(k);
+      if (v->is_null()) continue;
+      if (categorical.count(k)) {
+        ++p.counts[k][category(*v)];
+      } else {
+        p.values[k].push_back(v->is_boolean() ? (v->get<bool>() ? 1.0 : 0.0) : v->get<double>());
+      }
     }
   }
-  Json grid = Json::object();
-  for (const auto& a : spec.grid) grid[a.path] = a.values;
+  // A metric found categorical in a later run: its earlier numbers become counts too.
+  for (auto& p : points) {
+    for (const auto& k : categorical) {
+      const auto it = p.values.find(k);
+      if (it == p.values.end()) continue;
+      for (const double v : it->second) ++p.counts[k][category(Json(v))];
+      p.values.erase(it);
+    }
+  }
   Json out = Json::object();
   out["sweep"] = spec.name;
   out["runs"] = total;
   out["failed"] = failed;
   out["replications"] = spec.replications;
   out["seed"] = spec.seed;
-  out["grid"] = grid;
+  out["grid"] = spec.canonical()["grid"];
   if (!spec.arms.empty()) out["arms"] = spec.arms_json();
+  spec.put_extras(out);
   if (spec.design) {
     const Json c = spec.canonical();
     out["design"] = c["design"];
@@ -318,22 +379,7 @@ Json summarize_sweep(const SweepSpec& spec, const std::string& results_path) {
   }
   Json list = Json::array();
   for (std::size_t i = 0; i < points.size(); ++i) {
-    Json metrics = Json::object();
-    for (const auto& k : order) {
-      auto it = points[i].values.find(k);
-      std::vector<double> none;
-      std::vector<double>& v = it == points[i].values.end() ? none : it->second;
-      const std::size_t missing = points[i].runs - v.size();
-      if (v.empty() && missing == points[i].failed) continue;  // never reported here
-      Json m = to_json(summarize(v));
-      if (v.empty()) {
-        for (auto& [name, value] : m.items()) {
-          if (name != "n") value = nullptr;
-        }
-      }
-      m["missing"] = missing;
-      metrics[k] = std::move(m);
-    }
+    Json metrics = point_metrics(points[i], order, categorical);
     Json entry = Json::object();
     entry["point_index"] = i;
     if (const SweepArm* arm = spec.arm_of_point(i)) entry["arm"] = arm->name;
@@ -355,6 +401,7 @@ Json summarize_sweep(const SweepSpec& spec, const std::string& results_path) {
     for (std::size_t g = 0; g < spec.grid_points(); ++g) {
       Json block = Json::object();
       for (const auto& k : order) {
+        if (categorical.count(k)) continue;  // no indices of ids or names
         std::vector<double> y(rows);
         std::size_t missing = 0;
         for (std::size_t r = 0; r < rows; ++r) {
@@ -397,9 +444,9 @@ Json summarize_sweep(const SweepSpec& spec, const std::string& results_path) {
 }
 
 std::string summary_csv(const Json& summary) {
-  static const char* const kStats[] = {"n",   "mean", "sd",     "ci95_low", "ci95_high",
-                                       "min", "p05",  "p25",    "p50",      "p75",
-                                       "p95", "max",  "missing"};
+  static const char* const kStats[] = {"n",   "mean", "sd",      "ci95_low", "ci95_high",
+                                       "min", "p05",  "p25",     "p50",      "p75",
+                                       "p95", "max",  "missing", "counts"};
   std::string out = "point_index";
   const auto field = [&out](const Json& v) {
     out += ',';
@@ -426,7 +473,11 @@ std::string summary_csv(const Json& summary) {
       if (arms) field(p["arm"]);
       for (const auto& k : keys) field(p["point"].contains(k) ? p["point"][k] : Json());
       field(m.key());
-      for (const char* s : kStats) field(m.value()[s]);
+      // A categorical metric has n, missing and counts (as JSON text), no statistics.
+      for (const char* s : kStats) {
+        const Json& v = m.value().contains(s) ? m.value()[s] : Json();
+        field(v.is_object() ? Json(v.dump()) : v);
+      }
       out += '\n';
     }
   }

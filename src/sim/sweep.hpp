@@ -114,7 +114,10 @@ SweepReport run_sweep_local(const SweepSpec& spec, const Registry& registry, uns
                             SweepOutput& out, Progress& progress);
 
 // The summary document of a results.jsonl file.
-Json summarize_sweep(const SweepSpec& spec, const std::string& results_path);
+// Categorical metrics (ExperimentKind::categorical_metrics of `registry`, default the
+// built-in one, and every metric with a string value) get {"n", "counts", "missing"}.
+Json summarize_sweep(const SweepSpec& spec, const std::string& results_path,
+                     const Registry* registry = nullptr);
 std::string summary_csv(const Json& summary);
 
 }  // namespace gremlins::sim

@@ -1,6 +1,7 @@
 // The "arms" of a sweep file (sim/sweep_spec.hpp): their parsing, and the numbering of
 // points and runs, which with arms is one block of runs per arm.
 
+#include <algorithm>
 #include <optional>
 #include <stdexcept>
 #include <string>
@@ -16,18 +17,10 @@ namespace {
 
 constexpr std::size_t kMaxArms = 1000;
 
-const std::vector<std::string> kArmKeys{"name", "set", "grid", "replications"};
+const std::vector<std::string> kArmKeys{"name", "set", "grid", "replications", "replications_by"};
 
-// A key of an arm or of the grid, with the path that names it in the sweep file.
-struct KeyAt {
-  std::string key;   // dotted key of the base
-  std::string path;  // "grid.robots", "arms[1].set.robots"
-};
-
-bool nested(const std::string& inner, const std::string& outer) {
-  return inner.size() > outer.size() && inner.compare(0, outer.size(), outer) == 0 &&
-         inner[outer.size()] == '.';
-}
+using sweep_parse::KeyAt;
+using sweep_parse::nested;
 
 // Rejects a key that is also (or holds, or sits inside) an earlier key of the grid or the
 // arm: applied in turn to the base, one would overwrite the other.
@@ -86,14 +79,14 @@ SweepArm parse_arm(const Json& a, const std::string& path, const ConfigSource& s
   }
   // Every key once among the grid, the arm's grid and the arm's set.
   std::vector<KeyAt> keys;
-  for (const auto& g : s.grid) keys.push_back({g.path, "grid." + g.path});
+  for (const auto& g : s.grid) keys.push_back({g.path, "grid." + g.path, {}});
   for (const auto& g : arm.grid) {
-    const KeyAt k{g.path, path + ".grid." + g.path};
+    const KeyAt k{g.path, path + ".grid." + g.path, {}};
     check_clash(k, keys, src, a["grid"][g.path]);
     keys.push_back(k);
   }
   for (auto it = arm.set.begin(); it != arm.set.end(); ++it) {
-    const KeyAt k{it.key(), path + ".set." + it.key()};
+    const KeyAt k{it.key(), path + ".set." + it.key(), {}};
     check_clash(k, keys, src, it.value());
     keys.push_back(k);
   }
@@ -164,6 +157,7 @@ std::size_t SweepSpec::points() const {
 }
 
 std::size_t SweepSpec::runs() const {
+  if (!run_offsets.empty()) return run_offsets.back();
   if (arms.empty()) return points() * replications;
   std::size_t n = 0;
   for (const auto& a : arms) n += grid_points() * a.grid_points() * a.replications;
@@ -187,22 +181,30 @@ const SweepArm* SweepSpec::arm_of_point(std::size_t p) const {
 }
 
 std::size_t SweepSpec::replications_of_point(std::size_t p) const {
+  if (!run_offsets.empty()) return run_offsets.at(p + 1) - run_offsets[p];
   return arms.empty() ? replications : arms[arm_block(p, false).arm].replications;
 }
 
 std::size_t SweepSpec::run_of_point(std::size_t p, std::size_t r) const {
+  if (!run_offsets.empty()) return run_offsets.at(p) + r;
   if (arms.empty()) return p * replications + r;
   const ArmBlock b = arm_block(p, false);
   return b.first_run + (p - b.first_point) * arms[b.arm].replications + r;
 }
 
 std::size_t SweepSpec::point_of_run(std::size_t index) const {
+  if (!run_offsets.empty()) {
+    if (index >= run_offsets.back()) throw std::out_of_range("sweep run beyond the last point");
+    const auto it = std::upper_bound(run_offsets.begin(), run_offsets.end(), index);
+    return static_cast<std::size_t>(it - run_offsets.begin()) - 1;
+  }
   if (arms.empty()) return index / replications;
   const ArmBlock b = arm_block(index, true);
   return b.first_point + (index - b.first_run) / arms[b.arm].replications;
 }
 
 std::size_t SweepSpec::replication_of_run(std::size_t index) const {
+  if (!run_offsets.empty()) return index - run_offsets[point_of_run(index)];
   if (arms.empty()) return index % replications;
   const ArmBlock b = arm_block(index, true);
   return (index - b.first_run) % arms[b.arm].replications;
@@ -221,10 +223,13 @@ Json SweepSpec::arm_point(std::size_t p) const {
 Json SweepSpec::arms_json() const {
   Json out = Json::array();
   for (const auto& a : arms) {
-    Json grid_json = Json::object();
-    for (const auto& g : a.grid) grid_json[g.path] = g.values;
-    out.push_back(
-        {{"name", a.name}, {"set", a.set}, {"grid", grid_json}, {"replications", a.replications}});
+    Json arm{{"name", a.name},
+             {"set", a.set},
+             {"grid", sweep_parse::grid_json(a.grid)},
+             {"replications", a.replications}};
+    if (!a.replications_by.empty())
+      arm["replications_by"] = sweep_parse::replications_by_json(a.replications_by);
+    out.push_back(std::move(arm));
   }
   return out;
 }

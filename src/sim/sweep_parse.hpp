@@ -39,4 +39,38 @@ void put_grid_point(const std::vector<GridAxis>& axes, std::size_t g, Json& out)
 // The "arms" of the sweep document, if any (after the grid and the replications).
 void parse_arms(const Json& doc, const ConfigSource& src, std::uint64_t grid_points, SweepSpec& s);
 
+// A key the sweep sets, with the path that names it in the sweep file.
+struct KeyAt {
+  std::string key;             // dotted key of the base
+  std::string path;            // "grid.robots", "arms[1].set.robots"
+  std::vector<Json> values;    // the values it takes (none for a numeric range)
+  std::size_t arm = SIZE_MAX;  // the arm it belongs to, SIZE_MAX: every point
+};
+// True if dotted key `inner` lies inside `outer` ("mac.psi" inside "mac").
+bool nested(const std::string& inner, const std::string& outer);
+// The value at dotted `path` of a resolved configuration, or nullptr.
+const Json* find_path(const Json& doc, const std::string& path);
+// The grid as written to the manifest and the summary: {key: [values]}, or
+// {key: {"values", "sets"}} for an axis with sets.
+Json grid_json(const std::vector<GridAxis>& axes);
+// {key: {"value": replications}} of a "replications_by".
+Json replications_by_json(const std::vector<ReplicationsBy>& rb);
+
+// The behaviour set numbers (1-based, distinct) of a "sets" list at `path`.
+std::vector<std::size_t> parse_sets(const Json& ss, const ConfigSource& src,
+                                    const std::string& path);
+// Binds `t` to `v`, the resolved base's value at its key (nullptr: absent): a list makes
+// the key per set. "sets" on a key that is not a list, or past the list's length, is an
+// error at `path` ("ranges.x.sets"). Returns the element that gives the key's type.
+const Json* bind_per_set(PerSetTarget& t, const Json* v, const ConfigSource& src,
+                         const std::string& path);
+
+// The file's "base_overrides" then `cli` (the later wins), before the grid is read.
+void parse_base_overrides(const Json& doc, const ConfigSource& src,
+                          const std::vector<Override>& cli, SweepSpec& s);
+// After the arms and ranges: "linked", "replications_by" and the overrides' conflicts.
+void parse_links(const Json& doc, const ConfigSource& src, SweepSpec& s);
+// Binds grid axes with "sets" and notes broadcasts, from the resolved base.
+void bind_grid(const Json& resolved, const ConfigSource& src, SweepSpec& s);
+
 }  // namespace gremlins::sim::sweep_parse

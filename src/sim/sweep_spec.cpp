@@ -30,9 +30,10 @@ using sweep_parse::kMaxRuns;
 using sweep_parse::mul_within;
 using sweep_parse::reject_unknown;
 
-const std::vector<std::string> kSweepKeys{"sweep",  "description", "base",       "grid",
-                                          "design", "ranges",      "analysis",   "replications",
-                                          "seed",   "max_events",  "max_wall_s", "arms"};
+const std::vector<std::string> kSweepKeys{
+    "sweep",      "description", "base",           "grid",   "design",
+    "ranges",     "analysis",    "replications",   "seed",   "max_events",
+    "max_wall_s", "arms",        "base_overrides", "linked", "replications_by"};
 
 std::vector<Json> expand_range(const Json& r, const ConfigSource& src, const std::string& path) {
   const char* expected = "a list of values or {\"start\", \"stop\", \"step\"} with step > 0";
@@ -95,20 +96,8 @@ RangeAxis parse_range(const std::string& key, const Json& r, const ConfigSource&
   }
   if (!r.is_object()) src.fail(path, "{\"lo\", \"hi\", \"log\"} or a list of choices", &r);
   reject_unknown(r, {"lo", "hi", "log", "sets"}, src, path);
-  if (r.contains("sets")) {
-    const Json& ss = r["sets"];
-    const std::string sp = join_path(path, "sets");
-    if (!ss.is_array() || ss.empty())
-      src.fail(sp, "a non-empty list of behaviour set numbers (1-based)", &ss);
-    for (const auto& v : ss) {
-      if (!v.is_number_integer() || v.get<std::int64_t>() < 1 || v.get<std::int64_t>() > 1024)
-        src.fail(sp, "set numbers from 1 to 1024", &v);
-      const auto k = static_cast<std::size_t>(v.get<std::int64_t>());
-      if (std::find(axis.sets.begin(), axis.sets.end(), k) != axis.sets.end())
-        src.fail(sp, "distinct set numbers", &v);
-      axis.sets.push_back(k);
-    }
-  }
+  if (r.contains("sets"))
+    axis.sets = sweep_parse::parse_sets(r["sets"], src, join_path(path, "sets"));
   for (const char* k : {"lo", "hi"}) {
     if (!r.contains(k) || !r[k].is_number() || !std::isfinite(r[k].get<double>()) ||
         std::abs(r[k].get<double>()) > 1e300)
@@ -175,21 +164,6 @@ DesignSpec parse_design(const Json& d, const ConfigSource& src) {
   return spec;
 }
 
-// The value at dotted `path` of a resolved configuration, or nullptr.
-const Json* find_path(const Json& doc, const std::string& path) {
-  const Json* cur = &doc;
-  std::size_t pos = 0;
-  while (pos <= path.size()) {
-    const std::size_t dot = std::min(path.find('.', pos), path.size());
-    if (!cur->is_object()) return nullptr;
-    const auto it = cur->find(path.substr(pos, dot - pos));
-    if (it == cur->end()) return nullptr;
-    cur = &*it;
-    pos = dot + 1;
-  }
-  return cur;
-}
-
 // The top level: an object of the known keys.
 void check_keys(const Json& doc, const ConfigSource& src) {
   if (!doc.is_object()) src.fail("<top level>", "a JSON object", &doc);
@@ -241,6 +215,12 @@ void parse_counts(const Json& doc, const ConfigSource& src, SweepSpec& s) {
                                       ? s.base["seed"].get<std::uint64_t>()
                                       : 1;
   s.seed = read_count("seed", base_seed, 0);
+  for (const auto& o : s.base_overrides) {  // an override of the seed wins over the file's
+    if (o.path == "seed" && !o.value.is_number_unsigned())
+      ConfigSource(s.source + " (" + o.origin + " seed)")
+          .fail("seed", "an unsigned integer", &o.value);
+    if (o.path == "seed") s.seed = o.value.get<std::uint64_t>();
+  }
   s.max_events = read_count("max_events", 0, 1);
   if (doc.contains("max_wall_s")) {
     const Json& w = doc["max_wall_s"];
@@ -339,40 +319,25 @@ void draw_design(const Json& doc, const ConfigSource& src, std::uint64_t grid_po
 // reported by validate_sweep with its own message.
 void bind_ranges(const Json& doc, const ConfigSource& src, const Registry* registry, SweepSpec& s) {
   const Registry& reg = registry ? *registry : builtin_registry();
-  Json resolved;
-  try {
-    std::vector<Override> overrides;
-    const Json g0 = s.grid_point(0);
+  // The base with its overrides (for the grid's sets), then also grid point 0 (ranges).
+  auto resolve = [&](bool with_grid) {
+    std::vector<Override> overrides = s.base_overrides;
+    const Json g0 = with_grid ? s.grid_point(0) : Json::object();
     for (auto it = g0.begin(); it != g0.end(); ++it)
       overrides.push_back({it.key(), it.value(), "grid"});
-    resolved = resolve_experiment(make_experiment(s.base, s.base_source, overrides), reg);
-  } catch (const ConfigError&) {
-  }
+    try {
+      return resolve_experiment(make_experiment(s.base, s.base_source, overrides), reg);
+    } catch (const ConfigError&) {
+      return Json();
+    }
+  };
+  sweep_parse::bind_grid(resolve(false), src, s);
+  if (s.ranges.empty()) return;
+  const Json resolved = resolve(true);
   for (auto& axis : s.ranges) {
-    const Json* v = find_path(resolved, axis.path);
-    if (!v) continue;
-    const Json* elem = v;
-    if (v->is_array() && !v->empty()) {
-      axis.per_set = v->size();
-      elem = &(*v)[0];
-      axis.base = *v;
-    }
-    if (!axis.sets.empty()) {
-      if (axis.per_set == 0)
-        src.fail("ranges." + axis.path + ".sets",
-                 "a key that holds one value per behaviour set (the base's value there is "
-                 "not a list)",
-                 &doc["ranges"][axis.path]["sets"]);
-      for (const auto k : axis.sets) {
-        if (k > axis.per_set) {
-          const Json got = k;
-          src.fail("ranges." + axis.path + ".sets",
-                   "set numbers from 1 to " + std::to_string(axis.per_set) +
-                       " (the base's list has " + std::to_string(axis.per_set) + " values)",
-                   &got);
-        }
-      }
-    }
+    const Json* elem = sweep_parse::bind_per_set(axis, sweep_parse::find_path(resolved, axis.path),
+                                                 src, "ranges." + axis.path + ".sets");
+    if (!elem) continue;
     axis.integer = elem->is_number_integer();
     if (axis.integer && axis.choices.empty() &&
         (std::abs(axis.lo) > 9.2e18 || std::abs(axis.hi) > 9.2e18))
@@ -392,11 +357,19 @@ std::vector<GridAxis> sweep_parse::parse_grid_axes(const Json& g, const ConfigSo
   std::vector<GridAxis> axes;
   for (auto it = g.begin(); it != g.end(); ++it) {
     const std::string key_path = join_path(path, it.key());
-    GridAxis axis{it.key(), {}};
-    if (it->is_array()) {
-      axis.values.assign(it->begin(), it->end());
-    } else if (it->is_object()) {
-      axis.values = expand_range(*it, src, key_path);
+    GridAxis axis;
+    axis.path = it.key();
+    const Json* vals = &*it;
+    if (it->is_object() && it->contains("values")) {  // {"values": ..., "sets": [...]}
+      reject_unknown(*it, {"values", "sets"}, src, key_path);
+      vals = &(*it)["values"];
+      if (it->contains("sets"))
+        axis.sets = sweep_parse::parse_sets((*it)["sets"], src, join_path(key_path, "sets"));
+    }
+    if (vals->is_array()) {
+      axis.values.assign(vals->begin(), vals->end());
+    } else if (vals->is_object()) {
+      axis.values = expand_range(*vals, src, key_path);
     } else {
       src.fail(key_path, "a list of values or {\"start\", \"stop\", \"step\"}", &*it);
     }
@@ -434,7 +407,12 @@ Json SweepSpec::grid_point(std::size_t g) const {
 }
 
 Json SweepSpec::point(std::size_t p) const {
-  if (!arms.empty()) return arm_point(p);
+  Json out = arms.empty() ? plain_point(p) : arm_point(p);
+  for (const auto& l : linked) out[l.path] = l.value_for(out.at(l.from));
+  return out;
+}
+
+Json SweepSpec::plain_point(std::size_t p) const {
   const std::size_t rows = design_rows();
   Json out = grid_point(p / rows);
   if (!design) return out;
@@ -450,7 +428,7 @@ Json SweepSpec::point(std::size_t p) const {
 }
 
 ExperimentSpec SweepSpec::run_spec(std::size_t index) const {
-  std::vector<Override> overrides;
+  std::vector<Override> overrides = base_overrides;
   const std::size_t p = point_of_run(index);
   const Json pt = point(p);
   // What set each key, for messages: "grid", "ranges", "arms[i].grid" or "arms[i].set".
@@ -463,16 +441,25 @@ ExperimentSpec SweepSpec::run_spec(std::size_t index) const {
   }
   for (auto it = pt.begin(); it != pt.end(); ++it) {
     std::string origin = "grid";
+    Json value = it.value();
+    for (const auto& a : grid) {
+      if (a.path == it.key()) value = a.apply(value);  // a per-set axis with "sets"
+    }
     for (const auto& r : ranges) {
       if (r.path == it.key()) origin = "ranges";
+    }
+    for (const auto& l : linked) {
+      if (l.path == it.key()) origin = "linked";
     }
     if (arm && arm->set.contains(it.key())) origin = arm_label + "set";
     if (arm) {
       for (const auto& a : arm->grid) {
-        if (a.path == it.key()) origin = arm_label + "grid";
+        if (a.path != it.key()) continue;
+        origin = arm_label + "grid";
+        value = a.apply(value);
       }
     }
-    overrides.push_back({it.key(), it.value(), origin});
+    overrides.push_back({it.key(), std::move(value), origin});
   }
   ExperimentSpec spec = make_experiment(base, base_source, overrides);
   spec.seed = seed;
@@ -481,9 +468,7 @@ ExperimentSpec SweepSpec::run_spec(std::size_t index) const {
 }
 
 Json SweepSpec::canonical() const {
-  Json grid_json = Json::object();
-  for (const auto& a : grid) grid_json[a.path] = a.values;
-  Json out{{"sweep", name}, {"base", base}, {"grid", grid_json}};
+  Json out{{"sweep", name}, {"base", base}, {"grid", sweep_parse::grid_json(grid)}};
   if (!arms.empty()) out["arms"] = arms_json();
   out["replications"] = replications;
   out["seed"] = seed;
@@ -498,11 +483,12 @@ Json SweepSpec::canonical() const {
   }
   if (max_events) out["max_events"] = max_events;
   if (max_wall_s > 0) out["max_wall_s"] = max_wall_s;
+  put_extras(out);
   return out;
 }
 
 SweepSpec parse_sweep(const Json& doc, const std::string& source_name, const std::string& base_dir,
-                      const Registry* registry) {
+                      const Registry* registry, const std::vector<Override>& overrides) {
   const ConfigSource src(source_name);
   check_keys(doc, src);
   SweepSpec s;
@@ -518,6 +504,7 @@ SweepSpec parse_sweep(const Json& doc, const std::string& source_name, const std
     s.description = doc["description"].get<std::string>();
   }
   load_base(doc, src, source_name, base_dir, s);
+  sweep_parse::parse_base_overrides(doc, src, overrides, s);
   parse_grid(doc, src, s);
   parse_counts(doc, src, s);
   const std::uint64_t grid_points = grid_point_count(s, src);
@@ -535,18 +522,20 @@ SweepSpec parse_sweep(const Json& doc, const std::string& source_name, const std
     const Json got = static_cast<double>(s.points()) * static_cast<double>(s.replications);
     src.fail("replications", "at most 1e8 runs in all (points x replications)", &got);
   }
-  if (!s.ranges.empty()) bind_ranges(doc, src, registry, s);
+  sweep_parse::parse_links(doc, src, s);
+  bind_ranges(doc, src, registry, s);
   return s;
 }
 
-SweepSpec load_sweep(const std::string& path, const Registry* registry) {
+SweepSpec load_sweep(const std::string& path, const Registry* registry,
+                     const std::vector<Override>& overrides) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw ConfigError(path + ": cannot read file");
   std::stringstream text;
   text << in.rdbuf();
   const Json doc = parse_json(text.str(), {path});
   const auto dir = std::filesystem::path(path).parent_path().string();
-  return parse_sweep(doc, path, dir.empty() ? "." : dir, registry);
+  return parse_sweep(doc, path, dir.empty() ? "." : dir, registry, overrides);
 }
 
 }  // namespace gremlins::sim

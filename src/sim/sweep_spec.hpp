@@ -66,9 +66,32 @@ namespace gremlins::sim {
 
 class Registry;
 
-struct GridAxis {
+// A grid key. With "sets" (PerSetTarget) each value goes to those elements of the
+// base's per-set list; without, a scalar on a per-set key is a broadcast (the kind gives
+// it to every set) and `broadcast` holds the number of sets, for the warning.
+struct GridAxis : PerSetTarget {
   std::string path;
   std::vector<Json> values;
+  std::size_t broadcast = 0;
+};
+
+// "replications_by": {key: {value: replications}}, one entry per key.
+struct ReplicationsBy {
+  std::string key;
+  std::vector<std::pair<Json, std::uint64_t>> counts;
+};
+
+// "linked": {key: {"from", "when": [[op, x, value], ...], "else"}}: the key's value at a
+// point is the value of the first case whose `from op x` holds, else `otherwise`.
+struct LinkedKey {
+  struct Case {
+    std::string op;
+    Json x, value;
+  };
+  std::string path, from;
+  std::vector<Case> cases;
+  Json otherwise;
+  Json value_for(const Json& from_value) const;
 };
 
 // One arm of a sweep with "arms".
@@ -77,6 +100,7 @@ struct SweepArm {
   Json set = Json::object();       // dotted key -> value, the same at every point of the arm
   std::vector<GridAxis> grid;      // crossed with the sweep's grid
   std::uint64_t replications = 1;  // resolved: the arm's own or the sweep's
+  std::vector<ReplicationsBy> replications_by;
   std::size_t grid_points() const;
 };
 
@@ -104,6 +128,13 @@ class SweepSpec {
   std::vector<double> unit;      // the design's unit-cube points (samples x columns, row-major)
   std::uint64_t max_events = 0;  // 0: unbounded
   double max_wall_s = 0;         // 0: unbounded
+  // "base_overrides", then the command line's --set (the later wins), applied to the base
+  // before every point's values.
+  std::vector<Override> base_overrides;
+  std::vector<LinkedKey> linked;
+  std::vector<ReplicationsBy> replications_by;
+  // With a "replications_by": run_offsets[p] is point p's first run, back() all runs.
+  std::vector<std::size_t> run_offsets;
 
   std::size_t grid_points() const;
   // Rows of the design per grid point (1 without a design).
@@ -130,6 +161,9 @@ class SweepSpec {
   Json canonical() const;
   // The arms as in canonical(): [{"name", "set", "grid", "replications"}, ...].
   Json arms_json() const;
+  // The keys base_overrides, linked, replications_by and broadcasts ({"grid.KEY": sets}
+  // of the grid keys whose scalars go to every set) of canonical(), when not empty.
+  void put_extras(Json& out) const;
 
  private:
   // The arm holding point (or, with of_run, run) i: its index, first point and first run.
@@ -138,14 +172,19 @@ class SweepSpec {
   };
   ArmBlock arm_block(std::size_t i, bool of_run) const;
   Json arm_point(std::size_t p) const;
+  Json plain_point(std::size_t p) const;  // of a sweep without arms, before linked keys
 };
 
 // Throws ConfigError naming the file and key on bad input (load_sweep: also on a key
 // given twice in the sweep file or its base file, with the line). `registry` (default: the
 // built-in one) resolves the base experiment to learn which ranged keys are integers or
 // hold one value per set.
+// `overrides` (the command line's --set) are applied to the base after the file's
+// "base_overrides"; a key the sweep varies is an error.
 SweepSpec parse_sweep(const Json& doc, const std::string& source_name, const std::string& base_dir,
-                      const Registry* registry = nullptr);
-SweepSpec load_sweep(const std::string& path, const Registry* registry = nullptr);
+                      const Registry* registry = nullptr,
+                      const std::vector<Override>& overrides = {});
+SweepSpec load_sweep(const std::string& path, const Registry* registry = nullptr,
+                     const std::vector<Override>& overrides = {});
 
 }  // namespace gremlins::sim

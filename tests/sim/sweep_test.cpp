@@ -10,6 +10,7 @@
 #include <stdexcept>
 
 #include "sim/registry.hpp"
+#include "sim/runner.hpp"
 
 namespace gremlins::sim {
 namespace {
@@ -727,6 +728,214 @@ TEST_F(Sweep, AnArmsSweepResumesToTheUninterruptedResults) {
   } catch (const ConfigError& e) {
     EXPECT_THAT(e.what(), HasSubstr("different sweep"));
   }
+}
+
+// --- overrides, grid sets, linked keys, replications by value ------------------------
+
+SweepSpec parse_text(const char* text, const Registry* reg = nullptr,
+                     const std::vector<Override>& cli = {}) {
+  return parse_sweep(Json::parse(text), "x.json", ".", reg, cli);
+}
+
+std::string sweep_error_with(const char* text, const std::vector<Override>& cli) {
+  try {
+    parse_text(text, nullptr, cli);
+  } catch (const ConfigError& e) {
+    return std::string(e.what());
+  }
+  return std::string();
+}
+
+TEST(SweepOverrides, BaseOverridesThenSetApplyToEveryRunAndAreRecorded) {
+  const char* text = R"({"base": {"kind": "ishigami"}, "grid": {"x1": [0.5, 1.0]},
+    "base_overrides": {"a": 5, "b": 0.2}})";
+  const SweepSpec s = parse_text(text, nullptr, {parse_override("a=3")});
+  const Json r = resolve_experiment(s.run_spec(1), builtin_registry());
+  EXPECT_EQ(r["a"].get<double>(), 3.0);  // --set wins over the file's base_overrides
+  EXPECT_EQ(r["b"].get<double>(), 0.2);
+  EXPECT_EQ(r["x1"].get<double>(), 1.0);
+  EXPECT_EQ(s.canonical()["base_overrides"], Json::parse(R"({"b": 0.2, "a": 3})"));
+  EXPECT_FALSE(
+      parse_text(R"({"base": {"kind": "ishigami"}})").canonical().contains("base_overrides"));
+  // An override of the seed is the sweep's seed.
+  EXPECT_EQ(parse_text(R"({"base": {"kind": "ishigami"}, "seed": 4})", nullptr,
+                       {parse_override("seed=9")})
+                .seed,
+            9u);
+}
+
+TEST(SweepOverrides, AKeyTheSweepVariesCannotBeOverridden) {
+  const char* grid = R"({"base": {"kind": "ishigami"}, "grid": {"x1": [0.5, 1.0]}})";
+  EXPECT_THAT(sweep_error_with(grid, {parse_override("x1=2")}),
+              HasSubstr("x.json: --set x1: expected a key the sweep does not vary, but "
+                        "'grid.x1' varies it"));
+  EXPECT_THAT(sweep_error(R"({"base": {"kind": "ishigami"}, "grid": {"x1": [0.5]},
+    "base_overrides": {"x1": 2}})"),
+              HasSubstr("key 'base_overrides.x1': expected a key the sweep does not vary "
+                        "('grid.x1' does)"));
+  EXPECT_THAT(sweep_error_with(kArmsSweep, {parse_override("quantum_s=1")}),
+              HasSubstr("'arms[0].set.quantum_s' varies it"));
+  EXPECT_THAT(sweep_error_with(R"({"base": {"kind": "mission"}, "grid": {"mac.psi": [1]}})",
+                               {parse_override("mac={}")}),
+              HasSubstr("--set mac: expected a key the sweep does not vary"));
+  EXPECT_THAT(sweep_error_with(grid, {parse_override("run=2")}),
+              HasSubstr("expected no \"run\" override"));
+}
+
+TEST(SweepGridSets, AGridValueGoesToTheNamedSetsOnly) {
+  Registry reg;
+  reg.add(std::make_unique<PerSet>());
+  const SweepSpec s = parse_text(R"({"base": {"kind": "per_set", "rate": [9, 1, 1]},
+    "grid": {"rate": {"values": [2, 3], "sets": [2, 3]}}})",
+                                 &reg);
+  EXPECT_EQ(s.point(1), Json::parse(R"({"rate": 3})"));  // the point keeps the scalar
+  EXPECT_EQ(s.run_spec(1).params["rate"], Json::parse("[9, 3, 3]"));
+  EXPECT_EQ(s.canonical()["grid"], Json::parse(R"({"rate": {"values": [2, 3], "sets": [2, 3]}})"));
+  EXPECT_FALSE(s.canonical().contains("broadcasts"));
+  // A plain scalar is a broadcast: every set takes it, validate warns, the manifest says so.
+  const SweepSpec b =
+      parse_text(R"({"base": {"kind": "per_set"}, "grid": {"rate": [2, 3]}})", &reg);
+  EXPECT_EQ(b.run_spec(0).params["rate"], 2);
+  EXPECT_EQ(b.canonical()["broadcasts"], Json::parse(R"({"grid.rate": 3})"));
+  EXPECT_THAT(sweep_error(R"({"base": {"kind": "per_set"},
+    "grid": {"rate": {"values": [2], "sets": [4]}}})",
+                          &reg),
+              HasSubstr("key 'grid.rate.sets': expected set numbers from 1 to 3"));
+  EXPECT_THAT(sweep_error(R"({"base": {"kind": "ishigami"},
+    "grid": {"x1": {"values": [2], "sets": [1]}}})"),
+              HasSubstr("key 'grid.x1.sets': expected a key that holds one value per"));
+  EXPECT_THAT(sweep_error(R"({"base": {"kind": "ishigami"}, "grid": {"x1": {"values": [2],
+    "set": [1]}}})"),
+              HasSubstr("unknown key 'grid.x1.set'"));
+}
+
+TEST(SweepLinked, ALinkedKeyFollowsTheValueOfItsSource) {
+  const SweepSpec s = parse_text(R"({"base": {"kind": "phold", "end_time_s": 1},
+    "grid": {"lps": [10, 256, 300]},
+    "linked": {"events_per_lp": {"from": "lps", "when": [[">", 255, 2], ["==", 10, 5]],
+                                 "else": 1}}})");
+  EXPECT_EQ(s.point(0), Json::parse(R"({"lps": 10, "events_per_lp": 5})"));
+  EXPECT_EQ(s.point(1)["events_per_lp"], 2);
+  EXPECT_EQ(s.point(2)["events_per_lp"], 2);
+  EXPECT_EQ(s.run_spec(1).params["events_per_lp"], 2);
+  EXPECT_EQ(s.canonical()["linked"]["events_per_lp"]["from"], "lps");
+  const SweepSpec e = parse_text(R"({"base": {"kind": "phold"}, "grid": {"lps": [3, 4]},
+    "linked": {"events_per_lp": {"from": "lps", "when": [["==", 3, 7]], "else": 1}}})");
+  EXPECT_EQ(e.point(1)["events_per_lp"], 1);
+  const auto bad = [](const char* linked) {
+    std::string text = R"({"base": {"kind": "phold"}, "grid": {"lps": [3, 4], "quantum_s": [0]},
+      "linked": )";
+    text += linked;
+    text += "}";
+    return sweep_error(text.c_str());
+  };
+  EXPECT_THAT(bad(R"({"events_per_lp": {"from": "lsp", "when": [["==", 3, 1]], "else": 1}})"),
+              HasSubstr("key 'linked.events_per_lp.from': expected a key of the grid"));
+  EXPECT_THAT(bad(R"({"events_per_lp": {"from": "lps", "when": [["=", 3, 1]], "else": 1}})"),
+              HasSubstr("key 'linked.events_per_lp.when[0]': expected [op, value, result]"));
+  EXPECT_THAT(bad(R"({"events_per_lp": {"from": "lps", "when": [["<", "a", 1]], "else": 1}})"),
+              HasSubstr("expected a number to compare with"));
+  EXPECT_THAT(bad(R"({"events_per_lp": {"from": "lps", "when": [["==", 3, 1]]}})"),
+              HasSubstr("key 'linked.events_per_lp.else': expected the value where no case"));
+  EXPECT_THAT(bad(R"({"quantum_s": {"from": "lps", "when": [["==", 3, 1]], "else": 1}})"),
+              HasSubstr("key 'linked.quantum_s': expected a key the sweep does not also vary"));
+  EXPECT_THAT(bad(R"({"events_per_lp": {"from": "lps", "when": [], "else": 1}})"),
+              HasSubstr("expected a non-empty list of cases"));
+}
+
+TEST(SweepReplicationsBy, PointsGetTheirOwnReplicationsInRunIndexOrder) {
+  const SweepSpec s = parse_text(R"({"base": {"kind": "phold", "end_time_s": 1},
+    "grid": {"lps": [3, 100, 1000], "quantum_s": [0, 1]}, "replications": 4,
+    "replications_by": {"lps": {"100": 3, "1000": 2}}})");
+  ASSERT_EQ(s.points(), 6u);
+  EXPECT_EQ(s.runs(), 2u * 4 + 2 * 3 + 2 * 2);
+  std::vector<std::size_t> reps;
+  for (std::size_t p = 0; p < s.points(); ++p) reps.push_back(s.replications_of_point(p));
+  EXPECT_EQ(reps, (std::vector<std::size_t>{4, 4, 3, 3, 2, 2}));
+  for (std::size_t i = 0; i < s.runs(); ++i) {
+    const std::size_t p = s.point_of_run(i), r = s.replication_of_run(i);
+    EXPECT_EQ(s.run_of_point(p, r), i);
+    EXPECT_EQ(s.run_spec(i).run, r);  // common random numbers: run index = replication
+  }
+  EXPECT_EQ(s.point_of_run(8), 2u);
+  EXPECT_EQ(s.canonical()["replications_by"], Json::parse(R"({"lps": {"100": 3, "1000": 2}})"));
+  // Within arms: the arm's own replications_by, then the sweep's, then the arm's count.
+  const SweepSpec a = parse_text(R"({"base": {"kind": "phold", "end_time_s": 1},
+    "replications_by": {"lps": {"7": 1}},
+    "arms": [{"name": "a", "grid": {"lps": [3, 7]}, "replications": 3},
+             {"name": "b", "grid": {"lps": [3, 7]}, "replications_by": {"lps": {"3": 2}}}]})");
+  reps.clear();
+  for (std::size_t p = 0; p < a.points(); ++p) reps.push_back(a.replications_of_point(p));
+  EXPECT_EQ(reps, (std::vector<std::size_t>{3, 1, 2, 1}));
+  EXPECT_EQ(a.runs(), 7u);
+  EXPECT_EQ(a.arms_json()[1]["replications_by"], Json::parse(R"({"lps": {"3": 2}})"));
+  EXPECT_THAT(sweep_error(R"({"base": {"kind": "phold"}, "grid": {"lps": [3]},
+    "replications_by": {"lsp": {"3": 1}}})"),
+              HasSubstr("key 'replications_by.lsp': expected a key of the grid"));
+  EXPECT_THAT(sweep_error(R"({"base": {"kind": "phold"}, "grid": {"lps": [3]},
+    "replications_by": {"lps": {"4": 1}}})"),
+              HasSubstr("key 'replications_by.lps.4': expected a value that \"lps\" takes"));
+  EXPECT_THAT(sweep_error(R"({"base": {"kind": "phold"}, "grid": {"lps": [3]},
+    "replications_by": {"lps": {"3": 0}}})"),
+              HasSubstr("key 'replications_by.lps.3': expected an integer >= 1"));
+}
+
+TEST_F(Sweep, ReplicationsByRunEndToEndIdenticallyForAnyJobs) {
+  const SweepSpec s = parse_text(R"({"base": {"kind": "phold", "lps": 3, "end_time_s": 1},
+    "grid": {"lps": [3, 5]}, "replications": 3, "replications_by": {"lps": {"5": 1}}})");
+  run(s, dir_ / "one", 1);
+  run(s, dir_ / "two", 2);
+  EXPECT_EQ(without_timing_lines(dir_ / "one" / "results.jsonl"),
+            without_timing_lines(dir_ / "two" / "results.jsonl"));
+  std::ifstream in(dir_ / "one" / "results.jsonl");
+  std::string line;
+  std::vector<std::size_t> points;
+  for (std::size_t i = 0; std::getline(in, line); ++i) {
+    const Json j = Json::parse(line);
+    EXPECT_EQ(j["index"], i);
+    points.push_back(j["point_index"].get<std::size_t>());
+  }
+  EXPECT_EQ(points, (std::vector<std::size_t>{0, 0, 0, 1}));
+  const Json summary = Json::parse(slurp(dir_ / "one" / "summary.json"));
+  EXPECT_EQ(summary["points"][1]["runs"], 1);
+  EXPECT_EQ(summary["replications_by"], Json::parse(R"({"lps": {"5": 1}})"));
+}
+
+// A kind whose metrics hold an id, a name and a number.
+struct Leaders final : ExperimentKind {
+  std::string name() const override { return "leaders"; }
+  std::string summary() const override { return "elects a leader"; }
+  std::vector<ParamInfo> params() const override { return {}; }
+  std::vector<std::string> categorical_metrics() const override { return {"who.leader"}; }
+  Json resolve(const Json& p, const ConfigSource&) const override {
+    return Json{{"n", p.value("n", 3)}};
+  }
+  RunResult run(const Json& c, const RunContext& ctx) const override {
+    RunResult r;
+    r.metrics["who"]["leader"] = ctx.run % 2 == 0 ? Json(2) : Json(10);
+    r.metrics["outcome"] = ctx.run == 2 ? Json() : Json(ctx.run < 2 ? "done" : "failed");
+    r.metrics["time_s"] = c["n"].get<double>() + static_cast<double>(ctx.run);
+    return r;
+  }
+};
+
+TEST_F(Sweep, CategoricalMetricsAreCountedNotAveraged) {
+  Registry reg;
+  reg.add(std::make_unique<Leaders>());
+  const SweepSpec s = parse_text(R"({"base": {"kind": "leaders"}, "replications": 5})", &reg);
+  SweepOutput out(s, dir_.string(), false);
+  Progress quiet(s.runs(), 0, false);
+  run_sweep_local(s, reg, 2, out, quiet);
+  const Json summary = summarize_sweep(s, (dir_ / "results.jsonl").string(), &reg);
+  const Json& m = summary["points"][0]["metrics"];
+  EXPECT_EQ(m["who.leader"], Json::parse(R"({"n": 5, "counts": {"2": 3, "10": 2}, "missing": 0})"));
+  EXPECT_EQ(m["outcome"],
+            Json::parse(R"({"n": 4, "counts": {"done": 2, "failed": 2}, "missing": 1})"));
+  EXPECT_EQ(m["time_s"]["mean"].get<double>(), 5.0);
+  const std::string csv = summary_csv(summary);
+  EXPECT_THAT(csv, HasSubstr(",missing,counts\n"));
+  EXPECT_THAT(csv, HasSubstr("0,who.leader,5,,,,,,,,,,,,0,\"{\"\"2\"\":3,\"\"10\"\":2}\"\n"));
+  EXPECT_THAT(csv, HasSubstr("0,time_s,5,5.0,"));
 }
 
 }  // namespace

@@ -19,6 +19,9 @@ using TakeoverConfig = mission::TakeoverConfig;
 class AllianceTakeoverExperiment final : public TypedExperiment<TakeoverConfig> {
  public:
   std::string name() const override { return "alliance-takeover"; }
+  std::vector<std::string> categorical_metrics() const override {
+    return {"taker", "completed_by", "performer_end", "medium"};
+  }
   std::string summary() const override {
     return "ALLIANCE: observers take a behaviour class over from a performer that stalls";
   }

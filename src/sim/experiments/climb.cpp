@@ -72,6 +72,9 @@ void write_trace(TraceWriter& w, const ClimbParams& p, const ClimbResult& r) {
 class ClimbExperiment final : public TypedExperiment<ClimbConfig> {
  public:
   std::string name() const override { return "climb"; }
+  std::vector<std::string> categorical_metrics() const override {
+    return {"outcome", "cause", "mechanism", "gait", "final_state", "time_min_sec"};
+  }
   std::string summary() const override {
     return "one stair-climbing trial of the Gremlin chain (table 5.1); --trace records it";
   }

@@ -24,6 +24,10 @@ namespace {
 class MissionExperiment final : public TypedExperiment<MissionConfig> {
  public:
   std::string name() const override { return "mission"; }
+  std::vector<std::string> categorical_metrics() const override {
+    return {"result",          "mac_leader", "mac_leader_final",          "climb.outcome",
+            "climb.mechanism", "climb.gait", "alliance_as_run.acquiesce", "medium"};
+  }
   Json resolve(const Json& params, const ConfigSource& src) const override {
     return TypedExperiment<MissionConfig>::resolve(apply_team_rules(params, src), src);
   }
