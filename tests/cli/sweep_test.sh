@@ -91,6 +91,58 @@ ok = l[0]["status"] == "ok" and l[1]["status"] == "failed" and l[1]["stopped"] =
     and "after 1000 events" in l[1]["error"]
 sys.exit(0 if ok else 1)' "$work/budget/results.jsonl" && [ $rc -eq 1 ] && ok || bad "max_events did not stop the long run (rc $rc)"
 
+# --set and base_overrides change the base of every run; a key the sweep varies is refused
+printf '{"base": {"kind": "ishigami"}, "grid": {"x1": [0.5, 1.0]}, "base_overrides": {"b": 0}}' >"$work/set.json"
+"$bin" sweep "$work/set.json" --set a=3 --out "$work/set" --quiet 2>/dev/null && python3 -c '
+import json, math, sys
+rows = [json.loads(l) for l in open(sys.argv[1] + "/results.jsonl")]
+ys = [r["metrics"]["y"] for r in rows]
+want = [math.sin(x) + 3 * math.sin(0.0) ** 2 for x in (0.5, 1.0)]
+ok = all(abs(u - v) < 1e-12 for u, v in zip(ys, want)) and len(ys) == 2
+ok = ok and json.load(open(sys.argv[1] + "/sweep.json"))["base_overrides"] == {"b": 0, "a": 3}
+ok = ok and json.load(open(sys.argv[1] + "/summary.json"))["base_overrides"] == {"b": 0, "a": 3}
+sys.exit(0 if ok else 1)' "$work/set" && ok || bad "sweep --set a=3 did not run a = 3 or was not recorded"
+"$bin" sweep "$work/set.json" --set x1=2 --out "$work/setbad" --quiet 2>"$work/err"
+[ $? -eq 2 ] && grep -q -- "--set x1: expected a key the sweep does not vary, but 'grid.x1' varies it" "$work/err" &&
+  [ ! -e "$work/setbad" ] && ok || bad "--set on a grid key not refused: $(cat "$work/err")"
+"$bin" validate "$work/set.json" --set a=3 >/dev/null 2>&1 && ok || bad "validate SWEEP --set refused"
+
+abs_src=$(cd "$src" && pwd)
+# a scalar grid value on a per-set key is a broadcast: validate warns with the sets count
+printf '{"base": "%s/experiments/mission.json", "grid": {"alliance.lambda_s": [150, 200]}}' "$abs_src" >"$work/bc.json"
+"$bin" validate "$work/bc.json" >/dev/null 2>"$work/err" &&
+  grep -q "warning: grid.alliance.lambda_s: a scalar on a key with one value per behaviour set (8 sets)" "$work/err" &&
+  ok || bad "no broadcast warning: $(cat "$work/err")"
+printf '{"base": "%s/experiments/mission.json", "grid": {"alliance.lambda_s": {"values": [150], "sets": [2, 9]}}}' "$abs_src" >"$work/bc.json"
+"$bin" validate "$work/bc.json" >/dev/null 2>"$work/err"
+[ $? -eq 2 ] && grep -q "key 'grid.alliance.lambda_s.sets': expected set numbers from 1 to 8" "$work/err" && ok ||
+  bad "grid sets past the list not rejected: $(cat "$work/err")"
+
+# linked keys and replications by value: run-index order, each point's own count
+printf '{"base": {"kind": "phold", "end_time_s": 1}, "grid": {"lps": [3, 300]}, "replications": 3,
+  "replications_by": {"lps": {"300": 1}},
+  "linked": {"events_per_lp": {"from": "lps", "when": [[">", 255, 2]], "else": 4}}}' >"$work/link.json"
+"$bin" sweep "$work/link.json" --jobs 2 --out "$work/link" --quiet 2>/dev/null && python3 -c '
+import json, sys
+rows = [json.loads(l) for l in open(sys.argv[1] + "/results.jsonl")]
+ok = [r["index"] for r in rows] == [0, 1, 2, 3] and [r["point_index"] for r in rows] == [0, 0, 0, 1]
+ok = ok and [r["replication"] for r in rows] == [0, 1, 2, 0]
+ok = ok and [r["config"]["events_per_lp"] for r in rows] == [4, 4, 4, 2]
+ok = ok and rows[3]["point"] == {"lps": 300, "events_per_lp": 2}
+sys.exit(0 if ok else 1)' "$work/link" && ok || bad "linked / replications_by runs wrong"
+
+# categorical metrics: counts per value, no mean (ids of robots, outcome strings)
+printf '{"base": "%s/experiments/alliance-takeover.json", "grid": {"observers": [2]}, "replications": 3}' "$abs_src" >"$work/cat.json"
+"$bin" sweep "$work/cat.json" --out "$work/cat" --quiet 2>/dev/null && python3 -c '
+import csv, json, sys
+rows = {r["metric"]: r for r in csv.DictReader(open(sys.argv[1] + "/summary.csv"))}
+t = rows["taker"]
+ok = t["mean"] == "" and t["n"] == "3" and sum(json.loads(t["counts"]).values()) == 3
+ok = ok and rows["takeover_time_s"]["mean"] != "" and rows["takeover_time_s"]["counts"] == ""
+m = json.load(open(sys.argv[1] + "/summary.json"))["points"][0]["metrics"]
+ok = ok and "mean" not in m["taker"] and sum(m["performer_end"]["counts"].values()) == 3
+sys.exit(0 if ok else 1)' "$work/cat" && ok || bad "categorical metrics averaged or not counted"
+
 # MPI: the same results across ranks
 if command -v mpirun >/dev/null 2>&1; then
   export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMPI_MCA_rmaps_base_oversubscribe=1
