@@ -19,13 +19,15 @@
 //                  "replications"}), then per point ("point_index", ["arm"], "point") and
 //                  numeric metric: n, mean, sd, 95% CI, quantiles and
 //                  "missing" (runs where the metric was null, absent or the run failed);
-//                  booleans count as 0/1, so their mean is a rate. With a sensitivity
+//                  booleans count as 0/1, so their mean is a rate; categorical metrics
+//                  {"n", "counts": {value: runs}, "missing"}. With a sensitivity
 //                  analysis also "sensitivity" (no grid, or a grid of one point) and
 //                  "sensitivity_by_point" (with a grid): per metric and ranged key
 //                  {"first", "total", "first_ci95", "total_ci95"}, or {"nulls": count}
 //                  for a metric with missing values (sim/sensitivity.hpp).
 //   summary.csv    the same, one row per (point, metric): point_index, [arm], a column
-//                  per key of any point (empty where a point lacks the key), metric, stats
+//                  per key of any point (empty where a point lacks the key), metric, stats,
+//                  counts (JSON text, categorical metrics only; their stats are empty)
 //
 // Determinism: lines depend only on the spec (and the binary), except their "timing"
 // objects; resuming after a crash gives the same lines as an uninterrupted sweep because

@@ -27,7 +27,7 @@
 //     "max_wall_s": 600,               per run: wall-clock safety net (optional)
 //     "replications": 10,              runs per point, default 1
 //     "seed": 1                        seed of every run, default: the base's seed
-//   }
+//   }   and "base_overrides", "linked", "replications_by", grid "sets": docs/sweeps.md
 //
 // Points are the grid's points (the cartesian product, first key slowest) times the
 // design's rows (sim/design.hpp: its samples, or with "analysis": {"sensitivity": true}
@@ -66,9 +66,8 @@ namespace gremlins::sim {
 
 class Registry;
 
-// A grid key. With "sets" (PerSetTarget) each value goes to those elements of the
-// base's per-set list; without, a scalar on a per-set key is a broadcast (the kind gives
-// it to every set) and `broadcast` holds the number of sets, for the warning.
+// A grid key; with "sets" its values go to those sets only (PerSetTarget). broadcast > 0:
+// scalars on a key of that many sets, which the kind gives to every set.
 struct GridAxis : PerSetTarget {
   std::string path;
   std::vector<Json> values;
@@ -128,8 +127,7 @@ class SweepSpec {
   std::vector<double> unit;      // the design's unit-cube points (samples x columns, row-major)
   std::uint64_t max_events = 0;  // 0: unbounded
   double max_wall_s = 0;         // 0: unbounded
-  // "base_overrides", then the command line's --set (the later wins), applied to the base
-  // before every point's values.
+  // "base_overrides", then --set (the later wins), applied before every point's values.
   std::vector<Override> base_overrides;
   std::vector<LinkedKey> linked;
   std::vector<ReplicationsBy> replications_by;
