@@ -42,7 +42,8 @@ def main():
 
     with open(args.summary) as f:
         summary = json.load(f)
-    grid = summary["grid"]
+    # A grid key with "sets" is {"values", "sets"}: its values are what the points hold.
+    grid = {k: v["values"] if isinstance(v, dict) else v for k, v in summary["grid"].items()}
     for key in [args.x] + ([args.lines] if args.lines else []):
         if key not in grid:
             sys.exit(f"plot_sweep: {args.summary}: '{key}' is not a grid key (grid: {', '.join(grid)})")
@@ -52,14 +53,16 @@ def main():
         sys.exit(f"plot_sweep: fix the other grid keys with --where: {', '.join(free)}")
 
     points = [p for p in summary["points"] if all(p["point"].get(k) == v for k, v in where.items())]
-    metrics = args.metric or sorted({m for p in points for m in p["metrics"]})
+    # Categorical metrics (ids, outcomes: "counts" per value, no mean) are not plotted.
+    metrics = args.metric or sorted({m for p in points for m, st in p["metrics"].items()
+                                     if "counts" not in st})
     os.makedirs(args.out, exist_ok=True)
     for metric in metrics:
         fig, ax = plt.subplots(figsize=(6, 4))
         line_values = grid[args.lines] if args.lines else [None]
         for lv in line_values:
             rows = [p for p in points if args.lines is None or p["point"][args.lines] == lv]
-            rows = [p for p in rows if metric in p["metrics"]]
+            rows = [p for p in rows if metric in p["metrics"] and "mean" in p["metrics"][metric]]
             rows.sort(key=lambda p: p["point"][args.x])
             if not rows:
                 continue
