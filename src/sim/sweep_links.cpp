@@ -1,11 +1,9 @@
-// The parts of a sweep file (sim/sweep_spec.hpp, docs/sweeps.md) that tie keys to the
-// base and to each other: "base_overrides" and --set, grid "sets" and broadcasts,
-// "linked" keys and "replications_by", with the run numbering it implies.
+// Sweep keys tied to the base and to each other (docs/sweeps.md): "base_overrides" and
+// --set, grid "sets" and broadcasts, "linked", "replications_by" and its run numbering.
 
 #include <algorithm>
 #include <optional>
 #include <string>
-#include <vector>
 
 #include "sim/experiment_spec.hpp"
 #include "sim/sweep_parse.hpp"
@@ -345,6 +343,10 @@ void sp::bind_grid(const Json& resolved, const ConfigSource& src, SweepSpec& s) 
     for (auto& a : axes) {
       const Json* v = find_path(resolved, a.path);
       const bool per_set = v && v->is_array() && !v->empty();
+      const Json sets = a.sets;
+      if (!a.sets.empty() && resolved.is_null())
+        src.fail(prefix + a.path + ".sets", "a base that resolves (to read its per-set list)",
+                 &sets);
       if (!a.sets.empty()) {
         (void)bind_per_set(a, v, src, prefix + a.path + ".sets");
       } else if (per_set && std::any_of(a.values.begin(), a.values.end(),
