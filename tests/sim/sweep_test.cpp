@@ -807,6 +807,9 @@ TEST(SweepGridSets, AGridValueGoesToTheNamedSetsOnly) {
   EXPECT_THAT(sweep_error(R"({"base": {"kind": "ishigami"}, "grid": {"x1": {"values": [2],
     "set": [1]}}})"),
               HasSubstr("unknown key 'grid.x1.set'"));
+  EXPECT_THAT(sweep_error(R"({"base": {"kind": "mission", "robots": 0},
+    "grid": {"alliance.lambda_s": {"values": [150], "sets": [2]}}})"),
+              HasSubstr("key 'grid.alliance.lambda_s.sets': expected a base that resolves"));
 }
 
 TEST(SweepLinked, ALinkedKeyFollowsTheValueOfItsSource) {
@@ -822,6 +825,17 @@ TEST(SweepLinked, ALinkedKeyFollowsTheValueOfItsSource) {
   const SweepSpec e = parse_text(R"({"base": {"kind": "phold"}, "grid": {"lps": [3, 4]},
     "linked": {"events_per_lp": {"from": "lps", "when": [["==", 3, 7]], "else": 1}}})");
   EXPECT_EQ(e.point(1)["events_per_lp"], 1);
+  // From an arm key present in every arm (its set or its grid).
+  const SweepSpec a = parse_text(R"({"base": {"kind": "phold"}, "arms": [
+    {"name": "x", "set": {"lps": 3}}, {"name": "y", "grid": {"lps": [300]}}],
+    "linked": {"events_per_lp": {"from": "lps", "when": [[">=", 300, 2]], "else": 1}}})");
+  EXPECT_EQ(a.point(0)["events_per_lp"], 1);
+  EXPECT_EQ(a.point(1)["events_per_lp"], 2);
+  EXPECT_THAT(sweep_error(R"({"base": {"kind": "phold"}, "arms": [{"name": "x", "set":
+    {"lps": 3}}, {"name": "y"}], "linked": {"events_per_lp": {"from": "lps", "when":
+    [["==", 3, 2]], "else": 1}}})"),
+              HasSubstr("key 'linked.events_per_lp.from': expected a key of the grid or the "
+                        "ranges, or of every arm"));
   const auto bad = [](const char* linked) {
     std::string text = R"({"base": {"kind": "phold"}, "grid": {"lps": [3, 4], "quantum_s": [0]},
       "linked": )";
