@@ -7,7 +7,9 @@
 
 #include <array>
 #include <cstddef>
+#include <map>
 #include <span>
+#include <string>
 #include <vector>
 
 namespace gremlins::analysis {
@@ -45,5 +47,15 @@ struct ReplicationNoise {
 };
 ReplicationNoise replication_noise(std::span<const double> values, std::size_t rows,
                                    std::size_t reps);
+
+// Counts per value of a categorical metric (ids, outcomes, names), the values as text:
+// numbers first, by value ("2" before "10"), then other text in byte order.
+struct CategoryLess {
+  bool operator()(const std::string& a, const std::string& b) const;
+};
+using Tally = std::map<std::string, std::size_t, CategoryLess>;
+
+// A number as the shortest text that reads back to it ("2" for 2.0, "0.1").
+std::string number_text(double v);
 
 }  // namespace gremlins::analysis

@@ -39,11 +39,15 @@ void add_design_analysis(const SweepSpec& spec, const std::vector<std::string>& 
   const bool sobol = spec.design->sensitivity;
   const std::string name = sobol ? "sensitivity" : "screening";
   const std::size_t rows = spec.design_rows(), d = spec.ranges.size();
-  const std::size_t reps = spec.replications;  // a design sweep has no arms
   std::vector<std::string> keys;
   for (const auto& r : spec.ranges) keys.push_back(r.path);
   Json by_point = Json::array();
+  bool replicated = false;
   for (std::size_t g = 0; g < spec.grid_points(); ++g) {
+    // A design sweep has no arms; replications_by varies only with grid keys, so every
+    // row of a grid point has the same count.
+    const std::size_t reps = spec.replications_of_point(g * rows);
+    replicated = replicated || reps > 1;
     Json block = Json::object(), noise = Json::object();
     for (const auto& k : metrics) {
       std::vector<double> y(rows), all;
@@ -79,7 +83,7 @@ void add_design_analysis(const SweepSpec& spec, const std::vector<std::string>& 
   if (!spec.grid.empty()) {
     if (spec.grid_points() == 1) {
       summary[name] = by_point[0][name];
-      if (reps > 1) summary[name + "_noise"] = by_point[0]["noise"];
+      if (replicated) summary[name + "_noise"] = by_point[0]["noise"];
     }
     summary[name + "_by_point"] = std::move(by_point);
   }
