@@ -6,7 +6,7 @@ configure_file(default_experiment.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/d
 
 add_executable(gremlins gremlins.cpp describe.cpp help.cpp)
 target_include_directories(gremlins PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
-target_link_libraries(gremlins PRIVATE gremlins_sim Boost::program_options)
+target_link_libraries(gremlins PRIVATE gremlins_sim gremlins_replay Boost::program_options)
 if(TARGET gremlins_cluster)
   target_link_libraries(gremlins PRIVATE gremlins_cluster)
   target_compile_definitions(gremlins PRIVATE GREMLINS_HAVE_MPI=1)

@@ -12,12 +12,12 @@
 #include "default_experiment.hpp"
 #include "describe.hpp"
 #include "help.hpp"
+#include "replay/replay_pack.hpp"
+#include "replay/replay_page.hpp"
 #include "sim/atomic_file.hpp"
 #include "sim/build_info.hpp"
 #include "sim/experiment_spec.hpp"
 #include "sim/registry.hpp"
-#include "sim/replay_pack.hpp"
-#include "sim/replay_page.hpp"
 #include "sim/runner.hpp"
 #include "sim/sweep.hpp"
 #include "sim/sweep_spec.hpp"
@@ -256,10 +256,10 @@ int cmd_help(const std::vector<std::string>& args) {
   return kOk;
 }
 
-// Packs a trace into one self-contained HTML page (sim/replay_page.hpp).
+// Packs a trace into one self-contained HTML page (replay/replay_page.hpp).
 int cmd_replay(const std::vector<std::string>& args) {
   po::options_description opts("options");
-  sim::ReplayOptions ro;
+  replay::ReplayOptions ro;
   opts.add_options()("trace", po::value<std::string>(), "trace file (gremlins run --trace)")(
       "out,o", po::value<std::string>(), "the HTML page to write")(
       "budget-mb", po::value<double>(), "size above which poses are thinned (MB, default 18)")(
@@ -282,8 +282,8 @@ int cmd_replay(const std::vector<std::string>& args) {
   const std::string path = vm["trace"].as<std::string>();
   std::ifstream in(path);
   if (!in) throw std::runtime_error(path + ": cannot open the trace");
-  sim::ReplayStats st;
-  const std::string page = sim::replay_html(sim::pack_trace(in, path, ro, &st));
+  replay::ReplayStats st;
+  const std::string page = replay::replay_html(replay::pack_trace(in, path, ro, &st));
   sim::write_file_atomically(vm["out"].as<std::string>(), page);
   std::fprintf(stderr,
                "replay: %zu events read, %zu packed (%zu poses dropped, poses thinned to %g m, "

@@ -39,9 +39,11 @@ gremlins_test(sim_tests
   sim/config_error_test.cpp
   sim/fuzz_regressions_test.cpp
   sim/mission_test.cpp
-  sim/registry_test.cpp
-  sim/replay_pack_test.cpp
-  sim/replay_page_test.cpp)
+  sim/registry_test.cpp)
+
+gremlins_layer_test(replay_tests gremlins_replay
+  replay/replay_pack_test.cpp
+  replay/replay_page_test.cpp)
 
 gremlins_test(robot_tests
   robot/ode_solver_test.cpp

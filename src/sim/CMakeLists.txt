@@ -37,8 +37,3 @@ target_sources(gremlins_sim PRIVATE trace.cpp alliance_trace.cpp experiments/all
                experiments/alliance_tasks.cpp)
 target_sources(gremlins_sim PRIVATE design.cpp sensitivity.cpp experiments/ishigami.cpp)
 target_sources(gremlins_sim PRIVATE sweep_morris.cpp sweep_analysis.cpp)
-# The HTML replay: the page template is compiled in (replay_page.hpp).
-file(READ ${CMAKE_CURRENT_SOURCE_DIR}/replay_page.html GREMLINS_REPLAY_PAGE_TEXT)
-set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/replay_page.html)
-configure_file(replay_page.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/sim/replay_page_template.hpp @ONLY)
-target_sources(gremlins_sim PRIVATE replay_pack.cpp replay_page.cpp)

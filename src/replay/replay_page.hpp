@@ -16,10 +16,10 @@
 #include <string>
 #include <string_view>
 
-namespace gremlins::sim {
+namespace gremlins::replay {
 
 // The page with `packed` (a JSON document from pack_trace) inlined. "</" in the data is
 // written as "<\/" so that no string in the trace can end the script element.
 std::string replay_html(std::string_view packed);
 
-}  // namespace gremlins::sim
+}  // namespace gremlins::replay

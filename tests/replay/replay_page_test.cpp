@@ -1,10 +1,10 @@
-#include "sim/replay_page.hpp"
+#include "replay/replay_page.hpp"
 
 #include <gtest/gtest.h>
 
 #include <string>
 
-namespace gremlins::sim {
+namespace gremlins::replay {
 namespace {
 
 TEST(ReplayPage, InlinesTheDataAndNeverEndsTheScriptEarly) {
@@ -23,4 +23,4 @@ TEST(ReplayPage, IsSelfContained) {
 }
 
 }  // namespace
-}  // namespace gremlins::sim
+}  // namespace gremlins::replay

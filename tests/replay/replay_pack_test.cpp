@@ -1,4 +1,4 @@
-#include "sim/replay_pack.hpp"
+#include "replay/replay_pack.hpp"
 
 #include <gtest/gtest.h>
 
@@ -8,7 +8,9 @@
 
 #include "sim/json.hpp"
 
-namespace gremlins::sim {
+namespace gremlins::replay {
+using sim::Json;
+
 namespace {
 
 const char* const kHeader =
@@ -184,4 +186,4 @@ TEST(ReplayPack, ThinsClimbSamplesToo) {
 }
 
 }  // namespace
-}  // namespace gremlins::sim
+}  // namespace gremlins::replay

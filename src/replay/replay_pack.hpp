@@ -35,7 +35,7 @@
 #include <istream>
 #include <string>
 
-namespace gremlins::sim {
+namespace gremlins::replay {
 
 struct ReplayOptions {
   // Size above which pose and battery records are thinned (bytes of the packed document;
@@ -70,4 +70,4 @@ struct ReplayStats {
 std::string pack_trace(std::istream& in, const std::string& name, const ReplayOptions& opt = {},
                        ReplayStats* stats = nullptr);
 
-}  // namespace gremlins::sim
+}  // namespace gremlins::replay

@@ -1,4 +1,4 @@
-#include "sim/replay_pack.hpp"
+#include "replay/replay_pack.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -12,7 +12,11 @@
 #include "sim/json.hpp"
 #include "world/pose_thinning.hpp"
 
-namespace gremlins::sim {
+namespace gremlins::replay {
+
+using sim::Json;
+using sim::JsonOrigin;
+using sim::parse_json_if_valid;
 
 namespace {
 
@@ -325,4 +329,4 @@ std::string pack_trace(std::istream& in, const std::string& name, const ReplayOp
   return text;
 }
 
-}  // namespace gremlins::sim
+}  // namespace gremlins::replay

@@ -1,10 +1,10 @@
-#include "sim/replay_page.hpp"
+#include "replay/replay_page.hpp"
 
 #include <stdexcept>
 
-#include "sim/replay_page_template.hpp"
+#include "replay/replay_page_template.hpp"
 
-namespace gremlins::sim {
+namespace gremlins::replay {
 
 std::string replay_html(std::string_view packed) {
   const std::string_view page(detail::replay_page_template);
@@ -26,4 +26,4 @@ std::string replay_html(std::string_view packed) {
   return out;
 }
 
-}  // namespace gremlins::sim
+}  // namespace gremlins::replay
