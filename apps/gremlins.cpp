@@ -106,7 +106,7 @@ int cmd_run(const std::vector<std::string>& args) {
   std::optional<sim::TraceWriter> trace;
   if (vm.count("trace")) trace.emplace(vm["trace"].as<std::string>());
   try {
-    doc = sim::run_experiment(spec, sim::builtin_registry(), trace ? &*trace : nullptr);
+    doc = sim::run_experiment(spec, sim::builtin_registry(), trace ? &*trace : nullptr, {}, true);
   } catch (const sim::ConfigError&) {
     throw;
   } catch (const std::exception& e) {

@@ -34,6 +34,7 @@ gremlins_test(sim_tests
   sim/sensitivity_test.cpp
   sim/phy_params_test.cpp
   sim/mac_team_test.cpp
+  sim/mac_series_test.cpp
   sim/config_error_test.cpp
   sim/fuzz_regressions_test.cpp
   sim/mission_test.cpp
@@ -101,7 +102,8 @@ gremlins_test(mac_tests
   mac/fake_radio_test.cpp
   mac/mac_test.cpp
   mac/phy_team_test.cpp
-  mac/team_test.cpp)
+  mac/team_test.cpp
+  mac/team_series_test.cpp)
 
 gremlins_test(behavior_tests
   behavior/task_table_test.cpp

@@ -11,6 +11,7 @@ add_library(gremlins_mac
   phy_radio.cpp
   predictions.cpp
   slot_timing.cpp
-  team.cpp)
+  team.cpp
+  team_series.cpp)
 target_link_libraries(gremlins_mac PUBLIC gremlins_phy gremlins_des)
 gremlins_layer(gremlins_mac mac)

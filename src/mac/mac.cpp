@@ -89,12 +89,14 @@ void Mac::cancel_all() {
 void Mac::power_on() {
   if (role_ != Role::off) return;
   radio_.power_on();
+  if (obs_) obs_->powered(id_, true, sim_.now());
   start_listen(0, radio_.turn_on());
 }
 
 void Mac::start_as_leader(const std::vector<RobotId>& members) {
   if (role_ != Role::off) return;
   radio_.power_on();
+  if (obs_) obs_->powered(id_, true, sim_.now());
   role_ = Role::leader;
   leader_ = id_;
   handing_over_ = stepping_down_ = false;
@@ -106,6 +108,7 @@ void Mac::start_as_leader(const std::vector<RobotId>& members) {
 void Mac::start_as_follower(RobotId leader, std::uint32_t team_size, std::uint32_t slot) {
   if (role_ != Role::off) return;
   radio_.power_on();
+  if (obs_) obs_->powered(id_, true, sim_.now());
   role_ = Role::follower;
   leader_ = leader;
   team_size_ = team_size;
@@ -116,6 +119,8 @@ void Mac::start_as_follower(RobotId leader, std::uint32_t team_size, std::uint32
 }
 
 void Mac::power_off() {
+  if (obs_ && role_ == Role::leader) obs_->stopped_leading(id_, sim_.now());
+  if (obs_ && role_ != Role::off) obs_->powered(id_, false, sim_.now());
   cancel_all();
   role_ = Role::off;
   leader_ = layout_.none();

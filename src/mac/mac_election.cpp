@@ -11,6 +11,7 @@ namespace gremlins::mac {
 
 void Mac::start_listen(std::size_t members_known, des::Time extra, int rank, std::size_t ranked) {
   cancel_all();
+  if (obs_ && role_ == Role::leader) obs_->stopped_leading(id_, sim_.now());
   role_ = Role::listening;
   leader_ = layout_.none();
   rank_ = rank;
@@ -79,6 +80,7 @@ void Mac::become_leader() {
 
 void Mac::become_joiner() {
   cancel_all();
+  if (obs_ && role_ == Role::leader) obs_->stopped_leading(id_, sim_.now());
   poll_rank_ = -1;
   role_ = Role::joining;
   leader_ = layout_.none();

@@ -23,6 +23,11 @@ class MacObserver {
   virtual void joined(RobotId, RobotId /*leader*/, des::Time) {}
   virtual void leader_lost(RobotId, des::Time) {}
   virtual void board_received(RobotId /*receiver*/, RobotId /*sender*/, des::Time) {}
+  // The robot's MAC was powered on (power_on, start_as_leader, start_as_follower) or off.
+  virtual void powered(RobotId, bool /*on*/, des::Time) {}
+  // A leader stopped leading (yield, hand-over, a lone leader relinquishing, power-off):
+  // the end of what became_leader (or a warm start's first frame) began.
+  virtual void stopped_leading(RobotId, des::Time) {}
 };
 
 }  // namespace gremlins::mac

@@ -113,14 +113,16 @@ TeamRecorder::Latest& TeamRecorder::latest(RobotId r) {
   return latest_[r];
 }
 
-void TeamRecorder::became_leader(RobotId r, des::Time) {
+void TeamRecorder::became_leader(RobotId r, des::Time t) {
   ++leaders_elected;
   latest(r).leading = false;  // a new leadership: its first frame opens it
+  for (auto* o : forward) o->became_leader(r, t);
 }
 
-void TeamRecorder::yielded(RobotId r, RobotId, des::Time) {
+void TeamRecorder::yielded(RobotId r, RobotId to, des::Time t) {
   ++yields;
   latest(r).leading = false;
+  for (auto* o : forward) o->yielded(r, to, t);
 }
 
 void TeamRecorder::frame_started(RobotId l, des::Time t, std::size_t m) {
@@ -131,7 +133,46 @@ void TeamRecorder::frame_started(RobotId l, des::Time t, std::size_t m) {
   }
   last = {true, t, m};
   frames.push_back({l, t, m});
+  for (auto* o : forward) o->frame_started(l, t, m);
   if (on_frame) on_frame(frames.back());
+}
+
+void TeamRecorder::member_added(RobotId l, RobotId r, des::Time t) {
+  additions.push_back({l, r, t});
+  for (auto* o : forward) o->member_added(l, r, t);
+}
+void TeamRecorder::member_removed(RobotId l, RobotId r, des::Time t) {
+  removals.push_back({l, r, t});
+  for (auto* o : forward) o->member_removed(l, r, t);
+}
+void TeamRecorder::member_left(RobotId l, RobotId r, des::Time t) {
+  for (auto* o : forward) o->member_left(l, r, t);
+}
+void TeamRecorder::join_sent(RobotId r, des::Time t) {
+  join_times.push_back(t);
+  for (auto* o : forward) o->join_sent(r, t);
+}
+void TeamRecorder::join_failed(RobotId r, des::Time t) {
+  ++join_failures;
+  for (auto* o : forward) o->join_failed(r, t);
+}
+void TeamRecorder::joined(RobotId r, RobotId l, des::Time t) {
+  for (auto* o : forward) o->joined(r, l, t);
+}
+void TeamRecorder::leader_lost(RobotId r, des::Time t) {
+  losses.push_back({r, 0, t});
+  for (auto* o : forward) o->leader_lost(r, t);
+}
+void TeamRecorder::board_received(RobotId r, RobotId from, des::Time t) {
+  ++boards;
+  for (auto* o : forward) o->board_received(r, from, t);
+}
+void TeamRecorder::powered(RobotId r, bool on, des::Time t) {
+  for (auto* o : forward) o->powered(r, on, t);
+}
+void TeamRecorder::stopped_leading(RobotId r, des::Time t) {
+  latest(r).leading = false;
+  for (auto* o : forward) o->stopped_leading(r, t);
 }
 
 std::vector<double> TeamRecorder::frame_periods_s(std::int64_t members) const {

@@ -87,15 +87,23 @@ class TeamRecorder : public MacObserver {
   std::vector<Frame> frames;
   std::function<void(const Frame&)> on_frame;
 
+  // Observers that see every event after the recorder has recorded it (a frame's period
+  // is recorded when `forward` sees the frame; on_frame runs last).
+  std::vector<MacObserver*> forward;
+
   void became_leader(RobotId r, des::Time) override;
   void yielded(RobotId r, RobotId, des::Time) override;
   void frame_started(RobotId l, des::Time t, std::size_t m) override;
-  void member_added(RobotId l, RobotId r, des::Time t) override { additions.push_back({l, r, t}); }
-  void member_removed(RobotId l, RobotId r, des::Time t) override { removals.push_back({l, r, t}); }
-  void join_sent(RobotId, des::Time t) override { join_times.push_back(t); }
-  void join_failed(RobotId, des::Time) override { ++join_failures; }
-  void leader_lost(RobotId r, des::Time t) override { losses.push_back({r, 0, t}); }
-  void board_received(RobotId, RobotId, des::Time) override { ++boards; }
+  void member_added(RobotId l, RobotId r, des::Time t) override;
+  void member_removed(RobotId l, RobotId r, des::Time t) override;
+  void member_left(RobotId l, RobotId r, des::Time t) override;
+  void join_sent(RobotId r, des::Time t) override;
+  void join_failed(RobotId r, des::Time t) override;
+  void joined(RobotId r, RobotId l, des::Time t) override;
+  void leader_lost(RobotId r, des::Time t) override;
+  void board_received(RobotId r, RobotId from, des::Time t) override;
+  void powered(RobotId r, bool on, des::Time t) override;
+  void stopped_leading(RobotId r, des::Time t) override;
 
   // Join slots answered by two or more robots (join replies less than `window` apart).
   std::uint64_t join_collisions(des::Time window) const;
@@ -106,7 +114,8 @@ class TeamRecorder : public MacObserver {
   // metric): the interval between two consecutive frames of one leadership. A leadership
   // begins when its robot becomes leader (became_leader; a warm-started leader's at its
   // first frame: Mac::start_as_leader, which only warm starts use, emits no
-  // became_leader) and ends at the robot's yield or its next became_leader, so the gap of
+  // became_leader) and ends when the robot stops leading (stopped_leading: a yield, a
+  // hand-over, relinquishing, power-off) or at its next became_leader, so the gap of
   // an election (a dead leader's last frame to the first frame it leads after it was
   // revived and re-elected) is no period, nor are the frames other leaders sent
   // meanwhile. Two leaders at once (a conflict) each keep their own periods. Recorded as

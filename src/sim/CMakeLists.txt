@@ -25,6 +25,7 @@ target_sources(gremlins_sim PRIVATE experiments/robot_params.cpp experiments/mot
 target_link_libraries(gremlins_sim PUBLIC gremlins_world)
 target_link_libraries(gremlins_sim PUBLIC gremlins_mac gremlins_behavior gremlins_mission)
 target_sources(gremlins_sim PRIVATE experiments/mac_params.cpp experiments/mac_team_params.cpp
+               experiments/mac_series.cpp
                experiments/election.cpp
                experiments/world_params.cpp
                experiments/failure_detection.cpp experiments/frame.cpp)

@@ -25,6 +25,9 @@ struct RunContext {
   // Set by `gremlins run --trace PATH`: the kind writes its header and change points
   // there (trace.hpp); null otherwise, and then tracing must cost nothing.
   TraceWriter* trace = nullptr;
+  // Set by `gremlins run` (not by sweeps): a kind that can run longer than a few seconds
+  // shows progress on stderr if it is a terminal (des/progress.hpp); never in results.
+  bool progress = false;
 };
 
 struct RunResult {
@@ -34,6 +37,10 @@ struct RunResult {
   // document's top-level "reference" block when not empty, so that sweeps, which
   // summarise "metrics", do not summarise constants.
   Json reference = Json::object();
+  // Time series, {"<name>": {"unit", "t_s", "values"}} (docs/trace.md, "Series in
+  // results"): written as the document's top-level "series" after "metrics" when not
+  // empty; sweeps carry it in results.jsonl and do not summarise it.
+  Json series = Json::object();
 };
 
 class ExperimentKind {

@@ -24,7 +24,7 @@ Json resolve_experiment(const ExperimentSpec& spec, const Registry& registry,
 }
 
 Json run_experiment(const ExperimentSpec& spec, const Registry& registry, TraceWriter* trace,
-                    const RunLimits& limits) {
+                    const RunLimits& limits, bool progress) {
   const ExperimentKind* kind = nullptr;
   Json config = resolve_experiment(spec, registry, &kind);
   const auto t0 = std::chrono::steady_clock::now();
@@ -33,7 +33,7 @@ Json run_experiment(const ExperimentSpec& spec, const Registry& registry, TraceW
   RunResult result;
   {
     const des::RunBudget::Scope scope(budget);
-    result = kind->run(config, RunContext{spec.seed, spec.run, trace});
+    result = kind->run(config, RunContext{spec.seed, spec.run, trace, progress});
   }
   if (trace && !trace->has_header()) trace->header(spec.kind, Json::object());
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -46,6 +46,7 @@ Json run_experiment(const ExperimentSpec& spec, const Registry& registry, TraceW
   if (!spec.description.empty()) doc["description"] = spec.description;
   doc["config"] = std::move(config);
   doc["metrics"] = std::move(result.metrics);
+  if (!result.series.empty()) doc["series"] = std::move(result.series);
   if (!result.reference.empty()) doc["reference"] = std::move(result.reference);
   doc["build"] = {{"version", build_info::version},
                   {"git_describe", build_info::git_describe},

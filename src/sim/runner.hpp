@@ -1,7 +1,7 @@
 #pragma once
 // Runs one experiment and assembles its result document:
 //   experiment, kind, seed, run, [description], config (fully resolved), metrics,
-//   build {version, git_describe, build_type}, timing {wall_s, ...}.
+//   [series], [reference], build {version, git_describe, build_type}, timing {wall_s, ...}.
 // Everything but "timing" depends only on the spec and the binary, so two runs of the
 // same file, seed and run index print byte-identical documents outside "timing".
 
@@ -25,8 +25,10 @@ struct RunLimits {
   double max_wall_s = 0;
 };
 
+// `progress`: the kind may show progress on stderr (RunContext::progress).
 Json run_experiment(const ExperimentSpec& spec, const Registry& registry,
-                    TraceWriter* trace = nullptr, const RunLimits& limits = {});
+                    TraceWriter* trace = nullptr, const RunLimits& limits = {},
+                    bool progress = false);
 
 // The same document without "timing": the part that must be reproducible.
 Json without_timing(Json doc);

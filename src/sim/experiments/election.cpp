@@ -2,6 +2,8 @@
 
 #include <random>
 
+#include "des/progress.hpp"
+#include "sim/experiments/mac_series.hpp"
 #include "sim/experiments/mac_team_params.hpp"
 #include "sim/run_timer.hpp"
 #include "sim/statistics.hpp"
@@ -16,6 +18,7 @@ struct ElectionConfig {
   std::int64_t robots = 3;
   double snr_db = 30;
   std::string layout = "ring";
+  std::int64_t series_max_points = static_cast<std::int64_t>(mac::kSeriesMaxPoints);
   double duration_s = 3600;
   std::string power_up = "sequential";
   double interval_s = 2.0;
@@ -81,11 +84,18 @@ class ElectionExperiment final : public TypedExperiment<ElectionConfig> {
         sim.stop();
       }
     };
+    const MacRecording recording(name(), rec, team, ctx,
+                                 static_cast<std::size_t>(cfg.series_max_points));
     const RunTimer timer;
-    sim.run_until(des::Time::from_seconds(cfg.duration_s));
+    {
+      des::ProgressLine progress(name(), ctx.progress);
+      des::run_until_showing(sim, des::Time::from_seconds(cfg.duration_s), progress,
+                             [&] { return formed_at != des::Time::max(); });
+    }
     const Elapsed elapsed = timer.elapsed();
     const bool formed = formed_at != des::Time::max();
     RunResult out;
+    out.series = recording.finish(sim.now());
     out.metrics["formed"] = formed;
     out.metrics["formation_time_s"] = formed ? Json(formed_at.to_seconds()) : Json(nullptr);
     out.metrics["formation_after_last_s"] =

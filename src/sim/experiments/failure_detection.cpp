@@ -2,7 +2,9 @@
 
 #include <random>
 
+#include "des/progress.hpp"
 #include "mac/predictions.hpp"
+#include "sim/experiments/mac_series.hpp"
 #include "sim/experiments/mac_team_params.hpp"
 #include "sim/run_timer.hpp"
 #include "sim/statistics.hpp"
@@ -17,6 +19,7 @@ struct FailureConfig {
   std::int64_t robots = 10;
   double snr_db = 30;
   std::string layout = "ring";
+  std::int64_t series_max_points = static_cast<std::int64_t>(mac::kSeriesMaxPoints);
   double duration_s = 3600;
   std::string victim = "follower";
   std::int64_t trials = 20;
@@ -157,11 +160,26 @@ class FailureDetectionExperiment final : public TypedExperiment<FailureConfig> {
     const des::RandomStreams streams(ctx.seed, ctx.run);
     Trials trials(cfg, streams);
     auto& sim = trials.team().sim();
+    const MacRecording recording(name(), trials, trials.team(), ctx,
+                                 static_cast<std::size_t>(cfg.series_max_points));
     const RunTimer timer;
     trials.start();
     const des::Time end = des::Time::from_seconds(cfg.duration_s);
-    while (sim.now() < end && static_cast<std::int64_t>(trials.latencies.size()) < cfg.trials) {
+    const auto trials_done = [&] {
+      return static_cast<std::int64_t>(trials.latencies.size()) >= cfg.trials;
+    };
+    des::ProgressLine progress(name(), ctx.progress);
+    while (sim.now() < end && !trials_done()) {
       sim.run_until(std::min(end, sim.now() + des::Time::s(10)));
+      progress.update([&] {
+        std::string s = std::to_string(trials.latencies.size());
+        s += "/";
+        s += std::to_string(cfg.trials);
+        s += " trials, ";
+        s += std::to_string(static_cast<long long>(sim.now().to_seconds()));
+        s += " s simulated";
+        return s;
+      });
     }
     const Elapsed elapsed = timer.elapsed();
     const auto& t = trials.team().timing();
@@ -169,6 +187,7 @@ class FailureDetectionExperiment final : public TypedExperiment<FailureConfig> {
     const auto pred = cfg.victim == "leader" ? mac::predict_leader_detection(t, cfg.mac, n)
                                              : mac::predict_follower_detection(t, cfg.mac, n);
     RunResult out;
+    out.series = recording.finish(sim.now());
     out.metrics["trials_done"] = trials.latencies.size();
     out.metrics["detection_latency_s"] = distribution_json(trials.latencies);
     std::vector<double> frames_lat;

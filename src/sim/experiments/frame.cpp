@@ -1,5 +1,7 @@
 #include "sim/experiments/frame.hpp"
 
+#include "des/progress.hpp"
+#include "sim/experiments/mac_series.hpp"
 #include "sim/experiments/mac_team_params.hpp"
 #include "sim/run_timer.hpp"
 #include "sim/statistics.hpp"
@@ -14,6 +16,7 @@ struct FrameConfig {
   std::int64_t robots = 10;
   double snr_db = 30;
   std::string layout = "ring";
+  std::int64_t series_max_points = static_cast<std::int64_t>(mac::kSeriesMaxPoints);
   double duration_s = 600;
   std::int64_t warmup_frames = 2;
   bool board_ages = true;
@@ -66,9 +69,14 @@ class FrameExperiment final : public TypedExperiment<FrameConfig> {
         }
       }
     };
+    const MacRecording recording(name(), rec, team, ctx,
+                                 static_cast<std::size_t>(cfg.series_max_points));
     const RunTimer timer;
     team.warm_start(0);
-    sim.run_until(des::Time::from_seconds(cfg.duration_s));
+    {
+      des::ProgressLine progress(name(), ctx.progress);
+      des::run_until_showing(sim, des::Time::from_seconds(cfg.duration_s), progress);
+    }
     const Elapsed elapsed = timer.elapsed();
     const double wall = elapsed.wall_s;
     std::uint64_t sent = 0, rejected = 0, received = 0;
@@ -78,6 +86,7 @@ class FrameExperiment final : public TypedExperiment<FrameConfig> {
       received += team.mac(i).stats().packets_received;
     }
     RunResult out;
+    out.series = recording.finish(sim.now());
     auto periods = rec.frame_periods_s(cfg.robots - 1);
     out.metrics["frame_period_s"] = distribution_json(periods);
     out.metrics["predicted_frame_period_s"] = team.timing().frame_full(cfg.robots - 1).to_seconds();

@@ -8,6 +8,7 @@
 
 #include "mac/params.hpp"
 #include "mac/team.hpp"
+#include "mac/team_series.hpp"
 #include "phy/params.hpp"
 #include "sim/experiments/mac_params.hpp"
 #include "sim/experiments/phy_params.hpp"
@@ -37,6 +38,11 @@ void add_team_params(Schema<Cfg>& s, std::int64_t robots, double duration_s) {
   s.choice("layout", &Cfg::layout, "ring", {"ring", "equal_snr"},
            "ring: robots on a circle, snr_db on the longest link; equal_snr: every link at "
            "snr_db (robots within the reference distance, reference loss set to match)");
+  s.integer("series_max_points", &Cfg::series_max_points,
+            static_cast<std::int64_t>(mac::kSeriesMaxPoints), std::int64_t{2},
+            std::int64_t{1'000'000}, "1",
+            "most points per series in the result's \"series\" (first, last and every change "
+            "of leader kept; docs/trace.md, \"Series in results\")");
   s.check([](const Cfg& c, const ConfigSource& src, const std::string& base) {
     check_team(c.robots, c.phy, c.mac, src, base);
   });
