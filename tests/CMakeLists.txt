@@ -17,7 +17,8 @@ gremlins_test(des_tests
   des/simulator_test.cpp
   des/random_streams_test.cpp
   des/page_buffer_test.cpp
-  des/run_budget_test.cpp)
+  des/run_budget_test.cpp
+  des/progress_test.cpp)
 
 gremlins_test(sim_tests
   sim/schema_test.cpp

@@ -53,7 +53,7 @@ void run_until_showing(Simulator& sim, Time end, ProgressLine& progress,
                        const std::function<bool()>& done) {
   while (sim.now() < end) {
     sim.run_until(std::min(end, sim.now() + kProgressStep));
-    if (done && done()) return;
+    if (sim.stopped() || (done && done())) return;
     progress.update([&] {
       std::string s = std::to_string(static_cast<long long>(sim.now().to_seconds()));
       s += " s of ";

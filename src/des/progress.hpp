@@ -43,8 +43,9 @@ class ProgressLine {
 inline constexpr Time kProgressStep = Time::s(1);
 
 // Runs `sim` until `end` in steps of kProgressStep (the same events in the same order as
-// one run_until(end)), or until done() is true after a step (a handler's stop(): the
-// kernel then stays at the stopping event's time), redrawing "X s of Y s simulated".
+// one run_until(end)), until a handler's stop() (the kernel then stays at the stopping
+// event's time, as run_until leaves it) or done() is true after a step, redrawing
+// "X s of Y s simulated".
 void run_until_showing(Simulator& sim, Time end, ProgressLine& progress,
                        const std::function<bool()>& done = {});
 

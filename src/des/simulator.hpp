@@ -116,6 +116,8 @@ class Simulator {
   // Runs every event with time <= t (unless stopped), then advances now() to t.
   void run_until(Time t);
   void stop() { stopped_ = true; }
+  // The last run()/run_until() returned because of stop().
+  bool stopped() const { return stopped_; }
 
   // Live events still to run (tombstones excluded).
   std::size_t pending() const { return queue_.size() - tombstones_; }

@@ -5,6 +5,7 @@
 #include <string>
 
 #include "behavior/controller.hpp"
+#include "des/progress.hpp"
 #include "des/random_streams.hpp"
 #include "des/simulator.hpp"
 #include "mission/class_occupancy.hpp"
@@ -116,7 +117,8 @@ TakeoverResult result_of(const Recorder& rec, const TaskDone& done) {
 }  // namespace
 
 TakeoverResult run_alliance_takeover(const TakeoverConfig& cfg, std::uint64_t seed,
-                                     std::uint64_t run, ScenarioObserver* observer) {
+                                     std::uint64_t run, ScenarioObserver* observer,
+                                     des::ProgressLine* progress) {
   const auto n_sets = static_cast<int>(cfg.stages);
   std::vector<SetId> ids;
   std::vector<std::string> names;
@@ -161,7 +163,9 @@ TakeoverResult run_alliance_takeover(const TakeoverConfig& cfg, std::uint64_t se
                                             des::Time::from_seconds(cfg.alliance.update_period_s));
   ctl[0]->activate_now(1);
 
-  sim.run_until(des::Time::from_seconds(cfg.duration_s));
+  des::ProgressLine quiet("", false);
+  des::run_until_showing(sim, des::Time::from_seconds(cfg.duration_s),
+                         progress ? *progress : quiet);
   rec.occupancy.finish(sim.now());
 
   TakeoverResult out = result_of(rec, done);

@@ -20,6 +20,10 @@
 #include "mission/alliance/scenario_observer.hpp"
 #include "mission/medium.hpp"
 
+namespace gremlins::des {
+class ProgressLine;
+}
+
 namespace gremlins::mission {
 
 struct TakeoverConfig : MediumConfig {
@@ -53,8 +57,10 @@ struct TakeoverResult {
   double simulated_s = 0;
 };
 
-// Runs the scenario; `observer` (may be null) hears it as it happens.
+// Runs the scenario; `observer` (may be null) hears it as it happens; `progress` (may
+// be null) shows the simulated time on a terminal (des/progress.hpp).
 TakeoverResult run_alliance_takeover(const TakeoverConfig& cfg, std::uint64_t seed,
-                                     std::uint64_t run, ScenarioObserver* observer = nullptr);
+                                     std::uint64_t run, ScenarioObserver* observer = nullptr,
+                                     des::ProgressLine* progress = nullptr);
 
 }  // namespace gremlins::mission

@@ -7,6 +7,7 @@
 #include <string>
 
 #include "behavior/controller.hpp"
+#include "des/progress.hpp"
 #include "des/random_streams.hpp"
 #include "des/simulator.hpp"
 
@@ -148,7 +149,7 @@ void derive_task_defaults(const TasksConfig& c, std::size_t robot, std::size_t t
 }
 
 TasksResult run_alliance_tasks(const TasksConfig& cfg, std::uint64_t seed, std::uint64_t run,
-                               ScenarioObserver* observer) {
+                               ScenarioObserver* observer, des::ProgressLine* progress) {
   const std::size_t robots = cfg.durations_s.size();
   const std::size_t tasks = cfg.durations_s[0].size();
   std::vector<std::string> names;
@@ -206,7 +207,9 @@ TasksResult run_alliance_tasks(const TasksConfig& cfg, std::uint64_t seed, std::
     });
   }
 
-  sim.run_until(des::Time::from_seconds(cfg.duration_s));
+  des::ProgressLine quiet("", false);
+  des::run_until_showing(sim, des::Time::from_seconds(cfg.duration_s),
+                         progress ? *progress : quiet);
 
   std::vector<SetId> active;
   for (auto& c : ctl) active.push_back(c->running() ? c->active() : behavior::kIdle);

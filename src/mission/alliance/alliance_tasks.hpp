@@ -19,6 +19,10 @@
 #include "mission/alliance/scenario_observer.hpp"
 #include "mission/medium.hpp"
 
+namespace gremlins::des {
+class ProgressLine;
+}
+
 namespace gremlins::mission {
 
 // durations_s[robot][task] [s]; none: the robot cannot do the task.
@@ -66,9 +70,11 @@ struct TasksResult {
   double simulated_s = 0;
 };
 
-// Runs the scenario; `observer` (may be null) hears it as it happens.
+// Runs the scenario; `observer` (may be null) hears it as it happens; `progress` (may
+// be null) shows the simulated time on a terminal (des/progress.hpp).
 TasksResult run_alliance_tasks(const TasksConfig& cfg, std::uint64_t seed, std::uint64_t run,
-                               ScenarioObserver* observer = nullptr);
+                               ScenarioObserver* observer = nullptr,
+                               des::ProgressLine* progress = nullptr);
 
 // The documented default rule for the per-(robot, task) parameters of `robot` that the
 // configuration leaves to be derived (cfg.alliance's per-set values left at their

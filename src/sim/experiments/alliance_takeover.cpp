@@ -1,4 +1,5 @@
 #include "sim/experiments/alliance_takeover.hpp"
+#include "des/progress.hpp"
 
 #include <optional>
 #include <utility>
@@ -81,8 +82,9 @@ class AllianceTakeoverExperiment final : public TypedExperiment<TakeoverConfig> 
       tracer.emplace(*ctx.trace, name(), std::move(extra));
     }
     const RunTimer timer;
-    const mission::TakeoverResult r =
-        mission::run_alliance_takeover(cfg, ctx.seed, ctx.run, tracer ? &*tracer : nullptr);
+    des::ProgressLine progress(name(), ctx.progress);
+    const mission::TakeoverResult r = mission::run_alliance_takeover(
+        cfg, ctx.seed, ctx.run, tracer ? &*tracer : nullptr, &progress);
     const Elapsed elapsed = timer.elapsed();
 
     RunResult out;

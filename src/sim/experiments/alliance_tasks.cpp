@@ -1,4 +1,5 @@
 #include "sim/experiments/alliance_tasks.hpp"
+#include "des/progress.hpp"
 
 #include <algorithm>
 #include <optional>
@@ -157,8 +158,9 @@ class AllianceTasksExperiment final : public TypedExperiment<TasksConfig> {
       tracer.emplace(*ctx.trace, name(), std::move(extra));
     }
     const RunTimer timer;
+    des::ProgressLine progress(name(), ctx.progress);
     const mission::TasksResult r =
-        mission::run_alliance_tasks(cfg, ctx.seed, ctx.run, tracer ? &*tracer : nullptr);
+        mission::run_alliance_tasks(cfg, ctx.seed, ctx.run, tracer ? &*tracer : nullptr, &progress);
     const Elapsed elapsed = timer.elapsed();
 
     RunResult out;

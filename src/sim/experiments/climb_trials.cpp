@@ -1,10 +1,12 @@
 #include "sim/experiments/climb_trials.hpp"
 
 #include <algorithm>
+#include <atomic>
 #include <map>
 #include <thread>
 
 #include "des/parallel_for.hpp"
+#include "des/progress.hpp"
 #include "des/random_streams.hpp"
 #include "des/simulator.hpp"
 #include "mission/climb/table_c1.hpp"
@@ -23,8 +25,10 @@ using mission::TrialSummary;
 // Runs trials [0, n) on `threads` threads. Trial t always draws from the streams
 // "trial/<t>/..." and lands in slot t, so the result does not depend on the thread count.
 std::vector<TrialSummary> run_trials(const ClimbParams& p, const des::RandomStreams& streams,
-                                     std::int64_t n, unsigned threads) {
+                                     std::int64_t n, unsigned threads, bool progress) {
   std::vector<TrialSummary> out(static_cast<std::size_t>(n));
+  des::ProgressLine line("climb-trials", progress);
+  std::atomic<std::size_t> done{0};
   des::parallel_for(out.size(), threads, [&](std::size_t t) {
     des::Simulator sim;
     const auto r = run_climb_trial(sim, p, streams, "trial/" + std::to_string(t) + "/", false);
@@ -34,6 +38,7 @@ std::vector<TrialSummary> run_trials(const ClimbParams& p, const des::RandomStre
               r.stair_reached,
               r.time_s,
               r.solver.steps};
+    line.count(++done, out.size());
   });
   return out;
 }
@@ -125,7 +130,7 @@ class ClimbTrialsExperiment final : public TypedExperiment<ClimbTrialsConfig> {
     const unsigned used =
         static_cast<unsigned>(std::min<std::int64_t>(static_cast<std::int64_t>(threads), c.trials));
     const RunTimer timer;
-    const auto all = run_trials(p, streams, c.trials, used);
+    const auto all = run_trials(p, streams, c.trials, used, ctx.progress);
     const Elapsed trials_elapsed = timer.elapsed();
     std::map<std::string, std::int64_t> counts;
     for (const char* k : kClasses) counts[k] = 0;

@@ -1,16 +1,13 @@
 #include "sim/experiments/mission.hpp"
 
-#include <unistd.h>
-
 #include <algorithm>
 #include <atomic>
 #include <cmath>
-#include <iostream>
 #include <map>
-#include <mutex>
 #include <thread>
 
 #include "des/parallel_for.hpp"
+#include "des/progress.hpp"
 #include "mission/metric_docs.hpp"
 #include "mission/overrides.hpp"
 #include "sim/experiments/mission_run.hpp"
@@ -61,7 +58,7 @@ class MissionExperiment final : public TypedExperiment<MissionConfig> {
   }
   RunResult run_typed(const MissionConfig& cfg, const RunContext& ctx) const override {
     RunResult out;
-    out.metrics = run_mission(cfg, ctx.seed, ctx.run, ctx.trace, &out.timing, true);
+    out.metrics = run_mission(cfg, ctx.seed, ctx.run, ctx.trace, &out.timing, ctx.progress);
     return out;
   }
 };
@@ -94,18 +91,14 @@ class DockingTrialsExperiment final : public TypedExperiment<MissionConfig> {
     const std::uint64_t seed = des::RandomStreams(ctx.seed, ctx.run).key("docking-trials");
     std::vector<mission::MissionResult> results(n);
     std::atomic<std::size_t> done{0};
-    std::mutex mu;
-    const bool tty = ::isatty(STDERR_FILENO) == 1;
     const RunTimer timer;
-    des::parallel_for(n, threads, [&](std::size_t t) {
-      results[t] = mission::run_mission(cfg, seed, t);
-      const std::size_t k = ++done;
-      if (tty && (k % 10 == 0 || k == n)) {
-        const std::lock_guard lock(mu);
-        std::cerr << "\rdocking-trials: " << k << "/" << n << std::flush;
-        if (k == n) std::cerr << "\n";
-      }
-    });
+    {
+      des::ProgressLine progress(name(), ctx.progress);
+      des::parallel_for(n, threads, [&](std::size_t t) {
+        results[t] = mission::run_mission(cfg, seed, t);
+        progress.count(++done, n);
+      });
+    }
     const Elapsed elapsed = timer.elapsed();
 
     std::map<int, std::vector<double>> by_failures;

@@ -1,7 +1,7 @@
-#include <unistd.h>
+#include <optional>
+#include <string>
 
-#include <iostream>
-
+#include "des/progress.hpp"
 #include "mission/mission.hpp"
 #include "sim/experiments/alliance_world.hpp"
 #include "sim/experiments/mission_run.hpp"
@@ -142,24 +142,28 @@ Json run_mission(const MissionConfig& cfg, std::uint64_t seed, std::uint64_t run
                  TraceWriter* trace, Json* timing, bool progress) {
   std::optional<MissionTrace> observer;
   if (trace) observer.emplace(*trace);
-  // A line on stderr every 2 s of wall time while the team docks, only on a terminal.
-  const bool tty = progress && ::isatty(STDERR_FILENO) == 1;
-  const RunTimer wall;
-  double shown = 0;
+  // A line on stderr while the team docks, only on a terminal (des/progress.hpp).
+  std::optional<des::ProgressLine> line;
   mission::ProgressFn show;
-  if (tty) {
+  if (progress) line.emplace("mission", true);
+  if (line && line->active()) {
     show = [&](double t, std::size_t docks) {
-      if (wall.elapsed().wall_s <= shown + 2) return;
-      shown = wall.elapsed().wall_s;
-      std::cerr << "\rmission: " << static_cast<long>(t) << " s of " << cfg.limit_s()
-                << " s simulated, " << docks << " docks" << std::flush;
+      line->update([&] {
+        std::string s = std::to_string(static_cast<long>(t));
+        s += " s of ";
+        s += std::to_string(static_cast<long>(cfg.limit_s()));
+        s += " s simulated, ";
+        s += std::to_string(docks);
+        s += " docks";
+        return s;
+      });
     };
   }
   const RunTimer timer;
   const mission::MissionResult r =
       mission::run_mission(cfg, seed, run, observer ? &*observer : nullptr, show);
   const Elapsed elapsed = timer.elapsed();
-  if (tty && shown > 0) std::cerr << "\n";
+  line.reset();
   if (timing) report_clock(*timing, elapsed, r.simulated_s);
   return mission_metrics(r);
 }

@@ -42,7 +42,7 @@ Json alliance_as_run_json(const mission::AllianceAsRun& a);
 Json mission_metrics(const mission::MissionResult& r);
 
 // Runs one mission; the climb only if cfg.climb. Returns the metrics and fills `timing`
-// (if not null). With `progress`, a line on stderr every 2 s of wall time while docking,
+// (if not null). With `progress`, a line on stderr (des::ProgressLine) while docking,
 // only when stderr is a terminal.
 Json run_mission(const MissionConfig& cfg, std::uint64_t seed, std::uint64_t run,
                  TraceWriter* trace, Json* timing, bool progress = false);
