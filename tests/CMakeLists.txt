@@ -17,7 +17,8 @@ gremlins_test(des_tests
   des/simulator_test.cpp
   des/random_streams_test.cpp
   des/page_buffer_test.cpp
-  des/run_budget_test.cpp)
+  des/run_budget_test.cpp
+  des/progress_test.cpp)
 
 gremlins_test(sim_tests
   sim/schema_test.cpp
@@ -36,6 +37,7 @@ gremlins_test(sim_tests
   sim/sweep_screening_test.cpp
   sim/phy_params_test.cpp
   sim/mac_team_test.cpp
+  sim/mac_series_test.cpp
   sim/config_error_test.cpp
   sim/fuzz_regressions_test.cpp
   sim/mission_test.cpp
@@ -106,7 +108,8 @@ gremlins_test(mac_tests
   mac/fake_radio_test.cpp
   mac/mac_test.cpp
   mac/phy_team_test.cpp
-  mac/team_test.cpp)
+  mac/team_test.cpp
+  mac/team_series_test.cpp)
 
 gremlins_test(behavior_tests
   behavior/task_table_test.cpp
