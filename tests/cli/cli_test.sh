@@ -129,8 +129,9 @@ done
 "$bin" describe election --json | python3 -c '
 import json, sys
 ps = json.load(sys.stdin)["params"]
-assert [p["key"] for p in ps[:7]] == ["robots", "snr_db", "duration_s", "layout", "power_up", "interval_s", "window_s"]
-assert all(p["own"] for p in ps[:7]) and {p["group"] for p in ps[7:]} == {"phy", "mac"}
+own = ["robots", "snr_db", "duration_s", "layout", "series_max_points", "power_up", "interval_s", "window_s"]
+assert [p["key"] for p in ps[:len(own)]] == own
+assert all(p["own"] for p in ps[:len(own)]) and {p["group"] for p in ps[len(own):]} == {"phy", "mac"}
 ' && ok || bad "describe election --json: its own keys first"
 
 # bad input: exit 2, one message naming file and key, no output file
