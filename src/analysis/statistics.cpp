@@ -45,4 +45,12 @@ Summary summarize(std::span<double> values) {
   return s;
 }
 
+Interval wilson_interval(long k, long n, double z) {
+  if (n <= 0) return {};
+  const double nn = static_cast<double>(n), p = static_cast<double>(k) / nn, z2 = z * z;
+  const double centre = (p + z2 / (2 * nn)) / (1 + z2 / nn);
+  const double half = z / (1 + z2 / nn) * std::sqrt(p * (1 - p) / nn + z2 / (4 * nn * nn));
+  return {std::max(0.0, centre - half), std::min(1.0, centre + half)};
+}
+
 }  // namespace gremlins::analysis

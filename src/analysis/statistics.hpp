@@ -23,4 +23,11 @@ Summary summarize(std::span<double> values);
 // Quantile q in [0, 1] of sorted values (type 7).
 double quantile_sorted(std::span<const double> sorted, double q);
 
+// Wilson score interval of a binomial share, k successes in n trials, at the normal
+// quantile z (1.959964: 95 %). n == 0 gives [0, 1].
+struct Interval {
+  double low = 0, high = 1;
+};
+Interval wilson_interval(long k, long n, double z = 1.959963984540054);
+
 }  // namespace gremlins::analysis

@@ -1,5 +1,6 @@
 #include "behavior/gait_executor.hpp"
 
+#include <algorithm>
 #include <utility>
 
 namespace gremlins::behavior {
@@ -64,7 +65,6 @@ void GaitExecutor::enter_state(int s) {
   if (++transitions_at_instant_ > 64) return stop(Stop::loop);
   state_ = s;
   ++transitions_;
-  if (log_) log_("state " + std::to_string(s));
   const auto& st = table_.states[static_cast<std::size_t>(s)];
   for (int k = 1; k <= plant_.robots(); ++k)
     plant_.command_lift(k, st.lifts[static_cast<std::size_t>(k - 1)] ? 1 : -1);
@@ -74,19 +74,37 @@ void GaitExecutor::enter_state(int s) {
   if (lift_armed_) sim_.cancel(lift_watchdog_);
   if (state_armed_) sim_.cancel(state_watchdog_);
   lift_armed_ = false;
+  arm_watchdogs(st);
+  if (log_) log_("state " + std::to_string(s));
+  state_armed_ = true;
+  evaluate();
+}
+
+void GaitExecutor::arm_watchdogs(const GaitState& st) {
+  // The longest lift move this state makes, and the drive it may need.
+  double moves = 0;
+  for (int k = 1; k <= plant_.robots(); ++k)
+    if (plant_.lift_limit(k) != (st.lifts[static_cast<std::size_t>(k - 1)] ? 1 : -1))
+      moves = std::max(moves, plant_.nominal_lift_move_s(k));
+  const double drive = plant_.nominal_drive_s(st.else_next >= 0 ? st.else_after_m : 0.0);
+  // Beyond the time limit a watchdog means nothing; an impossible move (infinite) too.
+  const double cap = p_.max_time_s;
+  lift_limit_s_ =
+      std::min(cap, p_.lift_timeout_s > 0 ? p_.lift_timeout_s : p_.watchdog_margin * moves);
+  state_limit_s_ =
+      std::min(cap, p_.state_timeout_s > 0 ? p_.state_timeout_s
+                                           : lift_limit_s_ + p_.watchdog_margin * drive);
   if (!settled()) {
-    lift_watchdog_ = sim_.schedule(des::Time::from_seconds(p_.lift_timeout_s), [this] {
+    lift_watchdog_ = sim_.schedule(des::Time::from_seconds(lift_limit_s_), [this] {
       lift_armed_ = false;
       if (!settled()) stop(Stop::lift_timeout);
     });
     lift_armed_ = true;
   }
-  state_watchdog_ = sim_.schedule(des::Time::from_seconds(p_.state_timeout_s), [this] {
+  state_watchdog_ = sim_.schedule(des::Time::from_seconds(state_limit_s_), [this] {
     state_armed_ = false;
     stop(Stop::state_timeout);
   });
-  state_armed_ = true;
-  evaluate();
 }
 
 void GaitExecutor::evaluate() {

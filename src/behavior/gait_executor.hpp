@@ -17,10 +17,21 @@
 // the chain has either driven `else_after_m` further (odometry) or cannot move. A `done`
 // state stops the executor once settled.
 //
-// Watchdogs (kernel events, cancelled when no longer needed): a state's lifts must settle
-// within `lift_timeout_s`; a state may last at most `state_timeout_s`; the whole gait at
+// Watchdogs (kernel events, cancelled when no longer needed), derived from the moves they
+// guard: on entering a state the plant is asked for the nominal time of every lift move the
+// state makes (GaitPlant::nominal_lift_move_s: the move at the slowest lift the design's
+// speed spread allows, at the bus voltage at the start of the move) and of the drive the
+// state may need (GaitPlant::nominal_drive_s). With L the longest of the moves and D the
+// drive, a state's lifts must settle within margin L and the state may last margin (L + D),
+// margin = `watchdog_margin`. A positive `lift_timeout_s` or `state_timeout_s` fixes that
+// watchdog instead (the earlier constant ones: 40 s and 50 s). The whole gait may last at
 // most `max_time_s`. A watchdog stops the executor and reports why: the executor cannot
 // know the cause (a jammed lift, a drained pack), so the caller classifies it.
+//
+// What a watchdog stands for: the thesis's trials (7.2, appendix C) had no watchdog; an
+// observer ended a trial once the chain visibly could not go on. The watchdog is that
+// observer's patience, in units of the move being watched: a lift that takes more than
+// margin times what the slowest healthy lift needs is taken as failed.
 
 #include <functional>
 #include <string>
@@ -31,9 +42,10 @@
 namespace gremlins::behavior {
 
 struct ExecutorParams {
-  double lift_timeout_s = 40.0;   // watchdog: a state's lifts must settle within this
-  double state_timeout_s = 50.0;  // watchdog: no state change for this long
-  double max_time_s = 1800.0;     // watchdog: the whole climb
+  double watchdog_margin = 1.5;  // the derived watchdogs: margin x the nominal move time
+  double lift_timeout_s = 0;     // > 0: a fixed lift watchdog instead of the derived one
+  double state_timeout_s = 0;    // > 0: a fixed state watchdog instead of the derived one
+  double max_time_s = 1800.0;    // watchdog: the whole climb
 };
 
 // What the executor needs of a chain. Robots are numbered from 1 at the front.
@@ -57,6 +69,12 @@ class GaitPlant {
   // Asks the plant to call GaitExecutor::evaluate() when the odometry reaches x_m
   // (x_m < 0: no mark).
   virtual void mark_odometry(double x_m) = 0;
+  // The watchdogs' nominal durations [s]: the move robot's lift has just been commanded to
+  // make (from where it is to the commanded limit), at the slowest lift the design allows
+  // and the bus voltage at the start of the move; and the time the chain needs to drive to
+  // its farthest next stair feature plus `extra_m` (the state's else-branch distance).
+  virtual double nominal_lift_move_s(int robot) = 0;
+  virtual double nominal_drive_s(double extra_m) = 0;
 };
 
 class GaitExecutor {
@@ -84,9 +102,13 @@ class GaitExecutor {
   int state() const { return state_; }
   int transitions() const { return transitions_; }
   bool settled() const;
+  // The present state's watchdogs [s] (ExecutorParams), as armed on entering it.
+  double lift_limit_s() const { return lift_limit_s_; }
+  double state_limit_s() const { return state_limit_s_; }
 
  private:
   void enter_state(int s);
+  void arm_watchdogs(const GaitState& st);
   void stop(Stop why);
   void cancel_watchdogs();
 
@@ -103,6 +125,7 @@ class GaitExecutor {
   double else_mark_ = -1;
   des::Time last_instant_ = des::Time::ns(-1);
   int transitions_at_instant_ = 0;
+  double lift_limit_s_ = 0, state_limit_s_ = 0;
   des::EventId lift_watchdog_{}, state_watchdog_{}, time_limit_{};
   bool lift_armed_ = false, state_armed_ = false, time_armed_ = false;
 };

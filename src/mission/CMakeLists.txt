@@ -10,6 +10,7 @@ add_library(gremlins_mission
   climb/climb_trial.cpp
   climb/climb_faults.cpp
   climb/climb_outcome.cpp
+  climb/climb_watchdog.cpp
   climb/climb_validation.cpp
   climb/table_c1_validation.cpp
   alliance/alliance_takeover.cpp

@@ -37,7 +37,7 @@ void Mission::climb() {
     return -1;
   };
   if (const int d = dead_member(); d >= 0) {
-    climb_ = ClimbSummary{"dead_robot", "dead-robot-in-chain", 0, 0, chain};
+    climb_ = ClimbSummary{"dead_robot", "dead-robot-in-chain", 0, 0, chain, false, ""};
     if (obs_) obs_->climb_end(t(), climb_->outcome, climb_->mechanism);
     for (auto& r : robots_) r->enter(MissionState::failed);
     end_reason_ = "failed: climb dead_robot (robot " + std::to_string(d) + " in the chain is dead)";
@@ -45,7 +45,9 @@ void Mission::climb() {
   }
   ClimbParams cp = cfg_.climb_params;
   const bool generated = cp.gait.robots != members;
-  if (generated) cp.gait = behavior::generate_single_leg_gait(members);
+  // The configured table is for another chain: the travelling wave for this chain's size
+  // (its N = 3 is table 5.1); validate warns, and the result names the gait that ran.
+  if (generated) cp.gait = behavior::generate_travelling_wave_gait(members);
   cp.robots = cp.gait.robots;  // the robot count follows the gait table
   cp.start_dod.clear();
   for (const int id : chain)
@@ -82,7 +84,8 @@ void Mission::climb() {
                         finished ? res.time_s : t() - climb_start,
                         res.stair_reached,
                         chain,
-                        generated};
+                        generated,
+                        cp.gait.name};
   if (finished) {
     for (std::size_t k = 0; k < chain.size(); ++k)
       robot(chain[k]).climb_q = k < res.charge_used_ah.size() ? res.charge_used_ah[k] : 0;

@@ -44,8 +44,9 @@ inline constexpr std::pair<const char*, const char*> kMissionMetricDocs[] = {
      "per robot, the charge of each phase {election, placement, docking, "
      "climbing}"},
     {"climb",
-     "{outcome, mechanism, time_s, stair_reached, robots, gait (\"configured\" or "
-     "\"generated\")}"},
+     "{outcome, mechanism, time_s, stair_reached, robots, gait (\"configured\", or "
+     "\"generated\": the configured table was for another chain size, so the travelling "
+     "wave for the chain's size ran), gait_used (the table's name, e.g. \"wave-10\")}"},
     {"fault_events", "what each fault did [{time_s, robot, event, detail}]"},
     {"dead_robots", "robots dead at the end, in the order they died"},
     {"requests_unsent", "requests the medium could not queue"},

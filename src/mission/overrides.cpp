@@ -31,9 +31,11 @@ std::vector<OverriddenKey> overridden_keys(const MissionConfig& c,
   }
   if (c.look_frames > 0) add("sets.look_s", std::string("raised to look_frames x ") + frame);
   if (c.climb && c.climb_params.gait.robots != c.robots)
-    add("climb_params.gait", "the gait is for " + std::to_string(c.climb_params.gait.robots) +
-                                 " robots, the team has " + std::to_string(c.robots) +
-                                 ": the generated single-leg gait for the chain runs");
+    add("climb_params.gait",
+        "the gait is for " + std::to_string(c.climb_params.gait.robots) + " robots, the team has " +
+            std::to_string(c.robots) +
+            ": the generated travelling wave for the chain's size runs (wave-" +
+            std::to_string(c.robots) + " when the whole team docks)");
   return out;
 }
 

@@ -36,9 +36,10 @@ struct ClimbSummary {
   int stair_reached = 0;
   std::vector<int> robots;  // the chain that climbed (or would have), front to rear
   // The configured gait table was for another number of robots than the chain has (a
-  // robot died, or the team size differs), so the generated single-leg gait for the
-  // chain's size ran instead.
+  // robot died, or the team size differs), so the generated travelling wave for the
+  // chain's size ("wave-N") ran instead.
   bool gait_generated = false;
+  std::string gait_name;  // the gait table that ran ("" if the chain did not climb)
 };
 
 // What a fault did (MissionResult::fault_events), one record per outcome:

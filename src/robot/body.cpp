@@ -1,5 +1,9 @@
 #include "robot/body.hpp"
 
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
 namespace gremlins::robot {
 
 std::vector<RobotBody> make_bodies(int robots, const BodyParams& body,
@@ -28,6 +32,37 @@ std::vector<RobotBody> make_bodies(int robots, const BodyParams& body,
     out.push_back(RobotBody{lm, dm, ScissorLift(body.lift), NimhBattery(body.battery),
                             body.base_mass_kg, body.top_mass_kg, body.electronics_current_a,
                             body.hbridge_drop_v, body.brownout_v});
+  }
+  return out;
+}
+
+double lift_move_time_s(const ScissorLift& lift, const MotorParams& m, double u_from, int direction,
+                        double w_n, double v_motor) {
+  const double u_to = direction > 0 ? lift.travel() : 0.0;
+  const double span = std::abs(u_to - u_from);
+  constexpr int kSteps = 64;
+  double t = 0;
+  for (int i = 0; i < kSteps; ++i) {
+    const double u = u_from + (u_to - u_from) * (i + 0.5) / kSteps;
+    const double rod = lift.static_torque(u, w_n, direction);
+    const double w = steady_speed(m, v_motor, rod / (m.gear_ratio * m.gear_efficiency));
+    if (!(w > 0)) return std::numeric_limits<double>::infinity();
+    t += span / kSteps / lift.nut_speed(w / m.gear_ratio);
+  }
+  return t;
+}
+
+std::vector<MotorParams> slowest_lift_motors(const MotorParams& nominal, const VariationParams& v) {
+  const double f = v.lift_speed_factor.support_lo();
+  std::vector<MotorParams> out;
+  for (const double r : {v.resistance_factor.support_lo(), v.resistance_factor.support_hi()}) {
+    for (const double k :
+         {v.torque_constant_factor.support_lo(), v.torque_constant_factor.support_hi()}) {
+      MotorParams m = nominal;
+      m.resistance_ohm *= r / f;
+      m.torque_constant *= k / f;
+      out.push_back(m);
+    }
   }
   return out;
 }

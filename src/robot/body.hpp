@@ -65,4 +65,17 @@ std::vector<RobotBody> make_bodies(int robots, const BodyParams& body,
                                    const des::RandomStreams& streams, const std::string& prefix,
                                    std::vector<double>& dod);
 
+// Time [s] a lift move takes from nut travel `u_from` to the limit in `direction` (+1 the
+// extended one, -1 the retracted one) at the motor's steady speed under a constant carried
+// weight `w_n` [N], at motor voltage `v_motor`, in 64 steps of the travel. The electrical
+// and mechanical transients (about 50 ms) are neglected. Infinity if the motor cannot move
+// the load somewhere on the way.
+double lift_move_time_s(const ScissorLift& lift, const MotorParams& m, double u_from, int direction,
+                        double w_n, double v_motor);
+
+// The slowest lift motors the variation allows: the nominal motor at the lowest lift speed
+// factor of `v`'s support, at each corner of the supports of the resistance and
+// torque-constant factors (4 motors; which corner is slowest depends on the load).
+std::vector<MotorParams> slowest_lift_motors(const MotorParams& nominal, const VariationParams& v);
+
 }  // namespace gremlins::robot

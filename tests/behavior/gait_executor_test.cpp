@@ -47,6 +47,10 @@ class ScriptedPlant final : public GaitPlant {
   double odometry_m() const override { return x; }
   bool drive_blocked() const override { return blocked; }
   void mark_odometry(double m) override { mark = m; }
+  // The watchdogs' nominal times: the scripted move time, and `drive_s`.
+  double nominal_lift_move_s(int) override { return lift_s_ < 0 ? 2.0 : lift_s_; }
+  double nominal_drive_s(double extra_m) override { return drive_s + extra_m; }
+  double drive_s = 1.0;
   void set_f(int r, bool v) { f_[static_cast<std::size_t>(r - 1)] = v; }
   void set_s(int r, bool v) { s_[static_cast<std::size_t>(r - 1)] = v; }
 
@@ -98,7 +102,7 @@ TEST(GaitExecutor, WatchdogsReportWhyTheyStopped) {
   ScriptedPlant plant(sim, 1, -1);  // the lift never arrives
   const GaitTable t{"t", 1, {st({true}, false, {}, -1, true)}};
   std::vector<GaitExecutor::Stop> stops;
-  const ExecutorParams p{5.0, 8.0, 100.0};
+  const ExecutorParams p{.lift_timeout_s = 5.0, .state_timeout_s = 8.0, .max_time_s = 100.0};
   GaitExecutor exec(sim, t, p, plant, [&](GaitExecutor::Stop s) { stops.push_back(s); });
   plant.exec = &exec;
   exec.start();
@@ -107,6 +111,44 @@ TEST(GaitExecutor, WatchdogsReportWhyTheyStopped) {
   EXPECT_EQ(stops[0], GaitExecutor::Stop::lift_timeout);
   EXPECT_DOUBLE_EQ(sim.now().to_seconds(), 5.0);
   EXPECT_TRUE(exec.halted());
+}
+
+TEST(GaitExecutor, DerivedWatchdogsFollowTheMovesTheyGuard) {
+  // A lift that never arrives, whose nominal move is 2 s: its watchdog fires at margin x 2 s;
+  // the state's at margin x (2 s + the drive, 1 s + the else distance).
+  for (const double margin : {1.5, 3.0}) {
+    des::Simulator sim;
+    ScriptedPlant plant(sim, 2, -1);
+    const GaitTable t{"t", 2, {st({true, false}, true, {}, -1, true)}};
+    std::vector<GaitExecutor::Stop> stops;
+    const ExecutorParams p{.watchdog_margin = margin};
+    GaitExecutor exec(sim, t, p, plant, [&](GaitExecutor::Stop s) { stops.push_back(s); });
+    plant.exec = &exec;
+    exec.start();
+    EXPECT_DOUBLE_EQ(exec.lift_limit_s(), margin * 2.0);
+    EXPECT_DOUBLE_EQ(exec.state_limit_s(), margin * (2.0 + 1.0));
+    sim.run();
+    ASSERT_EQ(stops.size(), 1u);
+    EXPECT_EQ(stops[0], GaitExecutor::Stop::lift_timeout);
+    EXPECT_DOUBLE_EQ(sim.now().to_seconds(), margin * 2.0);
+  }
+  // A state with nothing to move and nothing that can change (not driving, the condition
+  // false) is ended by the state watchdog: margin x (0 + the drive with the else distance).
+  des::Simulator sim;
+  ScriptedPlant plant(sim, 1, 1.0);
+  const GaitTable t{"t",
+                    1,
+                    {st({false}, false, {{1, GaitSensor::front_bumper, true, 1}}),
+                     st({false}, false, {}, -1, true)}};
+  std::vector<GaitExecutor::Stop> stops;
+  const ExecutorParams p{.watchdog_margin = 2.0};
+  GaitExecutor exec(sim, t, p, plant, [&](GaitExecutor::Stop s) { stops.push_back(s); });
+  plant.exec = &exec;
+  exec.start();
+  sim.run();
+  ASSERT_EQ(stops.size(), 1u);
+  EXPECT_EQ(stops[0], GaitExecutor::Stop::state_timeout);
+  EXPECT_DOUBLE_EQ(sim.now().to_seconds(), 2.0 * 1.0);
 }
 
 TEST(GaitExecutor, ElseBranchUsesOdometryOrABlockedDrive) {

@@ -213,6 +213,77 @@ TEST(ClimbTrial, LiftStallWithoutFaultIsClassifiedByItsCause) {
   EXPECT_EQ(r.mechanism, "lift-slow");
 }
 
+TEST(ClimbTrial, WatchdogsFollowTheMoveTheyGuard) {
+  // State 1 of table 5.1 and of wave-5: robot 1 alone extends from the start, the chain
+  // stopped. Its lift watchdog is margin x the move at the slowest lift motor the spread
+  // allows (4 corners of the R and K supports, lift speed factor at its lowest), carrying
+  // its base, at the bus voltage of its charge with the lift at its stall current.
+  for (const auto& gait : {table_5_1(), generate_travelling_wave_gait(5)}) {
+    double previous = 0;
+    for (const auto& spread : {Distribution::fixed(1), Distribution::normal(1, 0.10, 0.7, 1.3),
+                               Distribution::uniform(0.5, 1.0)}) {
+      auto p = nominal(gait);
+      p.variation.lift_speed_factor = spread;
+      p.executor.watchdog_margin = 1.7;
+      const auto r = run_trial(p, kStreams, "", true);
+      ASSERT_GE(r.steps.size(), 2u);
+      const auto& s1 = r.steps[1];
+      ASSERT_EQ(s1.state, 1);
+      const ScissorLift lift(p.body.lift);
+      const NimhBattery pack(p.body.battery);
+      const double q = 0.3 * p.body.battery.capacity_ah;  // start_dod 0.3, 10 s of electronics
+      const auto motors = slowest_lift_motors(p.body.lift_motor, p.variation);
+      ASSERT_EQ(motors.size(), 4u);
+      const double f = spread.support_lo();
+      EXPECT_DOUBLE_EQ(motors[0].resistance_ohm,
+                       p.body.lift_motor.resistance_ohm * p.variation.resistance_factor.lo / f);
+      const double v0 = pack.terminal_v(q, p.body.electronics_current_a) - p.body.hbridge_drop_v;
+      double stall = 0;
+      for (const auto& m : motors) stall = std::max(stall, v0 / m.resistance_ohm);
+      const double v =
+          pack.terminal_v(q, p.body.electronics_current_a + stall) - p.body.hbridge_drop_v;
+      double t = 0;
+      for (const auto& m : motors)
+        t = std::max(t, lift_move_time_s(lift, m, 0.0, +1, p.body.base_mass_kg * 9.81, v));
+      EXPECT_NEAR(s1.lift_watchdog_s, 1.7 * t, 0.01 * t) << gait.name << " " << spread.kind;
+      EXPECT_GT(s1.state_watchdog_s, s1.lift_watchdog_s);
+      // A slower spread gives a longer watchdog (fixed 1 < normal down to 0.7 < U(0.5, 1)).
+      EXPECT_GT(s1.lift_watchdog_s, previous) << gait.name << " " << spread.kind;
+      previous = s1.lift_watchdog_s;
+    }
+  }
+  auto p = nominal(table_5_1());
+  p.executor.lift_timeout_s = 33;
+  p.executor.state_timeout_s = 44;
+  const auto r = run_trial(p, kStreams, "", true);
+  EXPECT_DOUBLE_EQ(r.steps[1].lift_watchdog_s, 33);
+  EXPECT_DOUBLE_EQ(r.steps[1].state_watchdog_s, 44);
+}
+
+TEST(ClimbTrial, FaultScaleZeroSwitchesEveryHazardOffAndCountsTheExposure) {
+  auto p = nominal(table_5_1());
+  p.randomize = true;
+  p.variation.initial_dod = Distribution::fixed(0.3);
+  p.faults = {.scale = 0,
+              .bumper_snag_per_contact = 1,
+              .lift_jam_per_move = 1,
+              .shaft_coupling_per_move = 1,
+              .opto_miss_per_limit = 1,
+              .stair_switch_stuck_per_event = 1,
+              .coupling_disengage_per_drive = 1};
+  const auto r = run_trial(p, kStreams);
+  EXPECT_EQ(r.outcome, ClimbOutcome::success) << r.cause;
+  EXPECT_EQ(r.exposure.lift_moves, 18);  // the nominal climb's opportunities
+  EXPECT_EQ(r.exposure.limit_events, 18);
+  EXPECT_EQ(r.exposure.riser_contacts, 9);
+  EXPECT_EQ(r.exposure.drive_starts, 4);
+  EXPECT_GT(r.exposure.switch_events, 20);
+  p.faults.scale = 1;
+  const auto f = run_trial(p, kStreams);
+  EXPECT_NE(f.outcome, ClimbOutcome::success);
+  EXPECT_GE(f.failed_robot, 0);
+}
+
 TEST(ClimbTrial, PrintedTable51WaitsAtTheStartOnOurSensors) {
   // As printed, state 0 does not drive, so 1F(1) never becomes true: the chain stays at
   // the start until the state watchdog ends the trial. The adapted table climbs.
@@ -221,7 +292,11 @@ TEST(ClimbTrial, PrintedTable51WaitsAtTheStartOnOurSensors) {
   EXPECT_EQ(r.mechanism, "no-progress");
   EXPECT_EQ(r.final_state, 0);
   EXPECT_EQ(r.transitions, 1);
-  EXPECT_DOUBLE_EQ(r.time_s, ExecutorParams{}.state_timeout_s);
+  // The state watchdog of a state that moves nothing: margin x the drive to the first riser.
+  ASSERT_FALSE(r.steps.empty());
+  EXPECT_NEAR(r.time_s, r.steps[0].state_watchdog_s, 1e-6);
+  EXPECT_GT(r.time_s, 1.0);
+  EXPECT_LT(r.time_s, 5.0);
   EXPECT_EQ(find(r, "contact riser 1"), nullptr);
   // Started at the first riser by hand (state 0 driving), the printed table's state-5
   // condition 3S(0) is where it departs: robot 3 still hangs over tread 1 then, so S_3 = 1

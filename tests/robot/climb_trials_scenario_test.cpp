@@ -3,6 +3,11 @@
 
 #include <gtest/gtest.h>
 
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "des/parallel_for.hpp"
 #include "sim/registry.hpp"
 
 namespace gremlins::sim {
@@ -22,6 +27,39 @@ TEST(ClimbTrialsScenario, DefaultsReproduceTableC1) {
   EXPECT_EQ(r.metrics["outcomes"]["stalled"], 0);
   EXPECT_NEAR(r.metrics["mean_success_time_s"].get<double>(), 272.0, 27.2);
   EXPECT_EQ(r.metrics["trials"].size(), 340u);
+}
+
+TEST(ClimbTrialsScenario, FaultFreeWaveChainsClimbWithTheCalibratedVariation) {
+  // The watchdogs derived from the gait no longer decide a long chain's climb: with the
+  // hazards off (faults.scale 0), the calibrated robot variation (randomize) and full 700 mAh
+  // packs, the travelling wave takes 10, 30 and 50 robots up the thesis's stairs on seeds
+  // 1-5 (about 20 s of CPU on two threads).
+  const auto* kind = builtin_registry().find("climb");
+  ASSERT_NE(kind, nullptr);
+  std::vector<std::pair<int, std::uint64_t>> cases;
+  for (const int n : {10, 30, 50})
+    for (std::uint64_t s = 1; s <= 5; ++s) cases.push_back({n, s});
+  std::vector<std::string> outcome(cases.size());
+  des::parallel_for(cases.size(), 2, [&](std::size_t i) {
+    const auto [n, seed] = cases[i];
+    Json cfg = {
+        {"gait", "wave-" + std::to_string(n)},
+        {"randomize", true},
+        {"trace_dt_s", 0},
+        {"faults", {{"scale", 0}}},
+        {"body",
+         {{"battery",
+           {{"capacity_ah", 0.754}, {"exp_rate_per_ah", 21.43}, {"resistance_ohm", 0.0427}}}}},
+        {"variation", {{"initial_dod", {{"dist", "fixed"}, {"value", 0.0}}}}},
+        {"executor", {{"max_time_s", 100000}}}};
+    const Json resolved = kind->resolve(cfg, ConfigSource("<test>"));
+    const auto r = kind->run(resolved, {seed, 0});
+    outcome[i] =
+        r.metrics["outcome"].get<std::string>() + " " + r.metrics["cause"].get<std::string>();
+  });
+  for (std::size_t i = 0; i < cases.size(); ++i)
+    EXPECT_EQ(outcome[i].rfind("success", 0), 0u)
+        << "wave-" << cases[i].first << " seed " << cases[i].second << ": " << outcome[i];
 }
 
 }  // namespace

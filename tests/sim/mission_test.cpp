@@ -265,7 +265,8 @@ TEST(Mission, TheSurvivorsFinishTheChainWithoutADeadDockingRobot) {
   EXPECT_TRUE(has_event(m, "died", 1));
   EXPECT_EQ(m["result"], "done");
   EXPECT_EQ(m["climb"]["robots"], Json::array({0, 2}));
-  EXPECT_EQ(m["climb"]["gait"], "generated");  // the configured table is for three
+  EXPECT_EQ(m["climb"]["gait"], "generated");    // the configured table is for three
+  EXPECT_EQ(m["climb"]["gait_used"], "wave-2");  // the travelling wave for the chain's size
   EXPECT_EQ(m["climb"]["outcome"], "success");
   EXPECT_LT(m["simulated_s"].get<double>(), 1800);
 }
@@ -354,7 +355,10 @@ TEST(Mission, ValidateNamesTheKeysTheMissionRescales) {
   EXPECT_TRUE(k->overridden(off).empty());
   const Json gait = Json::parse(R"({"robots": 4, "climb_params": {"gait": "wave-6"}})");
   ASSERT_EQ(k->overridden(gait).size(), 1u);
-  EXPECT_NE(k->overridden(gait)[0].find("generated single-leg gait"), std::string::npos);
+  EXPECT_NE(k->overridden(gait)[0].find("generated travelling wave for the chain's size runs "
+                                        "(wave-4 when the whole team docks)"),
+            std::string::npos)
+      << k->overridden(gait)[0];
 }
 
 TEST(Alliance, TheThesisVariantSelectsThePrintedReadingsAndExplicitKeysWin) {

@@ -19,7 +19,10 @@
 
 namespace gremlins::mission {
 
+// Each hazard's probability per event is scale x its value (`scale` = 0 switches every hazard
+// off, 1 is the calibration); configurations are checked so that scale x value <= 1.
 struct FaultParams {
+  double scale = 1.0;
   double bumper_snag_per_contact = 0.0;
   double lift_jam_per_move = 0.0;
   double shaft_coupling_per_move = 0.0;
@@ -27,6 +30,16 @@ struct FaultParams {
   double stair_switch_stuck_per_event = 0.0;
   double coupling_disengage_per_drive = 0.0;
   double coupling_window_s = 10.0;  // a disengaging coupling lets go within this time
+};
+
+// The opportunities a climb gave the hazards (counted whether or not the hazards are on):
+// its exposure.
+struct ClimbExposure {
+  long riser_contacts = 0;  // bumper_snag_per_contact
+  long lift_moves = 0;      // lift_jam_per_move, shaft_coupling_per_move
+  long limit_events = 0;    // opto_miss_per_limit
+  long switch_events = 0;   // stair_switch_stuck_per_event (F/S changes while not stuck)
+  long drive_starts = 0;    // coupling_disengage_per_drive
 };
 
 class ClimbFaults {
@@ -58,11 +71,14 @@ class ClimbFaults {
   // uniform in [0, coupling_window_s).
   std::optional<double> coupling_disengages_after_s();
 
+  const ClimbExposure& exposure() const { return exposure_; }
+
  private:
   bool draw(std::mt19937_64& rng, double p);
 
   FaultParams p_;
   bool randomize_;
+  ClimbExposure exposure_;
   std::vector<std::mt19937_64> robot_rng_;
   std::mt19937_64 chain_rng_;
 };

@@ -27,24 +27,12 @@ double lift_torque_needed(const StoppedChain& c, std::size_t k) {
 }
 
 // Time [s] a whole move of robot k's lift in its commanded direction takes at motor
-// voltage v, at the motor's steady speed under the present load at each point of the
-// travel (the electrical and mechanical transients, about 50 ms, are neglected).
+// voltage v, at the motor's steady speed under the present load.
 double move_time_s(const StoppedChain& c, std::size_t k, double v) {
   const auto& b = c.plant.body(k);
-  const auto& lm = b.lift_motor;
-  const double travel = b.lift.travel();
-  const double w_load = c.plant.lift_load_n(c.y, k);
-  constexpr int kSteps = 64;
-  double t = 0;
-  for (int i = 0; i < kSteps; ++i) {
-    const double u = travel * (i + 0.5) / kSteps;
-    const double rod = b.lift.static_torque(u, w_load, rm(c, k).lift_cmd);
-    const double tau = rod / (lm.gear_ratio * lm.gear_efficiency);
-    const double w = robot::steady_speed(lm, v, tau);
-    if (w <= 0) return std::numeric_limits<double>::infinity();
-    t += travel / kSteps / b.lift.nut_speed(w / lm.gear_ratio);
-  }
-  return t;
+  const int dir = rm(c, k).lift_cmd;
+  return robot::lift_move_time_s(b.lift, b.lift_motor, dir > 0 ? 0.0 : b.lift.travel(), dir,
+                                 c.plant.lift_load_n(c.y, k), v);
 }
 
 // A state's lifts did not settle in time. An injected fault on a moving lift is the
@@ -55,13 +43,15 @@ Outcome classify_lift_timeout(const StoppedChain& c) {
   for (std::size_t k = 0; k < n; ++k) {
     if (rm(c, k).lift_cmd == 0) continue;
     const std::string r = "robot " + std::to_string(k + 1) + " ";
+    const int id = static_cast<int>(k + 1);
     if (c.jammed[k] && rm(c, k).lift_frozen)
       return c.jammed[k] == 1
-                 ? Outcome{ClimbOutcome::mechanical, "lift-jam", r + "lifting mechanism jammed"}
-                 : Outcome{ClimbOutcome::mechanical, "shaft-coupling", r + "shaft coupling failed"};
+                 ? Outcome{ClimbOutcome::mechanical, "lift-jam", r + "lifting mechanism jammed", id}
+                 : Outcome{ClimbOutcome::mechanical, "shaft-coupling", r + "shaft coupling failed",
+                           id};
     if (c.opto_missed[k])
       return {ClimbOutcome::sensor, "opto-miss",
-              r + (c.opto_missed[k] > 0 ? "extended" : "retracted") + " opto did not trigger"};
+              r + (c.opto_missed[k] > 0 ? "extended" : "retracted") + " opto did not trigger", id};
   }
   for (std::size_t k = 0; k < n; ++k) {
     if (rm(c, k).lift_cmd == 0) continue;
@@ -74,7 +64,8 @@ Outcome classify_lift_timeout(const StoppedChain& c) {
       const double v_needed = needed * lm.resistance_ohm / lm.torque_constant;
       return {ClimbOutcome::power, "low-voltage-lift",
               "robot " + std::to_string(k + 1) + " insufficient power for lifting (" +
-                  fixed2(v_motor) + " V at the motor, " + fixed2(v_needed) + " V needed)"};
+                  fixed2(v_motor) + " V at the motor, " + fixed2(v_needed) + " V needed)",
+              static_cast<int>(k + 1)};
     }
     // Moving, but too slowly: the voltage is the cause if a full pack would have made
     // the whole move within the watchdog's time and the present voltage does not.
@@ -85,14 +76,16 @@ Outcome classify_lift_timeout(const StoppedChain& c) {
       return {ClimbOutcome::power, "low-voltage-lift",
               "robot " + std::to_string(k + 1) + " insufficient power for lifting (" +
                   fixed2(v_motor) + " V at the motor: the move takes " + fixed2(t_now) + " s, " +
-                  fixed2(t_full) + " s with a full pack)"};
+                  fixed2(t_full) + " s with a full pack)",
+              static_cast<int>(k + 1)};
   }
   for (std::size_t k = 0; k < n; ++k)
     if (rm(c, k).lift_cmd != 0)
       return {ClimbOutcome::stalled, "lift-slow",
               "robot " + std::to_string(k + 1) +
-                  " lift did not reach its limit in time (no fault; too slow even with "
-                  "a full pack)"};
+                  " lift did not reach its limit within its watchdog (" + fixed2(c.lift_timeout_s) +
+                  " s; no fault; too slow even with a full pack)",
+              static_cast<int>(k + 1)};
   return {ClimbOutcome::stalled, "lift-slow", "lift watchdog"};
 }
 
@@ -108,7 +101,8 @@ Outcome classify_stop(Stop why, const StoppedChain& c) {
       if (top) return {ClimbOutcome::success, "success", "successful ascension"};
       if (const auto k = std::find(c.stuck.begin(), c.stuck.end(), 1); k != c.stuck.end())
         return {ClimbOutcome::sensor, "switch-stuck",
-                "robot " + std::to_string(k - c.stuck.begin() + 1) + " stair sensor disengaged"};
+                "robot " + std::to_string(k - c.stuck.begin() + 1) + " stair sensor disengaged",
+                static_cast<int>(k - c.stuck.begin() + 1)};
       return {ClimbOutcome::stalled, "done-below-top", "done state reached below the top"};
     }
     case Stop::lift_timeout:
@@ -116,10 +110,11 @@ Outcome classify_stop(Stop why, const StoppedChain& c) {
     case Stop::state_timeout:
       for (std::size_t k = 0; k < n; ++k) {
         const std::string r = "robot " + std::to_string(k + 1) + " ";
+        const int id = static_cast<int>(k + 1);
         if (rm(c, k).snagged)
-          return {ClimbOutcome::mechanical, "bumper-snag", r + "bumper caught on stair"};
+          return {ClimbOutcome::mechanical, "bumper-snag", r + "bumper caught on stair", id};
         if (c.stuck[k])
-          return {ClimbOutcome::sensor, "switch-stuck", r + "stair sensor disengaged"};
+          return {ClimbOutcome::sensor, "switch-stuck", r + "stair sensor disengaged", id};
       }
       return {ClimbOutcome::stalled, "no-progress", "no gait progress"};
     case Stop::time_limit:

@@ -18,6 +18,7 @@ struct Outcome {
   ClimbOutcome outcome;
   std::string mechanism;
   std::string cause;
+  int robot = 0;  // the robot (1-based) where the cause is, 0 for the chain as a whole
 };
 
 // What the classification reads of the chain when it stopped.
@@ -30,7 +31,7 @@ struct StoppedChain {
   const std::vector<int>& jammed;
   const std::vector<int>& opto_missed;
   const std::vector<int>& stuck;
-  double lift_timeout_s;  // the executor's lift watchdog
+  double lift_timeout_s;  // the lift watchdog of the state that stopped (as armed)
 };
 
 Outcome classify_stop(behavior::GaitExecutor::Stop why, const StoppedChain& c);

@@ -1,9 +1,11 @@
 #include "mission/climb/climb_trial.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <memory>
 
 #include "mission/climb/climb_outcome.hpp"
+#include "mission/climb/climb_watchdog.hpp"
 #include "robot/chain_plant.hpp"
 
 namespace gremlins::mission {
@@ -37,9 +39,17 @@ class ClimbTrial::Impl final : private GaitPlant {
                p.body.rolling_coefficient, p.opposed_motion_load_n, p.body.speed_epsilon,
                p.coupling_stiffness_n_per_m, p.coupling_slip_force_n),
         faults_(p.faults, p.randomize, plant_.robots(), streams, prefix),
+        slowest_lifts_(slowest_lift_motors(p.body.lift_motor, p.variation)),
         executor_(
             sim, p.gait, p.executor, *this, [this](GaitExecutor::Stop why) { on_stop(why); },
-            [this](const std::string& what) { this->log(what, 0); }) {
+            [this](const std::string& what) {
+              // Logged after the state's watchdogs are armed.
+              if (log_ && !result_.steps.empty() && what.rfind("state ", 0) == 0) {
+                result_.steps.back().lift_watchdog_s = executor_.lift_limit_s();
+                result_.steps.back().state_watchdog_s = executor_.state_limit_s();
+              }
+              this->log(what, 0);
+            }) {
     const std::size_t n = plant_.robots();
     y_.assign(plant_.size(), 0.0);
     for (std::size_t k = 0; k < n; ++k)
@@ -336,6 +346,15 @@ class ClimbTrial::Impl final : private GaitPlant {
   bool drive_blocked() const override { return plant_.mode().blocked(); }
   void mark_odometry(double x_m) override { plant_.mode().else_x = x_m; }
 
+  // The watchdogs' nominal moves (mission/climb/climb_watchdog.hpp).
+  double nominal_lift_move_s(int robot) override {
+    return climb_detail::nominal_lift_move_s(plant_, y_, p_, slowest_lifts_,
+                                             static_cast<std::size_t>(robot - 1));
+  }
+  double nominal_drive_s(double extra_m) override {
+    return climb_detail::nominal_drive_s(plant_, y_, p_, extra_m);
+  }
+
   void command_lift(int robot, int target) override {
     const auto k = static_cast<std::size_t>(robot - 1);
     auto& m = rm(k);
@@ -393,18 +412,20 @@ class ClimbTrial::Impl final : private GaitPlant {
   // The executor stopped: classify by what is present in the model.
   void on_stop(GaitExecutor::Stop why) {
     const auto o = climb_detail::classify_stop(
-        why, {plant_, y_, jammed_, opto_missed_, stuck_, p_.executor.lift_timeout_s});
-    finish(o.outcome, o.mechanism, o.cause);
+        why, {plant_, y_, jammed_, opto_missed_, stuck_, executor_.lift_limit_s()});
+    finish(o.outcome, o.mechanism, o.cause, o.robot);
   }
 
   void brown_out(std::size_t k, const std::string& when) {
     log("brown-out", static_cast<int>(k + 1));
     finish(ClimbOutcome::power, "brown-out",
            "robot " + std::to_string(k + 1) + " battery drained (brown-out at " +
-               fixed2(plant_.bus_v(y_, k)) + " V" + (when.empty() ? "" : ", " + when) + ")");
+               fixed2(plant_.bus_v(y_, k)) + " V" + (when.empty() ? "" : ", " + when) + ")",
+           static_cast<int>(k + 1));
   }
 
-  void finish(ClimbOutcome outcome, const std::string& mechanism, const std::string& cause) {
+  void finish(ClimbOutcome outcome, const std::string& mechanism, const std::string& cause,
+              int robot = 0) {
     if (finished_) return;
     finished_ = true;
     executor_.halt();
@@ -414,6 +435,8 @@ class ClimbTrial::Impl final : private GaitPlant {
     result_.outcome = outcome;
     result_.mechanism = mechanism;
     result_.cause = cause;
+    result_.failed_robot = robot;
+    result_.exposure = faults_.exposure();
     result_.time_s = now_s();
     result_.final_state = executor_.state();
     result_.transitions = executor_.transitions();
@@ -431,6 +454,7 @@ class ClimbTrial::Impl final : private GaitPlant {
   ChainPlant plant_;
   std::unique_ptr<OdeSolver> solver_;
   ClimbFaults faults_;
+  std::vector<MotorParams> slowest_lifts_;  // the watchdogs' lift motors (body.hpp)
   GaitExecutor executor_;
   des::Time start_{};
   std::uint64_t events_before_ = 0;

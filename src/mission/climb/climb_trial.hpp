@@ -116,6 +116,8 @@ struct GaitStep {
   int state = 0;
   double x = 0;  // [m] chain position (front of robot 1)
   std::vector<int> lifts;
+  // The watchdogs armed on entering the state (GaitExecutor::lift_limit_s, state_limit_s).
+  double lift_watchdog_s = 0, state_watchdog_s = 0;
 };
 
 struct PlantEvent {
@@ -144,6 +146,10 @@ struct ClimbResult {
   ClimbOutcome outcome = ClimbOutcome::stalled;
   std::string cause;      // human-readable, with the robot and the numbers
   std::string mechanism;  // the cause as a fixed name (see the list above)
+  // The robot (1-based, robot 1 at the front) where the cause was found; 0: the chain as a
+  // whole (success, a disengaged coupling, a time limit, a stop from outside).
+  int failed_robot = 0;
+  ClimbExposure exposure{};  // the hazards' opportunities in this climb
   int stair_reached = 0;
   double time_s = 0;
   int final_state = 0;

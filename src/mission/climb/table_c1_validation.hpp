@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "des/random_streams.hpp"
+#include "mission/climb/climb_faults.hpp"
 
 namespace gremlins::mission {
 
@@ -20,6 +21,8 @@ struct TrialSummary {
   int stair_reached = 0;
   double time_s = 0;
   long steps = 0;
+  int failed_robot = 0;  // ClimbResult::failed_robot
+  ClimbExposure exposure{};
 };
 
 enum class FitMethod { exact_multinomial, ks_bootstrap };

@@ -111,6 +111,12 @@ class ClimbExperiment final : public TypedExperiment<ClimbConfig> {
     res.metrics["cause"] = r.cause;
     res.metrics["mechanism"] = r.mechanism;
     res.metrics["stair_reached"] = r.stair_reached;
+    res.metrics["failed_robot"] = r.failed_robot;
+    res.metrics["exposure"] = {{"lift_moves", r.exposure.lift_moves},
+                               {"limit_events", r.exposure.limit_events},
+                               {"switch_events", r.exposure.switch_events},
+                               {"riser_contacts", r.exposure.riser_contacts},
+                               {"drive_starts", r.exposure.drive_starts}};
     res.metrics["time_s"] = r.time_s;
     res.metrics["time_min_sec"] = min_sec(r.time_s);
     res.metrics["gait"] = p.gait.name;

@@ -11,6 +11,7 @@
 #include "mission/climb/table_c1_validation.hpp"
 #include "sim/experiments/robot_params.hpp"
 #include "sim/run_timer.hpp"
+#include "sim/statistics.hpp"
 
 namespace gremlins::sim {
 
@@ -33,8 +34,68 @@ std::vector<TrialSummary> run_trials(const ClimbParams& p, const des::RandomStre
               r.cause,
               r.stair_reached,
               r.time_s,
-              r.solver.steps};
+              r.solver.steps,
+              r.failed_robot,
+              r.exposure};
   });
+  return out;
+}
+
+// Where in a chain of n robots robot k (1-based) is: its front, middle or rear third
+// (robot 1 of 3 is the front, 2 the middle, 3 the rear); 0: the chain as a whole.
+const char* chain_position(int k, int n) {
+  if (k <= 0) return "chain";
+  const double at = static_cast<double>(k - 1) / std::max(1, n - 1);  // 0 front .. 1 rear
+  return at < 1.0 / 3 ? "front" : (at > 2.0 / 3 ? "rear" : "middle");
+}
+
+// The scale-study block: the success share with its Wilson interval, the success times'
+// mean and p95, each mechanism's share, where failures happened, and the exposure per
+// climb (the hazards' opportunities, mean over the trials).
+Json scale_metrics(const std::vector<TrialSummary>& all, int robots) {
+  const auto n = static_cast<long>(all.size());
+  long ok = 0;
+  std::vector<double> times;
+  std::map<std::string, long> mech, where;
+  for (const char* w : {"front", "middle", "rear", "chain"}) where[w] = 0;
+  double moves = 0, limits = 0, switches = 0, contacts = 0, drives = 0;
+  for (const auto& r : all) {
+    ++mech[r.mechanism];
+    if (r.outcome == "success") {
+      ++ok;
+      times.push_back(r.time_s);
+    } else {
+      ++where[chain_position(r.failed_robot, robots)];
+    }
+    moves += static_cast<double>(r.exposure.lift_moves);
+    limits += static_cast<double>(r.exposure.limit_events);
+    switches += static_cast<double>(r.exposure.switch_events);
+    contacts += static_cast<double>(r.exposure.riser_contacts);
+    drives += static_cast<double>(r.exposure.drive_starts);
+  }
+  const double dn = std::max<double>(1, static_cast<double>(n));
+  const auto w = analysis::wilson_interval(ok, n);
+  Json out = {{"robots", robots},
+              {"trials", n},
+              {"success_share", static_cast<double>(ok) / dn},
+              {"success_wilson95_low", w.low},
+              {"success_wilson95_high", w.high}};
+  std::sort(times.begin(), times.end());
+  double sum = 0;
+  for (const double t : times) sum += t;
+  out["mean_success_time_s"] = times.empty() ? Json() : Json(sum / static_cast<double>(ok));
+  out["p95_success_time_s"] = times.empty() ? Json() : Json(analysis::quantile_sorted(times, 0.95));
+  Json ms = Json::object(), fs = Json::object();
+  for (const auto& [k, v] : mech) ms[k] = static_cast<double>(v) / dn;
+  const double failed = std::max<double>(1, static_cast<double>(n - ok));
+  for (const auto& [k, v] : where) fs[k] = static_cast<double>(v) / failed;
+  out["mechanism_shares"] = ms;
+  out["failure_position_shares"] = fs;
+  out["exposure_per_climb"] = {{"lift_moves", moves / dn},
+                               {"limit_events", limits / dn},
+                               {"switch_events", switches / dn},
+                               {"riser_contacts", contacts / dn},
+                               {"drive_starts", drives / dn}};
   return out;
 }
 
@@ -157,7 +218,9 @@ class ClimbTrialsExperiment final : public TypedExperiment<ClimbTrialsConfig> {
                             {"mechanism", r.mechanism},
                             {"cause", r.cause},
                             {"stair_reached", r.stair_reached},
-                            {"time_s", r.time_s}});
+                            {"time_s", r.time_s},
+                            {"robot", r.failed_robot},
+                            {"lift_moves", r.exposure.lift_moves}});
     }
     RunResult res;
     Json outcomes = Json::object(), shares = Json::object();
@@ -181,6 +244,7 @@ class ClimbTrialsExperiment final : public TypedExperiment<ClimbTrialsConfig> {
     res.metrics["stair_reached_histogram"] = stair_hist;
     res.metrics["failed_stair_reached_histogram"] = failed_hist;
     res.metrics["solver_steps"] = steps;
+    res.metrics["scale"] = scale_metrics(all, p.robots);
     // Table C.1 is the thesis's three robots on three stairs; other chains have no reference.
     const bool thesis_setup = p.robots == 3 && p.stairs.count == 3;
     if (thesis_setup && c.validation_draws > 0)

@@ -112,7 +112,8 @@ Json mission_metrics(const mission::MissionResult& r) {
                   {"time_s", r.climb->time_s},
                   {"stair_reached", r.climb->stair_reached},
                   {"robots", r.climb->robots},
-                  {"gait", r.climb->gait_generated ? "generated" : "configured"}};
+                  {"gait", r.climb->gait_generated ? "generated" : "configured"},
+                  {"gait_used", r.climb->gait_name}};
   } else {
     m["climb"] = {{"outcome", "not_started"}, {"time_s", nullptr}};
   }

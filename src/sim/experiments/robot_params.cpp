@@ -346,7 +346,7 @@ void check_body(const BodyParams& b, const ConfigSource& src, const std::string&
 void check_climb(const ClimbParams& c, const ConfigSource& src) {
   check_body(c.body, src, "body");
   const auto& e = c.executor;
-  if (!(e.lift_timeout_s < e.state_timeout_s))
+  if (e.lift_timeout_s > 0 && e.state_timeout_s > 0 && !(e.lift_timeout_s < e.state_timeout_s))
     fail_at(src, "executor.lift_timeout_s",
             "a time below executor.state_timeout_s (" + format_number(e.state_timeout_s) +
                 " s), so that a stalled lift is caught by its own watchdog",
@@ -355,6 +355,26 @@ void check_climb(const ClimbParams& c, const ConfigSource& src) {
     fail_at(src, "executor.state_timeout_s",
             "a time at most executor.max_time_s (" + format_number(e.max_time_s) + " s)",
             e.state_timeout_s);
+  if (!(e.lift_timeout_s <= e.max_time_s))
+    fail_at(src, "executor.lift_timeout_s",
+            "a time at most executor.max_time_s (" + format_number(e.max_time_s) + " s)",
+            e.lift_timeout_s);
+  const auto& f = c.faults;
+  const std::pair<const char*, double> hazards[] = {
+      {"bumper_snag_per_contact", f.bumper_snag_per_contact},
+      {"lift_jam_per_move", f.lift_jam_per_move},
+      {"shaft_coupling_per_move", f.shaft_coupling_per_move},
+      {"opto_miss_per_limit", f.opto_miss_per_limit},
+      {"stair_switch_stuck_per_event", f.stair_switch_stuck_per_event},
+      {"coupling_disengage_per_drive", f.coupling_disengage_per_drive}};
+  for (const auto& [name, value] : hazards) {
+    if (f.scale * value > 1) {
+      std::string what = "a scale at which every hazard stays a probability (faults.";
+      what += name;
+      what += " x scale = " + format_number(f.scale * value) + " > 1)";
+      fail_at(src, "faults.scale", what, f.scale);
+    }
+  }
   if (c.faults.coupling_window_s > e.max_time_s)
     fail_at(src, "faults.coupling_window_s",
             "a time at most executor.max_time_s (" + format_number(e.max_time_s) + " s)",
@@ -415,6 +435,9 @@ Schema<VariationParams> variation_schema() {
 Schema<FaultParams> fault_schema(const FaultParams& d) {
   Schema<FaultParams> s;
   const Bounds p = Bounds::between(0, 1);
+  s.number("scale", &FaultParams::scale, d.scale, Bounds::between(0, 1e6), "1",
+           "factor on every hazard below (0 = no injected faults, 1 = as calibrated on table "
+           "C.1's three-robot trials); scale x hazard must stay <= 1");
   s.number("bumper_snag_per_contact", &FaultParams::bumper_snag_per_contact,
            d.bumper_snag_per_contact, p, "1",
            "mechanical: probability that a bumper catches on the riser it touches");
@@ -443,10 +466,17 @@ Schema<ExecutorParams> executor_schema() {
   const ExecutorParams d;
   // Every duration becomes a des::Time (int64 ns, about 292 years): 1e8 s keeps far inside.
   const Bounds duration{0, 1e8, true, false};
-  s.number("lift_timeout_s", &ExecutorParams::lift_timeout_s, d.lift_timeout_s, duration, "s",
-           "watchdog: a state's lifts must reach their limits within this");
-  s.number("state_timeout_s", &ExecutorParams::state_timeout_s, d.state_timeout_s, duration, "s",
-           "watchdog: a gait state may last at most this long");
+  s.number("watchdog_margin", &ExecutorParams::watchdog_margin, d.watchdog_margin,
+           Bounds::between(1, 1e6), "1",
+           "watchdogs derived from the gait: a state's lifts must settle within margin x the "
+           "longest nominal move it makes (the slowest lift the variation allows, at the bus "
+           "voltage at the move's start), and the state may last margin x (that move + the "
+           "nominal drive to the next stair feature)");
+  const Bounds fixed_or_derived = Bounds::between(0, 1e8);
+  s.number("lift_timeout_s", &ExecutorParams::lift_timeout_s, d.lift_timeout_s, fixed_or_derived,
+           "s", "> 0: a fixed lift watchdog instead of the derived one (0 = derived)");
+  s.number("state_timeout_s", &ExecutorParams::state_timeout_s, d.state_timeout_s, fixed_or_derived,
+           "s", "> 0: a fixed state watchdog instead of the derived one (0 = derived)");
   s.number("max_time_s", &ExecutorParams::max_time_s, d.max_time_s, duration, "s",
            "end of a trial that neither succeeds nor fails");
   return s;
