@@ -8,7 +8,7 @@ against N.
     scripts/plot_climb_length.py SWEEP_DIR OUT_DIR
 
 SWEEP_DIR is the folder `gremlins sweep ... --out SWEEP_DIR` wrote (results.jsonl);
-OUT_DIR receives climb_length.png and climb_length.json (every number printed)."""
+OUT_DIR receives climb-length.png and climb-length.json (every number printed)."""
 import collections
 import json
 import math
@@ -108,7 +108,7 @@ def main():
                     "per_opportunity_reliability": s ** (1 / opp) if s > 0 else None,
                     "hazard_per_opportunity_for_half": 1 - 0.5 ** (1 / opp) if opp else None,
                     "faults_scale_for_half": math.log(2) / lam if lam > 0 else None})
-    (out / "climb_length.json").write_text(json.dumps({"points": rows, "law": law}, indent=1))
+    (out / "climb-length.json").write_text(json.dumps({"points": rows, "law": law}, indent=1))
     print("arm          N  stairs scale  trials success [Wilson 95 %]      mean / p95 time [s]  failed: mechanisms; position; stair")
     for r in rows:
         mt = "-" if r["mean_time_s"] is None else "%.0f / %.0f" % (r["mean_time_s"], r["p95_time_s"])
@@ -154,8 +154,8 @@ def main():
     ax.legend(fontsize=7)
     ax.grid(alpha=0.3)
     fig.tight_layout()
-    fig.savefig(out / "climb_length.png", dpi=120)
-    print("\nwrote", out / "climb_length.png", "and", out / "climb_length.json")
+    fig.savefig(out / "climb-length.png", dpi=120)
+    print("\nwrote", out / "climb-length.png", "and", out / "climb-length.json")
 
 
 if __name__ == "__main__":
