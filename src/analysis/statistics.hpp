@@ -58,4 +58,11 @@ using Tally = std::map<std::string, std::size_t, CategoryLess>;
 // A number as the shortest text that reads back to it ("2" for 2.0, "0.1").
 std::string number_text(double v);
 
+// Wilson score interval of a binomial share, k successes in n trials, at the normal
+// quantile z (1.959964: 95 %). n == 0 gives [0, 1].
+struct Interval {
+  double low = 0, high = 1;
+};
+Interval wilson_interval(long k, long n, double z = 1.959963984540054);
+
 }  // namespace gremlins::analysis
