@@ -101,7 +101,8 @@ gremlins_test(mac_tests
   mac/fake_radio_test.cpp
   mac/mac_test.cpp
   mac/phy_team_test.cpp
-  mac/team_test.cpp)
+  mac/team_test.cpp
+  mac/join_bursts_test.cpp)
 
 gremlins_test(behavior_tests
   behavior/task_table_test.cpp

@@ -204,9 +204,17 @@ void Mac::rejected(des::Time at) {
 }
 
 std::int64_t Mac::join_slot_of(des::Time at) const {
-  if (at < join_window_) return -1;
-  const std::int64_t j = (at - join_window_) / t_.join_reply;
-  return j < static_cast<std::int64_t>(join_slot_heard_.size()) ? j : -1;
+  for (const auto& w : join_windows_) {
+    if (at < w.start) continue;
+    const std::int64_t j = (at - w.start) / t_.join_reply;
+    if (j < w.slots) return w.offset + j;
+  }
+  return -1;
+}
+
+des::Time Mac::join_phase_left(const Message& q) const {
+  return static_cast<std::int64_t>(q.slots) * t_.join_reply +
+         static_cast<std::int64_t>(q.bursts) * (t_.join_query + t_.join_slots_max * t_.join_reply);
 }
 
 void Mac::dispatch(const Message& m, des::Time at) {

@@ -159,6 +159,10 @@ class Mac final : public SignBoardView {
   void arm_claim(des::Time extra);
   void claim();
   std::int64_t join_slot_of(des::Time at) const;
+  // From the end of join query q's slot to the end of its frame's join phase: q's slots
+  // and the bursts after it (full bursts of join_slots_max slots, each after a query).
+  des::Time join_phase_left(const Message& q) const;
+  void open_join_burst(std::int64_t left);
   void update_join_slots(int successes, int collisions);
   void dispatch(const Message& m, des::Time at);
   void store_board(const Message& m, des::Time at);
@@ -182,7 +186,7 @@ class Mac final : public SignBoardView {
   void arm_joiner_deadline();
   bool want_data();
   void join_failed();
-  void maybe_join(des::Time slot_start, std::uint32_t slots, std::uint8_t permit);
+  void maybe_join(des::Time slot_start, const Message& query);
   // leader, ar_tdma
   void start_frame();
   void poll_next();
@@ -234,9 +238,14 @@ class Mac final : public SignBoardView {
   bool reply_has_data_ = false;
   bool join_open_ = false;
   RobotId join_heard_;  // sync_assigned
-  // ar_tdma join window: slot 0 starts at join_window_; per slot the first valid reply
-  // and whether an unusable packet arrived in it
-  des::Time join_window_;
+  // ar_tdma join phase: its bursts (slot 0 of each, the index of that slot in the frame's
+  // join slots, the burst's slots); per slot the first valid reply and whether an
+  // unusable packet arrived in it
+  struct JoinWindow {
+    des::Time start;
+    std::int64_t offset = 0, slots = 0;
+  };
+  std::vector<JoinWindow> join_windows_;
   std::vector<RobotId> join_slot_heard_;
   std::vector<bool> join_slot_collided_;
   std::uint32_t join_k_ = 1;
@@ -257,6 +266,7 @@ class Mac final : public SignBoardView {
   int fails_ = 0;
   int skip_ = 0;
   RobotId join_target_;
+  des::Time join_phase_end_;  // joiner: end of the join phase it answered or declined
   // listening
   int rank_ = -1;             // claim rank after a leader's death, -1: random claim slot
   int poll_rank_ = -1;        // follower: position in the leader's poll list

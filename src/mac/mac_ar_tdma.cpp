@@ -21,19 +21,34 @@ void Mac::poll_next() {
     timer_ = sim_.schedule(t_.poll + t_.reply, priority::slot, [this] { poll_done(); });
     return;
   }
+  join_open_ = true;
+  join_slot_heard_.assign(join_k_, layout_.none());
+  join_slot_collided_.assign(join_k_, false);
+  join_windows_.clear();
+  open_join_burst(t_.join_bursts_for(join_k_) - 1);
+}
+
+void Mac::open_join_burst(std::int64_t left) {
+  // The first burst has what the full bursts after it leave of the frame's join_k_ slots.
+  const std::int64_t offset =
+      join_windows_.empty() ? 0 : join_windows_.back().offset + join_windows_.back().slots;
+  const std::int64_t k = static_cast<std::int64_t>(join_k_) - offset - left * t_.join_slots_max;
   Message q;
   q.type = MsgType::join_query;
   q.id = id_;
   q.count = static_cast<std::uint32_t>(members_.size());
-  q.slots = join_k_;
+  q.slots = static_cast<std::uint32_t>(k);
   q.permit = join_permit_;
+  q.bursts = static_cast<std::uint8_t>(left);
   send(q);
-  join_open_ = true;
-  join_window_ = sim_.now() + t_.join_query;
-  join_slot_heard_.assign(join_k_, layout_.none());
-  join_slot_collided_.assign(join_k_, false);
-  timer_ = sim_.schedule(t_.join_query + static_cast<std::int64_t>(join_k_) * t_.join_reply,
-                         priority::slot, [this] { join_done(); });
+  join_windows_.push_back({sim_.now() + t_.join_query, offset, k});
+  timer_ = sim_.schedule(t_.join_query + k * t_.join_reply, priority::slot, [this, left] {
+    if (left > 0) {
+      open_join_burst(left - 1);
+    } else {
+      join_done();
+    }
+  });
 }
 
 void Mac::poll_done() {
@@ -86,12 +101,21 @@ void Mac::join_done() {
 }
 
 void Mac::update_join_slots(int successes, int collisions) {
-  if (p_.join_scheme != JoinScheme::adaptive) return;
+  if (p_.join_scheme == JoinScheme::thesis) return;
   const double q = join_permit_ / 255.0;
   const double contenders = successes + 2.39 * collisions;  // Schoute's estimator
   backlog_ = std::max(0.0, contenders / q - successes);
-  const auto kmax = static_cast<double>(t_.join_slots_max);
-  join_k_ = static_cast<std::uint32_t>(std::clamp(std::ceil(backlog_), 1.0, kmax));
+  const auto members = static_cast<std::int64_t>(members_.size());
+  const auto kmax = static_cast<double>(t_.join_slots_cap(members));
+  double want = backlog_;  // adaptive: one contender per slot
+  if (p_.join_scheme == JoinScheme::bursts && backlog_ > 0) {
+    // bursts: most joins per second of frame (params.hpp), K = b/2 + sqrt(b^2/4 + b F / L)
+    const double f = t_.frame_full(members).to_seconds();
+    const double l = t_.join_reply.to_seconds() +
+                     t_.join_query.to_seconds() / static_cast<double>(t_.join_slots_max);
+    want = backlog_ / 2 + std::sqrt(backlog_ * backlog_ / 4 + backlog_ * f / l);
+  }
+  join_k_ = static_cast<std::uint32_t>(std::clamp(std::ceil(want), 1.0, kmax));
   const double permit = backlog_ <= join_k_ ? 255.0 : std::floor(255.0 * join_k_ / backlog_);
   join_permit_ = static_cast<std::uint8_t>(std::clamp(permit, 1.0, 255.0));
 }

@@ -87,6 +87,7 @@ void Mac::become_joiner() {
   skip_ = 0;
   in_frame_ = false;
   join_target_ = layout_.none();
+  join_phase_end_ = des::Time::zero();
   arm_joiner_deadline();
 }
 

@@ -31,20 +31,31 @@ void Mac::join_failed() {
   if (obs_) obs_->join_failed(id_, sim_.now());
 }
 
-void Mac::maybe_join(des::Time slot_start, std::uint32_t slots, std::uint8_t permit) {
+void Mac::maybe_join(des::Time slot_start, const Message& query) {
   if (skip_ > 0) {
     --skip_;
     return;
   }
-  if (permit < 255) {
+  if (query.permit < 255) {
     std::uniform_int_distribution<int> u(0, 254);
-    if (u(rng_) >= permit) return;
+    if (u(rng_) >= query.permit) return;
   }
-  std::uniform_int_distribution<std::uint32_t> pick(0, std::max<std::uint32_t>(slots, 1) - 1);
+  // One slot drawn uniformly over this query's slots and those of the bursts after it
+  // (each of join_slots_max slots, after its own query).
+  const std::int64_t here = std::max<std::int64_t>(query.slots, 1);
+  const std::int64_t kb = t_.join_slots_max;
+  std::uniform_int_distribution<std::int64_t> pick(0, here + query.bursts * kb - 1);
+  const std::int64_t s = pick(rng_);
+  if (s < here) {
+    slot_start += s * t_.join_reply;
+  } else {
+    const std::int64_t later = s - here;
+    slot_start += here * t_.join_reply + (later / kb) * (t_.join_query + kb * t_.join_reply) +
+                  t_.join_query + (later % kb) * t_.join_reply;
+  }
   Message r;
   r.type = MsgType::join_reply;
   r.id = id_;
-  slot_start += static_cast<std::int64_t>(pick(rng_)) * t_.join_reply;
   send_at(slot_start, r);
   awaiting_ = true;
   ++stats_.joins_sent;
@@ -67,9 +78,13 @@ void Mac::on_joining(const Message& m, des::Time at) {
       return;
     }
     if (m.type == MsgType::join_query) {
+      // * bursts: a later query of the join phase already answered (or declined) is not a
+      // new chance, nor a failed join
+      if (at < join_phase_end_) return;
+      join_phase_end_ = rd + join_phase_left(m);
       if (awaiting_) join_failed();
       join_target_ = m.id;
-      maybe_join(rd, m.slots, m.permit);
+      maybe_join(rd, m);
     }
     return;
   }
@@ -81,7 +96,10 @@ void Mac::on_joining(const Message& m, des::Time at) {
   }
   if (awaiting_) join_failed();
   join_target_ = m.id;
-  maybe_join(rd + static_cast<std::int64_t>(1 + m.slots) * t_.data, 1, 255);
+  Message one;  // one join slot after the data slots
+  one.type = MsgType::join_query;
+  one.slots = 1;
+  maybe_join(rd + static_cast<std::int64_t>(1 + m.slots) * t_.data, one);
 }
 
 // ---------------------------------------------------------------- follower
@@ -178,10 +196,7 @@ void Mac::on_follower(const Message& m, des::Time at) {
         d.type = MsgType::data;
         d.id = id_;
         d.board = own_;
-        send_at(rd +
-                    static_cast<std::int64_t>(std::max<std::uint32_t>(m.slots, 1)) * t_.join_reply +
-                    data_slot_ * t_.data,
-                d);
+        send_at(rd + join_phase_left(m) + data_slot_ * t_.data, d);
       }
       in_frame_ = false;
       polled_ = false;

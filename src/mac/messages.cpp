@@ -40,7 +40,7 @@ std::size_t logical_size(MsgType t, const Layout& l) {
     case MsgType::poll_reply:
       return 1 + w + 1;
     case MsgType::join_query:
-      return 1 + 2 * w + 2;
+      return 1 + 2 * w + 2 + (l.join_bursts ? 1 : 0);
     case MsgType::join_reply:
     case MsgType::leave:
       return 1 + w;
@@ -110,6 +110,7 @@ void encode(const Message& m, const Layout& l, std::vector<std::uint8_t>& out) {
       wr.id(m.count);
       wr.u8(m.slots);
       wr.u8(m.permit);
+      if (l.join_bursts) wr.u8(m.bursts);
       break;
     case MsgType::join_reply:
     case MsgType::leave:
@@ -169,6 +170,7 @@ std::optional<Message> decode(std::span<const std::uint8_t> wire, const Layout& 
       m.count = rd.id();
       m.slots = rd.u8();
       m.permit = static_cast<std::uint8_t>(rd.u8());
+      if (l.join_bursts) m.bursts = static_cast<std::uint8_t>(rd.u8());
       if (m.slots == 0) return std::nullopt;
       break;
     case MsgType::poll_reply: {

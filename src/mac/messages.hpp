@@ -14,6 +14,9 @@
 //   poll reply  type=3 | sender (W) | has_data (1: 0 or 1)
 //   join query  type=4 | leader (W) | members (W) | join slots (1: 1..255) |
 //               permit (1: participation probability x 255)
+//               [| bursts (1: join bursts that follow this one, 0..255)]
+//                                                 if Layout::join_bursts (join scheme
+//                                                 "bursts", params.hpp)
 //   join reply  type=5 | sender (W)
 //   data        type=6 | sender (W) | active_set | inhibited_classes
 //               [| impatience | acquiescence]     if Layout::levels (default on)
@@ -77,6 +80,7 @@ struct Layout {
   bool levels = true;        // data carries the impatience / acquiescence levels
   bool progress = false;     // data carries the ALLIANCE completed mask and instance
   int requests = 0;          // addressed request fields per data message (0..kMaxRequestFields)
+  bool join_bursts = false;  // join query carries the number of join bursts that follow
   RobotId none() const { return id_bytes == 1 ? RobotId{0xFF} : RobotId{0xFFFF}; }
   // Largest robot id the layout can carry.
   RobotId max_id() const { return static_cast<RobotId>(none() - 1); }
@@ -96,6 +100,7 @@ struct Message {
   // join query: join slots that follow it
   std::uint32_t slots = 0;
   std::uint8_t permit = 255;  // join query: participation probability x 255
+  std::uint8_t bursts = 0;    // join query (Layout::join_bursts): join bursts after this one
   SignBoard board;            // data
   // data: the addressed requests carried (the first `request_count` of `requests`)
   std::array<MacRequest, kMaxRequestFields> requests{};

@@ -35,6 +35,23 @@ enum class JoinScheme : std::uint8_t {
   // A collided slot is one in which a packet arrived that the leader could not use
   // (corrupt, or failed decode). A robot not accepted simply contends again.
   adaptive,
+  // * Join bursts sized for the join rate (ar_tdma only; docs/mac.md "Joining at scale").
+  // The adaptive scheme's limits at 1000 robots: at most join_slots_max (32) slots per
+  // frame, about 12 joins per 288 s frame, and k = backlog slots, which admits only 1/e
+  // of the last few joiners per frame. Two rules replace them:
+  //  - the join phase is split into bursts of at most join_slots_max slots, each opened
+  //    by its own join query (which announces the bursts that follow), so no silence is
+  //    longer than one burst (the listen_s check is unchanged) however many slots the
+  //    frame has: up to K_max(n) = max(join_slots_max, floor(join_share x F(n) / L(jr)))
+  //    (F(n): the full frame of n members, L(jr): a join slot);
+  //  - the leader sizes the join phase for joins per second of frame, not per slot: with
+  //    b contenders in K slots a frame admits about b exp(-b/K) robots and lasts
+  //    F + K L, so K = b/2 + sqrt(b^2/4 + b F / L) (L: a join slot plus its share of the
+  //    burst's join query), capped at K_max(n); q = min(1, K / b) as in adaptive.
+  // A joiner answers in at most one slot of a frame's join phase, drawn uniformly over
+  // the slots that follow the first join query it hears; a follower's data slots follow
+  // the last burst, whose position every join query of the frame gives.
+  bursts,
 };
 
 struct MacParams {
@@ -46,13 +63,23 @@ struct MacParams {
   // which bounds the silence that listen_s must exceed. Assumption: 32 (a 100-robot
   // power-up then admits about 12 robots per frame; 16 formed it in 280-350 s, 32 in
   // 215-270 s).
+  // bursts: most join slots after one join query (the same silence bound).
   int join_slots_max = 32;
+  // bursts: the join phase may take up to this share of the full frame (K_max above).
+  // Cost: a frame up to join_share longer, and the followers' leader-death deadline
+  // (missed_syncs x the longest frame) as much; a larger team gets more join slots per
+  // frame, in proportion (n > 48 with 2-byte ids and the MAC experiments' CRC). Assumption:
+  // 0.2 (1000 robots powered within 1 s formed in 3 341 s with 0.1, too close to an
+  // hour; docs/mac.md "Joining at scale" has the measurements).
+  double join_share = 0.2;
   // Robot ids in use are 0 .. fleet_size - 1 (0 = every id the layout can carry). An id
   // or a count from the wire beyond it is a garbled or superposed packet and is ignored,
   // so wire data can neither size memory nor stretch a timer. Not an experiment key: the
   // MAC experiments set it to `robots`.
   std::uint32_t fleet_size = 0;
-  // Width of ids in messages, bytes: 1 (thesis, up to 254 robots) or 2.
+  // Width of ids in messages, bytes: 1 (thesis, up to 255 robots), 2, or 0 = "auto":
+  // 1 for up to 255 robots, 2 above (resolved against the team size by
+  // resolve_id_bytes before any Mac exists; mac::Team reports the width that ran).
   int id_bytes = 1;
   // Guard time added to every slot, s: absorbs the up-to-one-bit difference between a
   // packet's arrival (EOM stop-bit sample) and its true end, and UART sampling jitter.
@@ -152,10 +179,20 @@ struct MacParams {
   int request_queue = 16;
 };
 
-// The message layout these parameters give.
+// Robots that 1-byte ids can number (ids 0..254; 0xFF means "none").
+inline constexpr std::int64_t kMaxRobotsOneByteIds = 255;
+// id_bytes as it runs for a team of `robots`: "auto" (0) becomes 1 up to 255 robots, 2
+// above; 1 and 2 stay as set.
+inline int resolve_id_bytes(int id_bytes, std::int64_t robots) {
+  if (id_bytes != 0) return id_bytes;
+  return robots > kMaxRobotsOneByteIds ? 2 : 1;
+}
+
+// The message layout these parameters give (id_bytes resolved: 1 or 2).
 inline Layout layout_of(const MacParams& p) {
   Layout l;
-  l.id_bytes = p.id_bytes;
+  l.id_bytes = p.id_bytes == 0 ? 1 : p.id_bytes;
+  l.join_bursts = p.schedule == Schedule::ar_tdma && p.join_scheme == JoinScheme::bursts;
   l.assignments = p.schedule == Schedule::sync_assigned;
   l.levels = p.board_levels;
   l.progress = p.board_progress;

@@ -1,6 +1,7 @@
 #include "mac/slot_timing.hpp"
 
 #include <algorithm>
+#include <cmath>
 
 namespace gremlins::mac {
 
@@ -16,9 +17,10 @@ SlotTiming SlotTiming::from(const std::function<des::Time(std::size_t)>& airtime
   t.guard = des::Time::from_seconds(p.guard_s);
   t.min_frame_period = des::Time::from_seconds(p.min_frame_period_s);
   t.schedule = p.schedule;
-  t.join_slots_max = p.schedule == Schedule::ar_tdma && p.join_scheme == JoinScheme::adaptive
-                         ? std::max(p.join_slots_max, 1)
-                         : 1;
+  const bool ar = p.schedule == Schedule::ar_tdma;
+  t.join_slots_max = ar && p.join_scheme != JoinScheme::thesis ? std::max(p.join_slots_max, 1) : 1;
+  t.join_bursts = ar && p.join_scheme == JoinScheme::bursts;
+  t.join_share = t.join_bursts ? std::max(p.join_share, 0.0) : 0.0;
   t.lone_jitter_slots = std::max(p.lone_jitter_slots, 1);
   auto len = [&](MsgType m) { return 2 * t.turnaround + airtime(wire_size(m, l)) + t.guard; };
   t.sync = len(MsgType::sync);
@@ -38,8 +40,25 @@ des::Time SlotTiming::frame_sa(std::int64_t slots) const {
   return sync + (1 + slots) * data + join_reply;
 }
 
+std::int64_t SlotTiming::join_slots_cap(std::int64_t members) const {
+  if (!join_bursts) return join_slots_max;
+  // A join query announces at most 255 bursts after itself.
+  const std::int64_t most = 256 * join_slots_max;
+  const double share = join_share * frame_full(members).to_seconds() / join_reply.to_seconds();
+  const auto k = static_cast<std::int64_t>(std::min(std::floor(share), static_cast<double>(most)));
+  return std::clamp(k, join_slots_max, most);
+}
+
+std::int64_t SlotTiming::join_bursts_for(std::int64_t k) const {
+  return join_bursts ? std::max<std::int64_t>(1, (k + join_slots_max - 1) / join_slots_max) : 1;
+}
+
+des::Time SlotTiming::join_phase(std::int64_t k) const {
+  return join_bursts_for(k) * join_query + k * join_reply;
+}
+
 des::Time SlotTiming::frame_longest(std::int64_t members) const {
-  return frame_full(members) + (join_slots_max - 1) * join_reply;
+  return frame_full(members) + join_phase(join_slots_cap(members)) - join_phase(1);
 }
 
 des::Time SlotTiming::longest_silence() const {

@@ -14,13 +14,17 @@
 // sync_assigned frame with s member slots:
 //   F = L(sync) + (1 + s) L(data) + L(join reply)
 // and every frame lasts at least min_frame_period. With the adaptive join scheme an
-// ar_tdma frame has k >= 1 join slots: F + (k - 1) L(join reply).
+// ar_tdma frame has k >= 1 join slots: F + (k - 1) L(join reply). With the bursts
+// scheme its K join slots come in B = ceil(K / join_slots_max) bursts, each after its
+// own join query: F + (K - 1) L(join reply) + (B - 1) L(join query), and K is at most
+// join_slots_cap(n) = max(join_slots_max, floor(join_share F(n) / L(join reply))).
 //
 // Timing assumption the election relies on (MacParams::listen_s): a robot that hears
 // nothing for listen_s concludes that no team exists, so listen_s must exceed the
 // longest silence of a running team, longest_silence():
 //   2 turnaround + guard          between the packets of two consecutive slots
-//   + k_max L(join reply)         every join slot of a frame empty
+//   + k_max L(join reply)         every join slot of a frame (bursts: of one burst;
+//                                 the next burst's join query ends the silence) empty
 //   + (J - 1) L(sync)             a lone or new leader's idle jitter (J = lone_jitter_slots)
 //   + max(0, min_frame_period - F_lone)   idle before the next frame of a lone leader
 // (a frame in which members fail to answer is longer still; that is a failure, which
@@ -42,7 +46,9 @@ struct SlotTiming {
   des::Time min_frame_period;
   Schedule schedule = Schedule::ar_tdma;
   des::Time sync, poll, reply, join_query, join_reply, data;  // slot lengths L(m)
-  std::int64_t join_slots_max = 1;  // join slots a frame may have (adaptive scheme)
+  std::int64_t join_slots_max = 1;  // join slots after one join query (adaptive, bursts)
+  bool join_bursts = false;         // the bursts join scheme
+  double join_share = 0;            // bursts: the join phase's share of the frame, at most
   std::int64_t lone_jitter_slots = 1;
 
   static SlotTiming from(const Radio& r, const MacParams& p);
@@ -59,7 +65,13 @@ struct SlotTiming {
   // Frame length when every member and the leader send data, floored by min_frame_period
   // (one join slot: the steady frame).
   des::Time frame_full(std::int64_t members) const;
-  // The longest frame: frame_full with join_slots_max join slots (follower deadlines).
+  // The most join slots a frame of a leader with `members` members may have.
+  std::int64_t join_slots_cap(std::int64_t members) const;
+  // Join bursts (join queries) of a join phase of k slots: ceil(k / join_slots_max).
+  std::int64_t join_bursts_for(std::int64_t k) const;
+  // A join phase of k slots: its queries and slots.
+  des::Time join_phase(std::int64_t k) const;
+  // The longest frame: frame_full with join_slots_cap join slots (follower deadlines).
   des::Time frame_longest(std::int64_t members) const;
   // The longest silence of a running team (see above).
   des::Time longest_silence() const;

@@ -39,6 +39,8 @@ Team::Team(const phy::PhyParams& phy, const MacParams& mp, int robots, double sn
   }
   MacParams m = mp;
   m.fleet_size = static_cast<std::uint32_t>(robots);
+  m.id_bytes = resolve_id_bytes(m.id_bytes, robots);
+  params_ = m;
   if (!radios_.empty()) timing_ = SlotTiming::from(*radios_[0], m);
   for (int i = 0; i < robots; ++i) {
     macs_.push_back(std::make_unique<Mac>(

@@ -46,6 +46,9 @@ class Team {
   const Mac& mac(int i) const { return *macs_[static_cast<std::size_t>(i)]; }
   PhyRadio& radio(int i) { return *radios_[static_cast<std::size_t>(i)]; }
   const SlotTiming& timing() const { return timing_; }
+  // The MAC parameters every robot runs: as given, with fleet_size = robots and id_bytes
+  // resolved ("auto" -> 1 or 2, resolve_id_bytes).
+  const MacParams& params() const { return params_; }
   double diameter_m() const { return diameter_m_; }
 
   // Robot `leader` leads all others from t = now (see Mac::start_as_leader).
@@ -62,6 +65,7 @@ class Team {
   phy::PhyParams phy_;
   phy::Channel channel_;
   SlotTiming timing_;
+  MacParams params_;
   double diameter_m_ = 0;
   std::vector<std::unique_ptr<PhyRadio>> radios_;
   std::vector<std::unique_ptr<Mac>> macs_;

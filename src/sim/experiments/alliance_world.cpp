@@ -28,7 +28,9 @@ void check_medium(const AllianceMedium& m, std::size_t robots, double duration_s
                  " s with medium \"mac\" (the PHY's picosecond clock covers 106 days)",
              &got);
   }
-  const mac::Layout l = mac::layout_of(m.mac);
+  mac::MacParams run = m.mac;  // as it runs: "auto" ids resolved for this team size
+  run.id_bytes = mac::resolve_id_bytes(m.mac.id_bytes, static_cast<std::int64_t>(robots));
+  const mac::Layout l = mac::layout_of(run);
   if (robots > static_cast<std::size_t>(l.max_id()) + 1) {
     const Json got = robots;
     src.fail("mac.id_bytes",

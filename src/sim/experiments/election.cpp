@@ -104,6 +104,7 @@ class ElectionExperiment final : public TypedExperiment<ElectionConfig> {
     out.metrics["final_members"] =
         team.leader() >= 0 ? team.mac(team.leader()).members().size() : 0;
     out.metrics["kernel_events"] = sim.stats().executed;
+    out.metrics["id_bytes"] = team.params().id_bytes;  // as run ("auto" resolved)
     const double simulated = sim.now().to_seconds();
     out.metrics["simulated_s"] = simulated;
     report_clock(out.timing, elapsed, simulated);

@@ -202,6 +202,7 @@ class FailureDetectionExperiment final : public TypedExperiment<FailureConfig> {
     out.metrics["yields"] = trials.yields;
     out.metrics["simulated_s"] = simulated;
     out.metrics["kernel_events"] = sim.stats().executed;
+    out.metrics["id_bytes"] = trials.team().params().id_bytes;  // as run ("auto" resolved)
     report_clock(out.timing, elapsed, simulated);
     return out;
   }

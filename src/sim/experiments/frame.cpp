@@ -99,6 +99,7 @@ class FrameExperiment final : public TypedExperiment<FrameConfig> {
     out.metrics["final_members"] =
         team.leader() >= 0 ? team.mac(team.leader()).members().size() : 0;
     out.metrics["kernel_events"] = sim.stats().executed;
+    out.metrics["id_bytes"] = team.params().id_bytes;  // as run ("auto" resolved)
     report_clock(out.timing, elapsed, cfg.duration_s);
     out.timing["events_per_s"] = wall > 0 ? static_cast<double>(sim.stats().executed) / wall : 0.0;
     return out;

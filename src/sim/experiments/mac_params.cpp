@@ -23,21 +23,40 @@ Schema<mac::MacParams> mac_schema() {
       },
       "frame schedule: thesis AR-TDMA (polls) or slots assigned in the sync message");
   s.custom(
-      "join_scheme", &P::join_scheme, d.join_scheme, "string", "", "\"adaptive\" or \"thesis\"",
+      "join_scheme", &P::join_scheme, d.join_scheme, "string", "",
+      "\"bursts\", \"adaptive\" or \"thesis\"",
       [](const Json& v, const ConfigSource& src, const std::string& path) {
-        if (v.is_string() && v.get<std::string>() == "adaptive") return mac::JoinScheme::adaptive;
-        if (v.is_string() && v.get<std::string>() == "thesis") return mac::JoinScheme::thesis;
-        src.fail(path, "\"adaptive\" or \"thesis\"", &v);
+        const std::string x = v.is_string() ? v.get<std::string>() : "";
+        if (x == "bursts") return mac::JoinScheme::bursts;
+        if (x == "adaptive") return mac::JoinScheme::adaptive;
+        if (x == "thesis") return mac::JoinScheme::thesis;
+        src.fail(path, "\"bursts\", \"adaptive\" or \"thesis\"", &v);
       },
       [](mac::JoinScheme x) {
-        return Json(x == mac::JoinScheme::adaptive ? "adaptive" : "thesis");
+        return Json(x == mac::JoinScheme::bursts     ? "bursts"
+                    : x == mac::JoinScheme::adaptive ? "adaptive"
+                                                     : "thesis");
       },
-      "ar_tdma joining: k join slots per frame sized from the last frame's collisions "
-      "(adaptive) or one join slot with binary exponential backoff (thesis)");
+      "ar_tdma joining: join bursts sized for joins per second of frame, up to join_share of "
+      "the frame (bursts), k join slots per frame sized from the last frame's collisions "
+      "(adaptive), or one join slot with binary exponential backoff (thesis)");
   s.integer("join_slots_max", &P::join_slots_max, d.join_slots_max, 1, 255, "1",
-            "adaptive joining: most join slots per frame");
-  s.integer("id_bytes", &P::id_bytes, d.id_bytes, 1, 2, "1",
-            "bytes per robot id in messages (1: up to 255 robots, 2: up to 65535)");
+            "adaptive: most join slots per frame; bursts: most join slots after one join "
+            "query (both bound the silence listen_s must exceed)");
+  s.number("join_share", &P::join_share, d.join_share, Bounds::between(0, 10), "1",
+           "bursts: the join phase may take up to this share of the full frame (at least "
+           "join_slots_max slots)");
+  s.custom(
+      "id_bytes", &P::id_bytes, d.id_bytes, "integer or string", "", "1, 2 or \"auto\"",
+      [](const Json& v, const ConfigSource& src, const std::string& path) {
+        if (v.is_string() && v.get<std::string>() == "auto") return 0;
+        if (v.is_number() && (v.get<double>() == 1 || v.get<double>() == 2))
+          return static_cast<int>(v.get<double>());
+        src.fail(path, "1, 2 or \"auto\"", &v);
+      },
+      [](int x) { return x == 0 ? Json("auto") : Json(x); },
+      "bytes per robot id in messages (1: up to 255 robots, 2: up to 65535, \"auto\": 1 up "
+      "to 255 robots, 2 above; the metric id_bytes reports the width that ran)");
   s.number("guard_s", &P::guard_s, d.guard_s, Bounds::between(0, 1), "s",
            "guard time added to every slot (arrival-vs-end and UART jitter)");
   s.number("listen_s", &P::listen_s, d.listen_s, Bounds::between(0, 3600), "s",

@@ -10,17 +10,19 @@ namespace gremlins::sim {
 
 void check_team(std::int64_t robots, const phy::PhyParams& phy, const mac::MacParams& mac,
                 const ConfigSource& src, const std::string& base) {
-  const mac::Layout l{mac.id_bytes, false};
+  mac::MacParams run = mac;  // as it runs: "auto" ids resolved for this team size
+  run.id_bytes = mac::resolve_id_bytes(mac.id_bytes, robots);
+  const mac::Layout l = mac::layout_of(run);
   if (robots > static_cast<std::int64_t>(l.max_id()) + 1) {
     const Json v = robots;
-    src.fail(join_path(base, "robots"),
-             "at most " + std::to_string(l.max_id() + 1) + " robots with mac.id_bytes = " +
-                 std::to_string(mac.id_bytes) + " (set mac.id_bytes = 2 for more)",
-             &v);
+    std::string what = "at most " + std::to_string(l.max_id() + 1);
+    what += " robots with mac.id_bytes = " + std::to_string(run.id_bytes);
+    what += " (set mac.id_bytes = 2 or \"auto\" for more)";
+    src.fail(join_path(base, "robots"), what, &v);
   }
   const auto t = mac::SlotTiming::from(
       [&phy](std::size_t n) { return mac::PhyRadio::airtime_for(phy, 0x80, n); },
-      des::Time::from_seconds(phy.radio.turnaround_s), mac);
+      des::Time::from_seconds(phy.radio.turnaround_s), run);
   const des::Time silence = t.longest_silence();
   if (des::Time::from_seconds(mac.listen_s) <= silence) {
     const Json v = mac.listen_s;

@@ -27,7 +27,7 @@ void add_team_params(Schema<Cfg>& s, std::int64_t robots, double duration_s) {
   s.group("phy", &Cfg::phy, phy_schema(mac::mac_phy_defaults()), "PHY parameters");
   s.group("mac", &Cfg::mac, mac_schema(), "MAC parameters");
   s.integer("robots", &Cfg::robots, robots, std::int64_t{1}, std::int64_t{65535}, "1",
-            "team size N (more than 255 needs mac.id_bytes = 2)");
+            "team size N (more than 255 needs mac.id_bytes = 2 or \"auto\")");
   s.number("snr_db", &Cfg::snr_db, 30.0, Bounds::between(-20, 300), "dB",
            "SNR of the longest link (robots on a circle of that diameter)");
   s.number("duration_s", &Cfg::duration_s, duration_s, Bounds{0, phy::kMaxSimulatedS, true, false},
