@@ -30,7 +30,7 @@ Mac::Mac(des::Simulator& sim, Radio& radio, RobotId id, const MacParams& p, cons
       id_(id),
       p_(p),
       t_(t),
-      layout_(layout_of(p)),
+      layout_(t.layout),
       rng_(std::move(rng)),
       obs_(observer) {
   assert(id <= layout_.max_id());

@@ -58,7 +58,9 @@ struct MacParams {
   Schedule schedule = Schedule::ar_tdma;
   // How robots join a team (ar_tdma; sync_assigned always has one join slot and backs
   // off as in the thesis scheme).
-  JoinScheme join_scheme = JoinScheme::adaptive;
+  // Default bursts: at 10, 30 and 100 robots powered within 1 s it formed as fast as or
+  // faster than adaptive (docs/mac.md), and it is the one that forms 1000.
+  JoinScheme join_scheme = JoinScheme::bursts;
   // adaptive: most join slots per frame. 32 x L(join reply) = 2.1 s (2.7 s with CRC),
   // which bounds the silence that listen_s must exceed. Assumption: 32 (a 100-robot
   // power-up then admits about 12 robots per frame; 16 formed it in 280-350 s, 32 in

@@ -11,8 +11,8 @@ SlotTiming SlotTiming::from(const Radio& r, const MacParams& p) {
 
 SlotTiming SlotTiming::from(const std::function<des::Time(std::size_t)>& airtime,
                             des::Time turnaround, const MacParams& p) {
-  const Layout l = layout_of(p);
   SlotTiming t;
+  t.layout = layout_of(p);
   t.turnaround = turnaround;
   t.guard = des::Time::from_seconds(p.guard_s);
   t.min_frame_period = des::Time::from_seconds(p.min_frame_period_s);
@@ -22,13 +22,26 @@ SlotTiming SlotTiming::from(const std::function<des::Time(std::size_t)>& airtime
   t.join_bursts = ar && p.join_scheme == JoinScheme::bursts;
   t.join_share = t.join_bursts ? std::max(p.join_share, 0.0) : 0.0;
   t.lone_jitter_slots = std::max(p.lone_jitter_slots, 1);
-  auto len = [&](MsgType m) { return 2 * t.turnaround + airtime(wire_size(m, l)) + t.guard; };
-  t.sync = len(MsgType::sync);
-  t.poll = len(MsgType::poll);
-  t.reply = len(MsgType::poll_reply);
-  t.join_query = len(MsgType::join_query);
-  t.join_reply = len(MsgType::join_reply);
-  t.data = len(MsgType::data);
+  auto slots = [&] {
+    auto len = [&](MsgType m) {
+      return 2 * t.turnaround + airtime(wire_size(m, t.layout)) + t.guard;
+    };
+    t.sync = len(MsgType::sync);
+    t.poll = len(MsgType::poll);
+    t.reply = len(MsgType::poll_reply);
+    t.join_query = len(MsgType::join_query);
+    t.join_reply = len(MsgType::join_reply);
+    t.data = len(MsgType::data);
+  };
+  slots();
+  // * A team that can never need a second burst (join_slots_cap of its largest member
+  // count is one burst) sends the join query without the bursts byte, as adaptive does.
+  const std::int64_t fleet = p.fleet_size > 0 ? p.fleet_size : t.layout.max_id() + 1;
+  if (t.join_bursts && t.join_slots_cap(fleet - 1) <= t.join_slots_max) {
+    t.layout.join_bursts = false;
+    t.join_bursts = false;
+    slots();
+  }
   return t;
 }
 

@@ -41,13 +41,16 @@
 namespace gremlins::mac {
 
 struct SlotTiming {
+  // The message layout the slots are sized for (layout_of the parameters; with the bursts
+  // scheme the join query's bursts byte only when the team can need a second burst).
+  Layout layout;
   des::Time turnaround;
   des::Time guard;
   des::Time min_frame_period;
   Schedule schedule = Schedule::ar_tdma;
   des::Time sync, poll, reply, join_query, join_reply, data;  // slot lengths L(m)
   std::int64_t join_slots_max = 1;  // join slots after one join query (adaptive, bursts)
-  bool join_bursts = false;         // the bursts join scheme
+  bool join_bursts = false;         // the bursts join scheme, in a team that can need 2+ bursts
   double join_share = 0;            // bursts: the join phase's share of the frame, at most
   std::int64_t lone_jitter_slots = 1;
 

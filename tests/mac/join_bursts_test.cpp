@@ -65,6 +65,10 @@ struct Team {
 
 // The 1000-robot limit in miniature: bursts of 4 join slots (instead of 32) make a team of
 // 80 meet the ceiling that 32 slots set at about 1000 robots.
+double t_span(const LatencyPrediction& p) {
+  return p.max_s - p.min_s;
+}
+
 MacParams small_bursts(JoinScheme s) {
   MacParams p;
   p.join_scheme = s;
@@ -106,7 +110,7 @@ TEST(JoinBursts, NoSilenceOfARunningTeamExceedsOneBurst) {
   });
   ASSERT_LT(team.run_until_formed(Time::s(600)), Time::s(600));
   const SlotTiming& t = team[0].timing();
-  const Layout l = layout_of(p);
+  const Layout l = t.layout;
   ASSERT_TRUE(l.join_bursts);
   Time end, gap;
   int queries = 0, later_bursts = 0;
@@ -129,10 +133,13 @@ TEST(JoinBursts, NoSilenceOfARunningTeamExceedsOneBurst) {
 
 // Dead leader at a uniform instant of a frame: the new leader's first frame comes within
 // the predicted [min, max] and the mean is near the predicted mean, at two team sizes.
-void leader_deaths(int n, int trials) {
+// With `sync_loss` each follower loses the dying leader's last sync with that
+// probability (the case traced at N = 1000, docs/mac.md).
+void leader_deaths(int n, int trials, double sync_loss) {
   MacParams p;  // the defaults
   double sum = 0;
   LatencyPrediction pred;
+  int early = 0;
   for (int k = 0; k < trials; ++k) {
     Team team(n, p, 100 + static_cast<std::uint64_t>(k));
     std::vector<RobotId> members;
@@ -140,30 +147,51 @@ void leader_deaths(int n, int trials) {
     team[0].start_as_leader(members);
     for (int i = 1; i < n; ++i) team[i].start_as_follower(0, static_cast<std::uint32_t>(n - 1), 0);
     const SlotTiming& t = team[0].timing();
-    pred = predict_leader_detection(t, p, n - 1);
+    pred = predict_leader_detection(t, p, n - 1, sync_loss);
     const Time f = t.frame_full(n - 1);
     std::mt19937_64 rng(static_cast<std::uint64_t>(k));
     const Time kill =
         3 * f + Time::ns(std::uniform_int_distribution<std::int64_t>(0, f.count_ns())(rng));
+    const Layout l = t.layout;
+    std::bernoulli_distribution lost(sync_loss);
+    team.medium.set_drop_filter([&](const FakeMedium::Transmission& x, int) {
+      if (x.from != 0 || x.start >= kill || x.start + t.frame_longest(n - 1) < kill) return false;
+      const auto m = decode(x.payload, l);
+      return m && m->type == MsgType::sync && lost(rng);
+    });
     team.sim.schedule_at(kill, [&] { team[0].power_off(); });
     team.sim.run_until(kill + Time::from_seconds(pred.max_s + 5));
     Time first = Time::max();
-    for (const auto& [l, at] : team.log.frames)
-      if (l != 0 && at > kill) first = std::min(first, at);
+    RobotId who = 0;
+    for (const auto& [r, at] : team.log.frames)
+      if (r != 0 && at > kill && at < first) {
+        first = at;
+        who = r;
+      }
     ASSERT_NE(first, Time::max()) << n << " " << k;
+    early += who != 1;  // robot 1 ranks first in the poll list
     const double lat = (first - kill).to_seconds();
     EXPECT_GE(lat, pred.min_s - 1e-9) << n << " " << k;
     EXPECT_LE(lat, pred.max_s + 1e-9) << n << " " << k;
     sum += lat;
   }
   const double mean = sum / trials;
-  // a uniform death: the mean of `trials` draws from a range of F = (max - min) / ...
-  EXPECT_NEAR(mean, pred.mean_s, 0.25 * (pred.max_s - pred.min_s)) << n;
+  EXPECT_NEAR(mean, pred.mean_s, 0.25 * t_span(pred)) << n << " " << sync_loss;
+  if (sync_loss > 0) {
+    EXPECT_GT(early, 0) << n;  // some claims came a frame early
+  } else {
+    EXPECT_EQ(early, 0) << n;
+  }
 }
 
 TEST(LeaderDetection, PredictionHoldsAtTwoTeamSizes) {
-  leader_deaths(5, 12);
-  leader_deaths(25, 6);
+  leader_deaths(5, 12, 0.0);
+  leader_deaths(25, 6, 0.0);
+}
+
+TEST(LeaderDetection, AFollowerThatLostTheLastSyncClaimsAFrameEarlyAsPredicted) {
+  leader_deaths(5, 12, 0.3);
+  leader_deaths(25, 8, 0.1);
 }
 
 }  // namespace

@@ -15,7 +15,7 @@ TEST(SlotTiming, EverySlotIsTwoTurnaroundsAirtimeAndGuard) {
   auto& r = m.add();
   MacParams p;
   const auto t = SlotTiming::from(r, p);
-  const Layout l{1, false};
+  const Layout l = t.layout;
   const Time bit = m.timing().bit_time;
   auto expect = [&](MsgType type) {
     return 2 * Time::ms(1) + bit * (10 * (12 + static_cast<std::int64_t>(wire_size(type, l)))) +
