@@ -30,6 +30,17 @@ TEST(MacTeam, TeamSizeBeyondTheIdWidthIsRejectedAtResolveTime) {
   }
 }
 
+TEST(MacTeam, AutoIdBytesTakeOneByteUpTo255RobotsAndTwoAbove) {
+  EXPECT_EQ(mac::resolve_id_bytes(0, 255), 1);
+  EXPECT_EQ(mac::resolve_id_bytes(0, 256), 2);
+  EXPECT_EQ(mac::resolve_id_bytes(1, 1000), 1);  // as set: resolve-time check rejects it
+  EXPECT_EQ(resolve_error("election", {{"robots", 1000}, {"mac", {{"id_bytes", "auto"}}}}), "");
+  const std::string e = resolve_error("frame", {{"mac", {{"id_bytes", "two"}}}});
+  EXPECT_NE(e.find("key 'mac.id_bytes'"), std::string::npos) << e;
+  EXPECT_NE(e.find("1, 2 or \"auto\""), std::string::npos) << e;
+  EXPECT_NE(resolve_error("frame", {{"mac", {{"id_bytes", 3}}}}), "");
+}
+
 TEST(MacTeam, ListenTimeNotAboveTheLongestSilenceIsRejectedAtResolveTime) {
   // the first version's defaults: 0.5 s against 8 jitter slots of 73.8 ms
   const std::string e =
