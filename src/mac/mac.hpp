@@ -35,9 +35,11 @@
 //     poll list (rank r waits listen_s + r sync slots); at power-up a listener that hears
 //     a packet it cannot use starts listening again with its claim window doubled, and
 //     no claim is made while a carrier is on the air (Radio::carrier_sensed).
-//   * join slots (ar_tdma): one per frame (JoinScheme::thesis) or k per frame sized from
-//     the last frame's outcomes, with a participation probability (adaptive, params.hpp);
-//     the join query announces both. A member that leaves (leave()) sends a leave request
+//   * join slots (ar_tdma): one per frame (JoinScheme::thesis), k per frame sized from
+//     the last frame's outcomes, with a participation probability (adaptive, params.hpp),
+//     or K per frame in bursts of at most join_slots_max, each after its own join query,
+//     sized for joins per second of frame (bursts, the default); the join query announces
+//     them (and the bursts that follow). A member that leaves (leave()) sends a leave request
 //     in a join slot (thesis figure 4.5) and the leader drops it at once.
 //   joining: answers a join query (after its backoff) with a join reply. ar_tdma: being
 //     polled makes it a follower; reaching the next join query unpolled is a failed join.
