@@ -109,7 +109,8 @@ gremlins_test(mac_tests
   mac/mac_test.cpp
   mac/phy_team_test.cpp
   mac/team_test.cpp
-  mac/team_series_test.cpp)
+  mac/team_series_test.cpp
+  mac/join_bursts_test.cpp)
 
 gremlins_test(behavior_tests
   behavior/task_table_test.cpp

@@ -35,9 +35,11 @@
 //     poll list (rank r waits listen_s + r sync slots); at power-up a listener that hears
 //     a packet it cannot use starts listening again with its claim window doubled, and
 //     no claim is made while a carrier is on the air (Radio::carrier_sensed).
-//   * join slots (ar_tdma): one per frame (JoinScheme::thesis) or k per frame sized from
-//     the last frame's outcomes, with a participation probability (adaptive, params.hpp);
-//     the join query announces both. A member that leaves (leave()) sends a leave request
+//   * join slots (ar_tdma): one per frame (JoinScheme::thesis), k per frame sized from
+//     the last frame's outcomes, with a participation probability (adaptive, params.hpp),
+//     or K per frame in bursts of at most join_slots_max, each after its own join query,
+//     sized for joins per second of frame (bursts, the default); the join query announces
+//     them (and the bursts that follow). A member that leaves (leave()) sends a leave request
 //     in a join slot (thesis figure 4.5) and the leader drops it at once.
 //   joining: answers a join query (after its backoff) with a join reply. ar_tdma: being
 //     polled makes it a follower; reaching the next join query unpolled is a failed join.
@@ -159,6 +161,10 @@ class Mac final : public SignBoardView {
   void arm_claim(des::Time extra);
   void claim();
   std::int64_t join_slot_of(des::Time at) const;
+  // From the end of join query q's slot to the end of its frame's join phase: q's slots
+  // and the bursts after it (full bursts of join_slots_max slots, each after a query).
+  des::Time join_phase_left(const Message& q) const;
+  void open_join_burst(std::int64_t left);
   void update_join_slots(int successes, int collisions);
   void dispatch(const Message& m, des::Time at);
   void store_board(const Message& m, des::Time at);
@@ -182,7 +188,7 @@ class Mac final : public SignBoardView {
   void arm_joiner_deadline();
   bool want_data();
   void join_failed();
-  void maybe_join(des::Time slot_start, std::uint32_t slots, std::uint8_t permit);
+  void maybe_join(des::Time slot_start, const Message& query);
   // leader, ar_tdma
   void start_frame();
   void poll_next();
@@ -234,9 +240,14 @@ class Mac final : public SignBoardView {
   bool reply_has_data_ = false;
   bool join_open_ = false;
   RobotId join_heard_;  // sync_assigned
-  // ar_tdma join window: slot 0 starts at join_window_; per slot the first valid reply
-  // and whether an unusable packet arrived in it
-  des::Time join_window_;
+  // ar_tdma join phase: its bursts (slot 0 of each, the index of that slot in the frame's
+  // join slots, the burst's slots); per slot the first valid reply and whether an
+  // unusable packet arrived in it
+  struct JoinWindow {
+    des::Time start;
+    std::int64_t offset = 0, slots = 0;
+  };
+  std::vector<JoinWindow> join_windows_;
   std::vector<RobotId> join_slot_heard_;
   std::vector<bool> join_slot_collided_;
   std::uint32_t join_k_ = 1;
@@ -257,6 +268,7 @@ class Mac final : public SignBoardView {
   int fails_ = 0;
   int skip_ = 0;
   RobotId join_target_;
+  des::Time join_phase_end_;  // joiner: end of the join phase it answered or declined
   // listening
   int rank_ = -1;             // claim rank after a leader's death, -1: random claim slot
   int poll_rank_ = -1;        // follower: position in the leader's poll list
