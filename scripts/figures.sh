@@ -1,41 +1,47 @@
 #!/usr/bin/env bash
-# The single source of every file in docs/figures: each picture, and each table of the
-# numbers printed beside a picture in README.md and docs/*.md, comes from one run of the
-# current tree's binary (build/apps/gremlins, or $GREMLINS_BIN) made here.
+# Plots the figures (and the tables printed beside them) from results that already exist:
+# a results folder written by scripts/run_study.sh, or one sweep folder, trace or result
+# document of your own. It runs no simulation unless --run is given, and it writes into
+# docs/figures (the committed figures) only with --update-docs.
 #
-#   bash scripts/figures.sh [NAME...]          run and plot into docs/figures (no NAME: all;
-#                                              about 10 minutes on 2 cores, the two Sobol'
-#                                              studies and the impatience study most of it),
-#                                              then --sync
-#   bash scripts/figures.sh --quick [NAME...]  the same runs made small (fewer trials,
-#                                              replications and Sobol' samples) into
-#                                              out/figures-quick; docs untouched (a smoke test)
-#   bash scripts/figures.sh --sync             copy each docs/figures/NAME.md into its blocks
-#   bash scripts/figures.sh --check            no runs, no binary: exit 1 unless every block
-#                                              equals its file, docs/figures holds exactly
-#                                              the files below and every image the documents
-#                                              show exists (ctest: figures_check)
-#   bash scripts/figures.sh --list             each NAME and the files it writes
+#   bash scripts/figures.sh [NAME...] [--from RESULTS] [--out DIR]
+#       plot each NAME (no NAME: all) from RESULTS (default out/studies) into DIR
+#       (default out/figures). RESULTS is the folder run_study.sh writes; with one NAME it
+#       may instead be that NAME's own input: a sweep folder (observers, tau-mac,
+#       impatience, tasks, phold, ishigami, takeover-sobol, mission-sobol,
+#       impatience-scale), a trace (alliance, climb-lifts, mission) or a result document
+#       (climb-times, docking). The alliance table needs the result document too, so it is
+#       left out when --from is a trace.
+#   bash scripts/figures.sh --run NAME... [--from RESULTS] [--out DIR]
+#       run the studies first (bash scripts/run_study.sh NAME... --out RESULTS), then plot
+#   bash scripts/figures.sh --quick [--run] [NAME...]
+#       the same with out/studies-quick and out/figures-quick (run_study.sh --quick)
+#   bash scripts/figures.sh --update-docs [--run] [NAME...] [--from RESULTS]
+#       plot into docs/figures, then copy each table into its blocks in README.md and
+#       docs/*.md (--sync) and --check; refused with --quick or a single input
+#   bash scripts/figures.sh --sync     copy each docs/figures/NAME.md into its blocks
+#   bash scripts/figures.sh --check    no runs, no binary: exit 1 unless every block equals
+#                                      its file, docs/figures holds exactly the files below
+#                                      and every image the documents show exists
+#                                      (ctest: figures_check)
+#   bash scripts/figures.sh --list     each NAME, what it reads and the files it writes
+#   bash scripts/figures.sh --help
 #
-# The numbers: scripts/figure_tables.py writes docs/figures/NAME.md (a markdown table and
-# a line or two) from the same run as the picture, and README.md and docs/*.md show that
-# file verbatim between the marker lines
+# The numbers: scripts/figure_tables.py writes NAME.md (a markdown table and a line or two)
+# from the same results as the picture, and README.md and docs/*.md show the committed
+# docs/figures/NAME.md verbatim between the marker lines
 #     <!-- figures.sh: NAME begin -->
 #     <!-- figures.sh: NAME end -->
-# which --sync (run after every full run) rewrites. Never edit a block by hand: change the
-# experiment or scripts/figure_tables.py and rerun the NAME. Prose next to a block should
-# not repeat its numbers.
-#
-# Runs go to out/figures (out/figures-quick/runs with --quick); sweeps use
-# --jobs ${GREMLINS_JOBS:-2}. Matplotlib from Debian's /usr/bin/python3; the replay
-# screenshots need chromium.
+# which --sync (part of --update-docs) rewrites. Never edit a block by hand: change the
+# experiment or scripts/figure_tables.py, rerun the study and --update-docs. Prose next to
+# a block should not repeat its numbers. Matplotlib from Debian's /usr/bin/python3; the
+# replay screenshots need chromium.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 G=${GREMLINS_BIN:-build/apps/gremlins}
 PY=/usr/bin/python3
-JOBS=${GREMLINS_JOBS:-2}
 
-# NAME -> the files it writes in docs/figures (the order is the run order of no NAME).
+# NAME -> the files it writes in DIR (the order is the order of no NAME).
 NAMES=(alliance observers tau-mac impatience tasks phold ishigami takeover-sobol mission-sobol
        climb-times climb-lifts mac docking mission replay impatience-scale)
 declare -A OUTPUTS=(
@@ -56,166 +62,201 @@ declare -A OUTPUTS=(
   [replay]="replay-synthetic.png replay-climb.png"
   [impatience-scale]="impatience-scale-chain-formed.png impatience-scale-chain-time-s.png impatience-scale-failed-class-activations.png impatience-scale-takeovers.png impatience-scale-redundant-activations.png impatience-scale-docking-overlap-s.png impatience-scale-charge-ah.png impatience-scale.md"
 )
+# NAME -> what it reads from RESULTS (as scripts/run_study.sh writes it).
+declare -A INPUTS=(
+  [alliance]="alliance-takeover.trace alliance-takeover.json"
+  [observers]="sweep-alliance-observers/"
+  [tau-mac]="sweep-alliance-tau-mac/"
+  [impatience]="sweep-alliance-impatience/"
+  [tasks]="sweep-alliance-tasks/"
+  [phold]="sweep-phold/"
+  [ishigami]="ishigami-sobol/"
+  [takeover-sobol]="alliance-takeover-sobol/"
+  [mission-sobol]="mission-sobol/"
+  [climb-times]="climb-trials.json"
+  [climb-lifts]="climb.trace"
+  [mac]="sweep-mac-frame-n/ sweep-mac-detection-n/"
+  [docking]="docking-trials.json"
+  [mission]="mission.trace"
+  [replay]="synthetic.trace climb.trace"
+  [impatience-scale]="study-impatience-scale-quick/"
+)
 
 all_outputs() { for n in "${NAMES[@]}"; do echo ${OUTPUTS[$n]}; done; }
+usage() { sed -n '2,/^set -euo/p' "$0" | sed '$d' | sed 's/^# \{0,1\}//'; }
+die() { echo "figures.sh: $*" >&2; exit 2; }
 
-QUICK=0
-case "${1:-}" in
-  --list) for n in "${NAMES[@]}"; do echo "$n: ${OUTPUTS[$n]}"; done; exit 0 ;;
-  --check) exec $PY scripts/figure_tables.py check --expect $(all_outputs) ;;
-  --sync) exec $PY scripts/figure_tables.py sync ;;
-  --quick) QUICK=1; shift ;;
-  -*) echo "figures.sh: unknown option '$1' (see the header of scripts/figures.sh)" >&2; exit 2 ;;
-esac
-if [ $QUICK = 1 ]; then F=out/figures-quick; O=out/figures-quick/runs; else F=docs/figures; O=out/figures; fi
-mkdir -p "$F" "$O"
-[ -x "$G" ] || { echo "no gremlins binary at $G (build first, or set GREMLINS_BIN)" >&2; exit 2; }
+QUICK=0 RUN=0 DOCS=0 FROM= OUT=
+names=()
+while [ $# -gt 0 ]; do
+  case "$1" in
+    -h|--help) usage; exit 0 ;;
+    --list) for n in "${NAMES[@]}"; do echo "$n: reads ${INPUTS[$n]}; writes ${OUTPUTS[$n]}"; done; exit 0 ;;
+    --check) exec $PY scripts/figure_tables.py check --expect $(all_outputs) ;;
+    --sync) exec $PY scripts/figure_tables.py sync ;;
+    --quick) QUICK=1 ;;
+    --run) RUN=1 ;;
+    --update-docs) DOCS=1 ;;
+    --from|--out) [ $# -ge 2 ] || die "$1 needs a path"; if [ "$1" = --from ]; then FROM=$2; else OUT=$2; fi; shift ;;
+    --from=*) FROM=${1#--from=} ;;
+    --out=*) OUT=${1#--out=} ;;
+    -*) die "unknown option '$1' (bash scripts/figures.sh --help)" ;;
+    *) names+=("$1") ;;
+  esac
+  shift
+done
+[ ${#names[@]} -gt 0 ] || names=("${NAMES[@]}")
+for n in "${names[@]}"; do
+  [ -n "${OUTPUTS[$n]:-}" ] || die "unknown figure '$n' (bash scripts/figures.sh --list)"
+done
+if [ $DOCS = 1 ]; then
+  [ $QUICK = 0 ] || die "--update-docs plots the full studies, not --quick ones"
+  [ -z "$OUT" ] || [ "$(realpath -m "$OUT")" = "$(realpath -m docs/figures)" ] || die "--update-docs writes docs/figures; drop --out"
+  OUT=docs/figures
+fi
+[ -n "$FROM" ] || { if [ $QUICK = 1 ]; then FROM=out/studies-quick; else FROM=out/studies; fi; }
+[ -n "$OUT" ] || { if [ $QUICK = 1 ]; then OUT=out/figures-quick; else OUT=out/figures; fi; }
+[ $DOCS = 1 ] || [ "$(realpath -m "$OUT")" != "$(realpath -m docs/figures)" ] ||
+  die "writing into docs/figures needs --update-docs"
 
-# In quick mode: N instead of the full count (trials of a run).
-small() { if [ $QUICK = 1 ]; then echo "$2"; else echo "$1"; fi; }
+# One input instead of a results folder: a sweep folder, a trace or a result document.
+DIRECT=0
+if [ -f "$FROM" ] || { [ -d "$FROM" ] && [ -f "$FROM/results.jsonl" ]; }; then
+  [ $RUN = 0 ] || die "--run writes a results folder; --from $FROM is a single input"
+  [ ${#names[@]} = 1 ] || die "--from $FROM is one input: name the one figure it is for"
+  case "${names[0]}" in mac|replay) die "${names[0]} reads ${INPUTS[${names[0]}]}: give --from the results folder holding them" ;; esac
+  [ $DOCS = 0 ] || die "--update-docs plots from a whole results folder (bash scripts/run_study.sh)"
+  DIRECT=1
+fi
 
-# sweep EXPERIMENT.json OUT_DIR: the sweep into OUT_DIR (fresh); in quick mode a copy with at
-# most 2 replications (also per arm) and 32 Sobol' samples, its base file resolved.
-sweep() {
-  local file=$1 out=$2
-  if [ $QUICK = 1 ]; then
-    local q="$O/quick/$(basename "$file")"
-    mkdir -p "$O/quick"
-    $PY - "$file" "$q" <<'PY'
-import json, os, sys
-src, dst = sys.argv[1:]
-d = json.load(open(src))
-if isinstance(d.get("base"), str):
-    d["base"] = os.path.abspath(os.path.join(os.path.dirname(src), d["base"]))
-d["replications"] = min(d.get("replications", 1), 2)
-for arm in d.get("arms", []):
-    if "replications" in arm:
-        arm["replications"] = min(arm["replications"], 2)
-if "design" in d:
-    d["design"]["samples"] = min(d["design"].get("samples", 32), 32)
-json.dump(d, open(dst, "w"), indent=1)
-PY
-    file=$q
-  fi
-  rm -rf "$out"
-  "$G" sweep "$file" --jobs "$JOBS" --out "$out" --quiet
+if [ $RUN = 1 ]; then
+  q=(); [ $QUICK = 0 ] || q=(--quick)
+  bash scripts/run_study.sh "${q[@]}" --out "$FROM" "${names[@]}"
+fi
+
+# input NAME ENTRY: the path of one of NAME's inputs (the direct input when there is one).
+input() {
+  local p
+  if [ $DIRECT = 1 ]; then p=$FROM; else p="$FROM/$2"; fi
+  [ -e "$p" ] || die "$1: no $p (run it first: bash scripts/run_study.sh $1 --out $FROM)"
+  echo "${p%/}"
 }
+F=$OUT
+mkdir -p "$F"
 tables() { $PY scripts/figure_tables.py "$@"; }
 
 fig_alliance() {
-  "$G" run experiments/alliance-takeover.json --trace "$O/takeover.trace" --out "$O/alliance-takeover.json"
-  $PY scripts/plot_alliance.py "$O/takeover.trace" --out "$F"
-  tables alliance "$O/alliance-takeover.json" --out "$F/alliance-takeover.md"
+  local tr r
+  tr=$(input alliance alliance-takeover.trace)
+  $PY scripts/plot_alliance.py "$tr" --out "$F"
+  if [ $DIRECT = 0 ]; then
+    r=$(input alliance alliance-takeover.json)
+    tables alliance "$r" --out "$F/alliance-takeover.md"
+  else
+    echo "figures.sh: alliance: no result document with a single trace: the table alliance-takeover.md is not written" >&2
+  fi
 }
 fig_observers() {
-  sweep experiments/sweep-alliance-observers.json "$O/sweep-alliance-observers"
-  $PY scripts/plot_sweep.py "$O/sweep-alliance-observers/summary.json" --x observers --lines alliance.rho_s \
-    --metric class_activations --logx --logy --out "$F"
-  tables observers "$O/sweep-alliance-observers/summary.json" --out "$F/sweep-alliance-observers.md"
+  local s; s=$(input observers sweep-alliance-observers)
+  $PY scripts/plot_sweep.py "$s/summary.json" --x observers --lines alliance.rho_s \
+    --metric class_activations --logx --logy --out "$F" --name sweep-alliance-observers_class_activations
+  tables observers "$s/summary.json" --out "$F/sweep-alliance-observers.md"
 }
 fig_tau_mac() {
-  sweep experiments/sweep-alliance-tau-mac.json "$O/sweep-alliance-tau-mac"
-  $PY scripts/plot_sweep.py "$O/sweep-alliance-tau-mac/summary.json" --x observers --lines alliance.tau_s \
-    --metric class_activations --logx --logy --out "$F"
-  tables tau-mac "$O/sweep-alliance-tau-mac/summary.json" --out "$F/sweep-alliance-tau-mac.md"
+  local s; s=$(input tau-mac sweep-alliance-tau-mac)
+  $PY scripts/plot_sweep.py "$s/summary.json" --x observers --lines alliance.tau_s \
+    --metric class_activations --logx --logy --out "$F" --name sweep-alliance-tau-mac_class_activations
+  tables tau-mac "$s/summary.json" --out "$F/sweep-alliance-tau-mac.md"
 }
 fig_impatience() {
-  local o="$O/sweep-alliance-impatience"
-  sweep experiments/sweep-alliance-impatience.json "$o"
-  $PY scripts/plot_sweep.py "$o/summary.json" --x alliance.delta_slow_per_s --lines alliance.phi_s \
-    --where alliance.psi_s=10 --metric class_activations --out "$F"
-  $PY scripts/plot_sweep_map.py "$o/results.jsonl" --x alliance.delta_slow_per_s --y alliance.phi_s \
-    --where alliance.psi_s=10 --metric takeover_time_s --out "$F"
-  tables impatience "$o/summary.json" --out "$F/sweep-alliance-impatience.md"
+  local s; s=$(input impatience sweep-alliance-impatience)
+  $PY scripts/plot_sweep.py "$s/summary.json" --x alliance.delta_slow_per_s --lines alliance.phi_s \
+    --where alliance.psi_s=10 --metric class_activations --out "$F" --name sweep-alliance-impatience_class_activations
+  $PY scripts/plot_sweep_map.py "$s/results.jsonl" --x alliance.delta_slow_per_s --y alliance.phi_s \
+    --where alliance.psi_s=10 --metric takeover_time_s --out "$F" --name sweep-alliance-impatience_takeover_time_s_map
+  tables impatience "$s/summary.json" --out "$F/sweep-alliance-impatience.md"
 }
 fig_tasks() {
-  sweep experiments/sweep-alliance-tasks.json "$O/sweep-alliance-tasks"
-  $PY scripts/plot_sweep.py "$O/sweep-alliance-tasks/summary.json" --x fast_wait_s --lines failures \
-    --where alliance.tau_s=5 --metric ratio_to_optimal --out "$F"
-  tables tasks "$O/sweep-alliance-tasks/summary.json" --out "$F/sweep-alliance-tasks.md"
+  local s; s=$(input tasks sweep-alliance-tasks)
+  $PY scripts/plot_sweep.py "$s/summary.json" --x fast_wait_s --lines failures \
+    --where alliance.tau_s=5 --metric ratio_to_optimal --out "$F" --name sweep-alliance-tasks_ratio_to_optimal
+  tables tasks "$s/summary.json" --out "$F/sweep-alliance-tasks.md"
 }
 fig_phold() {
-  sweep experiments/sweep-phold.json "$O/sweep-phold"
-  $PY scripts/plot_sweep.py "$O/sweep-phold/summary.json" --x lookahead_s --lines lps \
-    --metric events_per_simulated_s --logy --out "$F"
+  local s; s=$(input phold sweep-phold)
+  $PY scripts/plot_sweep.py "$s/summary.json" --x lookahead_s --lines lps \
+    --metric events_per_simulated_s --logy --out "$F" --name sweep-phold_events_per_simulated_s
 }
 fig_ishigami() {
-  sweep experiments/sweep-ishigami.json "$O/ishigami-sobol"
-  $PY scripts/plot_sensitivity.py "$O/ishigami-sobol/summary.json" --out "$F"
-  tables ishigami "$O/ishigami-sobol/summary.json" "$O/ishigami-sobol/results.jsonl" --out "$F/ishigami-sobol.md"
+  local s; s=$(input ishigami ishigami-sobol)
+  $PY scripts/plot_sensitivity.py "$s/summary.json" --out "$F"
+  tables ishigami "$s/summary.json" "$s/results.jsonl" --out "$F/ishigami-sobol.md"
 }
 fig_takeover_sobol() {
-  local o="$O/alliance-takeover-sobol"
-  sweep experiments/sweep-alliance-takeover-sobol.json "$o"
-  $PY scripts/plot_sensitivity.py "$o/summary.json" --metric takeover_time_s --metric overlap_s --out "$O/sobol-plots"
+  local s tmp; s=$(input takeover-sobol alliance-takeover-sobol)
+  tmp=$(mktemp -d)
+  $PY scripts/plot_sensitivity.py "$s/summary.json" --metric takeover_time_s --metric overlap_s --out "$tmp"
   # The documents show the 50-observer grid point (g1).
-  cp "$O/sobol-plots"/alliance-takeover-sobol_sobol_{takeover_time_s,overlap_s}_g1.png "$F/"
-  tables takeover-sobol "$o/summary.json" "$o/results.jsonl" --out "$F/alliance-takeover-sobol.md"
+  cp "$tmp"/alliance-takeover-sobol_sobol_{takeover_time_s,overlap_s}_g1.png "$F/"
+  rm -rf "$tmp"
+  tables takeover-sobol "$s/summary.json" "$s/results.jsonl" --out "$F/alliance-takeover-sobol.md"
 }
 fig_mission_sobol() {
-  local o="$O/mission-sobol"
-  sweep experiments/sweep-mission-sobol.json "$o"
-  $PY scripts/plot_sensitivity.py "$o/summary.json" --metric chain_time_s --out "$F"
-  tables mission-sobol "$o/summary.json" "$o/results.jsonl" --out "$F/mission-sobol.md"
+  local s; s=$(input mission-sobol mission-sobol)
+  $PY scripts/plot_sensitivity.py "$s/summary.json" --metric chain_time_s --out "$F"
+  tables mission-sobol "$s/summary.json" "$s/results.jsonl" --out "$F/mission-sobol.md"
 }
-fig_climb_times() {
-  "$G" run experiments/climb-trials.json --set trials="$(small 340 40)" --out "$O/climb-trials.json"
-  $PY scripts/plot_climb.py times "$O/climb-trials.json" --out "$F"
-}
-fig_climb_lifts() {
-  "$G" run experiments/climb.json --trace "$O/climb.trace" >/dev/null
-  $PY scripts/plot_climb.py lifts "$O/climb.trace" --out "$F"
-}
+fig_climb_times() { local r; r=$(input climb-times climb-trials.json); $PY scripts/plot_climb.py times "$r" --out "$F"; }
+fig_climb_lifts() { local t; t=$(input climb-lifts climb.trace); $PY scripts/plot_climb.py lifts "$t" --out "$F"; }
 fig_mac() {
-  sweep experiments/sweep-mac-frame-n.json "$O/sweep-mac-frame-n"
-  sweep experiments/sweep-mac-detection-n.json "$O/sweep-mac-detection-n"
-  $PY scripts/plot_mac.py --frame "$O/sweep-mac-frame-n/results.jsonl" \
-    --detection "$O/sweep-mac-detection-n/results.jsonl" --out "$F"
+  local fr fd; fr=$(input mac sweep-mac-frame-n); fd=$(input mac sweep-mac-detection-n)
+  $PY scripts/plot_mac.py --frame "$fr/results.jsonl" --detection "$fd/results.jsonl" --out "$F"
 }
 fig_docking() {
-  "$G" run experiments/docking-trials.json --set trials="$(small 200 40)" --seed 7 --out "$O/docking-trials.json"
-  $PY scripts/plot_docking.py "$O/docking-trials.json" --out "$F"
-  tables docking "$O/docking-trials.json" --out "$F/docking-fig79.md"
+  local r; r=$(input docking docking-trials.json)
+  $PY scripts/plot_docking.py "$r" --out "$F"
+  tables docking "$r" --out "$F/docking-fig79.md"
+}
+# replay_page TRACE: the replay page of TRACE in a scratch folder (echoes its path).
+replay_page() {
+  [ -x "$G" ] || die "no gremlins binary at $G (gremlins replay draws the page; build first, or set GREMLINS_BIN)"
+  local page; page="$(mktemp -d)/replay.html"
+  "$G" replay "$1" -o "$page" >&2
+  echo "$page"
 }
 fig_mission() {
-  "$G" run experiments/mission.json --trace "$O/mission.trace" >/dev/null
-  $PY scripts/plot_alliance.py "$O/mission.trace" --out "$F"
-  "$G" replay "$O/mission.trace" -o "$O/mission.html"
-  $PY scripts/replay_shot.py "$O/mission.html" "$F/replay-mission.png"
+  local tr page; tr=$(input mission mission.trace)
+  $PY scripts/plot_alliance.py "$tr" --out "$F" --name mission
+  page=$(replay_page "$tr")
+  $PY scripts/replay_shot.py "$page" "$F/replay-mission.png"
+  rm -rf "$(dirname "$page")"
 }
-# The impatience study, its quick file (robots up to 30, 5 replications: about 2 minutes on
-# 2 cores; --quick: 2 replications). The full file (50 and 100 robots, the frame and MAC-role
-# arms; docs/behavior.md gives its cost) is a separate run: see "Impatience at scale".
 fig_impatience_scale() {
-  local o="$O/study-impatience-scale-quick"
-  sweep experiments/study-impatience-scale-quick.json "$o"
-  $PY scripts/study_impatience.py "$o" --figures "$F" --name impatience-scale >"$F/impatience-scale.md"
+  local s; s=$(input impatience-scale study-impatience-scale-quick)
+  $PY scripts/study_impatience.py "$s" --figures "$F" --name impatience-scale >"$F/impatience-scale.md"
 }
 fig_replay() {
-  $PY tests/replay/make_trace.py "$O/synthetic.trace" --robots 4 --duration 600
-  "$G" replay "$O/synthetic.trace" -o "$O/synthetic.html"
-  $PY scripts/replay_shot.py "$O/synthetic.html" "$F/replay-synthetic.png" --t 500
-  "$G" run experiments/climb.json --trace "$O/climb.trace" >/dev/null
-  "$G" replay "$O/climb.trace" -o "$O/climb.html"
-  $PY scripts/replay_shot.py "$O/climb.html" "$F/replay-climb.png" --t 120
+  local page syn cl; syn=$(input replay synthetic.trace); cl=$(input replay climb.trace)
+  page=$(replay_page "$syn")
+  $PY scripts/replay_shot.py "$page" "$F/replay-synthetic.png" --t 500
+  rm -rf "$(dirname "$page")"
+  page=$(replay_page "$cl")
+  $PY scripts/replay_shot.py "$page" "$F/replay-climb.png" --t 120
+  rm -rf "$(dirname "$page")"
 }
 
-names=("$@")
-[ ${#names[@]} -gt 0 ] || names=("${NAMES[@]}")
-for n in "${names[@]}"; do
-  declare -F "fig_${n//-/_}" >/dev/null && [ -n "${OUTPUTS[$n]:-}" ] ||
-    { echo "unknown figure '$n' (bash scripts/figures.sh --list)" >&2; exit 2; }
-done
 for n in "${names[@]}"; do
   echo "== $n" >&2
-  t0=$(date +%s)
   "fig_${n//-/_}" >/dev/null
-  for f in ${OUTPUTS[$n]}; do [ -s "$F/$f" ] || { echo "figures.sh: $n did not write $F/$f" >&2; exit 1; }; done
-  echo "   $(( $(date +%s) - t0 )) s: ${OUTPUTS[$n]}" >&2
+  for f in ${OUTPUTS[$n]}; do
+    [ $DIRECT = 1 ] && [ "$n" = alliance ] && [ "$f" = alliance-takeover.md ] && continue
+    [ -s "$F/$f" ] || { echo "figures.sh: $n did not write $F/$f" >&2; exit 1; }
+  done
+  echo "   $F/{${OUTPUTS[$n]// /,}}" >&2
 done
-if [ $QUICK = 1 ]; then
-  echo "quick figures and tables in $F (docs/figures untouched)" >&2
-else
+if [ $DOCS = 1 ]; then
   $PY scripts/figure_tables.py sync
   $PY scripts/figure_tables.py check --expect $(all_outputs)
+else
+  echo "figures in $F (docs/figures untouched; --update-docs writes there)" >&2
 fi

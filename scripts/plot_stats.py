@@ -2,6 +2,7 @@
 results, dotted metric paths, means with Student-t 95% confidence intervals."""
 import json
 import math
+import os
 
 
 def load_results(paths):
@@ -73,6 +74,38 @@ def mean_ci(values):
         return m, 0.0, 1
     sd = math.sqrt(sum((x - m) ** 2 for x in xs) / (n - 1))
     return m, t95(n) * sd / math.sqrt(n), n
+
+
+def safe_name(text):
+    """A file-name part: letters, digits and ._=- kept, anything else as _."""
+    return "".join(c if c.isalnum() or c in "._=-" else "_" for c in str(text))
+
+
+def figure_stem(sweep, metric, where=None, style=None):
+    """The file stem every sweep plot uses: SWEEP_METRIC[_KEY=VALUE...][_STYLE].
+
+    The --where values are part of the name, so plots of two slices of one sweep never
+    overwrite each other; STYLE names the kind of picture (map, multiples)."""
+    parts = [safe_name(sweep), safe_name(metric)]
+    for k, v in (where or {}).items():
+        text = f"{v:g}" if isinstance(v, float) else v if isinstance(v, str) else json.dumps(v)
+        parts.append(safe_name(f"{k}={text}"))
+    if style:
+        parts.append(style)
+    return "_".join(parts)
+
+
+def sweep_name(results_path, runs):
+    """The sweep's name: sweep.json beside results.jsonl, else the runs' experiment name."""
+    side = os.path.join(os.path.dirname(os.path.abspath(results_path)), "sweep.json")
+    try:
+        with open(side, encoding="utf-8") as f:
+            name = json.load(f).get("sweep")
+        if isinstance(name, str) and name:
+            return name
+    except (OSError, json.JSONDecodeError):
+        pass
+    return runs[0].get("experiment", "sweep") if runs else "sweep"
 
 
 def die(message):

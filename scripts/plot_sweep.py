@@ -3,6 +3,11 @@
 parameter (x), one line per value of another (--lines), with 95% confidence bars.
 Remaining grid keys must be fixed with --where KEY=VALUE (or have a single value).
 
+Writes DIR/SWEEP_METRIC[_KEY=VALUE...].png for each metric (the --where values are part of
+the name, so two slices of one sweep never overwrite each other; scripts/plot_sweep_map.py
+names its files the same way), or DIR/NAME.png with --name NAME and one --metric
+(DIR/NAME_METRIC.png with several). Prints each path it writes.
+
   /usr/bin/python3 scripts/plot_sweep.py out/sweep-phold/summary.json --x lookahead_s --lines lps \
       --metric events_per_simulated_s --out docs/figures
 """
@@ -17,13 +22,16 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from plot_stats import die, figure_stem, safe_name  # noqa: E402
+
 
 def parse_where(items):
     out = {}
     for item in items:
         key, sep, value = item.partition("=")
         if not sep:
-            sys.exit(f"plot_sweep: --where {item}: expected KEY=VALUE")
+            die(f"plot_sweep.py: --where {item}: expected KEY=VALUE")
         out[key] = json.loads(value) if value[:1] in "-0123456789[{\"tfn" else value
     return out
 
@@ -38,6 +46,7 @@ def main():
     ap.add_argument("--logx", action="store_true")
     ap.add_argument("--logy", action="store_true")
     ap.add_argument("--out", default=".", help="folder for the PNG files")
+    ap.add_argument("--name", help="file stem instead of SWEEP_METRIC[_KEY=VALUE...]")
     args = ap.parse_args()
 
     with open(args.summary) as f:
@@ -45,11 +54,11 @@ def main():
     grid = summary["grid"]
     for key in [args.x] + ([args.lines] if args.lines else []):
         if key not in grid:
-            sys.exit(f"plot_sweep: {args.summary}: '{key}' is not a grid key (grid: {', '.join(grid)})")
+            die(f"plot_sweep.py: {args.summary}: '{key}' is not a grid key (grid: {', '.join(grid)})")
     where = parse_where(args.where)
     free = [k for k in grid if k not in (args.x, args.lines) and k not in where and len(grid[k]) > 1]
     if free:
-        sys.exit(f"plot_sweep: fix the other grid keys with --where: {', '.join(free)}")
+        die(f"plot_sweep.py: {args.summary}: fix the other grid keys with --where: {', '.join(free)}")
 
     points = [p for p in summary["points"] if all(p["point"].get(k) == v for k, v in where.items())]
     metrics = args.metric or sorted({m for p in points for m in p["metrics"]})
@@ -73,7 +82,9 @@ def main():
         ax.set_xlabel(args.x)
         ax.set_ylabel(metric)
         n = summary.get("replications")
-        ax.set_title(f"{summary['sweep']}: mean of {n} replications, 95% CI")
+        fixed = ", ".join(f"{k}={v}" for k, v in where.items())
+        ax.set_title(f"{summary['sweep']}: mean of {n} replications, 95% CI" + (f"\n{fixed}" if fixed else ""),
+                     fontsize=10)
         if args.logx:
             ax.set_xscale("log")
         if args.logy:
@@ -82,8 +93,11 @@ def main():
             ax.legend()
         ax.grid(True, alpha=0.3)
         fig.tight_layout()
-        safe = "".join(c if c.isalnum() or c in "._-" else "_" for c in metric)
-        path = os.path.join(args.out, f"{summary['sweep']}_{safe}.png")
+        if args.name:
+            stem = args.name if len(metrics) == 1 else f"{safe_name(args.name)}_{safe_name(metric)}"
+        else:
+            stem = figure_stem(summary["sweep"], metric, where)
+        path = os.path.join(args.out, stem + ".png")
         fig.savefig(path, dpi=110)
         plt.close(fig)
         print(path)

@@ -9,7 +9,10 @@ small multiples: one panel per value of --y, the metric against --x with 95% bar
 
 Keys are the sweep's grid keys as written in "point"; M is a dotted path into the run's
 metrics (booleans count as rates). Other swept keys must be fixed with --where (an error
-lists their values). Writes DIR/NAME.png (default: SWEEP_M_map or SWEEP_M_multiples).
+lists their values). Writes DIR/NAME.png, by default
+SWEEP_M[_KEY=VALUE...]_map.png or ..._multiples.png: SWEEP is the sweep's name (from
+sweep.json beside RESULTS.jsonl), the --where values are part of the name (so two slices
+never overwrite each other), the same scheme as scripts/plot_sweep.py.
 """
 import argparse
 import json
@@ -23,7 +26,7 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from plot_stats import die, load_results, mean_ci, metric  # noqa: E402
+from plot_stats import die, figure_stem, load_results, mean_ci, metric, sweep_name  # noqa: E402
 
 
 def same(a, b):
@@ -90,7 +93,7 @@ def main():
         die(f"plot_sweep_map.py: {a.results}: key 'metrics.{a.metric}': no numeric values")
     stats = {k: mean_ci(v) for k, v in cells.items()}
     reps = max(s[2] for s in stats.values())
-    sweep = runs[0].get("experiment", "sweep")
+    sweep = sweep_name(a.results, runs)
     fixed = ", ".join(f"{k}={label(v)}" for k, v in where.items())
     if a.style == "heatmap":
         fig, ax = plt.subplots(figsize=(max(7.0, 1.2 + 1.1 * len(xs)), 1.6 + 0.6 * len(ys)))
@@ -135,8 +138,8 @@ def main():
     fig.suptitle(f"{sweep}: {a.metric}" + (f" ({fixed})" if fixed else "") + f"\n{note}", fontsize=9)
     fig.tight_layout()
     os.makedirs(a.out, exist_ok=True)
-    safe = a.metric.replace(".", "_")
-    out = os.path.join(a.out, (a.name or f"{sweep}_{safe}_{'map' if a.style == 'heatmap' else 'multiples'}") + ".png")
+    stem = a.name or figure_stem(sweep, a.metric, where, "map" if a.style == "heatmap" else "multiples")
+    out = os.path.join(a.out, stem + ".png")
     fig.savefig(out, dpi=110)
     print(out)
 

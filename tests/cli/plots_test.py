@@ -1,7 +1,10 @@
 #!/usr/bin/python3
 """The plotting scripts on small real and synthetic inputs: each writes its PNG (a real
 image, not empty), and bad input exits 2 with a message naming the file and the key;
-takeover_shape.py reads figure 7.8's shape from the two takeover experiments.
+takeover_shape.py reads figure 7.8's shape from the two takeover experiments; sweep plots
+name their files after the sweep, the metric and the --where values (two slices never
+overwrite each other); scripts/figures.sh plots one existing input into a folder of its
+own and refuses to write docs/figures without --update-docs.
 
     /usr/bin/python3 tests/cli/plots_test.py GREMLINS SOURCE_DIR
 """
@@ -99,6 +102,37 @@ expect_png("plot_sweep_map heatmap", [os.path.join(scripts, "plot_sweep_map.py")
 expect_png("plot_sweep_map multiples", [os.path.join(scripts, "plot_sweep_map.py"), res, "--x", "alliance.delta_slow_per_s",
                                         "--y", "alliance.psi_s", "--where", "alliance.phi_s=60", "--metric", "task_done",
                                         "--style", "multiples", "--out", work, "--name", "mult"], ["mult.png"])
+
+# File names: SWEEP_METRIC[_KEY=VALUE...][_STYLE], the sweep's name from sweep.json.
+names = os.path.join(work, "names")
+for w in ("5", "10"):
+    run([py, os.path.join(scripts, "plot_sweep.py"), os.path.join(work, "sw", "summary.json"), "--x",
+         "alliance.delta_slow_per_s", "--lines", "alliance.phi_s", "--where", f"alliance.psi_s={w}", "--metric",
+         "class_activations", "--out", names])
+    run([py, os.path.join(scripts, "plot_sweep_map.py"), res, "--x", "alliance.delta_slow_per_s", "--y", "alliance.phi_s",
+         "--where", f"alliance.psi_s={w}", "--metric", "takeover_time_s", "--out", names])
+want = {f"tiny_class_activations_alliance.psi_s={w}.png" for w in ("5", "10")} | \
+       {f"tiny_takeover_time_s_alliance.psi_s={w}_map.png" for w in ("5", "10")}
+got = set(os.listdir(names)) if os.path.isdir(names) else set()
+if got != want:
+    failures.append(f"sweep plot names: expected {sorted(want)}, got {sorted(got)}")
+
+# figures.sh plots an existing result into a folder given on its command line.
+dt = os.path.join(work, "dt.json")
+with open(dt, "w") as f:
+    f.write(run([gremlins, "run", os.path.join(ex, "docking-trials.json"), "--set", "trials=10"], check=True).stdout)
+figs = os.path.join(work, "figs")
+env = dict(os.environ, GREMLINS_BIN=gremlins)
+r = run(["bash", os.path.join(scripts, "figures.sh"), "docking", "--from", dt, "--out", figs], env=env)
+if r.returncode != 0 or sorted(os.listdir(figs) if os.path.isdir(figs) else []) != ["docking-fig79.md", "docking-fig79.png"]:
+    failures.append(f"figures.sh docking --from: exit {r.returncode}: {r.stderr.strip()[-300:]}")
+r = run(["bash", os.path.join(scripts, "figures.sh"), "docking", "--from", dt, "--out", os.path.join(src, "docs", "figures")],
+        env=env)
+if r.returncode != 2 or "--update-docs" not in r.stderr:
+    failures.append(f"figures.sh into docs/figures without --update-docs: expected exit 2, got {r.returncode}: {r.stderr}")
+r = run(["bash", os.path.join(scripts, "figures.sh"), "mac", "--from", dt, "--out", figs], env=env)
+if r.returncode != 2:
+    failures.append(f"figures.sh mac from one file: expected exit 2, got {r.returncode}")
 
 # Refined: reset at the stage-5 report (84 s), then delta_slow / 1.4. Thesis readings: no
 # reset after the first board, 91.8 % of theta at the stage-4 report (90 s), delta_slow / 3.
