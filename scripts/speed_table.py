@@ -22,6 +22,11 @@ QUICK = [
     ("figure 7.9: 200 docking missions", ["experiments/docking-trials.json", "--set", "trials=200", "--seed", "7"]),
     ("1000 observers claim a stalled class", ["experiments/alliance-takeover.json", "--set", "observers=1000"]),
     ("a 30-robot team forms its chain", ["experiments/team-mission.json", "--set", "robots=30"]),
+    ("the 30-robot team with the climbing faults off",
+     ["experiments/team-mission.json", "--set", "robots=30"] +
+     [a for f in ("lift_jam_per_move", "shaft_coupling_per_move", "opto_miss_per_limit", "bumper_snag_per_contact",
+                  "coupling_disengage_per_drive", "stair_switch_stuck_per_event")
+      for a in ("--set", f"climb_params.faults.{f}=0")]),
     ("a 50-robot team forms its chain", ["experiments/team-mission.json", "--set", "robots=50"]),
     ("a 100-robot team forms its chain", ["experiments/team-mission.json", "--set", "robots=100"]),
     ("1000 climbing trials on 2 threads", ["experiments/climb-trials.json", "--set", "trials=1000", "--set", "threads=2"]),
@@ -57,7 +62,7 @@ def main():
         d = run(b, args)
         m, t = d["metrics"], d["timing"]
         res = m.get("result", "-")
-        cmd = "gremlins run " + " ".join(args)
+        cmd = "gremlins run " + " ".join(args).replace("--set climb_params.faults.", "--set $f.")
         print(f"| {label} | `{cmd.strip()}` | {res} | {t['wall_s']:.2f} | {t.get('cpu_s', float('nan')):.2f} | "
               f"{rtf(t, 'real_time_factor')} ({rtf(t, 'real_time_factor_cpu')}) |")
     print("\nThe mission against team size (`experiments/mission.json`, medium mac, bit-level PHY, "
