@@ -161,6 +161,19 @@ def check_page(browser, page, trace_path, trace_mod, shot, label):
         failures.append(f"{label}: playing 1.5 s at speed 4 moved time from {t0} to {played['t']}")
     if played["fps"] > 31:
         failures.append(f"{label}: {played['fps']} drawings in a second, more than 30")
+    # "#t=SECONDS" in the URL: a change of it seeks, and a page loaded with it opens there
+    at = round(t0 + (t1 - t0) / 3, 3)
+    browser.eval("location.hash = '#t=%r'; 0" % at)
+    time.sleep(0.2)
+    got = browser.eval("gremlinsReplay.time()")
+    if abs(got - at) > 1e-6:
+        failures.append(f"{label}: after location.hash = '#t={at}' the page is at t = {got}")
+    browser.events.clear()
+    browser.call("Page.reload", {})
+    browser.wait_event("Page.loadEventFired")
+    got = browser.eval("gremlinsReplay.time()")
+    if abs(got - at) > 1e-6:
+        failures.append(f"{label}: loaded with '#t={at}', the page opened at t = {got}")
     # a frame in the middle for the screenshot
     browser.eval("gremlinsReplay.seek(%r); 0" % ((t0 + t1) / 2))
     png = browser.call("Page.captureScreenshot", {"format": "png"})["data"]
