@@ -380,6 +380,9 @@ def mission_sobol(a):
                 [[key_label(k, ranges), index_cell(v, "first"), index_cell(v, "total")] for k, v in c.items()],
                 ["---"] * 3)
     runs = results(a.inputs[1]) if len(a.inputs) > 1 else []
+    # The docking-class counter, under its name before and since it was named for what it counts.
+    fa = "failed_attempts" if "failed_attempts" in block or any("failed_attempts" in r["metrics"] for r in runs[:1]) \
+        else "failed_class_activations"
     key = "alliance.delta_fast_per_s"
     if runs and key in ranges:
         lo, hi = ranges[key]["lo"], ranges[key]["hi"]
@@ -393,14 +396,14 @@ def mission_sobol(a):
         rows = [["runs"] + [str(len(g)) for g in groups],
                 ["chain_time_s (s)"] + [num(mean(g, "chain_time_s")) for g in groups],
                 ["docking_time_s (s)"] + [num(mean(g, "docking_time_s")) for g in groups],
-                ["failed_attempts"] + [num(mean(g, "failed_attempts")) for g in groups]]
+                [fa] + [num(mean(g, fa)) for g in groups]]
         out += ["", "Means over every run, by delta_fast (/s):", ""]
         out += table(["delta_fast_per_s"] + [f"{label(round(lo + i * step, 6))}-{label(round(lo + (i + 1) * step, 6))}"
                                              for i in range(bins)], rows)
         done = sum(1 for r in runs if r["metrics"].get("result") == "done")
         out += ["", f"{len(runs)} runs, {s.get('failed')} failed, {done} with the result \"done\" (chain formed)."]
     lines = []
-    for m in ("docking_time_s", "failed_attempts"):
+    for m in ("docking_time_s", fa):
         b = block.get(m)
         if isinstance(b, dict) and "nulls" not in b:
             lines.append(f"{m} {brief(b)}")
