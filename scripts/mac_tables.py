@@ -229,7 +229,7 @@ def election_window(b):
                     "--set=mac.join_scheme=thesis", "--set=duration_s=1200", f"--run={r}"])["metrics"]
         thesis.append((m["formed"], m["leaders_elected"]))
     ok = sorted(t for t in times if t is not None)
-    rows = [["adaptive (default)", f"{sum(t is not None for t in times)} of 10",
+    rows = [["bursts (default)", f"{sum(t is not None for t in times)} of 10",
              f3(statistics.median(ok)) if ok else "-", " ".join(f"{t:.0f}" for t in ok), " ".join(map(str, leaders))],
             ["thesis, duration_s 1200", f"{sum(f for f, _ in thesis)} of 3", "-", "-", " ".join(str(l) for _, l in thesis)]]
     block("election, 100 robots powered within 1 s (ring, 30 dB)",
