@@ -170,6 +170,10 @@ void TeamRecorder::board_received(RobotId r, RobotId from, des::Time t) {
   for (auto* o : forward) o->board_received(r, from, t);
 }
 void TeamRecorder::powered(RobotId r, bool on, des::Time t) {
+  if (on) {
+    if (r >= powered_on_.size()) powered_on_.resize(static_cast<std::size_t>(r) + 1);
+    powered_on_[r] = t;
+  }
   for (auto* o : forward) o->powered(r, on, t);
 }
 void TeamRecorder::stopped_leading(RobotId r, des::Time t) {
@@ -182,6 +186,18 @@ std::vector<double> TeamRecorder::frame_periods_s(std::int64_t members) const {
   for (const auto& p : periods_)
     if (members < 0 || p.members == static_cast<std::size_t>(members))
       out.push_back(p.length.to_seconds());
+  return out;
+}
+
+std::vector<double> TeamRecorder::join_delays_s(RobotId leader,
+                                                const std::vector<RobotId>& members) const {
+  std::vector<std::optional<des::Time>> added(powered_on_.size());
+  for (const auto& e : additions)
+    if (e.a == leader && e.b < added.size()) added[e.b] = e.t;
+  std::vector<double> out;
+  for (const RobotId r : members)
+    if (r < added.size() && added[r] && powered_on_[r] && *added[r] >= *powered_on_[r])
+      out.push_back((*added[r] - *powered_on_[r]).to_seconds());
   return out;
 }
 

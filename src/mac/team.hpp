@@ -132,6 +132,12 @@ class TeamRecorder : public MacObserver {
   // before the first: O(1).
   std::optional<double> mean_frame_period_s() const;
   std::size_t frame_period_count() const { return periods_.size(); }
+  // Each robot's join delay (s): from its latest power-on to the latest time `leader`
+  // added it, for each robot of `members` in that order (the election's per-robot join
+  // time: with `members` the final team, the join that put it there). A robot never
+  // powered on, never added by `leader`, or added only before its latest power-on is
+  // skipped.
+  std::vector<double> join_delays_s(RobotId leader, const std::vector<RobotId>& members) const;
   // The latest period recorded (the one the latest frame closed, if it closed one).
   std::optional<double> latest_frame_period_s() const {
     if (periods_.empty()) return std::nullopt;
@@ -148,7 +154,8 @@ class TeamRecorder : public MacObserver {
     des::Time t;
     std::size_t members = 0;
   };
-  std::vector<Latest> latest_;  // by robot id
+  std::vector<Latest> latest_;                        // by robot id
+  std::vector<std::optional<des::Time>> powered_on_;  // latest power-on, by robot id
   std::vector<Period> periods_;
   des::Time period_sum_;  // of periods_
   Latest& latest(RobotId r);

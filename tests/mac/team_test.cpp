@@ -64,5 +64,30 @@ TEST(TeamRecorder, InterleavedLeadersEachKeepTheirOwnPeriods) {
   EXPECT_EQ(rec.frame_periods_s(-1), (std::vector<double>{1, 1.25, 1, 1}));
 }
 
+// Join delays: from each robot's latest power-on to the latest time the given leader
+// added it; a robot added only by another leader, only before its latest power-on, or
+// never powered on, is skipped.
+TEST(TeamRecorder, JoinDelaysRunFromPowerOnToTheLatestAdditionByTheLeader) {
+  using des::Time;
+  TeamRecorder rec;
+  rec.powered(0, true, Time::s(0));
+  rec.powered(1, true, Time::s(2));
+  rec.powered(2, true, Time::s(4));
+  rec.powered(3, true, Time::s(6));
+  rec.member_added(0, 1, Time::s(5));
+  rec.member_added(0, 2, Time::s(9));
+  rec.member_removed(0, 2, Time::s(10));
+  rec.member_added(0, 2, Time::s(14));  // rejoined: the latest addition counts
+  rec.member_added(3, 1, Time::s(20));  // another leader's team: not robot 0's
+  rec.powered(1, false, Time::s(30));
+  rec.powered(1, true, Time::s(31));
+  rec.member_added(0, 1, Time::ms(32500));  // after a power cycle: from the new power-on
+  EXPECT_EQ(rec.join_delays_s(0, {1, 2}), (std::vector<double>{1.5, 10}));
+  EXPECT_EQ(rec.join_delays_s(0, {2, 3, 7}), (std::vector<double>{10}));
+  EXPECT_EQ(rec.join_delays_s(3, {1}), std::vector<double>{});  // before its power cycle
+  rec.member_added(3, 1, Time::s(40));
+  EXPECT_EQ(rec.join_delays_s(3, {1}), (std::vector<double>{9}));
+}
+
 }  // namespace
 }  // namespace gremlins::mac

@@ -113,6 +113,11 @@ class ElectionExperiment final : public TypedExperiment<ElectionConfig> {
     out.metrics["frame_period_s"] = distribution_json(periods);
     out.metrics["final_members"] =
         team.leader() >= 0 ? team.mac(team.leader()).members().size() : 0;
+    // Each member of the final team: its power-up to the join that put it there.
+    auto delays = team.leader() >= 0 ? rec.join_delays_s(static_cast<mac::RobotId>(team.leader()),
+                                                         team.mac(team.leader()).members())
+                                     : std::vector<double>{};
+    out.metrics["join_delay_s"] = distribution_json(delays);
     out.metrics["kernel_events"] = sim.stats().executed;
     out.metrics["id_bytes"] = team.params().id_bytes;  // as run ("auto" resolved)
     const double simulated = sim.now().to_seconds();
