@@ -9,7 +9,8 @@
 #       (default out/figures). RESULTS is the folder run_study.sh writes; with one NAME it
 #       may instead be that NAME's own input: a sweep folder (observers, tau-mac,
 #       impatience, tasks, phold, ishigami, ishigami-morris, takeover-sobol, mission-sobol,
-#       impatience-scale, climb-length), a trace (alliance, climb-lifts, mission) or a result document
+#       impatience-scale, climb-length, election-scale, detection-scale), a trace (alliance,
+#       climb-lifts, mission) or a result document
 #       (climb-times, docking). The alliance table needs the result document too, so it is
 #       left out when --from is a trace.
 #   bash scripts/figures.sh --run NAME... [--from RESULTS] [--out DIR]
@@ -43,7 +44,8 @@ PY=/usr/bin/python3
 
 # NAME -> the files it writes in DIR (the order is the order of no NAME).
 NAMES=(alliance observers tau-mac impatience tasks phold ishigami ishigami-morris takeover-sobol mission-sobol
-       climb-times climb-lifts mac docking mission replay impatience-scale climb-length replay-scale)
+       climb-times climb-lifts mac docking mission replay impatience-scale climb-length replay-scale
+       election-scale detection-scale)
 declare -A OUTPUTS=(
   [alliance]="alliance-takeover-active.png alliance-takeover-motivation.png alliance-takeover.md"
   [observers]="sweep-alliance-observers_class_activations.png sweep-alliance-observers.md"
@@ -63,6 +65,8 @@ declare -A OUTPUTS=(
   [replay]="replay-synthetic.png replay-climb.png"
   [climb-length]="climb-length.png climb-length.json"
   [replay-scale]="replay-robots-3.png replay-robots-30.png replay-robots-100.png"
+  [election-scale]="election-scale-formation.png election-scale-members.png election-scale.md"
+  [detection-scale]="detection-scale-tradeoff.png detection-scale-latency.png detection-scale.md"
   [impatience-scale]="impatience-scale-chain-formed.png impatience-scale-chain-time-s.png impatience-scale-failed-class-activations.png impatience-scale-takeovers.png impatience-scale-redundant-activations.png impatience-scale-docking-overlap-s.png impatience-scale-charge-ah.png impatience-scale.md"
 )
 # NAME -> what it reads from RESULTS (as scripts/run_study.sh writes it).
@@ -86,6 +90,8 @@ declare -A INPUTS=(
   [impatience-scale]="study-impatience-scale-quick/"
   [climb-length]="study-climb-length/"
   [replay-scale]="replay-scale/"
+  [election-scale]="study-election-scale/"
+  [detection-scale]="study-detection-scale/"
 )
 
 all_outputs() { for n in "${NAMES[@]}"; do echo ${OUTPUTS[$n]}; done; }
@@ -253,6 +259,14 @@ fig_climb_length() {
 fig_replay_scale() {
   local d; d=$(input replay-scale replay-scale)
   for n in 3 30 100; do cp "$d/replay-robots-$n.png" "$F/"; done
+}
+fig_election_scale() {
+  local s; s=$(input election-scale study-election-scale)
+  $PY scripts/plot_mac_scale.py "$s" "$F"
+}
+fig_detection_scale() {
+  local s; s=$(input detection-scale study-detection-scale)
+  $PY scripts/plot_mac_scale.py "$s" "$F"
 }
 fig_replay() {
   local page syn cl; syn=$(input replay synthetic.trace); cl=$(input replay climb.trace)

@@ -12,7 +12,9 @@
 #   --quick        the same runs made small (fewer trials, at most 2 replications, at most
 #                  32 Sobol' samples): a smoke test whose numbers are not the documents'.
 #   --all          every NAME (about 10 minutes on 2 cores; the two Sobol' studies and the
-#                  impatience study most of it).
+#                  impatience study most of it), except that election-scale and
+#                  detection-scale run their full files, hours of CPU (docs/mac.md): use
+#                  --quick, or name the others.
 #
 # Sweeps use --jobs ${GREMLINS_JOBS:-2}. Each NAME's runs are also the plain commands in
 # its function below: run them by hand with your own --out and point figures.sh --from at
@@ -24,7 +26,8 @@ PY=/usr/bin/python3
 JOBS=${GREMLINS_JOBS:-2}
 
 NAMES=(alliance observers tau-mac impatience tasks phold ishigami ishigami-morris takeover-sobol mission-sobol
-       climb-times climb-lifts mac docking mission replay impatience-scale climb-length replay-scale)
+       climb-times climb-lifts mac docking mission replay impatience-scale climb-length replay-scale
+       election-scale detection-scale)
 # NAME -> what it writes into RESULTS (the names scripts/figures.sh reads).
 declare -A WRITES=(
   [alliance]="alliance-takeover.trace alliance-takeover.json"
@@ -46,6 +49,8 @@ declare -A WRITES=(
   [impatience-scale]="study-impatience-scale-quick/"
   [climb-length]="study-climb-length/"
   [replay-scale]="replay-scale/"
+  [election-scale]="study-election-scale/"
+  [detection-scale]="study-detection-scale/"
 )
 
 usage() { sed -n '2,/^set -euo/p' "$0" | sed '$d' | sed 's/^# \{0,1\}//'; }
@@ -155,6 +160,19 @@ run_replay_scale() {
   $PY scripts/replay_figures.py "$O/replay-scale" --gremlins "$G"
   rm -rf "$O/replay-scale/runs"
 }
+
+# Election and failure detection at scale (docs/mac.md, "Election and detection at scale:
+# the studies"): --quick runs the quick files (about 1 and 3 minutes on 2 cores); the full
+# files (hours of CPU: docs/mac.md gives the estimate and the mpirun line) only without
+# --quick. Either goes to study-{election,detection}-scale/, which figures.sh reads.
+mac_scale() {
+  local f=experiments/study-$1-scale.json
+  [ $QUICK = 0 ] || f=experiments/study-$1-scale-quick.json
+  rm -rf "$O/study-$1-scale"
+  "$G" sweep "$f" --jobs "$JOBS" --out "$O/study-$1-scale" --quiet
+}
+run_election_scale() { mac_scale election; }
+run_detection_scale() { mac_scale detection; }
 
 for n in "${names[@]}"; do
   echo "== $n" >&2

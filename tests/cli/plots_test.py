@@ -171,6 +171,31 @@ expect_png("plot_sensitivity morris", [os.path.join(scripts, "plot_sensitivity.p
                                        os.path.join(work, "mo", "summary.json"), "--out", work],
            ["tiny-morris_morris_y.png"])
 
+# plot_mac_scale on tiny election and failure-detection sweeps (the study files' axes, two
+# small team sizes): its PNGs and its table, one row per point.
+for kind, base, grid, pngs in [
+        ("election", "election.json",
+         {"robots": [3, 5], "power_up": ["sequential", "window"], "mac.join_scheme": ["bursts", "thesis"]},
+         ["election-scale-formation.png", "election-scale-members.png"]),
+        ("detection", "failure-detection.json",
+         {"robots": [3, 5], "mac.missed_polls": [1, 2], "victim": ["follower", "leader"], "trials": [2]},
+         ["detection-scale-tradeoff.png", "detection-scale-latency.png"])]:
+    sf = os.path.join(work, f"mac-{kind}.json")
+    with open(sf, "w") as f:
+        json.dump({"sweep": f"tiny-{kind}", "base": os.path.join(ex, base), "grid": grid, "replications": 2,
+                   "base_overrides": {"duration_s": 300}}, f)
+    sd = os.path.join(work, f"mac-{kind}")
+    run([gremlins, "sweep", sf, "--out", sd, "--quiet", "--jobs", "2"], check=True)
+    expect_png(f"plot_mac_scale {kind}", [os.path.join(scripts, "plot_mac_scale.py"), sd, work], pngs)
+    table = os.path.join(work, f"{kind}-scale.md")
+    rows = [l for l in open(table) if l.startswith("| ") and not l.startswith("| ---")] if os.path.exists(table) else []
+    if len(rows) != 1 + 8:
+        failures.append(f"plot_mac_scale {kind}: expected a header and 8 rows in {table}, got {len(rows)}")
+expect_bad("plot_mac_scale on another kind", [os.path.join(scripts, "plot_mac_scale.py"), os.path.join(work, "mo"), work],
+           "expected ok runs of one kind, election or failure-detection")
+expect_bad("plot_mac_scale without results", [os.path.join(scripts, "plot_mac_scale.py"), work + "/none", work],
+           "no such file")
+
 for f in failures:
     print("FAIL", f)
 print(f"plots: {len(failures)} failures")
