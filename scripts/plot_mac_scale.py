@@ -153,6 +153,7 @@ def election(docs, out):
                     color=f"C{SCHEMES.index(scheme) if scheme in SCHEMES else 3}", label=scheme)
         ax.axhline(nmax - 1, color="k", lw=0.6, ls=":")
         ax.set_xscale("symlog", linthresh=10)
+        ax.set_xlim(left=0)
         ax.set_xlabel("simulated time (s)")
         ax.set_ylabel("members of the leader's team")
         ax.set_title(f"N = {nmax}, power-up {up}, {layouts[0]}, ar_tdma, replication 0", fontsize=9)
@@ -200,7 +201,7 @@ def detection(docs, out):
                         xs.append(ci(runs, "false_removals_per_robot_hour")[0])
                         m, h, _ = ci(runs, "detection_latency_s.mean")
                         ys.append(m), hs.append(h)
-                    ax.errorbar(xs, ys, yerr=hs, fmt="o-", color=f"C{a}", ls=["-", "--", ":"][b % 3],
+                    ax.errorbar(xs, ys, yerr=hs, fmt="o", color=f"C{a}", ls=["-", "--", ":"][b % 3],
                                 ms=3, capsize=2, lw=1, label=f"N={n}, {snr:g} dB")
                     ax.annotate(f"k={mps[0]}", (xs[0], ys[0]), fontsize=5)
             ax.set_xscale("symlog", linthresh=0.1)
@@ -256,7 +257,7 @@ def detection(docs, out):
                  fmt(*ci(runs, "predicted_detection_latency_s.mean")),
                  fmt(*ci(runs, "detection_latency_frames.mean"), digits=2),
                  fmt(*ci(runs, "false_removals_per_robot_hour"), digits=2),
-                 fmt(*ci(runs, "false_leader_losses")), fmt(*ci(runs, rf))]
+                 fmt(*ci(runs, "false_leader_losses")), fmt(*ci(runs, rf)) if k[1] == "leader" else "-"]
         rows.append(f"| {' | '.join(f'{x:g}' if isinstance(x, float) else str(x) for x in k)} | "
                     + " | ".join(cells) + " |")
     return [f"## Failure detection at scale ({len(docs)} runs; mean ± 95 % interval (n runs with a value))",
