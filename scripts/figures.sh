@@ -42,10 +42,9 @@ cd "$(dirname "$0")/.."
 G=${GREMLINS_BIN:-build/apps/gremlins}
 PY=/usr/bin/python3
 
+# NAMES and RESULTS (what each NAME reads from a results folder): scripts/studies.sh.
+source scripts/studies.sh
 # NAME -> the files it writes in DIR (the order is the order of no NAME).
-NAMES=(alliance observers tau-mac impatience tasks phold ishigami ishigami-morris takeover-sobol mission-sobol
-       climb-times climb-lifts mac docking mission replay impatience-scale climb-length replay-scale
-       election-scale detection-scale)
 declare -A OUTPUTS=(
   [alliance]="alliance-takeover-active.png alliance-takeover-motivation.png alliance-takeover.md"
   [observers]="sweep-alliance-observers_class_activations.png sweep-alliance-observers.md"
@@ -69,30 +68,6 @@ declare -A OUTPUTS=(
   [detection-scale]="detection-scale-tradeoff.png detection-scale-latency.png detection-scale.md"
   [impatience-scale]="impatience-scale-chain-formed.png impatience-scale-chain-time-s.png impatience-scale-failed-class-activations.png impatience-scale-takeovers.png impatience-scale-redundant-activations.png impatience-scale-docking-overlap-s.png impatience-scale-charge-ah.png impatience-scale.md"
 )
-# NAME -> what it reads from RESULTS (as scripts/run_study.sh writes it).
-declare -A INPUTS=(
-  [alliance]="alliance-takeover.trace alliance-takeover.json"
-  [observers]="sweep-alliance-observers/"
-  [tau-mac]="sweep-alliance-tau-mac/"
-  [impatience]="sweep-alliance-impatience/"
-  [tasks]="sweep-alliance-tasks/"
-  [phold]="sweep-phold/"
-  [ishigami]="ishigami-sobol/"
-  [ishigami-morris]="ishigami-morris/"
-  [takeover-sobol]="alliance-takeover-sobol/"
-  [mission-sobol]="mission-sobol/"
-  [climb-times]="climb-trials.json"
-  [climb-lifts]="climb.trace"
-  [mac]="sweep-mac-frame-n/ sweep-mac-detection-n/"
-  [docking]="docking-trials.json"
-  [mission]="mission.trace"
-  [replay]="synthetic.trace climb.trace"
-  [impatience-scale]="study-impatience-scale-quick/"
-  [climb-length]="study-climb-length/"
-  [replay-scale]="replay-scale/"
-  [election-scale]="study-election-scale/"
-  [detection-scale]="study-detection-scale/"
-)
 
 all_outputs() { for n in "${NAMES[@]}"; do echo ${OUTPUTS[$n]}; done; }
 usage() { sed -n '2,/^set -euo/p' "$0" | sed '$d' | sed 's/^# \{0,1\}//'; }
@@ -103,7 +78,7 @@ names=()
 while [ $# -gt 0 ]; do
   case "$1" in
     -h|--help) usage; exit 0 ;;
-    --list) for n in "${NAMES[@]}"; do echo "$n: reads ${INPUTS[$n]}; writes ${OUTPUTS[$n]}"; done; exit 0 ;;
+    --list) for n in "${NAMES[@]}"; do echo "$n: reads ${RESULTS[$n]}; writes ${OUTPUTS[$n]}"; done; exit 0 ;;
     --check) exec $PY scripts/figure_tables.py check --expect $(all_outputs) ;;
     --sync) exec $PY scripts/figure_tables.py sync ;;
     --quick) QUICK=1 ;;
@@ -136,7 +111,7 @@ DIRECT=0
 if [ -f "$FROM" ] || { [ -d "$FROM" ] && [ -f "$FROM/results.jsonl" ]; }; then
   [ $RUN = 0 ] || die "--run writes a results folder; --from $FROM is a single input"
   [ ${#names[@]} = 1 ] || die "--from $FROM is one input: name the one figure it is for"
-  case "${names[0]}" in mac|replay) die "${names[0]} reads ${INPUTS[${names[0]}]}: give --from the results folder holding them" ;; esac
+  case "${names[0]}" in mac|replay) die "${names[0]} reads ${RESULTS[${names[0]}]}: give --from the results folder holding them" ;; esac
   [ $DOCS = 0 ] || die "--update-docs plots from a whole results folder (bash scripts/run_study.sh)"
   DIRECT=1
 fi

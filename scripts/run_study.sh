@@ -25,33 +25,7 @@ G=${GREMLINS_BIN:-build/apps/gremlins}
 PY=/usr/bin/python3
 JOBS=${GREMLINS_JOBS:-2}
 
-NAMES=(alliance observers tau-mac impatience tasks phold ishigami ishigami-morris takeover-sobol mission-sobol
-       climb-times climb-lifts mac docking mission replay impatience-scale climb-length replay-scale
-       election-scale detection-scale)
-# NAME -> what it writes into RESULTS (the names scripts/figures.sh reads).
-declare -A WRITES=(
-  [alliance]="alliance-takeover.trace alliance-takeover.json"
-  [observers]="sweep-alliance-observers/"
-  [tau-mac]="sweep-alliance-tau-mac/"
-  [impatience]="sweep-alliance-impatience/"
-  [tasks]="sweep-alliance-tasks/"
-  [phold]="sweep-phold/"
-  [ishigami]="ishigami-sobol/"
-  [ishigami-morris]="ishigami-morris/"
-  [takeover-sobol]="alliance-takeover-sobol/"
-  [mission-sobol]="mission-sobol/"
-  [climb-times]="climb-trials.json"
-  [climb-lifts]="climb.trace"
-  [mac]="sweep-mac-frame-n/ sweep-mac-detection-n/"
-  [docking]="docking-trials.json"
-  [mission]="mission.trace"
-  [replay]="synthetic.trace climb.trace"
-  [impatience-scale]="study-impatience-scale-quick/"
-  [climb-length]="study-climb-length/"
-  [replay-scale]="replay-scale/"
-  [election-scale]="study-election-scale/"
-  [detection-scale]="study-detection-scale/"
-)
+source scripts/studies.sh
 
 usage() { sed -n '2,/^set -euo/p' "$0" | sed '$d' | sed 's/^# \{0,1\}//'; }
 
@@ -61,7 +35,7 @@ names=()
 while [ $# -gt 0 ]; do
   case "$1" in
     -h|--help) usage; exit 0 ;;
-    --list) for n in "${NAMES[@]}"; do echo "$n: ${WRITES[$n]}"; done; exit 0 ;;
+    --list) for n in "${NAMES[@]}"; do echo "$n: ${RESULTS[$n]}"; done; exit 0 ;;
     --quick) QUICK=1 ;;
     --all) names+=("${NAMES[@]}") ;;
     --out) [ $# -ge 2 ] || { echo "run_study.sh: --out needs a folder" >&2; exit 2; }; OUT=$2; shift ;;
@@ -73,7 +47,7 @@ while [ $# -gt 0 ]; do
 done
 [ ${#names[@]} -gt 0 ] || { echo "run_study.sh: name a study (bash scripts/run_study.sh --list) or --all" >&2; exit 2; }
 for n in "${names[@]}"; do
-  [ -n "${WRITES[$n]:-}" ] || { echo "run_study.sh: unknown study '$n' (bash scripts/run_study.sh --list)" >&2; exit 2; }
+  [ -n "${RESULTS[$n]:-}" ] || { echo "run_study.sh: unknown study '$n' (bash scripts/run_study.sh --list)" >&2; exit 2; }
 done
 [ -n "$OUT" ] || { if [ $QUICK = 1 ]; then OUT=out/studies-quick; else OUT=out/studies; fi; }
 [ -x "$G" ] || { echo "run_study.sh: no gremlins binary at $G (build first, or set GREMLINS_BIN)" >&2; exit 2; }
@@ -178,7 +152,7 @@ for n in "${names[@]}"; do
   echo "== $n" >&2
   t0=$(date +%s)
   "run_${n//-/_}" >/dev/null
-  for f in ${WRITES[$n]}; do [ -e "$O/$f" ] || { echo "run_study.sh: $n did not write $O/$f" >&2; exit 1; }; done
-  echo "   $(( $(date +%s) - t0 )) s: $O/{${WRITES[$n]// /,}}" >&2
+  for f in ${RESULTS[$n]}; do [ -e "$O/$f" ] || { echo "run_study.sh: $n did not write $O/$f" >&2; exit 1; }; done
+  echo "   $(( $(date +%s) - t0 )) s: $O/{${RESULTS[$n]// /,}}" >&2
 done
 echo "results in $O (plot them: bash scripts/figures.sh ${names[*]} --from $O --out DIR)" >&2
