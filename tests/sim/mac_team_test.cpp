@@ -41,6 +41,24 @@ TEST(MacTeam, AutoIdBytesTakeOneByteUpTo255RobotsAndTwoAbove) {
   EXPECT_NE(resolve_error("frame", {{"mac", {{"id_bytes", 3}}}}), "");
 }
 
+TEST(MacTeam, JoinSchemeUnderSyncAssignedIsWarnedAndReportedAsRun) {
+  for (const char* kind : {"frame", "election", "failure-detection"}) {
+    const auto* k = builtin_registry().find(kind);
+    ASSERT_NE(k, nullptr);
+    const Json sa = {{"mac", {{"schedule", "sync_assigned"}, {"join_scheme", "adaptive"}}}};
+    const auto w = k->overridden(sa);
+    ASSERT_EQ(w.size(), 1u) << kind;
+    EXPECT_EQ(w[0].rfind("mac.join_scheme:", 0), 0u) << w[0];
+    EXPECT_TRUE(k->overridden({{"mac", {{"join_scheme", "adaptive"}}}}).empty()) << kind;
+    EXPECT_TRUE(k->overridden({{"mac", {{"schedule", "sync_assigned"}}}}).empty()) << kind;
+  }
+  mac::MacParams m;
+  m.join_scheme = mac::JoinScheme::adaptive;
+  EXPECT_EQ(join_scheme_used(m), "adaptive");
+  m.schedule = mac::Schedule::sync_assigned;
+  EXPECT_EQ(join_scheme_used(m), "sync_assigned");
+}
+
 TEST(MacTeam, ListenTimeNotAboveTheLongestSilenceIsRejectedAtResolveTime) {
   // the first version's defaults: 0.5 s against 8 jitter slots of 73.8 ms
   const std::string e =

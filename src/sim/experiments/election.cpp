@@ -28,6 +28,9 @@ struct ElectionConfig {
 class ElectionExperiment final : public TypedExperiment<ElectionConfig> {
  public:
   std::string name() const override { return "election"; }
+  std::vector<std::string> overridden(const Json& params) const override {
+    return mac_overridden(params);
+  }
   std::string summary() const override {
     return "MAC: time for N robots powering up to elect one leader and all join";
   }
@@ -120,6 +123,7 @@ class ElectionExperiment final : public TypedExperiment<ElectionConfig> {
     out.metrics["join_delay_s"] = distribution_json(delays);
     out.metrics["kernel_events"] = sim.stats().executed;
     out.metrics["id_bytes"] = team.params().id_bytes;  // as run ("auto" resolved)
+    out.metrics["join_scheme_used"] = join_scheme_used(team.params());
     const double simulated = sim.now().to_seconds();
     out.metrics["simulated_s"] = simulated;
     report_clock(out.timing, elapsed, simulated);

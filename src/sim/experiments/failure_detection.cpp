@@ -132,6 +132,9 @@ class Trials final : public mac::TeamRecorder {
 class FailureDetectionExperiment final : public TypedExperiment<FailureConfig> {
  public:
   std::string name() const override { return "failure-detection"; }
+  std::vector<std::string> overridden(const Json& params) const override {
+    return mac_overridden(params);
+  }
   std::string summary() const override {
     return "MAC: latency until a dead follower is dropped or a dead leader replaced";
   }
@@ -222,6 +225,7 @@ class FailureDetectionExperiment final : public TypedExperiment<FailureConfig> {
     out.metrics["simulated_s"] = simulated;
     out.metrics["kernel_events"] = sim.stats().executed;
     out.metrics["id_bytes"] = trials.team().params().id_bytes;  // as run ("auto" resolved)
+    out.metrics["join_scheme_used"] = join_scheme_used(trials.team().params());
     report_clock(out.timing, elapsed, simulated);
     return out;
   }

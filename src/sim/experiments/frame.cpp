@@ -25,6 +25,9 @@ struct FrameConfig {
 class FrameExperiment final : public TypedExperiment<FrameConfig> {
  public:
   std::string name() const override { return "frame"; }
+  std::vector<std::string> overridden(const Json& params) const override {
+    return mac_overridden(params);
+  }
   std::string summary() const override {
     return "MAC: frame period, channel utilisation and sign-board age against N";
   }
@@ -109,6 +112,7 @@ class FrameExperiment final : public TypedExperiment<FrameConfig> {
         team.leader() >= 0 ? team.mac(team.leader()).members().size() : 0;
     out.metrics["kernel_events"] = sim.stats().executed;
     out.metrics["id_bytes"] = team.params().id_bytes;  // as run ("auto" resolved)
+    out.metrics["join_scheme_used"] = join_scheme_used(team.params());
     report_clock(out.timing, elapsed, cfg.duration_s);
     out.timing["events_per_s"] = wall > 0 ? static_cast<double>(sim.stats().executed) / wall : 0.0;
     return out;

@@ -35,4 +35,30 @@ void check_team(std::int64_t robots, const phy::PhyParams& phy, const mac::MacPa
   }
 }
 
+std::string join_scheme_used(const mac::MacParams& mac) {
+  if (mac.schedule == mac::Schedule::sync_assigned) return "sync_assigned";
+  switch (mac.join_scheme) {
+    case mac::JoinScheme::bursts:
+      return "bursts";
+    case mac::JoinScheme::adaptive:
+      return "adaptive";
+    case mac::JoinScheme::thesis:
+      return "thesis";
+  }
+  return "?";
+}
+
+std::vector<std::string> mac_overridden(const Json& params) {
+  std::vector<std::string> out;
+  const Json* m = params.contains("mac") && params["mac"].is_object() ? &params["mac"] : nullptr;
+  if (m == nullptr || !m->contains("join_scheme")) return out;
+  const Json& sched = m->contains("schedule") ? (*m)["schedule"] : Json("ar_tdma");
+  if (sched.is_string() && sched.get<std::string>() == "sync_assigned")
+    out.push_back(
+        "mac.join_scheme: does not apply under mac.schedule \"sync_assigned\", which has its "
+        "own joining (one join slot per frame, binary exponential backoff); the metric "
+        "join_scheme_used says \"sync_assigned\"");
+  return out;
+}
+
 }  // namespace gremlins::sim

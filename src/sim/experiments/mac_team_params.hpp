@@ -5,6 +5,7 @@
 
 #include <cstdint>
 #include <string>
+#include <vector>
 
 #include "mac/params.hpp"
 #include "mac/team.hpp"
@@ -21,6 +22,15 @@ namespace gremlins::sim {
 // running team (mac::SlotTiming::longest_silence), on which the election relies.
 void check_team(std::int64_t robots, const phy::PhyParams& phy, const mac::MacParams& mac,
                 const ConfigSource& src, const std::string& base);
+
+// The join scheme that runs: mac.join_scheme under ar_tdma; "sync_assigned" under
+// sync_assigned, which has its own (one join slot per frame, thesis backoff) whatever
+// mac.join_scheme says. Reported as the metric join_scheme_used.
+std::string join_scheme_used(const mac::MacParams& mac);
+
+// `gremlins validate` warnings for keys a MAC experiment's params set that do not run as
+// set: mac.join_scheme under mac.schedule sync_assigned.
+std::vector<std::string> mac_overridden(const Json& params);
 
 // Parameters every MAC experiment shares; Cfg must have these members.
 template <class Cfg>
