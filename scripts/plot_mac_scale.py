@@ -49,10 +49,23 @@ def cfg(d, key):
     return get_path(d.get("config", {}), key)
 
 
+def joining(d):
+    """The joining that ran: metric join_scheme_used; older results: mac.join_scheme under
+    ar_tdma, "sync_assigned" under sync_assigned (which ignores mac.join_scheme)."""
+    used = d.get("metrics", {}).get("join_scheme_used")
+    if isinstance(used, str):
+        return used
+    return "sync_assigned" if cfg(d, "mac.schedule") == "sync_assigned" else cfg(d, "mac.join_scheme")
+
+
+def key_of(d, k):
+    return joining(d) if k == "mac.join_scheme" else cfg(d, k)
+
+
 def groups(docs, keys):
     out = {}
     for d in docs:
-        out.setdefault(tuple(cfg(d, k) for k in keys), []).append(d)
+        out.setdefault(tuple(key_of(d, k) for k in keys), []).append(d)
     return out
 
 
@@ -82,7 +95,7 @@ def frames_until_formed(d):
     return metric(d, "frames") if metric(d, "formed") == 1.0 else None
 
 
-SCHEMES = ["bursts", "adaptive", "thesis"]
+SCHEMES = ["bursts", "adaptive", "thesis", "sync_assigned"]
 
 
 def election(docs, out):
@@ -117,7 +130,7 @@ def election(docs, out):
                                             xytext=(3, 3), textcoords="offset points")
                         else:
                             ax.annotate(f"0/{len(runs)}", (n, 1), fontsize=6, color=color)
-                    ax.plot(xs, ys, style, color=color, lw=1, label=f"{scheme}, {sched}")
+                    ax.plot(xs, ys, style, color=color, lw=1, label=scheme if scheme == sched else f"{scheme}, {sched}")
                     c += 1
             ax.set_xscale("log")
             ax.set_yscale("log")
@@ -148,7 +161,7 @@ def election(docs, out):
             s = get_path(d.get("series", {}), "joined") or get_path(d.get("series", {}), "members")
             if not isinstance(s, dict):
                 continue
-            scheme = cfg(d, "mac.join_scheme")
+            scheme = joining(d)
             ax.step(s["t_s"], [v if v is not None else 0 for v in s["values"]], where="post",
                     color=f"C{SCHEMES.index(scheme) if scheme in SCHEMES else 3}", label=scheme)
         ax.axhline(nmax - 1, color="k", lw=0.6, ls=":")
