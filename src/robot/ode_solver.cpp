@@ -108,13 +108,18 @@ struct OdeSolver::Handles {
 
 OdeSolver::OdeSolver(OdeSystem& system, double t0, std::span<const double> y0,
                      SolverOptions options)
-    : system_(system), h_(std::make_unique<Handles>()), t_(t0) {
+    : system_(&system),
+      options_(options),
+      n_(system.size()),
+      root_count_(system.root_count()),
+      h_(std::make_unique<Handles>()),
+      t_(t0) {
   const auto n = static_cast<sunindextype>(system.size());
   if (y0.size() != system.size()) throw SolverError("initial state has the wrong size");
   check(SUNContext_Create(nullptr, &h_->ctx), "SUNContext_Create");
   h_->y = check_ptr(N_VNew_Serial(n, h_->ctx), "N_VNew_Serial");
   std::copy(y0.begin(), y0.end(), N_VGetArrayPointer(h_->y));
-  h_->callback.system = &system_;
+  h_->callback.system = system_;
   h_->mem = check_ptr(CVodeCreate(CV_BDF, h_->ctx), "CVodeCreate");
   check(CVodeSetErrHandlerFn(h_->mem, error_handler, &h_->last_error), "CVodeSetErrHandlerFn");
   check(CVodeInit(h_->mem, rhs_trampoline, t0, h_->y), "CVodeInit");
@@ -176,22 +181,38 @@ AdvanceResult OdeSolver::advance_to(double t_target) {
   r.t = t_reached;
   if (flag == CV_ROOT_RETURN) {
     r.root = true;
-    r.crossed.assign(system_.root_count(), 0);
+    r.crossed.assign(root_count_, 0);
     check(CVodeGetRootInfo(h_->mem, r.crossed.data()), "CVodeGetRootInfo");
   }
   return r;
 }
 
 void OdeSolver::reinitialize(double t0, std::span<const double> y0) {
-  if (y0.size() != system_.size()) throw SolverError("state has the wrong size");
+  if (y0.size() != n_) throw SolverError("state has the wrong size");
   std::copy(y0.begin(), y0.end(), N_VGetArrayPointer(h_->y));
   check(CVodeReInit(h_->mem, t0, h_->y), "CVodeReInit");
   t_ = t0;
   ++reinits_;
 }
 
+void OdeSolver::rebind(OdeSystem& system, double t0, std::span<const double> y0) {
+  if (system.size() != n_ || system.root_count() != root_count_)
+    throw SolverError("rebind: the system's size or root count differs");
+  if (options_.sparse) {
+    const auto pat = system.sparse_pattern();
+    if (pat.col_start != h_->callback.pattern.col_start || pat.rows != h_->callback.pattern.rows)
+      throw SolverError("rebind: the system's sparse pattern differs");
+  }
+  system_ = &system;
+  h_->callback.system = system_;
+  h_->callback.error = nullptr;
+  h_->last_error.clear();
+  reinitialize(t0, y0);
+  reinits_ = 0;
+}
+
 std::span<const double> OdeSolver::state() const {
-  return {N_VGetArrayPointer(h_->y), system_.size()};
+  return {N_VGetArrayPointer(h_->y), n_};
 }
 
 SolverCounters OdeSolver::counters() const {

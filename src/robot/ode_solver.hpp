@@ -33,6 +33,7 @@ struct SolverOptions {
   // KLU; takes precedence over the bandwidths. The system must have a sparse Jacobian.
   bool sparse = false;
   bool banded() const { return !sparse && (upper_bandwidth > 0 || lower_bandwidth > 0); }
+  bool operator==(const SolverOptions&) const = default;
 };
 
 class SolverError : public std::runtime_error {
@@ -67,6 +68,15 @@ class OdeSolver {
   AdvanceResult advance_to(double t_target);
   // Restarts the integration at (t0, y0), discarding the step history.
   void reinitialize(double t0, std::span<const double> y0);
+  // Reuses this solver's CVODE and linear-solver memory for another system of the same
+  // shape (size, root count and, for the sparse solver, the same Jacobian pattern;
+  // SolverError otherwise) from (t0, y0), with the counters reset: what follows is the
+  // integration a new OdeSolver(system, t0, y0, options) would do (CVodeReInit discards
+  // every step history, and the linear solver is set up again from scratch on the first
+  // step), without allocating. The options are the ones this solver was made with.
+  void rebind(OdeSystem& system, double t0, std::span<const double> y0);
+  const SolverOptions& options() const { return options_; }
+  std::size_t size() const { return n_; }  // the state's size
 
   double time() const { return t_; }
   std::span<const double> state() const;
@@ -74,7 +84,9 @@ class OdeSolver {
 
  private:
   struct Handles;
-  OdeSystem& system_;
+  OdeSystem* system_;
+  SolverOptions options_;
+  std::size_t n_, root_count_;
   std::unique_ptr<Handles> h_;
   double t_;
   long reinits_ = 0;

@@ -29,7 +29,7 @@ constexpr double kUntracedHorizonS = 120.0;
 class ClimbTrial::Impl final : private GaitPlant {
  public:
   Impl(des::Simulator& sim, const ClimbParams& p, const des::RandomStreams& streams,
-       const std::string& prefix, bool log_events)
+       const std::string& prefix, bool log_events, ClimbWorkspace* workspace)
       : p_(p),
         log_(log_events),
         sim_(sim),
@@ -64,7 +64,7 @@ class ClimbTrial::Impl final : private GaitPlant {
     // The initial state is the first one seen (a trial can end before its first plant
     // event: a brown-out at the start).
     for (std::size_t k = 0; k < n; ++k) result_.min_bus_v.push_back(plant_.bus_v(y_, k));
-    solver_ = std::make_unique<OdeSolver>(plant_, 0.0, y_, p.solver);
+    solver_ = make_solver(workspace);
   }
 
   void start() {
@@ -96,6 +96,18 @@ class ClimbTrial::Impl final : private GaitPlant {
   double field(std::size_t k, Field f) const { return y_[ChainPlant::at(k, f)]; }
   const world::Staircase& stairs() const { return plant_.stairs(); }
   double now_s() const { return (sim_.now() - start_).to_seconds(); }
+
+  // The workspace's solver, rebound to this trial's plant, if it has the same shape and
+  // options; otherwise a new one (kept in the workspace for the next trial).
+  OdeSolver* make_solver(ClimbWorkspace* w) {
+    auto& slot = w ? w->solver : own_solver_;
+    if (slot && slot->options() == p_.solver && slot->size() == plant_.size()) {
+      slot->rebind(plant_, 0.0, y_);
+    } else {
+      slot = std::make_unique<OdeSolver>(plant_, 0.0, y_, p_.solver);
+    }
+    return slot.get();
+  }
 
   // Totals, once the trial has ended.
   void finalize() {
@@ -454,7 +466,8 @@ class ClimbTrial::Impl final : private GaitPlant {
   des::Simulator& sim_;
   ClimbResult result_;
   ChainPlant plant_;
-  std::unique_ptr<OdeSolver> solver_;
+  std::unique_ptr<OdeSolver> own_solver_;  // without a workspace
+  OdeSolver* solver_ = nullptr;
   ClimbFaults faults_;
   std::vector<MotorParams> slowest_lifts_;  // the watchdogs' lift motors (body.hpp)
   GaitExecutor executor_;
@@ -471,8 +484,8 @@ class ClimbTrial::Impl final : private GaitPlant {
 };
 
 ClimbTrial::ClimbTrial(des::Simulator& sim, const ClimbParams& p, const des::RandomStreams& streams,
-                       const std::string& prefix, bool log_events)
-    : impl_(std::make_unique<Impl>(sim, p, streams, prefix, log_events)) {}
+                       const std::string& prefix, bool log_events, ClimbWorkspace* workspace)
+    : impl_(std::make_unique<Impl>(sim, p, streams, prefix, log_events, workspace)) {}
 ClimbTrial::~ClimbTrial() = default;
 
 const char* outcome_name(ClimbOutcome o) {
@@ -509,8 +522,8 @@ const ClimbResult& ClimbTrial::result() const {
 
 ClimbResult run_climb_trial(des::Simulator& sim, const ClimbParams& p,
                             const des::RandomStreams& streams, const std::string& prefix,
-                            bool log_events) {
-  ClimbTrial trial(sim, p, streams, prefix, log_events);
+                            bool log_events, ClimbWorkspace* workspace) {
+  ClimbTrial trial(sim, p, streams, prefix, log_events, workspace);
   trial.start();
   while (!trial.finished() && sim.step()) {
   }

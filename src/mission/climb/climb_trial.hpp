@@ -168,14 +168,24 @@ struct ClimbResult {
   std::vector<robot::RobotBody> bodies;  // the robots' constants after variation
 };
 
+// What a run of many trials on one thread can carry from one trial to the next: the CVODE
+// and KLU memory (robot::OdeSolver::rebind), kept while the chain's size and the solver
+// options stay the same. A trial with a workspace gives the results of one without (the
+// solver re-initialises and sets up its linear solver from scratch either way); it only
+// saves the allocations and the set-up. Not thread-safe: one workspace per thread.
+struct ClimbWorkspace {
+  std::unique_ptr<robot::OdeSolver> solver;
+};
+
 // One trial on a kernel owned by the caller. Random draws come from `streams` under names
 // prefixed by `prefix` ("<prefix>robot/<k>/variation", "<prefix>robot/<k>/faults",
 // "<prefix>chain/faults"). Times in the result are relative to start(). The parameters
-// must outlive the trial.
+// (and the workspace, if one is given) must outlive the trial.
 class ClimbTrial {
  public:
   ClimbTrial(des::Simulator& sim, const ClimbParams& p, const des::RandomStreams& streams,
-             const std::string& prefix = "", bool log_events = false);
+             const std::string& prefix = "", bool log_events = false,
+             ClimbWorkspace* workspace = nullptr);
   ~ClimbTrial();
   ClimbTrial(const ClimbTrial&) = delete;
   ClimbTrial& operator=(const ClimbTrial&) = delete;
@@ -198,6 +208,6 @@ class ClimbTrial {
 // activities' events on the same kernel run as they fall due).
 ClimbResult run_climb_trial(des::Simulator& sim, const ClimbParams& p,
                             const des::RandomStreams& streams, const std::string& prefix = "",
-                            bool log_events = false);
+                            bool log_events = false, ClimbWorkspace* workspace = nullptr);
 
 }  // namespace gremlins::mission

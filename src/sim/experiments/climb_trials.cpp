@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <atomic>
 #include <map>
+#include <optional>
 #include <thread>
 
 #include "des/parallel_for.hpp"
@@ -25,23 +26,37 @@ using mission::TrialSummary;
 
 // Runs trials [0, n) on `threads` threads. Trial t always draws from the streams
 // "trial/<t>/..." and lands in slot t, so the result does not depend on the thread count.
+// With `reuse`, each thread runs its trials on one kernel and one solver memory
+// (mission::ClimbWorkspace) instead of a fresh kernel and solver per trial: the same
+// results (a trial's times are relative to its start, and it cancels its pending events
+// when it ends), without the allocations.
 std::vector<TrialSummary> run_trials(const ClimbParams& p, const des::RandomStreams& streams,
-                                     std::int64_t n, unsigned threads, bool progress) {
+                                     std::int64_t n, unsigned threads, bool progress, bool reuse) {
   std::vector<TrialSummary> out(static_cast<std::size_t>(n));
   des::ProgressLine line("climb-trials", progress);
-  std::atomic<std::size_t> done{0};
-  des::parallel_for(out.size(), threads, [&](std::size_t t) {
-    des::Simulator sim;
-    const auto r = run_climb_trial(sim, p, streams, "trial/" + std::to_string(t) + "/", false);
-    out[t] = {mission::outcome_name(r.outcome),
-              r.mechanism,
-              r.cause,
-              r.stair_reached,
-              r.time_s,
-              r.solver.steps,
-              r.failed_robot,
-              r.exposure};
-    line.count(++done, out.size());
+  std::atomic<std::size_t> done{0}, next{0};
+  des::parallel_for(threads, threads, [&](std::size_t) {
+    std::optional<des::Simulator> kernel;
+    mission::ClimbWorkspace workspace;
+    try {
+      for (std::size_t t; (t = next.fetch_add(1)) < out.size();) {
+        if (!reuse || !kernel) kernel.emplace();
+        const auto r = run_climb_trial(*kernel, p, streams, "trial/" + std::to_string(t) + "/",
+                                       false, reuse ? &workspace : nullptr);
+        out[t] = {mission::outcome_name(r.outcome),
+                  r.mechanism,
+                  r.cause,
+                  r.stair_reached,
+                  r.time_s,
+                  r.solver.steps,
+                  r.failed_robot,
+                  r.exposure};
+        line.count(++done, out.size());
+      }
+    } catch (...) {
+      next.store(out.size());  // the other threads take no new trial
+      throw;
+    }
   });
   return out;
 }
@@ -176,6 +191,10 @@ class ClimbTrialsExperiment final : public TypedExperiment<ClimbTrialsConfig> {
                 std::int64_t{0}, std::int64_t{10'000'000}, "1",
                 "bootstrap samples of each Kolmogorov-Smirnov test against table C.1 (0 = no "
                 "validation block)");
+      s.boolean("reuse_workspace", &ClimbTrialsConfig::reuse_workspace, true,
+                "each worker thread runs its trials on one event kernel and one CVODE/KLU "
+                "solver memory instead of fresh ones per trial (exact: the results are "
+                "identical either way; false = fresh per trial)");
       return s;
     }();
     return s;
@@ -191,7 +210,7 @@ class ClimbTrialsExperiment final : public TypedExperiment<ClimbTrialsConfig> {
     const unsigned used =
         static_cast<unsigned>(std::min<std::int64_t>(static_cast<std::int64_t>(threads), c.trials));
     const RunTimer timer;
-    const auto all = run_trials(p, streams, c.trials, used, ctx.progress);
+    const auto all = run_trials(p, streams, c.trials, used, ctx.progress, c.reuse_workspace);
     const Elapsed trials_elapsed = timer.elapsed();
     std::map<std::string, std::int64_t> counts;
     for (const char* k : kClasses) counts[k] = 0;

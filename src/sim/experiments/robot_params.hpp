@@ -35,6 +35,7 @@ struct ClimbTrialsConfig : ClimbParams {
   std::int64_t trials = 340;
   std::int64_t threads = 0;                // 0 = every hardware thread
   std::int64_t validation_draws = 10'000;  // bootstrap samples per KS test
+  bool reuse_workspace = true;             // a kernel and a solver memory per thread, not per trial
 };
 
 // The fields of ClimbParams, for a config derived from it (instantiated for the two above).
