@@ -13,6 +13,8 @@
 #include <exception>
 #include <utility>
 
+#include "robot/sundials_ops.hpp"
+
 namespace gremlins::robot {
 
 namespace {
@@ -118,6 +120,7 @@ OdeSolver::OdeSolver(OdeSystem& system, double t0, std::span<const double> y0,
   if (y0.size() != system.size()) throw SolverError("initial state has the wrong size");
   check(SUNContext_Create(nullptr, &h_->ctx), "SUNContext_Create");
   h_->y = check_ptr(N_VNew_Serial(n, h_->ctx), "N_VNew_Serial");
+  if (options.own_vector_ops) detail::install_own_vector_ops(h_->y);
   std::copy(y0.begin(), y0.end(), N_VGetArrayPointer(h_->y));
   h_->callback.system = system_;
   h_->mem = check_ptr(CVodeCreate(CV_BDF, h_->ctx), "CVodeCreate");
