@@ -120,7 +120,7 @@ OdeSolver::OdeSolver(OdeSystem& system, double t0, std::span<const double> y0,
   if (y0.size() != system.size()) throw SolverError("initial state has the wrong size");
   check(SUNContext_Create(nullptr, &h_->ctx), "SUNContext_Create");
   h_->y = check_ptr(N_VNew_Serial(n, h_->ctx), "N_VNew_Serial");
-  if (options.own_vector_ops) detail::install_own_vector_ops(h_->y);
+  if (options.own_ops) detail::install_own_vector_ops(h_->y);
   std::copy(y0.begin(), y0.end(), N_VGetArrayPointer(h_->y));
   h_->callback.system = system_;
   h_->mem = check_ptr(CVodeCreate(CV_BDF, h_->ctx), "CVodeCreate");
@@ -143,6 +143,7 @@ OdeSolver::OdeSolver(OdeSystem& system, double t0, std::span<const double> y0,
     h_->a = check_ptr(
         SUNSparseMatrix(n, n, static_cast<sunindextype>(pat.rows.size()), CSC_MAT, h_->ctx),
         "SUNSparseMatrix");
+    if (options.own_ops) detail::install_own_sparse_ops(h_->a);
     h_->ls = check_ptr(SUNLinSol_KLU(h_->y, h_->a, h_->ctx), "SUNLinSol_KLU");
   } else if (options.banded()) {
     h_->a = check_ptr(SUNBandMatrix(n, static_cast<sunindextype>(options.upper_bandwidth),

@@ -32,10 +32,10 @@ struct SolverOptions {
   // Sparse Jacobian from the system (OdeSystem::sparse_jacobian) factored by SuiteSparse
   // KLU; takes precedence over the bandwidths. The system must have a sparse Jacobian.
   bool sparse = false;
-  // The state vector's arithmetic by the project's own compiled loops instead of the
-  // SUNDIALS library's (robot/sundials_ops.hpp): the same operations in the same order,
-  // so the same results; false = the library's.
-  bool own_vector_ops = true;
+  // The state vector's and the sparse Jacobian's arithmetic by the project's own compiled
+  // loops instead of the SUNDIALS library's (robot/sundials_ops.hpp): the same operations
+  // in the same order, so the same results; false = the library's.
+  bool own_ops = true;
   bool banded() const { return !sparse && (upper_bandwidth > 0 || lower_bandwidth > 0); }
   bool operator==(const SolverOptions&) const = default;
 };

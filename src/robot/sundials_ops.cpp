@@ -1,5 +1,6 @@
 #include "robot/sundials_ops.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstddef>
 
@@ -137,7 +138,72 @@ Real l1_norm(N_Vector x) {
   return sum;
 }
 
+// The sparse matrix's operations.
+using Index = sunindextype;
+
+int sparse_zero(SUNMatrix a) {
+  const auto nnz = static_cast<std::size_t>(SM_NNZ_S(a));
+  const auto np = static_cast<std::size_t>(SM_NP_S(a));
+  std::fill_n(SM_DATA_S(a), nnz, 0.0);
+  std::fill_n(SM_INDEXVALS_S(a), nnz, Index{0});
+  std::fill_n(SM_INDEXPTRS_S(a), np + 1, Index{0});
+  return 0;
+}
+
+bool same_shape(SUNMatrix a, SUNMatrix b) {
+  return SUNMatGetID(b) == SUNMATRIX_SPARSE && SM_ROWS_S(a) == SM_ROWS_S(b) &&
+         SM_COLUMNS_S(a) == SM_COLUMNS_S(b) && SM_SPARSETYPE_S(a) == SM_SPARSETYPE_S(b);
+}
+
+// b = a: b's storage beyond a's entries ends up zero, as after the library's copy.
+int sparse_copy(SUNMatrix a, SUNMatrix b) {
+  const Index a_nz = SM_INDEXPTRS_S(a)[SM_NP_S(a)];
+  if (!same_shape(a, b) || SM_NNZ_S(b) < a_nz) return SUNMatCopy_Sparse(a, b);
+  const auto nz = static_cast<std::size_t>(a_nz);
+  const auto rest = static_cast<std::size_t>(SM_NNZ_S(b)) - nz;
+  const auto np = static_cast<std::size_t>(SM_NP_S(a));
+  std::copy_n(SM_DATA_S(a), nz, SM_DATA_S(b));
+  std::fill_n(SM_DATA_S(b) + nz, rest, 0.0);
+  std::copy_n(SM_INDEXVALS_S(a), nz, SM_INDEXVALS_S(b));
+  std::fill_n(SM_INDEXVALS_S(b) + nz, rest, Index{0});
+  std::copy_n(SM_INDEXPTRS_S(a), np, SM_INDEXPTRS_S(b));
+  SM_INDEXPTRS_S(b)[np] = a_nz;
+  return 0;
+}
+
+// a = c a + I, in place when every column holds its diagonal entry.
+int sparse_scale_add_identity(Real c, SUNMatrix a) {
+  const Index n = SM_NP_S(a);
+  const Index* p = SM_INDEXPTRS_S(a);
+  const Index* r = SM_INDEXVALS_S(a);
+  if (SM_SPARSETYPE_S(a) != CSC_MAT || SM_ROWS_S(a) != SM_COLUMNS_S(a))
+    return SUNMatScaleAddI_Sparse(c, a);
+  for (Index j = 0; j < n; ++j) {
+    bool diagonal = false;
+    for (Index i = p[j]; i < p[j + 1]; ++i) diagonal = diagonal || r[i] == j;
+    if (!diagonal) return SUNMatScaleAddI_Sparse(c, a);
+  }
+  Real* x = SM_DATA_S(a);
+  for (Index j = 0; j < n; ++j)
+    for (Index i = p[j]; i < p[j + 1]; ++i) x[i] = r[i] == j ? 1.0 + c * x[i] : c * x[i];
+  return 0;
+}
+
+SUNMatrix sparse_clone(SUNMatrix a) {
+  SUNMatrix b = SUNMatClone_Sparse(a);
+  if (b) install_own_sparse_ops(b);
+  return b;
+}
+
 }  // namespace
+
+void install_own_sparse_ops(SUNMatrix a) {
+  auto* ops = a->ops;
+  ops->zero = sparse_zero;
+  ops->copy = sparse_copy;
+  ops->scaleaddi = sparse_scale_add_identity;
+  ops->clone = sparse_clone;
+}
 
 void install_own_vector_ops(N_Vector v) {
   auto* ops = v->ops;

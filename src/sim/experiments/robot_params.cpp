@@ -87,11 +87,11 @@ Schema<SolverOptions> solver_schema(double rtol, double atol, bool sparse_option
             "internal steps allowed per advance");
   s.number("max_step_s", &SolverOptions::max_step_s, 0.0, Bounds::at_least(0), "s",
            "largest internal step (0 = unlimited)");
-  s.boolean("own_vector_ops", &SolverOptions::own_vector_ops, true,
-            "CVODE's state-vector arithmetic (linear sums, scalings, weighted norms) by the "
-            "project's own compiled loops instead of the SUNDIALS library's unoptimised "
-            "ones: the same operations in the same order, so identical results (exact); "
-            "false = the library's");
+  s.boolean("own_ops", &SolverOptions::own_ops, true,
+            "CVODE's state-vector and sparse-Jacobian arithmetic (linear sums, scalings, "
+            "weighted norms, the Newton matrix I - gamma J) by the project's own compiled "
+            "loops instead of the SUNDIALS library's unoptimised ones: the same operations "
+            "in the same order, so identical results (exact); false = the library's");
   if (sparse_option)
     s.boolean("sparse", &SolverOptions::sparse, true,
               "Newton linear solver: true = sparse KLU with the chain's O(N) Jacobian (18 % "
