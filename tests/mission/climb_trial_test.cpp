@@ -367,5 +367,92 @@ TEST(ClimbTrial, SameSeedAndRunGiveIdenticalTrials) {
   EXPECT_TRUE(any_difference);
 }
 
+// Every number a trial reports, for the exact shortcuts' identity checks.
+void expect_identical(const ClimbResult& a, const ClimbResult& b) {
+  EXPECT_EQ(a.outcome, b.outcome);
+  EXPECT_EQ(a.cause, b.cause);
+  EXPECT_EQ(a.time_s, b.time_s);
+  EXPECT_EQ(a.transitions, b.transitions);
+  EXPECT_EQ(a.min_bus_v, b.min_bus_v);
+  EXPECT_EQ(a.charge_used_ah, b.charge_used_ah);
+  EXPECT_EQ(a.solver.steps, b.solver.steps);
+  EXPECT_EQ(a.solver.rhs_evaluations, b.solver.rhs_evaluations);
+  EXPECT_EQ(a.solver.root_evaluations, b.solver.root_evaluations);
+  EXPECT_EQ(a.solver.reinitializations, b.solver.reinitializations);
+  EXPECT_EQ(a.kernel_events, b.kernel_events);
+  ASSERT_EQ(a.events.size(), b.events.size());
+  for (std::size_t i = 0; i < a.events.size(); ++i) {
+    EXPECT_EQ(a.events[i].what, b.events[i].what);
+    EXPECT_EQ(a.events[i].plant_t, b.events[i].plant_t);  // bit for bit
+    EXPECT_EQ(a.events[i].kernel_ns, b.events[i].kernel_ns);
+  }
+}
+
+ClimbParams varied() {
+  ClimbParams p = faulty();
+  p.variation.initial_dod = Distribution::uniform(0.6, 0.93);
+  p.variation.lift_speed_factor = Distribution::normal(1, 0.1, 0.7, 1.3);
+  p.faults.lift_jam_per_move = 0.02;
+  return p;
+}
+
+TEST(ClimbTrial, OwnSolverOpsGiveTheIdenticalClimb) {
+  // solver.own_ops replaces the SUNDIALS library's vector and sparse-matrix loops with
+  // the same arithmetic: the trials must agree bit for bit, on both linear solvers.
+  for (const bool sparse : {true, false}) {
+    ClimbParams p = varied();
+    p.solver.sparse = sparse;
+    for (int t = 0; t < 3; ++t) {
+      const std::string prefix = "trial/" + std::to_string(t) + "/";
+      p.solver.own_ops = true;
+      const auto own = run_trial(p, kStreams, prefix, true);
+      p.solver.own_ops = false;
+      const auto library = run_trial(p, kStreams, prefix, true);
+      EXPECT_GT(own.solver.steps, 100);
+      expect_identical(own, library);
+    }
+  }
+}
+
+TEST(ClimbTrial, AWorkspaceAndKernelCarriedAcrossTrialsGiveFreshTrials) {
+  // Trials run one after the other on one kernel with one solver memory give what each
+  // gives on its own kernel with a new solver; a change of solver options in between
+  // makes the workspace take a new solver.
+  ClimbParams p = varied();
+  des::Simulator sim;
+  ClimbWorkspace workspace;
+  const OdeSolver* first = nullptr;
+  for (int t = 0; t < 5; ++t) {
+    p.solver.sparse = t != 3;
+    const std::string prefix = "trial/" + std::to_string(t) + "/";
+    const auto carried = run_climb_trial(sim, p, kStreams, prefix, true, &workspace);
+    const auto fresh = run_trial(p, kStreams, prefix, true);
+    expect_identical(carried, fresh);
+    if (t == 0) first = workspace.solver.get();
+    if (t == 1) {
+      EXPECT_EQ(workspace.solver.get(), first);  // reused, not re-made
+    }
+  }
+  EXPECT_EQ(sim.pending(), 0u);
+}
+
+TEST(OdeSolverRebind, RefusesASystemOfAnotherShape) {
+  ClimbParams p = nominal(table_5_1());
+  auto bodies = [](int n) {
+    std::vector<RobotBody> out;
+    for (int k = 0; k < n; ++k)
+      out.push_back({MotorParams{}, MotorParams{}, ScissorLift(LiftParams{}),
+                     NimhBattery(BatteryParams{}), 0.25, 0.35, 0.12, 1.5, 5.5});
+    return out;
+  };
+  ChainPlant three(bodies(3), world::Staircase(p.stairs), 0.1, 0.015, 0.05, 2, 1);
+  ChainPlant four(bodies(4), world::Staircase(p.stairs), 0.1, 0.015, 0.05, 2, 1);
+  const std::vector<double> y3(three.size(), 0.0), y4(four.size(), 0.0);
+  OdeSolver solver(three, 0.0, y3, {.sparse = true});
+  EXPECT_THROW(solver.rebind(four, 0.0, y4), SolverError);
+  EXPECT_NO_THROW(solver.rebind(three, 0.0, y3));
+  EXPECT_EQ(solver.counters().reinitializations, 0);
+}
+
 }  // namespace
 }  // namespace gremlins::mission

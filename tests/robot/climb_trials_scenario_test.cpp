@@ -62,5 +62,22 @@ TEST(ClimbTrialsScenario, FaultFreeWaveChainsClimbWithTheCalibratedVariation) {
         << "wave-" << cases[i].first << " seed " << cases[i].second << ": " << outcome[i];
 }
 
+TEST(ClimbTrialsScenario, ExactSpeedKeysOnAndOffGiveTheSameDocument) {
+  // reuse_workspace and solver.own_ops are exact: switched off, one at a time, the
+  // metrics (every trial's outcome, cause and time, the step count, the validation
+  // block) are identical, on two threads and on one.
+  const auto* kind = builtin_registry().find("climb-trials");
+  ASSERT_NE(kind, nullptr);
+  auto metrics = [&](Json cfg) {
+    cfg["trials"] = 24;
+    cfg["validation_draws"] = 200;
+    return kind->run(kind->resolve(cfg, ConfigSource("<test>")), {5, 0}).metrics;
+  };
+  const Json on = metrics({{"threads", 2}});
+  EXPECT_GT(on["solver_steps"].get<long>(), 24 * 100);
+  EXPECT_EQ(metrics({{"threads", 2}, {"reuse_workspace", false}}), on);
+  EXPECT_EQ(metrics({{"threads", 1}, {"solver", {{"own_ops", false}}}}), on);
+}
+
 }  // namespace
 }  // namespace gremlins::sim
