@@ -1,6 +1,6 @@
 #pragma once
 // The docking world and the per-robot drive plant of a mission, as one value: the
-// world's parameters (arena, footprint, optics, prediction; world/world_params.hpp), the
+// world's parameters (arena, footprint, optics, prediction, shortcuts; world/world_params.hpp), the
 // drive plant (robot/drive_plant.hpp) and the IR receivers' noise (robot/ir_latch.hpp).
 // The experiment-file group "world" that fills it, and the cross-field constraints
 // between its parts, are in sim/experiments/world_params.hpp; docs/world.md has the table.
@@ -16,9 +16,10 @@ struct WorldConfig {
   world::FootprintParams footprint{};
   world::OpticsParams optics{};
   world::PredictionParams prediction{};
+  world::ShortcutParams shortcuts{};
   robot::DriveParams drive{};
   robot::IrNoiseParams ir_noise{};
-  world::WorldParams world() const { return {arena, footprint, optics, prediction}; }
+  world::WorldParams world() const { return {arena, footprint, optics, prediction, shortcuts}; }
 };
 
 }  // namespace gremlins::mission

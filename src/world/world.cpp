@@ -86,7 +86,10 @@ void World::stop(int id, double t) {
 
 double World::speed_bound(int id) const {
   const Body& b = bodies_[id];
-  return bodies_[b.root].seg.speed_bound(norm(b.offset.p) + p_.footprint.radius_m());
+  const MotionSegment& seg = bodies_[b.root].seg;
+  // At rest the bound is 0 + 0 * radius = 0 whatever the radius: no norm needed.
+  if (!seg.moving()) return 0;
+  return seg.speed_bound(norm(b.offset.p) + p_.footprint.radius_m());
 }
 
 double World::centre_speed(int id) const {

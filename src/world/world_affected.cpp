@@ -54,13 +54,24 @@ void World::affected_by(int id, double t, std::vector<int>& motion, std::vector<
   const double drift = 2 * vcap_ * (t - std::min(last_rebin_, t));
   const double gap = 2 * rad + p_.footprint.switch_travel_m + p_.prediction.contact_slop_m;
   neighbours(id, t, gap + drift, near_);
+  // The chain's positions and bounds, once for every candidate.
+  const std::size_t nc = ch.size();
+  chain_p_.resize(nc);
+  chain_b_.resize(2 * nc);
+  for (std::size_t i = 0; i < nc; ++i) {
+    chain_p_[i] = pose(ch[i], t).p;
+    chain_b_[2 * i] = bound(ch[i], rad);
+    chain_b_[2 * i + 1] = bound(ch[i], rho);
+  }
   motion.clear();
   for (int k : near_) {
     bool keep = bodies_[k].root == r;
-    const Vec2 pk = pose(k, t).p;
-    const double sk = speed_bound(k);
-    for (std::size_t i = 0; i < ch.size() && !keep; ++i)
-      keep = norm(pose(ch[i], t).p - pk) - gap <= (bound(ch[i], rad) + sk) * horizon;
+    if (!keep) {
+      const Vec2 pk = pose(k, t).p;
+      const double sk = speed_bound(k);
+      for (std::size_t i = 0; i < nc && !keep; ++i)
+        keep = norm(chain_p_[i] - pk) - gap <= (chain_b_[2 * i] + sk) * horizon;
+    }
     if (keep) motion.push_back(k);
   }
   optics.clear();
@@ -72,29 +83,44 @@ void World::affected_by(int id, double t, std::vector<int>& motion, std::vector<
   const double range = optics_.max_range();
   neighbours(id, t, range + 2 * rad + drift, near_);
   const bool few = emitters_.size() <= 32;
+  // The emitters outside the chain with their positions and ring speeds, once.
+  aff_emit_.clear();
+  emit_p_.clear();
+  emit_s_.clear();
+  if (few) {
+    for (int e : emitters_) {
+      if (bodies_[e].root == r) continue;
+      aff_emit_.push_back(e);
+      emit_p_.push_back(pose(e, t).p);
+      emit_s_.push_back(ring_speed(e));
+    }
+  }
   for (int k : near_) {
     if (bodies_[k].root == r) {
       optics.push_back(k);
       continue;
     }
     if (bodies_[k].listen == 0) continue;
+    bool needed = !few;
+    if (needed) {
+      optics.push_back(k);
+      continue;
+    }
     const Vec2 pk = pose(k, t).p;
     const double rk = ring_speed(k);
-    bool needed = !few;
-    for (std::size_t i = 0; i < ch.size() && !needed; ++i) {
-      const int m = ch[i];
-      const Vec2 pm = pose(m, t).p;
-      // m as an emitter that can come within range of k,
-      if (lit && norm(pm - pk) - 2 * rho - range <= (bound(m, rho) + rk) * horizon) needed = true;
-      // or m as an occluder that can reach a line between k and an emitter in its reach.
-      for (int e : emitters_) {
-        if (needed) break;
-        if (e == k || bodies_[e].root == r) continue;
-        const Vec2 pe = pose(e, t).p;
-        const double re = ring_speed(e);
+    for (std::size_t i = 0; i < nc && !needed; ++i) {
+      const Vec2 pm = chain_p_[i];
+      // ch[i] as an emitter that can come within range of k,
+      if (lit && norm(pm - pk) - 2 * rho - range <= (chain_b_[2 * i + 1] + rk) * horizon)
+        needed = true;
+      // or as an occluder that can reach a line between k and an emitter in its reach.
+      for (std::size_t j = 0; j < aff_emit_.size() && !needed; ++j) {
+        if (aff_emit_[j] == k) continue;
+        const Vec2 pe = emit_p_[j];
+        const double re = emit_s_[j];
         if (norm(pe - pk) - 2 * rho - range > (re + rk) * horizon) continue;
         needed =
-            point_segment_distance(pm, pe, pk) - rho - rad <= (bound(m, rad) + re + rk) * horizon;
+            point_segment_distance(pm, pe, pk) - rho - rad <= (chain_b_[2 * i] + re + rk) * horizon;
       }
     }
     if (needed) optics.push_back(k);

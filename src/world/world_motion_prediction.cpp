@@ -26,15 +26,22 @@ WorldEvent World::next_motion_event(int id, double t) {
   // the result a horizon event rather than none).
   {
     const double gap = 2 * p_.footprint.radius_m() + travel + pp.contact_slop_m;
+    // The chain's positions and speed bounds, once for every candidate.
+    chain_p_.resize(ch.size());
+    chain_b_.resize(ch.size());
+    for (std::size_t i = 0; i < ch.size(); ++i) {
+      chain_p_[i] = pose(ch[i], t).p;
+      chain_b_[i] = speed_bound(ch[i]);
+    }
     std::erase_if(cand_, [&](int k) {
       const Vec2 pk = pose(k, t).p;
       const double sk = speed_bound(k);
-      for (int m : ch)
-        if (norm(pose(m, t).p - pk) - gap <= (speed_bound(m) + sk) * pp.horizon_s) return false;
+      for (std::size_t i = 0; i < ch.size(); ++i)
+        if (norm(chain_p_[i] - pk) - gap <= (chain_b_[i] + sk) * pp.horizon_s) return false;
       return true;
     });
     bool near_moving = false;
-    for (int m : ch) near_moving = near_moving || speed_bound(m) > 0;
+    for (const double b : chain_b_) near_moving = near_moving || b > 0;
     for (int k : cand_) near_moving = near_moving || speed_bound(k) > 0;
     if (!near_moving) return {t + pp.horizon_s, t + pp.horizon_s, WorldEventKind::horizon};
   }

@@ -102,11 +102,21 @@ struct PredictionParams {
   double grid_cell_m = 0.5;
 };
 
+// Exact shortcuts of the world's queries (docs/world.md, "Exact shortcuts"): each gives the
+// same answers as the reference path it replaces, bit for bit, and can be switched off.
+struct ShortcutParams {
+  // visible(): one neighbour query and one pose and footprint per neighbour for all four
+  // receivers (instead of one per receiver), each receiver decided by sign only, and no
+  // query at all when no emitter is within the query's radius (visible() is then 0).
+  bool shared_polls = true;
+};
+
 struct WorldParams {
   ArenaParams arena{};
   FootprintParams footprint{};
   OpticsParams optics{};
   PredictionParams prediction{};
+  ShortcutParams shortcuts{};
 };
 
 // The arena side for a team of `robots` [m].

@@ -40,11 +40,15 @@ namespace {
 // Max over the active sources of the emitters of min(cone margin, occlusion clearances)
 // [m]: the brute-force value behind visible() (predictions use the angular margins of
 // centre_cone.hpp, which have the same sign).
+//
+// With `floor` = 0 instead of -infinity the result is > 0 exactly when the full margin is
+// (what visible() needs), and a source whose margin cannot exceed 0 costs no occlusion tests.
 double receiver_margin_at(const OpticalArray& optics, const Footprint& fp, int r, int self,
                           const Pose& me, const std::vector<int>& ids,
                           const std::vector<Pose>& poses, const std::vector<Quad>& quads,
-                          const std::vector<LedState>& leds) {
-  double best = -std::numeric_limits<double>::infinity();
+                          const std::vector<LedState>& leds,
+                          double floor = -std::numeric_limits<double>::infinity()) {
+  double best = floor;
   const OpticalElement& rec = optics.receiver(r);
   const Frame mf(me);
   const Vec2 R = mf.to_world(rec.p);
@@ -89,8 +93,38 @@ double World::receiver_margin(int id, int r, double t) const {
 
 std::uint8_t World::visible(int id, double t) const {
   std::uint8_t bits = 0;
+  if (!p_.shortcuts.shared_polls) {
+    // The reference path: each receiver's margin on its own.
+    for (int r = 0; r < kReceivers; ++r)
+      if (receiver_margin(id, r, t) > 0) bits |= static_cast<std::uint8_t>(1u << r);
+    return bits;
+  }
+  // The same query as receiver_margin()'s, made once. Without an emitter among the ids it
+  // returns (the same test as SpatialGrid::query's) every margin is -infinity.
+  const Pose me = pose(id, t);
+  const double radius = optics_.max_range() + p_.footprint.radius_m() + reach(t, t);
+  const double r2 = radius * radius;
+  const bool any = std::any_of(emitters_.begin(), emitters_.end(), [&](int e) {
+    const Vec2 d = grid_.anchor(e) - me.p;
+    return e != id && dot(d, d) <= r2;
+  });
+  if (!any) return 0;
+  std::vector<int> near;
+  grid_.query(me.p, radius, near);
+  std::vector<Pose> poses;
+  std::vector<Quad> quads;
+  std::vector<LedState> leds;
+  poses.reserve(near.size());
+  quads.reserve(near.size());
+  leds.reserve(near.size());
+  for (int k : near) {
+    poses.push_back(k == id ? me : pose(k, t));
+    quads.push_back(fp_.quad(poses.back()));
+    leds.push_back(bodies_[k].leds);
+  }
   for (int r = 0; r < kReceivers; ++r)
-    if (receiver_margin(id, r, t) > 0) bits |= static_cast<std::uint8_t>(1u << r);
+    if (receiver_margin_at(optics_, fp_, r, id, me, near, poses, quads, leds, 0.0) > 0)
+      bits |= static_cast<std::uint8_t>(1u << r);
   return bits;
 }
 

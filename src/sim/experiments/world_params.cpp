@@ -87,6 +87,16 @@ Schema<PredictionParams> prediction_schema() {
   return s;
 }
 
+Schema<ShortcutParams> shortcuts_schema() {
+  Schema<ShortcutParams> s;
+  const ShortcutParams d;
+  s.boolean("shared_polls", &ShortcutParams::shared_polls, d.shared_polls,
+            "exact: a visibility poll makes one neighbour query and one pose per neighbour "
+            "for its four receivers, and none while no emitter is in reach (false: the "
+            "per-receiver reference path)");
+  return s;
+}
+
 Schema<robot::DriveParams> drive_schema() {
   using robot::DriveParams;
   Schema<DriveParams> s;
@@ -136,6 +146,8 @@ Schema<WorldConfig> world_schema() {
           "footprint and docking plates (thesis 6.2)");
   s.group("optics", &WorldConfig::optics, optics_schema(), "optical array (thesis 6.3.3)");
   s.group("prediction", &WorldConfig::prediction, prediction_schema(), "event prediction numerics");
+  s.group("shortcuts", &WorldConfig::shortcuts, shortcuts_schema(),
+          "exact shortcuts of the world's queries (same results either way)");
   s.group("drive", &WorldConfig::drive, drive_schema(), "drive motors, encoders and pack");
   s.group("ir_noise", &WorldConfig::ir_noise, ir_noise_schema(),
           "receiver noise of the CPLD latch");
