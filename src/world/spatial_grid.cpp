@@ -46,4 +46,14 @@ void SpatialGrid::query(Vec2 c, double r, std::vector<int>& out) const {
   std::sort(out.begin(), out.end());
 }
 
+bool SpatialGrid::returns(int id, Vec2 c, double r) const {
+  const int ci = cell_index_[id];
+  if (ci < 0) return false;
+  const int x = ci % n_, y = ci / n_;
+  if (x < cell_of(c.x - r) || x > cell_of(c.x + r) || y < cell_of(c.y - r) || y > cell_of(c.y + r))
+    return false;
+  const Vec2 d = anchor_[id] - c;
+  return dot(d, d) <= r * r;
+}
+
 }  // namespace gremlins::world

@@ -19,6 +19,8 @@ class SpatialGrid {
   Vec2 anchor(int id) const { return anchor_[id]; }
   // Ids with |anchor - c| <= r, ascending; `out` is cleared first.
   void query(Vec2 c, double r, std::vector<int>& out) const;
+  // Whether query(c, r) would return `id` (the same tests, for one id).
+  bool returns(int id, Vec2 c, double r) const;
   int cells_per_side() const { return n_; }
 
  private:

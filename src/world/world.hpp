@@ -167,6 +167,7 @@ class World {
   void rebin(double t);
   double reach(double t, double t_end) const;
   void neighbours(int id, double t, double radius, std::vector<int>& out);
+  bool dark_and_far(std::size_t nc, double range, double rad, double rho, double horizon) const;
   double switch_value(Vec2 p, int self, const std::vector<int>& others,
                       const std::vector<Pose>& poses) const;
 

@@ -81,7 +81,7 @@ void World::affected_by(int id, double t, std::vector<int>& motion, std::vector<
     return;
   }
   const double range = optics_.max_range();
-  neighbours(id, t, range + 2 * rad + drift, near_);
+  const double radius = range + 2 * rad + drift;
   const bool few = emitters_.size() <= 32;
   // The emitters outside the chain with their positions and ring speeds, once.
   aff_emit_.clear();
@@ -95,6 +95,19 @@ void World::affected_by(int id, double t, std::vector<int>& motion, std::vector<
       emit_s_.push_back(ring_speed(e));
     }
   }
+  if (few && !lit && p_.shortcuts.dark_affected && dark_and_far(nc, range, rad, rho, horizon)) {
+    // No body outside the chain can pass the tests below: the list is the chain members
+    // the neighbour query would return, without the query.
+    const double rq = radius + reach(t, t + horizon);
+    for (int k : ch) {
+      bool found = false;
+      for (std::size_t i = 0; i < nc && !found; ++i) found = grid_.returns(k, chain_p_[i], rq);
+      if (found) optics.push_back(k);
+    }
+    std::sort(optics.begin(), optics.end());
+    return;
+  }
+  neighbours(id, t, radius, near_);
   for (int k : near_) {
     if (bodies_[k].root == r) {
       optics.push_back(k);
@@ -125,6 +138,26 @@ void World::affected_by(int id, double t, std::vector<int>& motion, std::vector<
     }
     if (needed) optics.push_back(k);
   }
+}
+
+// Whether id's chain (unlit) is too far from every emitter outside it (aff_emit_) for any
+// listener k to need a new optical prediction. The occlusion test below needs, for some
+// member m and emitter e, |e - k| <= range + 2 rho + (s_e + s_k) h and the distance of m
+// to the segment e-k at most rho + rad + (b_m + s_e + s_k) h; that distance is at least
+// |m - e| - |e - k|, and every ring speed s_k is at most vcap_ (the bound of every body's
+// footprint, whose radius is at least the ring's), so it needs
+// |m - e| <= range + 3 rho + rad + (b_m + 2 s_e + 2 vcap_) h. The test keeps a margin of
+// 1e-9 m for the rounding of both sides.
+bool World::dark_and_far(std::size_t nc, double range, double rad, double rho,
+                         double horizon) const {
+  if (rho > rad) return false;
+  for (std::size_t i = 0; i < nc; ++i)
+    for (std::size_t j = 0; j < aff_emit_.size(); ++j) {
+      const double reach_m = range + 3 * rho + rad +
+                             (chain_b_[2 * i] + 2 * emit_s_[j] + 2 * vcap_) * horizon + 1e-9;
+      if (norm(chain_p_[i] - emit_p_[j]) <= reach_m) return false;
+    }
+  return true;
 }
 
 }  // namespace gremlins::world

@@ -109,6 +109,10 @@ struct ShortcutParams {
   // receivers (instead of one per receiver), each receiver decided by sign only, and no
   // query at all when no emitter is within the query's radius (visible() is then 0).
   bool shared_polls = true;
+  // affected_by(): when the changed chain emits nothing and is beyond an occluder's reach
+  // of every emitter over the horizon, its optical list is the chain alone, found without
+  // the wide neighbour query (the tests it would run all fail).
+  bool dark_affected = true;
 };
 
 struct WorldParams {

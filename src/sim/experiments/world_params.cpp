@@ -94,6 +94,10 @@ Schema<ShortcutParams> shortcuts_schema() {
             "exact: a visibility poll makes one neighbour query and one pose per neighbour "
             "for its four receivers, and none while no emitter is in reach (false: the "
             "per-receiver reference path)");
+  s.boolean("dark_affected", &ShortcutParams::dark_affected, d.dark_affected,
+            "exact: a change of an unlit robot beyond an occluder's reach of every emitter "
+            "marks no optical prediction stale but its own, found without the wide neighbour "
+            "query (false: the query and its tests)");
   return s;
 }
 
