@@ -51,8 +51,20 @@ class MacComms final : public behavior::Comms {
   }
   void claims(behavior::TaskId task, des::Time now, des::Time since,
               std::vector<behavior::PeerClaim>& out) override {
-    auto& list = by_task_[task];
-    std::erase_if(list, [since](const behavior::PeerClaim& c) { return c.received <= since; });
+    TaskClaims& tc = by_task_[task];
+    auto& list = tc.list;
+    // The bounds spare the scans that would change nothing: no claim has expired while
+    // the oldest is younger than `since`, and all are copied while the newest is at most
+    // `now` (same claims, same order as the scans give).
+    if (tc.oldest <= since) {
+      std::erase_if(list, [since](const behavior::PeerClaim& c) { return c.received <= since; });
+      tc.oldest = des::Time::max();
+      for (const auto& c : list) tc.oldest = std::min(tc.oldest, c.received);
+    }
+    if (tc.newest <= now) {
+      out.insert(out.end(), list.begin(), list.end());
+      return;
+    }
     for (const auto& c : list)
       if (c.received <= now) out.push_back(c);
   }
@@ -80,14 +92,17 @@ class MacComms final : public behavior::Comms {
     // window reading) but are no longer current.
     for (std::size_t k = 1; k < by_task_.size(); ++k) {
       if (k == t) continue;
-      auto& other = by_task_[k];
+      auto& other = by_task_[k].list;
       auto o = std::lower_bound(
           other.begin(), other.end(), from,
           [](const behavior::PeerClaim& c, mac::RobotId id) { return c.peer < id; });
       if (o != other.end() && o->peer == from) o->current = false;
     }
     if (t == 0) return;
-    auto& list = by_task_[t];
+    TaskClaims& tc = by_task_[t];
+    tc.oldest = std::min(tc.oldest, copy.received);
+    tc.newest = std::max(tc.newest, copy.received);
+    auto& list = tc.list;
     auto it =
         std::lower_bound(list.begin(), list.end(), from,
                          [](const behavior::PeerClaim& c, mac::RobotId id) { return c.peer < id; });
@@ -110,7 +125,14 @@ class MacComms final : public behavior::Comms {
   RequestHandler handler_;
   const behavior::TaskTable& table_;
   const mac::TeamRecorder& rec_;
-  std::vector<std::vector<behavior::PeerClaim>> by_task_;
+  // The claims about one task, by peer, with bounds on their receive times: `oldest` at
+  // most the earliest, `newest` at least the latest.
+  struct TaskClaims {
+    std::vector<behavior::PeerClaim> list;
+    des::Time oldest = des::Time::max();
+    des::Time newest = des::Time::zero();
+  };
+  std::vector<TaskClaims> by_task_;
 };
 
 }  // namespace gremlins::mission
