@@ -75,8 +75,11 @@ double signed_distance(Vec2 a, Vec2 b, const Quad& q) {
 }
 
 Quad Footprint::quad(const Pose& pose) const {
+  return quad(Frame(pose));
+}
+
+Quad Footprint::quad(const Frame& f) const {
   const double hl = p_.length_m / 2, hw = p_.width_m / 2;
-  const Frame f(pose);
   return {
       {f.to_world({-hl, -hw}), f.to_world({hl, -hw}), f.to_world({hl, hw}), f.to_world({-hl, hw})}};
 }

@@ -34,6 +34,8 @@ class Footprint {
   explicit Footprint(FootprintParams p = {}) : p_(p) {}
   const FootprintParams& params() const { return p_; }
   Quad quad(const Pose& pose) const;
+  // The same corners from the pose's frame (Frame(pose) gives quad(pose) exactly).
+  Quad quad(const Frame& f) const;
   // Front-plate bumper switches (port = left, starboard = right) and the base-tier stair
   // switch (centre of the front edge).
   Vec2 front_left_switch() const { return {p_.length_m / 2, p_.front_switch_offset_m}; }

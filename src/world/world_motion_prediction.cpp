@@ -59,13 +59,21 @@ WorldEvent World::next_motion_event(int id, double t) {
     quads[k] = fp_.quad(poses[k]);
   }
   const std::size_t nc = ch.size();
+  std::vector<Frame> frames(nc);
   const double t1 = t + pp.horizon_s;
   const double rad = p_.footprint.radius_m();
   auto eval = [&](double tau, std::vector<double>& out, std::vector<double>& safe) {
     ++stats_.motion_evaluations;
     out.assign(2 + 3 * nc, 0);
     safe.assign(2 + 3 * nc, 0);
+    // The chain's frames serve its corners and its switch points alike.
     for (std::size_t k = 0; k < all.size(); ++k) {
+      if (k < nc) {
+        if (speed[k] != 0) poses[k] = pose(all[k], tau);
+        frames[k] = Frame(poses[k]);
+        quads[k] = fp_.quad(frames[k]);
+        continue;
+      }
       if (speed[k] == 0) continue;
       poses[k] = pose(all[k], tau);
       quads[k] = fp_.quad(poses[k]);
@@ -90,7 +98,7 @@ WorldEvent World::next_motion_event(int id, double t) {
         const double d = signed_distance(quads[m], quads[k]) - pp.contact_slop_m;
         contact.add(d, safe_time(d, rate));
       }
-      const Frame mf(poses[m]);
+      const Frame& mf = frames[m];
       const Vec2 sw[2] = {mf.to_world(fp_.front_left_switch()),
                           mf.to_world(fp_.front_right_switch())};
       for (int s = 0; s < 2; ++s) {
