@@ -68,7 +68,8 @@ gremlins_layer_test(mission_tests gremlins_mission
   mission/sensor_models_test.cpp
   mission/table_test.cpp
   mission/medium_test.cpp
-  mission/search_policy_test.cpp)
+  mission/search_policy_test.cpp
+  mission/world_shortcuts_test.cpp)
 
 gremlins_test(world_tests
   world/staircase_test.cpp
@@ -85,7 +86,8 @@ gremlins_test(world_tests
   world/world_test.cpp
   world/drive_plant_test.cpp
   world/ir_latch_test.cpp
-  world/world_params_test.cpp)
+  world/world_params_test.cpp
+  world/world_shortcuts_test.cpp)
 
 # Whole-program tests of the gremlins command line.
 add_test(NAME cli_tests COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_test.sh $<TARGET_FILE:gremlins>

@@ -46,8 +46,13 @@ World::World(WorldParams p, int robots)
 
 Pose World::pose(int id, double t) const {
   const Body& b = bodies_[id];
+  if (p_.shortcuts.pose_memo && b.memo_t == t && b.memo_epoch == epoch_) return b.memo;
   const Pose rp = bodies_[b.root].seg.pose_at(t);
-  return b.root == id ? rp : compose(rp, b.offset);
+  const Pose q = b.root == id ? rp : compose(rp, b.offset);
+  b.memo = q;
+  b.memo_t = t;
+  b.memo_epoch = epoch_;
+  return q;
 }
 
 void World::place(int id, const Pose& pose, double t) {
@@ -108,6 +113,7 @@ void World::set_segment(int root_id, const MotionSegment& seg) {
   b.prev_v = std::max(b.prev_v, std::abs(b.seg.v));
   b.prev_w = std::max(b.prev_w, std::abs(b.seg.omega));
   b.seg = seg;
+  ++epoch_;
   if (was != seg.moving()) moving_roots_ += seg.moving() ? 1 : -1;
   if (!was && seg.moving() && moving_roots_ == 1) wake_all_ = true;
 }
@@ -179,6 +185,7 @@ Alignment World::couple(int follower, int leader, double t) {
   bodies_[follower].chain.clear();
   auto& ch = bodies_[lr].chain;
   ch.insert(ch.end(), moved.begin(), moved.end());
+  ++epoch_;
   anchor_chain(lr, t);
   return a;
 }
@@ -201,6 +208,7 @@ void World::decouple(int id, double t) {
   }
   b.offset = {};
   b.chain = members;
+  ++epoch_;
   anchor_chain(id, t);
 }
 

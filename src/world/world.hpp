@@ -155,6 +155,10 @@ class World {
     // Largest |v| and |omega| of the segments replaced since the last affected_by (roots).
     double prev_v = 0, prev_w = 0;
     std::vector<int> chain;  // of a root: its members, front to rear (itself first)
+    // The last pose computed, at memo_t, valid while memo_epoch == epoch_.
+    mutable Pose memo{};
+    mutable double memo_t = std::numeric_limits<double>::quiet_NaN();
+    mutable std::uint64_t memo_epoch = 0;
   };
 
   void set_segment(int root_id, const MotionSegment& seg);
@@ -183,6 +187,9 @@ class World {
   // every body, since any prediction may have been "none".
   bool wake_all_ = false;
   PredictionStats stats_;
+  // Advanced by every change of a segment or a chain: a memoised pose from an older epoch
+  // is stale.
+  std::uint64_t epoch_ = 1;
   double last_rebin_ = 0;
   double vcap_ = 0;
   // Scratch buffers of the predictions.

@@ -153,8 +153,8 @@ bool World::dark_and_far(std::size_t nc, double range, double rad, double rho,
   if (rho > rad) return false;
   for (std::size_t i = 0; i < nc; ++i)
     for (std::size_t j = 0; j < aff_emit_.size(); ++j) {
-      const double reach_m = range + 3 * rho + rad +
-                             (chain_b_[2 * i] + 2 * emit_s_[j] + 2 * vcap_) * horizon + 1e-9;
+      const double reach_m =
+          range + 3 * rho + rad + (chain_b_[2 * i] + 2 * emit_s_[j] + 2 * vcap_) * horizon + 1e-9;
       if (norm(chain_p_[i] - emit_p_[j]) <= reach_m) return false;
     }
   return true;

@@ -113,6 +113,9 @@ struct ShortcutParams {
   // of every emitter over the horizon, its optical list is the chain alone, found without
   // the wide neighbour query (the tests it would run all fail).
   bool dark_affected = true;
+  // pose(): each body remembers its last pose and time until a segment or chain changes,
+  // so the predictions and the neighbour tests of one instant compute it once.
+  bool pose_memo = true;
 };
 
 struct WorldParams {

@@ -98,6 +98,9 @@ Schema<ShortcutParams> shortcuts_schema() {
             "exact: a change of an unlit robot beyond an occluder's reach of every emitter "
             "marks no optical prediction stale but its own, found without the wide neighbour "
             "query (false: the query and its tests)");
+  s.boolean("pose_memo", &ShortcutParams::pose_memo, d.pose_memo,
+            "exact: each robot keeps its last computed pose until its motion or chain "
+            "changes, so the tests and predictions of one instant compute it once");
   return s;
 }
 
