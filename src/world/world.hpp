@@ -195,6 +195,11 @@ class World {
   // Scratch buffers of the predictions.
   std::vector<int> cand_, tmp_, near_, emit_, occ_, aff2_;
   std::vector<double> f0_, f1_, fm_, safe_, flo_;
+  std::vector<int> all_, merged_;
+  std::vector<Pose> poses_;
+  std::vector<Quad> quads_;
+  std::vector<double> speed_;
+  std::vector<Frame> frames_;
   std::vector<int> aff_emit_;  // affected_by: emitters outside the chain
   std::vector<Vec2> chain_p_, emit_p_;
   std::vector<double> chain_b_, emit_s_;

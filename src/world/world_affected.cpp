@@ -11,10 +11,9 @@ namespace gremlins::world {
 
 void World::affected_by(int id, double t, std::vector<int>& out) {
   affected_by(id, t, out, aff2_);
-  std::vector<int> merged;
-  merged.reserve(out.size() + aff2_.size());
-  std::set_union(out.begin(), out.end(), aff2_.begin(), aff2_.end(), std::back_inserter(merged));
-  out.swap(merged);
+  merged_.clear();
+  std::set_union(out.begin(), out.end(), aff2_.begin(), aff2_.end(), std::back_inserter(merged_));
+  out.swap(merged_);
 }
 
 void World::affected_by(int id, double t, std::vector<int>& motion, std::vector<int>& optics) {

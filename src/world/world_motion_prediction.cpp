@@ -46,11 +46,16 @@ WorldEvent World::next_motion_event(int id, double t) {
     if (!near_moving) return {t + pp.horizon_s, t + pp.horizon_s, WorldEventKind::horizon};
   }
   // Switch points see the chain mates as well as the candidates.
-  std::vector<int> all(ch.begin(), ch.end());
+  // (Scratch members, so that a prediction allocates nothing once they have grown.)
+  std::vector<int>& all = all_;
+  all.assign(ch.begin(), ch.end());
   all.insert(all.end(), cand_.begin(), cand_.end());
-  std::vector<Pose> poses(all.size());
-  std::vector<Quad> quads(all.size());
-  std::vector<double> speed(all.size());
+  std::vector<Pose>& poses = poses_;
+  std::vector<Quad>& quads = quads_;
+  std::vector<double>& speed = speed_;
+  poses.assign(all.size(), Pose{});
+  quads.assign(all.size(), Quad{});
+  speed.assign(all.size(), 0.0);
   for (std::size_t k = 0; k < all.size(); ++k) speed[k] = speed_bound(all[k]);
   // Bodies at rest keep their pose and corners over the whole search: computed once.
   for (std::size_t k = 0; k < all.size(); ++k) {
@@ -59,7 +64,8 @@ WorldEvent World::next_motion_event(int id, double t) {
     quads[k] = fp_.quad(poses[k]);
   }
   const std::size_t nc = ch.size();
-  std::vector<Frame> frames(nc);
+  std::vector<Frame>& frames = frames_;
+  frames.assign(nc, Frame{});
   const double t1 = t + pp.horizon_s;
   const double rad = p_.footprint.radius_m();
   auto eval = [&](double tau, std::vector<double>& out, std::vector<double>& safe) {
