@@ -40,21 +40,37 @@ double max_separation(std::span<const Vec2> a, std::span<const Vec2> b) {
   return best;
 }
 
+// The squared length that norm() takes the root of.
+inline double norm2(Vec2 v) {
+  return v.x * v.x + v.y * v.y;
+}
+
+// The smallest point-to-edge distance of the boundaries. It is the minimum of the
+// distances of point_segment_distance(), computed as the root of the minimum of their
+// squares (the same arithmetic up to the root): sqrt is monotone, so the root of the
+// smallest square is exactly the smallest root, with one root instead of one per pair.
 double boundary_distance(std::span<const Vec2> a, std::span<const Vec2> b) {
-  double d = std::numeric_limits<double>::infinity();
+  double d2 = std::numeric_limits<double>::infinity();
   auto edges = [&](std::span<const Vec2> poly, std::span<const Vec2> pts) {
     const std::size_t n = poly.size();
     if (n == 1) {
-      for (const Vec2& q : pts) d = std::min(d, norm(q - poly[0]));
+      for (const Vec2& q : pts) d2 = std::min(d2, norm2(q - poly[0]));
       return;
     }
-    for (std::size_t i = 0; i < n; ++i)
-      for (const Vec2& q : pts)
-        d = std::min(d, point_segment_distance(q, poly[i], poly[(i + 1) % n]));
+    for (std::size_t i = 0; i < n; ++i) {
+      const Vec2 p0 = poly[i];
+      const Vec2 ab = poly[(i + 1) % n] - p0;
+      const double len2 = dot(ab, ab);
+      for (const Vec2& q : pts) {
+        double s = len2 > 0 ? dot(q - p0, ab) / len2 : 0;
+        s = s < 0 ? 0 : (s > 1 ? 1 : s);
+        d2 = std::min(d2, norm2(q - (p0 + ab * s)));
+      }
+    }
   };
   edges(a, b);
   edges(b, a);
-  return d;
+  return std::sqrt(d2);
 }
 
 }  // namespace
