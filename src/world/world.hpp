@@ -155,6 +155,10 @@ class World {
     // Largest |v| and |omega| of the segments replaced since the last affected_by (roots).
     double prev_v = 0, prev_w = 0;
     std::vector<int> chain;  // of a root: its members, front to rear (itself first)
+    // The last pose computed, at memo_t, valid while memo_epoch == epoch_.
+    mutable Pose memo{};
+    mutable double memo_t = std::numeric_limits<double>::quiet_NaN();
+    mutable std::uint64_t memo_epoch = 0;
   };
 
   void set_segment(int root_id, const MotionSegment& seg);
@@ -167,6 +171,7 @@ class World {
   void rebin(double t);
   double reach(double t, double t_end) const;
   void neighbours(int id, double t, double radius, std::vector<int>& out);
+  bool dark_and_far(std::size_t nc, double range, double rad, double rho, double horizon) const;
   double switch_value(Vec2 p, int self, const std::vector<int>& others,
                       const std::vector<Pose>& poses) const;
 
@@ -182,11 +187,22 @@ class World {
   // every body, since any prediction may have been "none".
   bool wake_all_ = false;
   PredictionStats stats_;
+  // Advanced by every change of a segment or a chain: a memoised pose from an older epoch
+  // is stale.
+  std::uint64_t epoch_ = 1;
   double last_rebin_ = 0;
   double vcap_ = 0;
   // Scratch buffers of the predictions.
   std::vector<int> cand_, tmp_, near_, emit_, occ_, aff2_;
   std::vector<double> f0_, f1_, fm_, safe_, flo_;
+  std::vector<int> all_, merged_;
+  std::vector<Pose> poses_;
+  std::vector<Quad> quads_;
+  std::vector<double> speed_;
+  std::vector<Frame> frames_;
+  std::vector<int> aff_emit_;  // affected_by: emitters outside the chain
+  std::vector<Vec2> chain_p_, emit_p_;
+  std::vector<double> chain_b_, emit_s_;
 };
 
 }  // namespace gremlins::world

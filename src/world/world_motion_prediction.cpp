@@ -26,24 +26,36 @@ WorldEvent World::next_motion_event(int id, double t) {
   // the result a horizon event rather than none).
   {
     const double gap = 2 * p_.footprint.radius_m() + travel + pp.contact_slop_m;
+    // The chain's positions and speed bounds, once for every candidate.
+    chain_p_.resize(ch.size());
+    chain_b_.resize(ch.size());
+    for (std::size_t i = 0; i < ch.size(); ++i) {
+      chain_p_[i] = pose(ch[i], t).p;
+      chain_b_[i] = speed_bound(ch[i]);
+    }
     std::erase_if(cand_, [&](int k) {
       const Vec2 pk = pose(k, t).p;
       const double sk = speed_bound(k);
-      for (int m : ch)
-        if (norm(pose(m, t).p - pk) - gap <= (speed_bound(m) + sk) * pp.horizon_s) return false;
+      for (std::size_t i = 0; i < ch.size(); ++i)
+        if (norm(chain_p_[i] - pk) - gap <= (chain_b_[i] + sk) * pp.horizon_s) return false;
       return true;
     });
     bool near_moving = false;
-    for (int m : ch) near_moving = near_moving || speed_bound(m) > 0;
+    for (const double b : chain_b_) near_moving = near_moving || b > 0;
     for (int k : cand_) near_moving = near_moving || speed_bound(k) > 0;
     if (!near_moving) return {t + pp.horizon_s, t + pp.horizon_s, WorldEventKind::horizon};
   }
   // Switch points see the chain mates as well as the candidates.
-  std::vector<int> all(ch.begin(), ch.end());
+  // (Scratch members, so that a prediction allocates nothing once they have grown.)
+  std::vector<int>& all = all_;
+  all.assign(ch.begin(), ch.end());
   all.insert(all.end(), cand_.begin(), cand_.end());
-  std::vector<Pose> poses(all.size());
-  std::vector<Quad> quads(all.size());
-  std::vector<double> speed(all.size());
+  std::vector<Pose>& poses = poses_;
+  std::vector<Quad>& quads = quads_;
+  std::vector<double>& speed = speed_;
+  poses.assign(all.size(), Pose{});
+  quads.assign(all.size(), Quad{});
+  speed.assign(all.size(), 0.0);
   for (std::size_t k = 0; k < all.size(); ++k) speed[k] = speed_bound(all[k]);
   // Bodies at rest keep their pose and corners over the whole search: computed once.
   for (std::size_t k = 0; k < all.size(); ++k) {
@@ -52,13 +64,22 @@ WorldEvent World::next_motion_event(int id, double t) {
     quads[k] = fp_.quad(poses[k]);
   }
   const std::size_t nc = ch.size();
+  std::vector<Frame>& frames = frames_;
+  frames.assign(nc, Frame{});
   const double t1 = t + pp.horizon_s;
   const double rad = p_.footprint.radius_m();
   auto eval = [&](double tau, std::vector<double>& out, std::vector<double>& safe) {
     ++stats_.motion_evaluations;
     out.assign(2 + 3 * nc, 0);
     safe.assign(2 + 3 * nc, 0);
+    // The chain's frames serve its corners and its switch points alike.
     for (std::size_t k = 0; k < all.size(); ++k) {
+      if (k < nc) {
+        if (speed[k] != 0) poses[k] = pose(all[k], tau);
+        frames[k] = Frame(poses[k]);
+        quads[k] = fp_.quad(frames[k]);
+        continue;
+      }
       if (speed[k] == 0) continue;
       poses[k] = pose(all[k], tau);
       quads[k] = fp_.quad(poses[k]);
@@ -83,7 +104,7 @@ WorldEvent World::next_motion_event(int id, double t) {
         const double d = signed_distance(quads[m], quads[k]) - pp.contact_slop_m;
         contact.add(d, safe_time(d, rate));
       }
-      const Frame mf(poses[m]);
+      const Frame& mf = frames[m];
       const Vec2 sw[2] = {mf.to_world(fp_.front_left_switch()),
                           mf.to_world(fp_.front_right_switch())};
       for (int s = 0; s < 2; ++s) {

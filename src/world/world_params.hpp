@@ -102,11 +102,28 @@ struct PredictionParams {
   double grid_cell_m = 0.5;
 };
 
+// Exact shortcuts of the world's queries (docs/world.md, "Exact shortcuts"): each gives the
+// same answers as the reference path it replaces, bit for bit, and can be switched off.
+struct ShortcutParams {
+  // visible(): one neighbour query and one pose and footprint per neighbour for all four
+  // receivers (instead of one per receiver), each receiver decided by sign only, and no
+  // query at all when no emitter is within the query's radius (visible() is then 0).
+  bool shared_polls = true;
+  // affected_by(): when the changed chain emits nothing and is beyond an occluder's reach
+  // of every emitter over the horizon, its optical list is the chain alone, found without
+  // the wide neighbour query (the tests it would run all fail).
+  bool dark_affected = true;
+  // pose(): each body remembers its last pose and time until a segment or chain changes,
+  // so the predictions and the neighbour tests of one instant compute it once.
+  bool pose_memo = true;
+};
+
 struct WorldParams {
   ArenaParams arena{};
   FootprintParams footprint{};
   OpticsParams optics{};
   PredictionParams prediction{};
+  ShortcutParams shortcuts{};
 };
 
 // The arena side for a team of `robots` [m].
