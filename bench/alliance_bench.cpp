@@ -1,6 +1,9 @@
 // Speed of the behaviour layer over the ideal medium: N robots x 8 behaviour sets updated
 // at 10 Hz, everything on one kernel (motivation updates, board posts, lazy delivery).
-//   build/bench/alliance_bench [robots=1000] [simulated_s=600] [loss=0]
+//   build/bench/alliance_bench [robots=1000] [simulated_s=600] [loss=0] [--per-update]
+// --per-update runs the reference path (alliance.event_driven false: every update run),
+// to time it beside the default event-driven path; both give the same docks, chores and
+// board changes.
 // The load is mission-like: a class of five sets (a docking-like task whose instances
 // follow one another: whoever completes it leaves the pool and a new instance starts)
 // and three standalone chores that reappear 30 s after they are done and take 5 s. The
@@ -16,6 +19,7 @@
 #include <functional>
 #include <memory>
 #include <random>
+#include <string_view>
 #include <vector>
 
 #include "behavior/controller.hpp"
@@ -40,6 +44,7 @@ class Sense final : public behavior::Sensors {
     if (e == 1) return !w_.docked[r_];
     return w_.chore_needed[e - 6];
   }
+  bool notifies() const override { return true; }  // main() calls inputs_changed()
 
  private:
   const World& w_;
@@ -69,9 +74,18 @@ class Stage final : public behavior::BehaviorSet {
 }  // namespace
 
 int main(int argc, char** argv) {
-  const int robots = argc > 1 ? std::atoi(argv[1]) : 1000;
-  const double seconds = argc > 2 ? std::atof(argv[2]) : 600;
-  const double loss = argc > 3 ? std::atof(argv[3]) : 0;
+  std::vector<const char*> pos;
+  bool event_driven = true;
+  for (int i = 1; i < argc; ++i) {
+    if (std::string_view(argv[i]) == "--per-update") {
+      event_driven = false;
+    } else {
+      pos.push_back(argv[i]);
+    }
+  }
+  const int robots = pos.size() > 0 ? std::atoi(pos[0]) : 1000;
+  const double seconds = pos.size() > 1 ? std::atof(pos[1]) : 600;
+  const double loss = pos.size() > 2 ? std::atof(pos[2]) : 0;
   des::Simulator sim;
   const behavior::TaskTable table(8, {{"dock", {1, 2, 3, 4, 5}}});
   behavior::IdealMedium medium(sim, table, {0.01, loss}, 7, 6);
@@ -88,6 +102,7 @@ int main(int argc, char** argv) {
     behavior::AllianceParams p;
     p.sets.assign(8, behavior::SetParams{});
     p.update_period_s = 0.1;
+    p.event_driven = event_driven;
     for (const SetId e : {1, 6, 7, 8}) {
       const long rank = (static_cast<long>(r) * 7919 + e * 104729) % robots;
       p.sets[e - 1].delta_fast = p.sets[e - 1].theta / (10.0 + 2.0 * static_cast<double>(rank));
@@ -104,6 +119,7 @@ int main(int argc, char** argv) {
       if (s == 5)
         done = [&, r] {
           w.docked[static_cast<std::size_t>(r)] = true;
+          ctl[static_cast<std::size_t>(r)]->inputs_changed();
           ++docks;
           ++w.instance;
           for (auto& x : ctl) x->set_instance(dock, w.instance);
@@ -116,7 +132,11 @@ int main(int argc, char** argv) {
         if (!w.chore_needed[s - 6]) return;
         ++chores;
         w.chore_needed[s - 6] = false;
-        sim.schedule(Time::s(30), [&, s] { w.chore_needed[s - 6] = true; });
+        for (auto& x : ctl) x->inputs_changed();
+        sim.schedule(Time::s(30), [&, s] {
+          w.chore_needed[s - 6] = true;
+          for (auto& x : ctl) x->inputs_changed();
+        });
       }));
       c->set_action(s, stages.back().get());
     }
@@ -126,10 +146,11 @@ int main(int argc, char** argv) {
   sim.run_until(Time::from_seconds(seconds));
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   std::printf(
-      "{\"robots\": %d, \"sets\": 8, \"update_hz\": 10, \"loss\": %g, \"simulated_s\": %g, "
+      "{\"robots\": %d, \"event_driven\": %s, \"sets\": 8, \"update_hz\": 10, \"loss\": %g, "
+      "\"simulated_s\": %g, "
       "\"wall_s\": %.3f, \"real_time_factor\": %.1f, \"kernel_events\": %llu, \"docks\": %llu, "
       "\"chores\": %llu, \"board_changes\": %llu}\n",
-      robots, loss, seconds, wall, seconds / wall,
+      robots, event_driven ? "true" : "false", loss, seconds, wall, seconds / wall,
       static_cast<unsigned long long>(sim.stats().executed), static_cast<unsigned long long>(docks),
       static_cast<unsigned long long>(chores), static_cast<unsigned long long>(medium.posts()));
 }

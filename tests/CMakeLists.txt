@@ -116,6 +116,7 @@ gremlins_test(behavior_tests
   behavior/task_table_test.cpp
   behavior/motivation_test.cpp
   behavior/controller_test.cpp
+  behavior/event_driven_test.cpp
   behavior/ideal_medium_test.cpp
   behavior/mission_fsm_test.cpp
   behavior/docking_align_test.cpp

@@ -3,7 +3,7 @@
 # gait executor of the climb. Reaches the radio only through the Comms interface
 # (comms.hpp), the robot and the world only through MissionSensors / MissionActuators and
 # the chain only through GaitPlant.
-add_library(gremlins_behavior task_table.cpp motivation.cpp controller.cpp ideal_medium.cpp
+add_library(gremlins_behavior task_table.cpp motivation.cpp controller.cpp controller_events.cpp ideal_medium.cpp
   mission_set.cpp mission_fsm.cpp leader.cpp find_leader_methodical.cpp find_leader_wander.cpp
   determine_relative_position.cpp navigate_to_rear.cpp navigate_sweep.cpp rear_route.cpp docking_approach.cpp docking_align.cpp
   perform_dock.cpp gait_table.cpp gait_executor.cpp alliance_team.cpp)

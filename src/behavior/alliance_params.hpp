@@ -137,6 +137,10 @@ struct AllianceParams {
   Readings readings;
   // Post the 8-bit impatience/acquiescence levels on the board (telemetry).
   bool post_levels = true;
+  // Run only the updates at which something can happen (controller.hpp, "Event-driven
+  // updates"): exact, the same results and traces as false (every update run, the
+  // reference). Used only where the Comms and the Sensors can notify (else ignored).
+  bool event_driven = true;
 
   const SetParams& set(SetId s) const { return sets[static_cast<std::size_t>(s) - 1]; }
   double weight(int cls, int position) const;

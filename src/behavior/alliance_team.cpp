@@ -49,6 +49,7 @@ AllianceParams alliance_params_for(const AllianceConfig& c, std::size_t robot, s
   p.update_period_s = c.update_period_s;
   p.acquiesce = c.acquiesce;
   p.post_levels = c.post_levels;
+  p.event_driven = c.event_driven;
   p.readings = {c.phi_from, c.reset, c.progress_divisor, c.claims};
   return p;
 }

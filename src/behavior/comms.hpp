@@ -51,6 +51,14 @@ struct Request {
   des::Time received;  // when it reached `to`
 };
 
+// Told by a medium that notifies (Comms::notifies) when a board just posted, or a death,
+// may change what claims() returns to this robot about `task` from `at` on.
+class ClaimsListener {
+ public:
+  virtual ~ClaimsListener() = default;
+  virtual void claims_may_change(TaskId task, des::Time at) = 0;
+};
+
 class Comms {
  public:
   virtual ~Comms() = default;
@@ -79,6 +87,21 @@ class Comms {
   // time, on the kernel (replaces any earlier one).
   using RequestHandler = std::function<void(const Request&)>;
   virtual void on_request(RequestHandler h) = 0;
+
+  // For event-driven readers (Controller, AllianceParams::event_driven). A medium that
+  // notifies answers next_claims_change exactly and calls the listener on every post or
+  // death that may change a reader's claims; one that does not (the default, and the
+  // MAC) makes its readers update every period.
+  virtual bool notifies() const { return false; }
+  // The earliest instant after `now` at which claims(task, T, T - tau) may differ from
+  // claims(task, now, now - tau) in a field the reader uses (peer, set, completed,
+  // instance, first_heard, current), given every board posted so far; Time::max() if
+  // none. May be earlier than the change (the reader then reads the same claims again).
+  virtual des::Time next_claims_change(TaskId /*task*/, des::Time now, des::Time /*tau*/) {
+    return now + des::Time::ns(1);
+  }
+  // The listener for this robot (nullptr: none). Only where notifies().
+  virtual void listen(ClaimsListener* /*l*/) {}
 };
 
 }  // namespace gremlins::behavior

@@ -53,6 +53,7 @@ Controller::Controller(des::Simulator& sim, RobotId id, const TaskTable& table,
   m_.assign(n, 0.0);
   traced_.assign(n, Traced{});
   tasks_.resize(static_cast<std::size_t>(table.task_count()) + 1);
+  lazy_tasks_.resize(tasks_.size());
   period_ = des::Time::from_seconds(p_.update_period_s);
   tau_ = des::Time::from_seconds(p_.tau_s);
   dt_s_ = period_.to_seconds();
@@ -70,18 +71,34 @@ void Controller::start(des::Time phase) {
     if (active_ == kIdle) note(e, 0, RateReason::fast, true);
   }
   post();
-  timer_ = sim_.schedule(phase, [this] { update(); });
+  origin_ = sim_.now() + phase;
+  lazy_ = p_.event_driven && comms_.notifies() && sensors_.notifies();
+  if (lazy_) {
+    done_ = -1;
+    for (auto& l : lazy_tasks_) l = Lazy{};
+    lazy_tasks_[0].due = kNever;
+    for (std::size_t t = 1; t < lazy_tasks_.size(); ++t) lazy_tasks_[t].due = 0;
+    active_due_ = 0;
+    comms_.listen(this);
+    wake_k_ = 0;
+  }
+  timer_ = sim_.schedule(phase, des::priority::last, [this] { tick(); });
+  if (lazy_) enter_registry();
 }
 
 void Controller::stop() {
   if (!running_) return;
+  freeze();
   if (active_ != kIdle) end_active(EndCause::stopped);
   running_ = false;
   sim_.cancel(timer_);
+  wake_k_ = kNever;
+  if (lazy_) comms_.listen(nullptr);
+  leave_registry();
 }
 
 void Controller::update() {
-  timer_ = sim_.schedule(period_, [this] { update(); });
+  timer_ = sim_.schedule(period_, des::priority::last, [this] { tick(); });
   const des::Time now = sim_.now();
   if (active_ != kIdle) {
     update_active(now);
@@ -115,33 +132,44 @@ void Controller::update_idle(des::Time now) {
   candidates_.clear();
   for (int ti = 1; ti <= table_.task_count(); ++ti) {
     const auto t = static_cast<TaskId>(ti);
-    const SetId e = table_.entry(t);
-    if (!sensors_.applicable(t, e)) {
-      m_[e] = 0;
-      note(e, 0, RateReason::inapplicable);
-      continue;
-    }
-    read_claims(t, now);
-    bool reset = false;
-    auto& heard = tasks_[t].heard;
-    for (const auto& c : claims_) {
-      if (heard.insert(reset_key(c)).second) {
-        reset = true;
-        if (obs_) obs_->claim_heard(id_, c.peer, c.set, now);
-      }
-    }
-    const Impatience imp = impatience(p_, table_, e, claims_, now);
-    if (reset) {
-      m_[e] = 0;
-      note(e, imp.rate, RateReason::reset, true);
-      continue;
-    }
-    m_[e] += imp.rate * dt_s_;
-    note(e, imp.rate, imp.reason);
-    if (m_[e] >= p_.set(e).theta) candidates_.push_back(e);
+    if (step_task(t, now)) candidates_.push_back(table_.entry(t));
   }
   const SetId s = choose_activation(m_, p_, candidates_);
   if (s != kIdle) activate(s, ActivationCause::impatience);
+}
+
+bool Controller::step_task(TaskId t, des::Time now) {
+  const SetId e = table_.entry(t);
+  Lazy& lz = lazy_tasks_[t];
+  lz.adds = false;
+  lz.reset = false;
+  lz.applicable = sensors_.applicable(t, e);
+  if (!lz.applicable) {
+    m_[e] = 0;
+    note(e, 0, RateReason::inapplicable);
+    return false;
+  }
+  read_claims(t, now);
+  bool reset = false;
+  auto& heard = tasks_[t].heard;
+  for (const auto& c : claims_) {
+    if (heard.insert(reset_key(c)).second) {
+      reset = true;
+      if (obs_) obs_->claim_heard(id_, c.peer, c.set, now);
+    }
+  }
+  const Impatience imp = impatience(p_, table_, e, claims_, now);
+  lz.adds = true;
+  lz.rate = imp.rate;
+  if (reset) {
+    m_[e] = 0;
+    lz.reset = true;
+    note(e, imp.rate, RateReason::reset, true);
+    return false;
+  }
+  m_[e] = add_step(m_[e], imp.rate, dt_s_);
+  note(e, imp.rate, imp.reason);
+  return m_[e] >= p_.set(e).theta;
 }
 
 void Controller::update_active(des::Time now) {
@@ -170,13 +198,16 @@ void Controller::activate(SetId s, ActivationCause cause) {
   active_ = s;
   activated_at_ = now;
   if (cause == ActivationCause::forced) m_[s] = p_.set(s).theta;
+  lazy_tasks_[table_.task_of(s)].adds = false;
   note(s, 0, RateReason::active, true);
   for (int ti = 1; ti <= table_.task_count(); ++ti) {
     const SetId e = table_.entry(static_cast<TaskId>(ti));
     if (e == s) continue;
     m_[e] = 0;
+    lazy_tasks_[static_cast<std::size_t>(ti)].adds = false;
     note(e, 0, RateReason::suppressed);
   }
+  touch();
   post();
   if (obs_) obs_->activated(id_, s, now, cause);
   if (BehaviorSet* a = actions_[s]) a->activate(*this);
@@ -189,6 +220,8 @@ void Controller::end_active(EndCause cause) {
   active_ = kIdle;
   completed_ = 0;
   m_[s] = 0;
+  lazy_tasks_[table_.task_of(s)].adds = false;
+  touch();
   note(s, 0,
        cause == EndCause::acquiesced_psi || cause == EndCause::acquiesced_lambda
            ? RateReason::acquiesced
@@ -220,6 +253,7 @@ void Controller::complete(SetId s) {
   }
   active_ = kIdle;
   completed_ = 0;
+  touch();
   note(s, 0, RateReason::inapplicable, true);
   post();
 }
@@ -235,6 +269,7 @@ void Controller::set_instance(TaskId task, std::uint16_t instance) {
   ts.instance = instance;
   ts.heard.clear();
   ts.first_heard.clear();
+  touch();
   if (active_ != kIdle && table_.task_of(active_) == task) end_active(EndCause::inapplicable);
 }
 
@@ -265,6 +300,7 @@ void Controller::post() {
         active_ == kIdle ? 0 : level_of((now - activated_at_).to_seconds() / p_.set(active_).psi_s);
   }
   board_ = b;
+  posted_at_ = sim_.now();
   comms_.post(b);
 }
 

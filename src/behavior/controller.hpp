@@ -22,9 +22,32 @@
 // Ties between robots: each robot's update is its own kernel event; robots whose updates
 // fall on the same instant run in the order their start() was called (kernel FIFO), and
 // a claim becomes visible to others only through the medium (its latency, at least one
-// broadcast), so the random phases decide who crosses first.
+// broadcast), so the random phases decide who crosses first. Updates run at the kernel's
+// priority::last: after every other event of their instant (a world change, a stage's
+// completion, a request at that instant is seen by the update at that instant).
+//
+// Event-driven updates (AllianceParams::event_driven, controller_events.cpp). Between two
+// inputs an update either changes nothing the model reads, or adds rate * dt to m. Such
+// updates are not run: the controller runs only the updates at which an input may have
+// changed (a board becoming visible or going out of tau, found from the medium's
+// next_claims_change and its listener calls; phi running out; lambda and psi; sensory
+// feedback, from inputs_changed(); an activation, completion, failure, instance change)
+// or at which a motivation reaches theta (found by stepping the same additions ahead,
+// from a point a safe margin before the closed-form estimate). Within such an update only
+// the tasks whose inputs may have changed are read; the others are caught up by
+// repeating the skipped `m += rate * dt` additions, in order, when next needed. The
+// updates run at the same instants and priority as the reference ones, so traces,
+// results and event order at an instant are the same as with event_driven false. Posted
+// levels are computed when a board is posted or read (board()), not at every update.
+// Used only where the Comms and the Sensors notify (else every update runs) and only for
+// a robot whose update instants no other robot shares (two robots updating at one
+// instant run in their start() order, which only the per-update path keeps: a robot
+// started on the update instants of a running robot makes both per-update from then on;
+// started later than that robot's first update, the order at their shared instants is
+// that of the per-update path only if no other event is scheduled for them in between).
 
 #include <cstdint>
+#include <limits>
 #include <unordered_map>
 #include <unordered_set>
 #include <vector>
@@ -39,13 +62,14 @@
 
 namespace gremlins::behavior {
 
-class Controller {
+class Controller final : private ClaimsListener {
  public:
   // `table`, `comms`, `sensors` and `observer` must outlive the controller.
   Controller(des::Simulator& sim, RobotId id, const TaskTable& table, AllianceParams params,
              Comms& comms, Sensors& sensors, AllianceObserver* observer = nullptr);
   Controller(const Controller&) = delete;
   Controller& operator=(const Controller&) = delete;
+  ~Controller() override;
 
   // The action run while `s` is active (none: the set only changes the board).
   void set_action(SetId s, BehaviorSet* action);
@@ -64,13 +88,21 @@ class Controller {
   // for impatience_reset once per (peer, set, instance) or (peer, instance); claims of other
   // instances are not this task. Ends the active set if it belongs to the task's old instance.
   void set_instance(TaskId task, std::uint16_t instance);
+  // What the Sensors answer may have changed now (Sensors::notifies): an event-driven
+  // controller reads them again at its next update. No effect on the per-update path.
+  void inputs_changed();
 
+  // Whether updates are event-driven now (see above).
+  bool event_driven() const { return lazy_; }
   RobotId id() const { return id_; }
   bool running() const { return running_; }
   SetId active() const { return active_; }
-  double motivation(SetId s) const { return m_[s]; }
+  // m_s after the updates at or before now().
+  double motivation(SetId s) const;
   std::uint8_t completed() const { return completed_; }
-  const Board& board() const { return board_; }
+  // The board as last posted, with the levels of the last post (per-update path: the
+  // last update or state change at or before now()).
+  Board board() const;
   const AllianceParams& params() const { return p_; }
   const TaskTable& table() const { return table_; }
   // Time the active set was activated.
@@ -79,6 +111,8 @@ class Controller {
  private:
   void update();
   void update_idle(des::Time now);
+  // One task's share of an idle update; true if its entry reached theta.
+  bool step_task(TaskId t, des::Time now);
   void update_active(des::Time now);
   void read_claims(TaskId t, des::Time now);
   // What impatience_reset counts once: (peer, set, instance) or (peer, instance).
@@ -87,6 +121,28 @@ class Controller {
   void end_active(EndCause cause);
   void note(SetId s, double rate, RateReason reason, bool always = false);
   void post();
+
+  // Event-driven path (controller_events.cpp).
+  static constexpr std::int64_t kNever = std::numeric_limits<std::int64_t>::max();
+  void tick();
+  void wake();
+  void plan_task(TaskId t, std::int64_t k);
+  void plan_active(std::int64_t k);
+  void catch_up(TaskId t, std::int64_t k);
+  void touch();
+  void schedule_wake(std::int64_t k);
+  void claims_may_change(TaskId task, des::Time at) override;
+  // Grid index arithmetic: update k runs at origin_ + k * period_.
+  des::Time at_index(std::int64_t k) const;
+  std::int64_t index_at_or_after(des::Time t) const;
+  std::int64_t first_unrun() const;
+  void enter_registry();
+  void leave_registry();
+  void to_per_update();
+  void freeze();
+  std::int64_t last_at_or_before_now() const;
+  double m_after(SetId s, std::int64_t k) const;
+  Board board_after(std::int64_t k) const;
 
   des::Simulator& sim_;
   RobotId id_;
@@ -122,6 +178,28 @@ class Controller {
   des::Time activated_at_, task_entered_;
   std::uint8_t completed_ = 0;
   Board board_;
+  des::Time posted_at_;
+
+  bool lazy_ = false;
+  bool registered_ = false;
+  des::Time origin_;
+  std::int64_t done_ = -1;        // last update index run (earlier skipped ones count as run)
+  std::int64_t wake_k_ = kNever;  // index of the pending update event
+  struct Lazy {
+    std::int64_t sync = -1;     // m of the entry is its value after update `sync`
+    std::int64_t due = kNever;  // first update at which the task must be read
+    bool adds = false;          // updates after `sync` add rate * dt
+    bool applicable = true;     // as last read
+    bool reset = false;         // the last read reset m (the next notes the rate again)
+    double rate = 0;
+  };
+  std::vector<Lazy> lazy_tasks_;  // index = task id
+  std::int64_t active_due_ = kNever;
 };
+
+// The reference update's addition, shared by both paths so that they round alike.
+inline double add_step(double m, double rate, double dt) {
+  return m + rate * dt;
+}
 
 }  // namespace gremlins::behavior

@@ -41,7 +41,11 @@ double IdealMedium::Endpoint::broadcast_period_s() const {
 }
 
 void IdealMedium::kill(RobotId id) {
-  robots_.at(id)->dead = sim_.now();
+  Robot& r = *robots_.at(id);
+  if (r.dead != des::Time::max()) return;
+  r.dead = sim_.now();
+  if (!r.history.empty())
+    notify(id, table_.task_of(r.history.back().board.active_set), next_arrival(r));
 }
 
 void IdealMedium::post(RobotId id, const Board& b) {
@@ -53,6 +57,8 @@ void IdealMedium::post(RobotId id, const Board& b) {
     r.history.back().board.acquiescence = b.acquiescence;
     return;
   }
+  const TaskId was =
+      r.history.empty() ? TaskId{0} : table_.task_of(r.history.back().board.active_set);
   if (!r.history.empty() && r.history.back().at == now) {
     r.history.back().board = b;  // several changes at one instant: the last one is sent
   } else {
@@ -65,6 +71,9 @@ void IdealMedium::post(RobotId id, const Board& b) {
     list.insert(std::upper_bound(list.begin(), list.end(), id), id);
     r.listed[t] = true;
   }
+  const des::Time at = next_arrival(r);
+  notify(id, was, at);
+  if (t != was) notify(id, t, at);
 }
 
 bool IdealMedium::send_request(RobotId from, RobotId to, std::uint8_t what, std::uint8_t arg) {
@@ -114,6 +123,63 @@ void IdealMedium::view(Robot& r, std::int64_t n) {
   r.view_n0 = at <= r.first ? 0 : (at - r.first + r.rho - des::Time::ns(1)) / r.rho;
 }
 
+bool IdealMedium::claim_of(RobotId k, RobotId reader, TaskId task, des::Time now, des::Time since,
+                           PeerClaim& c) {
+  Robot& r = *robots_[k];
+  const bool left = table_.task_of(r.history.back().board.active_set) != task;
+  const des::Time gone = left ? r.history.back().at : r.dead;
+  if (gone != des::Time::max() && gone + latency_ + retention_ < now) return false;
+  // The latest broadcast that has arrived by now and was sent while alive.
+  const des::Time heard_by = now - latency_;
+  if (heard_by < r.first) return false;
+  std::int64_t n = (heard_by - r.first) / r.rho;
+  if (r.dead != des::Time::max()) {
+    if (r.dead <= r.first) return false;
+    n = std::min<std::int64_t>(n, (r.dead - r.first - des::Time::ns(1)) / r.rho);
+  }
+  // Walk back over lost broadcasts, as long as they could still be within tau.
+  while (n >= 0 && lost(k, reader, n)) {
+    if (r.first + r.rho * n + latency_ <= since) break;
+    --n;
+  }
+  if (n < 0 || lost(k, reader, n)) return false;
+  if (r.first + r.rho * n + latency_ <= since) return false;
+  view(r, n);
+  if (r.view_entry < 0) return false;
+  bool current = true;
+  if (table_.task_of(r.history[static_cast<std::size_t>(r.view_entry)].board.active_set) != task) {
+    // The latest board shows another task: the last board about this task that the
+    // reader heard within the window, if any, is a claim that is no longer current.
+    current = false;
+    bool found = false;
+    while (--n >= 0 && r.first + r.rho * n + latency_ > since) {
+      if (lost(k, reader, n)) continue;
+      view(r, n);
+      if (r.view_entry < 0) break;
+      if (table_.task_of(r.history[static_cast<std::size_t>(r.view_entry)].board.active_set) ==
+          task) {
+        found = true;
+        break;
+      }
+    }
+    if (!found) return false;
+  }
+  const des::Time sent = r.first + r.rho * n;
+  const Entry& en = r.history[static_cast<std::size_t>(r.view_entry)];
+  // First broadcast of this activation that the reader did not lose.
+  std::int64_t n0 = r.view_n0;
+  while (n0 < n && lost(k, reader, n0)) ++n0;
+  c = PeerClaim{};
+  c.peer = k;
+  c.set = en.board.active_set;
+  c.completed = en.board.completed;
+  c.instance = en.board.instance;
+  c.received = sent + latency_;
+  c.first_heard = r.first + r.rho * n0 + latency_;
+  c.current = current;
+  return true;
+}
+
 void IdealMedium::claims(RobotId reader, TaskId task, des::Time now, des::Time since,
                          std::vector<PeerClaim>& out) {
   auto& list = claimers_.at(task);
@@ -130,58 +196,77 @@ void IdealMedium::claims(RobotId reader, TaskId task, des::Time now, des::Time s
     }
     list[keep++] = k;
     if (k == reader) continue;
-    // The latest broadcast that has arrived by now and was sent while alive.
-    const des::Time heard_by = now - latency_;
-    if (heard_by < r.first) continue;
-    std::int64_t n = (heard_by - r.first) / r.rho;
-    if (r.dead != des::Time::max()) {
-      if (r.dead <= r.first) continue;
-      n = std::min<std::int64_t>(n, (r.dead - r.first - des::Time::ns(1)) / r.rho);
-    }
-    // Walk back over lost broadcasts, as long as they could still be within tau.
-    while (n >= 0 && lost(k, reader, n)) {
-      if (r.first + r.rho * n + latency_ <= since) break;
-      --n;
-    }
-    if (n < 0 || lost(k, reader, n)) continue;
-    if (r.first + r.rho * n + latency_ <= since) continue;
-    view(r, n);
-    if (r.view_entry < 0) continue;
-    bool current = true;
-    if (table_.task_of(r.history[static_cast<std::size_t>(r.view_entry)].board.active_set) !=
-        task) {
-      // The latest board shows another task: the last board about this task that the
-      // reader heard within the window, if any, is a claim that is no longer current.
-      current = false;
-      bool found = false;
-      while (--n >= 0 && r.first + r.rho * n + latency_ > since) {
-        if (lost(k, reader, n)) continue;
-        view(r, n);
-        if (r.view_entry < 0) break;
-        if (table_.task_of(r.history[static_cast<std::size_t>(r.view_entry)].board.active_set) ==
-            task) {
-          found = true;
-          break;
-        }
-      }
-      if (!found) continue;
-    }
-    const des::Time sent = r.first + r.rho * n;
-    const Entry& en = r.history[static_cast<std::size_t>(r.view_entry)];
-    // First broadcast of this activation that the reader did not lose.
-    std::int64_t n0 = r.view_n0;
-    while (n0 < n && lost(k, reader, n0)) ++n0;
     PeerClaim c;
-    c.peer = k;
-    c.set = en.board.active_set;
-    c.completed = en.board.completed;
-    c.instance = en.board.instance;
-    c.received = sent + latency_;
-    c.first_heard = r.first + r.rho * n0 + latency_;
-    c.current = current;
-    out.push_back(c);
+    if (claim_of(k, reader, task, now, since, c)) out.push_back(c);
   }
   list.resize(keep);
+}
+
+namespace {
+bool same_claim(const PeerClaim& a, const PeerClaim& b) {
+  return a.set == b.set && a.completed == b.completed && a.instance == b.instance &&
+         a.first_heard == b.first_heard && a.current == b.current;
+}
+}  // namespace
+
+des::Time IdealMedium::next_claims_change(RobotId reader, TaskId task, des::Time now,
+                                          des::Time tau) {
+  des::Time best = des::Time::max();
+  for (const RobotId k : claimers_.at(task))
+    if (k != reader) best = std::min(best, next_peer_change(k, reader, task, now, tau));
+  return best;
+}
+
+des::Time IdealMedium::next_peer_change(RobotId k, RobotId reader, TaskId task, des::Time now,
+                                        des::Time tau) {
+  const Robot& r = *robots_[k];
+  const Entry& last = r.history.back();
+  const bool left = table_.task_of(last.board.active_set) != task;
+  const des::Time gone = left ? last.at : r.dead;
+  // From this instant on the index forgets the peer: no claim, whatever the window.
+  const des::Time forget =
+      gone == des::Time::max() ? gone : gone + latency_ + retention_ + des::Time::ns(1);
+  PeerClaim cur;
+  bool has = claim_of(k, reader, task, now, now - tau, cur);
+  des::Time t = now;
+  // The next broadcast whose arrival is after t.
+  std::int64_t n = t - latency_ < r.first ? 0 : (t - latency_ - r.first) / r.rho + 1;
+  for (int step = 0;; ++step) {
+    des::Time next = forget > t ? forget : des::Time::max();
+    const des::Time sn = r.first + r.rho * n;
+    const bool sends = sn < r.dead;
+    if (sends) next = std::min(next, sn + latency_);
+    if (has && cur.received + tau > t) next = std::min(next, cur.received + tau);
+    if (next == des::Time::max()) return next;
+    PeerClaim c;
+    const bool h = claim_of(k, reader, task, next, next - tau, c);
+    if (h != has || (h && !same_claim(c, cur))) return next;
+    if (step >= kScanBroadcasts) return next;
+    // Every later broadcast carries the last board and arrives: nothing more changes.
+    const bool final_board = sends && sn >= last.at && next == sn + latency_;
+    // (A claim on the task stays while broadcasts come at most tau apart; a peer in
+    // another task is heard in it no more once its last claim is out of the window.)
+    if (final_board && p_.loss <= 0 && r.dead == des::Time::max() &&
+        ((h && !left && r.rho <= tau) || (!h && left)))
+      return des::Time::max();
+    if (sends && next == sn + latency_) ++n;
+    t = next;
+    has = h;
+    cur = c;
+  }
+}
+
+des::Time IdealMedium::next_arrival(const Robot& r) const {
+  const des::Time now = sim_.now();
+  const std::int64_t n = now <= r.first ? 0 : (now - r.first + r.rho - des::Time::ns(1)) / r.rho;
+  return r.first + r.rho * n + latency_;
+}
+
+void IdealMedium::notify(RobotId id, TaskId task, des::Time at) {
+  if (task == 0) return;
+  for (const auto& r : robots_)
+    if (r->endpoint.listener() && r->endpoint.id() != id)
+      r->endpoint.listener()->claims_may_change(task, at);
 }
 
 }  // namespace gremlins::behavior

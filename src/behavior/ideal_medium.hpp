@@ -18,6 +18,16 @@
 // (seed key, sender, receiver, request number) that cannot coincide with a broadcast's);
 // a request to or from a dead robot is dropped.
 //
+// Event-driven readers (Comms::notifies, true when latency_s > 0): next_claims_change
+// follows one peer's future broadcasts as its history stands (arrivals, the tau window,
+// losses, death, retention) until its claim as the reader hears it changes; with loss 0
+// a peer whose last board is out stays unchanged for good, with loss it scans at most
+// kScanBroadcasts broadcasts and then answers that instant (the reader looks again).
+// A post that changes the fields the model reads, and a death, call every other robot's
+// listener with the arrival of the poster's next broadcast, for its old and new task.
+// Latency 0 would let a post and a read at one instant depend on their order: such a
+// medium does not notify.
+//
 // Simplification: the posted levels (telemetry) are not kept in the history; a reader
 // sees a peer's current levels with any board of its current activation.
 
@@ -75,11 +85,19 @@ class IdealMedium {
     }
     void on_request(RequestHandler h) override { handler_ = std::move(h); }
     const RequestHandler& handler() const { return handler_; }
+    bool notifies() const override { return m_.latency_ > des::Time::zero(); }
+    des::Time next_claims_change(TaskId task, des::Time now, des::Time tau) override {
+      return m_.next_claims_change(id_, task, now, tau);
+    }
+    void listen(ClaimsListener* l) override { listener_ = l; }
+    ClaimsListener* listener() const { return listener_; }
+    RobotId id() const { return id_; }
 
    private:
     IdealMedium& m_;
     RobotId id_;
     RequestHandler handler_;
+    ClaimsListener* listener_ = nullptr;
   };
   struct Robot {
     Robot(IdealMedium& m, RobotId id) : endpoint(m, id) {}
@@ -101,6 +119,16 @@ class IdealMedium {
   void claims(RobotId reader, TaskId task, des::Time now, des::Time since,
               std::vector<PeerClaim>& out);
   bool lost(RobotId sender, RobotId receiver, std::int64_t n) const;
+  // Peer k's claim on `task` as `reader` hears it at `now` (boards after `since`).
+  bool claim_of(RobotId k, RobotId reader, TaskId task, des::Time now, des::Time since,
+                PeerClaim& c);
+  des::Time next_claims_change(RobotId reader, TaskId task, des::Time now, des::Time tau);
+  des::Time next_peer_change(RobotId k, RobotId reader, TaskId task, des::Time now, des::Time tau);
+  // Tells every robot but `id` that its claims on `task` may change from `at` on.
+  void notify(RobotId id, TaskId task, des::Time at);
+  // Arrival of robot r's first broadcast at or after now.
+  des::Time next_arrival(const Robot& r) const;
+  static constexpr int kScanBroadcasts = 64;
   // Index of the history entry in force at time s (the last with at <= s), or -1.
   static std::ptrdiff_t entry_at(const Robot& r, des::Time s);
   // Sets r.view_* for broadcast n.

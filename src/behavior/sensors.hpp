@@ -16,6 +16,10 @@ class Sensors {
   // the task needs doing and this robot can do it now. (Later sets of a class are
   // applicable only through the ordering mechanism, never through this.)
   virtual bool applicable(TaskId task, SetId entry) const = 0;
+  // True if whoever changes what applicable() answers calls Controller::inputs_changed()
+  // at that instant (from an ordinary event, before the robot's update at that instant).
+  // Event-driven controllers need it; with false they update every period.
+  virtual bool notifies() const { return false; }
 };
 
 class Controller;

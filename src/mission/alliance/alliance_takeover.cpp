@@ -38,7 +38,13 @@ class TimedStage final : public behavior::BehaviorSet {
 class TaskDone final : public behavior::Sensors {
  public:
   bool applicable(behavior::TaskId, SetId) const override { return !done; }
+  bool notifies() const override { return true; }
+  void set_done() {
+    done = true;
+    for (auto* c : controllers) c->inputs_changed();
+  }
   bool done = false;
+  std::vector<behavior::Controller*> controllers;  // told when the task is done
 };
 
 // Ground truth for the result.
@@ -70,7 +76,7 @@ class Recorder final : public behavior::AllianceObserver {
     }
     if (c != EndCause::completed || last) occupancy.leave(t);
     if (c == EndCause::completed && last && !done_.done) {
-      done_.done = true;
+      done_.set_done();
       done_at = t;
       completed_by = r;
       sim_.stop();
@@ -157,6 +163,7 @@ TakeoverResult run_alliance_takeover(const TakeoverConfig& cfg, std::uint64_t se
       ctl.back()->set_action(static_cast<SetId>(k), stages.back().get());
     }
   }
+  for (auto& c : ctl) done.controllers.push_back(c.get());
   std::uniform_real_distribution<double> u(0, cfg.alliance.update_period_s);
   for (int r = 0; r < robots; ++r)
     ctl[static_cast<std::size_t>(r)]->start(des::Time::from_seconds(u(phases)) %

@@ -44,6 +44,9 @@ class RobotSensors final : public behavior::Sensors {
   bool applicable(behavior::TaskId, SetId e) const override {
     return w_.alive[r_] && !w_.done[e] && w_.can[r_][e];
   }
+  // done changes only in Recorder::deactivated, which tells every controller; alive only
+  // when the robot is stopped.
+  bool notifies() const override { return true; }
 
  private:
   const World& w_;
@@ -78,6 +81,7 @@ class Recorder final : public behavior::AllianceObserver {
     if (c == EndCause::acquiesced_psi || c == EndCause::acquiesced_lambda) ++acquiescences;
     if (c == EndCause::completed && !w_.done[s]) {
       w_.done[s] = true;
+      for (auto* x : controllers) x->inputs_changed();
       completer_[s] = r;
       if (--remaining_ == 0) {
         makespan = t;
@@ -112,6 +116,7 @@ class Recorder final : public behavior::AllianceObserver {
 
   std::uint64_t activations = 0, acquiescences = 0, reallocations = 0;
   std::optional<des::Time> makespan;
+  std::vector<behavior::Controller*> controllers;  // told when a task is done
 
  private:
   des::Simulator& sim_;
@@ -192,6 +197,7 @@ TasksResult run_alliance_tasks(const TasksConfig& cfg, std::uint64_t seed, std::
       ctl.back()->set_action(static_cast<SetId>(j + 1), work.back().get());
     }
   }
+  for (auto& c : ctl) rec.controllers.push_back(c.get());
   des::Engine phases = streams.stream("alliance/update-phase");
   const des::Time period = des::Time::from_seconds(cfg.alliance.update_period_s);
   std::uniform_real_distribution<double> u(0, cfg.alliance.update_period_s);

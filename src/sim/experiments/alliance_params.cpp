@@ -217,6 +217,10 @@ Schema<AllianceConfig> alliance_schema(const std::vector<std::string>& derived) 
       "(only lambda ends a set; for an arbitrated task)");
   s.boolean("post_levels", &C::post_levels, d.post_levels,
             "post the 8-bit impatience / acquiescence levels on the board (telemetry)");
+  s.boolean("event_driven", &C::event_driven, d.event_driven,
+            "update a motivation only where an input changes or it reaches theta (exact: the "
+            "same results and traces as false, the reference that updates every "
+            "update_period_s; used where the medium and sensing can say when inputs change)");
   return s;
 }
 
