@@ -85,13 +85,13 @@ struct Config {
   bool shared_phase;
 };
 
-Config random_config(std::uint64_t seed) {
+Config random_config(std::uint64_t seed, int robots = 0) {
   std::mt19937_64 g(seed);
   auto u = [&](double lo, double hi) { return std::uniform_real_distribution<double>(lo, hi)(g); };
   auto pick = [&](int n) { return static_cast<int>(g() % static_cast<std::uint64_t>(n)); };
   Config c;
   c.seed = seed;
-  c.robots = 2 + pick(6);
+  c.robots = robots > 0 ? robots : 2 + pick(6);
   c.class_sets = pick(5);
   c.sets = c.class_sets + 1 + pick(3);
   AllianceConfig& a = c.a;
@@ -114,7 +114,9 @@ Config random_config(std::uint64_t seed) {
   a.lambda_s = PerSetValue::scalar(u(2, 40));
   a.class_weights = {u(0.05, 2)};
   a.rate_spread = pick(3) ? u(0, 3) : 0;
-  c.medium.latency_s = pick(4) ? u(0.001, 0.3) : 0.1;
+  // Latency 0 makes the medium not notify: those teams run per-update in both runs.
+  const int lat = pick(12);
+  c.medium.latency_s = lat == 0 ? 0.0 : lat < 4 ? 0.1 : u(0.001, 0.3);
   c.medium.loss = pick(3) ? 0.0 : u(0, 0.5);
   c.shared_phase = pick(8) == 0;
   return c;
@@ -237,6 +239,8 @@ Outcome run(const Config& cfg, bool event_driven) {
 TEST(EventDriven, SameRecordsAndOutcomesAsThePerUpdatePathOnRandomTeams) {
   int lazy_runs = 0, records = 0;
   std::uint64_t first = 1, last = 240;
+  // EVENT_DRIVEN_SEEDS=n: a longer search (seeds 1..n) than CI runs.
+  if (const char* n = std::getenv("EVENT_DRIVEN_SEEDS")) last = std::strtoull(n, nullptr, 10);
   if (const char* one = std::getenv("EVENT_DRIVEN_SEED")) {
     first = last = std::strtoull(one, nullptr, 10);
     const Config cfg = random_config(first);
@@ -277,9 +281,57 @@ TEST(EventDriven, SameRecordsAndOutcomesAsThePerUpdatePathOnRandomTeams) {
                     << "\nevent-driven: " << ev.log.substr(from, 200);
     }
   }
-  // Most teams ran event-driven (the others share an update instant: per-update).
-  EXPECT_GT(lazy_runs, 180);
+  // Most teams ran event-driven (the others share an update instant, or their medium
+  // has no latency: per-update).
+  EXPECT_GT(lazy_runs, 150);
   EXPECT_GT(records, 20000);
+}
+
+TEST(EventDriven, SameRecordsWithManyObservers) {
+  for (std::uint64_t seed = 1001; seed <= 1006; ++seed) {
+    Config cfg = random_config(seed, 40);
+    cfg.shared_phase = false;
+    if (cfg.medium.latency_s <= 0) cfg.medium.latency_s = 0.05;
+    const Outcome ref = run(cfg, false), ev = run(cfg, true);
+    EXPECT_EQ(ev.lazy, 40) << "seed " << seed;
+    EXPECT_TRUE(ref.log == ev.log) << "seed " << seed;
+  }
+}
+
+// Where the path cannot be exact it is not used: sensors that do not notify, a medium
+// without latency, robots that share update instants.
+TEST(EventDriven, FallsBackToPerUpdateWhereInputsCannotBeFollowed) {
+  const TaskTable table(2, {});
+  des::Simulator sim;
+  IdealMedium fast(sim, table, {0.01, 0}, 1, 6), instant(sim, table, {0.0, 0}, 1, 6);
+  struct Pull : Sensors {
+    bool applicable(TaskId, SetId) const override { return true; }
+  } pull;
+  const std::vector<bool> need(3, true);
+  World push(need);
+  AllianceParams p;
+  p.sets.assign(2, SetParams{});
+  Controller a(sim, 0, table, p, fast.attach(0, 1, Time::zero()), pull);
+  Controller b(sim, 0, table, p, instant.attach(0, 1, Time::zero()), push);
+  Controller c(sim, 1, table, p, fast.attach(1, 1, Time::zero()), push);
+  a.start(Time::ms(1));
+  b.start(Time::ms(2));
+  c.start(Time::ms(3));
+  EXPECT_FALSE(a.event_driven());
+  EXPECT_FALSE(b.event_driven());
+  EXPECT_TRUE(c.event_driven());
+  p.event_driven = false;
+  Controller e(sim, 2, table, p, fast.attach(2, 1, Time::zero()), push);
+  e.start(Time::ms(4));
+  EXPECT_FALSE(e.event_driven());
+  // f on c's update instants: both per-update from then on.
+  IdealMedium third(sim, table, {0.01, 0}, 1, 6);
+  AllianceParams q;
+  q.sets = p.sets;
+  Controller f(sim, 0, table, q, third.attach(0, 1, Time::zero()), push);
+  f.start(Time::ms(3));
+  EXPECT_FALSE(f.event_driven());
+  EXPECT_FALSE(c.event_driven());
 }
 
 }  // namespace
