@@ -227,6 +227,19 @@ des::Time IdealMedium::next_peer_change(RobotId k, RobotId reader, TaskId task, 
   const des::Time forget =
       gone == des::Time::max() ? gone : gone + latency_ + retention_ + des::Time::ns(1);
   PeerClaim cur;
+  if (p_.loss <= 0 && r.dead == des::Time::max() && now - latency_ >= r.first) {
+    // Without loss, once the broadcast heard last carries the last board, every later
+    // one does too and arrives: a claim on the task stays (broadcasts at most tau apart),
+    // and a claim left from before another task ends tau after it was received.
+    const des::Time heard = r.first + r.rho * ((now - latency_ - r.first) / r.rho);
+    if (last.at <= heard) {
+      if (!left && r.rho <= tau) return des::Time::max();
+      if (left) {
+        if (!claim_of(k, reader, task, now, now - tau, cur)) return des::Time::max();
+        return std::min(cur.received + tau, forget);
+      }
+    }
+  }
   bool has = claim_of(k, reader, task, now, now - tau, cur);
   des::Time t = now;
   // The next broadcast whose arrival is after t.
