@@ -283,14 +283,17 @@ void Controller::plan_task(TaskId t, std::int64_t k) {
       const double ahead = std::min(steps - margin, 1e15);
       due = std::min(due, k + static_cast<std::int64_t>(ahead));
     } else {
+      // A step below the rounding of m (it may never reach theta) is stepped kMaxStep
+      // updates at a time: then the task is read again and stepped on.
+      constexpr double kMaxStep = 4096;
       double x = m;
       std::int64_t j = 1;
-      const auto limit = static_cast<std::int64_t>(steps + margin) + 2;
+      const auto limit = static_cast<std::int64_t>(std::min(steps + margin + 2, kMaxStep));
       for (; j <= limit; ++j) {
         x = add_step(x, lz.rate, dt_s_);
         if (x >= sp.theta) break;
       }
-      due = std::min(due, k + j);
+      due = std::min(due, k + std::min(j, limit));
     }
   }
   if (lz.reset) due = k + 1;

@@ -298,6 +298,27 @@ TEST(EventDriven, SameRecordsWithManyObservers) {
   }
 }
 
+// Steps far below the rounding of m (m may never reach theta, or reaches it by
+// rounding only), huge steps, and thresholds far from the rates.
+TEST(EventDriven, SameRecordsAtExtremeRatesAndThresholds) {
+  const double thetas[] = {1e-3, 1.0, 1e6, 3e15};
+  const double rates[] = {1e-14, 1e-6, 7.3, 1e4};
+  std::uint64_t seed = 2001;
+  for (const double theta : thetas) {
+    for (const double rate : rates) {
+      Config cfg = random_config(seed++, 3);
+      cfg.shared_phase = false;
+      if (cfg.medium.latency_s <= 0) cfg.medium.latency_s = 0.05;
+      cfg.a.theta = PerSetValue::scalar(theta);
+      cfg.a.delta_fast = PerSetValue::scalar(rate);
+      cfg.a.delta_slow = PerSetValue::scalar(rate / 3);
+      const Outcome ref = run(cfg, false), ev = run(cfg, true);
+      EXPECT_EQ(ev.lazy, 3);
+      EXPECT_TRUE(ref.log == ev.log) << "theta " << theta << " rate " << rate;
+    }
+  }
+}
+
 // Where the path cannot be exact it is not used: sensors that do not notify, a medium
 // without latency, robots that share update instants.
 TEST(EventDriven, FallsBackToPerUpdateWhereInputsCannotBeFollowed) {
