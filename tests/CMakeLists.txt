@@ -119,6 +119,7 @@ gremlins_test(behavior_tests
   behavior/motivation_test.cpp
   behavior/controller_test.cpp
   behavior/event_driven_test.cpp
+  behavior/key_set_test.cpp
   behavior/ideal_medium_test.cpp
   behavior/mission_fsm_test.cpp
   behavior/docking_align_test.cpp

@@ -153,7 +153,7 @@ bool Controller::step_task(TaskId t, des::Time now) {
   bool reset = false;
   auto& heard = tasks_[t].heard;
   for (const auto& c : claims_) {
-    if (heard.insert(reset_key(c)).second) {
+    if (heard.insert(c.peer, reset_key(c))) {
       reset = true;
       if (obs_) obs_->claim_heard(id_, c.peer, c.set, now);
     }
@@ -181,7 +181,7 @@ void Controller::update_active(des::Time now) {
   read_claims(t, now);
   auto& heard = tasks_[t].heard;
   for (const auto& c : claims_)
-    if (heard.insert(reset_key(c)).second && obs_) obs_->claim_heard(id_, c.peer, c.set, now);
+    if (heard.insert(c.peer, reset_key(c)) && obs_) obs_->claim_heard(id_, c.peer, c.set, now);
   const GiveUp g = acquiescence(p_.set(active_), p_.acquiesce, id_, activated_at_, task_entered_,
                                 tau_, claims_, now);
   if (g == GiveUp::lambda) end_active(EndCause::acquiesced_lambda);

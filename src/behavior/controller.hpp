@@ -49,11 +49,11 @@
 #include <cstdint>
 #include <limits>
 #include <unordered_map>
-#include <unordered_set>
 #include <vector>
 
 #include "behavior/alliance_params.hpp"
 #include "behavior/comms.hpp"
+#include "behavior/key_set.hpp"
 #include "behavior/motivation.hpp"
 #include "behavior/observer.hpp"
 #include "behavior/sensors.hpp"
@@ -162,7 +162,7 @@ class Controller final : private ClaimsListener {
   std::vector<Traced> traced_;  // index = set id
   struct TaskState {
     std::uint16_t instance = 0;
-    std::unordered_set<std::uint64_t> heard;  // reset_key()s already counted
+    PeerKeySet heard;  // reset_key()s already counted, by peer
     // Per peer: its first board about the task in this instance (PhiFrom::task).
     std::unordered_map<RobotId, des::Time> first_heard;
   };
