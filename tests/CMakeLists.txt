@@ -97,6 +97,7 @@ gremlins_test(phy_tests
   phy/data_slicer_test.cpp
   phy/framing_test.cpp
   phy/path_loss_test.cpp
+  phy/slicer_track_test.cpp
   phy/transceiver_test.cpp
   phy/uart_receiver_test.cpp)
 add_test(NAME sweep_cli_tests COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/sweep_test.sh

@@ -17,6 +17,17 @@ SlicerCoefficients SlicerCoefficients::make(double cell_s, double tau_s, bool rc
   return k;
 }
 
+namespace {
+// clamp(lround(x), 0, 255) without the library call: for 0 <= x < 256, lround rounds half
+// away from zero, i.e. up, and x - trunc(x) is exact; below 0 (and NaN) the clamp gives 0.
+inline std::uint8_t quantise(double x) {
+  if (!(x >= 0)) return 0;
+  if (x >= 255.5) return 255;
+  const auto i = static_cast<int>(x);
+  return static_cast<std::uint8_t>(i + (x - static_cast<double>(i) >= 0.5 ? 1 : 0));
+}
+}  // namespace
+
 SlicerTrack make_slicer_track(const BitVector& clean, std::int64_t start_cell, double theta0,
                               const SlicerCoefficients& k) {
   SlicerTrack t;
@@ -26,21 +37,40 @@ SlicerTrack make_slicer_track(const BitVector& clean, std::int64_t start_cell, d
   t.theta.resize(static_cast<std::size_t>(std::max<std::int64_t>(n - start_cell, 0) + 1));
   t.q.assign(static_cast<std::size_t>(n), 255);
   t.block_qmin.assign(static_cast<std::size_t>((n + kBlock - 1) / kBlock), 255);
+  // Local pointers and values: the byte stores below may alias anything, so nothing is
+  // read back through the track inside the loop. The arithmetic is the model's, in the
+  // same order (the threshold chain is the loop's critical path).
+  const std::uint64_t* w = clean.words().data();
+  float* th_out = t.theta.data();
+  std::uint8_t* q = t.q.data();
+  std::uint8_t* bq = t.block_qmin.data();
+  const double alpha = k.alpha, alpha_half = k.alpha_half;
   double th = theta0;
-  for (std::int64_t c = start_cell; c < n; ++c) {
-    t.theta[static_cast<std::size_t>(c - start_cell)] = static_cast<float>(th);
-    const double x = clean.get(static_cast<std::size_t>(c)) ? 1.0 : 0.0;
-    double m = 0.5;
+  std::int64_t c = start_cell;
+  while (c < n) {
+    const std::int64_t b = c / kBlock;
+    const std::int64_t end = std::min(n, (b + 1) * kBlock);
+    std::uint8_t qmin = 255;
     if (k.rc) {
-      const double mid = th + k.alpha_half * (x - th);
-      m = x > 0 ? 1.0 - mid : mid;
-      th += k.alpha * (x - th);
+      for (; c < end; ++c) {
+        th_out[c - start_cell] = static_cast<float>(th);
+        const double x = ((w[c >> 6] >> (c & 63)) & 1u) ? 1.0 : 0.0;
+        const double mid = th + alpha_half * (x - th);
+        const double m = x > 0 ? 1.0 - mid : mid;
+        th += alpha * (x - th);
+        const std::uint8_t qc = quantise(m * 256.0);
+        q[c] = qc;
+        qmin = std::min(qmin, qc);
+      }
+    } else {
+      const std::uint8_t qc = quantise(0.5 * 256.0);
+      for (; c < end; ++c) {
+        th_out[c - start_cell] = static_cast<float>(th);
+        q[c] = qc;
+      }
+      qmin = qc;
     }
-    const int qi = std::clamp(static_cast<int>(std::lround(m * 256.0)), 0, 255);
-    const auto q = static_cast<std::uint8_t>(qi);
-    t.q[static_cast<std::size_t>(c)] = q;
-    auto& b = t.block_qmin[static_cast<std::size_t>(c / kBlock)];
-    b = std::min(b, q);
+    bq[b] = qmin;
   }
   t.theta.back() = static_cast<float>(th);
   t.tail_qmin = t.block_qmin;

@@ -1,0 +1,120 @@
+// The slicer track's loop (data_slicer.cpp) is written for speed; this keeps the model's
+// plain per-cell loop as the reference and checks that both give the same threshold,
+// margins and block minima bit for bit, on random cells, first cells, arriving
+// thresholds and time constants.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <random>
+#include <vector>
+
+#include "phy/data_slicer.hpp"
+
+namespace gremlins::phy {
+namespace {
+
+SlicerTrack reference_track(const BitVector& clean, std::int64_t start_cell, double theta0,
+                            const SlicerCoefficients& k) {
+  SlicerTrack t;
+  const auto n = static_cast<std::int64_t>(clean.size());
+  t.start_cell = start_cell;
+  t.theta0 = theta0;
+  t.theta.resize(static_cast<std::size_t>(std::max<std::int64_t>(n - start_cell, 0) + 1));
+  t.q.assign(static_cast<std::size_t>(n), 255);
+  t.block_qmin.assign(static_cast<std::size_t>((n + kBlock - 1) / kBlock), 255);
+  double th = theta0;
+  for (std::int64_t c = start_cell; c < n; ++c) {
+    t.theta[static_cast<std::size_t>(c - start_cell)] = static_cast<float>(th);
+    const double x = clean.get(static_cast<std::size_t>(c)) ? 1.0 : 0.0;
+    double m = 0.5;
+    if (k.rc) {
+      const double mid = th + k.alpha_half * (x - th);
+      m = x > 0 ? 1.0 - mid : mid;
+      th += k.alpha * (x - th);
+    }
+    const int qi = std::clamp(static_cast<int>(std::lround(m * 256.0)), 0, 255);
+    const auto q = static_cast<std::uint8_t>(qi);
+    t.q[static_cast<std::size_t>(c)] = q;
+    auto& b = t.block_qmin[static_cast<std::size_t>(c / kBlock)];
+    b = std::min(b, q);
+  }
+  t.theta.back() = static_cast<float>(th);
+  t.tail_qmin = t.block_qmin;
+  for (std::size_t b = t.tail_qmin.size(); b-- > 1;)
+    t.tail_qmin[b - 1] = std::min(t.tail_qmin[b - 1], t.tail_qmin[b]);
+  return t;
+}
+
+void expect_same(const SlicerTrack& a, const SlicerTrack& b) {
+  ASSERT_EQ(a.start_cell, b.start_cell);
+  ASSERT_EQ(a.theta, b.theta);
+  ASSERT_EQ(a.q, b.q);
+  ASSERT_EQ(a.block_qmin, b.block_qmin);
+  ASSERT_EQ(a.tail_qmin, b.tail_qmin);
+}
+
+TEST(SlicerTrack, FastLoopEqualsThePerCellReferenceBitForBit) {
+  std::mt19937_64 rng(20261224);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  int cases = 0;
+  for (int i = 0; i < 3000; ++i) {
+    const auto n = static_cast<std::int64_t>(rng() % 700);
+    BitVector v;
+    const int style = static_cast<int>(rng() % 3);
+    for (std::int64_t c = 0; c < n; ++c) {
+      // random cells, UART-like frames, long runs
+      bool bit = (rng() & 1u) != 0;
+      if (style == 1) bit = c % 10 == 0 ? false : (c % 10 == 9 ? true : bit);
+      if (style == 2) bit = (c / (1 + static_cast<std::int64_t>(rng() % 40))) % 2 == 0;
+      v.push_back(bit);
+    }
+    const std::int64_t start = n > 0 && rng() % 2 ? static_cast<std::int64_t>(rng() % n) : 0;
+    const double tau = std::vector<double>{4e-3, 1e-3, 2e-4, 5e-2, 0.0}[rng() % 5];
+    const bool rc = rng() % 8 != 0;
+    const auto k = SlicerCoefficients::make(1.0 / 2400, tau, rc);
+    // Thresholds a receiver arrives with: 0, tiny relaxed values, settled ones, floats,
+    // and exact quantisation boundaries of the first cell's margin.
+    double theta0 = unit(rng);
+    switch (rng() % 6) {
+      case 0:
+        theta0 = 0;
+        break;
+      case 1:
+        theta0 = std::exp(-unit(rng) * 40);
+        break;
+      case 2:
+        theta0 = static_cast<float>(theta0);
+        break;
+      case 3:
+        theta0 = (static_cast<double>(rng() % 512) + 0.5) / 512.0;
+        break;
+      default:
+        theta0 = unit(rng) * 3 - 1;
+        break;  // outside [0, 1]: clamped margins
+    }
+    expect_same(make_slicer_track(v, start, theta0, k), reference_track(v, start, theta0, k));
+    ++cases;
+  }
+  EXPECT_EQ(cases, 3000);
+}
+
+TEST(SlicerTrack, QuantisationRoundsHalvesUpLikeLround) {
+  // Margins exactly on a half step: an ideal slicer has m = 1/2 -> 128; a cell whose
+  // margin is k + 1/2 steps is rounded up, as std::lround does.
+  const auto ideal = SlicerCoefficients::make(1.0 / 2400, 4e-3, false);
+  BitVector v;
+  v.append(0b1011, 4);
+  expect_same(make_slicer_track(v, 0, 0.25, ideal), reference_track(v, 0, 0.25, ideal));
+  SlicerCoefficients k;  // the first cell (a 1) has m * 256 = 128 (1 - theta0)
+  k.alpha = 0.5;
+  k.alpha_half = 0.5;
+  for (int j = 0; j <= 1024; ++j) {
+    const double theta0 = static_cast<double>(j) / 1024.0;  // j = 4 mod 8: a half step
+    for (const double t : {theta0, std::nextafter(theta0, 0.0), std::nextafter(theta0, 1.0)})
+      expect_same(make_slicer_track(v, 0, t, k), reference_track(v, 0, t, k));
+  }
+}
+
+}  // namespace
+}  // namespace gremlins::phy
