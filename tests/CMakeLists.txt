@@ -92,6 +92,7 @@ add_test(NAME cli_tests COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_test.sh $<TA
          ${PROJECT_SOURCE_DIR})
 
 gremlins_test(phy_tests
+  phy/acquire_shortcut_test.cpp
   phy/bit_vector_test.cpp
   phy/channel_test.cpp
   phy/data_slicer_test.cpp

@@ -1,5 +1,6 @@
 add_library(gremlins_phy
   channel.cpp
+  clean_decode.cpp
   data_slicer.cpp
   framing.cpp
   path_loss.cpp

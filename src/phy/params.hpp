@@ -100,6 +100,14 @@ struct UartParams {
   // on noisy, colliding teams). false: every bit is sampled (the reference path). Not a
   // model parameter: a choice of algorithm, kept so the equivalence can be rechecked.
   bool byte_decode = true;
+  // With byte_decode: what a UART reads after such a byte is the same for every receiver
+  // of the transmission (only the instants differ, each in closed form on the receiver's
+  // grid), and the deframer forgets its past at the first SOM; true (default): the frames
+  // and the deframer's packets from that SOM on are computed once per transmission and
+  // each receiver jumps from packet to packet (clean_decode.hpp); false: each receiver
+  // feeds every byte to its deframer (the reference path). Identical results; not a model
+  // parameter.
+  bool acquire_shortcut = true;
 };
 
 struct FramingParams {

@@ -26,12 +26,14 @@ Transceiver::Transceiver(Channel& ch, int id, Position at)
       pos_(at),
       noise_key_(ch.streams().key("phy/noise/rx/" + std::to_string(id))),
       byte_decode_(ch.params().uart.byte_decode),
+      chain_decode_(false),
       clock_rng_(ch.streams().stream("phy/uart/rx/" + std::to_string(id))),
       committed_{UartReceiver(uart_tick_ps(ch.params().radio.bit_rate_bps,
                                            ch.params().uart.clock_offset_ppm)),
                  Deframer(&ch.params().framing), 0, 0, ReceiverStats{}},
       ahead_(committed_) {
   byte_decode_ = byte_decode_ && committed_.uart.aligned_frames_exact(ch.bit_ps());
+  chain_decode_ = byte_decode_ && ch.params().uart.acquire_shortcut;
 }
 
 double Transceiver::power_from(Position from) {
@@ -368,6 +370,8 @@ bool Transceiver::decode(RxState& s, Ps limit, bool stop_at_packet, DeframedPack
 
 bool Transceiver::decode_bytes(RxState& s, Ps lim, std::int64_t locked, Ps frame_start,
                                bool stop_level, bool stop_at_packet, DeframedPacket* out) {
+  if (chain_decode_)
+    return decode_chain(s, lim, locked, frame_start, stop_level, stop_at_packet, out);
   const Transmission& x = *piece_.tx;
   const auto n = static_cast<std::int64_t>(x.cells.size());
   const std::uint64_t* w = x.cells.words().data();
@@ -395,6 +399,121 @@ bool Transceiver::decode_bytes(RxState& s, Ps lim, std::int64_t locked, Ps frame
   }
   s.uart.resume_after_frame(frame_start, prev);
   return false;
+}
+
+namespace {
+// What Deframer::packet_into writes.
+void copy_packet(const DeframedPacket& from, DeframedPacket& to) {
+  to.sender = from.sender;
+  to.length = from.length;
+  std::copy_n(from.data.begin(), from.length, to.data.begin());
+  to.corrupt = from.corrupt;
+}
+}  // namespace
+
+bool Transceiver::decode_chain(RxState& s, Ps lim, std::int64_t locked, Ps frame_start,
+                               bool stop_level, bool stop_at_packet, DeframedPacket* out) {
+  Transmission& x = *piece_.tx;
+  const CleanChain& ch = x.clean_chain(locked, ch_.params().framing);
+  const Ps tick = s.uart.tick_ps();
+  const Ps fs0 = frame_start;
+  // Frame j starts at the first tick of the grid fs0 + Z tick at or after its edge.
+  const auto start_of = [&](int j) {
+    const Ps b = x.start_ps + ch.frames[static_cast<std::size_t>(j)].cell * x.cell_ps;
+    Ps r = (fs0 - b) % tick;
+    if (r < 0) r += tick;
+    return b + r;
+  };
+  // The frames delivered before lim form a prefix (their instants increase).
+  int lo = 0, hi = static_cast<int>(ch.frames.size());
+  while (lo < hi) {
+    const int mid = lo + (hi - lo) / 2;
+    if (s.uart.byte_time(start_of(mid)) < lim) {
+      lo = mid + 1;
+    } else {
+      hi = mid;
+    }
+  }
+  const int nlim = lo;
+  Ps fs = frame_start;
+  bool prev = stop_level;
+  const auto frame = [&](int j) -> const CleanFrame& {
+    return ch.frames[static_cast<std::size_t>(j)];
+  };
+  const auto step = [&](int j) {  // one frame, as decode_bytes() reads it
+    fs = start_of(j);
+    prev = !frame(j).framing_error;
+    ++s.stats.byte_decoded;
+    return take_byte(s, frame(j).value, frame(j).framing_error, s.uart.byte_time(fs),
+                     stop_at_packet, out);
+  };
+  const auto finish = [&](bool stopped) {
+    s.uart.resume_after_frame(fs, prev);
+    return stopped;
+  };
+  const auto consume = [&](int from, int to) {  // counters of frames [from, to)
+    const auto nb = static_cast<std::uint64_t>(to - from);
+    s.stats.bytes += nb;
+    s.stats.byte_decoded += nb;
+    s.stats.framing_errors += static_cast<std::uint64_t>(ch.errors(from, to));
+  };
+  bool jump = ch.reset >= 0;
+  int j = 0;
+  if (jump && ch.reset < nlim && !s.deframer.in_packet()) {
+    // An idle deframer ignores every byte before the SOM: only the counters move.
+    consume(0, ch.reset);
+    j = ch.reset;
+  }
+  for (const int pre = jump ? std::min(nlim, ch.reset + 1) : nlim; j < pre; ++j) {
+    const std::uint64_t packets = s.stats.packets;
+    if (step(j)) return finish(true);
+    if (s.stats.packets != packets) jump = false;  // delivered: its callback may act on us
+  }
+  if (jump) {
+    int done = ch.reset;  // last frame consumed
+    for (const CleanChain::Completion& c : ch.completions) {
+      if (c.index >= nlim) break;
+      consume(done + 1, c.index + 1);
+      ++s.stats.chain_jumps;
+      s.deframer = c.after;
+      done = c.index;
+      fs = start_of(done);
+      prev = !frame(done).framing_error;
+      const Ps t = s.uart.byte_time(fs);
+      ++s.stats.packets;
+      s.last_byte_ps = t;
+      DeframedPacket& p = stop_at_packet ? *out : scratch_;
+      copy_packet(c.packet, p);
+      if (p.corrupt) ++s.stats.corrupt_packets;
+      if (stop_at_packet) return finish(true);
+      deliver(p, ceil_time(t));
+      jump = false;  // the rest byte by byte, from the receiver's state after the callback
+      j = done + 1;
+      break;
+    }
+    if (jump) {
+      // No packet completes among frames (done, nlim).
+      if (nlim - 1 > done) {
+        consume(done + 1, nlim);
+        ++s.stats.chain_jumps;
+        if (nlim == static_cast<int>(ch.frames.size())) {
+          s.deframer = ch.end;
+        } else {
+          for (int i = done + 1; i < nlim; ++i) {
+            [[maybe_unused]] const bool completed =
+                s.deframer.push(frame(i).value, frame(i).framing_error);
+            assert(!completed);
+          }
+        }
+        fs = start_of(nlim - 1);
+        prev = !frame(nlim - 1).framing_error;
+      }
+      return finish(false);
+    }
+  }
+  for (; j < nlim; ++j)
+    if (step(j)) return finish(true);
+  return finish(false);
 }
 
 void Transceiver::deliver(const DeframedPacket& p, des::Time at) {

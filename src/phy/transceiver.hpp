@@ -44,6 +44,12 @@
 // sampling their bits; a frame that would end at or after the decode limit or past the
 // transmission is left to the sampling UART, resumed in the exact state it would have had.
 // The result (bytes, times, packets, counters) is identical to sampling every bit.
+// With UartParams::acquire_shortcut (default on) those frames, and what the deframer makes
+// of them from the first SOM on, are computed once per transmission and lock cell
+// (clean_decode.hpp); each receiver feeds its own deframer the bytes up to that SOM, then
+// jumps from packet to packet, its frame instants in closed form on its own sample grid.
+// After a packet delivered during a commit (whose callback may act on this receiver) it
+// continues byte by byte. Identical results again.
 
 #include <cstdint>
 #include <deque>
@@ -71,6 +77,7 @@ struct ReceiverStats {
   std::uint64_t corrupt_packets = 0;
   std::uint64_t redecodes = 0;     // speculative decodes discarded by an earlier line change
   std::uint64_t byte_decoded = 0;  // bytes of `bytes` read by byte-level decoding
+  std::uint64_t chain_jumps = 0;   // packets and tails taken from a shared CleanChain
 };
 
 class Transceiver {
@@ -175,6 +182,9 @@ class Transceiver {
                     bool stop_at_packet, DeframedPacket* out);
   // Feeds one decoded byte to the deframer; true if the caller must stop (a packet
   // completed with stop_at_packet).
+  // decode_bytes() on the transmission's shared CleanChain (UartParams::acquire_shortcut).
+  bool decode_chain(RxState& s, Ps lim, std::int64_t locked, Ps frame_start, bool stop_level,
+                    bool stop_at_packet, DeframedPacket* out);
   bool take_byte(RxState& s, std::uint8_t value, bool framing_error, Ps time_ps,
                  bool stop_at_packet, DeframedPacket* out);
   void deliver(const DeframedPacket& p, des::Time at);
@@ -191,6 +201,7 @@ class Transceiver {
   RadioState state_ = RadioState::off;
   std::uint64_t noise_key_;
   bool byte_decode_;
+  bool chain_decode_;  // byte_decode_ and UartParams::acquire_shortcut
   des::Engine clock_rng_;
   std::vector<Active> active_;
   bool carrier_seen_ = false;  // some in-range carrier has stopped (carrier_end_ valid)

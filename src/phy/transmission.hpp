@@ -7,13 +7,15 @@
 // The slicer trajectory over the cells depends only on the cells, the first cell a
 // receiver sees and the threshold it arrives with, so it is computed once per distinct
 // (first cell, threshold) and shared by every receiver that matches exactly (typically
-// all receivers that heard the previous transmission too).
+// all receivers that heard the previous transmission too). Likewise what a UART reads
+// from an error-free stretch after a lock frame (clean_decode.hpp), per lock cell.
 
 #include <cstdint>
 #include <memory>
 #include <vector>
 
 #include "phy/bit_vector.hpp"
+#include "phy/clean_decode.hpp"
 #include "phy/data_slicer.hpp"
 #include "phy/line.hpp"
 #include "phy/path_loss.hpp"
@@ -43,9 +45,16 @@ struct Transmission {
         std::make_unique<SlicerTrack>(make_slicer_track(cells, start_cell, theta0, k)));
     return *tracks_.back();
   }
+  const CleanChain& clean_chain(std::int64_t locked, const FramingParams& f) {
+    for (const auto& c : chains_)
+      if (c->locked == locked) return *c;
+    chains_.push_back(std::make_unique<CleanChain>(build_clean_chain(cells, locked, f)));
+    return *chains_.back();
+  }
 
  private:
   std::vector<std::unique_ptr<SlicerTrack>> tracks_;
+  std::vector<std::unique_ptr<CleanChain>> chains_;
 };
 
 }  // namespace gremlins::phy

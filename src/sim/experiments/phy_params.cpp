@@ -131,6 +131,10 @@ Schema<phy::UartParams> uart_schema() {
   s.boolean("byte_decode", &U::byte_decode, true,
             "decode error-free stretches of one carrier byte by byte once aligned (identical "
             "results); false: sample every bit (reference path)");
+  s.boolean("acquire_shortcut", &U::acquire_shortcut, true,
+            "with byte_decode, read a transmission's error-free bytes and packets once for "
+            "every receiver, each receiver's instants in closed form on its sample grid "
+            "(identical results); false: every receiver feeds every byte (reference path)");
   return s;
 }
 

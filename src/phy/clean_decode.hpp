@@ -1,0 +1,60 @@
+#pragma once
+// What a UART reads from an error-free stretch of one transmission, shared by every
+// receiver of that transmission (UartParams::acquire_shortcut).
+//
+// Byte-level decoding (transceiver.hpp) starts once a receiver's UART has read a frame
+// that began on the boundary of cell `locked` with no bit error from there on. From then
+// on the frames it reads are fixed by the transmitted cells: each next frame starts at the
+// next falling edge after the previous frame's stop cell and reads its 10 cells. Only the
+// instants depend on the receiver: frame j starts at the first tick of its sample grid at
+// or after that edge B_j, and since each frame start is a whole number of ticks after the
+// previous one, st_j = B_j + ((st_0 - B_j) mod tick) in closed form (st_0: the lock
+// frame's start). Nor does the deframer depend on the receiver once a SOM without a
+// framing error has been read: it starts (or restarts) a packet, whatever came before.
+//
+// A CleanChain holds, per lock cell, the frames after the lock frame, the index of that
+// first SOM, and everything the deframer does from there on from a fresh state: the
+// packets it completes (with its state after each) and its state after the last frame. A
+// receiver feeds the bytes up to the SOM to its own deframer, then jumps from completion
+// to completion; the counters, bytes, packets, their instants and the states left behind
+// are those of feeding every byte (tests/phy/acquire_shortcut_test.cpp).
+
+#include <cstdint>
+#include <vector>
+
+#include "phy/bit_vector.hpp"
+#include "phy/framing.hpp"
+
+namespace gremlins::phy {
+
+struct CleanFrame {
+  std::int64_t cell = 0;  // the start bit's cell (a falling edge)
+  std::uint8_t value = 0;
+  bool framing_error = false;  // stop cell 0
+};
+
+struct CleanChain {
+  struct Completion {
+    int index = 0;  // frame that completed the packet (an EOM)
+    DeframedPacket packet;
+    Deframer after;  // state after that frame
+  };
+  std::int64_t locked = 0;
+  std::vector<CleanFrame> frames;       // after the lock frame, while a whole frame fits
+  std::vector<int> errors_before;       // framing errors among frames [0, j), j <= size
+  int reset = -1;                       // first SOM read without a framing error, -1 if none
+  std::vector<Completion> completions;  // at frames after `reset`, in order
+  Deframer end;                         // state after the last frame (reset >= 0)
+
+  explicit CleanChain(const FramingParams* f) : end(f) {}
+  // Framing errors among frames [from, to).
+  int errors(int from, int to) const {
+    return errors_before[static_cast<std::size_t>(to)] -
+           errors_before[static_cast<std::size_t>(from)];
+  }
+};
+
+// The chain after a lock frame on cell `locked` of `cells` (padded with one zero word).
+CleanChain build_clean_chain(const BitVector& cells, std::int64_t locked, const FramingParams& f);
+
+}  // namespace gremlins::phy
