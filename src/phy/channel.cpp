@@ -84,6 +84,15 @@ void Channel::start_transmission(Transceiver& from, BitVector cells) {
     power.push_back(p);
   }
   Transmission* txp = fl.tx.get();
+  // The receivers for which this is the only carrier take its track from their arriving
+  // threshold: build the distinct ones side by side (a receiver whose state changes before
+  // its turn simply builds its own; tracks are pure functions of cells and threshold).
+  theta_scratch_.clear();
+  for (Transceiver* r : fl.heard) {
+    double th = 0;
+    if (r->lone_arrival_theta(&th)) theta_scratch_.push_back(th);
+  }
+  if (theta_scratch_.size() > 1) txp->prepare_tracks(0, theta_scratch_, k_carrier_);
   for (std::size_t i = 0; i < fl.heard.size(); ++i) fl.heard[i]->carrier_start(*txp, power[i]);
   sim_.schedule_at(end, priority::carrier_stop, [this, serial] { end_transmission(serial); });
 }

@@ -78,6 +78,7 @@ class Channel {
   std::unordered_map<std::uint64_t, std::unique_ptr<ErrorTable>> tables_;
   std::uint64_t tables_built_ = 0;
   std::uint64_t table_generation_ = 0;
+  std::vector<double> theta_scratch_;
 };
 
 }  // namespace gremlins::phy

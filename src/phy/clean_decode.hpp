@@ -12,12 +12,14 @@
 // frame's start). Nor does the deframer depend on the receiver once a SOM without a
 // framing error has been read: it starts (or restarts) a packet, whatever came before.
 //
-// A CleanChain holds, per lock cell, the frames after the lock frame, the index of that
-// first SOM, and everything the deframer does from there on from a fresh state: the
-// packets it completes (with its state after each) and its state after the last frame. A
-// receiver feeds the bytes up to the SOM to its own deframer, then jumps from completion
-// to completion; the counters, bytes, packets, their instants and the states left behind
-// are those of feeding every byte (tests/phy/acquire_shortcut_test.cpp).
+// A CleanTail holds, per cell of such a SOM frame, the frames from it on and everything
+// the deframer does from there on from that SOM: the packets it completes (with its state
+// after each) and its state after the last frame. A receiver walks the few frames from its
+// lock to that SOM itself (an idle deframer ignores them: only the counters move), then
+// jumps from completion to completion; the counters, bytes, packets, their instants and
+// the states left behind are those of feeding every byte
+// (tests/phy/acquire_shortcut_test.cpp). A receiver whose deframer is inside a packet at
+// the lock (noise read as a SOM) feeds every byte as before.
 
 #include <cstdint>
 #include <vector>
@@ -33,20 +35,19 @@ struct CleanFrame {
   bool framing_error = false;  // stop cell 0
 };
 
-struct CleanChain {
+struct CleanTail {
   struct Completion {
     int index = 0;  // frame that completed the packet (an EOM)
     DeframedPacket packet;
     Deframer after;  // state after that frame
   };
-  std::int64_t locked = 0;
-  std::vector<CleanFrame> frames;       // after the lock frame, while a whole frame fits
+  std::int64_t som_cell = 0;
+  std::vector<CleanFrame> frames;       // frame 0: the SOM; then while a whole frame fits
   std::vector<int> errors_before;       // framing errors among frames [0, j), j <= size
-  int reset = -1;                       // first SOM read without a framing error, -1 if none
-  std::vector<Completion> completions;  // at frames after `reset`, in order
-  Deframer end;                         // state after the last frame (reset >= 0)
+  std::vector<Completion> completions;  // in order
+  Deframer end;                         // state after the last frame
 
-  explicit CleanChain(const FramingParams* f) : end(f) {}
+  explicit CleanTail(const FramingParams* f) : end(f) {}
   // Framing errors among frames [from, to).
   int errors(int from, int to) const {
     return errors_before[static_cast<std::size_t>(to)] -
@@ -54,7 +55,11 @@ struct CleanChain {
   }
 };
 
-// The chain after a lock frame on cell `locked` of `cells` (padded with one zero word).
-CleanChain build_clean_chain(const BitVector& cells, std::int64_t locked, const FramingParams& f);
+// The frame after the one that started on cell c (its start cell, value and stop bit), or
+// false if no whole frame follows; `cells` is padded with one zero word.
+bool next_clean_frame(const BitVector& cells, std::int64_t c, CleanFrame* next);
+
+// The tail from a SOM frame (no framing error) starting on cell som_cell of `cells`.
+CleanTail build_clean_tail(const BitVector& cells, std::int64_t som_cell, const FramingParams& f);
 
 }  // namespace gremlins::phy

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <span>
 
 #include "phy/noise.hpp"
 
@@ -28,55 +29,101 @@ inline std::uint8_t quantise(double x) {
 }
 }  // namespace
 
-SlicerTrack make_slicer_track(const BitVector& clean, std::int64_t start_cell, double theta0,
-                              const SlicerCoefficients& k) {
-  SlicerTrack t;
-  const auto n = static_cast<std::int64_t>(clean.size());
+namespace {
+void init_track(SlicerTrack& t, std::int64_t n, std::int64_t start_cell, double theta0) {
   t.start_cell = start_cell;
   t.theta0 = theta0;
   t.theta.resize(static_cast<std::size_t>(std::max<std::int64_t>(n - start_cell, 0) + 1));
   t.q.assign(static_cast<std::size_t>(n), 255);
   t.block_qmin.assign(static_cast<std::size_t>((n + kBlock - 1) / kBlock), 255);
-  // Local pointers and values: the byte stores below may alias anything, so nothing is
-  // read back through the track inside the loop. The arithmetic is the model's, in the
-  // same order (the threshold chain is the loop's critical path).
-  const std::uint64_t* w = clean.words().data();
-  float* th_out = t.theta.data();
-  std::uint8_t* q = t.q.data();
-  std::uint8_t* bq = t.block_qmin.data();
-  const double alpha = k.alpha, alpha_half = k.alpha_half;
-  double th = theta0;
-  std::int64_t c = start_cell;
-  while (c < n) {
-    const std::int64_t b = c / kBlock;
-    const std::int64_t end = std::min(n, (b + 1) * kBlock);
-    std::uint8_t qmin = 255;
-    if (k.rc) {
-      for (; c < end; ++c) {
-        th_out[c - start_cell] = static_cast<float>(th);
-        const double x = ((w[c >> 6] >> (c & 63)) & 1u) ? 1.0 : 0.0;
-        const double mid = th + alpha_half * (x - th);
-        const double m = x > 0 ? 1.0 - mid : mid;
-        th += alpha * (x - th);
-        const std::uint8_t qc = quantise(m * 256.0);
-        q[c] = qc;
-        qmin = std::min(qmin, qc);
-      }
-    } else {
-      const std::uint8_t qc = quantise(0.5 * 256.0);
-      for (; c < end; ++c) {
-        th_out[c - start_cell] = static_cast<float>(th);
-        q[c] = qc;
-      }
-      qmin = qc;
-    }
-    bq[b] = qmin;
-  }
+}
+
+void finish_track(SlicerTrack& t, double th) {
   t.theta.back() = static_cast<float>(th);
   t.tail_qmin = t.block_qmin;
   for (std::size_t b = t.tail_qmin.size(); b-- > 1;)
     t.tail_qmin[b - 1] = std::min(t.tail_qmin[b - 1], t.tail_qmin[b]);
+}
+
+// W tracks over the same cells at once (rc slicer). Each lane does the model's arithmetic
+// in the model's order; the lanes are independent, so their threshold chains (the loop's
+// critical path) overlap. Local pointers and values: the byte stores may alias anything,
+// so nothing is read back through the tracks inside the loop.
+template <int W>
+void fill_rc(const BitVector& clean, std::int64_t start_cell, const double* theta0,
+             const SlicerCoefficients& k, SlicerTrack* const* t) {
+  const auto n = static_cast<std::int64_t>(clean.size());
+  const std::uint64_t* w = clean.words().data();
+  float* th_out[W];
+  std::uint8_t* q[W];
+  std::uint8_t* bq[W];
+  double th[W];
+  for (int i = 0; i < W; ++i) {
+    init_track(*t[i], n, start_cell, theta0[i]);
+    th_out[i] = t[i]->theta.data();
+    q[i] = t[i]->q.data();
+    bq[i] = t[i]->block_qmin.data();
+    th[i] = theta0[i];
+  }
+  const double alpha = k.alpha, alpha_half = k.alpha_half;
+  std::int64_t c = start_cell;
+  while (c < n) {
+    const std::int64_t b = c / kBlock;
+    const std::int64_t end = std::min(n, (b + 1) * kBlock);
+    std::uint8_t qmin[W];
+    for (int i = 0; i < W; ++i) qmin[i] = 255;
+    for (; c < end; ++c) {
+      const double x = ((w[c >> 6] >> (c & 63)) & 1u) ? 1.0 : 0.0;
+      for (int i = 0; i < W; ++i) {
+        th_out[i][c - start_cell] = static_cast<float>(th[i]);
+        const double mid = th[i] + alpha_half * (x - th[i]);
+        const double m = x > 0 ? 1.0 - mid : mid;
+        th[i] += alpha * (x - th[i]);
+        const std::uint8_t qc = quantise(m * 256.0);
+        q[i][c] = qc;
+        qmin[i] = std::min(qmin[i], qc);
+      }
+    }
+    for (int i = 0; i < W; ++i) bq[i][b] = qmin[i];
+  }
+  for (int i = 0; i < W; ++i) finish_track(*t[i], th[i]);
+}
+}  // namespace
+
+SlicerTrack make_slicer_track(const BitVector& clean, std::int64_t start_cell, double theta0,
+                              const SlicerCoefficients& k) {
+  SlicerTrack t;
+  if (k.rc) {
+    SlicerTrack* p = &t;
+    fill_rc<1>(clean, start_cell, &theta0, k, &p);
+    return t;
+  }
+  // Ideal slicer: margin 1/2 everywhere, the threshold never moves.
+  const auto n = static_cast<std::int64_t>(clean.size());
+  init_track(t, n, start_cell, theta0);
+  const std::uint8_t qc = quantise(0.5 * 256.0);
+  for (std::int64_t c = start_cell; c < n; ++c) {
+    t.theta[static_cast<std::size_t>(c - start_cell)] = static_cast<float>(theta0);
+    t.q[static_cast<std::size_t>(c)] = qc;
+    t.block_qmin[static_cast<std::size_t>(c / kBlock)] = qc;
+  }
+  finish_track(t, theta0);
   return t;
+}
+
+void make_slicer_tracks(const BitVector& clean, std::int64_t start_cell,
+                        std::span<const double> theta0, const SlicerCoefficients& k,
+                        std::span<SlicerTrack* const> out) {
+  std::size_t i = 0;
+  if (k.rc) {
+    for (; i + 4 <= theta0.size(); i += 4)
+      fill_rc<4>(clean, start_cell, theta0.data() + i, k, out.data() + i);
+    if (i + 2 <= theta0.size()) {
+      fill_rc<2>(clean, start_cell, theta0.data() + i, k, out.data() + i);
+      i += 2;
+    }
+  }
+  for (; i < theta0.size(); ++i) *out[i] = make_slicer_track(clean, start_cell, theta0[i], k);
 }
 
 double sigma_for_snr_db(double snr_eff_db) {

@@ -30,6 +30,7 @@
 
 #include <array>
 #include <cstdint>
+#include <span>
 #include <vector>
 
 #include "phy/bit_vector.hpp"
@@ -60,6 +61,11 @@ struct SlicerCoefficients {
 // The threshold trajectory over clean cells [start_cell, clean.size()).
 SlicerTrack make_slicer_track(const BitVector& clean, std::int64_t start_cell, double theta0,
                               const SlicerCoefficients& k);
+// make_slicer_track for several arriving thresholds over the same cells at once
+// (out[i] for theta0[i]; the same values, the independent lanes computed side by side).
+void make_slicer_tracks(const BitVector& clean, std::int64_t start_cell,
+                        std::span<const double> theta0, const SlicerCoefficients& k,
+                        std::span<SlicerTrack* const> out);
 
 // Per-receiver error probabilities for each quantised margin at one noise level.
 class ErrorTable {

@@ -120,6 +120,12 @@ void Transceiver::carrier_stop(Transmission& tx) {
   }
 }
 
+bool Transceiver::lone_arrival_theta(double* theta) const {
+  if (!listening() || !active_.empty() || !ch_.params().slicer.rc) return false;
+  *theta = theta_at(to_ps(sim_.now()));
+  return true;
+}
+
 void Transceiver::enter_rx() {
   state_ = RadioState::rx;
   const Ps t = to_ps(sim_.now());
@@ -370,8 +376,10 @@ bool Transceiver::decode(RxState& s, Ps limit, bool stop_at_packet, DeframedPack
 
 bool Transceiver::decode_bytes(RxState& s, Ps lim, std::int64_t locked, Ps frame_start,
                                bool stop_level, bool stop_at_packet, DeframedPacket* out) {
-  if (chain_decode_)
-    return decode_chain(s, lim, locked, frame_start, stop_level, stop_at_packet, out);
+  if (chain_decode_) {
+    const int r = decode_chain(s, lim, locked, frame_start, stop_at_packet, out);
+    if (r >= 0) return r > 0;
+  }
   const Transmission& x = *piece_.tx;
   const auto n = static_cast<std::int64_t>(x.cells.size());
   const std::uint64_t* w = x.cells.words().data();
@@ -411,24 +419,39 @@ void copy_packet(const DeframedPacket& from, DeframedPacket& to) {
 }
 }  // namespace
 
-bool Transceiver::decode_chain(RxState& s, Ps lim, std::int64_t locked, Ps frame_start,
-                               bool stop_level, bool stop_at_packet, DeframedPacket* out) {
+int Transceiver::decode_chain(RxState& s, Ps lim, std::int64_t locked, Ps frame_start,
+                              bool stop_at_packet, DeframedPacket* out) {
   Transmission& x = *piece_.tx;
-  const CleanChain& ch = x.clean_chain(locked, ch_.params().framing);
+  const FramingParams& f = ch_.params().framing;
+  if (s.deframer.in_packet()) return -1;  // it would take the bytes before the SOM
   const Ps tick = s.uart.tick_ps();
-  const Ps fs0 = frame_start;
-  // Frame j starts at the first tick of the grid fs0 + Z tick at or after its edge.
-  const auto start_of = [&](int j) {
-    const Ps b = x.start_ps + ch.frames[static_cast<std::size_t>(j)].cell * x.cell_ps;
-    Ps r = (fs0 - b) % tick;
+  // Frame j of the walk starts at the first tick of the grid frame_start + Z tick at or
+  // after its edge.
+  const auto start_of = [&](std::int64_t cell) {
+    const Ps b = x.start_ps + cell * x.cell_ps;
+    Ps r = (frame_start - b) % tick;
     if (r < 0) r += tick;
     return b + r;
   };
-  // The frames delivered before lim form a prefix (their instants increase).
-  int lo = 0, hi = static_cast<int>(ch.frames.size());
+  // The frames up to the first SOM without a framing error: an idle deframer ignores them.
+  std::uint64_t pre = 0, pre_errors = 0;
+  CleanFrame fr{locked, 0, false};
+  for (;;) {
+    if (!next_clean_frame(x.cells, fr.cell, &fr)) return -1;
+    if (!fr.framing_error && fr.value == f.som) break;
+    ++pre;
+    pre_errors += fr.framing_error ? 1 : 0;
+  }
+  if (s.uart.byte_time(start_of(fr.cell)) >= lim) return -1;
+  const CleanTail& tail = x.clean_tail(fr.cell, f);
+  const auto frame = [&](int j) -> const CleanFrame& {
+    return tail.frames[static_cast<std::size_t>(j)];
+  };
+  // The tail's frames delivered before lim form a prefix (their instants increase).
+  int lo = 1, hi = static_cast<int>(tail.frames.size());
   while (lo < hi) {
     const int mid = lo + (hi - lo) / 2;
-    if (s.uart.byte_time(start_of(mid)) < lim) {
+    if (s.uart.byte_time(start_of(frame(mid).cell)) < lim) {
       lo = mid + 1;
     } else {
       hi = mid;
@@ -436,83 +459,66 @@ bool Transceiver::decode_chain(RxState& s, Ps lim, std::int64_t locked, Ps frame
   }
   const int nlim = lo;
   Ps fs = frame_start;
-  bool prev = stop_level;
-  const auto frame = [&](int j) -> const CleanFrame& {
-    return ch.frames[static_cast<std::size_t>(j)];
+  bool prev = true;
+  const auto finish = [&](bool stopped) {
+    s.uart.resume_after_frame(fs, prev);
+    return stopped ? 1 : 0;
+  };
+  const auto consume = [&](int from, int to) {  // counters of tail frames [from, to)
+    const auto nb = static_cast<std::uint64_t>(to - from);
+    s.stats.bytes += nb;
+    s.stats.byte_decoded += nb;
+    s.stats.framing_errors += static_cast<std::uint64_t>(tail.errors(from, to));
   };
   const auto step = [&](int j) {  // one frame, as decode_bytes() reads it
-    fs = start_of(j);
+    fs = start_of(frame(j).cell);
     prev = !frame(j).framing_error;
     ++s.stats.byte_decoded;
     return take_byte(s, frame(j).value, frame(j).framing_error, s.uart.byte_time(fs),
                      stop_at_packet, out);
   };
-  const auto finish = [&](bool stopped) {
-    s.uart.resume_after_frame(fs, prev);
-    return stopped;
-  };
-  const auto consume = [&](int from, int to) {  // counters of frames [from, to)
-    const auto nb = static_cast<std::uint64_t>(to - from);
-    s.stats.bytes += nb;
-    s.stats.byte_decoded += nb;
-    s.stats.framing_errors += static_cast<std::uint64_t>(ch.errors(from, to));
-  };
-  bool jump = ch.reset >= 0;
-  int j = 0;
-  if (jump && ch.reset < nlim && !s.deframer.in_packet()) {
-    // An idle deframer ignores every byte before the SOM: only the counters move.
-    consume(0, ch.reset);
-    j = ch.reset;
+  s.stats.bytes += pre;
+  s.stats.byte_decoded += pre;
+  s.stats.framing_errors += pre_errors;
+  step(0);       // the SOM: the deframer starts a packet
+  int done = 0;  // last frame consumed
+  for (const CleanTail::Completion& c : tail.completions) {
+    if (c.index >= nlim) break;
+    consume(done + 1, c.index + 1);
+    ++s.stats.chain_jumps;
+    s.deframer = c.after;
+    done = c.index;
+    fs = start_of(frame(done).cell);
+    prev = !frame(done).framing_error;
+    const Ps t = s.uart.byte_time(fs);
+    ++s.stats.packets;
+    s.last_byte_ps = t;
+    DeframedPacket& p = stop_at_packet ? *out : scratch_;
+    copy_packet(c.packet, p);
+    if (p.corrupt) ++s.stats.corrupt_packets;
+    if (stop_at_packet) return finish(true);
+    deliver(p, ceil_time(t));
+    // The rest byte by byte, from the receiver's state after the callback.
+    for (int j = done + 1; j < nlim; ++j)
+      if (step(j)) return finish(true);
+    return finish(false);
   }
-  for (const int pre = jump ? std::min(nlim, ch.reset + 1) : nlim; j < pre; ++j) {
-    const std::uint64_t packets = s.stats.packets;
-    if (step(j)) return finish(true);
-    if (s.stats.packets != packets) jump = false;  // delivered: its callback may act on us
-  }
-  if (jump) {
-    int done = ch.reset;  // last frame consumed
-    for (const CleanChain::Completion& c : ch.completions) {
-      if (c.index >= nlim) break;
-      consume(done + 1, c.index + 1);
-      ++s.stats.chain_jumps;
-      s.deframer = c.after;
-      done = c.index;
-      fs = start_of(done);
-      prev = !frame(done).framing_error;
-      const Ps t = s.uart.byte_time(fs);
-      ++s.stats.packets;
-      s.last_byte_ps = t;
-      DeframedPacket& p = stop_at_packet ? *out : scratch_;
-      copy_packet(c.packet, p);
-      if (p.corrupt) ++s.stats.corrupt_packets;
-      if (stop_at_packet) return finish(true);
-      deliver(p, ceil_time(t));
-      jump = false;  // the rest byte by byte, from the receiver's state after the callback
-      j = done + 1;
-      break;
-    }
-    if (jump) {
-      // No packet completes among frames (done, nlim).
-      if (nlim - 1 > done) {
-        consume(done + 1, nlim);
-        ++s.stats.chain_jumps;
-        if (nlim == static_cast<int>(ch.frames.size())) {
-          s.deframer = ch.end;
-        } else {
-          for (int i = done + 1; i < nlim; ++i) {
-            [[maybe_unused]] const bool completed =
-                s.deframer.push(frame(i).value, frame(i).framing_error);
-            assert(!completed);
-          }
-        }
-        fs = start_of(nlim - 1);
-        prev = !frame(nlim - 1).framing_error;
+  // No packet completes among frames (done, nlim).
+  if (nlim - 1 > done) {
+    consume(done + 1, nlim);
+    ++s.stats.chain_jumps;
+    if (nlim == static_cast<int>(tail.frames.size())) {
+      s.deframer = tail.end;
+    } else {
+      for (int i = done + 1; i < nlim; ++i) {
+        [[maybe_unused]] const bool completed =
+            s.deframer.push(frame(i).value, frame(i).framing_error);
+        assert(!completed);
       }
-      return finish(false);
     }
+    fs = start_of(frame(nlim - 1).cell);
+    prev = !frame(nlim - 1).framing_error;
   }
-  for (; j < nlim; ++j)
-    if (step(j)) return finish(true);
   return finish(false);
 }
 

@@ -77,7 +77,7 @@ struct ReceiverStats {
   std::uint64_t corrupt_packets = 0;
   std::uint64_t redecodes = 0;     // speculative decodes discarded by an earlier line change
   std::uint64_t byte_decoded = 0;  // bytes of `bytes` read by byte-level decoding
-  std::uint64_t chain_jumps = 0;   // packets and tails taken from a shared CleanChain
+  std::uint64_t chain_jumps = 0;   // packets and tails taken from a shared CleanTail
 };
 
 class Transceiver {
@@ -128,6 +128,10 @@ class Transceiver {
   // Received power (dBm) of a transmission from `from`, memoised for the last position
   // pair (robots rarely move between packets).
   double power_from(Position from);
+
+  // The slicer threshold this receiver would meet a carrier starting now with, if that
+  // carrier would be the only one it hears (Channel prepares those tracks side by side).
+  bool lone_arrival_theta(double* theta) const;
 
   // Channel callbacks.
   void carrier_start(Transmission& tx, double p_dbm);
@@ -182,9 +186,11 @@ class Transceiver {
                     bool stop_at_packet, DeframedPacket* out);
   // Feeds one decoded byte to the deframer; true if the caller must stop (a packet
   // completed with stop_at_packet).
-  // decode_bytes() on the transmission's shared CleanChain (UartParams::acquire_shortcut).
-  bool decode_chain(RxState& s, Ps lim, std::int64_t locked, Ps frame_start, bool stop_level,
-                    bool stop_at_packet, DeframedPacket* out);
+  // decode_bytes() through the transmission's shared CleanTail (UartParams::
+  // acquire_shortcut): 1 stopped at a packet, 0 done up to lim, -1 not applicable (nothing
+  // consumed: the deframer is inside a packet, no SOM follows or it ends at or after lim).
+  int decode_chain(RxState& s, Ps lim, std::int64_t locked, Ps frame_start, bool stop_at_packet,
+                   DeframedPacket* out);
   bool take_byte(RxState& s, std::uint8_t value, bool framing_error, Ps time_ps,
                  bool stop_at_packet, DeframedPacket* out);
   void deliver(const DeframedPacket& p, des::Time at);

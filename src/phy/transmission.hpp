@@ -8,10 +8,12 @@
 // receiver sees and the threshold it arrives with, so it is computed once per distinct
 // (first cell, threshold) and shared by every receiver that matches exactly (typically
 // all receivers that heard the previous transmission too). Likewise what a UART reads
-// from an error-free stretch after a lock frame (clean_decode.hpp), per lock cell.
+// from an error-free stretch from a SOM on (clean_decode.hpp), per SOM cell.
 
+#include <algorithm>
 #include <cstdint>
 #include <memory>
+#include <span>
 #include <vector>
 
 #include "phy/bit_vector.hpp"
@@ -45,16 +47,34 @@ struct Transmission {
         std::make_unique<SlicerTrack>(make_slicer_track(cells, start_cell, theta0, k)));
     return *tracks_.back();
   }
-  const CleanChain& clean_chain(std::int64_t locked, const FramingParams& f) {
-    for (const auto& c : chains_)
-      if (c->locked == locked) return *c;
-    chains_.push_back(std::make_unique<CleanChain>(build_clean_chain(cells, locked, f)));
-    return *chains_.back();
+  // Builds, side by side, the tracks from start_cell for those of `theta0` not built yet
+  // (receivers about to hear this transmission; track() then finds them).
+  void prepare_tracks(std::int64_t start_cell, std::span<const double> theta0,
+                      const SlicerCoefficients& k) {
+    std::vector<double> todo;
+    for (const double th : theta0) {
+      bool have = std::find(todo.begin(), todo.end(), th) != todo.end();
+      for (const auto& t : tracks_) have = have || (t->start_cell == start_cell && t->theta0 == th);
+      if (!have) todo.push_back(th);
+    }
+    if (todo.size() < 2) return;  // nothing to overlap: track() builds it when asked
+    std::vector<SlicerTrack*> out;
+    for (std::size_t i = 0; i < todo.size(); ++i) {
+      tracks_.push_back(std::make_unique<SlicerTrack>());
+      out.push_back(tracks_.back().get());
+    }
+    make_slicer_tracks(cells, start_cell, todo, k, out);
+  }
+  const CleanTail& clean_tail(std::int64_t som_cell, const FramingParams& f) {
+    for (const auto& c : tails_)
+      if (c->som_cell == som_cell) return *c;
+    tails_.push_back(std::make_unique<CleanTail>(build_clean_tail(cells, som_cell, f)));
+    return *tails_.back();
   }
 
  private:
   std::vector<std::unique_ptr<SlicerTrack>> tracks_;
-  std::vector<std::unique_ptr<CleanChain>> chains_;
+  std::vector<std::unique_ptr<CleanTail>> tails_;
 };
 
 }  // namespace gremlins::phy

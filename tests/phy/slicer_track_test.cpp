@@ -99,6 +99,26 @@ TEST(SlicerTrack, FastLoopEqualsThePerCellReferenceBitForBit) {
   EXPECT_EQ(cases, 3000);
 }
 
+TEST(SlicerTrack, SideBySideTracksEqualTheReferenceForEveryLaneCount) {
+  std::mt19937_64 rng(77);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  for (int i = 0; i < 300; ++i) {
+    const auto n = static_cast<std::int64_t>(1 + rng() % 500);
+    BitVector v;
+    for (std::int64_t c = 0; c < n; ++c) v.push_back((rng() & 1u) != 0);
+    const std::int64_t start = static_cast<std::int64_t>(rng() % static_cast<std::uint64_t>(n));
+    const auto k = SlicerCoefficients::make(1.0 / 2400, i % 7 == 0 ? 1e-3 : 4e-3, i % 11 != 0);
+    std::vector<double> theta0(1 + rng() % 9);
+    for (auto& t : theta0) t = rng() % 3 == 0 ? 0.0 : std::exp(-unit(rng) * 30);
+    std::vector<SlicerTrack> got(theta0.size());
+    std::vector<SlicerTrack*> out;
+    for (auto& g : got) out.push_back(&g);
+    make_slicer_tracks(v, start, theta0, k, out);
+    for (std::size_t j = 0; j < theta0.size(); ++j)
+      expect_same(got[j], reference_track(v, start, theta0[j], k));
+  }
+}
+
 TEST(SlicerTrack, QuantisationRoundsHalvesUpLikeLround) {
   // Margins exactly on a half step: an ideal slicer has m = 1/2 -> 128; a cell whose
   // margin is k + 1/2 steps is rounded up, as std::lround does.
