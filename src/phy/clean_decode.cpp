@@ -17,6 +17,20 @@ bool next_clean_frame(const BitVector& cells, std::int64_t c, CleanFrame* next) 
   return true;
 }
 
+CleanLock find_clean_som(const BitVector& cells, std::int64_t locked, const FramingParams& f) {
+  CleanLock l;
+  l.locked = locked;
+  for (CleanFrame fr{locked, 0, false}; next_clean_frame(cells, fr.cell, &fr);) {
+    if (!fr.framing_error && fr.value == f.som) {
+      l.som_cell = fr.cell;
+      break;
+    }
+    ++l.frames_before;
+    l.errors_before += fr.framing_error ? 1 : 0;
+  }
+  return l;
+}
+
 CleanTail build_clean_tail(const BitVector& cells, std::int64_t som_cell, const FramingParams& f) {
   CleanTail t(&f);
   t.som_cell = som_cell;

@@ -55,6 +55,16 @@ struct CleanTail {
   }
 };
 
+// The walk from a lock frame on cell `locked` to the first SOM frame without a framing
+// error (som_cell < 0: none with a whole frame), with the frames before it.
+struct CleanLock {
+  std::int64_t locked = 0;
+  std::int64_t som_cell = -1;
+  std::uint64_t frames_before = 0;
+  std::uint64_t errors_before = 0;
+};
+CleanLock find_clean_som(const BitVector& cells, std::int64_t locked, const FramingParams& f);
+
 // The frame after the one that started on cell c (its start cell, value and stop bit), or
 // false if no whole frame follows; `cells` is padded with one zero word.
 bool next_clean_frame(const BitVector& cells, std::int64_t c, CleanFrame* next);

@@ -434,16 +434,10 @@ int Transceiver::decode_chain(RxState& s, Ps lim, std::int64_t locked, Ps frame_
     return b + r;
   };
   // The frames up to the first SOM without a framing error: an idle deframer ignores them.
-  std::uint64_t pre = 0, pre_errors = 0;
-  CleanFrame fr{locked, 0, false};
-  for (;;) {
-    if (!next_clean_frame(x.cells, fr.cell, &fr)) return -1;
-    if (!fr.framing_error && fr.value == f.som) break;
-    ++pre;
-    pre_errors += fr.framing_error ? 1 : 0;
-  }
-  if (s.uart.byte_time(start_of(fr.cell)) >= lim) return -1;
-  const CleanTail& tail = x.clean_tail(fr.cell, f);
+  const CleanLock& lock = x.clean_lock(locked, f);
+  if (lock.som_cell < 0 || s.uart.byte_time(start_of(lock.som_cell)) >= lim) return -1;
+  const std::uint64_t pre = lock.frames_before, pre_errors = lock.errors_before;
+  const CleanTail& tail = x.clean_tail(lock.som_cell, f);
   const auto frame = [&](int j) -> const CleanFrame& {
     return tail.frames[static_cast<std::size_t>(j)];
   };

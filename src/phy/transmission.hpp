@@ -12,6 +12,7 @@
 
 #include <algorithm>
 #include <cstdint>
+#include <deque>
 #include <memory>
 #include <span>
 #include <vector>
@@ -65,6 +66,11 @@ struct Transmission {
     }
     make_slicer_tracks(cells, start_cell, todo, k, out);
   }
+  const CleanLock& clean_lock(std::int64_t locked, const FramingParams& f) {
+    for (const auto& l : locks_)
+      if (l.locked == locked) return l;
+    return locks_.emplace_back(find_clean_som(cells, locked, f));
+  }
   const CleanTail& clean_tail(std::int64_t som_cell, const FramingParams& f) {
     for (const auto& c : tails_)
       if (c->som_cell == som_cell) return *c;
@@ -75,6 +81,7 @@ struct Transmission {
  private:
   std::vector<std::unique_ptr<SlicerTrack>> tracks_;
   std::vector<std::unique_ptr<CleanTail>> tails_;
+  std::deque<CleanLock> locks_;  // stable references
 };
 
 }  // namespace gremlins::phy
