@@ -94,11 +94,13 @@ add_test(NAME cli_tests COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_test.sh $<TA
          ${PROJECT_SOURCE_DIR})
 
 gremlins_test(phy_tests
+  phy/acquire_shortcut_test.cpp
   phy/bit_vector_test.cpp
   phy/channel_test.cpp
   phy/data_slicer_test.cpp
   phy/framing_test.cpp
   phy/path_loss_test.cpp
+  phy/slicer_track_test.cpp
   phy/transceiver_test.cpp
   phy/uart_receiver_test.cpp)
 add_test(NAME sweep_cli_tests COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/sweep_test.sh

@@ -26,12 +26,14 @@ Transceiver::Transceiver(Channel& ch, int id, Position at)
       pos_(at),
       noise_key_(ch.streams().key("phy/noise/rx/" + std::to_string(id))),
       byte_decode_(ch.params().uart.byte_decode),
+      chain_decode_(false),
       clock_rng_(ch.streams().stream("phy/uart/rx/" + std::to_string(id))),
       committed_{UartReceiver(uart_tick_ps(ch.params().radio.bit_rate_bps,
                                            ch.params().uart.clock_offset_ppm)),
                  Deframer(&ch.params().framing), 0, 0, ReceiverStats{}},
       ahead_(committed_) {
   byte_decode_ = byte_decode_ && committed_.uart.aligned_frames_exact(ch.bit_ps());
+  chain_decode_ = byte_decode_ && ch.params().uart.acquire_shortcut;
 }
 
 double Transceiver::power_from(Position from) {
@@ -116,6 +118,12 @@ void Transceiver::carrier_stop(Transmission& tx) {
     piece_.tx = nullptr;
     piece_.track = nullptr;
   }
+}
+
+bool Transceiver::lone_arrival_theta(double* theta) const {
+  if (!listening() || !active_.empty() || !ch_.params().slicer.rc) return false;
+  *theta = theta_at(to_ps(sim_.now()));
+  return true;
 }
 
 void Transceiver::enter_rx() {
@@ -368,6 +376,10 @@ bool Transceiver::decode(RxState& s, Ps limit, bool stop_at_packet, DeframedPack
 
 bool Transceiver::decode_bytes(RxState& s, Ps lim, std::int64_t locked, Ps frame_start,
                                bool stop_level, bool stop_at_packet, DeframedPacket* out) {
+  if (chain_decode_) {
+    const int r = decode_chain(s, lim, locked, frame_start, stop_at_packet, out);
+    if (r >= 0) return r > 0;
+  }
   const Transmission& x = *piece_.tx;
   const auto n = static_cast<std::int64_t>(x.cells.size());
   const std::uint64_t* w = x.cells.words().data();
@@ -395,6 +407,113 @@ bool Transceiver::decode_bytes(RxState& s, Ps lim, std::int64_t locked, Ps frame
   }
   s.uart.resume_after_frame(frame_start, prev);
   return false;
+}
+
+namespace {
+// What Deframer::packet_into writes.
+void copy_packet(const DeframedPacket& from, DeframedPacket& to) {
+  to.sender = from.sender;
+  to.length = from.length;
+  std::copy_n(from.data.begin(), from.length, to.data.begin());
+  to.corrupt = from.corrupt;
+}
+}  // namespace
+
+int Transceiver::decode_chain(RxState& s, Ps lim, std::int64_t locked, Ps frame_start,
+                              bool stop_at_packet, DeframedPacket* out) {
+  Transmission& x = *piece_.tx;
+  const FramingParams& f = ch_.params().framing;
+  if (s.deframer.in_packet()) return -1;  // it would take the bytes before the SOM
+  const Ps tick = s.uart.tick_ps();
+  // Frame j of the walk starts at the first tick of the grid frame_start + Z tick at or
+  // after its edge.
+  const auto start_of = [&](std::int64_t cell) {
+    const Ps b = x.start_ps + cell * x.cell_ps;
+    Ps r = (frame_start - b) % tick;
+    if (r < 0) r += tick;
+    return b + r;
+  };
+  // The frames up to the first SOM without a framing error: an idle deframer ignores them.
+  const CleanLock& lock = x.clean_lock(locked, f);
+  if (lock.som_cell < 0 || s.uart.byte_time(start_of(lock.som_cell)) >= lim) return -1;
+  const std::uint64_t pre = lock.frames_before, pre_errors = lock.errors_before;
+  const CleanTail& tail = x.clean_tail(lock.som_cell, f);
+  const auto frame = [&](int j) -> const CleanFrame& {
+    return tail.frames[static_cast<std::size_t>(j)];
+  };
+  // The tail's frames delivered before lim form a prefix (their instants increase).
+  int lo = 1, hi = static_cast<int>(tail.frames.size());
+  while (lo < hi) {
+    const int mid = lo + (hi - lo) / 2;
+    if (s.uart.byte_time(start_of(frame(mid).cell)) < lim) {
+      lo = mid + 1;
+    } else {
+      hi = mid;
+    }
+  }
+  const int nlim = lo;
+  Ps fs = frame_start;
+  bool prev = true;
+  const auto finish = [&](bool stopped) {
+    s.uart.resume_after_frame(fs, prev);
+    return stopped ? 1 : 0;
+  };
+  const auto consume = [&](int from, int to) {  // counters of tail frames [from, to)
+    const auto nb = static_cast<std::uint64_t>(to - from);
+    s.stats.bytes += nb;
+    s.stats.byte_decoded += nb;
+    s.stats.framing_errors += static_cast<std::uint64_t>(tail.errors(from, to));
+  };
+  const auto step = [&](int j) {  // one frame, as decode_bytes() reads it
+    fs = start_of(frame(j).cell);
+    prev = !frame(j).framing_error;
+    ++s.stats.byte_decoded;
+    return take_byte(s, frame(j).value, frame(j).framing_error, s.uart.byte_time(fs),
+                     stop_at_packet, out);
+  };
+  s.stats.bytes += pre;
+  s.stats.byte_decoded += pre;
+  s.stats.framing_errors += pre_errors;
+  step(0);       // the SOM: the deframer starts a packet
+  int done = 0;  // last frame consumed
+  for (const CleanTail::Completion& c : tail.completions) {
+    if (c.index >= nlim) break;
+    consume(done + 1, c.index + 1);
+    ++s.stats.chain_jumps;
+    s.deframer = c.after;
+    done = c.index;
+    fs = start_of(frame(done).cell);
+    prev = !frame(done).framing_error;
+    const Ps t = s.uart.byte_time(fs);
+    ++s.stats.packets;
+    s.last_byte_ps = t;
+    DeframedPacket& p = stop_at_packet ? *out : scratch_;
+    copy_packet(c.packet, p);
+    if (p.corrupt) ++s.stats.corrupt_packets;
+    if (stop_at_packet) return finish(true);
+    deliver(p, ceil_time(t));
+    // The rest byte by byte, from the receiver's state after the callback.
+    for (int j = done + 1; j < nlim; ++j)
+      if (step(j)) return finish(true);
+    return finish(false);
+  }
+  // No packet completes among frames (done, nlim).
+  if (nlim - 1 > done) {
+    consume(done + 1, nlim);
+    ++s.stats.chain_jumps;
+    if (nlim == static_cast<int>(tail.frames.size())) {
+      s.deframer = tail.end;
+    } else {
+      for (int i = done + 1; i < nlim; ++i) {
+        [[maybe_unused]] const bool completed =
+            s.deframer.push(frame(i).value, frame(i).framing_error);
+        assert(!completed);
+      }
+    }
+    fs = start_of(frame(nlim - 1).cell);
+    prev = !frame(nlim - 1).framing_error;
+  }
+  return finish(false);
 }
 
 void Transceiver::deliver(const DeframedPacket& p, des::Time at) {

@@ -7,13 +7,18 @@
 // The slicer trajectory over the cells depends only on the cells, the first cell a
 // receiver sees and the threshold it arrives with, so it is computed once per distinct
 // (first cell, threshold) and shared by every receiver that matches exactly (typically
-// all receivers that heard the previous transmission too).
+// all receivers that heard the previous transmission too). Likewise what a UART reads
+// from an error-free stretch from a SOM on (clean_decode.hpp), per SOM cell.
 
+#include <algorithm>
 #include <cstdint>
+#include <deque>
 #include <memory>
+#include <span>
 #include <vector>
 
 #include "phy/bit_vector.hpp"
+#include "phy/clean_decode.hpp"
 #include "phy/data_slicer.hpp"
 #include "phy/line.hpp"
 #include "phy/path_loss.hpp"
@@ -43,9 +48,40 @@ struct Transmission {
         std::make_unique<SlicerTrack>(make_slicer_track(cells, start_cell, theta0, k)));
     return *tracks_.back();
   }
+  // Builds, side by side, the tracks from start_cell for those of `theta0` not built yet
+  // (receivers about to hear this transmission; track() then finds them).
+  void prepare_tracks(std::int64_t start_cell, std::span<const double> theta0,
+                      const SlicerCoefficients& k) {
+    std::vector<double> todo;
+    for (const double th : theta0) {
+      bool have = std::find(todo.begin(), todo.end(), th) != todo.end();
+      for (const auto& t : tracks_) have = have || (t->start_cell == start_cell && t->theta0 == th);
+      if (!have) todo.push_back(th);
+    }
+    if (todo.size() < 2) return;  // nothing to overlap: track() builds it when asked
+    std::vector<SlicerTrack*> out;
+    for (std::size_t i = 0; i < todo.size(); ++i) {
+      tracks_.push_back(std::make_unique<SlicerTrack>());
+      out.push_back(tracks_.back().get());
+    }
+    make_slicer_tracks(cells, start_cell, todo, k, out);
+  }
+  const CleanLock& clean_lock(std::int64_t locked, const FramingParams& f) {
+    for (const auto& l : locks_)
+      if (l.locked == locked) return l;
+    return locks_.emplace_back(find_clean_som(cells, locked, f));
+  }
+  const CleanTail& clean_tail(std::int64_t som_cell, const FramingParams& f) {
+    for (const auto& c : tails_)
+      if (c->som_cell == som_cell) return *c;
+    tails_.push_back(std::make_unique<CleanTail>(build_clean_tail(cells, som_cell, f)));
+    return *tails_.back();
+  }
 
  private:
   std::vector<std::unique_ptr<SlicerTrack>> tracks_;
+  std::vector<std::unique_ptr<CleanTail>> tails_;
+  std::deque<CleanLock> locks_;  // stable references
 };
 
 }  // namespace gremlins::phy
