@@ -61,7 +61,10 @@ void PhyRadio::on_receive(std::function<void(const RadioPacket&)> f) {
 }
 
 des::Time PhyRadio::airtime(std::size_t n) const {
-  return airtime_for(params_, sender_byte_, n);
+  if (n >= airtime_cache_.size()) airtime_cache_.resize(n + 1, des::Time::ns(-1));
+  des::Time& a = airtime_cache_[n];
+  if (a < des::Time{}) a = airtime_for(params_, sender_byte_, n);
+  return a;
 }
 
 des::Time PhyRadio::airtime_for(const phy::PhyParams& p, std::uint8_t sender_byte, std::size_t n) {

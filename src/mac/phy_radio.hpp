@@ -11,6 +11,8 @@
 // the 7-in-8 code never produces a marker, so escaping adds nothing except possibly to
 // the two CRC bytes, for which the worst case (both escaped) is assumed.
 
+#include <vector>
+
 #include "mac/radio.hpp"
 #include "phy/transceiver.hpp"
 
@@ -53,6 +55,9 @@ class PhyRadio final : public Radio {
   std::uint8_t sender_byte_;
   des::Time sent_air_;
   std::uint64_t sent_ = 0;
+  // airtime(n) by n, computed once (it encodes a dummy packet): every received packet
+  // asks for its length's. Unset entries are negative.
+  mutable std::vector<des::Time> airtime_cache_;
 };
 
 }  // namespace gremlins::mac

@@ -27,6 +27,18 @@ TEST(PhyRadio, AirtimeIsTenBitTimesPerFramedByte) {
   EXPECT_EQ(r.airtime(7), Time::ns((190 * ch.bit_ps() + 999) / 1000));
 }
 
+TEST(PhyRadio, RememberedAirtimesEqualTheComputedOnes) {
+  des::Simulator sim;
+  phy::PhyParams p;
+  p.framing.crc = true;
+  p.framing.escaping = true;
+  phy::Channel ch(sim, p, des::RandomStreams(1, 0));
+  PhyRadio r(ch, ch.add_transceiver({0, 0}));
+  const auto sender = static_cast<std::uint8_t>(0x80 | (r.transceiver().id() & 0x7F));
+  for (std::size_t n : {40u, 0u, 7u, 40u, 255u, 1u, 7u, 0u})  // asked twice, out of order
+    EXPECT_EQ(r.airtime(n), PhyRadio::airtime_for(p, sender, n)) << n;
+}
+
 TEST(PhyTeam, ThreeRobotsFormInTheOrderOfFigure5_18) {
   Recorder rec;
   Team team({}, {}, 3, 30, des::RandomStreams(1, 0), &rec);
