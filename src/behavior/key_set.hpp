@@ -5,6 +5,7 @@
 // same answers as the node-based set, without its allocation and modulo per lookup).
 // Iteration is not offered: nothing may depend on an order.
 
+#include <array>
 #include <cstddef>
 #include <cstdint>
 #include <vector>
@@ -63,26 +64,33 @@ class KeySet {
   std::size_t size_ = 0;
 };
 
-// KeySet for keys that belong to a peer (its id in the key's upper bits): remembers each
-// peer's last key, so the common case (the peer's claim unchanged since the last read)
-// answers from a flat array without probing the set. The same answers as KeySet alone.
+// KeySet for keys that belong to a peer (its id in the key's upper bits), with a small
+// direct-mapped memory of the last key seen per peer slot (peer mod kSlots): the common
+// case, a peer's claim unchanged since the last read, is answered there without probing
+// the set. The same answers as KeySet alone; the memory stays small at any team size.
 class PeerKeySet {
  public:
   bool insert(std::uint32_t peer, std::uint64_t k) {
-    if (peer < last_.size() && last_[peer] == k) return false;
-    if (peer >= last_.size()) last_.resize(peer + std::size_t{1}, kNone);
-    last_[peer] = k;
+    Last& l = last_[peer % kSlots];
+    if (l.epoch == epoch_ && l.key == k) return false;
+    l = {k, epoch_};
     return set_.insert(k);
   }
+  // O(1) for the memory: entries of an older epoch count as empty.
   void clear() {
     set_.clear();
-    last_.assign(last_.size(), kNone);
+    ++epoch_;
   }
 
  private:
-  static constexpr std::uint64_t kNone = ~std::uint64_t{0};  // no reset key is all ones
+  static constexpr std::size_t kSlots = 128;
+  struct Last {
+    std::uint64_t key = 0;
+    std::uint64_t epoch = 0;  // entries start in epoch 0, before the first (epoch 1)
+  };
   KeySet set_;
-  std::vector<std::uint64_t> last_;  // index = peer id
+  std::array<Last, kSlots> last_{};
+  std::uint64_t epoch_ = 1;
 };
 
 }  // namespace gremlins::behavior
