@@ -17,16 +17,15 @@
 #include "phy/framing.hpp"
 #include "phy/path_loss.hpp"
 #include "phy/transceiver.hpp"
+#include "reception_record.hpp"
 
 namespace gremlins::phy {
 namespace {
 
 using des::Time;
 
-struct Outcome {
-  std::vector<ReceivedPacket> got;
-  std::vector<ReceiverStats> stats;
-};
+using Outcome = test_support::Reception;
+using test_support::expect_same;
 
 struct Team {
   PhyParams p;
@@ -86,28 +85,6 @@ Outcome run(const Team& t, bool byte_decode, bool shortcut) {
   sim.run_until(Time::s(9));
   for (auto* x : r) out.stats.push_back(x->stats());
   return out;
-}
-
-void expect_same(const Outcome& a, const Outcome& b, bool same_byte_decoded) {
-  ASSERT_EQ(a.got.size(), b.got.size());
-  for (std::size_t i = 0; i < a.got.size(); ++i) {
-    ASSERT_EQ(a.got[i].receiver, b.got[i].receiver) << i;
-    ASSERT_EQ(a.got[i].sender, b.got[i].sender) << i;
-    ASSERT_EQ(a.got[i].data, b.got[i].data) << i;
-    ASSERT_EQ(a.got[i].arrival, b.got[i].arrival) << i;
-    ASSERT_EQ(a.got[i].corrupt, b.got[i].corrupt) << i;
-  }
-  ASSERT_EQ(a.stats.size(), b.stats.size());
-  for (std::size_t i = 0; i < a.stats.size(); ++i) {
-    EXPECT_EQ(a.stats[i].bytes, b.stats[i].bytes) << i;
-    EXPECT_EQ(a.stats[i].framing_errors, b.stats[i].framing_errors) << i;
-    EXPECT_EQ(a.stats[i].packets, b.stats[i].packets) << i;
-    EXPECT_EQ(a.stats[i].corrupt_packets, b.stats[i].corrupt_packets) << i;
-    EXPECT_EQ(a.stats[i].redecodes, b.stats[i].redecodes) << i;
-    if (same_byte_decoded) {
-      EXPECT_EQ(a.stats[i].byte_decoded, b.stats[i].byte_decoded) << i;
-    }
-  }
 }
 
 TEST(AcquireShortcut, SharedCleanDecodeEqualsFeedingEveryByteOnRandomTeams) {

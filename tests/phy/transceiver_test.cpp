@@ -9,6 +9,7 @@
 #include "phy/channel.hpp"
 #include "phy/framing.hpp"
 #include "phy/path_loss.hpp"
+#include "reception_record.hpp"
 
 namespace gremlins::phy {
 namespace {
@@ -243,10 +244,8 @@ TEST(Transceiver, PowerOffDropsTheQueueAndTheEndOfItsCarrierDoesNotReviveIt) {
 // packets of random length at random times (many overlap), one radio switched off and on
 // again, all with the sampling UART or with byte-level decoding. Everything delivered
 // and counted must be identical.
-struct Trace {
-  std::vector<ReceivedPacket> got;
-  std::vector<ReceiverStats> stats;
-};
+using Trace = test_support::Reception;
+using test_support::expect_same;
 
 Trace busy_team(PhyParams p, bool byte_decode, std::uint64_t seed) {
   p.uart.byte_decode = byte_decode;
@@ -277,24 +276,6 @@ Trace busy_team(PhyParams p, bool byte_decode, std::uint64_t seed) {
   return t;
 }
 
-void expect_same(const Trace& a, const Trace& b) {
-  ASSERT_EQ(a.got.size(), b.got.size());
-  for (std::size_t i = 0; i < a.got.size(); ++i) {
-    EXPECT_EQ(a.got[i].receiver, b.got[i].receiver) << i;
-    EXPECT_EQ(a.got[i].sender, b.got[i].sender) << i;
-    EXPECT_EQ(a.got[i].data, b.got[i].data) << i;
-    EXPECT_EQ(a.got[i].arrival, b.got[i].arrival) << i;
-    EXPECT_EQ(a.got[i].corrupt, b.got[i].corrupt) << i;
-  }
-  ASSERT_EQ(a.stats.size(), b.stats.size());
-  for (std::size_t i = 0; i < a.stats.size(); ++i) {
-    EXPECT_EQ(a.stats[i].bytes, b.stats[i].bytes) << i;
-    EXPECT_EQ(a.stats[i].framing_errors, b.stats[i].framing_errors) << i;
-    EXPECT_EQ(a.stats[i].packets, b.stats[i].packets) << i;
-    EXPECT_EQ(a.stats[i].corrupt_packets, b.stats[i].corrupt_packets) << i;
-  }
-}
-
 TEST(Transceiver, ByteLevelDecodingDeliversExactlyWhatSamplingEveryBitDoes) {
   struct Case {
     const char* name;
@@ -317,7 +298,7 @@ TEST(Transceiver, ByteLevelDecodingDeliversExactlyWhatSamplingEveryBitDoes) {
     SCOPED_TRACE(c.name);
     const Trace bits = busy_team(c.p, false, 11);
     const Trace bytes = busy_team(c.p, true, 11);
-    expect_same(bits, bytes);
+    expect_same(bits, bytes, false);
     std::uint64_t all = 0, fast_bytes = 0, sampled_fast = 0;
     for (const auto& s : bytes.stats) {
       all += s.bytes;
