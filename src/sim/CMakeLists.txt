@@ -1,4 +1,13 @@
-configure_file(build_info.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/sim/build_info.hpp @ONLY)
+# build_info.hpp: written at configure time and refreshed at every build (the commit of
+# an incremental build would otherwise be the one CMake last configured at).
+set(_build_info ${CMAKE_CURRENT_BINARY_DIR}/generated/sim/build_info.hpp)
+configure_file(build_info.hpp.in ${_build_info} @ONLY)
+add_custom_target(gremlins_build_info
+  COMMAND ${CMAKE_COMMAND} -DIN=${CMAKE_CURRENT_SOURCE_DIR}/build_info.hpp.in -DOUT=${_build_info}
+          -DSRC=${CMAKE_SOURCE_DIR} -DGIT=${GIT_EXECUTABLE} -DPROJECT_VERSION=${PROJECT_VERSION}
+          -DCMAKE_BUILD_TYPE=${CMAKE_BUILD_TYPE} -P ${CMAKE_SOURCE_DIR}/cmake/build_info.cmake
+  BYPRODUCTS ${_build_info}
+  VERBATIM)
 add_library(gremlins_sim
   atomic_file.cpp
   config_error.cpp
@@ -19,6 +28,7 @@ add_library(gremlins_sim
   experiments/phy_throughput.cpp)
 gremlins_layer(gremlins_sim sim)
 target_include_directories(gremlins_sim PUBLIC ${CMAKE_CURRENT_BINARY_DIR}/generated)
+add_dependencies(gremlins_sim gremlins_build_info)
 target_link_libraries(gremlins_sim PUBLIC gremlins_des gremlins_analysis gremlins_phy gremlins_robot nlohmann_json::nlohmann_json)
 target_sources(gremlins_sim PRIVATE experiments/robot_params.cpp experiments/motor_step.cpp
                experiments/battery_discharge.cpp experiments/climb.cpp
