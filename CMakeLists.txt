@@ -49,18 +49,10 @@ if(GREMLINS_MPI)
   endif()
 endif()
 
-# Version and `git describe`, recorded in every result document's "build" field.
+# Version and `git describe`, recorded in every result document's "build" field:
+# src/sim writes build_info.hpp with cmake/build_info.cmake, at configure time and at
+# every build.
 find_package(Git QUIET)
-set(GREMLINS_GIT_DESCRIBE "unknown")
-if(GIT_FOUND)
-  execute_process(COMMAND ${GIT_EXECUTABLE} describe --always --dirty --tags
-                  WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}
-                  OUTPUT_VARIABLE GREMLINS_GIT_DESCRIBE OUTPUT_STRIP_TRAILING_WHITESPACE
-                  ERROR_QUIET RESULT_VARIABLE _git_rc)
-  if(NOT _git_rc EQUAL 0 OR GREMLINS_GIT_DESCRIBE STREQUAL "")
-    set(GREMLINS_GIT_DESCRIBE "unknown")
-  endif()
-endif()
 
 add_subdirectory(src)
 add_subdirectory(apps)

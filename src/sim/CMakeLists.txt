@@ -1,11 +1,12 @@
 # build_info.hpp: written at configure time and refreshed at every build (the commit of
 # an incremental build would otherwise be the one CMake last configured at).
 set(_build_info ${CMAKE_CURRENT_BINARY_DIR}/generated/sim/build_info.hpp)
-configure_file(build_info.hpp.in ${_build_info} @ONLY)
+set(_build_info_args -DIN=${CMAKE_CURRENT_SOURCE_DIR}/build_info.hpp.in -DOUT=${_build_info}
+    -DSRC=${CMAKE_SOURCE_DIR} -DGIT=${GIT_EXECUTABLE} -DPROJECT_VERSION=${PROJECT_VERSION}
+    -DCMAKE_BUILD_TYPE=${CMAKE_BUILD_TYPE} -P ${CMAKE_SOURCE_DIR}/cmake/build_info.cmake)
+execute_process(COMMAND ${CMAKE_COMMAND} ${_build_info_args})
 add_custom_target(gremlins_build_info
-  COMMAND ${CMAKE_COMMAND} -DIN=${CMAKE_CURRENT_SOURCE_DIR}/build_info.hpp.in -DOUT=${_build_info}
-          -DSRC=${CMAKE_SOURCE_DIR} -DGIT=${GIT_EXECUTABLE} -DPROJECT_VERSION=${PROJECT_VERSION}
-          -DCMAKE_BUILD_TYPE=${CMAKE_BUILD_TYPE} -P ${CMAKE_SOURCE_DIR}/cmake/build_info.cmake
+  COMMAND ${CMAKE_COMMAND} ${_build_info_args}
   BYPRODUCTS ${_build_info}
   VERBATIM)
 add_library(gremlins_sim
