@@ -69,7 +69,8 @@ gremlins_layer_test(mission_tests gremlins_mission
   mission/table_test.cpp
   mission/medium_test.cpp
   mission/search_policy_test.cpp
-  mission/world_shortcuts_test.cpp)
+  mission/world_shortcuts_test.cpp
+  mission/reuse_claims_test.cpp)
 
 gremlins_test(world_tests
   world/staircase_test.cpp

@@ -141,6 +141,12 @@ struct AllianceParams {
   // updates"): exact, the same results and traces as false (every update run, the
   // reference). Used only where the Comms and the Sensors can notify (else ignored).
   bool event_driven = true;
+  // An active robot whose medium versions its claims (Comms::claims_version: the MAC)
+  // skips an update's claims reading when the claims are unchanged since its last
+  // reading and the reading can change nothing (no new peer to count, and acquiescence
+  // gave no the last time in the same regime): exact, the same results and traces as
+  // false (every update reads). Not used on the event-driven path.
+  bool reuse_claims = true;
 
   const SetParams& set(SetId s) const { return sets[static_cast<std::size_t>(s) - 1]; }
   double weight(int cls, int position) const;

@@ -50,6 +50,7 @@ AllianceParams alliance_params_for(const AllianceConfig& c, std::size_t robot, s
   p.acquiesce = c.acquiesce;
   p.post_levels = c.post_levels;
   p.event_driven = c.event_driven;
+  p.reuse_claims = c.reuse_claims;
   p.readings = {c.phi_from, c.reset, c.progress_divisor, c.claims};
   return p;
 }

@@ -45,6 +45,7 @@ struct AllianceConfig {
   AcquiesceRule acquiesce = AcquiesceRule::later_claims;
   bool post_levels = true;
   bool event_driven = true;  // AllianceParams::event_driven
+  bool reuse_claims = true;  // AllianceParams::reuse_claims
   // The preset the four readings, acquiesce and class_weights were taken from where the
   // file did not set them: "refined" (the defaults above) or "thesis" (3.2.2 / 5.3.2 as
   // printed: Readings::thesis(), acquiesce any_claim, class weights 1).

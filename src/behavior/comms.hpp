@@ -69,6 +69,15 @@ class Comms {
   // now - tau: older boards mean the peer is taken as gone), with current = false where
   // a later board of the peer showed another task. In ascending peer order.
   virtual void claims(TaskId task, des::Time now, des::Time since, std::vector<PeerClaim>& out) = 0;
+  // For readers that skip reads that would change nothing (AllianceParams::reuse_claims):
+  // drops the claims on `task` that claims(task, now, since, ...) would drop, then returns
+  // a nonzero version of what is left, such that two calls with the same answer bracket no
+  // change to those claims other than their receive times (no claim added, dropped, or
+  // changed in peer, set, completed, instance, first_heard or current), and every one of
+  // them is one claims() would return at `now`. 0: cannot tell (the default: read).
+  virtual std::uint64_t claims_version(TaskId /*task*/, des::Time /*now*/, des::Time /*since*/) {
+    return 0;
+  }
   // The period at which this robot's board reaches its peers, s: rho for the ideal
   // medium, the measured frame period over the MAC (0 while unknown).
   virtual double broadcast_period_s() const = 0;

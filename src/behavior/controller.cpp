@@ -178,6 +178,16 @@ void Controller::update_active(des::Time now) {
     end_active(EndCause::inapplicable);
     return;
   }
+  // Unchanged claims (but their receive times) count no new peer, and give the same
+  // acquiescence in the same regime; the regime itself only moves forward in time.
+  const bool reuse = p_.reuse_claims && !lazy_;
+  const AcquiesceRegime regime =
+      reuse ? acquiescence_regime(p_.set(active_), p_.acquiesce, activated_at_, now)
+            : AcquiesceRegime::lambda;
+  if (reuse && regime == last_read_.regime && last_read_.task == t && last_read_.version != 0 &&
+      comms_.claims_version(t, now, now - tau_) == last_read_.version)
+    return;
+  last_read_.version = 0;
   read_claims(t, now);
   auto& heard = tasks_[t].heard;
   for (const auto& c : claims_)
@@ -186,6 +196,8 @@ void Controller::update_active(des::Time now) {
                                 tau_, claims_, now);
   if (g == GiveUp::lambda) end_active(EndCause::acquiesced_lambda);
   if (g == GiveUp::psi) end_active(EndCause::acquiesced_psi);
+  if (reuse && g == GiveUp::no && regime != AcquiesceRegime::lambda)
+    last_read_ = {t, comms_.claims_version(t, now, now - tau_), regime};
 }
 
 void Controller::activate(SetId s, ActivationCause cause) {
@@ -197,6 +209,7 @@ void Controller::activate(SetId s, ActivationCause cause) {
   }
   active_ = s;
   activated_at_ = now;
+  last_read_.version = 0;
   if (cause == ActivationCause::forced) m_[s] = p_.set(s).theta;
   lazy_tasks_[table_.task_of(s)].adds = false;
   note(s, 0, RateReason::active, true);
@@ -218,6 +231,7 @@ void Controller::end_active(EndCause cause) {
   const des::Time now = sim_.now();
   if (BehaviorSet* a = actions_[s]) a->deactivate();
   active_ = kIdle;
+  last_read_.version = 0;
   completed_ = 0;
   m_[s] = 0;
   lazy_tasks_[table_.task_of(s)].adds = false;
@@ -252,6 +266,7 @@ void Controller::complete(SetId s) {
     return;
   }
   active_ = kIdle;
+  last_read_.version = 0;
   completed_ = 0;
   touch();
   note(s, 0, RateReason::inapplicable, true);
@@ -269,6 +284,7 @@ void Controller::set_instance(TaskId task, std::uint16_t instance) {
   ts.instance = instance;
   ts.heard.clear();
   ts.first_heard.clear();
+  last_read_.version = 0;
   touch();
   if (active_ != kIdle && table_.task_of(active_) == task) end_active(EndCause::inapplicable);
 }

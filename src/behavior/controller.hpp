@@ -169,6 +169,15 @@ class Controller final : private ClaimsListener {
   std::vector<TaskState> tasks_;  // index = task id
   std::vector<PeerClaim> claims_;
   std::vector<SetId> candidates_;
+  // The active set's last claims reading (AllianceParams::reuse_claims): the task, the
+  // medium's claims_version after it and the acquiescence regime it ran in, kept only if
+  // it gave no; version 0 = none (every change of set or instance forgets it).
+  struct LastRead {
+    TaskId task = 0;
+    std::uint64_t version = 0;
+    AcquiesceRegime regime = AcquiesceRegime::quiet;
+  };
+  LastRead last_read_;
 
   des::Time period_, tau_;
   double dt_s_;

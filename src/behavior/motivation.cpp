@@ -82,13 +82,26 @@ Impatience impatience(const AllianceParams& p, const TaskTable& table, SetId ent
   return out;
 }
 
+AcquiesceRegime acquiescence_regime(const SetParams& s, AcquiesceRule rule, des::Time activated,
+                                    des::Time now) {
+  const des::Time in_set = now - activated;
+  if (in_set > des::Time::from_seconds(s.lambda_s)) return AcquiesceRegime::lambda;
+  if (in_set <= des::Time::from_seconds(s.psi_s) || rule == AcquiesceRule::lambda_only)
+    return AcquiesceRegime::quiet;
+  return AcquiesceRegime::claims;
+}
+
 GiveUp acquiescence(const SetParams& s, AcquiesceRule rule, RobotId self, des::Time activated,
                     des::Time task_entered, des::Time tie_window, std::span<const PeerClaim> claims,
                     des::Time now) {
-  const des::Time in_set = now - activated;
-  if (in_set > des::Time::from_seconds(s.lambda_s)) return GiveUp::lambda;
-  if (in_set <= des::Time::from_seconds(s.psi_s) || rule == AcquiesceRule::lambda_only)
-    return GiveUp::no;
+  switch (acquiescence_regime(s, rule, activated, now)) {
+    case AcquiesceRegime::lambda:
+      return GiveUp::lambda;
+    case AcquiesceRegime::quiet:
+      return GiveUp::no;
+    case AcquiesceRegime::claims:
+      break;
+  }
   for (const auto& c : claims) {
     if (rule == AcquiesceRule::any_claim) return GiveUp::psi;
     if (c.first_heard > task_entered + tie_window) return GiveUp::psi;

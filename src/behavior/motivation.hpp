@@ -59,6 +59,13 @@ Impatience impatience(const AllianceParams& p, const TaskTable& table, SetId ent
 // or first heard after task_entered, within tie_window, from a lower id; (lambda_only)
 // none.
 enum class GiveUp : std::uint8_t { no, psi, lambda };
+// Which part of acquiescence applies at `now` for a set entered at `activated`: lambda
+// (over: gives up whatever the claims), quiet (within psi, or lambda_only: keeps the set
+// whatever the claims) or claims (after psi: the claims decide). Once `claims`, a set
+// stays so until lambda.
+enum class AcquiesceRegime : std::uint8_t { quiet, claims, lambda };
+AcquiesceRegime acquiescence_regime(const SetParams& s, AcquiesceRule rule, des::Time activated,
+                                    des::Time now);
 GiveUp acquiescence(const SetParams& s, AcquiesceRule rule, RobotId self, des::Time activated,
                     des::Time task_entered, des::Time tie_window, std::span<const PeerClaim> claims,
                     des::Time now);

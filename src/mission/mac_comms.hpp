@@ -56,17 +56,20 @@ class MacComms final : public behavior::Comms {
     // The bounds spare the scans that would change nothing: no claim has expired while
     // the oldest is younger than `since`, and all are copied while the newest is at most
     // `now` (same claims, same order as the scans give).
-    if (tc.oldest <= since) {
-      std::erase_if(list, [since](const behavior::PeerClaim& c) { return c.received <= since; });
-      tc.oldest = des::Time::max();
-      for (const auto& c : list) tc.oldest = std::min(tc.oldest, c.received);
-    }
+    expire(tc, since);
     if (tc.newest <= now) {
       out.insert(out.end(), list.begin(), list.end());
       return;
     }
     for (const auto& c : list)
       if (c.received <= now) out.push_back(c);
+  }
+  // Bumped by every change to a task's claims but a receive time (a board arrives once a
+  // frame from every peer, and mostly repeats the last).
+  std::uint64_t claims_version(behavior::TaskId task, des::Time now, des::Time since) override {
+    TaskClaims& tc = by_task_[task];
+    expire(tc, since);
+    return tc.newest <= now ? tc.version : 0;
   }
   // The MAC's frame period (mac::TeamRecorder::mean_frame_period_s, the mean over
   // consecutive frames of one leadership so far), 0 before the first period.
@@ -84,6 +87,16 @@ class MacComms final : public behavior::Comms {
   std::size_t requests_pending() const override { return view_.requests_pending(); }
 
  private:
+  struct TaskClaims;
+  static void expire(TaskClaims& tc, des::Time since) {
+    if (tc.oldest > since) return;
+    const std::size_t before = tc.list.size();
+    std::erase_if(tc.list, [since](const behavior::PeerClaim& c) { return c.received <= since; });
+    if (tc.list.size() != before) ++tc.version;
+    tc.oldest = des::Time::max();
+    for (const auto& c : tc.list) tc.oldest = std::min(tc.oldest, c.received);
+  }
+
   void receive(mac::RobotId from, const mac::BoardCopy& copy) {
     const auto& b = copy.board;
     const behavior::TaskId t =
@@ -96,7 +109,10 @@ class MacComms final : public behavior::Comms {
       auto o = std::lower_bound(
           other.begin(), other.end(), from,
           [](const behavior::PeerClaim& c, mac::RobotId id) { return c.peer < id; });
-      if (o != other.end() && o->peer == from) o->current = false;
+      if (o != other.end() && o->peer == from && o->current) {
+        o->current = false;
+        ++by_task_[k].version;
+      }
     }
     if (t == 0) return;
     TaskClaims& tc = by_task_[t];
@@ -111,9 +127,14 @@ class MacComms final : public behavior::Comms {
       c.peer = from;
       it = list.insert(it, c);
       it->set = behavior::kIdle;
+      ++tc.version;
     }
-    if (!it->current || it->set != b.active_set || it->instance != b.instance)
+    if (!it->current || it->set != b.active_set || it->instance != b.instance) {
       it->first_heard = copy.received;
+      ++tc.version;
+    } else if (it->completed != b.completed) {
+      ++tc.version;
+    }
     it->current = true;
     it->set = b.active_set;
     it->instance = b.instance;
@@ -126,11 +147,13 @@ class MacComms final : public behavior::Comms {
   const behavior::TaskTable& table_;
   const mac::TeamRecorder& rec_;
   // The claims about one task, by peer, with bounds on their receive times: `oldest` at
-  // most the earliest, `newest` at least the latest.
+  // most the earliest, `newest` at least the latest; `version` (claims_version) bumped by
+  // every change but a receive time.
   struct TaskClaims {
     std::vector<behavior::PeerClaim> list;
     des::Time oldest = des::Time::max();
     des::Time newest = des::Time::zero();
+    std::uint64_t version = 1;
   };
   std::vector<TaskClaims> by_task_;
 };

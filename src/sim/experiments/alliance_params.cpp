@@ -221,6 +221,11 @@ Schema<AllianceConfig> alliance_schema(const std::vector<std::string>& derived) 
             "update a motivation only where an input changes or it reaches theta (exact: the "
             "same results and traces as false, the reference that updates every "
             "update_period_s; used where the medium and sensing can say when inputs change)");
+  s.boolean("reuse_claims", &C::reuse_claims, d.reuse_claims,
+            "an active robot skips re-reading claims unchanged since its last reading where "
+            "that reading can change nothing (exact: the same results and traces as false, "
+            "the reference that reads at every update; used over the MAC, whose boards "
+            "mostly repeat)");
   return s;
 }
 
