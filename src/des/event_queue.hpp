@@ -26,9 +26,13 @@
 //   is sorted with std::sort instead, so a run never costs more than O(n log n).
 // - The side heap: an entry pushed before the horizon (into the time the run covers)
 //   goes to a 4-ary heap beside the run; top() is the smaller of the two fronts. If it
-//   outgrows max(kSideMin, size / kSideFraction) entries, the buckets no longer fit the
-//   times being scheduled (at the start of a run the first entry alone shapes them), and
-//   every tier is rebuilt from all entries: O(size) once per size / kSideFraction pushes.
+//   outgrows max(kSideMin, size / kSideFraction) entries while the run and it hold at most
+//   size / kMergeFraction entries, only the current bucket is crowded (pushes into its
+//   own time: a thousand receivers' events within one packet), and the side heap is
+//   sorted and merged into the run, the other tiers untouched. Otherwise the buckets no
+//   longer fit the times being scheduled (at the start of a run the first entry alone
+//   shapes them), and every tier is rebuilt from all entries: O(size) once per
+//   size / kSideFraction pushes.
 // - When the buckets run out, the overflow is spread over new buckets sized from its
 //   own count and time span (about kPerBucket entries a bucket, at most kMaxBuckets),
 //   but never more than 2^kSkewBits times coarser than its median suggests: a few
@@ -229,6 +233,9 @@ class EventQueue {
     return cur_ + k < run_size_ ? &run_[cur_ + k] : nullptr;
   }
   void reserve(std::size_t n) { overflow_.reserve(n); }
+  // How often the side heap outgrew its share: merged into the run, or every tier rebuilt.
+  std::uint64_t side_merges() const { return side_merges_; }
+  std::uint64_t rebuilds() const { return rebuilds_; }
 
   // The common cases (an entry for a bucket; popping from the run while the side heap is
   // empty) are inline; the rest is out of line.
@@ -309,13 +316,21 @@ class EventQueue {
   // all tiers are rebuilt (rebuild()).
   static constexpr std::size_t kSideMin = 64;
   static constexpr std::size_t kSideFraction = 8;
+  // ... unless the run and the side heap hold at most size / kMergeFraction entries: then
+  // the buckets fit and only the current one is crowded by pushes into its own time, and
+  // the side heap is merged into the run instead (merge_side()).
+  static constexpr std::size_t kMergeFraction = 2;
 
   [[gnu::noinline]] void push_elsewhere(const QueueEntry& e) {
     if (e.time_ns < horizon_) {
       side_.push(e);
       ++size_;
       if (side_.size() > std::max(kSideMin, size_ / kSideFraction)) {
-        rebuild();
+        if (run_size_ - cur_ + side_.size() <= size_ / kMergeFraction) {
+          merge_side();
+        } else {
+          rebuild();
+        }
       } else {
         select();
       }
@@ -428,8 +443,36 @@ class EventQueue {
   // first one alone sets the first bucket). Costs O(size) once per size/kSideFraction
   // entries pushed to the side heap, so O(1) amortised.
   void rebuild() {
+    ++rebuilds_;
     gather_into_overflow();
     refill();
+    select();
+  }
+
+  // Sorts the side heap's entries and merges them with the rest of the run into a new
+  // run: O(r + k log k) for r entries left in the run and k in the side heap, with r + k
+  // <= size / kMergeFraction and k > size / kSideFraction, so O(log k) a push amortised.
+  // Buckets and overflow keep their entries. Every allocation comes before the side heap
+  // is drained: a bad_alloc leaves the queue as it was.
+  void merge_side() {
+    ++side_merges_;
+    const std::size_t r = run_size_ - cur_;
+    const std::size_t n = r + side_.size();
+    side_scratch_.reserve(side_.size());
+    if (n > spare_capacity_) {
+      const std::size_t capacity = std::max(n, 2 * spare_capacity_);
+      spare_ = std::make_unique<QueueEntry[]>(capacity);
+      spare_capacity_ = capacity;
+    }
+    side_.drain_into(side_scratch_);
+    std::sort(side_scratch_.begin(), side_scratch_.end(), earlier);
+    std::merge(run_.get() + cur_, run_.get() + run_size_, side_scratch_.begin(),
+               side_scratch_.end(), spare_.get(), earlier);
+    side_scratch_.clear();
+    std::swap(run_, spare_);
+    std::swap(run_capacity_, spare_capacity_);
+    cur_ = 0;
+    run_size_ = n;
     select();
   }
 
@@ -493,6 +536,10 @@ class EventQueue {
 
   std::unique_ptr<QueueEntry[]> run_;  // the current bucket, sorted; [cur_, run_size_) remain
   std::size_t run_capacity_ = 0;
+  std::unique_ptr<QueueEntry[]> spare_;  // merge_side()'s output, then swapped with run_
+  std::size_t spare_capacity_ = 0;
+  std::vector<QueueEntry> side_scratch_;
+  std::uint64_t side_merges_ = 0, rebuilds_ = 0;
   std::size_t cur_ = 0;
   std::size_t run_size_ = 0;
   bool from_run_ = false;  // top() is run_[cur_] (else side_.top())

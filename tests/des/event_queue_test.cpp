@@ -670,6 +670,41 @@ TEST(EventQueue, FarOutlierAndCrowdedPriorityTiesMatchOrderedSet) {
   EXPECT_EQ(drain(q), rest);
 }
 
+// A thousand receivers' events within one packet: a large population spread over
+// seconds, and bursts of pushes into the current bucket's own time (a few microseconds
+// ahead of the clock, random priorities), with pops between. The side heap then outgrows
+// its share while the run and it hold few of the entries, and is merged into the run
+// (side_merges); the order must stay exact, checked against std::set after every
+// operation.
+TEST(EventQueue, BurstsIntoTheCurrentBucketAreMergedInExactOrder) {
+  std::mt19937_64 rng(27);
+  EventQueue q;
+  std::set<Tuple> model;
+  std::uint32_t seq = 0;
+  const auto push = [&](std::int64_t t, std::uint8_t level) {
+    const QueueEntry e = entry(t, level, seq, seq & kMaxSlot);
+    ++seq;
+    q.push(e);
+    model.insert(as_tuple(e));
+  };
+  for (int i = 0; i < 4'000; ++i) push(static_cast<std::int64_t>(rng() % 4'000'000'000), 0x80);
+  for (int op = 0; op < 60'000; ++op) {
+    ASSERT_EQ(as_tuple(q.top()), *model.begin()) << "op " << op;
+    const std::int64_t clock = std::get<0>(*model.begin());
+    q.pop();
+    model.erase(model.begin());
+    if (op % 500 == 0) {
+      for (int k = 0; k < 1'000; ++k)
+        push(clock + static_cast<std::int64_t>(rng() % 5'000),
+             static_cast<std::uint8_t>(rng() % 4));
+    }
+    push(clock + static_cast<std::int64_t>(rng() % 4'000'000'000), 0x80);
+  }
+  EXPECT_GT(q.side_merges(), 10u);
+  const std::vector<Tuple> rest(model.begin(), model.end());
+  EXPECT_EQ(drain(q), rest);
+}
+
 // Times at both ends of the range (0 and near 2^63) in one queue: the bucket width then
 // spans most of the clock's range, and no shift or offset may overflow.
 TEST(EventQueue, TimesAcrossTheWholeClockRange) {
