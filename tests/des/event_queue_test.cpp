@@ -641,24 +641,40 @@ TEST(EventQueue, FillInRandomOrderThenDrainMatchesSort) {
 // bucket; and a thousand entries on one time with random priorities, pushed in random
 // order (one crowded sub-bucket that must be sorted, not insertion-sorted). Checked
 // against std::set after every operation.
-TEST(EventQueue, FarOutlierAndCrowdedPriorityTiesMatchOrderedSet) {
-  std::mt19937_64 rng(21);
+// A queue beside std::set, fed the same entries with fresh sequences.
+struct CheckedQueue {
   EventQueue q;
   std::set<Tuple> model;
   std::uint32_t seq = 0;
-  const auto push = [&](std::int64_t t, std::uint8_t level) {
+  void push(std::int64_t t, std::uint8_t level) {
     const QueueEntry e = entry(t, level, seq, seq & kMaxSlot);
     ++seq;
     q.push(e);
     model.insert(as_tuple(e));
-  };
-  push(std::int64_t{1} << 55, 0x80);
-  for (int i = 0; i < 20'000; ++i) push(static_cast<std::int64_t>(rng() % 1'000'000), 0x80);
-  for (int op = 0; op < 100'000; ++op) {
-    ASSERT_EQ(as_tuple(q.top()), *model.begin()) << "op " << op;
+  }
+  // Pops both and returns the popped time, or -1 if the queue's front was not the set's.
+  std::int64_t pop() {
+    const bool same = as_tuple(q.top()) == *model.begin();
     const std::int64_t clock = std::get<0>(*model.begin());
     q.pop();
     model.erase(model.begin());
+    return same ? clock : -1;
+  }
+  void expect_rest() {
+    const std::vector<Tuple> rest(model.begin(), model.end());
+    EXPECT_EQ(drain(q), rest);
+  }
+};
+
+TEST(EventQueue, FarOutlierAndCrowdedPriorityTiesMatchOrderedSet) {
+  std::mt19937_64 rng(21);
+  CheckedQueue c;
+  const auto push = [&](std::int64_t t, std::uint8_t level) { c.push(t, level); };
+  push(std::int64_t{1} << 55, 0x80);
+  for (int i = 0; i < 20'000; ++i) push(static_cast<std::int64_t>(rng() % 1'000'000), 0x80);
+  for (int op = 0; op < 100'000; ++op) {
+    const std::int64_t clock = c.pop();
+    ASSERT_GE(clock, 0) << "op " << op;
     if (op % 25'000 == 0) {
       for (int k = 0; k < 1'000; ++k) {
         push(clock + 500'000, static_cast<std::uint8_t>(rng() % 256));
@@ -666,8 +682,7 @@ TEST(EventQueue, FarOutlierAndCrowdedPriorityTiesMatchOrderedSet) {
     }
     push(clock + static_cast<std::int64_t>(rng() % 1'000'000), 0x80);
   }
-  const std::vector<Tuple> rest(model.begin(), model.end());
-  EXPECT_EQ(drain(q), rest);
+  c.expect_rest();
 }
 
 // A thousand receivers' events within one packet: a large population spread over
@@ -678,21 +693,12 @@ TEST(EventQueue, FarOutlierAndCrowdedPriorityTiesMatchOrderedSet) {
 // operation.
 TEST(EventQueue, BurstsIntoTheCurrentBucketAreMergedInExactOrder) {
   std::mt19937_64 rng(27);
-  EventQueue q;
-  std::set<Tuple> model;
-  std::uint32_t seq = 0;
-  const auto push = [&](std::int64_t t, std::uint8_t level) {
-    const QueueEntry e = entry(t, level, seq, seq & kMaxSlot);
-    ++seq;
-    q.push(e);
-    model.insert(as_tuple(e));
-  };
+  CheckedQueue c;
+  const auto push = [&](std::int64_t t, std::uint8_t level) { c.push(t, level); };
   for (int i = 0; i < 4'000; ++i) push(static_cast<std::int64_t>(rng() % 4'000'000'000), 0x80);
   for (int op = 0; op < 60'000; ++op) {
-    ASSERT_EQ(as_tuple(q.top()), *model.begin()) << "op " << op;
-    const std::int64_t clock = std::get<0>(*model.begin());
-    q.pop();
-    model.erase(model.begin());
+    const std::int64_t clock = c.pop();
+    ASSERT_GE(clock, 0) << "op " << op;
     if (op % 500 == 0) {
       for (int k = 0; k < 1'000; ++k)
         push(clock + static_cast<std::int64_t>(rng() % 5'000),
@@ -700,9 +706,8 @@ TEST(EventQueue, BurstsIntoTheCurrentBucketAreMergedInExactOrder) {
     }
     push(clock + static_cast<std::int64_t>(rng() % 4'000'000'000), 0x80);
   }
-  EXPECT_GT(q.side_merges(), 10u);
-  const std::vector<Tuple> rest(model.begin(), model.end());
-  EXPECT_EQ(drain(q), rest);
+  EXPECT_GT(c.q.side_merges(), 10u);
+  c.expect_rest();
 }
 
 // Times at both ends of the range (0 and near 2^63) in one queue: the bucket width then
