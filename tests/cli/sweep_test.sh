@@ -110,7 +110,7 @@ sys.exit(0 if ok else 1)' "$work/set" && ok || bad "sweep --set a=3 did not run 
 abs_src=$(cd "$src" && pwd)
 # the MAC scale studies validate with the planned sizes (arms, replications_by, linked ids)
 for spec in "election-scale:604 runs: 80 points in 14 arms" "election-scale-quick:112 runs: 40 points in 4 arms" \
-            "detection-scale:318 runs: 114 points in 5 arms" "detection-scale-quick:152 runs: 76 points in 2 arms"; do
+            "detection-scale:333 runs: 119 points in 7 arms" "detection-scale-quick:152 runs: 76 points in 2 arms"; do
   "$bin" validate "$src/experiments/study-${spec%%:*}.json" 2>&1 | grep -q "(sweep of ${spec#*:})" \
     && ok || bad "validate study-${spec%%:*}.json: expected ${spec#*:}"
 done
