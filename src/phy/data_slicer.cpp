@@ -135,15 +135,16 @@ ErrorTable::ErrorTable(double sigma) : sigma_(sigma) {
   for (int q = 0; q < 256; ++q) {
     const double m = (q > 0 ? q : 0.5) / 256.0;  // bin 0 stands for its midpoint
     const double p = sigma > 0 ? q_function(m / sigma) : 0.0;
-    p_[static_cast<std::size_t>(q)] = p;
+    block_[static_cast<std::size_t>(q)].p = p;
     thr32_[static_cast<std::size_t>(q)] =
         static_cast<std::uint64_t>(std::llround(std::ldexp(p, 32)));
     log1m_p_[static_cast<std::size_t>(q)] = std::log1p(-p);
     hazard_[static_cast<std::size_t>(q)] = -std::log1p(-p);
     const double none = std::pow(1.0 - p, static_cast<double>(kBlock));
-    none_[static_cast<std::size_t>(q)] =
+    block_[static_cast<std::size_t>(q)].none =
         none >= 1.0 ? ~std::uint64_t{0} : static_cast<std::uint64_t>(std::ldexp(none, 64));
   }
+  while (zero_from_ > 0 && !(block_[static_cast<std::size_t>(zero_from_ - 1)].p > 0)) --zero_from_;
 }
 
 void ErrorTable::apply(std::uint64_t* words, std::int64_t w0, const SlicerTrack& track,
@@ -151,9 +152,13 @@ void ErrorTable::apply(std::uint64_t* words, std::int64_t w0, const SlicerTrack&
   from = std::max(from, track.start_cell);
   if (from >= to) return;
   constexpr std::int64_t B = kBlock;
+  // No block from here on can err (tail_qmin bounds them all): nothing is drawn.
+  if (track.tail_qmin[static_cast<std::size_t>(from / B)] >= zero_from_) return;
   for (std::int64_t b = from / B; b <= (to - 1) / B; ++b) {
     const std::uint8_t qmin = track.block_qmin[static_cast<std::size_t>(b)];
-    const double pmax = p_[qmin];
+    if (qmin >= zero_from_) continue;
+    const BlockRow& row = block_[qmin];
+    const double pmax = row.p;
     if (pmax <= 0) continue;
     std::uint64_t counter = static_cast<std::uint64_t>(b) << 6;
     const std::int64_t lo = std::max(from, b * B);
@@ -173,7 +178,7 @@ void ErrorTable::apply(std::uint64_t* words, std::int64_t w0, const SlicerTrack&
       continue;
     }
     std::uint64_t r = detail::draw(key, counter++);
-    if (r < none_[qmin]) continue;  // no candidate in this block
+    if (r < row.none) continue;  // no candidate in this block
     const double lg = log1m_p_[qmin];
     std::int64_t c = b * B;
     for (;;) {
@@ -182,7 +187,7 @@ void ErrorTable::apply(std::uint64_t* words, std::int64_t w0, const SlicerTrack&
       c += static_cast<std::int64_t>(gap);
       if (c >= (b + 1) * B) break;
       if (c >= lo && c < hi) {
-        const double p = p_[track.q[static_cast<std::size_t>(c)]];
+        const double p = block_[track.q[static_cast<std::size_t>(c)]].p;
         const double u = detail::unit_open0(detail::draw(key, counter++));
         if (u * pmax <= p) words[(c >> 6) - w0] ^= std::uint64_t{1} << (c & 63);
       } else {
@@ -207,8 +212,9 @@ void ErrorTable::apply_packet(std::uint64_t* words, std::int64_t w0, const Slice
   for (std::int64_t b = from / B; b <= (to - 1) / B; ++b) {
     const std::int64_t lo = std::max(from, b * B);
     const std::uint8_t qtail = track.tail_qmin[static_cast<std::size_t>(b)];
-    const double ptail = p_[qtail];
-    if (ptail <= 0) return;  // no cell from here on can err
+    if (qtail >= zero_from_) return;  // no cell from here on can err
+    const double ptail = block_[qtail].p;
+    if (ptail <= 0) return;
     if (ptail <= kDirectAbove && ptail * static_cast<double>(to - lo) <= 1.0) {
       // The rest at the tail's bound: candidates at hazard -ln(1 - ptail) per cell.
       const double h = hazard_[qtail];
@@ -217,7 +223,7 @@ void ErrorTable::apply_packet(std::uint64_t* words, std::int64_t w0, const Slice
         const double k = std::floor(e / h);
         if (k >= static_cast<double>(to - c)) return;
         c += static_cast<std::int64_t>(k);
-        const double p = p_[track.q[static_cast<std::size_t>(c)]];
+        const double p = block_[track.q[static_cast<std::size_t>(c)]].p;
         const double u = detail::unit_open0(detail::draw(key, counter++));
         if (u * ptail <= p) words[(c >> 6) - w0] ^= std::uint64_t{1} << (c & 63);
         ++c;
@@ -225,7 +231,8 @@ void ErrorTable::apply_packet(std::uint64_t* words, std::int64_t w0, const Slice
       }
     }
     const std::uint8_t qmin = track.block_qmin[static_cast<std::size_t>(b)];
-    const double pmax = p_[qmin];
+    if (qmin >= zero_from_) continue;
+    const double pmax = block_[qmin].p;
     if (pmax <= 0) continue;
     const std::int64_t hi = std::min(to, (b + 1) * B);
     if (pmax > kDirectAbove) {
@@ -252,7 +259,7 @@ void ErrorTable::apply_packet(std::uint64_t* words, std::int64_t w0, const Slice
       }
       const auto k = std::min(static_cast<std::int64_t>(e / h), hi - 1 - c);
       c += k;  // the candidate cell: the variate ran out inside it
-      const double p = p_[track.q[static_cast<std::size_t>(c)]];
+      const double p = block_[track.q[static_cast<std::size_t>(c)]].p;
       const double u = detail::unit_open0(detail::draw(key, counter++));
       if (u * pmax <= p) words[(c >> 6) - w0] ^= std::uint64_t{1} << (c & 63);
       ++c;

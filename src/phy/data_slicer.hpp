@@ -72,7 +72,10 @@ class ErrorTable {
  public:
   explicit ErrorTable(double sigma = 0);
   double sigma() const { return sigma_; }
-  double p(std::uint8_t q) const { return p_[q]; }
+  double p(std::uint8_t q) const { return block_[q].p; }
+  // The smallest q from which every p(q') (q' >= q) is 0 (256 if none): a block whose
+  // least margin is at or above it cannot err, known without reading the table's rows.
+  int zero_from() const { return zero_from_; }
   // Flips cells [from, to) (absolute cell indices) of `words`, a copy of the clean cells
   // whose element 0 is absolute word `w0`, per the track's margins. Draws come from
   // `key` (noise.hpp) and depend only on (key, absolute cell), not on from/to.
@@ -92,10 +95,16 @@ class ErrorTable {
                     std::int64_t from, std::int64_t to, std::uint64_t key) const;
 
  private:
+  // What every drawn block reads, side by side (one cache line per margin, not two: at
+  // 1000 receivers each receiver's table is cold when its packet arrives).
+  struct BlockRow {
+    double p = 0;
+    std::uint64_t none = 0;  // P(no candidate in kBlock cells) * 2^64
+  };
   double sigma_;
-  std::array<double, 256> p_{};
+  int zero_from_ = 256;
+  std::array<BlockRow, 256> block_{};
   std::array<double, 256> log1m_p_{};
-  std::array<std::uint64_t, 256> none_{};   // P(no candidate in kBlock cells) * 2^64
   std::array<std::uint64_t, 256> thr32_{};  // p * 2^32
   std::array<double, 256> hazard_{};        // -ln(1 - p) per cell
   static constexpr double kDirectAbove = 1.0 / 8;
