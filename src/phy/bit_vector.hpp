@@ -41,8 +41,16 @@ class BitVector {
   }
   // Appends the low n (<= 64) bits of v, least significant first.
   void append(std::uint64_t v, unsigned n) {
-    for (unsigned k = 0; k < n; ++k) push_back((v >> k) & 1u);
+    if (n == 0) return;
+    if (n < 64) v &= (std::uint64_t{1} << n) - 1;
+    const std::size_t end = size_ + n;
+    if (words_.size() < (end + 63) / 64) words_.resize((end + 63) / 64, 0);
+    const unsigned s = size_ & 63;
+    words_[size_ >> 6] |= v << s;
+    if (s != 0 && s + n > 64) words_[(size_ >> 6) + 1] |= v >> (64 - s);
+    size_ = end;
   }
+  void reserve(std::size_t n) { words_.reserve((n + 63) / 64); }
   // Bits [i, i + n) as an integer (n <= 57), cell i in bit 0; cells past size() read 0.
   std::uint64_t extract(std::size_t i, unsigned n) const {
     const std::size_t w = i >> 6;

@@ -60,22 +60,32 @@ Transceiver& Channel::add_transceiver(Position at) {
   return *radios_.back();
 }
 
-void Channel::start_transmission(Transceiver& from, BitVector cells) {
+void Channel::start_transmission(Transceiver& from, std::span<const std::uint8_t> wire) {
   Flight f;
-  f.tx = std::make_unique<Transmission>();
+  if (spare_tx_.empty()) {
+    f.tx = std::make_unique<Transmission>();
+  } else {
+    f.tx = std::move(spare_tx_.back());
+    spare_tx_.pop_back();
+  }
+  if (!spare_heard_.empty()) {
+    f.heard = std::move(spare_heard_.back());
+    spare_heard_.pop_back();
+  }
   Transmission& tx = *f.tx;
   tx.serial = next_serial_++;
   tx.sender = from.id();
   tx.from = from.position();
   tx.start_ps = to_ps(sim_.now());
   tx.cell_ps = bit_ps_;
-  tx.cells = std::move(cells);
+  uart_line_bits_into(wire, tx.cells);
   tx.cells.words().push_back(0);  // padding word for the UART's two-word reads
   const std::uint64_t serial = tx.serial;
   const des::Time end = ceil_time(tx.end_ps());
   flights_.push_back(std::move(f));
   Flight& fl = flights_.back();
-  std::vector<double> power;
+  std::vector<double>& power = power_scratch_;
+  power.clear();
   for (auto& r : radios_) {
     if (r.get() == &from) continue;
     const double p = r->power_from(tx.from);
@@ -103,7 +113,12 @@ void Channel::end_transmission(std::uint64_t serial) {
   Flight f = std::move(*it);
   flights_.erase(it);
   for (Transceiver* r : f.heard) r->carrier_stop(*f.tx);
-  radios_[static_cast<std::size_t>(f.tx->sender)]->transmission_done();
+  const int sender = f.tx->sender;
+  f.tx->recycle();
+  spare_tx_.push_back(std::move(f.tx));
+  f.heard.clear();
+  spare_heard_.push_back(std::move(f.heard));
+  radios_[static_cast<std::size_t>(sender)]->transmission_done();
 }
 
 }  // namespace gremlins::phy

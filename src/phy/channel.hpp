@@ -10,6 +10,7 @@
 
 #include <cstdint>
 #include <memory>
+#include <span>
 #include <unordered_map>
 #include <vector>
 
@@ -56,8 +57,8 @@ class Channel {
   static constexpr std::size_t kMaxTables = 8192;
   std::uint64_t transmissions_started() const { return next_serial_; }
 
-  // Called by a transceiver: keys `cells` onto the channel from now.
-  void start_transmission(Transceiver& from, BitVector cells);
+  // Called by a transceiver: keys the 8N1 line cells of `wire` onto the channel from now.
+  void start_transmission(Transceiver& from, std::span<const std::uint8_t> wire);
 
  private:
   struct Flight {
@@ -74,6 +75,11 @@ class Channel {
   SlicerCoefficients k_carrier_;
   std::vector<std::unique_ptr<Transceiver>> radios_;
   std::vector<Flight> flights_;
+  // Transmissions and receiver lists of flights that ended, kept for their storage: a
+  // mission sends thousands of packets, each with its cells, tracks and tails.
+  std::vector<std::unique_ptr<Transmission>> spare_tx_;
+  std::vector<std::vector<Transceiver*>> spare_heard_;
+  std::vector<double> power_scratch_;
   std::uint64_t next_serial_ = 0;
   std::unordered_map<std::uint64_t, std::unique_ptr<ErrorTable>> tables_;
   std::uint64_t tables_built_ = 0;

@@ -33,9 +33,19 @@ CleanLock find_clean_som(const BitVector& cells, std::int64_t locked, const Fram
 
 CleanTail build_clean_tail(const BitVector& cells, std::int64_t som_cell, const FramingParams& f) {
   CleanTail t(&f);
+  build_clean_tail_into(t, cells, som_cell, f);
+  return t;
+}
+
+void build_clean_tail_into(CleanTail& t, const BitVector& cells, std::int64_t som_cell,
+                           const FramingParams& f) {
   t.som_cell = som_cell;
+  t.frames.clear();
+  t.errors_before.clear();
+  t.completions.clear();
   t.frames.push_back({som_cell, f.som, false});
-  t.errors_before = {0, 0};
+  t.errors_before.push_back(0);
+  t.errors_before.push_back(0);
   for (CleanFrame next; next_clean_frame(cells, t.frames.back().cell, &next);) {
     t.frames.push_back(next);
     t.errors_before.push_back(t.errors_before.back() + (next.framing_error ? 1 : 0));
@@ -49,7 +59,6 @@ CleanTail build_clean_tail(const BitVector& cells, std::int64_t som_cell, const 
     t.completions.push_back(std::move(c));
   }
   t.end = d;
-  return t;
 }
 
 }  // namespace gremlins::phy

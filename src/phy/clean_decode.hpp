@@ -71,5 +71,8 @@ bool next_clean_frame(const BitVector& cells, std::int64_t c, CleanFrame* next);
 
 // The tail from a SOM frame (no framing error) starting on cell som_cell of `cells`.
 CleanTail build_clean_tail(const BitVector& cells, std::int64_t som_cell, const FramingParams& f);
+// The same into `out` (its framing replaced by f, its storage kept).
+void build_clean_tail_into(CleanTail& out, const BitVector& cells, std::int64_t som_cell,
+                           const FramingParams& f);
 
 }  // namespace gremlins::phy

@@ -93,10 +93,16 @@ void fill_rc(const BitVector& clean, std::int64_t start_cell, const double* thet
 SlicerTrack make_slicer_track(const BitVector& clean, std::int64_t start_cell, double theta0,
                               const SlicerCoefficients& k) {
   SlicerTrack t;
+  fill_slicer_track(t, clean, start_cell, theta0, k);
+  return t;
+}
+
+void fill_slicer_track(SlicerTrack& t, const BitVector& clean, std::int64_t start_cell,
+                       double theta0, const SlicerCoefficients& k) {
   if (k.rc) {
     SlicerTrack* p = &t;
     fill_rc<1>(clean, start_cell, &theta0, k, &p);
-    return t;
+    return;
   }
   // Ideal slicer: margin 1/2 everywhere, the threshold never moves.
   const auto n = static_cast<std::int64_t>(clean.size());
@@ -108,7 +114,6 @@ SlicerTrack make_slicer_track(const BitVector& clean, std::int64_t start_cell, d
     t.block_qmin[static_cast<std::size_t>(c / kBlock)] = qc;
   }
   finish_track(t, theta0);
-  return t;
 }
 
 void make_slicer_tracks(const BitVector& clean, std::int64_t start_cell,
@@ -123,7 +128,7 @@ void make_slicer_tracks(const BitVector& clean, std::int64_t start_cell,
       i += 2;
     }
   }
-  for (; i < theta0.size(); ++i) *out[i] = make_slicer_track(clean, start_cell, theta0[i], k);
+  for (; i < theta0.size(); ++i) fill_slicer_track(*out[i], clean, start_cell, theta0[i], k);
 }
 
 double sigma_for_snr_db(double snr_eff_db) {

@@ -61,6 +61,9 @@ struct SlicerCoefficients {
 // The threshold trajectory over clean cells [start_cell, clean.size()).
 SlicerTrack make_slicer_track(const BitVector& clean, std::int64_t start_cell, double theta0,
                               const SlicerCoefficients& k);
+// The same into `out`, reusing its storage.
+void fill_slicer_track(SlicerTrack& out, const BitVector& clean, std::int64_t start_cell,
+                       double theta0, const SlicerCoefficients& k);
 // make_slicer_track for several arriving thresholds over the same cells at once
 // (out[i] for theta0[i]; the same values, the independent lanes computed side by side).
 void make_slicer_tracks(const BitVector& clean, std::int64_t start_cell,

@@ -56,8 +56,14 @@ std::vector<std::uint8_t> encode_packet(const FramingParams& f, std::uint8_t sen
 
 BitVector uart_line_bits(std::span<const std::uint8_t> bytes) {
   BitVector v;
-  for (const std::uint8_t b : bytes) v.append((std::uint64_t{b} << 1) | (1u << 9), 10);
+  uart_line_bits_into(bytes, v);
   return v;
+}
+
+void uart_line_bits_into(std::span<const std::uint8_t> bytes, BitVector& out) {
+  out.clear();
+  out.reserve(bytes.size() * 10 + 64);  // the channel appends a padding word
+  for (const std::uint8_t b : bytes) out.append((std::uint64_t{b} << 1) | (1u << 9), 10);
 }
 
 bool Deframer::push(std::uint8_t byte, bool framing_error) {

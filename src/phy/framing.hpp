@@ -39,6 +39,8 @@ std::vector<std::uint8_t> encode_packet(const FramingParams& f, std::uint8_t sen
 
 // 8N1 line cells of `bytes`, one cell per bit time, 10 per byte.
 BitVector uart_line_bits(std::span<const std::uint8_t> bytes);
+// The same into `out` (cleared first; its storage is kept).
+void uart_line_bits_into(std::span<const std::uint8_t> bytes, BitVector& out);
 
 // Index (in bytes) of the SOM of a packet made by encode_packet.
 inline int som_index(const FramingParams& f) {

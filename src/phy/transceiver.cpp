@@ -79,7 +79,7 @@ void Transceiver::start_next_tx() {
   state_ = RadioState::tx;
   std::vector<std::uint8_t> bytes = std::move(queue_.front());
   queue_.pop_front();
-  ch_.start_transmission(*this, uart_line_bits(bytes));
+  ch_.start_transmission(*this, bytes);
 }
 
 void Transceiver::transmission_done() {
@@ -209,7 +209,7 @@ void Transceiver::build_piece(Ps t, double theta) {
       for (const Active& a : active_) v = v || a.tx->carrier_at(centre);
       private_clean_.set(static_cast<std::size_t>(c), v);
     }
-    private_track_ = make_slicer_track(private_clean_, s, theta, ch_.slicer_carrier());
+    fill_slicer_track(private_track_, private_clean_, s, theta, ch_.slicer_carrier());
     track = &private_track_;
     src = private_clean_.words().data();
   }

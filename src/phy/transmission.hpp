@@ -42,29 +42,29 @@ struct Transmission {
   std::int64_t cell_of(Ps t) const { return (t - start_ps) / cell_ps; }
 
   const SlicerTrack& track(std::int64_t start_cell, double theta0, const SlicerCoefficients& k) {
-    for (const auto& t : tracks_)
-      if (t->start_cell == start_cell && t->theta0 == theta0) return *t;
-    tracks_.push_back(
-        std::make_unique<SlicerTrack>(make_slicer_track(cells, start_cell, theta0, k)));
-    return *tracks_.back();
+    for (std::size_t i = 0; i < live_tracks_; ++i) {
+      const SlicerTrack& t = *tracks_[i];
+      if (t.start_cell == start_cell && t.theta0 == theta0) return t;
+    }
+    SlicerTrack& t = next_track();
+    fill_slicer_track(t, cells, start_cell, theta0, k);
+    return t;
   }
   // Builds, side by side, the tracks from start_cell for those of `theta0` not built yet
   // (receivers about to hear this transmission; track() then finds them).
   void prepare_tracks(std::int64_t start_cell, std::span<const double> theta0,
                       const SlicerCoefficients& k) {
-    std::vector<double> todo;
+    todo_.clear();
     for (const double th : theta0) {
-      bool have = std::find(todo.begin(), todo.end(), th) != todo.end();
-      for (const auto& t : tracks_) have = have || (t->start_cell == start_cell && t->theta0 == th);
-      if (!have) todo.push_back(th);
+      bool have = std::find(todo_.begin(), todo_.end(), th) != todo_.end();
+      for (std::size_t i = 0; i < live_tracks_ && !have; ++i)
+        have = tracks_[i]->start_cell == start_cell && tracks_[i]->theta0 == th;
+      if (!have) todo_.push_back(th);
     }
-    if (todo.size() < 2) return;  // nothing to overlap: track() builds it when asked
-    std::vector<SlicerTrack*> out;
-    for (std::size_t i = 0; i < todo.size(); ++i) {
-      tracks_.push_back(std::make_unique<SlicerTrack>());
-      out.push_back(tracks_.back().get());
-    }
-    make_slicer_tracks(cells, start_cell, todo, k, out);
+    if (todo_.size() < 2) return;  // nothing to overlap: track() builds it when asked
+    out_.clear();
+    for (std::size_t i = 0; i < todo_.size(); ++i) out_.push_back(&next_track());
+    make_slicer_tracks(cells, start_cell, todo_, k, out_);
   }
   const CleanLock& clean_lock(std::int64_t locked, const FramingParams& f) {
     for (const auto& l : locks_)
@@ -72,16 +72,36 @@ struct Transmission {
     return locks_.emplace_back(find_clean_som(cells, locked, f));
   }
   const CleanTail& clean_tail(std::int64_t som_cell, const FramingParams& f) {
-    for (const auto& c : tails_)
-      if (c->som_cell == som_cell) return *c;
-    tails_.push_back(std::make_unique<CleanTail>(build_clean_tail(cells, som_cell, f)));
-    return *tails_.back();
+    for (std::size_t i = 0; i < live_tails_; ++i)
+      if (tails_[i]->som_cell == som_cell) return *tails_[i];
+    if (live_tails_ == tails_.size()) tails_.push_back(std::make_unique<CleanTail>(&f));
+    CleanTail& t = *tails_[live_tails_++];
+    build_clean_tail_into(t, cells, som_cell, f);
+    return t;
+  }
+  // Empties the transmission for reuse by the channel (Channel::start_transmission): what
+  // was derived from its cells is dropped, the storage of cells, tracks and tails is kept
+  // (no receiver refers to a transmission once its carrier has stopped).
+  void recycle() {
+    cells.clear();
+    live_tracks_ = 0;
+    live_tails_ = 0;
+    locks_.clear();
   }
 
  private:
+  SlicerTrack& next_track() {
+    if (live_tracks_ == tracks_.size()) tracks_.push_back(std::make_unique<SlicerTrack>());
+    return *tracks_[live_tracks_++];
+  }
+  // Slots [0, live_) are this transmission's; the rest are storage from earlier ones.
   std::vector<std::unique_ptr<SlicerTrack>> tracks_;
+  std::size_t live_tracks_ = 0;
   std::vector<std::unique_ptr<CleanTail>> tails_;
+  std::size_t live_tails_ = 0;
   std::deque<CleanLock> locks_;  // stable references
+  std::vector<double> todo_;
+  std::vector<SlicerTrack*> out_;
 };
 
 }  // namespace gremlins::phy

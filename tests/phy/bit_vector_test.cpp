@@ -38,5 +38,23 @@ TEST(BitVector, ExtractReadsAcrossWordBoundaries) {
   EXPECT_EQ(v.extract(0, 8), 0xF0u);
 }
 
+TEST(BitVector, AppendEqualsPushingEachBit) {
+  // Word-level appends of every width at every offset, after a reserve or not, against
+  // one push_back per bit: same words (bits past size() stay zero) and the same size.
+  std::mt19937_64 rng(11);
+  for (int trial = 0; trial < 300; ++trial) {
+    BitVector fast, slow;
+    if (trial % 2) fast.reserve(rng() % 400);
+    for (int k = 0; k < 12; ++k) {
+      const unsigned n = static_cast<unsigned>(rng() % 65);
+      const std::uint64_t v = rng();
+      fast.append(v, n);
+      for (unsigned i = 0; i < n; ++i) slow.push_back((v >> i) & 1u);
+      ASSERT_EQ(fast.size(), slow.size()) << trial << " " << k;
+      ASSERT_EQ(fast.words(), slow.words()) << trial << " " << k << " n " << n;
+    }
+  }
+}
+
 }  // namespace
 }  // namespace gremlins::phy

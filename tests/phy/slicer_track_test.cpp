@@ -10,6 +10,8 @@
 #include <vector>
 
 #include "phy/data_slicer.hpp"
+#include "phy/framing.hpp"
+#include "phy/transmission.hpp"
 
 namespace gremlins::phy {
 namespace {
@@ -133,6 +135,50 @@ TEST(SlicerTrack, QuantisationRoundsHalvesUpLikeLround) {
     const double theta0 = static_cast<double>(j) / 1024.0;  // j = 4 mod 8: a half step
     for (const double t : {theta0, std::nextafter(theta0, 0.0), std::nextafter(theta0, 1.0)})
       expect_same(make_slicer_track(v, 0, t, k), reference_track(v, 0, t, k));
+  }
+}
+
+TEST(SlicerTrack, ARecycledTransmissionDerivesWhatAFreshOneDoes) {
+  // The channel reuses ended transmissions for their storage: tracks and tails from the
+  // packet before must never be found again, and reused (larger or smaller) buffers must
+  // hold exactly what a new transmission builds.
+  std::mt19937_64 rng(4);
+  FramingParams f;
+  f.escaping = true;  // as the MAC sends them: random data never ends a packet early
+  f.crc = true;
+  const auto k = SlicerCoefficients::make(1.0 / 2400, 4e-3, true);
+  Transmission reused;
+  for (int i = 0; i < 60; ++i) {
+    std::vector<std::uint8_t> data(rng() % 40);
+    for (auto& b : data) b = static_cast<std::uint8_t>(rng());
+    const std::vector<std::uint8_t> wire = encode_packet(f, 7, data);
+    Transmission fresh;
+    uart_line_bits_into(wire, fresh.cells);
+    uart_line_bits_into(wire, reused.cells);
+    fresh.cells.words().push_back(0);  // the channel's padding word for two-word reads
+    reused.cells.words().push_back(0);
+    ASSERT_EQ(fresh.cells.words(), reused.cells.words());
+    // The same thresholds as the packet before (0 and 0.25 every time), one new one.
+    const std::vector<double> theta0{0.0, 0.25, std::ldexp(1.0, -(i % 20))};
+    fresh.prepare_tracks(0, theta0, k);
+    reused.prepare_tracks(0, theta0, k);
+    for (const double th : theta0) expect_same(reused.track(0, th, k), fresh.track(0, th, k));
+    const std::int64_t start = static_cast<std::int64_t>(rng() % fresh.cells.size());
+    expect_same(reused.track(start, 0.5, k), fresh.track(start, 0.5, k));
+    const auto som = static_cast<std::int64_t>(10 * som_index(f));
+    const CleanTail& a = reused.clean_tail(som, f);
+    const CleanTail& b = fresh.clean_tail(som, f);
+    ASSERT_EQ(a.frames.size(), b.frames.size()) << i;
+    for (std::size_t j = 0; j < a.frames.size(); ++j) {
+      ASSERT_EQ(a.frames[j].cell, b.frames[j].cell);
+      ASSERT_EQ(a.frames[j].value, b.frames[j].value);
+    }
+    ASSERT_EQ(a.errors_before, b.errors_before);
+    ASSERT_EQ(a.completions.size(), b.completions.size());
+    ASSERT_EQ(a.completions.size(), 1u) << i;  // the packet itself
+    ASSERT_EQ(a.completions[0].packet.length, b.completions[0].packet.length);
+    ASSERT_EQ(a.completions[0].packet.length, static_cast<int>(data.size())) << i;
+    reused.recycle();
   }
 }
 
