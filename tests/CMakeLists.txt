@@ -97,6 +97,7 @@ add_test(NAME cli_tests COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_test.sh $<TA
 gremlins_test(phy_tests
   phy/acquire_shortcut_test.cpp
   phy/bit_vector_test.cpp
+  phy/clean_decode_test.cpp
   phy/channel_test.cpp
   phy/data_slicer_test.cpp
   phy/framing_test.cpp

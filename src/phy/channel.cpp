@@ -78,6 +78,7 @@ void Channel::start_transmission(Transceiver& from, std::span<const std::uint8_t
   tx.from = from.position();
   tx.start_ps = to_ps(sim_.now());
   tx.cell_ps = bit_ps_;
+  tx.wire.assign(wire.begin(), wire.end());
   uart_line_bits_into(wire, tx.cells);
   tx.cells.words().push_back(0);  // padding word for the UART's two-word reads
   const std::uint64_t serial = tx.serial;

@@ -22,6 +22,7 @@
 // the lock (noise read as a SOM) feeds every byte as before.
 
 #include <cstdint>
+#include <span>
 #include <vector>
 
 #include "phy/bit_vector.hpp"
@@ -69,10 +70,19 @@ CleanLock find_clean_som(const BitVector& cells, std::int64_t locked, const Fram
 // false if no whole frame follows; `cells` is padded with one zero word.
 bool next_clean_frame(const BitVector& cells, std::int64_t c, CleanFrame* next);
 
+// The same from the bytes whose 8N1 cells (uart_line_bits) `cells` are, for a lock
+// frame on a byte's first cell (locked a multiple of 10): the frames that follow it are
+// the bytes that follow, none with a framing error, so no cell is scanned.
+CleanLock find_clean_som_in_bytes(std::span<const std::uint8_t> wire, std::int64_t locked,
+                                  const FramingParams& f);
+
 // The tail from a SOM frame (no framing error) starting on cell som_cell of `cells`.
 CleanTail build_clean_tail(const BitVector& cells, std::int64_t som_cell, const FramingParams& f);
 // The same into `out` (its framing replaced by f, its storage kept).
 void build_clean_tail_into(CleanTail& out, const BitVector& cells, std::int64_t som_cell,
                            const FramingParams& f);
+// The same from the bytes of `cells` (as above) for a SOM on a byte's first cell.
+void build_clean_tail_from_bytes(CleanTail& out, std::span<const std::uint8_t> wire,
+                                 std::int64_t som_cell, const FramingParams& f);
 
 }  // namespace gremlins::phy

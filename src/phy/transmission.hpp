@@ -32,6 +32,10 @@ struct Transmission {
   Ps start_ps = 0;
   Ps cell_ps = 1;
   BitVector cells;
+  // The bytes whose 8N1 cells `cells` are (uart_line_bits), when known (the channel sets
+  // both; empty otherwise): a receiver locked on a byte boundary then reads the bytes
+  // themselves instead of scanning the cells for frames (same frames, clean_decode.hpp).
+  std::vector<std::uint8_t> wire;
 
   Ps end_ps() const { return start_ps + static_cast<Ps>(cells.size()) * cell_ps; }
   // Carrier at time t (false outside the transmission).
@@ -69,6 +73,8 @@ struct Transmission {
   const CleanLock& clean_lock(std::int64_t locked, const FramingParams& f) {
     for (const auto& l : locks_)
       if (l.locked == locked) return l;
+    if (bytes_known() && locked % 10 == 0)
+      return locks_.emplace_back(find_clean_som_in_bytes(wire, locked, f));
     return locks_.emplace_back(find_clean_som(cells, locked, f));
   }
   const CleanTail& clean_tail(std::int64_t som_cell, const FramingParams& f) {
@@ -76,7 +82,11 @@ struct Transmission {
       if (tails_[i]->som_cell == som_cell) return *tails_[i];
     if (live_tails_ == tails_.size()) tails_.push_back(std::make_unique<CleanTail>(&f));
     CleanTail& t = *tails_[live_tails_++];
-    build_clean_tail_into(t, cells, som_cell, f);
+    if (bytes_known() && som_cell % 10 == 0) {
+      build_clean_tail_from_bytes(t, wire, som_cell, f);
+    } else {
+      build_clean_tail_into(t, cells, som_cell, f);
+    }
     return t;
   }
   // Empties the transmission for reuse by the channel (Channel::start_transmission): what
@@ -84,12 +94,14 @@ struct Transmission {
   // (no receiver refers to a transmission once its carrier has stopped).
   void recycle() {
     cells.clear();
+    wire.clear();
     live_tracks_ = 0;
     live_tails_ = 0;
     locks_.clear();
   }
 
  private:
+  bool bytes_known() const { return !wire.empty() && cells.size() == 10 * wire.size(); }
   SlicerTrack& next_track() {
     if (live_tracks_ == tracks_.size()) tracks_.push_back(std::make_unique<SlicerTrack>());
     return *tracks_[live_tracks_++];
