@@ -3,6 +3,9 @@
 #include <algorithm>
 #include <cmath>
 #include <span>
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
 
 #include "phy/noise.hpp"
 
@@ -30,65 +33,171 @@ inline std::uint8_t quantise(double x) {
 }  // namespace
 
 namespace {
-void init_track(SlicerTrack& t, std::int64_t n, std::int64_t start_cell, double theta0) {
+void init_track(SlicerTrack& t, const BitVector& clean, std::int64_t start_cell, double theta0,
+                const SlicerCoefficients& k) {
+  const auto n = static_cast<std::int64_t>(clean.size());
+  const std::int64_t blocks = (n + kBlock - 1) / kBlock;
   t.start_cell = start_cell;
   t.theta0 = theta0;
-  t.theta.resize(static_cast<std::size_t>(std::max<std::int64_t>(n - start_cell, 0) + 1));
-  t.q.assign(static_cast<std::size_t>(n), 255);
-  t.block_qmin.assign(static_cast<std::size_t>((n + kBlock - 1) / kBlock), 255);
+  t.words_ = clean.words().data();
+  t.n_ = n;
+  t.alpha_ = k.alpha;
+  t.alpha_half_ = k.alpha_half;
+  t.rc_ = k.rc;
+  t.block_qmin.assign(static_cast<std::size_t>(blocks), 255);
+  t.block_theta_.resize(
+      static_cast<std::size_t>(std::max<std::int64_t>(blocks - start_cell / kBlock, 0)));
+  t.q_ready_.assign(static_cast<std::size_t>(blocks), 0);
 }
 
 void finish_track(SlicerTrack& t, double th) {
-  t.theta.back() = static_cast<float>(th);
+  t.end_theta_ = th;
   t.tail_qmin = t.block_qmin;
   for (std::size_t b = t.tail_qmin.size(); b-- > 1;)
     t.tail_qmin[b - 1] = std::min(t.tail_qmin[b - 1], t.tail_qmin[b]);
 }
 
-// W tracks over the same cells at once (rc slicer). Each lane does the model's arithmetic
-// in the model's order; the lanes are independent, so their threshold chains (the loop's
-// critical path) overlap. Local pointers and values: the byte stores may alias anything,
-// so nothing is read back through the tracks inside the loop.
+inline double cell_value(const std::uint64_t* w, std::int64_t c) {
+  return ((w[c >> 6] >> (c & 63)) & 1u) ? 1.0 : 0.0;
+}
+
+// W tracks over the same cells at once (rc slicer): per cell the threshold step and the
+// margin, per block the least margin. Each lane does the model's arithmetic in the
+// model's order; the lanes are independent. Local pointers and values: the stores may
+// alias anything, so nothing is read back through the tracks inside the loop.
 template <int W>
 void fill_rc(const BitVector& clean, std::int64_t start_cell, const double* theta0,
              const SlicerCoefficients& k, SlicerTrack* const* t) {
   const auto n = static_cast<std::int64_t>(clean.size());
   const std::uint64_t* w = clean.words().data();
-  float* th_out[W];
-  std::uint8_t* q[W];
+  double* bt[W];
   std::uint8_t* bq[W];
   double th[W];
   for (int i = 0; i < W; ++i) {
-    init_track(*t[i], n, start_cell, theta0[i]);
-    th_out[i] = t[i]->theta.data();
-    q[i] = t[i]->q.data();
+    init_track(*t[i], clean, start_cell, theta0[i], k);
+    bt[i] = t[i]->block_theta_.data();
     bq[i] = t[i]->block_qmin.data();
     th[i] = theta0[i];
   }
   const double alpha = k.alpha, alpha_half = k.alpha_half;
+  const std::int64_t b0 = start_cell / kBlock;
   std::int64_t c = start_cell;
   while (c < n) {
     const std::int64_t b = c / kBlock;
     const std::int64_t end = std::min(n, (b + 1) * kBlock);
-    std::uint8_t qmin[W];
-    for (int i = 0; i < W; ++i) qmin[i] = 255;
+    double mmin[W];
+    for (int i = 0; i < W; ++i) {
+      bt[i][b - b0] = th[i];
+      mmin[i] = 2.0;
+    }
     for (; c < end; ++c) {
-      const double x = ((w[c >> 6] >> (c & 63)) & 1u) ? 1.0 : 0.0;
+      const double x = cell_value(w, c);
       for (int i = 0; i < W; ++i) {
-        th_out[i][c - start_cell] = static_cast<float>(th[i]);
         const double mid = th[i] + alpha_half * (x - th[i]);
         const double m = x > 0 ? 1.0 - mid : mid;
         th[i] += alpha * (x - th[i]);
-        const std::uint8_t qc = quantise(m * 256.0);
-        q[i][c] = qc;
-        qmin[i] = std::min(qmin[i], qc);
+        mmin[i] = std::min(mmin[i], m);
       }
     }
-    for (int i = 0; i < W; ++i) bq[i][b] = qmin[i];
+    for (int i = 0; i < W; ++i) bq[i][b] = quantise(mmin[i] * 256.0);
   }
   for (int i = 0; i < W; ++i) finish_track(*t[i], th[i]);
 }
+
+#if defined(__SSE2__)
+// fill_rc for 2P lanes, two per SSE2 register: the same IEEE double operations in the
+// same order per lane (SSE2 is also what scalar x86-64 code uses), so the same values;
+// the loop is bound by its work, not by the threshold chain, and a register does two
+// lanes' work per instruction.
+template <int P>
+void fill_rc_sse2(const BitVector& clean, std::int64_t start_cell, const double* theta0,
+                  const SlicerCoefficients& k, SlicerTrack* const* t) {
+  constexpr int W = 2 * P;
+  const auto n = static_cast<std::int64_t>(clean.size());
+  const std::uint64_t* w = clean.words().data();
+  double* bt[W];
+  std::uint8_t* bq[W];
+  __m128d th[P];
+  for (int i = 0; i < W; ++i) {
+    init_track(*t[i], clean, start_cell, theta0[i], k);
+    bt[i] = t[i]->block_theta_.data();
+    bq[i] = t[i]->block_qmin.data();
+  }
+  for (int p = 0; p < P; ++p) th[p] = _mm_set_pd(theta0[2 * p + 1], theta0[2 * p]);
+  const __m128d alpha = _mm_set1_pd(k.alpha), alpha_half = _mm_set1_pd(k.alpha_half);
+  const __m128d one = _mm_set1_pd(1.0), zero = _mm_setzero_pd();
+  const std::int64_t b0 = start_cell / kBlock;
+  std::int64_t c = start_cell;
+  while (c < n) {
+    const std::int64_t b = c / kBlock;
+    const std::int64_t end = std::min(n, (b + 1) * kBlock);
+    __m128d mmin[P];
+    for (int p = 0; p < P; ++p) {
+      _mm_store_sd(&bt[2 * p][b - b0], th[p]);
+      _mm_storeh_pd(&bt[2 * p + 1][b - b0], th[p]);
+      mmin[p] = _mm_set1_pd(2.0);
+    }
+    for (; c < end; ++c) {
+      const bool bit = ((w[c >> 6] >> (c & 63)) & 1u) != 0;
+      const __m128d x = bit ? one : zero;
+      const __m128d is_one = _mm_cmpgt_pd(x, zero);
+      for (int p = 0; p < P; ++p) {
+        const __m128d d = _mm_sub_pd(x, th[p]);
+        const __m128d mid = _mm_add_pd(th[p], _mm_mul_pd(alpha_half, d));
+        const __m128d m =
+            _mm_or_pd(_mm_and_pd(is_one, _mm_sub_pd(one, mid)), _mm_andnot_pd(is_one, mid));
+        th[p] = _mm_add_pd(th[p], _mm_mul_pd(alpha, d));
+        mmin[p] = _mm_min_pd(mmin[p], m);
+      }
+    }
+    for (int p = 0; p < P; ++p) {
+      bq[2 * p][b] = quantise(_mm_cvtsd_f64(mmin[p]) * 256.0);
+      bq[2 * p + 1][b] = quantise(_mm_cvtsd_f64(_mm_unpackhi_pd(mmin[p], mmin[p])) * 256.0);
+    }
+  }
+  for (int p = 0; p < P; ++p) {
+    finish_track(*t[2 * p], _mm_cvtsd_f64(th[p]));
+    finish_track(*t[2 * p + 1], _mm_cvtsd_f64(_mm_unpackhi_pd(th[p], th[p])));
+  }
+}
+#endif
 }  // namespace
+
+double SlicerTrack::theta_at(std::int64_t c) const {
+  if (!rc_ || c <= start_cell) return static_cast<float>(theta0);
+  if (c >= n_) return static_cast<float>(end_theta_);
+  const std::int64_t b = c / kBlock;
+  double th = block_theta_[static_cast<std::size_t>(b - start_cell / kBlock)];
+  for (std::int64_t i = std::max(b * kBlock, start_cell); i < c; ++i)
+    th += alpha_ * (cell_value(words_, i) - th);
+  return static_cast<float>(th);
+}
+
+std::uint8_t SlicerTrack::q(std::int64_t c) const {
+  if (c < start_cell) return 255;
+  const std::int64_t b = c / kBlock;
+  if (!q_ready_[static_cast<std::size_t>(b)]) fill_block(b);
+  return q_[static_cast<std::size_t>(c)];
+}
+
+void SlicerTrack::fill_block(std::int64_t b) const {
+  if (q_.size() < static_cast<std::size_t>(n_)) q_.resize(static_cast<std::size_t>(n_));
+  q_ready_[static_cast<std::size_t>(b)] = 1;
+  const std::int64_t from = std::max(b * kBlock, start_cell);
+  const std::int64_t to = std::min(n_, (b + 1) * kBlock);
+  if (!rc_) {  // ideal slicer: margin 1/2 everywhere
+    for (std::int64_t c = from; c < to; ++c) q_[static_cast<std::size_t>(c)] = quantise(128.0);
+    return;
+  }
+  double th = block_theta_[static_cast<std::size_t>(b - start_cell / kBlock)];
+  for (std::int64_t c = from; c < to; ++c) {
+    const double x = cell_value(words_, c);
+    const double mid = th + alpha_half_ * (x - th);
+    const double m = x > 0 ? 1.0 - mid : mid;
+    th += alpha_ * (x - th);
+    q_[static_cast<std::size_t>(c)] = quantise(m * 256.0);
+  }
+}
 
 SlicerTrack make_slicer_track(const BitVector& clean, std::int64_t start_cell, double theta0,
                               const SlicerCoefficients& k) {
@@ -105,14 +214,11 @@ void fill_slicer_track(SlicerTrack& t, const BitVector& clean, std::int64_t star
     return;
   }
   // Ideal slicer: margin 1/2 everywhere, the threshold never moves.
+  init_track(t, clean, start_cell, theta0, k);
   const auto n = static_cast<std::int64_t>(clean.size());
-  init_track(t, n, start_cell, theta0);
-  const std::uint8_t qc = quantise(0.5 * 256.0);
-  for (std::int64_t c = start_cell; c < n; ++c) {
-    t.theta[static_cast<std::size_t>(c - start_cell)] = static_cast<float>(theta0);
-    t.q[static_cast<std::size_t>(c)] = qc;
-    t.block_qmin[static_cast<std::size_t>(c / kBlock)] = qc;
-  }
+  for (std::int64_t b = start_cell / kBlock; b * kBlock < n; ++b)
+    if (std::max(b * kBlock, start_cell) < n)
+      t.block_qmin[static_cast<std::size_t>(b)] = quantise(128.0);
   finish_track(t, theta0);
 }
 
@@ -121,12 +227,21 @@ void make_slicer_tracks(const BitVector& clean, std::int64_t start_cell,
                         std::span<SlicerTrack* const> out) {
   std::size_t i = 0;
   if (k.rc) {
+#if defined(__SSE2__)
+    for (; i + 4 <= theta0.size(); i += 4)
+      fill_rc_sse2<2>(clean, start_cell, theta0.data() + i, k, out.data() + i);
+    if (i + 2 <= theta0.size()) {
+      fill_rc_sse2<1>(clean, start_cell, theta0.data() + i, k, out.data() + i);
+      i += 2;
+    }
+#else
     for (; i + 4 <= theta0.size(); i += 4)
       fill_rc<4>(clean, start_cell, theta0.data() + i, k, out.data() + i);
     if (i + 2 <= theta0.size()) {
       fill_rc<2>(clean, start_cell, theta0.data() + i, k, out.data() + i);
       i += 2;
     }
+#endif
   }
   for (; i < theta0.size(); ++i) fill_slicer_track(*out[i], clean, start_cell, theta0[i], k);
 }
@@ -176,8 +291,7 @@ void ErrorTable::apply(std::uint64_t* words, std::int64_t w0, const SlicerTrack&
           const std::int64_t cc = c + h;
           if (cc < lo || cc >= hi) continue;
           const std::uint64_t u = (r >> (32 * h)) & 0xFFFFFFFFu;
-          if (u < thr32_[track.q[static_cast<std::size_t>(cc)]])
-            words[(cc >> 6) - w0] ^= std::uint64_t{1} << (cc & 63);
+          if (u < thr32_[track.q(cc)]) words[(cc >> 6) - w0] ^= std::uint64_t{1} << (cc & 63);
         }
       }
       continue;
@@ -192,7 +306,7 @@ void ErrorTable::apply(std::uint64_t* words, std::int64_t w0, const SlicerTrack&
       c += static_cast<std::int64_t>(gap);
       if (c >= (b + 1) * B) break;
       if (c >= lo && c < hi) {
-        const double p = block_[track.q[static_cast<std::size_t>(c)]].p;
+        const double p = block_[track.q(c)].p;
         const double u = detail::unit_open0(detail::draw(key, counter++));
         if (u * pmax <= p) words[(c >> 6) - w0] ^= std::uint64_t{1} << (c & 63);
       } else {
@@ -228,7 +342,7 @@ void ErrorTable::apply_packet(std::uint64_t* words, std::int64_t w0, const Slice
         const double k = std::floor(e / h);
         if (k >= static_cast<double>(to - c)) return;
         c += static_cast<std::int64_t>(k);
-        const double p = block_[track.q[static_cast<std::size_t>(c)]].p;
+        const double p = block_[track.q(c)].p;
         const double u = detail::unit_open0(detail::draw(key, counter++));
         if (u * ptail <= p) words[(c >> 6) - w0] ^= std::uint64_t{1} << (c & 63);
         ++c;
@@ -247,8 +361,7 @@ void ErrorTable::apply_packet(std::uint64_t* words, std::int64_t w0, const Slice
         for (std::int64_t h = 0; h < 2 && c + h < hi; ++h) {
           const std::int64_t cc = c + h;
           const std::uint64_t u = (r >> (32 * h)) & 0xFFFFFFFFu;
-          if (u < thr32_[track.q[static_cast<std::size_t>(cc)]])
-            words[(cc >> 6) - w0] ^= std::uint64_t{1} << (cc & 63);
+          if (u < thr32_[track.q(cc)]) words[(cc >> 6) - w0] ^= std::uint64_t{1} << (cc & 63);
         }
       }
       continue;
@@ -264,7 +377,7 @@ void ErrorTable::apply_packet(std::uint64_t* words, std::int64_t w0, const Slice
       }
       const auto k = std::min(static_cast<std::int64_t>(e / h), hi - 1 - c);
       c += k;  // the candidate cell: the variate ran out inside it
-      const double p = block_[track.q[static_cast<std::size_t>(c)]].p;
+      const double p = block_[track.q(c)].p;
       const double u = detail::unit_open0(detail::draw(key, counter++));
       if (u * pmax <= p) words[(c >> 6) - w0] ^= std::uint64_t{1} << (c & 63);
       ++c;

@@ -40,15 +40,40 @@ namespace gremlins::phy {
 // Cells per error-drawing block.
 inline constexpr std::int64_t kBlock = 16;
 
+// The slicer over one run of clean cells, from its first covered cell start_cell with
+// threshold theta0. Built eagerly: the threshold at each block's first covered cell, the
+// final threshold and each block's least quantised margin (the quantisation is monotone,
+// so that is the quantised least margin). Per-cell margins and thresholds are recomputed
+// from their block's threshold on demand, with the same arithmetic in the same order, so
+// they are those of a cell-by-cell pass; margins of a block are kept once computed (only
+// blocks that can err are ever read). A track refers to the cells it was built from:
+// they must outlive it and not change (a Transmission's cells, a receiver's own copy).
 struct SlicerTrack {
   std::int64_t start_cell = 0;           // cells before it are not covered
   double theta0 = 0;                     // threshold at the start of start_cell
-  std::vector<float> theta;              // theta at the start of cell (index - start_cell)
-  std::vector<std::uint8_t> q;           // quantised margin per absolute cell index
   std::vector<std::uint8_t> block_qmin;  // per kBlock-cell block, min q over covered cells
   std::vector<std::uint8_t> tail_qmin;   // per block b, min of block_qmin over blocks >= b
-  // Threshold at the start of absolute cell c (start_cell <= c <= size).
-  double theta_at(std::int64_t c) const { return theta[static_cast<std::size_t>(c - start_cell)]; }
+
+  // Threshold at the start of absolute cell c (start_cell <= c <= size), as a float
+  // (the precision the track has always kept).
+  double theta_at(std::int64_t c) const;
+  // Quantised margin of cell c (0 <= c < size); cells before start_cell read 255.
+  std::uint8_t q(std::int64_t c) const;
+  std::int64_t end_cell() const { return n_; }
+
+  // Set by the builders (data_slicer.cpp).
+  const std::uint64_t* words_ = nullptr;
+  std::int64_t n_ = 0;
+  double alpha_ = 1, alpha_half_ = 1;
+  bool rc_ = true;
+  std::vector<double> block_theta_;  // threshold at the first covered cell of block
+                                     // start_cell / kBlock + i
+  double end_theta_ = 0;
+  mutable std::vector<std::uint8_t> q_;        // per cell, where q_ready_
+  mutable std::vector<std::uint8_t> q_ready_;  // per block
+
+ private:
+  void fill_block(std::int64_t b) const;
 };
 
 struct SlicerCoefficients {

@@ -67,7 +67,7 @@ RcSyncQuality rc_sync_quality(const SyncLine& line, const SlicerParams& slicer, 
   double log_ok = 0;
   int qmin = 255;
   for (int c = line.sync_begin * 10; c < (line.som + 1) * 10; ++c) {
-    const std::uint8_t qc = t.q[static_cast<std::size_t>(c)];
+    const std::uint8_t qc = t.q(c);
     qmin = std::min<int>(qmin, qc);
     log_ok += std::log1p(-e.p(qc));
   }

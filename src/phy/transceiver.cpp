@@ -156,8 +156,7 @@ double Transceiver::theta_at(Ps t) const {
   if (!ch_.params().slicer.rc) return 0.5;
   if (piece_.kind == PieceKind::carrier && piece_.track) {
     const SlicerTrack& tr = *piece_.track;
-    const std::int64_t last = tr.start_cell + static_cast<std::int64_t>(tr.theta.size()) - 1;
-    const std::int64_t c = std::clamp(piece_.tx->cell_of(t), tr.start_cell, last);
+    const std::int64_t c = std::clamp(piece_.tx->cell_of(t), tr.start_cell, tr.end_cell());
     return tr.theta_at(c);
   }
   const double tau = ch_.params().slicer.time_constant_s;

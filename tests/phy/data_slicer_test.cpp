@@ -25,9 +25,9 @@ TEST(DataSlicer, ThresholdSettlesToHalfOnTransitionsFromADischargedStart) {
   const auto k = SlicerCoefficients::make(kCellS, 4e-3, true);
   const auto v = alternating(60);
   const auto t = make_slicer_track(v, 0, 0.0, k);
-  EXPECT_LT(t.q[0], 10);  // the first 0 meets theta ~ 0: no margin
+  EXPECT_LT(t.q(0), 10);  // the first 0 meets theta ~ 0: no margin
   EXPECT_NEAR(t.theta_at(50), 0.5, 0.06);
-  EXPECT_GT(t.q[55], 100);
+  EXPECT_GT(t.q(55), 100);
 }
 
 TEST(DataSlicer, LongRunOfOnesDragsTheThresholdAndThinsTheMargin) {
@@ -35,7 +35,7 @@ TEST(DataSlicer, LongRunOfOnesDragsTheThresholdAndThinsTheMargin) {
   BitVector v = alternating(50);
   for (int i = 0; i < 20; ++i) v.push_back(true);
   const auto t = make_slicer_track(v, 0, 0.0, k);
-  EXPECT_GT(t.q[49], t.q[69] + 80);  // margin of the run's last 1 far below a settled 1
+  EXPECT_GT(t.q(49), t.q(69) + 80);  // margin of the run's last 1 far below a settled 1
   EXPECT_GT(t.theta_at(70), 0.9);
 }
 
@@ -44,7 +44,7 @@ TEST(DataSlicer, IdealSlicerHasHalfMarginEverywhere) {
   BitVector v;
   v.append(0xFF00FF00, 32);
   const auto t = make_slicer_track(v, 0, 0.0, k);
-  for (int i = 0; i < 32; ++i) EXPECT_EQ(t.q[static_cast<std::size_t>(i)], 128);
+  for (int i = 0; i < 32; ++i) EXPECT_EQ(t.q(i), 128);
 }
 
 TEST(DataSlicer, ErrorTableFollowsTheGaussianTail) {
@@ -65,7 +65,7 @@ TEST(DataSlicer, ThinnedErrorsHaveTheBernoulliRate) {
   const auto track = make_slicer_track(v, 0, 0.5, k);
   const ErrorTable e(sigma_for_snr_db(10.0));
   double expected = 0;
-  for (std::size_t c = 0; c < v.size(); ++c) expected += e.p(track.q[c]);
+  for (std::size_t c = 0; c < v.size(); ++c) expected += e.p(track.q(static_cast<std::int64_t>(c)));
   double flips = 0;
   const int reps = 200;
   for (int r = 0; r < reps; ++r) {
@@ -135,7 +135,7 @@ TEST(DataSlicer, PerPacketDrawsMatchPerBlockDrawsInDistribution) {
   const auto track = make_slicer_track(v, 3, 0.0, k);
   const ErrorTable e(sigma_for_snr_db(13.0));
   double expected = 0;
-  for (std::int64_t c = 3; c < n; ++c) expected += e.p(track.q[static_cast<std::size_t>(c)]);
+  for (std::int64_t c = 3; c < n; ++c) expected += e.p(track.q(c));
   constexpr int kBins = 16, kCountCap = 24, kReps = 6000;
   std::vector<double> count[2], where[2];
   double total[2] = {0, 0};
@@ -181,7 +181,7 @@ TEST(DataSlicer, PerPacketDrawsKeepTheBernoulliRateAtRareErrors) {
   const auto track = make_slicer_track(v, 0, 0.5, k);
   const ErrorTable e(sigma_for_snr_db(16.0));
   double expected = 0;
-  for (std::size_t c = 0; c < v.size(); ++c) expected += e.p(track.q[c]);
+  for (std::size_t c = 0; c < v.size(); ++c) expected += e.p(track.q(static_cast<std::int64_t>(c)));
   double flips = 0;
   const int reps = 400;
   for (int r = 0; r < reps; ++r) {

@@ -16,12 +16,18 @@
 namespace gremlins::phy {
 namespace {
 
-SlicerTrack reference_track(const BitVector& clean, std::int64_t start_cell, double theta0,
-                            const SlicerCoefficients& k) {
-  SlicerTrack t;
+// The model's plain per-cell pass: every threshold and margin stored.
+struct ReferenceTrack {
+  std::int64_t start_cell = 0;
+  std::vector<float> theta;  // at the start of cell (index - start_cell), and at the end
+  std::vector<std::uint8_t> q, block_qmin, tail_qmin;
+};
+
+ReferenceTrack reference_track(const BitVector& clean, std::int64_t start_cell, double theta0,
+                               const SlicerCoefficients& k) {
+  ReferenceTrack t;
   const auto n = static_cast<std::int64_t>(clean.size());
   t.start_cell = start_cell;
-  t.theta0 = theta0;
   t.theta.resize(static_cast<std::size_t>(std::max<std::int64_t>(n - start_cell, 0) + 1));
   t.q.assign(static_cast<std::size_t>(n), 255);
   t.block_qmin.assign(static_cast<std::size_t>((n + kBlock - 1) / kBlock), 255);
@@ -48,12 +54,37 @@ SlicerTrack reference_track(const BitVector& clean, std::int64_t start_cell, dou
   return t;
 }
 
-void expect_same(const SlicerTrack& a, const SlicerTrack& b) {
+// Every threshold and margin of a (lazily computed) track against the reference. Odd
+// calls read the margins from the last cell back and the thresholds in a scrambled
+// order: a block's margins are computed once, whichever cell is read first.
+void expect_same(const SlicerTrack& a, const ReferenceTrack& b) {
+  static int calls = 0;
+  const bool backwards = calls++ % 2 == 1;
   ASSERT_EQ(a.start_cell, b.start_cell);
-  ASSERT_EQ(a.theta, b.theta);
-  ASSERT_EQ(a.q, b.q);
+  const auto n = static_cast<std::int64_t>(b.q.size());
+  ASSERT_EQ(a.end_cell(), n);
   ASSERT_EQ(a.block_qmin, b.block_qmin);
   ASSERT_EQ(a.tail_qmin, b.tail_qmin);
+  for (std::int64_t i = 0; i < n; ++i) {
+    const std::int64_t c = backwards ? n - 1 - i : i;
+    ASSERT_EQ(a.q(c), b.q[static_cast<std::size_t>(c)]) << "cell " << c;
+  }
+  const auto m = static_cast<std::int64_t>(b.theta.size());
+  for (std::int64_t i = 0; i < m; ++i) {
+    const std::int64_t j = backwards ? (i * 7919) % m : i;
+    const double got = a.theta_at(a.start_cell + j);
+    ASSERT_EQ(got, static_cast<double>(b.theta[static_cast<std::size_t>(j)])) << "cell " << j;
+  }
+}
+
+void expect_same(const SlicerTrack& a, const SlicerTrack& b) {
+  ASSERT_EQ(a.start_cell, b.start_cell);
+  ASSERT_EQ(a.end_cell(), b.end_cell());
+  ASSERT_EQ(a.block_qmin, b.block_qmin);
+  ASSERT_EQ(a.tail_qmin, b.tail_qmin);
+  for (std::int64_t c = 0; c < a.end_cell(); ++c) ASSERT_EQ(a.q(c), b.q(c)) << "cell " << c;
+  for (std::int64_t c = a.start_cell; c <= a.end_cell(); ++c)
+    ASSERT_EQ(a.theta_at(c), b.theta_at(c)) << "cell " << c;
 }
 
 TEST(SlicerTrack, FastLoopEqualsThePerCellReferenceBitForBit) {
