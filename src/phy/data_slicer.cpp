@@ -185,6 +185,7 @@ void SlicerTrack::fill_block(std::int64_t b) const {
   q_ready_[static_cast<std::size_t>(b)] = 1;
   const std::int64_t from = std::max(b * kBlock, start_cell);
   const std::int64_t to = std::min(n_, (b + 1) * kBlock);
+  for (std::int64_t c = b * kBlock; c < from; ++c) q_[static_cast<std::size_t>(c)] = 255;
   if (!rc_) {  // ideal slicer: margin 1/2 everywhere
     for (std::int64_t c = from; c < to; ++c) q_[static_cast<std::size_t>(c)] = quantise(128.0);
     return;
@@ -285,13 +286,14 @@ void ErrorTable::apply(std::uint64_t* words, std::int64_t w0, const SlicerTrack&
     const std::int64_t hi = std::min(to, (b + 1) * B);
     if (pmax > kDirectAbove) {
       // Many candidates expected: one 32-bit uniform per cell (two per hash).
+      const std::uint8_t* q = track.block_margins(b);
       for (std::int64_t c = b * B; c < (b + 1) * B; c += 2) {
         const std::uint64_t r = detail::draw(key, counter++);
         for (int h = 0; h < 2; ++h) {
           const std::int64_t cc = c + h;
           if (cc < lo || cc >= hi) continue;
           const std::uint64_t u = (r >> (32 * h)) & 0xFFFFFFFFu;
-          if (u < thr32_[track.q(cc)]) words[(cc >> 6) - w0] ^= std::uint64_t{1} << (cc & 63);
+          if (u < thr32_[q[cc]]) words[(cc >> 6) - w0] ^= std::uint64_t{1} << (cc & 63);
         }
       }
       continue;
@@ -356,12 +358,13 @@ void ErrorTable::apply_packet(std::uint64_t* words, std::int64_t w0, const Slice
     const std::int64_t hi = std::min(to, (b + 1) * B);
     if (pmax > kDirectAbove) {
       std::uint64_t dc = static_cast<std::uint64_t>(b) << 6;
+      const std::uint8_t* q = track.block_margins(b);
       for (std::int64_t c = lo; c < hi; c += 2) {
         const std::uint64_t r = detail::draw(key, dc++);
         for (std::int64_t h = 0; h < 2 && c + h < hi; ++h) {
           const std::int64_t cc = c + h;
           const std::uint64_t u = (r >> (32 * h)) & 0xFFFFFFFFu;
-          if (u < thr32_[track.q(cc)]) words[(cc >> 6) - w0] ^= std::uint64_t{1} << (cc & 63);
+          if (u < thr32_[q[cc]]) words[(cc >> 6) - w0] ^= std::uint64_t{1} << (cc & 63);
         }
       }
       continue;

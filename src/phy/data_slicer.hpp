@@ -59,6 +59,12 @@ struct SlicerTrack {
   double theta_at(std::int64_t c) const;
   // Quantised margin of cell c (0 <= c < size); cells before start_cell read 255.
   std::uint8_t q(std::int64_t c) const;
+  // The margins of block b's cells, indexed by absolute cell (valid for the block's cells;
+  // those before start_cell read 255).
+  const std::uint8_t* block_margins(std::int64_t b) const {
+    if (!q_ready_[static_cast<std::size_t>(b)]) fill_block(b);
+    return q_.data();
+  }
   std::int64_t end_cell() const { return n_; }
 
   // Set by the builders (data_slicer.cpp).
