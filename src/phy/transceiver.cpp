@@ -27,11 +27,11 @@ Transceiver::Transceiver(Channel& ch, int id, Position at)
       noise_key_(ch.streams().key("phy/noise/rx/" + std::to_string(id))),
       byte_decode_(ch.params().uart.byte_decode),
       chain_decode_(false),
-      clock_rng_(ch.streams().stream("phy/uart/rx/" + std::to_string(id))),
       committed_{UartReceiver(uart_tick_ps(ch.params().radio.bit_rate_bps,
                                            ch.params().uart.clock_offset_ppm)),
-                 Deframer(&ch.params().framing), 0, 0, ReceiverStats{}},
-      ahead_(committed_) {
+                 0, 0, ReceiverStats{}, Deframer(&ch.params().framing)},
+      ahead_(committed_),
+      clock_rng_(ch.streams().stream("phy/uart/rx/" + std::to_string(id))) {
   byte_decode_ = byte_decode_ && committed_.uart.aligned_frames_exact(ch.bit_ps());
   chain_decode_ = byte_decode_ && ch.params().uart.acquire_shortcut;
 }

@@ -141,10 +141,10 @@ class Transceiver {
  private:
   struct RxState {
     UartReceiver uart;
-    Deframer deframer;
     Ps t = 0;  // decoded up to (exclusive)
     Ps last_byte_ps = 0;
     ReceiverStats stats;
+    Deframer deframer;  // last: its body buffer is mostly never touched
   };
   struct Active {
     Transmission* tx;
@@ -200,6 +200,8 @@ class Transceiver {
   void on_event();
   void start_next_tx();
 
+  // Members in order of use: what every carrier start and stop touches first (at 1000
+  // receivers a packet meets each receiver's state cold), the bulky and rarely used last.
   Channel& ch_;
   des::Simulator& sim_;
   int id_;
@@ -207,11 +209,15 @@ class Transceiver {
   RadioState state_ = RadioState::off;
   std::uint64_t noise_key_;
   bool byte_decode_;
-  bool chain_decode_;  // byte_decode_ and UartParams::acquire_shortcut
-  des::Engine clock_rng_;
-  std::vector<Active> active_;
+  bool chain_decode_;          // byte_decode_ and UartParams::acquire_shortcut
   bool carrier_seen_ = false;  // some in-range carrier has stopped (carrier_end_ valid)
-  des::Time carrier_end_{};    // when the last in-range carrier stopped
+  bool ahead_valid_ = false;
+  bool lazy_ = false;  // pending_ is a lazy noise checkpoint (speculate())
+  bool ahead_has_packet_ = false;
+  bool noise_started_ = false;
+  int delivering_ = 0;
+  std::vector<Active> active_;
+  des::Time carrier_end_{};  // when the last in-range carrier stopped
   Position memo_from_{1e300, 1e300}, memo_at_{1e300, 1e300};
   double memo_p_ = 0;
   // The error table of the last carrier level this receiver decoded at (Channel cache
@@ -219,33 +225,29 @@ class Transceiver {
   const ErrorTable* memo_table_ = nullptr;
   double memo_table_p_ = 0;
   std::uint64_t memo_table_gen_ = 0;
-
-  // receiver
-  RxState committed_;
-  RxState ahead_;
-  bool ahead_valid_ = false;
-  bool lazy_ = false;  // pending_ is a lazy noise checkpoint (speculate())
-  bool ahead_has_packet_ = false;
-  DeframedPacket ahead_packet_;
-  DeframedPacket scratch_;
-  ReceivedPacket rx_packet_;  // reused: no allocation per delivered packet
-  std::vector<ReceivedPacket> nested_;
-  int delivering_ = 0;
   des::EventId pending_;
   Piece piece_;
-  std::vector<std::uint64_t> buf_;
-  BitVector private_clean_;
-  SlicerTrack private_track_;
   double theta_start_ = 0;  // slicer threshold at piece_.start_ps
-  bool noise_started_ = false;
   std::uint64_t piece_serial_ = 0;
+  std::vector<std::uint64_t> buf_;
+  std::function<void(const ReceivedPacket&)> on_receive_;
+
+  // receiver decoder states
+  RxState committed_;
+  RxState ahead_;
 
   // transmitter
   std::deque<std::vector<std::uint8_t>> queue_;
   des::EventId radio_event_;
-
-  std::function<void(const ReceivedPacket&)> on_receive_;
   std::function<void()> on_sent_;
+
+  DeframedPacket ahead_packet_;
+  DeframedPacket scratch_;
+  ReceivedPacket rx_packet_;  // reused: no allocation per delivered packet
+  std::vector<ReceivedPacket> nested_;
+  BitVector private_clean_;
+  SlicerTrack private_track_;
+  des::Engine clock_rng_;
 };
 
 }  // namespace gremlins::phy
