@@ -66,7 +66,7 @@ void uart_line_bits_into(std::span<const std::uint8_t> bytes, BitVector& out) {
   for (const std::uint8_t b : bytes) out.append((std::uint64_t{b} << 1) | (1u << 9), 10);
 }
 
-bool Deframer::push(std::uint8_t byte, bool framing_error) {
+bool Deframer::push_byte(std::uint8_t byte, bool framing_error) {
   if (!framing_error && byte == f_->som) {
     state_ = State::body;
     escape_ = false;

@@ -73,8 +73,12 @@ class Deframer {
   }
 
   // Feeds one byte; true when it completed a packet (then packet() returns it, until the
-  // next push).
-  bool push(std::uint8_t byte, bool framing_error);
+  // next push). Inline for what most bytes are, outside a packet (a UART's reading of
+  // the noise between packets): anything but an SOM leaves an idle deframer as it is.
+  bool push(std::uint8_t byte, bool framing_error) {
+    if (state_ == State::idle && (framing_error || byte != f_->som)) return false;
+    return push_byte(byte, framing_error);
+  }
   DeframedPacket packet() const;
   void packet_into(DeframedPacket& out) const;
   bool in_packet() const { return state_ != State::idle; }
@@ -89,6 +93,7 @@ class Deframer {
 
  private:
   enum class State : std::uint8_t { idle, body };
+  bool push_byte(std::uint8_t byte, bool framing_error);
   bool finish();
 
   const FramingParams* f_;
