@@ -39,6 +39,113 @@ Decoded decode(const BitVector& cells_in, Ps wake, Ps tick, Ps limit_step = 0) {
   return d;
 }
 
+// The datasheet's receiver sample by sample (the header's rules, nothing skipped): the
+// reference for run()'s fast paths (whole-frame reads, chained frames, cell lookups).
+std::vector<UartByte> sample_by_sample(const LineSegment& seg, Ps wake, Ps tick, Ps limit) {
+  std::vector<UartByte> out;
+  bool prev = seg.level_at(wake);
+  for (Ps s = wake; s < limit;) {
+    const bool lv = seg.level_at(s);
+    if (!(prev && !lv)) {
+      prev = lv;
+      s += tick;
+      continue;
+    }
+    const Ps start = s;  // sample 1 of a start bit
+    std::uint16_t data = 0;
+    bool ended = false;
+    for (int bit = 0; bit < 10 && !ended; ++bit) {
+      int lows = 0;
+      bool last = true;
+      for (int j = 0; j < 3; ++j) {
+        const Ps ts = start + (16 * bit + 7 + j) * tick;
+        if (ts >= limit) return out;  // no sample at or after the limit
+        last = seg.level_at(ts);
+        lows += last ? 0 : 1;
+      }
+      const bool v = lows < 2;
+      const Ps t = start + (16 * bit + 9) * tick;
+      if (bit == 0 && v) {  // a spike: hunt again after its sample 10
+        prev = last;
+        s = t + tick;
+        ended = true;
+      } else if (bit >= 1 && bit <= 8) {
+        data = static_cast<std::uint16_t>(data | (v ? 1u << (bit - 1) : 0u));
+      } else if (bit == 9) {
+        out.push_back(UartByte{static_cast<std::uint8_t>(data), !v, t, start});
+        prev = last;
+        s = t + tick;
+        ended = true;
+      }
+    }
+  }
+  return out;
+}
+
+TEST(UartReceiver, RunEqualsSamplingEverySampleOnNoiseAndPackets) {
+  // Random lines (fair noise, noise with long runs, packets with glitches), noise cells
+  // of one bit and shorter or longer, clock offsets, wake phases and split decodes.
+  std::mt19937_64 rng(2412);
+  std::size_t bytes = 0;
+  for (int trial = 0; trial < 400; ++trial) {
+    const int kind = trial % 4;
+    const std::int64_t n = 64 + static_cast<std::int64_t>(rng() % 2000);
+    BitVector cells;
+    if (kind == 3) {
+      std::vector<std::uint8_t> wire(static_cast<std::size_t>(n / 10));
+      for (auto& b : wire) b = static_cast<std::uint8_t>(rng());
+      cells = uart_line_bits(wire);
+      for (int g = 0; g < 5; ++g) cells.set(rng() % cells.size(), (rng() & 1u) != 0);
+    } else {
+      bool level = true;
+      for (std::int64_t c = 0; c < n; ++c) {
+        if (kind == 0) level = (rng() & 1u) != 0;
+        if (kind >= 1 && rng() % (kind == 1 ? 12 : 3) == 0) level = !level;
+        cells.push_back(level);
+      }
+    }
+    cells.words().push_back(0);
+    const Ps cell_ps = trial % 5 == 0   ? Ps{1'000'000}
+                       : trial % 5 == 1 ? Ps{kCell / 3}
+                       : trial % 5 == 2 ? Ps{2 * kCell + 17}
+                                        : kCell;
+    const Ps t0 = static_cast<Ps>(rng() % 1'000'000'000);
+    const bool before = (rng() & 1u) != 0;
+    const auto seg = LineSegment::make(t0, cell_ps, cells.words().data(),
+                                       static_cast<std::int64_t>(cells.size()), before);
+    const Ps tick = uart_tick_ps(2400, static_cast<double>(rng() % 40001) - 20000.0);
+    const Ps wake = t0 - tick * 3 + static_cast<Ps>(rng() % static_cast<std::uint64_t>(50 * tick));
+    const Ps end = seg.end_ps();
+    const auto want = sample_by_sample(seg, wake, tick, end);
+    UartReceiver u(tick);
+    u.reset(wake, seg.level_at(wake));
+    std::vector<UartByte> got;
+    const auto sink = [&](const UartByte& b) {
+      got.push_back(b);
+      return false;
+    };
+    if (trial % 3 == 0) {
+      u.run(seg, end, sink);
+    } else {
+      for (Ps lim = wake; lim < end;) {
+        lim = std::min(end, lim + 1 +
+                                static_cast<Ps>(rng() % static_cast<std::uint64_t>(
+                                                            (trial % 3 == 1 ? 3 : 300) * tick)));
+        u.run(seg, lim, sink);
+      }
+    }
+    ASSERT_EQ(got.size(), want.size()) << "trial " << trial;
+    for (std::size_t i = 0; i < want.size(); ++i) {
+      ASSERT_EQ(got[i].value, want[i].value) << "trial " << trial << " byte " << i;
+      ASSERT_EQ(got[i].framing_error, want[i].framing_error) << trial << " " << i;
+      ASSERT_EQ(got[i].time_ps, want[i].time_ps) << trial << " " << i;
+      ASSERT_EQ(got[i].start_ps, want[i].start_ps) << trial << " " << i;
+    }
+    bytes += want.size();
+  }
+  EXPECT_GT(bytes, 10000u);
+}
+
 TEST(UartReceiver, DecodesBackToBackBytesFromIdleLine) {
   const std::vector<std::uint8_t> bytes = {0x00, 0xFF, 0xA5, 0x5A, 0x01, 0x80};
   const auto d = decode(uart_line_bits(bytes), -kCell, uart_tick_ps(2400, 0));
