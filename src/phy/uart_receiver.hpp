@@ -201,17 +201,31 @@ bool UartReceiver::run(const LineSegment& seg, Ps limit_ps, Sink&& sink) {
         end_frame(t, stop);
         if (sink(UartByte{static_cast<std::uint8_t>(v >> 1), !stop, t, start_})) return true;
         const std::int64_t cn = c + 10;
-        if (!stop || cn >= seg.cells || ((v >> 10) & 1u)) break;
-        // Next start: first tick at or after the boundary of cell cn.
-        const Ps d = ten - (r0 - 7 * tick_);
+        if (cn >= seg.cells) break;
+        // The hunt resumes at sample 155 (in cell c + 9 or c + 10) with the stop bit's
+        // level as the previous sample: a start bit there if the stop bit read 1 and cell
+        // cn reads 0 (back to back), else the next falling edge from cell cn + 1 on (an
+        // edge at cn needs a 1 in the stop cell and a 0 in cn). Either way the frame
+        // starts at the first tick at or after that cell's boundary.
+        std::int64_t k = cn;
         std::int64_t n = 160;
-        while (n * tick_ < d) ++n;
-        while ((n - 1) * tick_ >= d) --n;
+        Ps d = ten - (r0 - 7 * tick_);
+        if (!stop || ((v >> 10) & 1u)) {
+          k = static_cast<std::int64_t>(
+              detail::next_falling_edge(seg.words, static_cast<std::size_t>(seg.cells),
+                                        static_cast<std::size_t>(cn + 1), seg.before));
+          if (k >= seg.cells) break;
+          d += (k - cn) * seg.cell_ps;
+          n = (d + tick_ - 1) / tick_;
+        } else {
+          while (n * tick_ < d) ++n;
+          while ((n - 1) * tick_ >= d) --n;
+        }
         const Ps ns = start_ + n * tick_;
         if (ns + kSpan * tick_ >= limit_ps) break;
         begin_frame(ns);
-        r0 += n * tick_ - ten;
-        c = cn;
+        r0 += n * tick_ - ten - (k - cn) * seg.cell_ps;
+        c = k;
         chained = true;
       }
       if (phase_ == Phase::hunt) continue;
