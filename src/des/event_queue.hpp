@@ -86,6 +86,13 @@ struct QueueEntry {
 constexpr bool earlier(const QueueEntry& a, const QueueEntry& b) {
   return a.key() < b.key();
 }
+// earlier() as a function object, for the standard algorithms: passed as a function it
+// is called through a pointer for every comparison of a sort.
+struct Earlier {
+  constexpr bool operator()(const QueueEntry& a, const QueueEntry& b) const {
+    return a.key() < b.key();
+  }
+};
 
 // 4-ary min-heap of QueueEntry (layout described above).
 class QuadHeap {
@@ -284,7 +291,7 @@ class EventQueue {
   // Reassigns sequences 0..size-1 in the current order and returns the next free one.
   std::uint64_t renumber() {
     gather_into_overflow();
-    std::sort(overflow_.begin(), overflow_.end(), earlier);
+    std::sort(overflow_.begin(), overflow_.end(), Earlier{});
     for (std::size_t i = 0; i < overflow_.size(); ++i) {
       const QueueEntry& e = overflow_[i];
       overflow_[i] = QueueEntry::make(e.time(), e.level(), i, e.slot());
@@ -414,9 +421,8 @@ class EventQueue {
       std::size_t from = 0;
       for (std::size_t i = 0; crowded && i < m; ++i) {
         const std::size_t to = c[i];
-        if (to - from > kCrowded && !std::is_sorted(out + from, out + to, earlier)) {
-          std::sort(out + from, out + to,
-                    [](const QueueEntry& x, const QueueEntry& y) { return x.key() < y.key(); });
+        if (to - from > kCrowded && !std::is_sorted(out + from, out + to, Earlier{})) {
+          std::sort(out + from, out + to, Earlier{});
         }
         from = to;
       }
@@ -465,9 +471,9 @@ class EventQueue {
       spare_capacity_ = capacity;
     }
     side_.drain_into(side_scratch_);
-    std::sort(side_scratch_.begin(), side_scratch_.end(), earlier);
+    std::sort(side_scratch_.begin(), side_scratch_.end(), Earlier{});
     std::merge(run_.get() + cur_, run_.get() + run_size_, side_scratch_.begin(),
-               side_scratch_.end(), spare_.get(), earlier);
+               side_scratch_.end(), spare_.get(), Earlier{});
     side_scratch_.clear();
     std::swap(run_, spare_);
     std::swap(run_capacity_, spare_capacity_);
