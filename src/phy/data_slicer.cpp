@@ -61,6 +61,24 @@ inline double cell_value(const std::uint64_t* w, std::int64_t c) {
   return ((w[c >> 6] >> (c & 63)) & 1u) ? 1.0 : 0.0;
 }
 
+// The W tracks' per-block outputs, after init_track.
+template <int W>
+struct Lanes {
+  double* block_theta[W];
+  std::uint8_t* block_qmin[W];
+};
+template <int W>
+Lanes<W> init_lanes(const BitVector& clean, std::int64_t start_cell, const double* theta0,
+                    const SlicerCoefficients& k, SlicerTrack* const* t) {
+  Lanes<W> out;
+  for (int i = 0; i < W; ++i) {
+    init_track(*t[i], clean, start_cell, theta0[i], k);
+    out.block_theta[i] = t[i]->block_theta_.data();
+    out.block_qmin[i] = t[i]->block_qmin.data();
+  }
+  return out;
+}
+
 // W tracks over the same cells at once (rc slicer): per cell the threshold step and the
 // margin, per block the least margin. Each lane does the model's arithmetic in the
 // model's order; the lanes are independent. Local pointers and values: the stores may
@@ -70,15 +88,11 @@ void fill_rc(const BitVector& clean, std::int64_t start_cell, const double* thet
              const SlicerCoefficients& k, SlicerTrack* const* t) {
   const auto n = static_cast<std::int64_t>(clean.size());
   const std::uint64_t* w = clean.words().data();
-  double* bt[W];
-  std::uint8_t* bq[W];
+  const Lanes<W> out = init_lanes<W>(clean, start_cell, theta0, k, t);
+  double* const* bt = out.block_theta;
+  std::uint8_t* const* bq = out.block_qmin;
   double th[W];
-  for (int i = 0; i < W; ++i) {
-    init_track(*t[i], clean, start_cell, theta0[i], k);
-    bt[i] = t[i]->block_theta_.data();
-    bq[i] = t[i]->block_qmin.data();
-    th[i] = theta0[i];
-  }
+  for (int i = 0; i < W; ++i) th[i] = theta0[i];
   const double alpha = k.alpha, alpha_half = k.alpha_half;
   const std::int64_t b0 = start_cell / kBlock;
   std::int64_t c = start_cell;
@@ -115,14 +129,10 @@ void fill_rc_sse2(const BitVector& clean, std::int64_t start_cell, const double*
   constexpr int W = 2 * P;
   const auto n = static_cast<std::int64_t>(clean.size());
   const std::uint64_t* w = clean.words().data();
-  double* bt[W];
-  std::uint8_t* bq[W];
+  const Lanes<W> out = init_lanes<W>(clean, start_cell, theta0, k, t);
+  double* const* bt = out.block_theta;
+  std::uint8_t* const* bq = out.block_qmin;
   __m128d th[P];
-  for (int i = 0; i < W; ++i) {
-    init_track(*t[i], clean, start_cell, theta0[i], k);
-    bt[i] = t[i]->block_theta_.data();
-    bq[i] = t[i]->block_qmin.data();
-  }
   for (int p = 0; p < P; ++p) th[p] = _mm_set_pd(theta0[2 * p + 1], theta0[2 * p]);
   const __m128d alpha = _mm_set1_pd(k.alpha), alpha_half = _mm_set1_pd(k.alpha_half);
   const __m128d one = _mm_set1_pd(1.0), zero = _mm_setzero_pd();
