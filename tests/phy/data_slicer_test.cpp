@@ -56,6 +56,23 @@ TEST(DataSlicer, ErrorTableFollowsTheGaussianTail) {
   EXPECT_GT(e.p(64), e.p(128));
 }
 
+TEST(DataSlicer, ErrorTableZeroFromIsWhereEveryLargerMarginCannotErr) {
+  // apply() skips a block whose least margin is at or above zero_from() without reading
+  // the table: every p from there on must be 0, and the margin below it must not be.
+  for (const double snr_db : {-5.0, 3.0, 10.0, 20.0, 30.0, 45.0, 60.0, 90.0}) {
+    const ErrorTable e(sigma_for_snr_db(snr_db));
+    const int z = e.zero_from();
+    ASSERT_GE(z, 0);
+    ASSERT_LE(z, 256);
+    for (int q = z; q < 256; ++q) EXPECT_EQ(e.p(static_cast<std::uint8_t>(q)), 0.0) << snr_db;
+    if (z > 0) {
+      EXPECT_GT(e.p(static_cast<std::uint8_t>(z - 1)), 0.0) << snr_db;
+    }
+  }
+  EXPECT_EQ(ErrorTable(0.0).zero_from(), 0);                       // noiseless: nothing can err
+  EXPECT_EQ(ErrorTable(sigma_for_snr_db(-5.0)).zero_from(), 256);  // every margin can
+}
+
 TEST(DataSlicer, ThinnedErrorsHaveTheBernoulliRate) {
   // Mixed margins: check the empirical flip rate per margin class against p.
   const auto k = SlicerCoefficients::make(kCellS, 2e-3, true);
