@@ -63,12 +63,6 @@ void feed_clean_tail(CleanTail& t, const FramingParams& f) {
 }
 }  // namespace
 
-CleanTail build_clean_tail(const BitVector& cells, std::int64_t som_cell, const FramingParams& f) {
-  CleanTail t(&f);
-  build_clean_tail_into(t, cells, som_cell, f);
-  return t;
-}
-
 void build_clean_tail_into(CleanTail& t, const BitVector& cells, std::int64_t som_cell,
                            const FramingParams& f) {
   t.som_cell = som_cell;

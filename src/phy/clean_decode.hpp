@@ -76,9 +76,8 @@ bool next_clean_frame(const BitVector& cells, std::int64_t c, CleanFrame* next);
 CleanLock find_clean_som_in_bytes(std::span<const std::uint8_t> wire, std::int64_t locked,
                                   const FramingParams& f);
 
-// The tail from a SOM frame (no framing error) starting on cell som_cell of `cells`.
-CleanTail build_clean_tail(const BitVector& cells, std::int64_t som_cell, const FramingParams& f);
-// The same into `out` (its framing replaced by f, its storage kept).
+// The tail from a SOM frame (no framing error) starting on cell som_cell of `cells`, into
+// `out` (its framing replaced by f, its storage kept).
 void build_clean_tail_into(CleanTail& out, const BitVector& cells, std::int64_t som_cell,
                            const FramingParams& f);
 // The same from the bytes of `cells` (as above) for a SOM on a byte's first cell.

@@ -185,9 +185,7 @@ double SlicerTrack::theta_at(std::int64_t c) const {
 
 std::uint8_t SlicerTrack::q(std::int64_t c) const {
   if (c < start_cell) return 255;
-  const std::int64_t b = c / kBlock;
-  if (!q_ready_[static_cast<std::size_t>(b)]) fill_block(b);
-  return q_[static_cast<std::size_t>(c)];
+  return block_margins(c / kBlock)[c];
 }
 
 void SlicerTrack::fill_block(std::int64_t b) const {
