@@ -164,13 +164,14 @@ OdeSolver::OdeSolver(OdeSystem& system, double t0, std::span<const double> y0,
 
 OdeSolver::~OdeSolver() = default;
 
-AdvanceResult OdeSolver::advance_to(double t_target) {
+AdvanceResult OdeSolver::advance_to(double t_target, double t_stop) {
   AdvanceResult r;
   if (t_target <= t_) {
     r.t = t_;
     return r;
   }
-  check(CVodeSetStopTime(h_->mem, t_target), "CVodeSetStopTime");
+  if (!(t_stop >= t_target)) throw SolverError("advance_to: t_stop is before t_target");
+  check(CVodeSetStopTime(h_->mem, t_stop), "CVodeSetStopTime");
   realtype t_reached = t_;
   const int flag = CVode(h_->mem, t_target, h_->y, &t_reached, CV_NORMAL);
   if (h_->callback.error) {

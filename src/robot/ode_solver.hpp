@@ -69,7 +69,13 @@ class OdeSolver {
   // Throws SolverError if CVODE fails (too much work, convergence failure). An exception
   // thrown by the system's derivatives() or roots() is caught inside the C callback and
   // rethrown here, unchanged, after CVODE has returned.
-  AdvanceResult advance_to(double t_target);
+  AdvanceResult advance_to(double t_target) { return advance_to(t_target, t_target); }
+  // The same, with internal steps that may run past `t_target` up to `t_stop`
+  // (>= t_target): the state at t_target is then CVODE's interpolant, and the steps do not
+  // end at t_target. Output instants placed this way leave the step sequence as it is
+  // (except the first step after a (re)initialization, whose size CVODE estimates from
+  // the distance to the first t_target); t_stop is a bound no step crosses.
+  AdvanceResult advance_to(double t_target, double t_stop);
   // Restarts the integration at (t0, y0), discarding the step history.
   void reinitialize(double t0, std::span<const double> y0);
   // Reuses this solver's CVODE and linear-solver memory for another system of the same

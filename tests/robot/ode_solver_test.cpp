@@ -91,6 +91,33 @@ TEST(OdeSolver, ExponentialDecayMatchesClosedForm) {
   EXPECT_GT(solver.counters().steps, 0);
 }
 
+TEST(OdeSolver, OutputsBeforeTheStopTimeLeaveTheStepsAlone) {
+  // The same first call (CVODE sizes its first step from it), then one call to the stop
+  // time against many outputs on the way: the same steps, so the same final state.
+  Decay a(2.0, -1.0), b(2.0, -1.0);
+  const std::vector<double> y0{1.0};
+  const SolverOptions o{.relative_tolerance = 1e-6, .absolute_tolerance = 1e-9};
+  OdeSolver direct(a, 0.0, y0, o), sampled(b, 0.0, y0, o);
+  direct.advance_to(0.1, 3.0);
+  sampled.advance_to(0.1, 3.0);
+  direct.advance_to(3.0, 3.0);
+  for (double t = 0.2; t < 3.0; t += 0.1) {
+    const auto r = sampled.advance_to(t, 3.0);
+    EXPECT_DOUBLE_EQ(r.t, t);  // interpolated at t, not a step ending there
+    EXPECT_NEAR(sampled.state()[0], std::exp(-2.0 * t), 1e-4 * std::exp(-2.0 * t));
+  }
+  sampled.advance_to(3.0, 3.0);
+  EXPECT_EQ(sampled.counters().steps, direct.counters().steps);
+  EXPECT_EQ(sampled.state()[0], direct.state()[0]);
+  // Stopping at every output instead takes more steps.
+  Decay c(2.0, -1.0);
+  OdeSolver stopping(c, 0.0, y0, o);
+  stopping.advance_to(0.1, 3.0);
+  for (double t = 0.2; t < 3.0; t += 0.1) stopping.advance_to(t);
+  stopping.advance_to(3.0);
+  EXPECT_GT(stopping.counters().steps, direct.counters().steps);
+  EXPECT_THROW(direct.advance_to(4.0, 3.5), SolverError);
+}
 TEST(OdeSolver, StopsAtRootCrossingWithDirection) {
   Decay sys(1.0, 0.5);
   const std::vector<double> y0{1.0};

@@ -19,10 +19,11 @@ using Mode = ChainPlant::Mode;
 using Field = ChainPlant::Field;
 using climb_detail::fixed2;
 
-// How far ahead [s] the plant is integrated when no trace is sampled (trace_dt_s = 0).
+// How far ahead [s] the plant is integrated at most, from a restart or the last horizon.
 // A root (a plant event) ends the interval earlier; without one the trial re-plans from
-// the horizon, so this bounds only how long an uneventful interval is.
-constexpr double kUntracedHorizonS = 120.0;
+// the horizon, so this bounds only how long an uneventful interval is. Trace samples
+// (trace_dt_s > 0) are interpolated inside an interval and do not end it.
+constexpr double kHorizonS = 120.0;
 
 }  // namespace
 
@@ -169,10 +170,15 @@ class ClimbTrial::Impl final : private GaitPlant {
       result_.solver.root_evaluations += c.root_evaluations;
       solver_->reinitialize(t_, y_);
     }
-    const double horizon = p_.trace_dt_s > 0 ? p_.trace_dt_s : kUntracedHorizonS;
+    // Steps never cross the horizon, kHorizonS from the last restart or horizon;
+    // trace samples are read from CVODE's interpolant on the way, so tracing does not
+    // shorten the steps (the step sequence is the untraced one but for the first step
+    // after a restart, whose size CVODE estimates from the distance to the first sample).
+    if (reinit || t_ >= stop_) stop_ = t_ + kHorizonS;
+    const double until = p_.trace_dt_s > 0 ? std::min(t_ + p_.trace_dt_s, stop_) : stop_;
     AdvanceResult r;
     try {
-      r = solver_->advance_to(t_ + horizon);
+      r = solver_->advance_to(until, stop_);
     } catch (const SolverError& e) {
       finish(ClimbOutcome::stalled, "solver-failure", std::string("solver failure: ") + e.what());
       return;
@@ -478,6 +484,7 @@ class ClimbTrial::Impl final : private GaitPlant {
   bool pending_armed_ = false, coupling_armed_ = false;
   std::vector<double> y_;
   double t_ = 0;
+  double stop_ = 0;  // the integration's horizon: no step crosses it
   std::vector<int> crossed_;
   std::vector<int> lift_at_, jammed_, opto_missed_, stuck_, stuck_f_, stuck_s_;
   bool finished_ = false;
