@@ -1,2 +1,2 @@
-add_library(gremlins_des simulator.cpp run_budget.cpp progress.cpp)
+add_library(gremlins_des simulator.cpp run_budget.cpp progress.cpp cpu_clock.cpp)
 gremlins_layer(gremlins_des des)

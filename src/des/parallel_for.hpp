@@ -3,7 +3,8 @@
 // thread takes the next index until none is left. fn must write only to slot i of its
 // output, so the result does not depend on the thread count or the order. The first
 // exception thrown by any fn stops the other threads from taking new indices and is
-// rethrown here after every thread has finished.
+// rethrown here after every thread has finished. Each worker thread adopts the calling
+// thread's CPU account (des/cpu_clock.hpp) and adds its CPU time to it when it ends.
 
 #include <atomic>
 #include <cstddef>
@@ -11,6 +12,8 @@
 #include <mutex>
 #include <thread>
 #include <vector>
+
+#include "des/cpu_clock.hpp"
 
 namespace gremlins::des {
 
@@ -28,8 +31,14 @@ void parallel_for(std::size_t n, unsigned threads, Fn&& fn) {
       next.store(n);
     }
   };
+  CpuAccount* const account = CpuAccount::current();
+  auto worker = [&work, account] {
+    CpuAccount::adopt(account);
+    work();
+    if (account) account->add(thread_cpu_seconds());
+  };
   std::vector<std::thread> pool;
-  for (unsigned k = 1; k < threads; ++k) pool.emplace_back(work);
+  for (unsigned k = 1; k < threads; ++k) pool.emplace_back(worker);
   work();
   for (auto& th : pool) th.join();
   if (error) std::rethrow_exception(error);

@@ -11,16 +11,10 @@ double wall_seconds() {
 }
 }  // namespace
 
-double process_cpu_seconds() {
-  timespec ts{};
-  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
-  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
-}
-
-RunTimer::RunTimer() : wall0_(wall_seconds()), cpu0_(process_cpu_seconds()) {}
+RunTimer::RunTimer() : wall0_(wall_seconds()), cpu0_(des::thread_cpu_seconds()) {}
 
 Elapsed RunTimer::elapsed() const {
-  return {wall_seconds() - wall0_, process_cpu_seconds() - cpu0_};
+  return {wall_seconds() - wall0_, des::thread_cpu_seconds() - cpu0_ + account_.workers_s()};
 }
 
 void report_clock(Json& timing, const Elapsed& e, double simulated_s) {

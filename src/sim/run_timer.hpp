@@ -1,12 +1,13 @@
 #pragma once
 // The clocks of one run and the "timing" fields of every experiment with a simulated
-// clock: run_s (wall seconds), cpu_s (the process's CPU seconds, every thread included, so a
-// run that uses worker threads is charged for all of them), real_time_factor (simulated
-// seconds per wall second) and real_time_factor_cpu (per CPU second: what an unloaded core
-// would give, useful on a shared machine). Inside a sweep that runs several experiments
-// at once (`--jobs` > 1) the process's CPU time includes the runs alongside; give cpu_s
-// weight only with one job.
+// clock: run_s (wall seconds), cpu_s (the run's CPU seconds: its own thread's and those of
+// the worker threads it starts through des::parallel_for, so a run with worker threads is
+// charged for all of them, and runs side by side in a sweep (`--jobs` > 1) are not charged
+// for each other), real_time_factor (simulated seconds per wall second) and
+// real_time_factor_cpu (per CPU second: what an unloaded core would give, useful on a
+// shared machine).
 
+#include "des/cpu_clock.hpp"
 #include "sim/json.hpp"
 
 namespace gremlins::sim {
@@ -16,15 +17,17 @@ struct Elapsed {
   double cpu_s = 0;
 };
 
-// CPU time of the whole process (every thread, user and system), in seconds.
-double process_cpu_seconds();
-
+// Measures from its construction, on the thread that constructs it (which must be the one
+// that reads elapsed()): it is that thread's CPU account while it lives.
 class RunTimer {
  public:
   RunTimer();
+  RunTimer(const RunTimer&) = delete;
+  RunTimer& operator=(const RunTimer&) = delete;
   Elapsed elapsed() const;
 
  private:
+  des::CpuAccount account_;
   double wall0_;
   double cpu0_;
 };

@@ -2,9 +2,12 @@
 
 #include <gtest/gtest.h>
 
+#include <atomic>
 #include <ctime>
 #include <thread>
 #include <vector>
+
+#include "des/parallel_for.hpp"
 
 namespace gremlins::sim {
 namespace {
@@ -22,15 +25,37 @@ void burn_cpu(double seconds) {
   while (own_thread_cpu_s() - t0 < seconds) x = x + 1.0;
 }
 
-TEST(RunTimer, CpuTimeCountsEveryThreadOfTheProcess) {
-  const RunTimer timer;
-  std::vector<std::thread> workers;
-  for (int i = 0; i < 2; ++i) workers.emplace_back([] { burn_cpu(0.05); });
-  for (auto& w : workers) w.join();
-  const Elapsed e = timer.elapsed();
-  // The calling thread only waited: a per-thread clock would report about 0 here.
+TEST(RunTimer, CpuTimeCountsTheRunsWorkersAndNotTheRunsBesideIt) {
+  // Another run in the same process (a sweep's second job), busy the whole time.
+  std::atomic<bool> stop{false};
+  std::thread beside([&] {
+    volatile double x = 0;
+    while (!stop.load()) x = x + 1.0;
+  });
+  Elapsed e;
+  {
+    const RunTimer timer;
+    // Two shares of 0.05 s: one on this thread, one on a worker parallel_for starts.
+    des::parallel_for(2, 2, [](std::size_t) { burn_cpu(0.05); });
+    e = timer.elapsed();
+  }
+  stop = true;
+  beside.join();
   EXPECT_GE(e.cpu_s, 0.1);
+  // The process's clock would also count the thread beside it, busy for at least the
+  // 0.05 s of wall time the shares took.
+  EXPECT_LT(e.cpu_s, 0.13);
   EXPECT_GT(e.wall_s, 0.0);
+}
+
+TEST(RunTimer, NestedTimersPassTheirWorkersOutward) {
+  const RunTimer outer;
+  {
+    const RunTimer inner;
+    des::parallel_for(2, 2, [](std::size_t) { burn_cpu(0.02); });
+    EXPECT_GE(inner.elapsed().cpu_s, 0.04);
+  }
+  EXPECT_GE(outer.elapsed().cpu_s, 0.04);
 }
 
 TEST(RunTimer, ReportClockWritesTheTimingFields) {

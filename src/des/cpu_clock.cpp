@@ -1,0 +1,15 @@
+#include "des/cpu_clock.hpp"
+
+#include <ctime>
+
+namespace gremlins::des {
+
+thread_local CpuAccount* CpuAccount::current_ = nullptr;
+
+double thread_cpu_seconds() {
+  timespec ts{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+}
+
+}  // namespace gremlins::des
