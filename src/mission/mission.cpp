@@ -275,6 +275,10 @@ MissionResult Mission::result() const {
   m.docking_overlap_s = occupancy_.overlap().to_seconds();
   m.climb = climb_;
   m.alliance_as_run = alliance_as_run_;
+  if (m.alliance_as_run) {
+    for (const auto& r : robots_)
+      m.alliance_as_run->event_driven_robots += r->ctl && r->ctl->event_driven();
+  }
   const double now = t();
   for (const auto& r : robots_) {
     // Drawn since power-up at the start of each phase; a phase that never started ends

@@ -86,6 +86,9 @@ struct AllianceAsRun {
   // Per robot, then per set (index = set id - 1); robot r's tau_s in tau_s[r].
   std::vector<double> tau_s;
   std::vector<std::vector<behavior::SetParams>> sets;
+  // Robots whose controller ran ALLIANCE's event-driven path to the end (the mission's
+  // medium and sensing do not say when inputs change, so it runs every update: 0).
+  int event_driven_robots = 0;
 };
 
 struct MissionResult {

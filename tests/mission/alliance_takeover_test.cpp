@@ -82,5 +82,22 @@ TEST(AllianceTakeoverScenario, TheSameSeedGivesTheSameResult) {
   EXPECT_EQ(a.simulated_s, b.simulated_s);
 }
 
+// The result says which path ran: event-driven over the ideal medium unless switched off,
+// every update over the MAC (its boards arrive with the frames), with the same outcome.
+TEST(AllianceTakeoverScenario, TheResultCountsTheRobotsThatRanEventDriven) {
+  TakeoverConfig cfg;
+  cfg.observers = 3;
+  const TakeoverResult on = run_alliance_takeover(cfg, 1, 0);
+  EXPECT_EQ(on.event_driven_robots, 4u);
+  cfg.alliance.event_driven = false;
+  const TakeoverResult off = run_alliance_takeover(cfg, 1, 0);
+  EXPECT_EQ(off.event_driven_robots, 0u);
+  EXPECT_EQ(off.takeover_time_s, on.takeover_time_s);
+  cfg.alliance.event_driven = true;
+  cfg.medium = MediumKind::mac;
+  cfg.duration_s = 60;
+  EXPECT_EQ(run_alliance_takeover(cfg, 1, 0).event_driven_robots, 0u);
+}
+
 }  // namespace
 }  // namespace gremlins::mission

@@ -178,6 +178,7 @@ TakeoverResult run_alliance_takeover(const TakeoverConfig& cfg, std::uint64_t se
   TakeoverResult out = result_of(rec, done);
   out.broadcast_period_s = world.broadcast_period_s();
   out.medium = world.stats();
+  for (const auto& c : ctl) out.event_driven_robots += c->event_driven();
   out.kernel_events = sim.stats().executed;
   out.simulated_s = sim.now().to_seconds();
   return out;

@@ -52,6 +52,10 @@ struct TakeoverResult {
   std::uint64_t acquiescences = 0;
   std::uint64_t boards_heard = 0;  // first receptions per (receiver, peer, set)
   double broadcast_period_s = 0;   // rho, or the MAC's measured frame period
+  // Robots whose controller ran the event-driven path to the end (AllianceParams::
+  // event_driven, where the medium and sensing say when inputs change); the others ran
+  // every update, the reference path (0 when event_driven is false).
+  std::uint64_t event_driven_robots = 0;
   MediumStats medium;
   std::uint64_t kernel_events = 0;
   double simulated_s = 0;

@@ -231,6 +231,7 @@ TasksResult run_alliance_tasks(const TasksConfig& cfg, std::uint64_t seed, std::
   out.optimal_makespan_s = opt;
   if (opt && rec.makespan) out.ratio_to_optimal = rec.makespan->to_seconds() / *opt;
   out.medium = world.stats();
+  for (const auto& c : ctl) out.event_driven_robots += c->event_driven();
   out.kernel_events = sim.stats().executed;
   out.simulated_s = sim.now().to_seconds();
   return out;

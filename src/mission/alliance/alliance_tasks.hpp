@@ -65,6 +65,10 @@ struct TasksResult {
   std::uint64_t activations = 0, acquiescences = 0;
   // optimal_makespan of the durations (none beyond its size limit), and makespan_s over it.
   std::optional<double> optimal_makespan_s, ratio_to_optimal;
+  // Robots whose controller ran the event-driven path to the end (AllianceParams::
+  // event_driven, where the medium and sensing say when inputs change); the others ran
+  // every update, the reference path (0 when event_driven is false).
+  std::uint64_t event_driven_robots = 0;
   MediumStats medium;
   std::uint64_t kernel_events = 0;
   double simulated_s = 0;

@@ -107,6 +107,7 @@ class AllianceTakeoverExperiment final : public TypedExperiment<TakeoverConfig> 
     m["boards_heard"] = r.boards_heard;
     m["broadcast_period_s"] = r.broadcast_period_s;
     add_medium_metrics(r.medium, m);
+    m["event_driven_robots"] = r.event_driven_robots;
     m["kernel_events"] = r.kernel_events;
     m["simulated_s"] = r.simulated_s;
     report_clock(out.timing, elapsed, r.simulated_s);

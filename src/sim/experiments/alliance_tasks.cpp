@@ -176,6 +176,7 @@ class AllianceTasksExperiment final : public TypedExperiment<TasksConfig> {
     m["optimal_makespan_s"] = or_null(r.optimal_makespan_s);
     m["ratio_to_optimal"] = or_null(r.ratio_to_optimal);
     add_medium_metrics(r.medium, m);
+    m["event_driven_robots"] = r.event_driven_robots;
     m["kernel_events"] = r.kernel_events;
     m["simulated_s"] = r.simulated_s;
     report_clock(out.timing, elapsed, r.simulated_s);

@@ -119,6 +119,9 @@ Json mission_metrics(const mission::MissionResult& r) {
   }
   m["alliance_as_run"] =
       r.alliance_as_run ? alliance_as_run_json(*r.alliance_as_run) : Json(nullptr);
+  // Counted at the end (the trace's alliance_as_run, at the docking phase's start, has it not).
+  if (r.alliance_as_run)
+    m["alliance_as_run"]["event_driven_robots"] = r.alliance_as_run->event_driven_robots;
   Json charge = Json::array();
   for (const auto& q : r.charge_used_ah) {
     Json c;
