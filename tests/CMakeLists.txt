@@ -70,6 +70,7 @@ gremlins_layer_test(mission_tests gremlins_mission
   mission/medium_test.cpp
   mission/search_policy_test.cpp
   mission/world_shortcuts_test.cpp
+  mission/observed_climb_test.cpp
   mission/reuse_claims_test.cpp)
 
 gremlins_test(world_tests

@@ -16,7 +16,8 @@ using behavior::MissionState;
 // during the climb stops it the same way. (A dead robot at the rear has left the chain
 // already: the robot in front of it decoupled and became the docking leader.)
 // The climb's trial samples its state every 1 / trace_pose_rate_hz whether or not an
-// observer listens, so that observing changes no result.
+// observer listens, so that observing changes no result (without one the samples are
+// not kept).
 void Mission::climb() {
   mark_phase(PhaseMark::climbing);
   for (auto& r : robots_) {
@@ -55,6 +56,7 @@ void Mission::climb() {
                            cfg_.world.drive.battery.capacity_ah);
   const double climb_start = t();
   cp.trace_dt_s = 1 / cfg_.trace_pose_rate_hz;
+  cp.keep_trace = obs_ != nullptr;  // the samples' events run either way
   std::vector<double> start_q;
   for (const int id : chain) start_q.push_back(robot(id).plant->charge_drawn_ah(t()));
   ClimbTrial trial(sim_, cp, streams_, "climb/");

@@ -132,7 +132,7 @@ class ClimbTrial::Impl final : private GaitPlant {
   }
 
   void sample() {
-    if (p_.trace_dt_s <= 0) return;
+    if (p_.trace_dt_s <= 0 || !p_.keep_trace) return;
     TraceSample s;
     s.t = t_;
     s.state = executor_.state();

@@ -94,6 +94,9 @@ struct ClimbParams {
   world::StairsParams stairs{};
   behavior::GaitTable gait = behavior::table_5_1();
   double trace_dt_s = 0;  // > 0: record a trace sample at least this often
+  // false: the samples are taken (the same kernel events and states) but not kept in the
+  // result's trace, for a caller that reads none of them (the mission without a trace).
+  bool keep_trace = true;
   // Depth of discharge of robot k + 1 at the start, overriding the draw from
   // variation.initial_dod (which is still drawn, so the other draws do not move); empty:
   // every robot draws. The mission passes the charge left after docking.
