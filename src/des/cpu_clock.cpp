@@ -4,7 +4,25 @@
 
 namespace gremlins::des {
 
-thread_local CpuAccount* CpuAccount::current_ = nullptr;
+namespace {
+thread_local CpuAccount* current_account = nullptr;
+}  // namespace
+
+CpuAccount::CpuAccount() : previous_(current_account) {
+  current_account = this;
+}
+
+CpuAccount::~CpuAccount() {
+  current_account = previous_;
+  if (previous_) previous_->add(workers_s());
+}
+
+CpuAccount* CpuAccount::current() {
+  return current_account;
+}
+void CpuAccount::adopt(CpuAccount* a) {
+  current_account = a;
+}
 
 double thread_cpu_seconds() {
   timespec ts{};

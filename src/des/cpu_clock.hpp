@@ -17,11 +17,8 @@ double thread_cpu_seconds();
 
 class CpuAccount {
  public:
-  CpuAccount() : previous_(current_) { current_ = this; }
-  ~CpuAccount() {
-    current_ = previous_;
-    if (previous_) previous_->add(workers_s());
-  }
+  CpuAccount();
+  ~CpuAccount();
   CpuAccount(const CpuAccount&) = delete;
   CpuAccount& operator=(const CpuAccount&) = delete;
 
@@ -30,14 +27,14 @@ class CpuAccount {
   void add(double seconds) { workers_.fetch_add(seconds, std::memory_order_relaxed); }
 
   // The calling thread's current account (nullptr: none); a worker thread adopts the
-  // account of the thread that started it.
-  static CpuAccount* current() { return current_; }
-  static void adopt(CpuAccount* a) { current_ = a; }
+  // account of the thread that started it. (The thread-local pointer lives in
+  // cpu_clock.cpp, reached only through these.)
+  static CpuAccount* current();
+  static void adopt(CpuAccount* a);
 
  private:
   std::atomic<double> workers_{0};
   CpuAccount* previous_;
-  static thread_local CpuAccount* current_;
 };
 
 }  // namespace gremlins::des
