@@ -42,10 +42,110 @@ std::uint32_t Simulator::fresh_slot() {
   return i;
 }
 
+ParkId Simulator::make_park() {
+  if (parks_.size() >= kParkedBit - 1) throw SchedulingError("too many parks");
+  parks_.emplace_back();
+  return ParkId{static_cast<std::uint32_t>(parks_.size() - 1)};
+}
+
+void Simulator::park_entry(std::uint32_t park, const detail::QueueEntry& e) {
+  Park& k = parks_[park];
+  Slot& s = slot(e.slot());
+  if (k.front_slot != kNoSlot && detail::earlier(k.front, e)) {
+    // After the park's front: beside the queue. Entries of cancelled events are dropped
+    // once they outnumber the pending ones.
+    if (k.beside.size() > 2 * k.live + 64) {
+      std::erase_if(k.beside, [this](const Parked& b) {
+        return slot(b.entry.slot()).generation != b.generation;
+      });
+    }
+    k.beside.push_back({e, s.generation});
+    ++k.live;
+    ++parked_;
+    s.next_free = park | kParkedBit;
+    return;
+  }
+  queue_.push(e);
+  s.next_free = park;
+  k.front = e;
+  k.front_slot = e.slot();
+  k.front_generation = s.generation;
+}
+
+void Simulator::left_park(std::uint32_t tag, std::uint32_t index, std::uint32_t generation) {
+  Park& k = parks_[tag];
+  if (k.front_slot != index || k.front_generation != generation) return;
+  k.front_slot = kNoSlot;
+  if (k.live > 0 && !k.dirty) {
+    k.dirty = true;
+    dirty_parks_.push_back(tag);
+  }
+}
+
+void Simulator::settle_parks() {
+  for (const std::uint32_t p : dirty_parks_) {
+    Park& k = parks_[p];
+    k.dirty = false;
+    // Drop the entries of cancelled events and find the earliest pending one.
+    std::size_t kept = 0, best = 0;
+    for (const Parked& b : k.beside) {
+      if (slot(b.entry.slot()).generation != b.generation) continue;
+      if (kept == 0 || detail::earlier(b.entry, k.beside[best].entry)) best = kept;
+      k.beside[kept++] = b;
+    }
+    k.beside.resize(kept);
+    if (kept == 0) continue;
+    const detail::QueueEntry e = k.beside[best].entry;
+    if (k.front_slot != kNoSlot && detail::earlier(k.front, e)) continue;
+    // It may run next: into the queue, as the park's front.
+    k.beside[best] = k.beside.back();
+    k.beside.pop_back();
+    --k.live;
+    --parked_;
+    queue_.push(e);
+    Slot& s = slot(e.slot());
+    s.next_free = p;
+    k.front = e;
+    k.front_slot = e.slot();
+    k.front_generation = s.generation;
+  }
+  dirty_parks_.clear();
+}
+
+std::uint64_t Simulator::renumber() {
+  for (std::uint32_t p = 0; p < parks_.size(); ++p) {
+    Park& k = parks_[p];
+    for (const Parked& b : k.beside) {
+      Slot& s = slot(b.entry.slot());
+      if (s.generation != b.generation) continue;
+      queue_.push(b.entry);
+      s.next_free = p;
+    }
+    k.beside.clear();
+    k.live = 0;
+    k.front_slot = kNoSlot;  // every event of the park is in the queue now
+    k.dirty = false;
+  }
+  parked_ = 0;
+  dirty_parks_.clear();
+  return queue_.renumber();
+}
+
 bool Simulator::cancel(EventId id) {
   if (!id.valid() || id.slot_ >= constructed_) return false;
   Slot& s = slot(id.slot_);
   if (s.generation != id.generation_ || s.handler.ops == nullptr) return false;
+  if (s.next_free != kNoSlot) [[unlikely]] {
+    if (s.next_free & kParkedBit) {  // beside the queue: nothing to remove from it
+      --parks_[s.next_free & ~kParkedBit].live;
+      --parked_;
+      s.handler.reset();
+      ++stats_.cancelled;
+      release_slot(id.slot_, s);
+      return true;
+    }
+    left_park(s.next_free, id.slot_, id.generation_);
+  }
   s.handler.reset();
   ++tombstones_;
   ++stats_.cancelled;
@@ -96,6 +196,8 @@ inline bool Simulator::dispatch_top() {
   if (stats_.executed == grant_end_) [[unlikely]]
     renew_grant();  // may throw BudgetExceeded: the event stays pending
   queue_.pop();
+  if (s.next_free != kNoSlot) [[unlikely]]
+    left_park(s.next_free, index, s.generation);
   // The slots of the events a few places ahead are usually cold: fetch one per event.
   if (const detail::QueueEntry* next = queue_.ahead(kPrefetchAhead)) {
     __builtin_prefetch(&slot(next->slot()));
@@ -118,23 +220,36 @@ inline bool Simulator::dispatch_top() {
 }
 
 bool Simulator::step() {
-  while (!queue_.empty()) {
+  for (;;) {
+    settle();
+    if (queue_.empty()) return false;
     if (dispatch_top()) return true;
   }
-  return false;
 }
 
 void Simulator::run() {
   stopped_ = false;
-  while (!stopped_ && !queue_.empty()) dispatch_top();
+  for (;;) {
+    settle();
+    if (stopped_ || queue_.empty()) return;
+    dispatch_top();
+  }
 }
 
 void Simulator::run_until(Time t) {
   if (t < now_) throw_past(t);
   stopped_ = false;
   const std::int64_t end = t.count_ns();
-  while (!stopped_ && !queue_.empty() && queue_.top().time() <= end) dispatch_top();
+  for (;;) {
+    settle();
+    if (stopped_ || queue_.empty() || queue_.top().time() > end) break;
+    dispatch_top();
+  }
   if (!stopped_) now_ = t;
+}
+
+void Simulator::throw_bad_park() {
+  throw SchedulingError("schedule_parked: not a park of this Simulator");
 }
 
 void Simulator::throw_past(Time t) const {

@@ -30,6 +30,14 @@
 //   to 2^20, if the process may not reserve 4 GiB of address space), 256
 //   priority levels; no limit on the number of events over a run (the insertion
 //   sequence is renumbered in place when its 30 bits run out, keeping FIFO exact).
+// - Parks (schedule_parked): for events that are usually cancelled before they run (a
+//   thousand receivers' noise checkpoints, each cancelled by the next carrier). A parked
+//   event takes its place in the order (time, priority, sequence) when it is scheduled,
+//   like any other, but enters the queue only when it may be the next of its park to
+//   run: each park keeps its earliest pending event in the queue and the rest beside it,
+//   so cancelling one of those costs no queue operation (no push, no tombstone). The
+//   order, the handles, pending(), stats().executed, scheduled and cancelled are those
+//   of schedule_at(); only peak_pending counts fewer entries.
 // - An EventId means something only to the Simulator that issued it. Passing a Handler
 //   (even an lvalue) to schedule() takes its callable over and leaves it empty.
 // - Not thread-safe: one kernel per thread.
@@ -52,6 +60,19 @@ namespace gremlins::des {
 class SchedulingError : public std::logic_error {
  public:
   using std::logic_error::logic_error;
+};
+
+// A park of a Simulator (see "Parks" above); only make_park() makes a usable one.
+class ParkId {
+ public:
+  constexpr ParkId() = default;
+  constexpr bool valid() const { return index_ != kNone; }
+
+ private:
+  friend class Simulator;
+  static constexpr std::uint32_t kNone = 0xFFFFFFFFu;
+  constexpr explicit ParkId(std::uint32_t i) : index_(i) {}
+  std::uint32_t index_ = kNone;
 };
 
 struct KernelStats {
@@ -87,22 +108,25 @@ class Simulator {
   }
   template <class F>
   EventId schedule_at(Time t, Priority p, F&& f) {
-    if (t < now_) throw_past(t);
-    if constexpr (std::is_same_v<std::decay_t<F>, Handler>) {
-      if (!f) throw SchedulingError("cannot schedule an empty Handler");
-    }
-    const std::uint32_t index = acquire_slot();
+    const std::uint32_t index = store(t, std::forward<F>(f));
     Slot& s = slot(index);
-    if constexpr (std::is_same_v<std::decay_t<F>, Handler>) {
-      s.handler.relocate_from(f.storage_);
-    } else {
-      s.handler.emplace(std::forward<F>(f));
-    }
-    if (next_sequence_ >= sequence_space_) next_sequence_ = queue_.renumber();
-    queue_.push(detail::QueueEntry::make(t.count_ns(), p.level, next_sequence_++, index));
-    ++stats_.scheduled;
-    if (queue_.size() > stats_.peak_pending) stats_.peak_pending = queue_.size();
+    s.next_free = kNoSlot;  // in no park
+    queue_.push(next_entry(t, p, index));
+    note_scheduled();
     return EventId{index, s.generation};
+  }
+
+  // A new park (see "Parks" above), valid for this Simulator's lifetime.
+  ParkId make_park();
+  // schedule_at(t, p, f) as a member of `park`: the same place in the order, the same
+  // handle; see "Parks" above.
+  template <class F>
+  EventId schedule_parked(ParkId park, Time t, Priority p, F&& f) {
+    if (park.index_ >= parks_.size()) throw_bad_park();
+    const std::uint32_t index = store(t, std::forward<F>(f));
+    park_entry(park.index_, next_entry(t, p, index));
+    note_scheduled();
+    return EventId{index, slot(index).generation};
   }
 
   // True if the event was pending and is now cancelled.
@@ -119,8 +143,8 @@ class Simulator {
   // The last run()/run_until() returned because of stop().
   bool stopped() const { return stopped_; }
 
-  // Live events still to run (tombstones excluded).
-  std::size_t pending() const { return queue_.size() - tombstones_; }
+  // Live events still to run (tombstones excluded, parked events included).
+  std::size_t pending() const { return queue_.size() - tombstones_ + parked_; }
   const KernelStats& stats() const { return stats_; }
 
  private:
@@ -134,10 +158,31 @@ class Simulator {
   // The slot of the event this many places after the next one is prefetched.
   static constexpr std::size_t kPrefetchAhead = 4;
 
+  // next_free links free slots; while the slot's event is pending it is the event's park
+  // tag instead: kNoSlot (in no park), the park's index (in the queue) or the index |
+  // kParkedBit (beside it).
   struct alignas(64) Slot {
     detail::HandlerStorage handler;
     std::uint32_t generation = 0;
     std::uint32_t next_free = kNoSlot;
+  };
+  static constexpr std::uint32_t kParkedBit = 0x80000000u;
+  // A park: its pending events beside the queue (with entries of events cancelled since,
+  // recognised by their slot's generation) and the earliest of its events known to be in
+  // the queue and pending (`front`, none if front_slot is kNoSlot). Invariant, while the
+  // park is not dirty: every event beside the queue comes after front. A park whose front
+  // ran or was cancelled is dirty until settle() restores that before the next event.
+  struct Parked {
+    detail::QueueEntry entry;
+    std::uint32_t generation;
+  };
+  struct Park {
+    std::vector<Parked> beside;
+    std::size_t live = 0;  // pending events among `beside`
+    detail::QueueEntry front{};
+    std::uint32_t front_slot = kNoSlot;
+    std::uint32_t front_generation = 0;
+    bool dirty = false;
   };
   static_assert(sizeof(Slot) == 64);
 
@@ -152,6 +197,44 @@ class Simulator {
     return i;
   }
   std::uint32_t fresh_slot();
+  // Checks the time, takes a slot and moves the handler into it.
+  template <class F>
+  std::uint32_t store(Time t, F&& f) {
+    if (t < now_) throw_past(t);
+    if constexpr (std::is_same_v<std::decay_t<F>, Handler>) {
+      if (!f) throw SchedulingError("cannot schedule an empty Handler");
+    }
+    const std::uint32_t index = acquire_slot();
+    Slot& s = slot(index);
+    if constexpr (std::is_same_v<std::decay_t<F>, Handler>) {
+      s.handler.relocate_from(f.storage_);
+    } else {
+      s.handler.emplace(std::forward<F>(f));
+    }
+    return index;
+  }
+  // The queue entry of a new event: its place in the order is taken here.
+  detail::QueueEntry next_entry(Time t, Priority p, std::uint32_t index) {
+    if (next_sequence_ >= sequence_space_) next_sequence_ = renumber();
+    return detail::QueueEntry::make(t.count_ns(), p.level, next_sequence_++, index);
+  }
+  void note_scheduled() {
+    ++stats_.scheduled;
+    const std::size_t held = queue_.size() + parked_;
+    if (held > stats_.peak_pending) stats_.peak_pending = held;
+  }
+  void park_entry(std::uint32_t park, const detail::QueueEntry& e);
+  // The event in slot `index` (generation `generation`, park tag `tag`) left the queue
+  // by running or being cancelled.
+  void left_park(std::uint32_t tag, std::uint32_t index, std::uint32_t generation);
+  // Restores the invariant of every dirty park (see Park): before the next event.
+  void settle() {
+    if (!dirty_parks_.empty()) [[unlikely]]
+      settle_parks();
+  }
+  void settle_parks();
+  // Sequences 0..n-1 for the n pending events, parked ones included (they join the queue).
+  std::uint64_t renumber();
   void release_slot(std::uint32_t i, Slot& s) {
     ++s.generation;
     s.next_free = free_head_;
@@ -161,6 +244,7 @@ class Simulator {
   // Pops the top entry and runs its handler; false if it was a tombstone.
   bool dispatch_top();
   [[noreturn]] void throw_past(Time t) const;
+  [[noreturn]] static void throw_bad_park();
   // now + delay; a delay that would overflow the clock is a SchedulingError.
   Time after(Time delay) const {
     if (delay > Time::max() - now_) throw SchedulingError("delay overflows the clock");
@@ -176,6 +260,9 @@ class Simulator {
   std::uint32_t constructed_ = 0;           // slots [0, constructed_) have been constructed
   detail::AddressReservation reservation_;  // the slots
   detail::EventQueue queue_;
+  std::vector<Park> parks_;
+  std::vector<std::uint32_t> dirty_parks_;
+  std::size_t parked_ = 0;  // pending events beside the queue, over all parks
   KernelStats stats_;
   // The event budget: events [grant_start_, grant_end_) of stats_.executed are granted.
   void renew_grant();

@@ -11,7 +11,7 @@
 namespace gremlins::phy {
 
 Channel::Channel(des::Simulator& sim, PhyParams params, const des::RandomStreams& streams)
-    : sim_(sim), params_(std::move(params)), streams_(streams) {
+    : sim_(sim), checkpoint_park_(sim.make_park()), params_(std::move(params)), streams_(streams) {
   bit_ps_ = static_cast<Ps>(std::llround(1e12 / params_.radio.bit_rate_bps));
   noise_cell_ps_ = params_.slicer.noise_cell_s > 0
                        ? static_cast<Ps>(std::llround(params_.slicer.noise_cell_s * 1e12))

@@ -56,6 +56,9 @@ class Channel {
   std::uint64_t error_table_generation() const { return table_generation_; }
   static constexpr std::size_t kMaxTables = 8192;
   std::uint64_t transmissions_started() const { return next_serial_; }
+  // The kernel park of the receivers' lazy noise checkpoints: one per receiver per carrier
+  // stop, nearly all cancelled by the next carrier's start (des::Simulator, "Parks").
+  des::ParkId checkpoint_park() const { return checkpoint_park_; }
 
   // Called by a transceiver: keys the 8N1 line cells of `wire` onto the channel from now.
   void start_transmission(Transceiver& from, std::span<const std::uint8_t> wire);
@@ -68,6 +71,7 @@ class Channel {
   void end_transmission(std::uint64_t serial);
 
   des::Simulator& sim_;
+  des::ParkId checkpoint_park_;
   PhyParams params_;
   des::RandomStreams streams_;
   Ps bit_ps_;

@@ -302,8 +302,8 @@ void Transceiver::speculate() {
       piece_.limit_ps = std::min(piece_.limit_ps, h);
       ahead_valid_ = false;
       lazy_ = true;
-      pending_ =
-          sim_.schedule_at(ceil_time(piece_.limit_ps), priority::radio, [this] { on_event(); });
+      pending_ = sim_.schedule_parked(ch_.checkpoint_park(), ceil_time(piece_.limit_ps),
+                                      priority::radio, [this] { on_event(); });
       return;
     }
   }

@@ -912,6 +912,59 @@ TEST(Simulator, StatsCountScheduledExecutedAndCancelledEvents) {
   EXPECT_EQ(sim.stats().peak_pending, 10u);
 }
 
+// ---- Parks ------------------------------------------------------------------------------
+// (Their order against the reference model: the differential cases with parks below.)
+
+TEST(SimulatorParks, ParkedEventsRunInTheOrderTheirSchedulingGaveThem) {
+  Simulator sim;
+  const ParkId park = sim.make_park();
+  std::vector<int> log;
+  // Parked events at the same time and priority as plain ones, scheduled in between, and
+  // parked events earlier than the park's front.
+  sim.schedule_parked(park, 5_ms, priority::normal, append(log, 0));
+  sim.schedule_at(5_ms, append(log, 1));
+  sim.schedule_parked(park, 5_ms, priority::normal, append(log, 2));
+  sim.schedule_parked(park, 2_ms, priority::normal, append(log, 3));
+  sim.schedule_parked(park, 5_ms, priority::first, append(log, 4));
+  sim.schedule_at(5_ms, append(log, 5));
+  sim.run();
+  EXPECT_EQ(log, (std::vector<int>{3, 4, 0, 1, 2, 5}));
+}
+
+TEST(SimulatorParks, CancelledParkedEventsNeverRunAndPendingCountsTheRest) {
+  Simulator sim;
+  const ParkId park = sim.make_park();
+  std::vector<int> log;
+  std::vector<EventId> ids;
+  for (int i = 0; i < 100; ++i)
+    ids.push_back(sim.schedule_parked(park, Time::ms(10 + i), priority::normal, append(log, i)));
+  EXPECT_EQ(sim.pending(), 100u);
+  // The front (0) and every other of the rest: the next front must come from beside the
+  // queue.
+  for (int i = 0; i < 100; i += 2) EXPECT_TRUE(sim.cancel(ids[static_cast<std::size_t>(i)]));
+  EXPECT_FALSE(sim.cancel(ids[0]));
+  EXPECT_FALSE(sim.is_pending(ids[2]));
+  EXPECT_TRUE(sim.is_pending(ids[3]));
+  EXPECT_EQ(sim.pending(), 50u);
+  sim.run_until(30_ms);
+  std::vector<int> odd;
+  for (int i = 1; i <= 19; i += 2) odd.push_back(i);
+  EXPECT_EQ(log, odd);
+  sim.run();
+  EXPECT_EQ(log.size(), 50u);
+  EXPECT_EQ(sim.pending(), 0u);
+  EXPECT_EQ(sim.stats().scheduled, 100u);
+  EXPECT_EQ(sim.stats().executed, 50u);
+  EXPECT_EQ(sim.stats().cancelled, 50u);
+}
+
+TEST(SimulatorParks, SchedulingIntoAParkOfNoKernelThrowsAndSchedulesNothing) {
+  Simulator sim;
+  EXPECT_THROW(sim.schedule_parked(ParkId{}, 1_ms, priority::normal, [] {}), SchedulingError);
+  EXPECT_EQ(sim.pending(), 0u);
+  EXPECT_EQ(sim.stats().scheduled, 0u);
+}
+
 // ---- Differential test against a reference model ------------------------------------
 //
 // The driver below runs the same random program against the real Simulator and against
@@ -947,17 +1000,29 @@ class RealKernel final : public Kernel {
   }
 
  public:
-  // sequence_space 0: a default Simulator.
-  explicit RealKernel(std::uint64_t sequence_space)
+  // sequence_space 0: a default Simulator. With parks > 0, three events in five are
+  // scheduled into one of that many parks (schedule_parked), which must not change the
+  // order.
+  explicit RealKernel(std::uint64_t sequence_space, int parks = 0)
       : owned_(sequence_space == 0 ? std::make_unique<Simulator>()
                                    : make_simulator_with_sequence_space(sequence_space)),
-        sim_(*owned_) {}
+        sim_(*owned_) {
+    for (int i = 0; i < parks; ++i) parks_.push_back(sim_.make_park());
+  }
   std::int64_t now() const override { return sim_.now().count_ns(); }
   // Varies the API path by id: plain lambda or a Handler object; explicit or default
-  // priority for normal-level events.
+  // priority for normal-level events; parked or not.
   void schedule_at(std::int64_t t, Level level, int id) override {
     const Time at = Time::ns(t);
-    if (id % 3 == 0) {
+    if (!parks_.empty() && id % 5 < 3) {
+      const ParkId park = parks_[static_cast<std::size_t>(id) % parks_.size()];
+      if (id % 2 == 0) {
+        Handler h = handler(id);
+        add(sim_.schedule_parked(park, at, Priority{level}, std::move(h)));
+      } else {
+        add(sim_.schedule_parked(park, at, Priority{level}, handler(id)));
+      }
+    } else if (id % 3 == 0) {
       Handler h = handler(id);
       add(sim_.schedule_at(at, Priority{level}, std::move(h)));
     } else if (level == kNormal && id % 2 == 0) {
@@ -968,7 +1033,9 @@ class RealKernel final : public Kernel {
   }
   void schedule_in(std::int64_t delay, Level level, int id) override {
     const Time d = Time::ns(delay);
-    if (id % 3 == 1) {
+    if (!parks_.empty() && id % 5 < 3) {
+      schedule_at(now() + delay, level, id);
+    } else if (id % 3 == 1) {
       Handler h = handler(id);
       add(sim_.schedule(d, Priority{level}, std::move(h)));
     } else if (level == kNormal && id % 2 == 0) {
@@ -991,6 +1058,7 @@ class RealKernel final : public Kernel {
   std::unique_ptr<Simulator> owned_;
   Simulator& sim_;
   std::vector<EventId> handles_;
+  std::vector<ParkId> parks_;
 };
 
 class ModelKernel final : public Kernel {
@@ -1220,11 +1288,13 @@ struct DifferentialCase {
   // Keep the queue short (no bursts, more stepping): with a tiny sequence space this
   // makes the kernel renumber every few dozen events.
   bool small_queue;
+  // Parks the real kernel schedules most events into (0: none).
+  int parks = 0;
 };
 
 void PrintTo(const DifferentialCase& c, std::ostream* os) {
   *os << "{seed " << c.seed << ", " << c.operations << " operations, sequence space "
-      << c.sequence_space << (c.small_queue ? ", small queue}" : "}");
+      << c.sequence_space << (c.small_queue ? ", small queue" : "") << ", " << c.parks << " parks}";
 }
 
 std::string case_name(const ::testing::TestParamInfo<DifferentialCase>& info) {
@@ -1232,6 +1302,7 @@ std::string case_name(const ::testing::TestParamInfo<DifferentialCase>& info) {
   if (info.param.sequence_space != 0) {
     name += "_sequence_space" + std::to_string(info.param.sequence_space);
   }
+  if (info.param.parks != 0) name += "_parks" + std::to_string(info.param.parks);
   return name;
 }
 
@@ -1243,7 +1314,7 @@ TEST_P(SimulatorDifferential, MatchesReferenceModelOverLongRandomPrograms) {
   if (c.sequence_space != 0 && !make_simulator_with_sequence_space(c.sequence_space)) {
     GTEST_SKIP() << "this Simulator has no sequence-space test hook";
   }
-  RealKernel real(c.sequence_space);
+  RealKernel real(c.sequence_space, c.parks);
   ModelKernel model;
   Driver a(real, seed);
   Driver b(model, seed);
@@ -1359,7 +1430,11 @@ INSTANTIATE_TEST_SUITE_P(FixedSeeds, SimulatorDifferential,
                                            DifferentialCase{2, 200'000, 0, false},
                                            DifferentialCase{0xDEADBEEF, 200'000, 0, false},
                                            DifferentialCase{11, 60'000, 64, true},
-                                           DifferentialCase{12, 60'000, 256, true}),
+                                           DifferentialCase{12, 60'000, 256, true},
+                                           DifferentialCase{3, 200'000, 0, false, 1},
+                                           DifferentialCase{4, 200'000, 0, false, 3},
+                                           DifferentialCase{13, 60'000, 64, true, 1},
+                                           DifferentialCase{14, 60'000, 256, true, 2}),
                          case_name);
 
 }  // namespace
