@@ -8,6 +8,7 @@
 // at least the sensitivity. Superposition, capture and the per-bit noise are applied by
 // the receiver. Transceivers live as long as the channel; their addresses are stable.
 
+#include <cmath>
 #include <cstdint>
 #include <memory>
 #include <span>
@@ -56,6 +57,17 @@ class Channel {
   std::uint64_t error_table_generation() const { return table_generation_; }
   static constexpr std::size_t kMaxTables = 8192;
   std::uint64_t transmissions_started() const { return next_serial_; }
+  // exp(-dt / slicer.time_constant_s): how much of a slicer threshold is left after dt of
+  // noise (dt in ps, tau > 0). Memoised for the last dt: the receivers of one carrier
+  // usually began their noise at the same instant (the previous carrier's stop), so they
+  // ask for the same dt, twice each; the value is the same exp() of the same argument.
+  double relaxation(Ps dt) {
+    if (dt != relax_dt_) {
+      relax_dt_ = dt;
+      relax_ = std::exp(-static_cast<double>(dt) * 1e-12 / params_.slicer.time_constant_s);
+    }
+    return relax_;
+  }
   // The kernel park of the receivers' lazy noise checkpoints: one per receiver per carrier
   // stop, nearly all cancelled by the next carrier's start (des::Simulator, "Parks").
   des::ParkId checkpoint_park() const { return checkpoint_park_; }
@@ -89,6 +101,8 @@ class Channel {
   std::uint64_t tables_built_ = 0;
   std::uint64_t table_generation_ = 0;
   std::vector<double> theta_scratch_;
+  Ps relax_dt_ = -1;
+  double relax_ = 0;
 };
 
 }  // namespace gremlins::phy

@@ -159,9 +159,8 @@ double Transceiver::theta_at(Ps t) const {
     const std::int64_t c = std::clamp(piece_.tx->cell_of(t), tr.start_cell, tr.end_cell());
     return tr.theta_at(c);
   }
-  const double tau = ch_.params().slicer.time_constant_s;
-  if (tau <= 0) return 0;
-  return theta_start_ * std::exp(-static_cast<double>(t - piece_.start_ps) * 1e-12 / tau);
+  if (ch_.params().slicer.time_constant_s <= 0) return 0;
+  return theta_start_ * ch_.relaxation(t - piece_.start_ps);
 }
 
 void Transceiver::build_piece(Ps t, double theta) {
