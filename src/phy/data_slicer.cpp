@@ -105,12 +105,17 @@ void fill_rc(const BitVector& clean, std::int64_t start_cell, const double* thet
       mmin[i] = 2.0;
     }
     for (; c < end; ++c) {
-      const double x = cell_value(w, c);
-      for (int i = 0; i < W; ++i) {
-        const double mid = th[i] + alpha_half * (x - th[i]);
-        const double m = x > 0 ? 1.0 - mid : mid;
-        th[i] += alpha * (x - th[i]);
-        mmin[i] = std::min(mmin[i], m);
+      if (cell_value(w, c) > 0) {
+        for (int i = 0; i < W; ++i) {
+          const double d = 1.0 - th[i];
+          mmin[i] = std::min(mmin[i], 1.0 - (th[i] + alpha_half * d));
+          th[i] += alpha * d;
+        }
+      } else {  // th - alpha th: see fill_rc_sse2
+        for (int i = 0; i < W; ++i) {
+          mmin[i] = std::min(mmin[i], th[i] - alpha_half * th[i]);
+          th[i] -= alpha * th[i];
+        }
       }
     }
     for (int i = 0; i < W; ++i) bq[i][b] = quantise(mmin[i] * 256.0);
@@ -120,9 +125,11 @@ void fill_rc(const BitVector& clean, std::int64_t start_cell, const double* thet
 
 #if defined(__SSE2__)
 // fill_rc for 2P lanes, two per SSE2 register: the same IEEE double operations in the
-// same order per lane (SSE2 is also what scalar x86-64 code uses), so the same values;
-// the loop is bound by its work, not by the threshold chain, and a register does two
-// lanes' work per instruction.
+// same order per lane (SSE2 is also what scalar x86-64 code uses), so the same values.
+// With one register (one or two lanes, the usual case) the loop is bound by the latency
+// of the threshold's chain from cell to cell (leaving the margins out altogether saves
+// only a tenth), so the chain is kept short: a 0 cell's step is a multiply and a
+// subtraction (below), which took two lanes from 2.8 to 2.5 ns a cell.
 template <int P>
 void fill_rc_sse2(const BitVector& clean, std::int64_t start_cell, const double* theta0,
                   const SlicerCoefficients& k, SlicerTrack* const* t) {
@@ -135,7 +142,7 @@ void fill_rc_sse2(const BitVector& clean, std::int64_t start_cell, const double*
   __m128d th[P];
   for (int p = 0; p < P; ++p) th[p] = _mm_set_pd(theta0[2 * p + 1], theta0[2 * p]);
   const __m128d alpha = _mm_set1_pd(k.alpha), alpha_half = _mm_set1_pd(k.alpha_half);
-  const __m128d one = _mm_set1_pd(1.0), zero = _mm_setzero_pd();
+  const __m128d one = _mm_set1_pd(1.0);
   const std::int64_t b0 = start_cell / kBlock;
   std::int64_t c = start_cell;
   while (c < n) {
@@ -147,17 +154,24 @@ void fill_rc_sse2(const BitVector& clean, std::int64_t start_cell, const double*
       _mm_storeh_pd(&bt[2 * p + 1][b - b0], th[p]);
       mmin[p] = _mm_set1_pd(2.0);
     }
+    // A 0 cell in the form th - alpha th: x - th = -th exactly and rounding is symmetric
+    // in sign, so th + alpha (0 - th) and th - alpha th are the same double, and the
+    // threshold's chain (the loop's critical path) is a multiply and a subtraction
+    // instead of a subtraction, a multiply and an addition. A 1 cell as the model
+    // writes it.
     for (; c < end; ++c) {
-      const bool bit = ((w[c >> 6] >> (c & 63)) & 1u) != 0;
-      const __m128d x = bit ? one : zero;
-      const __m128d is_one = _mm_cmpgt_pd(x, zero);
-      for (int p = 0; p < P; ++p) {
-        const __m128d d = _mm_sub_pd(x, th[p]);
-        const __m128d mid = _mm_add_pd(th[p], _mm_mul_pd(alpha_half, d));
-        const __m128d m =
-            _mm_or_pd(_mm_and_pd(is_one, _mm_sub_pd(one, mid)), _mm_andnot_pd(is_one, mid));
-        th[p] = _mm_add_pd(th[p], _mm_mul_pd(alpha, d));
-        mmin[p] = _mm_min_pd(mmin[p], m);
+      if ((w[c >> 6] >> (c & 63)) & 1u) {
+        for (int p = 0; p < P; ++p) {
+          const __m128d d = _mm_sub_pd(one, th[p]);
+          const __m128d mid = _mm_add_pd(th[p], _mm_mul_pd(alpha_half, d));
+          mmin[p] = _mm_min_pd(mmin[p], _mm_sub_pd(one, mid));
+          th[p] = _mm_add_pd(th[p], _mm_mul_pd(alpha, d));
+        }
+      } else {
+        for (int p = 0; p < P; ++p) {
+          mmin[p] = _mm_min_pd(mmin[p], _mm_sub_pd(th[p], _mm_mul_pd(alpha_half, th[p])));
+          th[p] = _mm_sub_pd(th[p], _mm_mul_pd(alpha, th[p]));
+        }
       }
     }
     for (int p = 0; p < P; ++p) {
@@ -178,8 +192,13 @@ double SlicerTrack::theta_at(std::int64_t c) const {
   if (c >= n_) return static_cast<float>(end_theta_);
   const std::int64_t b = c / kBlock;
   double th = block_theta_[static_cast<std::size_t>(b - start_cell / kBlock)];
-  for (std::int64_t i = std::max(b * kBlock, start_cell); i < c; ++i)
-    th += alpha_ * (cell_value(words_, i) - th);
+  for (std::int64_t i = std::max(b * kBlock, start_cell); i < c; ++i) {
+    if (cell_value(words_, i) > 0) {
+      th += alpha_ * (1.0 - th);
+    } else {
+      th -= alpha_ * th;  // the same double as th + alpha (0 - th): see fill_rc_sse2
+    }
+  }
   return static_cast<float>(th);
 }
 
@@ -200,10 +219,15 @@ void SlicerTrack::fill_block(std::int64_t b) const {
   }
   double th = block_theta_[static_cast<std::size_t>(b - start_cell / kBlock)];
   for (std::int64_t c = from; c < to; ++c) {
-    const double x = cell_value(words_, c);
-    const double mid = th + alpha_half_ * (x - th);
-    const double m = x > 0 ? 1.0 - mid : mid;
-    th += alpha_ * (x - th);
+    double m;
+    if (cell_value(words_, c) > 0) {
+      const double d = 1.0 - th;
+      m = 1.0 - (th + alpha_half_ * d);
+      th += alpha_ * d;
+    } else {  // th - alpha th: see fill_rc_sse2
+      m = th - alpha_half_ * th;
+      th -= alpha_ * th;
+    }
     q_[static_cast<std::size_t>(c)] = quantise(m * 256.0);
   }
 }
