@@ -37,9 +37,15 @@ const ErrorTable& Channel::error_table(double p_dbm) {
   }
   const bool on_grid = step > 0 && std::isfinite(p_dbm);
   if (on_grid) {
-    // The grid index is the key: look up before paying for the power function.
+    // The grid index is the key: look up before paying for the power function, first in
+    // the direct-mapped front (one load where a team's few hundred link levels fit it).
+    Front& f = front_[key & (kFront - 1)];
+    if (f.table && f.key == key) return *f.table;
     const auto it = tables_.find(key);
-    if (it != tables_.end()) return *it->second;
+    if (it != tables_.end()) {
+      f = {key, it->second.get()};
+      return *it->second;
+    }
   }
   const double sigma = sigma_for_snr_db(snr);
   if (!on_grid) {
@@ -49,10 +55,13 @@ const ErrorTable& Channel::error_table(double p_dbm) {
   }
   if (tables_.size() >= kMaxTables) {
     tables_.clear();
+    front_.fill({});
     ++table_generation_;
   }
   ++tables_built_;
-  return *tables_.emplace(key, std::make_unique<ErrorTable>(sigma)).first->second;
+  const ErrorTable& t = *tables_.emplace(key, std::make_unique<ErrorTable>(sigma)).first->second;
+  if (on_grid) front_[key & (kFront - 1)] = {key, &t};
+  return t;
 }
 
 Transceiver& Channel::add_transceiver(Position at) {

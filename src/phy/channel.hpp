@@ -8,6 +8,7 @@
 // at least the sensitivity. Superposition, capture and the per-bit noise are applied by
 // the receiver. Transceivers live as long as the channel; their addresses are stable.
 
+#include <array>
 #include <cmath>
 #include <cstdint>
 #include <memory>
@@ -98,6 +99,13 @@ class Channel {
   std::vector<double> power_scratch_;
   std::uint64_t next_serial_ = 0;
   std::unordered_map<std::uint64_t, std::unique_ptr<ErrorTable>> tables_;
+  // A direct-mapped cache of tables_ by grid index (entries are dropped with the tables).
+  struct Front {
+    std::uint64_t key = 0;
+    const ErrorTable* table = nullptr;
+  };
+  static constexpr std::size_t kFront = 1024;
+  std::array<Front, kFront> front_{};
   std::uint64_t tables_built_ = 0;
   std::uint64_t table_generation_ = 0;
   std::vector<double> theta_scratch_;

@@ -38,6 +38,33 @@ TEST(Channel, ReceiversAtTheSameNoiseLevelShareOneErrorTable) {
   EXPECT_EQ(&ch.error_table(-80.0), &ch.error_table(-80.0 + 1e-9));
 }
 
+// The tables of levels that share a slot of the channel's direct-mapped front (grid
+// indices 1024 apart), asked for in turn, and after the cache was emptied: each is the
+// table of its own level.
+TEST(Channel, ErrorTablesOfLevelsThatShareACacheSlotStayApart) {
+  des::Simulator sim;
+  Channel ch(sim, {}, des::RandomStreams(1, 0));
+  const RadioParams& r = ch.params().radio;
+  const double step = ch.params().slicer.snr_step_db;
+  ASSERT_GT(step, 0);
+  const auto sigma_at = [&](double p_dbm) {
+    const double snr = p_dbm - r.noise_floor_dbm - r.detector_loss_db;
+    return sigma_for_snr_db(std::round(snr / step) * step);
+  };
+  const double p0 = r.noise_floor_dbm + r.detector_loss_db + 10.0;
+  const double p1 = p0 + 1024 * step;
+  for (int k = 0; k < 3; ++k) {
+    EXPECT_EQ(ch.error_table(p0).sigma(), sigma_at(p0));
+    EXPECT_EQ(ch.error_table(p1).sigma(), sigma_at(p1));
+  }
+  EXPECT_EQ(ch.error_tables_built(), 2u);
+  for (std::size_t i = 0; i <= Channel::kMaxTables; ++i)
+    ch.error_table(p0 + static_cast<double>(i) * step);
+  EXPECT_GT(ch.error_table_generation(), 0u);
+  EXPECT_EQ(ch.error_table(p1).sigma(), sigma_at(p1));
+  EXPECT_EQ(ch.error_table(p0).sigma(), sigma_at(p0));
+}
+
 struct Outcomes {
   int intact = 0, corrupt = 0, packets = 0;
 };
