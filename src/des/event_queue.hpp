@@ -385,9 +385,7 @@ class EventQueue {
     }
   }
 
-  // Sorts bucket `b` (times in [start, start + 2^shift_)) into the run and empties it: a
-  // stable counting sort on the top bits of the time offset, then an insertion sort,
-  // which has little left to do, for the exact order.
+  // Sorts bucket `b` (times in [start, start + 2^shift_)) into the run and empties it.
   void load_run(std::vector<QueueEntry>& b, std::uint64_t start) {
     const std::size_t n = b.size();
     if (n > run_capacity_) {
@@ -395,27 +393,37 @@ class EventQueue {
       run_ = std::make_unique<QueueEntry[]>(capacity);
       run_capacity_ = capacity;
     }
-    QueueEntry* out = run_.get();
+    sort_into(b.data(), n, run_.get(), start, shift_);
+    b.clear();
+    cur_ = 0;
+    run_size_ = n;
+  }
+
+  // Sorts the n entries of `in`, whose times lie in [start, start + 2^span_bits), into
+  // `out`: a stable counting sort on the top bits of the time offset, then an insertion
+  // sort, which has little left to do, for the exact order.
+  void sort_into(const QueueEntry* in, std::size_t n, QueueEntry* out, std::uint64_t start,
+                 unsigned span_bits) {
     if (n <= kSmallRun) {
-      std::memcpy(out, b.data(), n * sizeof(QueueEntry));
+      std::memcpy(out, in, n * sizeof(QueueEntry));
     } else {
       const unsigned want = std::min<unsigned>(
           static_cast<unsigned>(std::bit_width(n)) + kRadixExtraBits, kMaxRadixBits);
-      const unsigned bits = std::min(want, shift_);
-      const unsigned drop = shift_ - bits;
+      const unsigned bits = std::min(want, span_bits);
+      const unsigned drop = span_bits - bits;
       const std::size_t m = std::size_t{1} << bits;
       if (counts_.size() < m + 1) counts_.resize(m + 1);
       std::uint32_t* c = counts_.data();
       std::memset(c, 0, (m + 1) * sizeof(std::uint32_t));
-      for (const QueueEntry& e : b) ++c[((e.time_ns - start) >> drop) + 1];
+      for (std::size_t i = 0; i < n; ++i) ++c[((in[i].time_ns - start) >> drop) + 1];
       bool crowded = false;
       for (std::size_t i = 1; i <= m; ++i) {
         crowded |= c[i] > kCrowded;
         c[i] += c[i - 1];
       }
-      for (const QueueEntry& e : b) out[c[(e.time_ns - start) >> drop]++] = e;
+      for (std::size_t i = 0; i < n; ++i) out[c[(in[i].time_ns - start) >> drop]++] = in[i];
       // c[i] is now the end of sub-bucket i. A crowded one (equal or near-equal times:
-      // many priority ties, or a bucket far wider than its entries' spread) would cost
+      // many priority ties, or a span far wider than its entries' spread) would cost
       // the insertion sort O(k^2): sort it properly unless it is in order already (the
       // common case of FIFO ties).
       std::size_t from = 0;
@@ -438,9 +446,6 @@ class EventQueue {
       } while (j > 0 && k < out[j - 1].key());
       out[j] = x;
     }
-    b.clear();
-    cur_ = 0;
-    run_size_ = n;
   }
 
   // Puts every entry back into the overflow and spreads it over new buckets. Called when
@@ -455,25 +460,39 @@ class EventQueue {
     select();
   }
 
-  // Sorts the side heap's entries and merges them with the rest of the run into a new
-  // run: O(r + k log k) for r entries left in the run and k in the side heap, with r + k
-  // <= size / kMergeFraction and k > size / kSideFraction, so O(log k) a push amortised.
+  // Sorts the side heap's entries (sort_into over their own time span: O(k) unless
+  // their times crowd, O(k log k) at worst) and merges them with the rest of the run into
+  // a new run: O(r + k log k) for r entries left in the run and k in the side heap, with
+  // r + k <= size / kMergeFraction and k > size / kSideFraction, so O(log k) a push
+  // amortised.
   // Buckets and overflow keep their entries. Every allocation comes before the side heap
   // is drained: a bad_alloc leaves the queue as it was.
   void merge_side() {
     ++side_merges_;
     const std::size_t r = run_size_ - cur_;
     const std::size_t n = r + side_.size();
-    side_scratch_.reserve(side_.size());
+    const std::size_t k = side_.size();
+    side_scratch_.reserve(2 * k);
+    if (counts_.size() < (std::size_t{1} << kMaxRadixBits) + 1)
+      counts_.resize((std::size_t{1} << kMaxRadixBits) + 1);  // what sort_into may need
     if (n > spare_capacity_) {
       const std::size_t capacity = std::max(n, 2 * spare_capacity_);
       spare_ = std::make_unique<QueueEntry[]>(capacity);
       spare_capacity_ = capacity;
     }
     side_.drain_into(side_scratch_);
-    std::sort(side_scratch_.begin(), side_scratch_.end(), Earlier{});
-    std::merge(run_.get() + cur_, run_.get() + run_size_, side_scratch_.begin(),
-               side_scratch_.end(), spare_.get(), Earlier{});
+    // The side heap's entries by counting sort over their own time span (a thousand
+    // receivers' deliveries of one packet lie within a sample tick or so).
+    std::uint64_t lo = side_scratch_[0].time_ns, hi = lo;
+    for (const QueueEntry& e : side_scratch_) {
+      lo = std::min(lo, e.time_ns);
+      hi = std::max(hi, e.time_ns);
+    }
+    side_scratch_.resize(2 * k);  // within the capacity reserved above
+    QueueEntry* sorted = side_scratch_.data() + k;
+    sort_into(side_scratch_.data(), k, sorted, lo, static_cast<unsigned>(std::bit_width(hi - lo)));
+    std::merge(run_.get() + cur_, run_.get() + run_size_, sorted, sorted + k, spare_.get(),
+               Earlier{});
     side_scratch_.clear();
     std::swap(run_, spare_);
     std::swap(run_capacity_, spare_capacity_);

@@ -710,6 +710,27 @@ TEST(EventQueue, BurstsIntoTheCurrentBucketAreMergedInExactOrder) {
   c.expect_rest();
 }
 
+// The same with each burst at one instant or two (equal times, random priorities): the
+// merge's counting sort then sees one crowded sub-bucket, or a span of one nanosecond.
+TEST(EventQueue, BurstsAtOneInstantAreMergedInExactOrder) {
+  std::mt19937_64 rng(28);
+  CheckedQueue c;
+  for (int i = 0; i < 4'000; ++i) c.push(static_cast<std::int64_t>(rng() % 4'000'000'000), 0x80);
+  for (int op = 0; op < 30'000; ++op) {
+    const std::int64_t clock = c.pop();
+    ASSERT_GE(clock, 0) << "op " << op;
+    if (op % 500 == 0) {
+      const std::int64_t at = clock + static_cast<std::int64_t>(rng() % 3);
+      for (int k = 0; k < 1'000; ++k)
+        c.push(at + static_cast<std::int64_t>((op / 500) % 2 == 0 ? 0 : rng() % 2),
+               static_cast<std::uint8_t>(rng() % 4));
+    }
+    c.push(clock + static_cast<std::int64_t>(rng() % 4'000'000'000), 0x80);
+  }
+  EXPECT_GT(c.q.side_merges(), 10u);
+  c.expect_rest();
+}
+
 // Times at both ends of the range (0 and near 2^63) in one queue: the bucket width then
 // spans most of the clock's range, and no shift or offset may overflow.
 TEST(EventQueue, TimesAcrossTheWholeClockRange) {
