@@ -472,7 +472,12 @@ class EventQueue {
     const std::size_t r = run_size_ - cur_;
     const std::size_t n = r + side_.size();
     const std::size_t k = side_.size();
-    side_scratch_.reserve(2 * k);
+    side_scratch_.reserve(k);
+    if (k > sorted_capacity_) {
+      const std::size_t capacity = std::max(k, 2 * sorted_capacity_);
+      sorted_ = std::make_unique_for_overwrite<QueueEntry[]>(capacity);
+      sorted_capacity_ = capacity;
+    }
     if (counts_.size() < (std::size_t{1} << kMaxRadixBits) + 1)
       counts_.resize((std::size_t{1} << kMaxRadixBits) + 1);  // what sort_into may need
     if (n > spare_capacity_) {
@@ -488,8 +493,7 @@ class EventQueue {
       lo = std::min(lo, e.time_ns);
       hi = std::max(hi, e.time_ns);
     }
-    side_scratch_.resize(2 * k);  // within the capacity reserved above
-    QueueEntry* sorted = side_scratch_.data() + k;
+    QueueEntry* sorted = sorted_.get();
     sort_into(side_scratch_.data(), k, sorted, lo, static_cast<unsigned>(std::bit_width(hi - lo)));
     std::merge(run_.get() + cur_, run_.get() + run_size_, sorted, sorted + k, spare_.get(),
                Earlier{});
@@ -564,6 +568,8 @@ class EventQueue {
   std::unique_ptr<QueueEntry[]> spare_;  // merge_side()'s output, then swapped with run_
   std::size_t spare_capacity_ = 0;
   std::vector<QueueEntry> side_scratch_;
+  std::unique_ptr<QueueEntry[]> sorted_;  // merge_side()'s sorted side heap
+  std::size_t sorted_capacity_ = 0;
   std::uint64_t side_merges_ = 0, rebuilds_ = 0;
   std::size_t cur_ = 0;
   std::size_t run_size_ = 0;
