@@ -97,12 +97,13 @@ void Simulator::settle_parks() {
     if (kept == 0) continue;
     const detail::QueueEntry e = k.beside[best].entry;
     if (k.front_slot != kNoSlot && detail::earlier(k.front, e)) continue;
-    // It may run next: into the queue, as the park's front.
+    // It may run next: into the queue (first, so that a bad_alloc there leaves it beside
+    // the queue), as the park's front.
+    queue_.push(e);
     k.beside[best] = k.beside.back();
     k.beside.pop_back();
     --k.live;
     --parked_;
-    queue_.push(e);
     Slot& s = slot(e.slot());
     s.next_free = p;
     k.front = e;
@@ -115,18 +116,22 @@ void Simulator::settle_parks() {
 std::uint64_t Simulator::renumber() {
   for (std::uint32_t p = 0; p < parks_.size(); ++p) {
     Park& k = parks_[p];
-    for (const Parked& b : k.beside) {
+    // Each entry leaves the list only once it is in the queue (a bad_alloc leaves every
+    // event in exactly one place).
+    while (!k.beside.empty()) {
+      const Parked b = k.beside.back();
       Slot& s = slot(b.entry.slot());
-      if (s.generation != b.generation) continue;
-      queue_.push(b.entry);
+      const bool live = s.generation == b.generation;
+      if (live) queue_.push(b.entry);
+      k.beside.pop_back();
+      if (!live) continue;
       s.next_free = p;
+      --k.live;
+      --parked_;
     }
-    k.beside.clear();
-    k.live = 0;
     k.front_slot = kNoSlot;  // every event of the park is in the queue now
     k.dirty = false;
   }
-  parked_ = 0;
   dirty_parks_.clear();
   return queue_.renumber();
 }
