@@ -66,6 +66,11 @@ void Simulator::park_entry(std::uint32_t park, const detail::QueueEntry& e) {
     return;
   }
   queue_.push(e);
+  make_front(park, s, e);
+}
+
+void Simulator::make_front(std::uint32_t park, Slot& s, const detail::QueueEntry& e) {
+  Park& k = parks_[park];
   s.next_free = park;
   k.front = e;
   k.front_slot = e.slot();
@@ -104,11 +109,7 @@ void Simulator::settle_parks() {
     k.beside.pop_back();
     --k.live;
     --parked_;
-    Slot& s = slot(e.slot());
-    s.next_free = p;
-    k.front = e;
-    k.front_slot = e.slot();
-    k.front_generation = s.generation;
+    make_front(p, slot(e.slot()), e);
   }
   dirty_parks_.clear();
 }

@@ -224,6 +224,8 @@ class Simulator {
     if (held > stats_.peak_pending) stats_.peak_pending = held;
   }
   void park_entry(std::uint32_t park, const detail::QueueEntry& e);
+  // The event of slot s (entry e, in the queue) becomes the park's front.
+  void make_front(std::uint32_t park, Slot& s, const detail::QueueEntry& e);
   // The event in slot `index` (generation `generation`, park tag `tag`) left the queue
   // by running or being cancelled.
   void left_park(std::uint32_t tag, std::uint32_t index, std::uint32_t generation);

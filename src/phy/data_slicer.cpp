@@ -57,8 +57,25 @@ void finish_track(SlicerTrack& t, double th) {
     t.tail_qmin[b - 1] = std::min(t.tail_qmin[b - 1], t.tail_qmin[b]);
 }
 
-inline double cell_value(const std::uint64_t* w, std::int64_t c) {
-  return ((w[c >> 6] >> (c & 63)) & 1u) ? 1.0 : 0.0;
+inline bool cell_one(const std::uint64_t* w, std::int64_t c) {
+  return ((w[c >> 6] >> (c & 63)) & 1u) != 0;
+}
+
+// One cell of the rc slicer on one lane, as the model writes it (threshold step
+// th += alpha (x - th), mid-cell threshold th + alpha_half (x - th), margin 1 - mid for a
+// 1 and mid for a 0), with a 0 cell in the form th - alpha th: x - th = -th exactly and
+// rounding is symmetric in sign, so both forms give the same double, and the threshold's
+// chain from cell to cell is one operation shorter (fill_rc_sse2 does the same per
+// register).
+inline double rc_margin(double th, bool one, double alpha_half) {
+  return one ? 1.0 - (th + alpha_half * (1.0 - th)) : th - alpha_half * th;
+}
+inline void rc_step(double& th, bool one, double alpha) {
+  if (one) {
+    th += alpha * (1.0 - th);
+  } else {
+    th -= alpha * th;
+  }
 }
 
 // The W tracks' per-block outputs, after init_track.
@@ -105,17 +122,10 @@ void fill_rc(const BitVector& clean, std::int64_t start_cell, const double* thet
       mmin[i] = 2.0;
     }
     for (; c < end; ++c) {
-      if (cell_value(w, c) > 0) {
-        for (int i = 0; i < W; ++i) {
-          const double d = 1.0 - th[i];
-          mmin[i] = std::min(mmin[i], 1.0 - (th[i] + alpha_half * d));
-          th[i] += alpha * d;
-        }
-      } else {  // th - alpha th: see fill_rc_sse2
-        for (int i = 0; i < W; ++i) {
-          mmin[i] = std::min(mmin[i], th[i] - alpha_half * th[i]);
-          th[i] -= alpha * th[i];
-        }
+      const bool one = cell_one(w, c);
+      for (int i = 0; i < W; ++i) {
+        mmin[i] = std::min(mmin[i], rc_margin(th[i], one, alpha_half));
+        rc_step(th[i], one, alpha);
       }
     }
     for (int i = 0; i < W; ++i) bq[i][b] = quantise(mmin[i] * 256.0);
@@ -154,13 +164,9 @@ void fill_rc_sse2(const BitVector& clean, std::int64_t start_cell, const double*
       _mm_storeh_pd(&bt[2 * p + 1][b - b0], th[p]);
       mmin[p] = _mm_set1_pd(2.0);
     }
-    // A 0 cell in the form th - alpha th: x - th = -th exactly and rounding is symmetric
-    // in sign, so th + alpha (0 - th) and th - alpha th are the same double, and the
-    // threshold's chain (the loop's critical path) is a multiply and a subtraction
-    // instead of a subtraction, a multiply and an addition. A 1 cell as the model
-    // writes it.
+    // rc_margin and rc_step per register (a 0 cell as th - alpha th).
     for (; c < end; ++c) {
-      if ((w[c >> 6] >> (c & 63)) & 1u) {
+      if (cell_one(w, c)) {
         for (int p = 0; p < P; ++p) {
           const __m128d d = _mm_sub_pd(one, th[p]);
           const __m128d mid = _mm_add_pd(th[p], _mm_mul_pd(alpha_half, d));
@@ -192,13 +198,8 @@ double SlicerTrack::theta_at(std::int64_t c) const {
   if (c >= n_) return static_cast<float>(end_theta_);
   const std::int64_t b = c / kBlock;
   double th = block_theta_[static_cast<std::size_t>(b - start_cell / kBlock)];
-  for (std::int64_t i = std::max(b * kBlock, start_cell); i < c; ++i) {
-    if (cell_value(words_, i) > 0) {
-      th += alpha_ * (1.0 - th);
-    } else {
-      th -= alpha_ * th;  // the same double as th + alpha (0 - th): see fill_rc_sse2
-    }
-  }
+  for (std::int64_t i = std::max(b * kBlock, start_cell); i < c; ++i)
+    rc_step(th, cell_one(words_, i), alpha_);
   return static_cast<float>(th);
 }
 
@@ -219,16 +220,9 @@ void SlicerTrack::fill_block(std::int64_t b) const {
   }
   double th = block_theta_[static_cast<std::size_t>(b - start_cell / kBlock)];
   for (std::int64_t c = from; c < to; ++c) {
-    double m;
-    if (cell_value(words_, c) > 0) {
-      const double d = 1.0 - th;
-      m = 1.0 - (th + alpha_half_ * d);
-      th += alpha_ * d;
-    } else {  // th - alpha th: see fill_rc_sse2
-      m = th - alpha_half_ * th;
-      th -= alpha_ * th;
-    }
-    q_[static_cast<std::size_t>(c)] = quantise(m * 256.0);
+    const bool one = cell_one(words_, c);
+    q_[static_cast<std::size_t>(c)] = quantise(rc_margin(th, one, alpha_half_) * 256.0);
+    rc_step(th, one, alpha_);
   }
 }
 
