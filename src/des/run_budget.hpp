@@ -58,6 +58,8 @@ class RunBudget {
   // Events run and given back so far (grants still held by live kernels not included).
   std::uint64_t used() const { return used_; }
   std::uint64_t max_events() const { return max_events_; }
+  // An event or a wall-clock limit is set (acquire() then tracks the grants).
+  bool limited() const { return max_events_ != kUnlimited || max_wall_s_ > 0; }
 
   // The budget installed on this thread, or nullptr.
   static RunBudget* current();

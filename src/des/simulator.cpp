@@ -254,6 +254,29 @@ void Simulator::run_until(Time t) {
   if (!stopped_) now_ = t;
 }
 
+std::optional<Simulator::NextEvent> Simulator::next_event() {
+  for (;;) {
+    settle();
+    if (queue_.empty()) return std::nullopt;
+    const detail::QueueEntry e = queue_.top();
+    Slot& s = slot(e.slot());
+    if (s.handler.ops != nullptr) return NextEvent{Time::ns(e.time()), e.level()};
+    queue_.pop();  // cancelled: dropped as dispatch_top() would
+    --tombstones_;
+    release_slot(e.slot(), s);
+  }
+}
+
+void Simulator::advance_clock(Time t) {
+  if (t < now_) throw_past(t);
+  if (const auto next = next_event(); next && next->time < t) {
+    throw SchedulingError("advance_clock to " + std::to_string(t.count_ns()) +
+                          " ns: an event is pending at " + std::to_string(next->time.count_ns()) +
+                          " ns");
+  }
+  now_ = t;
+}
+
 void Simulator::throw_bad_park() {
   throw SchedulingError("schedule_parked: not a park of this Simulator");
 }

@@ -38,12 +38,17 @@
 //   so cancelling one of those costs no queue operation (no push, no tombstone). The
 //   order, the handles, pending(), stats().executed, scheduled and cancelled are those
 //   of schedule_at(); only peak_pending counts fewer entries.
+// - Two kernels side by side (next_event, advance_clock): a caller that runs two kernels
+//   in one merged order peeks at each one's next live event (its time and priority
+//   level) and, when it stops one kernel at an instant where the other ran last, moves
+//   the stopped kernel's clock there without running anything.
 // - An EventId means something only to the Simulator that issued it. Passing a Handler
 //   (even an lvalue) to schedule() takes its callable over and leaves it empty.
 // - Not thread-safe: one kernel per thread.
 
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <stdexcept>
 #include <vector>
 
@@ -142,6 +147,19 @@ class Simulator {
   void stop() { stopped_ = true; }
   // The last run()/run_until() returned because of stop().
   bool stopped() const { return stopped_; }
+
+  // The place in the order of the next live event, without running it: step() would run
+  // an event at exactly this time and level (nullopt: nothing is pending). Drops the
+  // cancelled entries in front of it, as step() would.
+  struct NextEvent {
+    Time time;
+    std::uint8_t level;
+  };
+  std::optional<NextEvent> next_event();
+  // Moves now() to t without running anything: for a caller that runs this kernel beside
+  // another and stops it where the other one's last event ran. SchedulingError if t is
+  // before now() or a live event is pending before t.
+  void advance_clock(Time t);
 
   // Live events still to run (tombstones excluded, parked events included).
   std::size_t pending() const { return queue_.size() - tombstones_ + parked_; }

@@ -965,6 +965,57 @@ TEST(SimulatorParks, SchedulingIntoAParkOfNoKernelThrowsAndSchedulesNothing) {
   EXPECT_EQ(sim.stats().scheduled, 0u);
 }
 
+// ---- Two kernels side by side -----------------------------------------------------------
+
+TEST(SimulatorSideBySide, NextEventNamesTheEventStepRunsNextAndRunsNothing) {
+  Simulator sim;
+  const ParkId park = sim.make_park();
+  std::mt19937_64 rng(7);
+  std::vector<EventId> ids;
+  std::vector<std::pair<std::int64_t, int>> ran;  // (time, level) of each event that ran
+  for (int i = 0; i < 400; ++i) {
+    const auto t = Time::us(static_cast<std::int64_t>(rng() % 500));
+    const Priority p{static_cast<Level>(rng() % 4)};
+    auto f = [&sim, &ran, level = int{p.level}] { ran.emplace_back(sim.now().count_ns(), level); };
+    ids.push_back(i % 3 == 0 ? sim.schedule_parked(park, t, p, f) : sim.schedule_at(t, p, f));
+  }
+  // Cancelled entries at the front of the queue and of the park.
+  for (std::size_t i = 0; i < ids.size(); i += 2) sim.cancel(ids[i]);
+  std::size_t steps = 0;
+  while (const auto next = sim.next_event()) {
+    const std::size_t pending = sim.pending();
+    const std::uint64_t executed = sim.stats().executed;
+    EXPECT_EQ(sim.next_event()->time, next->time);  // peeking twice changes nothing
+    EXPECT_EQ(sim.pending(), pending);
+    EXPECT_EQ(sim.stats().executed, executed);
+    ASSERT_TRUE(sim.step());
+    ASSERT_EQ(ran.size(), ++steps);
+    EXPECT_EQ(ran.back().first, next->time.count_ns());
+    EXPECT_EQ(ran.back().second, next->level);
+  }
+  EXPECT_EQ(steps, 200u);
+  EXPECT_FALSE(sim.step());
+}
+
+TEST(SimulatorSideBySide, AdvanceClockMovesNowWithoutRunningAndNeverPastAnEvent) {
+  Simulator sim;
+  std::vector<int> log;
+  sim.schedule_at(10_ms, append(log, 0));
+  const EventId early = sim.schedule_at(4_ms, append(log, 1));
+  sim.advance_clock(3_ms);
+  EXPECT_EQ(sim.now(), 3_ms);
+  EXPECT_THROW(sim.advance_clock(5_ms), SchedulingError);  // would skip the event at 4 ms
+  EXPECT_EQ(sim.now(), 3_ms);
+  EXPECT_THROW(sim.advance_clock(2_ms), SchedulingError);  // backwards
+  sim.cancel(early);
+  sim.advance_clock(10_ms);  // up to the pending event's own instant is allowed
+  EXPECT_TRUE(log.empty());
+  EXPECT_EQ(sim.pending(), 1u);
+  sim.run();
+  EXPECT_EQ(log, std::vector<int>{0});
+  EXPECT_EQ(sim.now(), 10_ms);
+}
+
 // ---- Differential test against a reference model ------------------------------------
 //
 // The driver below runs the same random program against the real Simulator and against
