@@ -1,12 +1,14 @@
 // The `gremlins` command line: run, validate and describe experiments.
 // Exit status: 0 success, 1 a run failed, 2 bad input or usage.
 
+#include <algorithm>
 #include <boost/program_options.hpp>
 #include <cstdio>
 #include <fstream>
 #include <iostream>
 #include <optional>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "default_experiment.hpp"
@@ -104,7 +106,9 @@ int cmd_run(const std::vector<std::string>& args) {
   std::optional<sim::TraceWriter> trace;
   if (vm.count("trace")) trace.emplace(vm["trace"].as<std::string>());
   try {
-    doc = sim::run_experiment(spec, sim::builtin_registry(), trace ? &*trace : nullptr, {}, true);
+    const sim::RunLimits limits{0, 0, std::max(1u, std::thread::hardware_concurrency())};
+    doc =
+        sim::run_experiment(spec, sim::builtin_registry(), trace ? &*trace : nullptr, limits, true);
   } catch (const sim::ConfigError&) {
     throw;
   } catch (const std::exception& e) {

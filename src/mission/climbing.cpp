@@ -1,16 +1,195 @@
 #include <algorithm>
+#include <atomic>
+#include <cstdint>
+#include <exception>
+#include <memory>
+#include <stop_token>
+#include <string>
+#include <thread>
 #include <vector>
 
 #include "behavior/gait_table.hpp"
+#include "des/cpu_clock.hpp"
+#include "des/run_budget.hpp"
 #include "mission/mission_impl.hpp"
 
 namespace gremlins::mission::detail {
 
 using behavior::MissionState;
 
+// The climb on a kernel of its own. The trial schedules only its own events and reads
+// nothing of the rest of the mission until it ends, and the mission reads nothing of the
+// trial while it runs except whether it has finished; the one thing that crosses over is
+// a chain member's death, which fails the trial at that instant. So the two kernels are
+// run in one merged order, defined here: by time, then priority level, the mission's
+// event first where both are equal (the reference, run_climb_merged), or, with a second
+// thread, the climb's kernel runs ahead and the mission's waits only where the order
+// needs it (run_climb_ahead): before each of its events, until the climb has run every
+// event that comes before it. Both give the same events, results and kernel_events.
+// Events from the time limit on are not run (the climb then ends "time_limit").
+struct Mission::ClimbRun {
+  const ClimbParams& cp;
+  des::Time limit;
+  des::Time start;  // the climb's start on the mission's clock
+  double climb_start = 0;
+  const std::vector<int>& chain;
+  const std::vector<double>& start_q;
+  std::unique_ptr<des::Simulator> sim;  // the climb's kernel
+  std::unique_ptr<ClimbTrial> trial;    // on *sim
+};
+
+namespace {
+
+// An event's place in the merged order as one integer, for the climb's thread to publish
+// (time in ns, below 2^55 there, then the priority level): a smaller key runs first; at
+// equal keys the mission's event first.
+std::uint64_t order_key(des::Time t, std::uint8_t level) {
+  return (static_cast<std::uint64_t>(t.count_ns()) << 8) | level;
+}
+std::uint64_t order_key(const des::Simulator::NextEvent& e) {
+  return order_key(e.time, e.level);
+}
+constexpr std::uint64_t kNoMore = ~std::uint64_t{0};
+
+// The mission's next event m runs before the climb's next event k (any times).
+bool mission_first(const des::Simulator::NextEvent& m, const des::Simulator::NextEvent& k) {
+  return m.time < k.time || (m.time == k.time && m.level <= k.level);
+}
+
+// A hint to the core that this is a spin-wait loop.
+inline void spin_pause() {
+#if defined(__x86_64__) || defined(__i386__)
+  __builtin_ia32_pause();
+#endif
+}
+
+}  // namespace
+
+void Mission::begin_climb(ClimbRun& c) {
+  c.trial.reset();
+  c.sim = std::make_unique<des::Simulator>();
+  c.sim->advance_clock(c.start);
+  c.trial = std::make_unique<ClimbTrial>(*c.sim, c.cp, streams_, "climb/");
+  c.trial->start();
+}
+
+int Mission::dead_member(const std::vector<int>& chain) {
+  for (const int id : chain)
+    if (!robot(id).alive) return id;
+  return -1;
+}
+
+void Mission::fail_climb(ClimbRun& c, int dead) {
+  c.sim->advance_clock(sim_.now());
+  c.trial->fail(ClimbOutcome::dead_robot, "dead-robot-in-chain",
+                "robot " + std::to_string(dead) + " of the chain died during the climb");
+}
+
+void Mission::run_climb_merged(ClimbRun& c) {
+  des::Simulator& cs = *c.sim;
+  while (!c.trial->finished()) {
+    const auto m = sim_.next_event();
+    const auto k = cs.next_event();
+    const bool m_ok = m && m->time < c.limit;
+    const bool k_ok = k && k->time < c.limit;
+    if (!m_ok && !k_ok) break;
+    des::Time at;
+    if (m_ok && (!k_ok || mission_first(*m, *k))) {
+      sim_.step();
+      at = m->time;
+      if (const int d = dead_member(c.chain); d >= 0) fail_climb(c, d);
+    } else {
+      cs.step();
+      at = k->time;
+    }
+    if (obs_)
+      obs_->climb_progress(c.trial->result(), c.climb_start, at.to_seconds(), c.cp.gait, c.chain,
+                           c.start_q);
+  }
+}
+
+void Mission::run_climb_ahead(ClimbRun& c) {
+  // What the climb's thread publishes: every climb event with a key below `next` has run
+  // (kNoMore: it runs no more; then `finished`, `final_key` and `error` are set).
+  struct Shared {
+    std::atomic<std::uint64_t> next{0};
+    bool finished = false;
+    std::uint64_t final_key = 0;
+    std::exception_ptr error;
+  } sh;
+  des::Simulator& cs = *c.sim;
+  ClimbTrial& trial = *c.trial;
+  des::CpuAccount* account = des::CpuAccount::current();
+  int died = -1;
+  std::uint64_t died_key = 0;
+  {
+    std::jthread ahead([&](std::stop_token stop) {
+      des::CpuAccount::adopt(account);
+      try {
+        while (!trial.finished() && !stop.stop_requested()) {
+          const auto n = cs.next_event();
+          if (!n || n->time >= c.limit) break;
+          const std::uint64_t k = order_key(*n);
+          sh.next.store(k, std::memory_order_release);
+          sh.next.notify_one();
+          cs.step();
+          if (trial.finished()) {
+            sh.finished = true;
+            sh.final_key = k;
+          }
+        }
+      } catch (...) {
+        sh.error = std::current_exception();
+      }
+      if (account) account->add(des::thread_cpu_seconds());
+      sh.next.store(kNoMore, std::memory_order_release);
+      sh.next.notify_one();
+    });
+    // Waits until the climb has run every event before `key` (or runs no more).
+    const auto wait_before = [&](std::uint64_t key) {
+      std::uint64_t v = sh.next.load(std::memory_order_acquire);
+      for (int spin = 0; v < key && spin < 4096; ++spin) {
+        spin_pause();
+        v = sh.next.load(std::memory_order_acquire);
+      }
+      while (v < key) {
+        sh.next.wait(v, std::memory_order_acquire);
+        v = sh.next.load(std::memory_order_acquire);
+      }
+      return v;
+    };
+    for (;;) {
+      const auto m = sim_.next_event();
+      if (!m || m->time >= c.limit) break;
+      const std::uint64_t k = order_key(*m);
+      if (wait_before(k) == kNoMore && (sh.error || (sh.finished && sh.final_key < k))) break;
+      sim_.step();
+      if (const int d = dead_member(c.chain); d >= 0) {
+        died = d;
+        died_key = k;
+        ahead.request_stop();
+        break;
+      }
+    }
+    // Without a death the climb runs on to its end (the mission's kernel may have run out
+    // first); only leaving this scope by an exception stops it early.
+    ahead.join();
+  }
+  if (sh.error) std::rethrow_exception(sh.error);
+  if (died < 0) return;
+  // The climb's thread may have run past the death: replay the trial from its start (the
+  // same draws, the same events) up to the death's place in the order, and fail it there.
+  begin_climb(c);
+  while (const auto n = c.sim->next_event()) {
+    if (order_key(*n) >= died_key) break;
+    c.sim->step();
+  }
+  fail_climb(c, died);
+}
+
 // Climb and decoupling: the docked chain (the docking leader's, every living robot in it)
-// climbs (ClimbTrial on this kernel, from the charge each robot has left) and, on
-// success, decouples at the top, rear robot first, decouple_s each.
+// climbs (ClimbTrial on a kernel of its own, ClimbRun above, from the charge each robot
+// has left) and, on success, decouples at the top, rear robot first, decouple_s each.
 // A dead robot cannot move its lift or its wheels: a chain with a dead member does not
 // climb (outcome "dead_robot", mechanism "dead-robot-in-chain"), and a member that dies
 // during the climb stops it the same way. (A dead robot at the rear has left the chain
@@ -32,12 +211,7 @@ void Mission::climb() {
   const des::Time limit = des::Time::from_seconds(cfg_.limit_s());
   const std::vector<int> chain = world_.chain(world_.root(docking_leader_));
   const int members = static_cast<int>(chain.size());
-  const auto dead_member = [&]() -> int {
-    for (const int id : chain)
-      if (!robot(id).alive) return id;
-    return -1;
-  };
-  if (const int d = dead_member(); d >= 0) {
+  if (const int d = dead_member(chain); d >= 0) {
     climb_ = ClimbSummary{"dead_robot", "dead-robot-in-chain", 0, 0, chain, false, ""};
     if (obs_) obs_->climb_end(t(), climb_->outcome, climb_->mechanism);
     for (auto& r : robots_) r->enter(MissionState::failed);
@@ -59,14 +233,21 @@ void Mission::climb() {
   cp.keep_trace = obs_ != nullptr;  // the samples' events run either way
   std::vector<double> start_q;
   for (const int id : chain) start_q.push_back(robot(id).plant->charge_drawn_ah(t()));
-  ClimbTrial trial(sim_, cp, streams_, "climb/");
-  trial.start();
-  while (!trial.finished() && sim_.now() < limit && sim_.step()) {
-    if (const int d = dead_member(); d >= 0 && !trial.finished())
-      trial.fail(ClimbOutcome::dead_robot, "dead-robot-in-chain",
-                 "robot " + std::to_string(d) + " of the chain died during the climb");
-    if (obs_) obs_->climb_progress(trial.result(), climb_start, t(), cp.gait, chain, start_q);
+  ClimbRun run{cp, limit, sim_.now(), climb_start, chain, start_q, nullptr, nullptr};
+  begin_climb(run);
+  const des::RunBudget* budget = des::RunBudget::current();
+  const bool ahead = threads_ >= 2 && cfg_.climb_thread && !obs_ &&
+                     !(budget && budget->limited()) && limit.count_ns() < (std::int64_t{1} << 55);
+  if (ahead) {
+    run_climb_ahead(run);
+  } else {
+    run_climb_merged(run);
   }
+  climb_ahead_ran_ = ahead;
+  climb_events_ = run.sim->stats().executed;
+  // The merged clock: the later of the two kernels' last events.
+  if (run.sim->now() > sim_.now()) sim_.advance_clock(run.sim->now());
+  const ClimbTrial& trial = *run.trial;
   const ClimbResult& res = trial.result();
   const bool finished = trial.finished();
   if (obs_) {

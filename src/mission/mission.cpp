@@ -291,7 +291,8 @@ MissionResult Mission::result() const {
   }
   m.fault_events = events_;
   m.medium = medium_.stats();
-  m.kernel_events = sim_.stats().executed - trace_ticks_;
+  m.kernel_events = sim_.stats().executed - trace_ticks_ + climb_events_;
+  m.climb_ran_ahead = climb_ahead_ran_;
   m.simulated_s = now;
   return m;
 }
@@ -299,8 +300,9 @@ MissionResult Mission::result() const {
 }  // namespace detail
 
 MissionResult run_mission(const MissionConfig& cfg, std::uint64_t seed, std::uint64_t run,
-                          MissionObserver* observer, const ProgressFn& progress) {
+                          MissionObserver* observer, const ProgressFn& progress, unsigned threads) {
   detail::Mission m(cfg, seed, run, observer, progress);
+  m.threads_ = threads;
   return m.run();
 }
 

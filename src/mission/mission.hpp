@@ -39,8 +39,10 @@ namespace gremlins::mission {
 using ProgressFn = std::function<void(double t_s, std::size_t docks)>;
 
 // Runs one mission; the climb only if cfg.climb. `observer` (may be null) hears every
-// event as it happens.
+// event as it happens. `threads`: how many threads the run may use (with 2 or more and
+// cfg.climb_thread, the climb runs ahead on a second one; the result is the same).
 MissionResult run_mission(const MissionConfig& cfg, std::uint64_t seed, std::uint64_t run,
-                          MissionObserver* observer = nullptr, const ProgressFn& progress = {});
+                          MissionObserver* observer = nullptr, const ProgressFn& progress = {},
+                          unsigned threads = 1);
 
 }  // namespace gremlins::mission

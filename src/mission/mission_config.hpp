@@ -121,6 +121,10 @@ struct MissionConfig : MediumConfig {
   // result's alliance_as_run reports what ran.
   bool frame_scaled_alliance = true;
   bool climb = true;
+  // The climb's kernel runs ahead on a second thread while this one runs the rest of the
+  // mission, where the run may use two threads (identical results: climbing.cpp); false:
+  // one thread, the two kernels in their merged order.
+  bool climb_thread = true;
   // The document's team rules were applied (mission/team_rules.hpp): read only by
   // the schema layer, kept so the resolved config says so.
   bool team_rules = false;

@@ -181,6 +181,13 @@ class Mission final : public behavior::AllianceObserver {
 
   // climbing.cpp
   void climb();
+  // The climb's trial on its own kernel beside sim_, in their merged order (climbing.cpp).
+  struct ClimbRun;
+  void begin_climb(ClimbRun& c);
+  void run_climb_merged(ClimbRun& c);
+  void run_climb_ahead(ClimbRun& c);
+  void fail_climb(ClimbRun& c, int dead);
+  int dead_member(const std::vector<int>& chain);
 
   const MissionConfig& cfg_;
   int n_;
@@ -195,6 +202,9 @@ class Mission final : public behavior::AllianceObserver {
   double last_frame_s_ = 0;          // the latest frame period (TeamRecorder's definition) [s]
   behavior::MissionSetParams sets_;  // cfg_.sets, look_s scaled with the frame (look_frames)
   std::uint64_t trace_ticks_ = 0;    // kernel events of the observer's sampling (not counted)
+  std::uint64_t climb_events_ = 0;   // events of the climb's own kernel (counted)
+  unsigned threads_ = 1;             // threads the run may use (run_mission)
+  bool climb_ahead_ran_ = false;     // the climb ran ahead on a second thread
   std::vector<std::unique_ptr<RobotIo>> robots_;
   std::vector<int> affected_;
   bool placement_started_ = false;

@@ -116,6 +116,9 @@ struct MissionResult {
   MediumStats medium;
   std::uint64_t kernel_events = 0;
   double simulated_s = 0;
+  // How the run was computed, not what it gave (reported under timing, never in metrics):
+  // the climb's kernel ran ahead on a second thread (MissionConfig::climb_thread).
+  bool climb_ran_ahead = false;
 };
 
 }  // namespace gremlins::mission

@@ -28,6 +28,10 @@ struct RunContext {
   // Set by `gremlins run` (not by sweeps): a kind that can run longer than a few seconds
   // shows progress on stderr if it is a terminal (des/progress.hpp); never in results.
   bool progress = false;
+  // How many threads the run may use: `gremlins run` gives it the machine's, a sweep its
+  // share (hardware threads / jobs). A kind may run parts of one run side by side with
+  // it; its results must not depend on it (how it ran goes under timing).
+  unsigned threads = 1;
 };
 
 struct RunResult {

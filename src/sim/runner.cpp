@@ -1,5 +1,6 @@
 #include "sim/runner.hpp"
 
+#include <algorithm>
 #include <chrono>
 
 #include "des/run_budget.hpp"
@@ -33,7 +34,8 @@ Json run_experiment(const ExperimentSpec& spec, const Registry& registry, TraceW
   RunResult result;
   {
     const des::RunBudget::Scope scope(budget);
-    result = kind->run(config, RunContext{spec.seed, spec.run, trace, progress});
+    result = kind->run(
+        config, RunContext{spec.seed, spec.run, trace, progress, std::max(1u, limits.threads)});
   }
   if (trace && !trace->has_header()) trace->header(spec.kind, Json::object());
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();

@@ -20,9 +20,12 @@ Json resolve_experiment(const ExperimentSpec& spec, const Registry& registry,
 // They bound the events of every des::Simulator the run constructs
 // (des/run_budget.hpp); a run that exceeds one throws des::BudgetExceeded. Models that
 // run without the event kernel are not bounded by them.
+// `threads`: how many threads the run may use (RunContext::threads); results never
+// depend on it.
 struct RunLimits {
   std::uint64_t max_events = 0;
   double max_wall_s = 0;
+  unsigned threads = 1;
 };
 
 // `progress`: the kind may show progress on stderr (RunContext::progress).

@@ -82,7 +82,8 @@ void validate_sweep(const SweepSpec& spec, const Registry& registry) {
   }
 }
 
-RunLine execute_run(const SweepSpec& spec, std::size_t index, const Registry& registry) {
+RunLine execute_run(const SweepSpec& spec, std::size_t index, const Registry& registry,
+                    unsigned threads) {
   const std::size_t point = spec.point_of_run(index);
   Json line = Json::object();
   line["index"] = index;
@@ -93,7 +94,8 @@ RunLine execute_run(const SweepSpec& spec, std::size_t index, const Registry& re
   const ExperimentSpec run = spec.run_spec(index);
   bool failed = false;
   try {
-    Json doc = run_experiment(run, registry, nullptr, RunLimits{spec.max_events, spec.max_wall_s});
+    Json doc = run_experiment(run, registry, nullptr,
+                              RunLimits{spec.max_events, spec.max_wall_s, threads});
     line["status"] = "ok";
     for (auto it = doc.begin(); it != doc.end(); ++it) line[it.key()] = std::move(it.value());
   } catch (const std::exception& e) {
@@ -253,14 +255,16 @@ SweepReport run_sweep_local(const SweepSpec& spec, const Registry& registry, uns
   report.resumed = out.first_missing();
   std::atomic<std::size_t> next{out.first_missing()};
   std::mutex progress_mutex;
+  const unsigned n = std::max(1u, jobs);
+  // Each run's share of the machine (RunContext::threads).
+  const unsigned share = std::max(1u, std::thread::hardware_concurrency() / n);
   auto worker = [&] {
     for (std::size_t i = next++; i < spec.runs(); i = next++) {
-      out.deliver(i, execute_run(spec, i, registry));
+      out.deliver(i, execute_run(spec, i, registry, share));
       std::lock_guard lock(progress_mutex);
       progress.update(out.written(), out.failed());
     }
   };
-  const unsigned n = std::max(1u, jobs);
   std::vector<std::thread> threads;
   for (unsigned k = 1; k < n; ++k) threads.emplace_back(worker);
   worker();

@@ -54,7 +54,8 @@ struct RunLine {
 };
 
 // The line of run `index`. A model failure is a "failed" line, never an exception.
-RunLine execute_run(const SweepSpec& spec, std::size_t index, const Registry& registry);
+RunLine execute_run(const SweepSpec& spec, std::size_t index, const Registry& registry,
+                    unsigned threads = 1);
 
 // Progress on stderr: a redrawn bar when stderr is a terminal, otherwise a line every
 // `line_interval_s` seconds; nothing on stdout.

@@ -401,6 +401,41 @@ TEST(Mission, SameSeedGivesByteIdenticalMetrics) {
   EXPECT_EQ(a.dump(), b.dump());
 }
 
+TEST(Mission, TheClimbRunAheadOnASecondThreadGivesTheOneThreadResults) {
+  // The climb's kernel on a second thread against the two kernels' merged order on one:
+  // a climb to the top; a chain member killed half-way up (the climb is replayed up to
+  // the death); the time limit in the middle of the climb; the ideal medium, whose kernel
+  // runs out of events long before the climb ends.
+  const std::vector<std::vector<std::string>> cases = {
+      {}, {"faults.kill_robot=1", "faults.kill_at_s=200"}, {"duration_s=250"}, {"medium=ideal"}};
+  for (const auto& sets : cases) {
+    std::vector<Override> o;
+    for (const auto& x : sets) o.push_back(parse_override(x));
+    const ExperimentSpec spec = parse_experiment(kMission, "mission_test.json", o);
+    std::vector<Override> o1 = o;
+    o1.push_back(parse_override("climb_thread=false"));
+    const ExperimentSpec one = parse_experiment(kMission, "mission_test.json", o1);
+    const Json ahead = run_experiment(spec, builtin_registry(), nullptr, RunLimits{0, 0, 2});
+    const Json merged = run_experiment(one, builtin_registry(), nullptr, RunLimits{0, 0, 2});
+    const Json single = run_experiment(spec, builtin_registry(), nullptr);  // one thread
+    const std::string what = sets.empty() ? "default" : sets.front();
+    EXPECT_TRUE(ahead["timing"]["climb_thread"].get<bool>()) << what;
+    EXPECT_FALSE(merged["timing"]["climb_thread"].get<bool>()) << what;
+    EXPECT_FALSE(single["timing"]["climb_thread"].get<bool>()) << what;
+    EXPECT_EQ(ahead["metrics"].dump(), merged["metrics"].dump()) << what;
+    EXPECT_EQ(single["metrics"].dump(), merged["metrics"].dump()) << what;
+    const Json& m = ahead["metrics"];
+    if (sets.empty() || sets.front() == "medium=ideal") {
+      EXPECT_EQ(m["climb"]["outcome"], "success") << what;
+    } else if (sets.front() == "faults.kill_robot=1") {
+      EXPECT_EQ(m["climb"]["outcome"], "dead_robot") << what;
+      EXPECT_NEAR(m["climb"]["time_s"].get<double>(), 200 - m["chain_time_s"].get<double>(), 1e-6);
+    } else {
+      EXPECT_EQ(m["climb"]["outcome"], "time_limit") << what;
+    }
+  }
+}
+
 TEST(DockingTrials, ResultsDoNotDependOnTheThreadCount) {
   const char* doc = R"({"kind": "docking-trials", "trials": 6, "alliance": {"delta_slow_per_s":
     1.28, "phi_s": 120, "lambda_s": [100000, 120, 120, 120, 120, 120, 120, 120]}})";

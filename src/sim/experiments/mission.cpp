@@ -62,7 +62,8 @@ class MissionExperiment final : public TypedExperiment<MissionConfig> {
   }
   RunResult run_typed(const MissionConfig& cfg, const RunContext& ctx) const override {
     RunResult out;
-    out.metrics = run_mission(cfg, ctx.seed, ctx.run, ctx.trace, &out.timing, ctx.progress);
+    out.metrics =
+        run_mission(cfg, ctx.seed, ctx.run, ctx.trace, &out.timing, ctx.progress, ctx.threads);
     return out;
   }
 };

@@ -143,7 +143,7 @@ Json mission_metrics(const mission::MissionResult& r) {
 }
 
 Json run_mission(const MissionConfig& cfg, std::uint64_t seed, std::uint64_t run,
-                 TraceWriter* trace, Json* timing, bool progress) {
+                 TraceWriter* trace, Json* timing, bool progress, unsigned threads) {
   std::optional<MissionTrace> observer;
   if (trace) observer.emplace(*trace);
   // A line on stderr while the team docks, only on a terminal (des/progress.hpp).
@@ -165,10 +165,13 @@ Json run_mission(const MissionConfig& cfg, std::uint64_t seed, std::uint64_t run
   }
   const RunTimer timer;
   const mission::MissionResult r =
-      mission::run_mission(cfg, seed, run, observer ? &*observer : nullptr, show);
+      mission::run_mission(cfg, seed, run, observer ? &*observer : nullptr, show, threads);
   const Elapsed elapsed = timer.elapsed();
   line.reset();
-  if (timing) report_clock(*timing, elapsed, r.simulated_s);
+  if (timing) {
+    report_clock(*timing, elapsed, r.simulated_s);
+    (*timing)["climb_thread"] = r.climb_ran_ahead;
+  }
   return mission_metrics(r);
 }
 

@@ -44,7 +44,9 @@ Json mission_metrics(const mission::MissionResult& r);
 // Runs one mission; the climb only if cfg.climb. Returns the metrics and fills `timing`
 // (if not null). With `progress`, a line on stderr (des::ProgressLine) while docking,
 // only when stderr is a terminal.
+// `threads`: RunContext::threads (with 2 or more the climb may run ahead on a second one;
+// timing's climb_thread says whether it did).
 Json run_mission(const MissionConfig& cfg, std::uint64_t seed, std::uint64_t run,
-                 TraceWriter* trace, Json* timing, bool progress = false);
+                 TraceWriter* trace, Json* timing, bool progress = false, unsigned threads = 1);
 
 }  // namespace gremlins::sim
