@@ -8,6 +8,11 @@
 #include <thread>
 #include <vector>
 
+#if defined(__linux__)
+#include <pthread.h>
+#include <sched.h>
+#endif
+
 #include "behavior/gait_table.hpp"
 #include "des/cpu_clock.hpp"
 #include "des/run_budget.hpp"
@@ -62,6 +67,42 @@ inline void spin_pause() {
   __builtin_ia32_pause();
 #endif
 }
+
+// Where the climb's thread starts. A new thread may start on its parent's CPU and wait
+// there, runnable, until the load balancer moves it: on the 2-core machine half of the
+// default missions lost 6 ms of a 13 ms climb that way. So the starting thread restricts
+// the new one to the other CPUs this process may use (if there are any) before letting it
+// run, and the new one then takes the whole set back: a placement, not a pinning.
+class StartElsewhere {
+ public:
+  // By the starting thread, once the new thread exists.
+  void place([[maybe_unused]] std::thread::native_handle_type thread) {
+#if defined(__linux__)
+    const int here = sched_getcpu();
+    if (here >= 0 && sched_getaffinity(0, sizeof allowed_, &allowed_) == 0) {
+      cpu_set_t other = allowed_;
+      CPU_CLR(here, &other);
+      if (CPU_COUNT(&other) > 0)
+        restore_ = pthread_setaffinity_np(thread, sizeof other, &other) == 0;
+    }
+#endif
+    placed_.store(true, std::memory_order_release);
+  }
+  // By the new thread, first.
+  void settle() {
+    while (!placed_.load(std::memory_order_acquire)) spin_pause();
+#if defined(__linux__)
+    if (restore_) pthread_setaffinity_np(pthread_self(), sizeof allowed_, &allowed_);
+#endif
+  }
+
+ private:
+  std::atomic<bool> placed_{false};
+#if defined(__linux__)
+  bool restore_ = false;
+  cpu_set_t allowed_{};
+#endif
+};
 
 }  // namespace
 
@@ -122,9 +163,11 @@ void Mission::run_climb_ahead(ClimbRun& c) {
   des::CpuAccount* account = des::CpuAccount::current();
   int died = -1;
   std::uint64_t died_key = 0;
+  StartElsewhere start;
   {
     std::jthread ahead([&](std::stop_token stop) {
       des::CpuAccount::adopt(account);
+      start.settle();
       try {
         while (!trial.finished() && !stop.stop_requested()) {
           const auto n = cs.next_event();
@@ -145,6 +188,7 @@ void Mission::run_climb_ahead(ClimbRun& c) {
       sh.next.store(kNoMore, std::memory_order_release);
       sh.next.notify_one();
     });
+    start.place(ahead.native_handle());
     // Waits until the climb has run every event before `key` (or runs no more).
     const auto wait_before = [&](std::uint64_t key) {
       std::uint64_t v = sh.next.load(std::memory_order_acquire);
