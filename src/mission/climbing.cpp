@@ -150,6 +150,7 @@ void Mission::run_climb_merged(ClimbRun& c) {
 }
 
 void Mission::run_climb_ahead(ClimbRun& c) {
+  if (c.trial->finished()) return;  // ended at its start (a brown-out): nothing to run
   // What the climb's thread publishes: every climb event with a key below `next` has run
   // (kNoMore: it runs no more; then `finished`, `final_key` and `error` are set).
   struct Shared {
@@ -224,8 +225,9 @@ void Mission::run_climb_ahead(ClimbRun& c) {
   // The climb's thread may have run past the death: replay the trial from its start (the
   // same draws, the same events) up to the death's place in the order, and fail it there.
   begin_climb(c);
-  while (const auto n = c.sim->next_event()) {
-    if (order_key(*n) >= died_key) break;
+  while (!c.trial->finished()) {
+    const auto n = c.sim->next_event();
+    if (!n || order_key(*n) >= died_key) break;
     c.sim->step();
   }
   fail_climb(c, died);

@@ -404,10 +404,14 @@ TEST(Mission, SameSeedGivesByteIdenticalMetrics) {
 TEST(Mission, TheClimbRunAheadOnASecondThreadGivesTheOneThreadResults) {
   // The climb's kernel on a second thread against the two kernels' merged order on one:
   // a climb to the top; a chain member killed half-way up (the climb is replayed up to
-  // the death); the time limit in the middle of the climb; the ideal medium, whose kernel
-  // runs out of events long before the climb ends.
+  // the death); the time limit in the middle of the climb; a brown-out 27 s into it; the
+  // ideal medium, whose kernel runs out of events long before the climb ends.
   const std::vector<std::vector<std::string>> cases = {
-      {}, {"faults.kill_robot=1", "faults.kill_at_s=200"}, {"duration_s=250"}, {"medium=ideal"}};
+      {},
+      {"faults.kill_robot=1", "faults.kill_at_s=200"},
+      {"duration_s=250"},
+      {"initial_dod=0.93"},
+      {"medium=ideal"}};
   for (const auto& sets : cases) {
     std::vector<Override> o;
     for (const auto& x : sets) o.push_back(parse_override(x));
@@ -427,6 +431,8 @@ TEST(Mission, TheClimbRunAheadOnASecondThreadGivesTheOneThreadResults) {
     const Json& m = ahead["metrics"];
     if (sets.empty() || sets.front() == "medium=ideal") {
       EXPECT_EQ(m["climb"]["outcome"], "success") << what;
+    } else if (sets.front() == "initial_dod=0.93") {
+      EXPECT_EQ(m["climb"]["mechanism"], "brown-out") << what;
     } else if (sets.front() == "faults.kill_robot=1") {
       EXPECT_EQ(m["climb"]["outcome"], "dead_robot") << what;
       EXPECT_NEAR(m["climb"]["time_s"].get<double>(), 200 - m["chain_time_s"].get<double>(), 1e-6);
