@@ -267,6 +267,20 @@ std::optional<Simulator::NextEvent> Simulator::next_event() {
   }
 }
 
+std::optional<Simulator::NextEvent> Simulator::step_through(Time t, std::uint8_t level) {
+  const std::int64_t end = t.count_ns();
+  for (;;) {
+    settle();
+    if (queue_.empty()) return std::nullopt;
+    const detail::QueueEntry e = queue_.top();
+    if ((e.time() > end || (e.time() == end && e.level() > level)) &&
+        slot(e.slot()).handler.ops != nullptr)
+      return std::nullopt;
+    if (dispatch_top()) return NextEvent{Time::ns(e.time()), e.level()};
+    // A cancelled entry was dropped: look again.
+  }
+}
+
 void Simulator::advance_clock(Time t) {
   if (t < now_) throw_past(t);
   if (const auto next = next_event(); next && next->time < t) {

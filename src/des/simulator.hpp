@@ -156,6 +156,10 @@ class Simulator {
     std::uint8_t level;
   };
   std::optional<NextEvent> next_event();
+  // step(), but only if the next live event comes no later than (t, level) in the order:
+  // its time before t, or t with its level at most `level`. Returns the place of the
+  // event it ran (nullopt: none ran).
+  std::optional<NextEvent> step_through(Time t, std::uint8_t level);
   // Moves now() to t without running anything: for a caller that runs this kernel beside
   // another and stops it where the other one's last event ran. SchedulingError if t is
   // before now() or a live event is pending before t.

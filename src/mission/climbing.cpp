@@ -56,11 +56,6 @@ std::uint64_t order_key(const des::Simulator::NextEvent& e) {
 }
 constexpr std::uint64_t kNoMore = ~std::uint64_t{0};
 
-// The mission's next event m runs before the climb's next event k (any times).
-bool mission_first(const des::Simulator::NextEvent& m, const des::Simulator::NextEvent& k) {
-  return m.time < k.time || (m.time == k.time && m.level <= k.level);
-}
-
 // A hint to the core that this is a spin-wait loop.
 inline void spin_pause() {
 #if defined(__x86_64__) || defined(__i386__)
@@ -128,24 +123,28 @@ void Mission::fail_climb(ClimbRun& c, int dead) {
 
 void Mission::run_climb_merged(ClimbRun& c) {
   des::Simulator& cs = *c.sim;
-  while (!c.trial->finished()) {
-    const auto m = sim_.next_event();
-    const auto k = cs.next_event();
-    const bool m_ok = m && m->time < c.limit;
-    const bool k_ok = k && k->time < c.limit;
-    if (!m_ok && !k_ok) break;
-    des::Time at;
-    if (m_ok && (!k_ok || mission_first(*m, *k))) {
-      sim_.step();
-      at = m->time;
-      if (const int d = dead_member(c.chain); d >= 0) fail_climb(c, d);
-    } else {
-      cs.step();
-      at = k->time;
-    }
+  const des::Time last = c.limit - des::Time::ns(1);  // events from the limit on do not run
+  const auto progress = [&](des::Time at) {
     if (obs_)
       obs_->climb_progress(c.trial->result(), c.climb_start, at.to_seconds(), c.cp.gait, c.chain,
                            c.start_q);
+  };
+  while (!c.trial->finished()) {
+    const auto k = cs.next_event();
+    const bool k_ok = k && k->time < c.limit;
+    // The mission's events up to the climb's next one (at its very place: the mission's
+    // first), or up to the limit.
+    while (sim_.step_through(k_ok ? k->time : last, k_ok ? k->level : 0xFF)) {
+      if (const int d = dead_member(c.chain); d >= 0) {
+        fail_climb(c, d);
+        progress(sim_.now());
+        return;
+      }
+      progress(sim_.now());
+    }
+    if (!k_ok) break;
+    cs.step();
+    progress(k->time);
   }
 }
 
@@ -203,18 +202,38 @@ void Mission::run_climb_ahead(ClimbRun& c) {
       }
       return v;
     };
+    const des::Time last = c.limit - des::Time::ns(1);
+    std::uint64_t v = sh.next.load(std::memory_order_acquire);
     for (;;) {
-      const auto m = sim_.next_event();
-      if (!m || m->time >= c.limit) break;
-      const std::uint64_t k = order_key(*m);
-      if (wait_before(k) == kNoMore && (sh.error || (sh.finished && sh.final_key < k))) break;
-      sim_.step();
-      if (const int d = dead_member(c.chain); d >= 0) {
-        died = d;
-        died_key = k;
+      // The mission's events that come no later than the climb's next unrun event (key v:
+      // at its very place the mission's first), or, once the climb runs no more, than its
+      // final event or the limit.
+      std::uint64_t bound = v;
+      if (v == kNoMore) {
+        if (sh.error) break;
+        bound = sh.finished ? sh.final_key : kNoMore;
+      }
+      des::Time t = last;
+      std::uint8_t level = 0xFF;
+      if (bound != kNoMore && des::Time::ns(static_cast<std::int64_t>(bound >> 8)) <= last) {
+        t = des::Time::ns(static_cast<std::int64_t>(bound >> 8));
+        level = static_cast<std::uint8_t>(bound & 0xFF);
+      }
+      while (const auto ran = sim_.step_through(t, level)) {
+        if (const int d = dead_member(c.chain); d >= 0) {
+          died = d;
+          died_key = order_key(*ran);
+          break;
+        }
+      }
+      if (died >= 0) {
         ahead.request_stop();
         break;
       }
+      if (v == kNoMore) break;  // the climb is over and every mission event before it ran
+      const auto m = sim_.next_event();
+      if (!m || m->time >= c.limit) break;  // the climb runs on alone
+      v = wait_before(order_key(*m));
     }
     // Without a death the climb runs on to its end (the mission's kernel may have run out
     // first); only leaving this scope by an exception stops it early.

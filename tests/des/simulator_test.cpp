@@ -997,6 +997,32 @@ TEST(SimulatorSideBySide, NextEventNamesTheEventStepRunsNextAndRunsNothing) {
   EXPECT_FALSE(sim.step());
 }
 
+TEST(SimulatorSideBySide, StepThroughRunsOnlyEventsUpToTheBoundAndNamesThem) {
+  Simulator sim;
+  std::vector<int> log;
+  sim.schedule_at(5_ms, priority::first, append(log, 0));
+  const EventId gone = sim.schedule_at(5_ms, priority::normal, append(log, 9));
+  sim.schedule_at(5_ms, priority::normal, append(log, 1));
+  sim.schedule_at(5_ms, priority::last, append(log, 2));
+  sim.schedule_at(7_ms, priority::first, append(log, 3));
+  sim.cancel(gone);  // a tombstone inside the bound, skipped
+  const auto normal = priority::normal.level;
+  auto ran = sim.step_through(5_ms, normal);
+  ASSERT_TRUE(ran);
+  EXPECT_EQ(ran->time, 5_ms);
+  EXPECT_EQ(ran->level, priority::first.level);
+  ran = sim.step_through(5_ms, normal);  // the tie at the bound's own level runs
+  ASSERT_TRUE(ran);
+  EXPECT_EQ(ran->level, normal);
+  EXPECT_FALSE(sim.step_through(5_ms, normal));  // 5 ms at a later level: beyond the bound
+  EXPECT_EQ(log, (std::vector<int>{0, 1}));
+  EXPECT_TRUE(sim.step_through(6_ms, 0));  // 5 ms at the last level: before 6 ms at any
+  EXPECT_FALSE(sim.step_through(6_ms, 0xFF));
+  EXPECT_TRUE(sim.step_through(7_ms, 0));
+  EXPECT_EQ(log, (std::vector<int>{0, 1, 2, 3}));
+  EXPECT_FALSE(sim.step_through(100_ms, 0xFF));  // nothing pending
+}
+
 TEST(SimulatorSideBySide, AdvanceClockMovesNowWithoutRunningAndNeverPastAnEvent) {
   Simulator sim;
   std::vector<int> log;
