@@ -292,11 +292,11 @@ Schema<MissionConfig> mission_schema(bool docking_trials) {
     s.boolean("climb_thread", &C::climb_thread, d.climb_thread,
               "the climb's own kernel runs ahead on a second thread while the radio and the "
               "rest of the mission run on this one, where the run may use two threads (a "
-              "single `gremlins run`, or a sweep with fewer jobs than hardware threads) and "
-              "it neither traces nor has event or wall limits: identical results (the climb "
-              "reads nothing of the rest until it ends; a chain member that dies during it "
-              "replays the climb up to that instant); false: one thread. timing.climb_thread "
-              "says which ran");
+              "single `gremlins run`, or a sweep with at most half as many jobs as hardware "
+              "threads) and it neither traces nor has event or wall limits: identical results "
+              "(the climb reads nothing of the rest until it ends; a chain member that dies "
+              "during it replays the climb up to that instant); false: one thread. "
+              "timing.climb_thread says which ran");
     s.boolean("team_rules", &C::team_rules, d.team_rules,
               "fill in what a team of `robots` needs and the file does not set, by documented "
               "rules: duration_per_robot_s 150 + 3 N, full packs of enough cells in parallel "
