@@ -38,10 +38,11 @@
 //   so cancelling one of those costs no queue operation (no push, no tombstone). The
 //   order, the handles, pending(), stats().executed, scheduled and cancelled are those
 //   of schedule_at(); only peak_pending counts fewer entries.
-// - Two kernels side by side (next_event, advance_clock): a caller that runs two kernels
-//   in one merged order peeks at each one's next live event (its time and priority
-//   level) and, when it stops one kernel at an instant where the other ran last, moves
-//   the stopped kernel's clock there without running anything.
+// - Two kernels side by side (next_event, step_through, advance_clock): a caller that
+//   runs two kernels in one merged order peeks at each one's next live event (its time
+//   and priority level), runs one kernel's events up to the other's next, and, when it
+//   stops one kernel at an instant where the other ran last, moves the stopped kernel's
+//   clock there without running anything.
 // - An EventId means something only to the Simulator that issued it. Passing a Handler
 //   (even an lvalue) to schedule() takes its callable over and leaves it empty.
 // - Not thread-safe: one kernel per thread.
