@@ -36,11 +36,11 @@ struct Mission::ClimbRun {
   const ClimbParams& cp;
   des::Time limit;
   des::Time start;  // the climb's start on the mission's clock
-  double climb_start = 0;
   const std::vector<int>& chain;
   const std::vector<double>& start_q;
   std::unique_ptr<des::Simulator> sim;  // the climb's kernel
   std::unique_ptr<ClimbTrial> trial;    // on *sim
+  std::size_t deaths_seen = 0;          // Mission::dead_.size() at the last look
 };
 
 namespace {
@@ -115,6 +115,12 @@ int Mission::dead_member(const std::vector<int>& chain) {
   return -1;
 }
 
+int Mission::died_in_chain(ClimbRun& c) {
+  if (dead_.size() == c.deaths_seen) return -1;  // nobody died since the last look
+  c.deaths_seen = dead_.size();
+  return dead_member(c.chain);
+}
+
 void Mission::fail_climb(ClimbRun& c, int dead) {
   c.sim->advance_clock(sim_.now());
   c.trial->fail(ClimbOutcome::dead_robot, "dead-robot-in-chain",
@@ -126,8 +132,8 @@ void Mission::run_climb_merged(ClimbRun& c) {
   const des::Time last = c.limit - des::Time::ns(1);  // events from the limit on do not run
   const auto progress = [&](des::Time at) {
     if (obs_)
-      obs_->climb_progress(c.trial->result(), c.climb_start, at.to_seconds(), c.cp.gait, c.chain,
-                           c.start_q);
+      obs_->climb_progress(c.trial->result(), c.start.to_seconds(), at.to_seconds(), c.cp.gait,
+                           c.chain, c.start_q);
   };
   while (!c.trial->finished()) {
     const auto k = cs.next_event();
@@ -135,7 +141,7 @@ void Mission::run_climb_merged(ClimbRun& c) {
     // The mission's events up to the climb's next one (at its very place: the mission's
     // first), or up to the limit.
     while (sim_.step_through(k_ok ? k->time : last, k_ok ? k->level : 0xFF)) {
-      if (const int d = dead_member(c.chain); d >= 0) {
+      if (const int d = died_in_chain(c); d >= 0) {
         fail_climb(c, d);
         progress(sim_.now());
         return;
@@ -220,7 +226,7 @@ void Mission::run_climb_ahead(ClimbRun& c) {
         level = static_cast<std::uint8_t>(bound & 0xFF);
       }
       while (const auto ran = sim_.step_through(t, level)) {
-        if (const int d = dead_member(c.chain); d >= 0) {
+        if (const int d = died_in_chain(c); d >= 0) {
           died = d;
           died_key = order_key(*ran);
           break;
@@ -298,7 +304,7 @@ void Mission::climb() {
   cp.keep_trace = obs_ != nullptr;  // the samples' events run either way
   std::vector<double> start_q;
   for (const int id : chain) start_q.push_back(robot(id).plant->charge_drawn_ah(t()));
-  ClimbRun run{cp, limit, sim_.now(), climb_start, chain, start_q, nullptr, nullptr};
+  ClimbRun run{cp, limit, sim_.now(), chain, start_q, nullptr, nullptr, dead_.size()};
   begin_climb(run);
   const des::RunBudget* budget = des::RunBudget::current();
   const bool ahead = threads_ >= 2 && cfg_.climb_thread && !obs_ &&

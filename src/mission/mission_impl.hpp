@@ -188,6 +188,9 @@ class Mission final : public behavior::AllianceObserver {
   void run_climb_ahead(ClimbRun& c);
   void fail_climb(ClimbRun& c, int dead);
   int dead_member(const std::vector<int>& chain);
+  // A chain member that died since the climb last looked (-1: none); scans the chain only
+  // after a death (kill records each one in dead_), not at every event.
+  int died_in_chain(ClimbRun& c);
 
   const MissionConfig& cfg_;
   int n_;
