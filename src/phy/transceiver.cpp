@@ -328,11 +328,7 @@ void Transceiver::speculate() {
   }
 }
 
-bool Transceiver::take_byte(RxState& s, std::uint8_t value, bool framing_error, Ps time_ps,
-                            bool stop_at_packet, DeframedPacket* out) {
-  ++s.stats.bytes;
-  if (framing_error) ++s.stats.framing_errors;
-  if (!s.deframer.push(value, framing_error)) return false;
+bool Transceiver::packet_done(RxState& s, Ps time_ps, bool stop_at_packet, DeframedPacket* out) {
   ++s.stats.packets;
   s.last_byte_ps = time_ps;
   DeframedPacket& p = stop_at_packet ? *out : scratch_;

@@ -184,15 +184,23 @@ class Transceiver {
   // read as stop_level); see decode().
   bool decode_bytes(RxState& s, Ps lim, std::int64_t locked, Ps frame_start, bool stop_level,
                     bool stop_at_packet, DeframedPacket* out);
-  // Feeds one decoded byte to the deframer; true if the caller must stop (a packet
-  // completed with stop_at_packet).
   // decode_bytes() through the transmission's shared CleanTail (UartParams::
   // acquire_shortcut): 1 stopped at a packet, 0 done up to lim, -1 not applicable (nothing
   // consumed: the deframer is inside a packet, no SOM follows or it ends at or after lim).
   int decode_chain(RxState& s, Ps lim, std::int64_t locked, Ps frame_start, bool stop_at_packet,
                    DeframedPacket* out);
+  // Feeds one decoded byte to the deframer; true if the caller must stop (a packet
+  // completed with stop_at_packet). Inline: most bytes are the noise's, which an idle
+  // deframer ignores.
   bool take_byte(RxState& s, std::uint8_t value, bool framing_error, Ps time_ps,
-                 bool stop_at_packet, DeframedPacket* out);
+                 bool stop_at_packet, DeframedPacket* out) {
+    ++s.stats.bytes;
+    if (framing_error) ++s.stats.framing_errors;
+    if (!s.deframer.push(value, framing_error)) return false;
+    return packet_done(s, time_ps, stop_at_packet, out);
+  }
+  // take_byte() once the deframer has completed a packet.
+  bool packet_done(RxState& s, Ps time_ps, bool stop_at_packet, DeframedPacket* out);
   void deliver(const DeframedPacket& p, des::Time at);
   // deliver() in two steps: copy the packet out, then call on_receive_ with it.
   void fill(const DeframedPacket& p, des::Time at);

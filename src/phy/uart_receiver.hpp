@@ -115,6 +115,14 @@ class UartReceiver {
     while ((n - 1) * tick_ >= d) --n;
     return tick0_ + n * tick_;
   }
+  // Ticks to cover d >= 0: ceil(d / tick_), from the reciprocal (no division), corrected
+  // to the exact integer.
+  std::int64_t ticks_to(Ps d) const {
+    auto n = static_cast<std::int64_t>(static_cast<double>(d) * inv_tick_);
+    while (n * tick_ < d) ++n;
+    while (n > 0 && (n - 1) * tick_ >= d) --n;
+    return n;
+  }
   Ps sample_time(int bit, int j) const { return start_ + (16 * bit + 7 + j) * tick_; }
   void begin_frame(Ps start) {
     phase_ = Phase::frame;
@@ -216,7 +224,7 @@ bool UartReceiver::run(const LineSegment& seg, Ps limit_ps, Sink&& sink) {
                                         static_cast<std::size_t>(cn + 1), seg.before));
           if (k >= seg.cells) break;
           d += (k - cn) * seg.cell_ps;
-          n = (d + tick_ - 1) / tick_;
+          n = ticks_to(d);
         } else {
           while (n * tick_ < d) ++n;
           while ((n - 1) * tick_ >= d) --n;
