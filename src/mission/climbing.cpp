@@ -101,11 +101,12 @@ class StartElsewhere {
 
 }  // namespace
 
-void Mission::begin_climb(ClimbRun& c) {
+void Mission::begin_climb(ClimbRun& c, std::unique_ptr<des::Simulator> kernel) {
   c.trial.reset();
-  c.sim = std::make_unique<des::Simulator>();
+  c.sim = kernel ? std::move(kernel) : std::make_unique<des::Simulator>();
   c.sim->advance_clock(c.start);
-  c.trial = std::make_unique<ClimbTrial>(*c.sim, c.cp, streams_, "climb/");
+  c.trial =
+      std::make_unique<ClimbTrial>(*c.sim, c.cp, streams_, "climb/", false, &climb_workspace_);
   c.trial->start();
 }
 
@@ -154,98 +155,192 @@ void Mission::run_climb_merged(ClimbRun& c) {
   }
 }
 
+// The climb's thread, where the climb may run ahead (climb_may_run_ahead), started with
+// the mission. While the mission runs up to the climb, it makes what the climb's start
+// needs and that does not depend on the mission's state: the climb's kernel, and in the
+// mission's workspace the solver for a chain of the whole team (a chain of another size
+// gets its own at the climb, as without this thread). Neither is then on the mission's
+// path, nor is the thread's start. At the climb (go) it builds and starts the trial and
+// runs the climb's kernel ahead (run_climb_ahead). A mission that ends without a climb
+// stops it at the end.
+class Mission::ClimbAhead {
+ public:
+  // What the thread publishes once it has the climb: every climb event with a key below
+  // `next` has run (kNoMore: it runs no more; then `finished`, `at_start`, `final_key` and
+  // `error` are set).
+  std::atomic<std::uint64_t> next{0};
+  bool finished = false;
+  bool at_start = false;  // the trial ended at its start (a brown-out): nothing of it ran
+  std::uint64_t final_key = 0;
+  std::exception_ptr error;
+
+  explicit ClimbAhead(Mission& m) : m_(m), account_(des::CpuAccount::current()) {
+    thread_ = std::jthread([this](std::stop_token stop) { body(stop); });
+    start_.place(thread_.native_handle());
+  }
+  ~ClimbAhead() { stop(); }
+  ClimbAhead(const ClimbAhead&) = delete;
+  ClimbAhead& operator=(const ClimbAhead&) = delete;
+
+  // Hands the climb over to the thread (once).
+  void go(ClimbRun& c) {
+    run_ = &c;
+    order_.store(kGo, std::memory_order_release);
+    order_.notify_one();
+  }
+  // Waits for the thread to end (after go: once the climb runs no more).
+  void join() {
+    if (thread_.joinable()) thread_.join();
+  }
+  // Stops the thread after its current event (or before the climb) and waits for it.
+  void stop() {
+    if (!thread_.joinable()) return;
+    thread_.request_stop();
+    std::uint32_t idle = kIdle;
+    if (order_.compare_exchange_strong(idle, kQuit, std::memory_order_acq_rel)) order_.notify_one();
+    thread_.join();
+  }
+
+ private:
+  static constexpr std::uint32_t kIdle = 0, kGo = 1, kQuit = 2;
+
+  void body(std::stop_token stop) {
+    des::CpuAccount::adopt(account_);
+    start_.settle();
+    prepare();
+    for (std::uint32_t o = order_.load(std::memory_order_acquire); o == kIdle;
+         o = order_.load(std::memory_order_acquire))
+      order_.wait(kIdle, std::memory_order_acquire);
+    if (order_.load(std::memory_order_acquire) == kGo) {
+      try {
+        climb(stop);
+      } catch (...) {
+        error = std::current_exception();
+      }
+      next.store(kNoMore, std::memory_order_release);
+      next.notify_one();
+    }
+    if (account_) account_->add(des::thread_cpu_seconds());
+  }
+
+  // Ahead of the climb: nothing it makes changes a result (a kernel with no events, and
+  // a solver that each trial re-initialises), so a failure here is left to the climb's
+  // own construction, which repeats the work and reports it.
+  void prepare() {
+    try {
+      kernel_ = std::make_unique<des::Simulator>();
+      ClimbParams cp = m_.climb_params_for(m_.n_);
+      cp.start_dod.assign(static_cast<std::size_t>(cp.robots), 0.0);
+      des::Simulator scratch;
+      const ClimbTrial shape(scratch, cp, m_.streams_, "climb/", false, &m_.climb_workspace_);
+    } catch (...) {
+      m_.climb_workspace_.solver.reset();
+    }
+  }
+
+  void climb(const std::stop_token& stop) {
+    ClimbRun& c = *run_;
+    m_.begin_climb(c, std::move(kernel_));
+    des::Simulator& cs = *c.sim;
+    ClimbTrial& trial = *c.trial;
+    if (trial.finished()) {
+      finished = at_start = true;
+      return;
+    }
+    while (!trial.finished() && !stop.stop_requested()) {
+      const auto n = cs.next_event();
+      if (!n || n->time >= c.limit) break;
+      const std::uint64_t k = order_key(*n);
+      next.store(k, std::memory_order_release);
+      next.notify_one();
+      cs.step();
+      if (trial.finished()) {
+        finished = true;
+        final_key = k;
+      }
+    }
+  }
+
+  Mission& m_;
+  des::CpuAccount* account_;
+  StartElsewhere start_;
+  std::atomic<std::uint32_t> order_{kIdle};
+  ClimbRun* run_ = nullptr;
+  std::unique_ptr<des::Simulator> kernel_;
+  std::jthread thread_;  // last: started once the rest exists
+};
+
+void Mission::StopClimbAhead::operator()(ClimbAhead* a) const {
+  delete a;
+}
+
+void Mission::start_climb_thread() {
+  climb_ahead_.reset(new ClimbAhead(*this));
+}
+
+bool Mission::climb_may_run_ahead() const {
+  const des::RunBudget* budget = des::RunBudget::current();
+  return threads_ >= 2 && cfg_.climb && cfg_.climb_thread && !obs_ &&
+         !(budget && budget->limited()) &&
+         des::Time::from_seconds(cfg_.limit_s()).count_ns() < (std::int64_t{1} << 55);
+}
+
 void Mission::run_climb_ahead(ClimbRun& c) {
-  if (c.trial->finished()) return;  // ended at its start (a brown-out): nothing to run
-  // What the climb's thread publishes: every climb event with a key below `next` has run
-  // (kNoMore: it runs no more; then `finished`, `final_key` and `error` are set).
-  struct Shared {
-    std::atomic<std::uint64_t> next{0};
-    bool finished = false;
-    std::uint64_t final_key = 0;
-    std::exception_ptr error;
-  } sh;
-  des::Simulator& cs = *c.sim;
-  ClimbTrial& trial = *c.trial;
-  des::CpuAccount* account = des::CpuAccount::current();
+  ClimbAhead& a = *climb_ahead_;
+  a.go(c);
   int died = -1;
   std::uint64_t died_key = 0;
-  StartElsewhere start;
-  {
-    std::jthread ahead([&](std::stop_token stop) {
-      des::CpuAccount::adopt(account);
-      start.settle();
-      try {
-        while (!trial.finished() && !stop.stop_requested()) {
-          const auto n = cs.next_event();
-          if (!n || n->time >= c.limit) break;
-          const std::uint64_t k = order_key(*n);
-          sh.next.store(k, std::memory_order_release);
-          sh.next.notify_one();
-          cs.step();
-          if (trial.finished()) {
-            sh.finished = true;
-            sh.final_key = k;
-          }
-        }
-      } catch (...) {
-        sh.error = std::current_exception();
-      }
-      if (account) account->add(des::thread_cpu_seconds());
-      sh.next.store(kNoMore, std::memory_order_release);
-      sh.next.notify_one();
-    });
-    start.place(ahead.native_handle());
-    // Waits until the climb has run every event before `key` (or runs no more).
-    const auto wait_before = [&](std::uint64_t key) {
-      std::uint64_t v = sh.next.load(std::memory_order_acquire);
-      for (int spin = 0; v < key && spin < 4096; ++spin) {
-        spin_pause();
-        v = sh.next.load(std::memory_order_acquire);
-      }
-      while (v < key) {
-        sh.next.wait(v, std::memory_order_acquire);
-        v = sh.next.load(std::memory_order_acquire);
-      }
-      return v;
-    };
-    const des::Time last = c.limit - des::Time::ns(1);
-    std::uint64_t v = sh.next.load(std::memory_order_acquire);
-    for (;;) {
-      // The mission's events that come no later than the climb's next unrun event (key v:
-      // at its very place the mission's first), or, once the climb runs no more, than its
-      // final event or the limit.
-      std::uint64_t bound = v;
-      if (v == kNoMore) {
-        if (sh.error) break;
-        bound = sh.finished ? sh.final_key : kNoMore;
-      }
-      des::Time t = last;
-      std::uint8_t level = 0xFF;
-      if (bound != kNoMore && des::Time::ns(static_cast<std::int64_t>(bound >> 8)) <= last) {
-        t = des::Time::ns(static_cast<std::int64_t>(bound >> 8));
-        level = static_cast<std::uint8_t>(bound & 0xFF);
-      }
-      while (const auto ran = sim_.step_through(t, level)) {
-        if (const int d = died_in_chain(c); d >= 0) {
-          died = d;
-          died_key = order_key(*ran);
-          break;
-        }
-      }
-      if (died >= 0) {
-        ahead.request_stop();
+  // Waits until the climb has run every event before `key` (or runs no more).
+  const auto wait_before = [&](std::uint64_t key) {
+    std::uint64_t v = a.next.load(std::memory_order_acquire);
+    for (int spin = 0; v < key && spin < 4096; ++spin) {
+      spin_pause();
+      v = a.next.load(std::memory_order_acquire);
+    }
+    while (v < key) {
+      a.next.wait(v, std::memory_order_acquire);
+      v = a.next.load(std::memory_order_acquire);
+    }
+    return v;
+  };
+  const des::Time last = c.limit - des::Time::ns(1);
+  std::uint64_t v = a.next.load(std::memory_order_acquire);
+  for (;;) {
+    // The mission's events that come no later than the climb's next unrun event (key v:
+    // at its very place the mission's first), or, once the climb runs no more, than its
+    // final event or the limit.
+    std::uint64_t bound = v;
+    if (v == kNoMore) {
+      if (a.error || a.at_start) break;
+      bound = a.finished ? a.final_key : kNoMore;
+    }
+    des::Time t = last;
+    std::uint8_t level = 0xFF;
+    if (bound != kNoMore && des::Time::ns(static_cast<std::int64_t>(bound >> 8)) <= last) {
+      t = des::Time::ns(static_cast<std::int64_t>(bound >> 8));
+      level = static_cast<std::uint8_t>(bound & 0xFF);
+    }
+    while (const auto ran = sim_.step_through(t, level)) {
+      if (const int d = died_in_chain(c); d >= 0) {
+        died = d;
+        died_key = order_key(*ran);
         break;
       }
-      if (v == kNoMore) break;  // the climb is over and every mission event before it ran
-      const auto m = sim_.next_event();
-      if (!m || m->time >= c.limit) break;  // the climb runs on alone
-      v = wait_before(order_key(*m));
     }
-    // Without a death the climb runs on to its end (the mission's kernel may have run out
-    // first); only leaving this scope by an exception stops it early.
-    ahead.join();
+    if (died >= 0) break;
+    if (v == kNoMore) break;  // the climb is over and every mission event before it ran
+    const auto m = sim_.next_event();
+    if (!m || m->time >= c.limit) break;  // the climb runs on alone
+    v = wait_before(order_key(*m));
   }
-  if (sh.error) std::rethrow_exception(sh.error);
+  // Without a death the climb runs on to its end (the mission's kernel may have run out
+  // first).
+  if (died >= 0) {
+    a.stop();
+  } else {
+    a.join();
+  }
+  if (a.error) std::rethrow_exception(a.error);
   if (died < 0) return;
   // The climb's thread may have run past the death: replay the trial from its start (the
   // same draws, the same events) up to the death's place in the order, and fail it there.
@@ -256,6 +351,16 @@ void Mission::run_climb_ahead(ClimbRun& c) {
     c.sim->step();
   }
   fail_climb(c, died);
+}
+
+ClimbParams Mission::climb_params_for(int members) const {
+  ClimbParams cp = cfg_.climb_params;
+  // The configured table is for another chain: the travelling wave for this chain's size
+  // (its N = 3 is table 5.1); validate warns, and the result names the gait that ran.
+  if (cp.gait.robots != members) cp.gait = behavior::generate_travelling_wave_gait(members);
+  cp.robots = cp.gait.robots;  // the robot count follows the gait table
+  cp.start_dod.clear();
+  return cp;
 }
 
 // Climb and decoupling: the docked chain (the docking leader's, every living robot in it)
@@ -289,13 +394,8 @@ void Mission::climb() {
     end_reason_ = "failed: climb dead_robot (robot " + std::to_string(d) + " in the chain is dead)";
     return;
   }
-  ClimbParams cp = cfg_.climb_params;
-  const bool generated = cp.gait.robots != members;
-  // The configured table is for another chain: the travelling wave for this chain's size
-  // (its N = 3 is table 5.1); validate warns, and the result names the gait that ran.
-  if (generated) cp.gait = behavior::generate_travelling_wave_gait(members);
-  cp.robots = cp.gait.robots;  // the robot count follows the gait table
-  cp.start_dod.clear();
+  const bool generated = cfg_.climb_params.gait.robots != members;
+  ClimbParams cp = climb_params_for(members);
   for (const int id : chain)
     cp.start_dod.push_back(robot(id).plant->charge_drawn_ah(t()) /
                            cfg_.world.drive.battery.capacity_ah);
@@ -305,13 +405,11 @@ void Mission::climb() {
   std::vector<double> start_q;
   for (const int id : chain) start_q.push_back(robot(id).plant->charge_drawn_ah(t()));
   ClimbRun run{cp, limit, sim_.now(), chain, start_q, nullptr, nullptr, dead_.size()};
-  begin_climb(run);
-  const des::RunBudget* budget = des::RunBudget::current();
-  const bool ahead = threads_ >= 2 && cfg_.climb_thread && !obs_ &&
-                     !(budget && budget->limited()) && limit.count_ns() < (std::int64_t{1} << 55);
+  const bool ahead = climb_ahead_ != nullptr;
   if (ahead) {
-    run_climb_ahead(run);
+    run_climb_ahead(run);  // the climb's thread builds and starts the trial
   } else {
+    begin_climb(run);
     run_climb_merged(run);
   }
   climb_ahead_ran_ = ahead;

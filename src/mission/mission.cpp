@@ -215,6 +215,7 @@ void Mission::sample() {
 }
 
 MissionResult Mission::run() {
+  if (climb_may_run_ahead()) start_climb_thread();
   side_ = world_.arena().side();
   deaf_until_.assign(static_cast<std::size_t>(n_), 0);
   if (obs_) obs_->started(cfg_, table_, side_);

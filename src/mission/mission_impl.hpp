@@ -183,7 +183,20 @@ class Mission final : public behavior::AllianceObserver {
   void climb();
   // The climb's trial on its own kernel beside sim_, in their merged order (climbing.cpp).
   struct ClimbRun;
-  void begin_climb(ClimbRun& c);
+  class ClimbAhead;
+  struct StopClimbAhead {  // deletes a ClimbAhead (complete in climbing.cpp only)
+    void operator()(ClimbAhead* a) const;
+  };
+  // Whether the climb will run ahead on a second thread (threads, climb_thread, no observer,
+  // no event or wall-clock budget); fixed for the run.
+  bool climb_may_run_ahead() const;
+  // Starts the climb's thread (climb_ahead_), which prepares the climb until it begins.
+  void start_climb_thread();
+  // The climb's parameters for a chain of `members` (its gait generated if the configured
+  // table is for another size), without the start charges.
+  ClimbParams climb_params_for(int members) const;
+  // A new trial of c on `kernel` (a fresh one if null), started.
+  void begin_climb(ClimbRun& c, std::unique_ptr<des::Simulator> kernel = nullptr);
   void run_climb_merged(ClimbRun& c);
   void run_climb_ahead(ClimbRun& c);
   void fail_climb(ClimbRun& c, int dead);
@@ -231,6 +244,11 @@ class Mission final : public behavior::AllianceObserver {
   std::uint64_t couplings_tried_ = 0, couplings_missed_ = 0;
   std::uint64_t requests_unsent_ = 0;  // requests the medium could not queue
   std::vector<double> deaf_until_;
+  // The climb's solver memory, carried from a trial to its replay (and prepared by the
+  // climb's thread while the mission runs up to the climb).
+  ClimbWorkspace climb_workspace_;
+  // The climb's thread, where the climb runs ahead (last: it is stopped and joined first).
+  std::unique_ptr<ClimbAhead, StopClimbAhead> climb_ahead_;
 };
 
 }  // namespace gremlins::mission::detail

@@ -405,13 +405,19 @@ TEST(Mission, TheClimbRunAheadOnASecondThreadGivesTheOneThreadResults) {
   // The climb's kernel on a second thread against the two kernels' merged order on one:
   // a climb to the top; a chain member killed half-way up (the climb is replayed up to
   // the death); the time limit in the middle of the climb; a brown-out 27 s into it; the
-  // ideal medium, whose kernel runs out of events long before the climb ends.
+  // ideal medium, whose kernel runs out of events long before the climb ends; a chain of
+  // two (robot 2 died while docking: not the shape the climb's thread prepared a solver
+  // for); no climb at all (the time limit first: the thread only prepared); a brown-out
+  // at the climb's very start (its trial ends before any of its events).
   const std::vector<std::vector<std::string>> cases = {
       {},
       {"faults.kill_robot=1", "faults.kill_at_s=200"},
       {"duration_s=250"},
       {"initial_dod=0.93"},
-      {"medium=ideal"}};
+      {"medium=ideal"},
+      {"faults.kill_robot=2", "faults.kill_at_s=30"},
+      {"duration_s=60"},
+      {"initial_dod=0.935"}};
   for (const auto& sets : cases) {
     std::vector<Override> o;
     for (const auto& x : sets) o.push_back(parse_override(x));
@@ -423,7 +429,8 @@ TEST(Mission, TheClimbRunAheadOnASecondThreadGivesTheOneThreadResults) {
     const Json merged = run_experiment(one, builtin_registry(), nullptr, RunLimits{0, 0, 2});
     const Json single = run_experiment(spec, builtin_registry(), nullptr);  // one thread
     const std::string what = sets.empty() ? "default" : sets.front();
-    EXPECT_TRUE(ahead["timing"]["climb_thread"].get<bool>()) << what;
+    const bool climbed = what != "duration_s=60";
+    EXPECT_EQ(ahead["timing"]["climb_thread"].get<bool>(), climbed) << what;
     EXPECT_FALSE(merged["timing"]["climb_thread"].get<bool>()) << what;
     EXPECT_FALSE(single["timing"]["climb_thread"].get<bool>()) << what;
     EXPECT_EQ(ahead["metrics"].dump(), merged["metrics"].dump()) << what;
@@ -433,6 +440,15 @@ TEST(Mission, TheClimbRunAheadOnASecondThreadGivesTheOneThreadResults) {
       EXPECT_EQ(m["climb"]["outcome"], "success") << what;
     } else if (sets.front() == "initial_dod=0.93") {
       EXPECT_EQ(m["climb"]["mechanism"], "brown-out") << what;
+      EXPECT_GT(m["climb"]["time_s"].get<double>(), 20) << what;
+    } else if (sets.front() == "initial_dod=0.935") {
+      EXPECT_EQ(m["climb"]["mechanism"], "brown-out") << what;
+      EXPECT_EQ(m["climb"]["time_s"].get<double>(), 0) << what;
+    } else if (sets.front() == "faults.kill_robot=2") {
+      EXPECT_EQ(m["climb"]["outcome"], "success") << what;
+      EXPECT_EQ(m["climb"]["robots"].size(), 2u) << what;
+    } else if (!climbed) {
+      EXPECT_EQ(m["climb"]["outcome"], "not_started") << what;
     } else if (sets.front() == "faults.kill_robot=1") {
       EXPECT_EQ(m["climb"]["outcome"], "dead_robot") << what;
       EXPECT_NEAR(m["climb"]["time_s"].get<double>(), 200 - m["chain_time_s"].get<double>(), 1e-6);
