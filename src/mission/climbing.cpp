@@ -82,10 +82,13 @@ class StartElsewhere {
     }
 #endif
     placed_.store(true, std::memory_order_release);
+    placed_.notify_one();
   }
   // By the new thread, first.
   void settle() {
-    while (!placed_.load(std::memory_order_acquire)) spin_pause();
+    // Asleep, not spinning: started on the parent's CPU, a spinning thread would keep the
+    // parent from placing it until the scheduler stepped in.
+    while (!placed_.load(std::memory_order_acquire)) placed_.wait(false, std::memory_order_acquire);
 #if defined(__linux__)
     if (restore_) pthread_setaffinity_np(pthread_self(), sizeof allowed_, &allowed_);
 #endif
