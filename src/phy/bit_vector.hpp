@@ -25,6 +25,11 @@ class BitVector {
     words_.assign((n + 63) / 64 + 1, 0);
     size_ = n;
   }
+  // n zero cells in exactly (n + 63) / 64 words (resize_zero adds a padding word).
+  void assign_zero(std::size_t n) {
+    words_.assign((n + 63) / 64, 0);
+    size_ = n;
+  }
 
   bool get(std::size_t i) const {
     assert(i < size_);

@@ -61,9 +61,20 @@ BitVector uart_line_bits(std::span<const std::uint8_t> bytes) {
 }
 
 void uart_line_bits_into(std::span<const std::uint8_t> bytes, BitVector& out) {
-  out.clear();
-  out.reserve(bytes.size() * 10 + 64);  // the channel appends a padding word
-  for (const std::uint8_t b : bytes) out.append((std::uint64_t{b} << 1) | (1u << 9), 10);
+  const std::size_t n = bytes.size() * 10;
+  out.reserve(n + 64);  // the channel appends a padding word
+  out.assign_zero(n);
+  // Each byte's frame into the words directly (BitVector::append would grow the vector
+  // frame by frame).
+  std::uint64_t* w = out.words().data();
+  std::size_t pos = 0;
+  for (const std::uint8_t b : bytes) {
+    const std::uint64_t v = (std::uint64_t{b} << 1) | (1u << 9);
+    const unsigned s = pos & 63;
+    w[pos >> 6] |= v << s;
+    if (s > 54) w[(pos >> 6) + 1] |= v >> (64 - s);
+    pos += 10;
+  }
 }
 
 bool Deframer::push_byte(std::uint8_t byte, bool framing_error) {

@@ -46,6 +46,30 @@ TEST(Framing, LineBitsAreStartDataLsbFirstStop) {
   for (std::size_t i = 0; i < 10; ++i) EXPECT_EQ(v.get(i), expect[i]) << i;
 }
 
+TEST(Framing, LineBitsOfManyBytesAreTheirFramesInOrderAndReuseTheVector) {
+  // Every length up to a few words (frames straddling word boundaries at every offset),
+  // into one vector reused from a longer line: the cells are the frames cell by cell,
+  // the words past them zero, no word more than the cells need.
+  std::mt19937_64 rng(9);
+  BitVector out = uart_line_bits(std::vector<std::uint8_t>(40, 0xFF));
+  for (std::size_t len = 0; len <= 20; ++len) {
+    std::vector<std::uint8_t> bytes(len);
+    for (auto& b : bytes) b = static_cast<std::uint8_t>(rng());
+    uart_line_bits_into(bytes, out);
+    ASSERT_EQ(out.size(), 10 * len);
+    ASSERT_EQ(out.words().size(), (10 * len + 63) / 64);
+    for (std::size_t k = 0; k < len; ++k) {
+      EXPECT_FALSE(out.get(10 * k)) << len << " " << k;  // start bit
+      for (unsigned i = 0; i < 8; ++i)
+        EXPECT_EQ(out.get(10 * k + 1 + i), ((bytes[k] >> i) & 1u) != 0) << len << " " << k;
+      EXPECT_TRUE(out.get(10 * k + 9)) << len << " " << k;  // stop bit
+    }
+    if (!out.words().empty() && out.size() % 64 != 0) {
+      EXPECT_EQ(out.words().back() >> (out.size() % 64), 0u) << len;
+    }
+  }
+}
+
 TEST(Framing, RandomPayloadsSurviveEncodeUartDecodeRoundTrip) {
   std::mt19937_64 rng(42);
   for (const bool escaping : {false, true}) {
