@@ -76,7 +76,8 @@ class Deframer {
   // next push). Inline for what most bytes are, outside a packet (a UART's reading of
   // the noise between packets): anything but an SOM leaves an idle deframer as it is.
   bool push(std::uint8_t byte, bool framing_error) {
-    if (state_ == State::idle && (framing_error || byte != f_->som)) return false;
+    // One test of both conditions (a noise byte's framing error is a coin toss).
+    if (state_ == State::idle && (framing_error | (byte != f_->som))) return false;
     return push_byte(byte, framing_error);
   }
   DeframedPacket packet() const;

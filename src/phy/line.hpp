@@ -7,7 +7,8 @@
 //
 // Invariants: cell_ps > 0; cell i covers [t0_ps + i cell_ps, t0_ps + (i+1) cell_ps);
 // `before` is the line level just before t0_ps (the previous segment's last cell).
-// A time exactly on a cell boundary belongs to the later cell.
+// A time exactly on a cell boundary belongs to the later cell. `words` has one more word
+// after the one holding the last cell (a padding word: the UART reads 64 cells at a time).
 
 #include <cstdint>
 

@@ -195,7 +195,7 @@ class Transceiver {
   bool take_byte(RxState& s, std::uint8_t value, bool framing_error, Ps time_ps,
                  bool stop_at_packet, DeframedPacket* out) {
     ++s.stats.bytes;
-    if (framing_error) ++s.stats.framing_errors;
+    s.stats.framing_errors += framing_error ? 1u : 0u;
     if (!s.deframer.push(value, framing_error)) return false;
     return packet_done(s, time_ps, stop_at_packet, out);
   }

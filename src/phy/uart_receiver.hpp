@@ -19,6 +19,7 @@
 // split at any instant and resumed with the next segment without changing the result.
 // State is a small trivially copyable value (speculative decodes copy it).
 
+#include <bit>
 #include <cstdint>
 
 #include "phy/bit_vector.hpp"
@@ -115,6 +116,14 @@ class UartReceiver {
     while ((n - 1) * tick_ >= d) --n;
     return tick0_ + n * tick_;
   }
+  // The 64 cells from cell c (c < seg.cells) as an integer, cell c in bit 0; cells past
+  // the segment's end read whatever its words hold there (the segment's padding word
+  // after its last one makes the read valid).
+  static std::uint64_t cells_from(const LineSegment& seg, std::int64_t c) {
+    const auto i = static_cast<std::size_t>(c);
+    const unsigned s = i & 63;
+    return (seg.words[i >> 6] >> s) | ((seg.words[(i >> 6) + 1] << 1) << (63 - s));
+  }
   // Ticks to cover d >= 0: ceil(d / tick_), from the reciprocal (no division), corrected
   // to the exact integer.
   std::int64_t ticks_to(Ps d) const {
@@ -195,11 +204,7 @@ bool UartReceiver::run(const LineSegment& seg, Ps limit_ps, Sink&& sink) {
         chained = false;
         const Ps r9 = r0 + 144 * tick_ - 9 * seg.cell_ps;
         if (!(r0 < room && r9 >= 0 && r9 < room)) break;
-        const std::size_t i = static_cast<std::size_t>(c);
-        const std::size_t w = i >> 6;
-        const unsigned s = i & 63;
-        std::uint64_t v = seg.words[w] >> s;
-        if (s > 53) v |= seg.words[w + 1] << (64 - s);
+        const std::uint64_t v = cells_from(seg, c);
         if (v & 1u) {  // start bit voted 1: a spike
           end_frame(sample_time(0, 2), true);
           break;
@@ -213,22 +218,19 @@ bool UartReceiver::run(const LineSegment& seg, Ps limit_ps, Sink&& sink) {
         // The hunt resumes at sample 155 (in cell c + 9 or c + 10) with the stop bit's
         // level as the previous sample: a start bit there if the stop bit read 1 and cell
         // cn reads 0 (back to back), else the next falling edge from cell cn + 1 on (an
-        // edge at cn needs a 1 in the stop cell and a 0 in cn). Either way the frame
-        // starts at the first tick at or after that cell's boundary.
-        std::int64_t k = cn;
-        std::int64_t n = 160;
-        Ps d = ten - (r0 - 7 * tick_);
-        if (!stop || ((v >> 10) & 1u)) {
-          k = static_cast<std::int64_t>(
-              detail::next_falling_edge(seg.words, static_cast<std::size_t>(seg.cells),
-                                        static_cast<std::size_t>(cn + 1), seg.before));
-          if (k >= seg.cells) break;
-          d += (k - cn) * seg.cell_ps;
-          n = ticks_to(d);
-        } else {
-          while (n * tick_ < d) ++n;
-          while ((n - 1) * tick_ >= d) --n;
-        }
+        // edge at cn needs a 1 in the stop cell and a 0 in cn). That is the first cell
+        // k >= cn reading 0 after a 1, the stop cell counting as the cell before cn; the
+        // frame starts at the first tick at or after its boundary. The 64 cells from the
+        // stop cell are searched at once, without a branch on the cells (the line here is
+        // mostly noise: random cells, random branches).
+        const std::uint64_t u = cells_from(seg, cn - 1);  // bit 0: the stop cell
+        const std::uint64_t e = ~u & (u << 1);            // bit b: a falling edge at cn - 1 + b
+        const std::int64_t k = e != 0 ? cn - 1 + std::countr_zero(e)
+                                      : static_cast<std::int64_t>(detail::next_falling_edge(
+                                            seg.words, static_cast<std::size_t>(seg.cells),
+                                            static_cast<std::size_t>(cn + 63), seg.before));
+        if (k >= seg.cells) break;
+        const std::int64_t n = ticks_to(ten - (r0 - 7 * tick_) + (k - cn) * seg.cell_ps);
         const Ps ns = start_ + n * tick_;
         if (ns + kSpan * tick_ >= limit_ps) break;
         begin_frame(ns);
