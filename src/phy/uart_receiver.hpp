@@ -19,6 +19,7 @@
 // split at any instant and resumed with the next segment without changing the result.
 // State is a small trivially copyable value (speculative decodes copy it).
 
+#include <algorithm>
 #include <bit>
 #include <cstdint>
 
@@ -148,6 +149,50 @@ class UartReceiver {
     prev_ = level;
   }
 
+  // What read_bits did: the frame goes on (from bit_), it ended (a spike or the stop
+  // bit), or the sink asked to stop.
+  enum class Read : std::uint8_t { more, ended, stopped };
+  // From bit_ on (j_ == 0): the bits whose three votes come before the limit inside the
+  // segment, each bit's votes in one cell and the cells consecutive, read at once from
+  // the segment's words, with what the slow path would do bit by bit (a start bit voted 1
+  // is a spike; the stop bit ends the frame and goes to the sink). Fewer than two such
+  // bits: nothing (the slow path reads them as fast).
+  template <class Sink>
+  Read read_bits(const LineSegment& seg, Ps limit_ps, Sink& sink) {
+    const int b = bit_;
+    const Ps tb = sample_time(b, 0);
+    if (tb < seg.t0_ps) return Read::more;
+    const Ps end = std::min(limit_ps, seg.end_ps());
+    int m = 9;  // the last bit whose third vote comes before end
+    while (m > b && sample_time(m, 2) >= end) --m;
+    if (m <= b) return Read::more;
+    const std::int64_t c = seg.cell_at(tb);
+    // Vote offsets into the cells are linear in the bit index: the first and the last
+    // bit's inside their cells means all are.
+    const Ps r = tb - seg.t0_ps - c * seg.cell_ps;
+    const Ps rm = r + static_cast<Ps>(m - b) * (16 * tick_ - seg.cell_ps);
+    const Ps room = seg.cell_ps - 2 * tick_;
+    if (!(r < room && rm >= 0 && rm < room)) return Read::more;
+    const std::uint64_t v = cells_from(seg, c);  // bit j of the frame at bit j - b
+    if (b == 0 && (v & 1u)) {                    // start bit voted 1: a spike
+      end_frame(sample_time(0, 2), true);
+      return Read::ended;
+    }
+    const int lo = std::max(b, 1), hi = std::min(m, 8);  // data bits lo..hi
+    if (lo <= hi)
+      data_ = static_cast<std::uint16_t>(
+          data_ | (((v >> (lo - b)) & ((1u << (hi - lo + 1)) - 1)) << (lo - 1)));
+    if (m < 9) {
+      bit_ = static_cast<std::uint8_t>(m + 1);
+      return Read::more;
+    }
+    const bool stop = ((v >> (9 - b)) & 1u) != 0;
+    const Ps ts = sample_time(9, 2);
+    end_frame(ts, stop);
+    return sink(UartByte{static_cast<std::uint8_t>(data_), !stop, ts, start_}) ? Read::stopped
+                                                                               : Read::ended;
+  }
+
   Ps tick_ = 26'041'667;
   double inv_tick_ = 1.0 / 26'041'667;
   Phase phase_ = Phase::hunt;
@@ -242,9 +287,18 @@ bool UartReceiver::run(const LineSegment& seg, Ps limit_ps, Sink&& sink) {
     }
     // Slow path: one bit at a time, with one cell lookup when its three vote samples lie
     // in one cell of the segment (the cell following the previous bit's, usually), else
-    // one vote sample at a time.
+    // one vote sample at a time. First (once, at a bit's start) the bits read at once that
+    // can be (read_bits: a frame cut by the limit, or resumed in a new segment).
     std::int64_t cell = -1;
+    bool at_once = true;
     for (;;) {
+      if (at_once && j_ == 0) {
+        at_once = false;
+        const Read r = read_bits(seg, limit_ps, sink);
+        if (r == Read::stopped) return true;
+        if (r == Read::ended) break;
+        cell = -1;
+      }
       Ps ts = sample_time(bit_, j_);
       if (ts >= limit_ps) return false;
       bool lv;
