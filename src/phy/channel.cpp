@@ -108,6 +108,7 @@ void Channel::start_transmission(Transceiver& from, std::span<const std::uint8_t
   // threshold: build the distinct ones side by side (a receiver whose state changes before
   // its turn simply builds its own; tracks are pure functions of cells and threshold).
   theta_scratch_.clear();
+  txp->in_range = static_cast<int>(fl.heard.size());
   for (Transceiver* r : fl.heard) {
     double th = 0;
     if (r->lone_arrival_theta(&th)) theta_scratch_.push_back(th);

@@ -108,6 +108,13 @@ struct UartParams {
   // feeds every byte to its deframer (the reference path). Identical results; not a model
   // parameter.
   bool acquire_shortcut = true;
+  // With acquire_shortcut: the shared decode only for a transmission at least this many
+  // receivers are in range of (listening or not: one that switches on during it decodes
+  // it too). Computing a transmission's frames and packets costs about one receiver's
+  // byte decode, so it pays from about four receivers on (the 3-robot mission is about
+  // 2 % faster without it, a 6-robot one about 3 % slower); 1 = always. Identical results
+  // either way; not a model parameter.
+  int acquire_min_receivers = 4;
 };
 
 struct FramingParams {

@@ -370,7 +370,7 @@ bool Transceiver::decode(RxState& s, Ps limit, bool stop_at_packet, DeframedPack
 
 bool Transceiver::decode_bytes(RxState& s, Ps lim, std::int64_t locked, Ps frame_start,
                                bool stop_level, bool stop_at_packet, DeframedPacket* out) {
-  if (chain_decode_) {
+  if (chain_decode_ && piece_.tx->in_range >= ch_.params().uart.acquire_min_receivers) {
     const int r = decode_chain(s, lim, locked, frame_start, stop_at_packet, out);
     if (r >= 0) return r > 0;
   }

@@ -36,6 +36,9 @@ struct Transmission {
   // both; empty otherwise): a receiver locked on a byte boundary then reads the bytes
   // themselves instead of scanning the cells for frames (same frames, clean_decode.hpp).
   std::vector<std::uint8_t> wire;
+  // Receivers in range of it, listening or not (one that switches on during it decodes
+  // it too): UartParams::acquire_min_receivers.
+  int in_range = 0;
 
   Ps end_ps() const { return start_ps + static_cast<Ps>(cells.size()) * cell_ps; }
   // Carrier at time t (false outside the transmission).

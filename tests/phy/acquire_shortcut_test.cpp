@@ -33,13 +33,15 @@ struct Team {
   std::vector<double> x_m;
   std::uint64_t seed = 1;
   int packets = 60;
-  bool reply = false;  // radio 0 answers every packet it gets at once
+  bool reply = false;     // radio 0 answers every packet it gets at once
+  int min_receivers = 1;  // the shared decode for every transmission, however few receive
 };
 
 Outcome run(const Team& t, bool byte_decode, bool shortcut) {
   PhyParams p = t.p;
   p.uart.byte_decode = byte_decode;
   p.uart.acquire_shortcut = shortcut;
+  p.uart.acquire_min_receivers = t.min_receivers;
   des::Simulator sim;
   des::RandomStreams streams(t.seed, 0);
   Channel ch(sim, p, streams);
@@ -119,6 +121,28 @@ TEST(AcquireShortcut, SharedCleanDecodeEqualsFeedingEveryByteOnRandomTeams) {
   }
   // The shortcut carries most packets of these teams.
   EXPECT_GT(jumps, packets / 2) << jumps << " jumps, " << packets << " packets";
+}
+
+TEST(AcquireShortcut, FewReceiversDecodeOnTheirOwnWithTheSameResults) {
+  // Three radios: each transmission has at most two receivers in range, below the
+  // default threshold, so nobody jumps; with a threshold of 1 the same team jumps, and both give
+  // the reference's packets.
+  Team t;
+  t.radios = 3;
+  t.x_m = {0, 2, 5};
+  t.min_receivers = PhyParams{}.uart.acquire_min_receivers;
+  ASSERT_GT(t.min_receivers, 2);
+  const Outcome own = run(t, true, true);
+  t.min_receivers = 1;
+  const Outcome shared = run(t, true, true);
+  const Outcome bytes = run(t, true, false);
+  expect_same(own, bytes, true);
+  expect_same(shared, bytes, true);
+  std::uint64_t own_jumps = 0, shared_jumps = 0;
+  for (const auto& s : own.stats) own_jumps += s.chain_jumps;
+  for (const auto& s : shared.stats) shared_jumps += s.chain_jumps;
+  EXPECT_EQ(own_jumps, 0u);
+  EXPECT_GT(shared_jumps, 0u);
 }
 
 TEST(AcquireShortcut, KeyOffIsTheReferencePathAndBitSamplingIgnoresIt) {

@@ -135,6 +135,9 @@ Schema<phy::UartParams> uart_schema() {
             "with byte_decode, read a transmission's error-free bytes and packets once for "
             "every receiver, each receiver's instants in closed form on its sample grid "
             "(identical results); false: every receiver feeds every byte (reference path)");
+  s.integer("acquire_min_receivers", &U::acquire_min_receivers, 4, 1, 1000000, "1",
+            "with acquire_shortcut, only for a transmission at least this many receivers are "
+            "in range of (fewer decode faster on their own; identical results); 1 = always");
   return s;
 }
 
