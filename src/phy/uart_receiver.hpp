@@ -125,14 +125,8 @@ class UartReceiver {
     const unsigned s = i & 63;
     return (seg.words[i >> 6] >> s) | ((seg.words[(i >> 6) + 1] << 1) << (63 - s));
   }
-  // Ticks to cover d >= 0: ceil(d / tick_), from the reciprocal (no division), corrected
-  // to the exact integer.
-  std::int64_t ticks_to(Ps d) const {
-    auto n = static_cast<std::int64_t>(static_cast<double>(d) * inv_tick_);
-    while (n * tick_ < d) ++n;
-    while (n > 0 && (n - 1) * tick_ >= d) --n;
-    return n;
-  }
+  // Ticks to cover d >= 0: ceil(d / tick_).
+  std::int64_t ticks_to(Ps d) const { return (d + tick_ - 1) / tick_; }
   Ps sample_time(int bit, int j) const { return start_ + (16 * bit + 7 + j) * tick_; }
   void begin_frame(Ps start) {
     phase_ = Phase::frame;
