@@ -290,6 +290,12 @@ bool Mission::climb_may_run_ahead() const {
 
 void Mission::run_climb_ahead(ClimbRun& c) {
   ClimbAhead& a = *climb_ahead_;
+  // Leaving by an exception (a mission event threw) stops the thread here: it uses c,
+  // which does not outlive the caller.
+  struct StopOnThrow {
+    ClimbAhead& a;
+    ~StopOnThrow() { a.stop(); }  // after join() or stop() below, nothing to do
+  } const guard{a};
   a.go(c);
   int died = -1;
   std::uint64_t died_key = 0;
