@@ -211,8 +211,7 @@ class Mission::ClimbAhead {
     des::CpuAccount::adopt(account_);
     start_.settle();
     prepare();
-    for (std::uint32_t o = order_.load(std::memory_order_acquire); o == kIdle;
-         o = order_.load(std::memory_order_acquire))
+    while (order_.load(std::memory_order_acquire) == kIdle)
       order_.wait(kIdle, std::memory_order_acquire);
     if (order_.load(std::memory_order_acquire) == kGo) {
       try {
